@@ -1,0 +1,34 @@
+#include "pantopt/core/design_point.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+namespace pantopt {
+namespace {
+
+std::string fixed(double value, int decimals) {
+  if (value == 0.0) value = 0.0;  // no "-0.000000"
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "%.*f", decimals, value);
+  return buffer;
+}
+
+std::string compact(double value) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "%g", value);
+  return buffer;
+}
+
+}  // namespace
+
+std::string DesignPoint::key() const {
+  const std::string angle = angle_deg ? fixed(*angle_deg, 6) : "none";
+  return "angle=" + angle + ";dir=" + to_string(direction) + ";speed=" + fixed(speed_kmh, 6);
+}
+
+std::string DesignPoint::describe() const {
+  const std::string angle = angle_deg ? "angle " + compact(*angle_deg) + " deg" : "no baffle";
+  return angle + ", " + to_string(direction) + ", " + compact(speed_kmh) + " km/h";
+}
+
+}  // namespace pantopt

@@ -1,0 +1,44 @@
+#include "pantopt/core/evaluation.hpp"
+
+#include <chrono>
+#include <cstdio>
+#include <ctime>
+
+#include "pantopt/core/error.hpp"
+
+namespace pantopt {
+
+std::string to_string(EvaluationStatus status) {
+  switch (status) {
+    case EvaluationStatus::pending:
+      return "pending";
+    case EvaluationStatus::ok:
+      return "ok";
+    case EvaluationStatus::failed:
+      return "failed";
+  }
+  return "unknown";
+}
+
+EvaluationStatus parse_evaluation_status(const std::string& text) {
+  if (text == "pending") return EvaluationStatus::pending;
+  if (text == "ok") return EvaluationStatus::ok;
+  if (text == "failed") return EvaluationStatus::failed;
+  throw Error("unknown evaluation status '" + text + "' (expected pending, ok or failed)");
+}
+
+std::string utc_now_iso8601() {
+  const auto now = std::chrono::system_clock::now();
+  const std::time_t seconds = std::chrono::system_clock::to_time_t(now);
+  const auto millis =
+      std::chrono::duration_cast<std::chrono::milliseconds>(now.time_since_epoch()).count() % 1000;
+  std::tm utc{};
+  gmtime_r(&seconds, &utc);
+  char buffer[40];
+  std::snprintf(buffer, sizeof buffer, "%04d-%02d-%02dT%02d:%02d:%02d.%03dZ", utc.tm_year + 1900,
+                utc.tm_mon + 1, utc.tm_mday, utc.tm_hour, utc.tm_min, utc.tm_sec,
+                static_cast<int>(millis));
+  return buffer;
+}
+
+}  // namespace pantopt

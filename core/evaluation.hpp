@@ -1,0 +1,42 @@
+// Evaluation: the outcome of evaluating one DesignPoint, as stored and as fitted.
+//
+// status ok carries uplift_N (aerodynamic uplift at the contact, N); failed carries a message
+// saying why (exit code, timeout, unparsable output). outputs holds any further numeric results by
+// name (baffle_lift_N, drag_N, ...), components the raw per-component loads a pipeline returned
+// (JSON text, empty if none). Times are ISO 8601 UTC strings.
+#pragma once
+
+#include <map>
+#include <optional>
+#include <string>
+
+#include "pantopt/core/design_point.hpp"
+
+namespace pantopt {
+
+enum class EvaluationStatus { pending, ok, failed };
+
+std::string to_string(EvaluationStatus status);
+EvaluationStatus parse_evaluation_status(const std::string& text);
+
+struct Evaluation {
+  DesignPoint point;
+  EvaluationStatus status = EvaluationStatus::pending;
+  std::optional<double> uplift_N;
+  std::optional<double> baffle_lift_N;
+  std::map<std::string, double> outputs;
+  std::string components_json;
+  std::string source;   // evaluator or imported file
+  std::string message;  // failure reason or note
+  std::string started_at;
+  std::string finished_at;
+  std::string run_dir;
+  int attempt = 1;
+
+  bool ok() const { return status == EvaluationStatus::ok && uplift_N.has_value(); }
+};
+
+// Current UTC time as "YYYY-MM-DDTHH:MM:SS.mmmZ".
+std::string utc_now_iso8601();
+
+}  // namespace pantopt

@@ -1,0 +1,94 @@
+// ResultsStore: every evaluation, fit and optimum of pantopt, in one SQLite file.
+//
+// The schema carries a version number (PRAGMA user_version) and is migrated forward on open; the
+// file runs in WAL mode with foreign keys on, and every write is one transaction, so a crash loses
+// at most the evaluation that was being written and never corrupts what is there. Evaluations are
+// unique on (campaign, point key, evaluator fingerprint): recording the same point again updates
+// that row (a pending row becoming ok/failed, a retry) instead of adding a duplicate, so that
+// re-importing a table or resuming a campaign never repeats work.
+//
+//   ResultsStore store("study.db");                          // creates or migrates
+//   std::int64_t c = store.ensure_campaign("paper", spec_text, spec_hash);
+//   store.record_evaluation(c, "import", evaluation);
+//   std::vector<StoredEvaluation> rows = store.evaluations({});  // all campaigns
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "pantopt/core/evaluation.hpp"
+
+namespace pantopt {
+
+struct CampaignRecord {
+  std::int64_t id = 0;
+  std::string name;
+  std::string spec_text;  // the campaign file (or import description) as text
+  std::string spec_hash;
+  std::string created_at;
+};
+
+struct StoredEvaluation {
+  std::int64_t id = 0;
+  std::int64_t campaign_id = 0;
+  std::string campaign;
+  std::string fingerprint;  // evaluator fingerprint
+  Evaluation evaluation;
+};
+
+struct EvaluationFilter {
+  std::optional<std::int64_t> campaign_id;
+  std::optional<double> speed_kmh;       // matched to 1e-6 km/h
+  std::optional<std::string> fingerprint;
+  bool ok_only = false;
+};
+
+class ResultsStore {
+ public:
+  static constexpr int kSchemaVersion = 1;
+
+  // Opens (creating if needed) and migrates. Throws pantopt::Error naming the path when the file
+  // is not a pantopt store, is newer than this build, or cannot be opened.
+  explicit ResultsStore(const std::string& path);
+  ~ResultsStore();
+  ResultsStore(ResultsStore&&) noexcept;
+  ResultsStore& operator=(ResultsStore&&) noexcept;
+
+  const std::string& path() const;
+  int schema_version() const;
+
+  // Returns the campaign's id, creating it when the name is new. When it exists with another
+  // spec_hash, the stored spec is left as it is; compare campaign(name)->spec_hash to detect that.
+  std::int64_t ensure_campaign(const std::string& name, const std::string& spec_text,
+                               const std::string& spec_hash);
+  void update_campaign_spec(std::int64_t campaign_id, const std::string& spec_text,
+                            const std::string& spec_hash);
+  std::optional<CampaignRecord> campaign(const std::string& name) const;
+  std::vector<CampaignRecord> campaigns() const;
+
+  // Inserts, or updates the row with the same (campaign, point key, fingerprint). Returns its id.
+  std::int64_t record_evaluation(std::int64_t campaign_id, const std::string& fingerprint,
+                                 const Evaluation& evaluation);
+  // The row for that point and fingerprint, if any.
+  std::optional<StoredEvaluation> find_evaluation(std::int64_t campaign_id,
+                                                  const std::string& fingerprint,
+                                                  const DesignPoint& point) const;
+  std::vector<StoredEvaluation> evaluations(const EvaluationFilter& filter) const;
+
+  // Fits and optima as JSON documents, for the record (what was fitted, on which rows, when).
+  std::int64_t record_fit(std::optional<std::int64_t> campaign_id, const std::string& direction,
+                          const std::string& model, const std::string& summary_json);
+  std::int64_t record_optimum(std::optional<std::int64_t> campaign_id, const std::string& model,
+                              double speed_kmh, const std::string& optimum_json);
+  std::size_t count_fits() const;
+  std::size_t count_optima() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace pantopt

@@ -1,0 +1,70 @@
+// Equalisation problem: the baffle angle at which the aerodynamic uplift is the same in both
+// running directions, with the contact force inside its window in both.
+//
+//   minimise_x   (m_down(x) - m_up(x))^2
+//   subject to   window.min_N <= static_uplift_N + m_d(x) <= window.max_N,  d = down, up
+//                angle_min_deg <= x <= angle_max_deg
+//
+// solved with Ipopt (exact gradients from the surrogates, limited-memory Hessian, several starts).
+// When no angle satisfies the window in both directions, the result says so (feasible = false) and
+// gives the least-violating angle, with the limits it breaks; it never reports that angle as optimal.
+//
+//   EqualisationProblem problem;                    // -17..17 deg, 80 N static, 110-180 N
+//   EqualisationSolver solver(problem, model_down, model_up);
+//   Optimum best = solver.run();
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "pantopt/core/contact_window.hpp"
+#include "pantopt/surrogate/surrogate.hpp"
+
+namespace pantopt::optimize {
+
+struct EqualisationProblem {
+  double angle_min_deg = -17.0;
+  double angle_max_deg = 17.0;
+  double static_uplift_N = 80.0;
+  WindowLimits window{110.0, 180.0, false};
+  // Inputs appended after the angle in each surrogate's input vector (e.g. {speed_kmh}); empty
+  // when the models take the angle alone.
+  std::vector<double> extra_inputs;
+  int starts = 5;
+  bool print_ipopt = false;
+};
+
+struct DirectionResult {
+  double uplift_N = 0.0;
+  double uplift_sd_N = 0.0;
+  double contact_N = 0.0;  // static + uplift
+};
+
+struct Optimum {
+  double angle_deg = 0.0;
+  DirectionResult down;
+  DirectionResult up;
+  WindowLimits window;
+  bool feasible = false;
+  double mismatch_N = 0.0;   // m_down - m_up at angle_deg
+  double mismatch_sd_N = 0.0;  // sqrt(s2_down + s2_up)
+  double root_sd_deg = 0.0;  // mismatch_sd_N / |d(m_down - m_up)/dx| at angle_deg
+  std::string status;        // Ipopt's return status, e.g. "Solve_Succeeded"
+  std::vector<std::string> active_constraints;  // e.g. "downstream contact >= 110 N", "angle <= 17"
+  std::vector<std::string> broken_limits;       // when infeasible: "upstream contact > 180 N by 3.1 N"
+  double violation_N = 0.0;                     // largest window violation at angle_deg
+};
+
+class EqualisationSolver {
+ public:
+  EqualisationSolver(EqualisationProblem problem, const surrogate::Surrogate& down,
+                     const surrogate::Surrogate& up);
+  Optimum run() const;
+
+ private:
+  EqualisationProblem problem_;
+  const surrogate::Surrogate& down_;
+  const surrogate::Surrogate& up_;
+};
+
+}  // namespace pantopt::optimize

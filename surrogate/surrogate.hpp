@@ -1,0 +1,53 @@
+// Surrogate: the interface every metamodel of pantopt implements (polynomial least squares,
+// Kriging). One model maps a continuous input vector (the baffle angle, later also the speed) to one
+// output (an uplift in N).
+//
+// Algorithms follow construct -> fit() -> predict()/summary():
+//
+//   auto model = make_surrogate(ModelKind::kriging);   // see surrogate/factory.hpp
+//   model->fit(data);                                 // throws pantopt::Error on unusable data
+//   Prediction p = model->predict({4.75});            // mean, variance and their gradients in x
+//   FitSummary s = model->summary();                  // hyperparameters, LOO RMSE, Q2, warnings
+//
+// predict() is const and thread-compatible; the gradients are with respect to the raw (unscaled)
+// inputs, in output units per input unit.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "pantopt/surrogate/sample_set.hpp"
+
+namespace pantopt::surrogate {
+
+struct Prediction {
+  double mean = 0.0;
+  double variance = 0.0;  // >= 0; for least squares the variance of the fitted mean
+  std::vector<double> mean_gradient;
+  std::vector<double> variance_gradient;
+};
+
+struct FitSummary {
+  std::string model;  // "kriging(matern52, constant trend)", "linear", ...
+  std::vector<std::pair<std::string, double>> hyperparameters;
+  double log_likelihood = 0.0;  // concentrated log-likelihood (Kriging only)
+  double loo_rmse = 0.0;
+  double q2 = 0.0;  // 1 - PRESS / total sum of squares
+  std::vector<double> standardized_loo_residuals;
+  std::size_t samples = 0;
+  bool converged = true;
+  std::vector<std::string> warnings;  // jitter added, nugget estimated at its bound, ...
+};
+
+class Surrogate {
+ public:
+  virtual ~Surrogate() = default;
+  virtual void fit(const SampleSet& data) = 0;
+  virtual Prediction predict(const std::vector<double>& x) const = 0;
+  virtual FitSummary summary() const = 0;
+  virtual std::unique_ptr<Surrogate> clone() const = 0;
+};
+
+}  // namespace pantopt::surrogate
