@@ -1,0 +1,133 @@
+#include "pantopt/core/store/sqlite.hpp"
+
+#include <sqlite3.h>
+
+#include "pantopt/core/error.hpp"
+
+namespace pantopt::store {
+
+void Database::Close::operator()(sqlite3* db) const { sqlite3_close_v2(db); }
+
+Database::Database(const std::string& path) : path_(path) {
+  sqlite3* raw = nullptr;
+  const int rc =
+      sqlite3_open_v2(path.c_str(), &raw, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE, nullptr);
+  db_.reset(raw);  // sqlite hands out a handle (to report the error) even when opening fails
+  if (rc != SQLITE_OK) {
+    if (!db_) throw Error(path + ": cannot open results store: out of memory");
+    fail("cannot open results store");
+  }
+  sqlite3_extended_result_codes(raw, 1);
+}
+
+void Database::exec(const std::string& sql, const std::string& what) {
+  if (sqlite3_exec(db_.get(), sql.c_str(), nullptr, nullptr, nullptr) != SQLITE_OK) fail(what);
+}
+
+void Database::fail(const std::string& what) const {
+  throw Error(path_ + ": " + what + ": " + sqlite3_errmsg(db_.get()));
+}
+
+int Database::last_error_code() const { return sqlite3_extended_errcode(db_.get()); }
+
+std::int64_t Database::changes() const { return sqlite3_changes64(db_.get()); }
+
+void Statement::Finalize::operator()(sqlite3_stmt* statement) const {
+  sqlite3_finalize(statement);
+}
+
+Statement::Statement(Database& db, const std::string& sql) : db_(&db), sql_(sql) {
+  sqlite3_stmt* raw = nullptr;
+  const int rc = sqlite3_prepare_v2(db.handle(), sql.c_str(), -1, &raw, nullptr);
+  statement_.reset(raw);
+  if (rc != SQLITE_OK) db.fail("preparing '" + sql + "'");
+}
+
+int Statement::parameter(const char* name) const {
+  const int index = sqlite3_bind_parameter_index(statement_.get(), name);
+  if (index == 0)
+    throw Error(db_->path() + ": internal error: no parameter " + name + " in '" + sql_ + "'");
+  return index;
+}
+
+void Statement::check_bind(int rc, const char* name) const {
+  if (rc != SQLITE_OK) db_->fail(std::string("binding ") + name);
+}
+
+Statement& Statement::bind(const char* name, std::int64_t value) {
+  check_bind(sqlite3_bind_int64(statement_.get(), parameter(name), value), name);
+  return *this;
+}
+
+Statement& Statement::bind(const char* name, double value) {
+  check_bind(sqlite3_bind_double(statement_.get(), parameter(name), value), name);
+  return *this;
+}
+
+Statement& Statement::bind(const char* name, const std::string& value) {
+  check_bind(sqlite3_bind_text64(statement_.get(), parameter(name), value.data(), value.size(),
+                                 SQLITE_TRANSIENT, SQLITE_UTF8),
+             name);
+  return *this;
+}
+
+Statement& Statement::bind(const char* name, const std::optional<double>& value) {
+  if (value) return bind(name, *value);
+  check_bind(sqlite3_bind_null(statement_.get(), parameter(name)), name);
+  return *this;
+}
+
+Statement& Statement::bind(const char* name, const std::optional<std::int64_t>& value) {
+  if (value) return bind(name, *value);
+  check_bind(sqlite3_bind_null(statement_.get(), parameter(name)), name);
+  return *this;
+}
+
+bool Statement::step(const std::string& what) {
+  const int rc = sqlite3_step(statement_.get());
+  if (rc == SQLITE_ROW) return true;
+  if (rc == SQLITE_DONE) return false;
+  db_->fail(what);
+}
+
+void Statement::run(const std::string& what) {
+  while (step(what)) {
+  }
+}
+
+bool Statement::is_null(int column) const {
+  return sqlite3_column_type(statement_.get(), column) == SQLITE_NULL;
+}
+
+std::int64_t Statement::integer(int column) const {
+  return sqlite3_column_int64(statement_.get(), column);
+}
+
+double Statement::real(int column) const { return sqlite3_column_double(statement_.get(), column); }
+
+std::optional<double> Statement::optional_real(int column) const {
+  if (is_null(column)) return std::nullopt;
+  return real(column);
+}
+
+std::string Statement::text(int column) const {
+  const unsigned char* text = sqlite3_column_text(statement_.get(), column);
+  if (!text) return {};
+  return std::string(reinterpret_cast<const char*>(text),
+                     static_cast<std::size_t>(sqlite3_column_bytes(statement_.get(), column)));
+}
+
+Transaction::Transaction(Database& db) : db_(&db) {
+  db.exec("BEGIN IMMEDIATE", "starting a write transaction");
+}
+
+Transaction::~Transaction() {
+  if (open_) sqlite3_exec(db_->handle(), "ROLLBACK", nullptr, nullptr, nullptr);
+}
+
+void Transaction::commit() {
+  db_->exec("COMMIT", "committing");
+  open_ = false;
+}
+
+}  // namespace pantopt::store

@@ -1,0 +1,97 @@
+// Internal to pantopt::core (the results store): thin RAII wrappers over the sqlite3 C API.
+//
+// Database owns a connection, Statement a prepared statement (bound by parameter name), Transaction
+// a BEGIN IMMEDIATE ... COMMIT that rolls back when left by an exception. Every failure throws
+// pantopt::Error as "<path>: <what>: <sqlite message>". <sqlite3.h> stays in sqlite.cpp.
+//
+//   store::Database db("study.db");
+//   store::Transaction tx(db);
+//   store::Statement insert(db, "INSERT INTO campaigns (name) VALUES (:name)");
+//   insert.bind(":name", "paper").run("adding campaign 'paper'");
+//   tx.commit();
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+
+struct sqlite3;
+struct sqlite3_stmt;
+
+namespace pantopt::store {
+
+class Database {
+ public:
+  // Opens read-write, creating the file when it does not exist.
+  explicit Database(const std::string& path);
+
+  const std::string& path() const { return path_; }
+  sqlite3* handle() const { return db_.get(); }
+
+  // Runs one or more statements that return no rows.
+  void exec(const std::string& sql, const std::string& what);
+  // Throws "<path>: <what>: <sqlite's message for the last failure>".
+  [[noreturn]] void fail(const std::string& what) const;
+  // The extended result code of the last failure (SQLITE_CONSTRAINT_FOREIGNKEY, ...).
+  int last_error_code() const;
+  std::int64_t changes() const;
+
+ private:
+  struct Close {
+    void operator()(sqlite3* db) const;
+  };
+  std::string path_;
+  std::unique_ptr<sqlite3, Close> db_;
+};
+
+class Statement {
+ public:
+  Statement(Database& db, const std::string& sql);
+
+  Statement& bind(const char* name, std::int64_t value);
+  Statement& bind(const char* name, double value);
+  Statement& bind(const char* name, const std::string& value);
+  Statement& bind(const char* name, const std::optional<double>& value);
+  Statement& bind(const char* name, const std::optional<std::int64_t>& value);
+
+  // True while there is a row to read; false when done. `what` names the action in errors.
+  bool step(const std::string& what);
+  // Steps to completion, expecting no rows.
+  void run(const std::string& what);
+
+  bool is_null(int column) const;
+  std::int64_t integer(int column) const;
+  double real(int column) const;
+  std::optional<double> optional_real(int column) const;
+  std::string text(int column) const;
+
+ private:
+  struct Finalize {
+    void operator()(sqlite3_stmt* statement) const;
+  };
+  int parameter(const char* name) const;
+  void check_bind(int rc, const char* name) const;
+
+  Database* db_;
+  std::string sql_;
+  std::unique_ptr<sqlite3_stmt, Finalize> statement_;
+};
+
+// BEGIN IMMEDIATE on construction (waits up to the busy timeout for other writers); commit() makes
+// it durable; destruction without commit() rolls back.
+class Transaction {
+ public:
+  explicit Transaction(Database& db);
+  ~Transaction();
+  Transaction(const Transaction&) = delete;
+  Transaction& operator=(const Transaction&) = delete;
+
+  void commit();
+
+ private:
+  Database* db_;
+  bool open_ = true;
+};
+
+}  // namespace pantopt::store

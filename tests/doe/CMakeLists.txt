@@ -1,0 +1,3 @@
+pantopt_test(test_doe_design
+  SOURCES design_test.cpp
+  LIBS pantopt::doe)
