@@ -5,7 +5,9 @@
 // at most the evaluation that was being written and never corrupts what is there. Evaluations are
 // unique on (campaign, point key, evaluator fingerprint): recording the same point again updates
 // that row (a pending row becoming ok/failed, a retry) instead of adding a duplicate, so that
-// re-importing a table or resuming a campaign never repeats work.
+// re-importing a table or resuming a campaign never repeats work. One ResultsStore is one SQLite
+// connection: use it from one thread; several processes may open the same file (writers queue for
+// up to 10 s).
 //
 //   ResultsStore store("study.db");                          // creates or migrates
 //   std::int64_t c = store.ensure_campaign("paper", spec_text, spec_hash);
@@ -41,7 +43,7 @@ struct StoredEvaluation {
 
 struct EvaluationFilter {
   std::optional<std::int64_t> campaign_id;
-  std::optional<double> speed_kmh;       // matched to 1e-6 km/h
+  std::optional<double> speed_kmh;  // matched to 1e-6 km/h
   std::optional<std::string> fingerprint;
   bool ok_only = false;
 };
@@ -85,6 +87,9 @@ class ResultsStore {
                               double speed_kmh, const std::string& optimum_json);
   std::size_t count_fits() const;
   std::size_t count_optima() const;
+
+  // SQLite's PRAGMA integrity_check: "ok", or its list of problems one per line.
+  std::string integrity_check() const;
 
  private:
   struct Impl;

@@ -5,9 +5,12 @@
 //   subject to   window.min_N <= static_uplift_N + m_d(x) <= window.max_N,  d = down, up
 //                angle_min_deg <= x <= angle_max_deg
 //
-// solved with Ipopt (exact gradients from the surrogates, limited-memory Hessian, several starts).
-// When no angle satisfies the window in both directions, the result says so (feasible = false) and
-// gives the least-violating angle, with the limits it breaks; it never reports that angle as optimal.
+// solved with Ipopt (exact gradients from the surrogates, limited-memory Hessian, several starts
+// spread over the bounds, plus a 1001-point grid scan as a safeguard against starts that all miss
+// the window or the global minimum). When no angle satisfies the window in both directions, the
+// result says so (feasible = false) and gives the least-violating angle (min t subject to
+// min - t <= contact_d <= max + t), with the limits it breaks; it never reports that angle as
+// optimal. `feasible` is always decided by checking the window at the reported angle (1e-6 N).
 //
 //   EqualisationProblem problem;                    // -17..17 deg, 80 N static, 110-180 N
 //   EqualisationSolver solver(problem, model_down, model_up);
@@ -46,13 +49,19 @@ struct Optimum {
   DirectionResult up;
   WindowLimits window;
   bool feasible = false;
-  double mismatch_N = 0.0;   // m_down - m_up at angle_deg
+  double mismatch_N = 0.0;     // m_down - m_up at angle_deg
   double mismatch_sd_N = 0.0;  // sqrt(s2_down + s2_up)
-  double root_sd_deg = 0.0;  // mismatch_sd_N / |d(m_down - m_up)/dx| at angle_deg
-  std::string status;        // Ipopt's return status, e.g. "Solve_Succeeded"
-  std::vector<std::string> active_constraints;  // e.g. "downstream contact >= 110 N", "angle <= 17"
-  std::vector<std::string> broken_limits;       // when infeasible: "upstream contact > 180 N by 3.1 N"
-  double violation_N = 0.0;                     // largest window violation at angle_deg
+  // mismatch_sd_N / |d(m_down - m_up)/dx| at angle_deg; infinity when that slope is below 1e-9
+  // N/deg (the status then says so).
+  double root_sd_deg = 0.0;
+  // Ipopt's return status of the solve that gave angle_deg, e.g. "Solve_Succeeded"; otherwise text
+  // starting "no start converged to a feasible point (...)" or "infeasible: ...".
+  std::string status;
+  // Within 1e-5 N / 1e-6 deg of a limit: "downstream contact >= 110 N", "angle <= 17 deg".
+  std::vector<std::string> active_constraints;
+  // When infeasible: "upstream contact 183.1 N > 180 N by 3.1 N".
+  std::vector<std::string> broken_limits;
+  double violation_N = 0.0;  // largest window violation at angle_deg
 };
 
 class EqualisationSolver {

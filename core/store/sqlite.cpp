@@ -8,7 +8,7 @@ namespace pantopt::store {
 
 void Database::Close::operator()(sqlite3* db) const { sqlite3_close_v2(db); }
 
-Database::Database(const std::string& path) : path_(path) {
+Database::Database(const std::string& path, int busy_timeout_ms) : path_(path) {
   sqlite3* raw = nullptr;
   const int rc =
       sqlite3_open_v2(path.c_str(), &raw, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE, nullptr);
@@ -18,6 +18,7 @@ Database::Database(const std::string& path) : path_(path) {
     fail("cannot open results store");
   }
   sqlite3_extended_result_codes(raw, 1);
+  sqlite3_busy_timeout(raw, busy_timeout_ms);
 }
 
 void Database::exec(const std::string& sql, const std::string& what) {
@@ -25,16 +26,18 @@ void Database::exec(const std::string& sql, const std::string& what) {
 }
 
 void Database::fail(const std::string& what) const {
-  throw Error(path_ + ": " + what + ": " + sqlite3_errmsg(db_.get()));
+  failure_code_ = sqlite3_extended_errcode(db_.get());
+  std::string hint;
+  if ((failure_code_ & 0xff) == SQLITE_CANTOPEN)
+    hint = " (does its folder exist, and may this user write there?)";
+  else if ((failure_code_ & 0xff) == SQLITE_NOTADB)
+    hint = " (so not a pantopt results store)";
+  throw Error(path_ + ": " + what + ": " + sqlite3_errmsg(db_.get()) + hint);
 }
-
-int Database::last_error_code() const { return sqlite3_extended_errcode(db_.get()); }
 
 std::int64_t Database::changes() const { return sqlite3_changes64(db_.get()); }
 
-void Statement::Finalize::operator()(sqlite3_stmt* statement) const {
-  sqlite3_finalize(statement);
-}
+void Statement::Finalize::operator()(sqlite3_stmt* statement) const { sqlite3_finalize(statement); }
 
 Statement::Statement(Database& db, const std::string& sql) : db_(&db), sql_(sql) {
   sqlite3_stmt* raw = nullptr;

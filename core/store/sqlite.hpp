@@ -4,7 +4,7 @@
 // a BEGIN IMMEDIATE ... COMMIT that rolls back when left by an exception. Every failure throws
 // pantopt::Error as "<path>: <what>: <sqlite message>". <sqlite3.h> stays in sqlite.cpp.
 //
-//   store::Database db("study.db");
+//   store::Database db("study.db", 10000);
 //   store::Transaction tx(db);
 //   store::Statement insert(db, "INSERT INTO campaigns (name) VALUES (:name)");
 //   insert.bind(":name", "paper").run("adding campaign 'paper'");
@@ -23,8 +23,9 @@ namespace pantopt::store {
 
 class Database {
  public:
-  // Opens read-write, creating the file when it does not exist.
-  explicit Database(const std::string& path);
+  // Opens read-write, creating the file when it does not exist. A statement that finds the file
+  // locked by another connection retries for up to busy_timeout_ms before failing.
+  Database(const std::string& path, int busy_timeout_ms);
 
   const std::string& path() const { return path_; }
   sqlite3* handle() const { return db_.get(); }
@@ -33,8 +34,9 @@ class Database {
   void exec(const std::string& sql, const std::string& what);
   // Throws "<path>: <what>: <sqlite's message for the last failure>".
   [[noreturn]] void fail(const std::string& what) const;
-  // The extended result code of the last failure (SQLITE_CONSTRAINT_FOREIGNKEY, ...).
-  int last_error_code() const;
+  // The extended result code of the last fail() (SQLITE_CONSTRAINT_FOREIGNKEY, ...), kept apart
+  // from SQLite's own so that the statements finalised while the exception unwinds cannot reset it.
+  int last_error_code() const { return failure_code_; }
   std::int64_t changes() const;
 
  private:
@@ -43,6 +45,7 @@ class Database {
   };
   std::string path_;
   std::unique_ptr<sqlite3, Close> db_;
+  mutable int failure_code_ = 0;
 };
 
 class Statement {

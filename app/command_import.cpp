@@ -1,0 +1,57 @@
+// pantopt import --store FILE.db CSV...: evaluations from earlier studies into the store.
+#include <CLI/CLI.hpp>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+
+#include "pantopt/app/commands.hpp"
+#include "pantopt/core/evaluation_csv.hpp"
+#include "pantopt/core/results_store.hpp"
+
+namespace pantopt::app {
+namespace {
+
+struct ImportOptions {
+  std::string store_path;
+  std::vector<std::string> csv_paths;
+  std::string campaign;
+};
+
+// Imported rows are keyed by the campaign "import:<file stem>" (or --campaign) and the fingerprint
+// "import", so importing the same table twice updates rows instead of adding them.
+constexpr const char* kImportFingerprint = "import";
+
+void run_import(const ImportOptions& options) {
+  ResultsStore store(options.store_path);
+  for (const auto& path : options.csv_paths) {
+    const auto evaluations = read_evaluations_csv(path);
+    const std::string name = options.campaign.empty()
+                                 ? "import:" + std::filesystem::path(path).stem().string()
+                                 : options.campaign;
+    const auto campaign_id = store.ensure_campaign(name, "imported from " + path, "");
+    for (const auto& evaluation : evaluations)
+      store.record_evaluation(campaign_id, kImportFingerprint, evaluation);
+    std::cout << "imported " << evaluations.size() << " evaluations from " << path
+              << " into campaign '" << name << "' of " << options.store_path << "\n";
+  }
+}
+
+}  // namespace
+
+void add_import_command(CLI::App& app, int& exit_status) {
+  auto options = std::make_shared<ImportOptions>();
+  auto* command = app.add_subcommand(
+      "import", "Import evaluations from CSV tables (e.g. data/paper/uplift_350kmh.csv)");
+  command->add_option("--store", options->store_path, "Results store (SQLite file)")->required();
+  command->add_option("csv", options->csv_paths, "CSV files of evaluations")
+      ->required()
+      ->check(CLI::ExistingFile);
+  command->add_option("--campaign", options->campaign,
+                      "Campaign to file the rows under (default: import:<file stem>)");
+  command->callback([options, &exit_status] {
+    run_import(*options);
+    exit_status = 0;
+  });
+}
+
+}  // namespace pantopt::app

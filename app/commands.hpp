@@ -1,0 +1,16 @@
+// The pantopt subcommands. Each add_*_command registers one subcommand with its options on the
+// CLI11 application; its callback runs the command and stores its exit status in `exit_status`
+// (0 done, 1 error). Errors are thrown as pantopt::Error and reported by run_cli().
+#pragma once
+
+namespace CLI {
+class App;
+}
+
+namespace pantopt::app {
+
+void add_import_command(CLI::App& app, int& exit_status);
+void add_fit_command(CLI::App& app, int& exit_status);
+void add_optimize_command(CLI::App& app, int& exit_status);
+
+}  // namespace pantopt::app

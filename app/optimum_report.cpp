@@ -1,0 +1,65 @@
+#include "pantopt/app/optimum_report.hpp"
+
+#include <cmath>
+#include <iomanip>
+
+namespace pantopt::app {
+namespace {
+
+nlohmann::json per_direction(double downstream, double upstream) {
+  return {{"downstream", downstream}, {"upstream", upstream}};
+}
+
+// JSON has no infinity: an undefined root sd (flat mismatch) is written as null.
+nlohmann::json finite_or_null(double value) {
+  return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(nullptr);
+}
+
+}  // namespace
+
+nlohmann::json to_json(const optimize::Optimum& optimum, const std::string& model,
+                       double speed_kmh, double static_uplift_N) {
+  return {{"angle_deg", optimum.angle_deg},
+          {"uplift_N", per_direction(optimum.down.uplift_N, optimum.up.uplift_N)},
+          {"uplift_sd_N", per_direction(optimum.down.uplift_sd_N, optimum.up.uplift_sd_N)},
+          {"contact_N", per_direction(optimum.down.contact_N, optimum.up.contact_N)},
+          {"window_N", {optimum.window.min_N, optimum.window.max_N}},
+          {"window_extrapolated", optimum.window.extrapolated},
+          {"feasible", optimum.feasible},
+          {"status", optimum.status},
+          {"model", model},
+          {"speed_kmh", speed_kmh},
+          {"static_uplift_N", static_uplift_N},
+          {"mismatch_N", optimum.mismatch_N},
+          {"mismatch_sd_N", optimum.mismatch_sd_N},
+          {"root_sd_deg", finite_or_null(optimum.root_sd_deg)},
+          {"active_constraints", optimum.active_constraints},
+          {"broken_limits", optimum.broken_limits},
+          {"violation_N", optimum.violation_N}};
+}
+
+void print_optimum(std::ostream& out, const optimize::Optimum& optimum, double speed_kmh) {
+  out << std::fixed << std::setprecision(3);
+  if (optimum.feasible)
+    out << "optimal baffle angle " << optimum.angle_deg << " deg (sd " << optimum.root_sd_deg
+        << " deg) at " << std::setprecision(0) << speed_kmh << " km/h\n";
+  else
+    out << "INFEASIBLE: no baffle angle keeps both directions inside the window; least-violating "
+           "angle "
+        << optimum.angle_deg << " deg at " << std::setprecision(0) << speed_kmh << " km/h\n";
+  out << std::setprecision(2);
+  out << "  window " << optimum.window.min_N << " - " << optimum.window.max_N << " N"
+      << (optimum.window.extrapolated ? " (rule extrapolated beyond its published speeds)" : "")
+      << "\n";
+  out << "  downstream uplift " << optimum.down.uplift_N << " +/- " << optimum.down.uplift_sd_N
+      << " N, contact " << optimum.down.contact_N << " N\n";
+  out << "  upstream   uplift " << optimum.up.uplift_N << " +/- " << optimum.up.uplift_sd_N
+      << " N, contact " << optimum.up.contact_N << " N\n";
+  out << "  mismatch " << optimum.mismatch_N << " +/- " << optimum.mismatch_sd_N << " N; Ipopt "
+      << optimum.status << "\n";
+  for (const auto& active : optimum.active_constraints) out << "  active: " << active << "\n";
+  for (const auto& broken : optimum.broken_limits) out << "  broken: " << broken << "\n";
+  out.unsetf(std::ios::floatfield);
+}
+
+}  // namespace pantopt::app

@@ -1,0 +1,49 @@
+#include "pantopt/app/stored_study.hpp"
+
+#include <CLI/CLI.hpp>
+#include <filesystem>
+
+#include "pantopt/core/error.hpp"
+#include "pantopt/core/results_store.hpp"
+
+namespace pantopt::app {
+
+void add_study_options(CLI::App& command, StudyOptions& options) {
+  command.add_option("--store", options.store_path, "Results store (SQLite file)")->required();
+  command.add_option("--campaign", options.campaign, "Use only this campaign's evaluations");
+  command.add_option("--model", options.model, "Surrogate: kriging, linear or quadratic")
+      ->check(CLI::IsMember({"kriging", "linear", "quadratic"}))
+      ->capture_default_str();
+  command.add_option("--speed", options.speed_kmh, "Train speed in km/h of the evaluations used")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+}
+
+ResultsStore open_existing_store(const std::string& path) {
+  if (!std::filesystem::exists(path))
+    throw Error("results store '" + path +
+                "' does not exist (create it with `pantopt import` or `pantopt run`)");
+  return ResultsStore(path);
+}
+
+std::vector<Evaluation> load_study_evaluations(const ResultsStore& store,
+                                               const StudyOptions& options) {
+  EvaluationFilter filter;
+  filter.ok_only = true;
+  if (!options.campaign.empty()) {
+    const auto campaign = store.campaign(options.campaign);
+    if (!campaign) throw Error("no campaign '" + options.campaign + "' in " + store.path());
+    filter.campaign_id = campaign->id;
+  }
+  std::vector<Evaluation> evaluations;
+  for (auto& stored : store.evaluations(filter)) evaluations.push_back(std::move(stored.evaluation));
+  return evaluations;
+}
+
+surrogate::SurrogateOptions surrogate_options(const StudyOptions& options) {
+  surrogate::SurrogateOptions result;
+  result.kind = surrogate::parse_model_kind(options.model);
+  return result;
+}
+
+}  // namespace pantopt::app

@@ -1,0 +1,276 @@
+#include "pantopt/core/evaluation_csv.hpp"
+
+#include <array>
+#include <cerrno>
+#include <charconv>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <optional>
+#include <ostream>
+#include <set>
+#include <sstream>
+
+#include "pantopt/core/error.hpp"
+
+namespace pantopt {
+namespace {
+
+const std::array<const char*, 6> kFixedColumns = {"direction", "angle_deg",     "speed_kmh",
+                                                  "uplift_N",  "baffle_lift_N", "source"};
+const std::array<const char*, 4> kRequiredColumns = {"direction", "angle_deg", "speed_kmh",
+                                                     "uplift_N"};
+
+struct Record {
+  int line = 0;  // where the record starts, 1-based
+  std::vector<std::string> fields;
+};
+
+// Splits CSV text into records: '#' first on a record's line makes the line a comment, blank lines
+// are skipped, fields may be quoted ("a, ""b""" = a, "b") and then span lines. Unquoted fields
+// are trimmed of blanks.
+class CsvReader {
+ public:
+  CsvReader(std::string text, std::string name) : text_(std::move(text)), name_(std::move(name)) {
+    if (text_.compare(0, 3, "\xEF\xBB\xBF") == 0) pos_ = 3;  // UTF-8 byte order mark
+  }
+
+  std::optional<Record> next() {
+    skip_comments_and_blank_lines();
+    if (pos_ >= text_.size()) return std::nullopt;
+    Record record;
+    record.line = line_;
+    while (true) {
+      record.fields.push_back(field(record.line));
+      if (pos_ >= text_.size()) break;
+      const char c = text_[pos_++];
+      if (c == ',') continue;
+      if (c == '\r' && pos_ < text_.size() && text_[pos_] == '\n') ++pos_;
+      ++line_;
+      break;
+    }
+    return record;
+  }
+
+ private:
+  static bool blank(char c) { return c == ' ' || c == '\t'; }
+  bool at_line_end() const {
+    return pos_ >= text_.size() || text_[pos_] == '\n' || text_[pos_] == '\r';
+  }
+
+  void skip_line() {
+    while (pos_ < text_.size() && text_[pos_] != '\n') ++pos_;
+    if (pos_ < text_.size()) ++pos_;
+    ++line_;
+  }
+
+  void skip_comments_and_blank_lines() {
+    while (pos_ < text_.size()) {
+      std::size_t p = pos_;
+      while (p < text_.size() && blank(text_[p])) ++p;
+      const bool empty = p >= text_.size() || text_[p] == '\n' || text_[p] == '\r';
+      if (!empty && text_[p] != '#') return;
+      skip_line();
+    }
+  }
+
+  // Reads one field and stops before the ',' or line end that follows it.
+  std::string field(int record_line) {
+    while (pos_ < text_.size() && blank(text_[pos_])) ++pos_;
+    std::string value;
+    if (pos_ < text_.size() && text_[pos_] == '"') {
+      ++pos_;
+      while (true) {
+        if (pos_ >= text_.size())
+          throw Error(name_ + ":" + std::to_string(record_line) + ": quoted field is not closed");
+        const char c = text_[pos_++];
+        if (c == '"') {
+          if (pos_ < text_.size() && text_[pos_] == '"') {
+            value += '"';
+            ++pos_;
+            continue;
+          }
+          break;
+        }
+        if (c == '\n') ++line_;
+        value += c;
+      }
+      while (pos_ < text_.size() && blank(text_[pos_])) ++pos_;
+      if (pos_ < text_.size() && text_[pos_] != ',' && !at_line_end())
+        throw Error(name_ + ":" + std::to_string(line_) + ": text after the closing quote of \"" +
+                    value + "\"");
+      return value;
+    }
+    while (pos_ < text_.size() && text_[pos_] != ',' && !at_line_end()) value += text_[pos_++];
+    while (!value.empty() && blank(value.back())) value.pop_back();
+    return value;
+  }
+
+  std::string text_;
+  std::string name_;
+  std::size_t pos_ = 0;
+  int line_ = 1;
+};
+
+// Maps a data row's fields to evaluations, naming file, line, column and value in errors.
+class RowParser {
+ public:
+  RowParser(const Record& header, std::string name, std::string default_source)
+      : name_(std::move(name)), default_source_(std::move(default_source)) {
+    for (std::size_t i = 0; i < header.fields.size(); ++i) {
+      const std::string& column = header.fields[i];
+      if (column.empty())
+        throw Error(at(header.line) + "header column " + std::to_string(i + 1) + " has no name");
+      if (!columns_.emplace(column, i).second)
+        throw Error(at(header.line) + "header names column '" + column + "' twice");
+    }
+    for (const char* required : kRequiredColumns)
+      if (!columns_.count(required))
+        throw Error(at(header.line) + "header lacks required column '" + required + "'");
+    names_ = header.fields;
+  }
+
+  Evaluation parse(const Record& row) const {
+    if (row.fields.size() != names_.size())
+      throw Error(at(row.line) + std::to_string(row.fields.size()) +
+                  " fields, but the header has " + std::to_string(names_.size()) + " columns");
+    Evaluation e;
+    e.status = EvaluationStatus::ok;
+    const std::string& direction = cell(row, "direction");
+    if (direction.empty()) throw Error(at(row.line) + "column 'direction' is empty");
+    try {
+      e.point.direction = parse_direction(direction);
+    } catch (const Error& error) {
+      throw Error(at(row.line) + "column 'direction': " + error.what());
+    }
+    e.point.angle_deg = optional_number(row, "angle_deg");
+    e.point.speed_kmh = required_number(row, "speed_kmh");
+    e.uplift_N = required_number(row, "uplift_N");
+    if (columns_.count("baffle_lift_N")) e.baffle_lift_N = optional_number(row, "baffle_lift_N");
+    e.source = columns_.count("source") ? cell(row, "source") : "";
+    if (e.source.empty()) e.source = default_source_;
+    for (const std::string& column : names_) {
+      if (is_fixed(column)) continue;
+      if (const std::optional<double> value = optional_number(row, column))
+        e.outputs[column] = *value;
+    }
+    return e;
+  }
+
+ private:
+  static bool is_fixed(const std::string& column) {
+    for (const char* fixed : kFixedColumns)
+      if (column == fixed) return true;
+    return false;
+  }
+
+  std::string at(int line) const { return name_ + ":" + std::to_string(line) + ": "; }
+
+  const std::string& cell(const Record& row, const std::string& column) const {
+    return row.fields[columns_.at(column)];
+  }
+
+  std::optional<double> optional_number(const Record& row, const std::string& column) const {
+    const std::string& text = cell(row, column);
+    if (text.empty()) return std::nullopt;
+    const char* first = text.data();
+    const char* last = text.data() + text.size();
+    if (*first == '+') ++first;
+    double value = 0.0;
+    const auto [end, error] = std::from_chars(first, last, value);
+    if (error != std::errc() || end != last)
+      throw Error(at(row.line) + "column '" + column + "': '" + text + "' is not a number");
+    if (!std::isfinite(value))
+      throw Error(at(row.line) + "column '" + column + "': '" + text + "' is not a finite number");
+    return value;
+  }
+
+  double required_number(const Record& row, const std::string& column) const {
+    const std::optional<double> value = optional_number(row, column);
+    if (!value) throw Error(at(row.line) + "column '" + column + "' is empty");
+    return *value;
+  }
+
+  std::string name_;
+  std::string default_source_;
+  std::vector<std::string> names_;
+  std::map<std::string, std::size_t> columns_;
+};
+
+std::string number(double value) {
+  char buffer[64];
+  const auto [end, error] = std::to_chars(buffer, buffer + sizeof buffer, value);
+  (void)error;  // 64 characters hold any double
+  return std::string(buffer, end);
+}
+
+// Quotes a field when reading it back would otherwise change it.
+std::string quoted(const std::string& text) {
+  const auto blank = [](char c) { return c == ' ' || c == '\t'; };
+  if (text.empty() || (text.find_first_of(",\"\r\n") == std::string::npos && !blank(text.front()) &&
+                       !blank(text.back())))
+    return text;
+  std::string result = "\"";
+  for (const char c : text) {
+    if (c == '"') result += '"';
+    result += c;
+  }
+  return result + "\"";
+}
+
+}  // namespace
+
+std::vector<Evaluation> read_evaluations_csv(std::istream& in, const std::string& name) {
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) throw Error(name + ": cannot read evaluations");
+  CsvReader reader(text.str(), name);
+  const std::optional<Record> header = reader.next();
+  if (!header) throw Error(name + ": no header line (expected direction,angle_deg,speed_kmh,...)");
+  const RowParser parser(*header, name, std::filesystem::path(name).filename().string());
+  std::vector<Evaluation> evaluations;
+  while (const std::optional<Record> row = reader.next()) evaluations.push_back(parser.parse(*row));
+  return evaluations;
+}
+
+std::vector<Evaluation> read_evaluations_csv(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw Error(path + ": cannot open evaluations table: " + std::strerror(errno));
+  return read_evaluations_csv(in, path);
+}
+
+void write_evaluations_csv(std::ostream& out, const std::vector<Evaluation>& evaluations) {
+  std::set<std::string> outputs;
+  for (const Evaluation& e : evaluations) {
+    if (!e.ok())
+      throw Error("cannot write " + e.point.describe() + " as CSV: its status is " +
+                  to_string(e.status) + "; tables hold ok evaluations only");
+    for (const auto& entry : e.outputs) {
+      for (const char* fixed : kFixedColumns)
+        if (entry.first == fixed)
+          throw Error("cannot write " + e.point.describe() + " as CSV: its output '" + entry.first +
+                      "' has the name of a fixed column");
+      outputs.insert(entry.first);
+    }
+  }
+  out << "# Evaluations exported by pantopt. angle_deg empty = no baffle fitted; an empty output "
+         "cell = not measured.\n";
+  out << "direction,angle_deg,speed_kmh,uplift_N,baffle_lift_N";
+  for (const std::string& name : outputs) out << ',' << quoted(name);
+  out << ",source\n";
+  for (const Evaluation& e : evaluations) {
+    out << to_string(e.point.direction) << ','
+        << (e.point.angle_deg ? number(*e.point.angle_deg) : "") << ',' << number(e.point.speed_kmh)
+        << ',' << number(*e.uplift_N) << ',' << (e.baffle_lift_N ? number(*e.baffle_lift_N) : "");
+    for (const std::string& name : outputs) {
+      const auto found = e.outputs.find(name);
+      out << ',' << (found != e.outputs.end() ? number(found->second) : "");
+    }
+    out << ',' << quoted(e.source) << '\n';
+  }
+  if (!out) throw Error("writing evaluations as CSV failed");
+}
+
+}  // namespace pantopt

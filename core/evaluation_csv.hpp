@@ -1,0 +1,36 @@
+// Evaluation tables as CSV: import of published or earlier results, export of a store's rows.
+//
+// The format is the one of data/paper/uplift_350kmh.csv: lines starting with '#' (after blanks) are
+// comments, then a header line, then one row per evaluation. Columns direction, angle_deg (empty =
+// no baffle), speed_kmh and uplift_N are required; baffle_lift_N and source are optional; any other
+// column is a further numeric output (its empty cells = not measured). Fields may be quoted as in
+// RFC 4180. Imported rows are status ok, with source = the row's source cell, else the file's name.
+// Errors name the file, line, column and value: "uplift.csv:7: column 'uplift_N': 'abc' is not a
+// number".
+//
+//   std::vector<Evaluation> rows = read_evaluations_csv("data/paper/uplift_350kmh.csv");
+//   write_evaluations_csv(std::cout, rows);  // reads back to the same evaluations
+#pragma once
+
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+#include "pantopt/core/evaluation.hpp"
+
+namespace pantopt {
+
+// Throws pantopt::Error when the file cannot be read or a cell is malformed.
+std::vector<Evaluation> read_evaluations_csv(const std::string& path);
+
+// Reads from a stream; `name` stands for the file in messages and is the default source.
+std::vector<Evaluation> read_evaluations_csv(std::istream& in, const std::string& name);
+
+// Writes direction, angle_deg, speed_kmh, uplift_N, baffle_lift_N, every output name found in the
+// rows (sorted), source. Numbers are written in their shortest exact form, so reading the text
+// back gives the same values. Only ok evaluations can be written: a table has no room for the
+// reason of a failure (filter with EvaluationFilter::ok_only); an output named like a fixed column
+// is refused too.
+void write_evaluations_csv(std::ostream& out, const std::vector<Evaluation>& evaluations);
+
+}  // namespace pantopt

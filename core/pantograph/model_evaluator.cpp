@@ -1,0 +1,64 @@
+#include "pantopt/core/pantograph/model_evaluator.hpp"
+
+#include <cstdint>
+#include <cstdio>
+#include <utility>
+
+#include "pantopt/core/error.hpp"
+#include "pantopt/core/pantograph/reduced_model_file.hpp"
+
+namespace pantopt {
+namespace {
+
+// FNV-1a 64: a hash that is the same on every platform and build (unlike std::hash).
+std::uint64_t fnv1a64(const std::string& text) {
+  std::uint64_t hash = 14695981039346656037ull;
+  for (unsigned char c : text) {
+    hash ^= c;
+    hash *= 1099511628211ull;
+  }
+  return hash;
+}
+
+}  // namespace
+
+ModelEvaluator::ModelEvaluator(ReducedModelParameters parameters, std::string source)
+    : model_(std::move(parameters)), source_(std::move(source)) {
+  char hex[17];
+  std::snprintf(hex, sizeof hex, "%016llx",
+                static_cast<unsigned long long>(fnv1a64(model_.parameters().canonical_text())));
+  fingerprint_ = "model:" + model_.parameters().name + ":" + hex;
+}
+
+std::string ModelEvaluator::fingerprint() const { return fingerprint_; }
+
+Evaluation ModelEvaluator::evaluate(const DesignPoint& point,
+                                    const EvaluationContext& context) const {
+  Evaluation evaluation;
+  evaluation.point = point;
+  evaluation.source = "model:" + source_;
+  evaluation.run_dir = context.run_dir;
+  evaluation.started_at = utc_now_iso8601();
+  try {
+    const ReducedModelOutput out = model_.evaluate(point);
+    evaluation.status = EvaluationStatus::ok;
+    evaluation.uplift_N = out.uplift_N;
+    evaluation.baffle_lift_N = out.baffle_lift_N;
+    evaluation.outputs["q_Pa"] = out.q_Pa;
+    evaluation.outputs["no_baffle_uplift_N"] = out.no_baffle_uplift_N;
+    if (out.alpha_eff_deg) evaluation.outputs["alpha_eff_deg"] = *out.alpha_eff_deg;
+  } catch (const Error& e) {
+    evaluation.status = EvaluationStatus::failed;
+    evaluation.message = std::string(e.what()) + " (" + point.describe() + ")";
+  }
+  evaluation.finished_at = utc_now_iso8601();
+  return evaluation;
+}
+
+std::unique_ptr<Evaluator> make_model_evaluator(const std::string& parameters_path) {
+  const std::string path =
+      parameters_path.empty() ? default_model_parameters_path() : parameters_path;
+  return std::make_unique<ModelEvaluator>(load_reduced_model_parameters(path), path);
+}
+
+}  // namespace pantopt

@@ -1,0 +1,25 @@
+// Internal to pantopt::core (the results store): the schema, its migrations, and the checks made
+// when a file is opened.
+//
+// A pantopt store is recognised by its PRAGMA application_id; its schema version is PRAGMA
+// user_version. open_store() refuses files that are not SQLite, SQLite files of another program and
+// stores newer than this build, each time naming the path; it then sets WAL, foreign keys and full
+// sync, and applies the missing migrations, each in one transaction.
+//
+//   store::Database db(path, 10000);
+//   int version = store::open_store(db);  // == store::latest_schema_version()
+#pragma once
+
+#include "pantopt/core/store/sqlite.hpp"
+
+namespace pantopt::store {
+
+// "PANT": marks the file as a pantopt results store.
+inline constexpr int kApplicationId = 0x50414E54;
+
+int latest_schema_version();
+
+// Checks, configures and migrates the connection; returns the schema version now in the file.
+int open_store(Database& db);
+
+}  // namespace pantopt::store

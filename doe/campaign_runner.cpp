@@ -1,0 +1,227 @@
+#include "pantopt/doe/campaign_runner.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <iomanip>
+#include <limits>
+#include <map>
+
+#include "pantopt/core/error.hpp"
+#include "pantopt/doe/direction_models.hpp"
+
+namespace pantopt::doe {
+namespace {
+
+constexpr double kSpeedToleranceKmh = 1e-6;
+constexpr int kCriterionGridPoints = 2001;
+
+bool at_speed(const Evaluation& e, double speed_kmh) {
+  return std::abs(e.point.speed_kmh - speed_kmh) <= kSpeedToleranceKmh;
+}
+
+std::vector<DesignPoint> both_directions(const std::vector<double>& angles, double speed_kmh) {
+  std::vector<DesignPoint> points;
+  for (double angle : angles)
+    for (Direction d : kDirections) points.push_back({angle, d, speed_kmh});
+  return points;
+}
+
+// Evaluated uplifts by angle, for the angles that succeeded in both directions.
+std::map<double, std::array<double, 2>> evaluated_pairs(const std::vector<Evaluation>& evals) {
+  std::map<double, std::array<std::optional<double>, 2>> seen;
+  for (const auto& e : evals)
+    if (e.ok() && e.point.angle_deg) seen[*e.point.angle_deg][index(e.point.direction)] = e.uplift_N;
+  std::map<double, std::array<double, 2>> pairs;
+  for (const auto& [angle, uplifts] : seen)
+    if (uplifts[0] && uplifts[1]) pairs[angle] = {*uplifts[0], *uplifts[1]};
+  return pairs;
+}
+
+struct MismatchPrediction {
+  double mean_N = 0.0;
+  double sd_N = 0.0;
+  double slope_N_per_deg = 0.0;
+};
+
+MismatchPrediction predict_mismatch(const surrogate::Surrogate& down,
+                                    const surrogate::Surrogate& up, double angle_deg,
+                                    const std::vector<double>& extra_inputs) {
+  std::vector<double> x{angle_deg};
+  x.insert(x.end(), extra_inputs.begin(), extra_inputs.end());
+  const auto pd = down.predict(x);
+  const auto pu = up.predict(x);
+  return {pd.mean - pu.mean, std::sqrt(std::max(0.0, pd.variance + pu.variance)),
+          pd.mean_gradient[0] - pu.mean_gradient[0]};
+}
+
+bool window_limit_active(const optimize::Optimum& optimum) {
+  constexpr double kActiveN = 1e-3;
+  for (const auto* r : {&optimum.down, &optimum.up})
+    if (std::abs(r->contact_N - optimum.window.min_N) < kActiveN ||
+        std::abs(r->contact_N - optimum.window.max_N) < kActiveN)
+      return true;
+  return false;
+}
+
+double distance_to_nearest(double angle, const std::vector<double>& angles) {
+  double best = std::numeric_limits<double>::infinity();
+  for (double a : angles) best = std::min(best, std::abs(a - angle));
+  return best;
+}
+
+}  // namespace
+
+CampaignRunner::CampaignRunner(CampaignProblem problem, EvaluationLedger& ledger,
+                               std::ostream* progress)
+    : problem_(std::move(problem)), ledger_(ledger), progress_(progress) {
+  if (!(problem_.refine.tolerance_deg > 0.0))
+    throw Error("refine.tolerance_deg must be positive");
+  if (problem_.refine.batch < 1) throw Error("refine.batch must be at least 1");
+  if (problem_.initial_angles_deg.empty()) throw Error("the initial design has no angle");
+  for (double a : problem_.initial_angles_deg)
+    if (a < problem_.angle_min_deg || a > problem_.angle_max_deg)
+      throw Error("initial design angle " + std::to_string(a) + " deg lies outside the angle bounds");
+}
+
+CampaignResult CampaignRunner::run() {
+  const auto& refine = problem_.refine;
+  const double tol = refine.tolerance_deg;
+  // Closer than this to an evaluated angle, a new evaluation adds little and makes the Kriging
+  // correlation matrix nearly singular.
+  const double min_spacing_deg = 0.2 * tol;
+  optimize::EqualisationProblem equalisation;
+  equalisation.angle_min_deg = problem_.angle_min_deg;
+  equalisation.angle_max_deg = problem_.angle_max_deg;
+  equalisation.static_uplift_N = problem_.static_uplift_N;
+  equalisation.window = problem_.window;
+
+  if (progress_) *progress_ << "initial design: " << problem_.initial_angles_deg.size()
+                            << " angles x 2 directions at " << problem_.speed_kmh << " km/h\n";
+  ledger_.evaluate(both_directions(problem_.initial_angles_deg, problem_.speed_kmh));
+
+  CampaignResult result;
+  for (;;) {
+    std::vector<Evaluation> evals;
+    for (auto& e : ledger_.finished())
+      if (at_speed(e, problem_.speed_kmh)) evals.push_back(std::move(e));
+    const int spent = static_cast<int>(evals.size());
+    const auto models = fit_direction_models(evals, problem_.speed_kmh, problem_.surrogate);
+    const auto& down = models.model(Direction::downstream);
+    const auto& up = models.model(Direction::upstream);
+    const auto estimate = optimize::EqualisationSolver(equalisation, down, up).run();
+    result.iterations.push_back({estimate.angle_deg, estimate.root_sd_deg, spent});
+    result.predicted_root_deg = estimate.angle_deg;
+    if (progress_)
+      *progress_ << "iteration " << result.iterations.size() << ": estimate " << std::fixed
+                 << std::setprecision(3) << estimate.angle_deg << " deg, sd "
+                 << estimate.root_sd_deg << " deg, " << spent << " evaluations"
+                 << (estimate.feasible ? "" : " (no angle satisfies the window)") << std::endl
+                 << std::defaultfloat;
+
+    // Verification at the evaluated angle nearest to the estimate.
+    const auto pairs = evaluated_pairs(evals);
+    std::optional<double> candidate;
+    for (const auto& [angle, uplifts] : pairs)
+      if (!candidate || std::abs(angle - estimate.angle_deg) < std::abs(*candidate - estimate.angle_deg))
+        candidate = angle;
+    if (candidate && std::abs(*candidate - estimate.angle_deg) <= tol) {
+      const auto& uplifts = pairs.at(*candidate);
+      const auto mismatch = predict_mismatch(down, up, *candidate, equalisation.extra_inputs);
+      const double evaluated_mismatch_N = uplifts[0] - uplifts[1];
+      double error_deg = std::abs(*candidate - estimate.angle_deg);
+      if (!window_limit_active(estimate) && std::abs(mismatch.slope_N_per_deg) > 0.0)
+        error_deg = std::max(error_deg, std::abs(evaluated_mismatch_N / mismatch.slope_N_per_deg));
+      if (error_deg <= tol && estimate.root_sd_deg <= tol) {
+        auto at_candidate = optimize::EqualisationSolver(equalisation, down, up).at(*candidate);
+        at_candidate.root_sd_deg = estimate.root_sd_deg;
+        at_candidate.active_constraints = estimate.active_constraints;
+        at_candidate.status = estimate.status;
+        result.optimum = at_candidate;
+        result.verified = true;
+        result.verification_error_deg = error_deg;
+        result.evaluated_down_uplift_N = uplifts[0];
+        result.evaluated_up_uplift_N = uplifts[1];
+        result.stop_reason = "verified: evaluated at " + std::to_string(*candidate) + " deg";
+        break;
+      }
+    }
+    result.optimum = estimate;
+    const int directions = 2;
+    int angles_left = (refine.max_evaluations - spent) / directions;
+    if (angles_left <= 0) {
+      result.stop_reason = "evaluation budget of " + std::to_string(refine.max_evaluations) +
+                           " spent before the optimum was verified";
+      break;
+    }
+
+    // Next angles: the estimate, then contour-criterion maxima with kriging-believer updates.
+    std::vector<double> taken;
+    for (const auto& e : evals)
+      if (e.point.angle_deg) taken.push_back(*e.point.angle_deg);
+    std::vector<double> next;
+    if (distance_to_nearest(estimate.angle_deg, taken) >= min_spacing_deg)
+      next.push_back(estimate.angle_deg);
+    auto believer = models.samples;
+    std::array<std::unique_ptr<surrogate::Surrogate>, 2> believed;
+    const int batch = std::min(refine.batch, angles_left);
+    while (static_cast<int>(next.size()) < batch || next.empty()) {
+      const surrogate::Surrogate* md = &down;
+      const surrogate::Surrogate* mu = &up;
+      if (!next.empty()) {
+        for (Direction d : kDirections) {
+          const auto& model = models.model(d);
+          believer[index(d)].add({next.back()}, model.predict({next.back()}).mean);
+          believed[index(d)] = model.clone();
+          believed[index(d)]->fit(believer[index(d)]);
+        }
+        md = believed[0].get();
+        mu = believed[1].get();
+      }
+      std::vector<double> excluded = taken;
+      excluded.insert(excluded.end(), next.begin(), next.end());
+      double best_score = 0.0, best_angle = 0.0;
+      for (int i = 0; i < kCriterionGridPoints; ++i) {
+        const double angle = problem_.angle_min_deg + (problem_.angle_max_deg - problem_.angle_min_deg) *
+                                                          i / (kCriterionGridPoints - 1);
+        if (distance_to_nearest(angle, excluded) < min_spacing_deg) continue;
+        const auto m = predict_mismatch(*md, *mu, angle, equalisation.extra_inputs);
+        const double score = contour_score(refine.criterion, m.mean_N, m.sd_N);
+        if (score > best_score) {
+          best_score = score;
+          best_angle = angle;
+        }
+      }
+      if (!(best_score > 0.0)) break;  // nothing left to learn about the zero on this grid
+      next.push_back(best_angle);
+    }
+    if (next.empty()) {
+      result.stop_reason = "no angle left to evaluate: the surrogates are certain everywhere, "
+                           "but the estimate is not verified";
+      break;
+    }
+    if (progress_) {
+      *progress_ << "  next:";
+      for (double a : next) *progress_ << " " << a << " deg";
+      *progress_ << "\n";
+    }
+    const int before = ledger_.evaluations_run();
+    ledger_.evaluate(both_directions(next, problem_.speed_kmh));
+    if (ledger_.evaluations_run() == before) {
+      result.stop_reason = "the proposed angles were all evaluated already";
+      break;
+    }
+  }
+
+  for (auto& e : ledger_.finished()) {
+    if (!at_speed(e, problem_.speed_kmh)) continue;
+    ++result.evaluations;
+    if (e.point.angle_deg &&
+        std::find(result.angles_evaluated.begin(), result.angles_evaluated.end(),
+                  *e.point.angle_deg) == result.angles_evaluated.end())
+      result.angles_evaluated.push_back(*e.point.angle_deg);
+    if (e.status == EvaluationStatus::failed) result.failed.push_back(std::move(e));
+  }
+  return result;
+}
+
+}  // namespace pantopt::doe

@@ -1,0 +1,39 @@
+// Direction models: one surrogate of the uplift per running direction, fitted to stored
+// evaluations at one speed, over the baffle angle.
+//
+// Only successful evaluations with a baffle fitted count (the no-baffle reference rows have no
+// angle). Repeated evaluations at the same angle are averaged into one sample, so that a table
+// imported from two studies, or a verification run at a point already evaluated, does not make
+// the Kriging correlation matrix singular.
+//
+//   auto models = fit_direction_models(evaluations, 350.0, options);
+//   double m = models.model(Direction::upstream).predict({4.75}).mean;
+#pragma once
+
+#include <array>
+#include <memory>
+#include <vector>
+
+#include "pantopt/core/direction.hpp"
+#include "pantopt/core/evaluation.hpp"
+#include "pantopt/surrogate/factory.hpp"
+
+namespace pantopt::doe {
+
+// Samples of uplift_N over angle_deg, one set per direction (indexed by index(Direction)).
+std::array<surrogate::SampleSet, 2> angle_samples(const std::vector<Evaluation>& evaluations,
+                                                  double speed_kmh);
+
+struct DirectionModels {
+  std::array<std::unique_ptr<surrogate::Surrogate>, 2> models;
+  std::array<surrogate::SampleSet, 2> samples;
+
+  const surrogate::Surrogate& model(Direction d) const { return *models[index(d)]; }
+};
+
+// Throws pantopt::Error when a direction has too few samples at that speed, naming the speeds
+// that the evaluations do have.
+DirectionModels fit_direction_models(const std::vector<Evaluation>& evaluations, double speed_kmh,
+                                     const surrogate::SurrogateOptions& options);
+
+}  // namespace pantopt::doe

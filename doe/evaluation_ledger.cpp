@@ -1,0 +1,103 @@
+#include "pantopt/doe/evaluation_ledger.hpp"
+
+#include <cstdio>
+#include <filesystem>
+#include <map>
+
+#include "pantopt/core/error.hpp"
+
+namespace pantopt::doe {
+namespace {
+
+// A readable identifier that is the same for the same point in every run, e.g.
+// "a4.750000_downstream_v350": a rerun of a killed evaluation reuses its run directory.
+std::string point_id(const DesignPoint& point) {
+  char angle[32];
+  if (point.angle_deg)
+    std::snprintf(angle, sizeof angle, "a%.6f", *point.angle_deg == 0.0 ? 0.0 : *point.angle_deg);
+  else
+    std::snprintf(angle, sizeof angle, "nobaffle");
+  char speed[32];
+  std::snprintf(speed, sizeof speed, "v%g", point.speed_kmh);
+  return std::string(angle) + "_" + to_string(point.direction) + "_" + speed;
+}
+
+void report(std::ostream* progress, int done, int total, const Evaluation& e) {
+  if (!progress) return;
+  *progress << "  [" << done << "/" << total << "] " << e.point.describe() << ": ";
+  if (e.ok())
+    *progress << "uplift " << *e.uplift_N << " N";
+  else
+    *progress << "FAILED: " << e.message;
+  *progress << std::endl;
+}
+
+}  // namespace
+
+EvaluationLedger::EvaluationLedger(ResultsStore& store, std::int64_t campaign_id,
+                                   const Evaluator& evaluator, LocalExecutor executor,
+                                   std::string work_dir, std::ostream* progress)
+    : store_(store),
+      campaign_id_(campaign_id),
+      evaluator_(evaluator),
+      executor_(executor),
+      work_dir_(std::move(work_dir)),
+      fingerprint_(evaluator.fingerprint()),
+      progress_(progress) {}
+
+std::vector<Evaluation> EvaluationLedger::evaluate(const std::vector<DesignPoint>& points) {
+  std::vector<Evaluation> results(points.size());
+  std::vector<EvaluationJob> jobs;
+  std::vector<std::size_t> job_slot;  // job index -> index in points
+  std::map<std::string, std::size_t> first_slot_of_key;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const auto stored = store_.find_evaluation(campaign_id_, fingerprint_, points[i]);
+    if (stored && stored->evaluation.status != EvaluationStatus::pending) {
+      results[i] = stored->evaluation;
+      continue;
+    }
+    if (first_slot_of_key.count(points[i].key())) continue;  // asked twice in one batch
+    first_slot_of_key[points[i].key()] = i;
+    const std::string id = point_id(points[i]);
+    const std::string run_dir = (std::filesystem::path(work_dir_) / id).string();
+    Evaluation pending;
+    pending.point = points[i];
+    pending.status = EvaluationStatus::pending;
+    pending.source = fingerprint_;
+    pending.started_at = utc_now_iso8601();
+    pending.run_dir = run_dir;
+    pending.attempt = stored ? stored->evaluation.attempt + 1 : 1;
+    store_.record_evaluation(campaign_id_, fingerprint_, pending);
+    jobs.push_back({points[i], {run_dir, id}});
+    job_slot.push_back(i);
+  }
+  const int total = static_cast<int>(jobs.size());
+  int done = 0;
+  executor_.run(evaluator_, jobs, [&](std::size_t job, const Evaluation& evaluation) {
+    Evaluation finished = evaluation;
+    finished.point = jobs[job].point;  // stored under the requested point's key
+    if (finished.run_dir.empty()) finished.run_dir = jobs[job].context.run_dir;
+    if (finished.source.empty()) finished.source = fingerprint_;
+    store_.record_evaluation(campaign_id_, fingerprint_, finished);
+    results[job_slot[job]] = finished;
+    ++evaluations_run_;
+    report(progress_, ++done, total, finished);
+  });
+  for (std::size_t i = 0; i < points.size(); ++i)
+    if (results[i].status == EvaluationStatus::pending)
+      results[i] = results[first_slot_of_key.at(points[i].key())];
+  return results;
+}
+
+std::vector<Evaluation> EvaluationLedger::finished() const {
+  EvaluationFilter filter;
+  filter.campaign_id = campaign_id_;
+  filter.fingerprint = fingerprint_;
+  std::vector<Evaluation> result;
+  for (auto& stored : store_.evaluations(filter))
+    if (stored.evaluation.status != EvaluationStatus::pending)
+      result.push_back(std::move(stored.evaluation));
+  return result;
+}
+
+}  // namespace pantopt::doe

@@ -1,0 +1,49 @@
+// EvaluationLedger: evaluates design points for one campaign through the results store, so that
+// nothing is lost on a crash and nothing finished is evaluated twice.
+//
+// For each requested point it looks up the row of (campaign, point, evaluator fingerprint):
+//  - finished (ok or failed): reused as it is, no evaluation runs;
+//  - missing or pending (started but never finished, e.g. the coordinator was killed): a pending
+//    row is written first (with its run directory), then the evaluation runs and its result
+//    replaces that row in one transaction the moment it finishes.
+// Run directories are <work_dir>/<point id> (e.g. a4.750000_downstream_v350), the same in every
+// run, so a rerun of a killed evaluation reuses its folder.
+//
+//   EvaluationLedger ledger(store, campaign_id, evaluator, LocalExecutor(2), work_dir, &std::cout);
+//   std::vector<Evaluation> results = ledger.evaluate(points);   // in the order of `points`
+#pragma once
+
+#include <cstdint>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "pantopt/core/evaluator.hpp"
+#include "pantopt/core/local_executor.hpp"
+#include "pantopt/core/results_store.hpp"
+
+namespace pantopt::doe {
+
+class EvaluationLedger {
+ public:
+  EvaluationLedger(ResultsStore& store, std::int64_t campaign_id, const Evaluator& evaluator,
+                   LocalExecutor executor, std::string work_dir, std::ostream* progress);
+
+  std::vector<Evaluation> evaluate(const std::vector<DesignPoint>& points);
+
+  // Finished evaluations of this campaign and evaluator, in the order they were stored.
+  std::vector<Evaluation> finished() const;
+  int evaluations_run() const { return evaluations_run_; }  // by this ledger, this process
+
+ private:
+  ResultsStore& store_;
+  std::int64_t campaign_id_;
+  const Evaluator& evaluator_;
+  LocalExecutor executor_;
+  std::string work_dir_;
+  std::string fingerprint_;
+  std::ostream* progress_;
+  int evaluations_run_ = 0;
+};
+
+}  // namespace pantopt::doe

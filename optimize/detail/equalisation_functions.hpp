@@ -1,0 +1,72 @@
+// EqualisationFunctions (private to pantopt::optimize): the objective, constraints and their exact
+// derivatives of the equalisation problem at one angle, computed from the two surrogates. Free of
+// Ipopt, so the derivatives can be tested on their own.
+//
+//   EqualisationFunctions f(problem, model_down, model_up);
+//   AngleState s = f.at(4.75);          // one predict() per direction
+//   double D = s.mismatch_N();          // m_down - m_up
+//   double v = f.violation_N(s);        // largest window violation, 0 when inside
+#pragma once
+
+#include <array>
+
+#include "pantopt/optimize/equalisation.hpp"
+
+namespace pantopt::optimize::detail {
+
+// Index 0 = downstream, 1 = upstream (pantopt::index(Direction)).
+inline constexpr int kDown = 0;
+inline constexpr int kUp = 1;
+
+// A contact force counts as inside the window up to this much outside it.
+inline constexpr double kFeasibilityToleranceN = 1e-6;
+
+struct DirectionState {
+  double uplift_N = 0.0;
+  double uplift_variance_N2 = 0.0;
+  double uplift_gradient_N_per_deg = 0.0;
+};
+
+struct AngleState {
+  double angle_deg = 0.0;
+  std::array<DirectionState, 2> direction;
+
+  double mismatch_N() const { return direction[kDown].uplift_N - direction[kUp].uplift_N; }
+  double mismatch_gradient_N_per_deg() const {
+    return direction[kDown].uplift_gradient_N_per_deg - direction[kUp].uplift_gradient_N_per_deg;
+  }
+  // (m_down - m_up)^2 and its derivative in the angle.
+  double objective_N2() const { return mismatch_N() * mismatch_N(); }
+  double objective_gradient_N2_per_deg() const {
+    return 2.0 * mismatch_N() * mismatch_gradient_N_per_deg();
+  }
+};
+
+class EqualisationFunctions {
+ public:
+  // Validates the problem (bounds, window, starts); throws pantopt::Error naming the bad field.
+  EqualisationFunctions(const EqualisationProblem& problem, const surrogate::Surrogate& down,
+                        const surrogate::Surrogate& up);
+
+  // Predicts both directions at the angle. Throws pantopt::Error when a surrogate returns a
+  // non-finite value or no gradient.
+  AngleState at(double angle_deg) const;
+
+  // static uplift + m_d(x); its derivative in the angle is the uplift gradient.
+  double contact_N(const AngleState& state, int direction) const;
+  // Largest amount by which a direction's contact force leaves the window (0 when inside).
+  double violation_N(const AngleState& state) const;
+  double direction_violation_N(const AngleState& state, int direction) const;
+
+  const EqualisationProblem& problem() const { return problem_; }
+
+ private:
+  DirectionState predict(const surrogate::Surrogate& model, double angle_deg,
+                         const char* name) const;
+
+  const EqualisationProblem& problem_;
+  const surrogate::Surrogate& down_;
+  const surrogate::Surrogate& up_;
+};
+
+}  // namespace pantopt::optimize::detail

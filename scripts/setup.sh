@@ -1,0 +1,26 @@
+#!/usr/bin/env bash
+# Installs pantopt's build and test dependencies from Debian 12 packages (run as root), then
+# configures and builds pantopt in build/. Safe to re-run: installed packages and an up-to-date
+# build are left as they are.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+packages=(
+  build-essential cmake pkg-config git python3
+  libeigen3-dev libceres-dev coinor-libipopt-dev libsqlite3-dev sqlite3
+  libtomlplusplus-dev nlohmann-json3-dev libcli11-dev libboost-dev libgtest-dev
+)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "setup: installing ${missing[*]}"
+  export DEBIAN_FRONTEND=noninteractive
+  apt-get update -qq
+  apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi
+
+jobs=$(nproc 2>/dev/null || echo 2)
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >/dev/null
+cmake --build build -j"$jobs"

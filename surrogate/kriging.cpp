@@ -1,0 +1,201 @@
+#include "pantopt/surrogate/kriging.hpp"
+
+#include <Eigen/Dense>
+#include <cmath>
+#include <sstream>
+#include <string>
+
+#include "pantopt/core/error.hpp"
+#include "pantopt/surrogate/detail/loo_statistics.hpp"
+#include "pantopt/surrogate/detail/polynomial_basis.hpp"
+#include "pantopt/surrogate/detail/unit_box.hpp"
+#include "pantopt/surrogate/kriging/hyperparameter_search.hpp"
+#include "pantopt/surrogate/kriging/likelihood.hpp"
+#include "pantopt/surrogate/kriging/prediction.hpp"
+
+namespace pantopt::surrogate {
+
+namespace {
+
+int degree_of(TrendKind trend) {
+  switch (trend) {
+    case TrendKind::constant:
+      return 0;
+    case TrendKind::linear:
+      return 1;
+    case TrendKind::quadratic:
+      return 2;
+  }
+  return 0;
+}
+
+std::string model_name(const SurrogateOptions& o, NuggetMode nugget) {
+  std::string name = "kriging(" + to_string(o.kernel) + ", " + to_string(o.trend) + " trend";
+  if (nugget == NuggetMode::fixed) name += ", fixed nugget";
+  if (nugget == NuggetMode::estimated) name += ", estimated nugget";
+  return name + ")";
+}
+
+std::string format(double value) {
+  std::ostringstream out;
+  out << value;
+  return out.str();
+}
+
+}  // namespace
+
+struct Kriging::Impl {
+  SurrogateOptions options;
+  bool fitted = false;
+  detail::UnitBox box;
+  double y_mean = 0.0;
+  double y_sd = 1.0;
+  bool constant = false;  // all outputs equal: predict y_mean with zero variance
+  kriging::Problem problem;
+  kriging::Factorisation factorisation;
+  FitSummary summary;
+
+  void require_fitted() const {
+    if (!fitted) throw Error("kriging surrogate used before fit()");
+  }
+  void fit_constant(const SampleSet& data, FitSummary& s);
+};
+
+Kriging::Kriging(const SurrogateOptions& options) : impl_(std::make_unique<Impl>()) {
+  if (options.nugget == NuggetMode::fixed &&
+      !(options.nugget_value >= 0.0 && std::isfinite(options.nugget_value)))
+    throw Error("kriging: the fixed nugget must be finite and >= 0, got " +
+                format(options.nugget_value));
+  impl_->options = options;
+}
+
+Kriging::Kriging(const Kriging& other) : impl_(std::make_unique<Impl>(*other.impl_)) {}
+
+Kriging& Kriging::operator=(const Kriging& other) {
+  if (this != &other) impl_ = std::make_unique<Impl>(*other.impl_);
+  return *this;
+}
+
+Kriging::~Kriging() = default;
+
+std::unique_ptr<Surrogate> Kriging::clone() const { return std::make_unique<Kriging>(*this); }
+
+void Kriging::Impl::fit_constant(const SampleSet& data, FitSummary& s) {
+  constant = true;
+  s.warnings.push_back("kriging: all " + std::to_string(data.size()) + " outputs equal " +
+                       format(y_mean) +
+                       ": the model predicts this constant with zero variance");
+  s.loo_rmse = 0.0;
+  s.q2 = 1.0;
+  s.standardized_loo_residuals.assign(data.size(), 0.0);
+}
+
+void Kriging::fit(const SampleSet& data) {
+  Impl& m = *impl_;
+  const SurrogateOptions& o = m.options;
+  m.fitted = false;
+  m.constant = false;
+  m.box = detail::UnitBox(data);
+  const Eigen::MatrixXd u = m.box.scale_all(data);
+  const Eigen::Map<const Eigen::VectorXd> y(data.outputs.data(),
+                                            static_cast<Eigen::Index>(data.size()));
+  const Eigen::Index n = y.size();
+  const int degree = degree_of(o.trend);
+  const Eigen::Index p = detail::polynomial_basis_size(u.cols(), degree);
+  if (n < p + 1)
+    throw Error("kriging with a " + to_string(o.trend) + " trend in " + std::to_string(u.cols()) +
+                " inputs needs at least " + std::to_string(p + 1) + " points, got " +
+                std::to_string(n));
+  const Eigen::ColPivHouseholderQR<Eigen::MatrixXd> trend_qr(
+      detail::polynomial_design_matrix(u, degree));
+  if (trend_qr.rank() < p)
+    throw Error("kriging: the " + std::to_string(detail::count_distinct_rows(u)) +
+                " distinct points do not identify the " + std::to_string(p) +
+                " coefficients of the " + to_string(o.trend) +
+                " trend; use a lower trend or add points that vary every input");
+
+  FitSummary s;
+  s.samples = static_cast<std::size_t>(n);
+  m.y_mean = y.mean();
+  m.y_sd = std::sqrt((y.array() - m.y_mean).square().mean());
+  NuggetMode nugget = o.nugget;
+  if (!(y.maxCoeff() > y.minCoeff())) {
+    s.model = model_name(o, nugget);
+    m.fit_constant(data, s);
+    m.summary = std::move(s);
+    m.fitted = true;
+    return;
+  }
+  const std::size_t distinct = detail::count_distinct_rows(u);
+  if (distinct < static_cast<std::size_t>(n) && nugget == NuggetMode::none) {
+    nugget = NuggetMode::estimated;
+    s.warnings.push_back("kriging: " + std::to_string(static_cast<std::size_t>(n) - distinct) +
+                         " duplicate input points: the nugget is estimated instead of none");
+  }
+  s.model = model_name(o, nugget);
+
+  const Eigen::VectorXd z = (y.array() - m.y_mean) / m.y_sd;
+  m.problem = kriging::make_problem(u, z, o.kernel, degree, nugget, o.nugget_value);
+  const kriging::SearchResult search = kriging::maximise_likelihood(m.problem, o.starts, o.seed);
+  m.factorisation = kriging::factorise(m.problem, search.log_params);
+  const kriging::Factorisation& f = m.factorisation;
+
+  if (!search.converged)
+    s.warnings.push_back("kriging: no likelihood optimisation start converged; kept the best of " +
+                         std::to_string(std::max(o.starts, 1)) + " starts");
+  s.converged = search.converged;
+  if (search.starts_failed > 0)
+    s.warnings.push_back("kriging: " + std::to_string(search.starts_failed) +
+                         " likelihood starts failed (correlation matrix not positive definite)");
+  if (f.jitter > 0.0)
+    s.warnings.push_back("kriging: added a jitter of " + format(f.jitter) +
+                         " to the correlation diagonal (matrix not positive definite)");
+  if (search.length_scale_at_bound)
+    s.warnings.push_back("kriging: a length-scale is at its bound [0.01, 10] x input range");
+  if (search.nugget_at_upper_bound)
+    s.warnings.push_back("kriging: the nugget is at its upper bound (output looks like noise)");
+
+  const kriging::LeaveOneOut loo = kriging::closed_form_loo(f);
+  detail::set_loo_statistics(y, m.y_sd * loo.error, m.y_sd * m.y_sd * loo.variance, s);
+
+  for (Eigen::Index k = 0; k < u.cols(); ++k)
+    s.hyperparameters.emplace_back("length_scale[x" + std::to_string(k + 1) + "]",
+                                   m.box.range[k] / f.inv_length_scales[k]);
+  const double sigma2 = f.sigma2 * m.y_sd * m.y_sd;
+  s.hyperparameters.emplace_back("sigma2", sigma2);
+  if (nugget != NuggetMode::none) {
+    s.hyperparameters.emplace_back("nugget", f.nugget);
+    s.hyperparameters.emplace_back("noise_variance", f.nugget * sigma2);
+  }
+  s.log_likelihood = f.log_likelihood - static_cast<double>(n) * std::log(m.y_sd);
+  m.summary = std::move(s);
+  m.fitted = true;
+}
+
+Prediction Kriging::predict(const std::vector<double>& x) const {
+  const Impl& m = *impl_;
+  m.require_fitted();
+  const Eigen::VectorXd u = m.box.scale(x);
+  Prediction p;
+  if (m.constant) {
+    p.mean = m.y_mean;
+    p.mean_gradient.assign(x.size(), 0.0);
+    p.variance_gradient.assign(x.size(), 0.0);
+    return p;
+  }
+  const kriging::StandardPrediction s = kriging::predict_standardised(m.problem, m.factorisation, u);
+  p.mean = m.y_mean + m.y_sd * s.mean;
+  p.variance = m.y_sd * m.y_sd * s.variance;
+  for (Eigen::Index k = 0; k < u.size(); ++k) {
+    p.mean_gradient.push_back(m.y_sd * s.mean_gradient[k] / m.box.range[k]);
+    p.variance_gradient.push_back(m.y_sd * m.y_sd * s.variance_gradient[k] / m.box.range[k]);
+  }
+  return p;
+}
+
+FitSummary Kriging::summary() const {
+  impl_->require_fitted();
+  return impl_->summary;
+}
+
+}  // namespace pantopt::surrogate

@@ -1,0 +1,42 @@
+// Kriging: universal kriging (Gaussian-process regression with a polynomial trend) with an
+// anisotropic Matern-5/2 or Gaussian correlation and an optional nugget. Inputs are scaled to the
+// unit box and outputs standardised internally; the length-scales (and nugget) maximise the
+// concentrated log-likelihood (L-BFGS, several starts, analytic gradients).
+//
+//   SurrogateOptions options;                 // Matern-5/2, constant trend, no nugget, 5 starts
+//   options.trend = TrendKind::linear;
+//   Kriging model(options);
+//   model.fit(data);                          // throws pantopt::Error on unusable data
+//   Prediction p = model.predict({4.75});     // mean, universal-kriging variance, gradients in x
+//   FitSummary s = model.summary();           // length_scale[x1] (raw units), sigma2, LOO, Q2
+//
+// Duplicate inputs switch the nugget from none to estimated (with a warning); constant outputs
+// give a model predicting that constant with zero variance (with a warning). The nugget tau is
+// relative to the process variance: the noise variance is tau * sigma2 ("noise_variance").
+#pragma once
+
+#include <memory>
+
+#include "pantopt/surrogate/factory.hpp"
+#include "pantopt/surrogate/surrogate.hpp"
+
+namespace pantopt::surrogate {
+
+class Kriging : public Surrogate {
+ public:
+  explicit Kriging(const SurrogateOptions& options = SurrogateOptions());
+  Kriging(const Kriging& other);
+  Kriging& operator=(const Kriging& other);
+  ~Kriging() override;
+
+  void fit(const SampleSet& data) override;
+  Prediction predict(const std::vector<double>& x) const override;
+  FitSummary summary() const override;
+  std::unique_ptr<Surrogate> clone() const override;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace pantopt::surrogate

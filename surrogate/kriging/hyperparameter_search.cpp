@@ -1,0 +1,145 @@
+#include "pantopt/surrogate/kriging/hyperparameter_search.hpp"
+
+#include <ceres/ceres.h>
+
+#include <cmath>
+#include <limits>
+#include <random>
+
+#include "pantopt/core/error.hpp"
+
+namespace pantopt::surrogate::kriging {
+
+namespace {
+
+double sigmoid(double t) { return 1.0 / (1.0 + std::exp(-t)); }
+double logit(double p) { return std::log(p / (1.0 - p)); }
+
+// Bounds of each log parameter, in order.
+std::vector<ParameterBounds> bounds_of(const Problem& problem) {
+  std::vector<ParameterBounds> bounds(static_cast<std::size_t>(problem.dim()),
+                                      length_scale_bounds());
+  if (problem.nugget == NuggetMode::estimated) bounds.push_back(nugget_bounds());
+  return bounds;
+}
+
+// Cost: minus the log-likelihood per sample, in the unconstrained variables t.
+class NegativeLogLikelihood : public ceres::FirstOrderFunction {
+ public:
+  explicit NegativeLogLikelihood(const Problem& problem)
+      : problem_(problem), bounds_(bounds_of(problem)) {}
+
+  Eigen::VectorXd log_params(const double* t) const {
+    Eigen::VectorXd p(NumParameters());
+    for (int k = 0; k < NumParameters(); ++k) {
+      const ParameterBounds& b = bounds_[static_cast<std::size_t>(k)];
+      p[k] = b.lo + (b.hi - b.lo) * sigmoid(t[k]);
+    }
+    return p;
+  }
+
+  bool Evaluate(const double* t, double* cost, double* gradient) const override {
+    try {
+      const LikelihoodValue ll =
+          concentrated_log_likelihood(problem_, log_params(t), gradient != nullptr);
+      if (!std::isfinite(ll.value)) return false;
+      const double n = static_cast<double>(problem_.size());
+      *cost = -ll.value / n;
+      if (gradient)
+        for (int k = 0; k < NumParameters(); ++k) {
+          const ParameterBounds& b = bounds_[static_cast<std::size_t>(k)];
+          const double s = sigmoid(t[k]);
+          gradient[k] = -ll.gradient[k] / n * (b.hi - b.lo) * s * (1.0 - s);
+        }
+      return true;
+    } catch (const Error&) {
+      return false;  // R not positive definite at this point: Ceres shortens the step
+    }
+  }
+
+  int NumParameters() const override { return static_cast<int>(problem_.num_parameters()); }
+
+ private:
+  const Problem& problem_;
+  std::vector<ParameterBounds> bounds_;
+};
+
+// Start values in log space: the first one sensible defaults, the others random.
+std::vector<Eigen::VectorXd> start_points(const Problem& problem, int starts, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> log_theta(std::log(0.05), std::log(3.0));
+  std::uniform_real_distribution<double> log_tau(std::log(1e-8), std::log(1e-1));
+  const Eigen::Index d = problem.dim();
+  std::vector<Eigen::VectorXd> points;
+  for (int s = 0; s < std::max(starts, 1); ++s) {
+    Eigen::VectorXd p(problem.num_parameters());
+    for (Eigen::Index k = 0; k < d; ++k) p[k] = s == 0 ? std::log(0.5) : log_theta(rng);
+    if (problem.nugget == NuggetMode::estimated) p[d] = s == 0 ? std::log(1e-3) : log_tau(rng);
+    points.push_back(p);
+  }
+  return points;
+}
+
+}  // namespace
+
+ParameterBounds length_scale_bounds() { return {std::log(0.01), std::log(10.0)}; }
+ParameterBounds nugget_bounds() { return {std::log(1e-10), std::log(10.0)}; }
+
+SearchResult maximise_likelihood(const Problem& problem, int starts, unsigned seed) {
+  const std::vector<ParameterBounds> bounds = bounds_of(problem);
+  ceres::GradientProblemSolver::Options options;
+  options.line_search_direction_type = ceres::LBFGS;
+  options.max_num_iterations = 200;
+  options.function_tolerance = 1e-9;
+  options.gradient_tolerance = 1e-7;
+  options.parameter_tolerance = 1e-8;
+  options.logging_type = ceres::SILENT;
+
+  SearchResult best;
+  best.log_likelihood = -std::numeric_limits<double>::infinity();
+  for (const Eigen::VectorXd& start : start_points(problem, starts, seed)) {
+    std::vector<double> t(static_cast<std::size_t>(start.size()));
+    for (Eigen::Index k = 0; k < start.size(); ++k) {
+      const ParameterBounds& b = bounds[static_cast<std::size_t>(k)];
+      t[static_cast<std::size_t>(k)] = logit((start[k] - b.lo) / (b.hi - b.lo));
+    }
+    // GradientProblem takes ownership of the function (Ceres API).
+    auto* function = new NegativeLogLikelihood(problem);
+    const ceres::GradientProblem gradient_problem(function);
+    ceres::GradientProblemSolver::Summary summary;
+    ceres::Solve(options, gradient_problem, t.data(), &summary);
+    // Ceres reports a line-search failure near the optimum as FAILURE: keep the last accepted
+    // point whenever its likelihood can be evaluated.
+    const Eigen::VectorXd log_params = function->log_params(t.data());
+    double ll = -std::numeric_limits<double>::infinity();
+    try {
+      ll = concentrated_log_likelihood(problem, log_params, false).value;
+    } catch (const Error&) {
+    }
+    if (!std::isfinite(ll)) {
+      ++best.starts_failed;
+      continue;
+    }
+    if (summary.termination_type == ceres::CONVERGENCE) ++best.starts_converged;
+    if (ll > best.log_likelihood) {
+      best.log_likelihood = ll;
+      best.log_params = log_params;
+    }
+  }
+  if (best.log_params.size() == 0)
+    throw Error("kriging: the likelihood could not be evaluated from any of the " +
+                std::to_string(std::max(starts, 1)) + " starts");
+  best.converged = best.starts_converged > 0;
+  constexpr double kNearBound = 1e-3;
+  for (Eigen::Index k = 0; k < problem.dim(); ++k) {
+    const ParameterBounds b = length_scale_bounds();
+    if (best.log_params[k] - b.lo < kNearBound || b.hi - best.log_params[k] < kNearBound)
+      best.length_scale_at_bound = true;
+  }
+  if (problem.nugget == NuggetMode::estimated &&
+      nugget_bounds().hi - best.log_params[problem.dim()] < kNearBound)
+    best.nugget_at_upper_bound = true;
+  return best;
+}
+
+}  // namespace pantopt::surrogate::kriging

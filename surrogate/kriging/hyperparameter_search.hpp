@@ -1,0 +1,37 @@
+// Hyperparameter search (internal): maximises the concentrated log-likelihood over the log
+// length-scales (and log nugget) with Ceres' L-BFGS from several starts. Bounds are imposed by a
+// smooth reparametrisation log theta = lo + (hi - lo) * sigmoid(t), so the problem stays
+// unconstrained: length-scales in [0.01, 10] (unit-box units), nugget in [1e-10, 10].
+//
+//   SearchResult best = maximise_likelihood(problem, 5, 1);   // start 0: theta = 0.5, tau = 1e-3
+//   Factorisation f = factorise(problem, best.log_params);
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "pantopt/surrogate/kriging/likelihood.hpp"
+
+namespace pantopt::surrogate::kriging {
+
+struct ParameterBounds {
+  double lo;
+  double hi;
+};
+ParameterBounds length_scale_bounds();  // log theta
+ParameterBounds nugget_bounds();        // log tau
+
+struct SearchResult {
+  Eigen::VectorXd log_params;
+  double log_likelihood = 0.0;
+  bool converged = false;  // at least one start reached Ceres' convergence criteria
+  int starts_converged = 0;
+  int starts_failed = 0;   // starts where the likelihood could not be evaluated
+  bool length_scale_at_bound = false;
+  bool nugget_at_upper_bound = false;
+};
+
+// Throws pantopt::Error when no start gives a finite likelihood.
+SearchResult maximise_likelihood(const Problem& problem, int starts, unsigned seed);
+
+}  // namespace pantopt::surrogate::kriging

@@ -1,0 +1,35 @@
+// Kriging prediction (internal; Eigen): the universal-kriging mean and variance at one unit-box
+// point, with exact gradients in that point, and closed-form leave-one-out residuals, all in
+// standardised output units.
+//
+//   Factorisation f = factorise(problem, log_params);
+//   StandardPrediction p = predict_standardised(problem, f, u);   // p.mean, p.variance, ...
+//   LeaveOneOut loo = closed_form_loo(f);                 // z_i - z_hat(-i), variances
+#pragma once
+
+#include <Eigen/Dense>
+
+#include "pantopt/surrogate/kriging/likelihood.hpp"
+
+namespace pantopt::surrogate::kriging {
+
+struct StandardPrediction {
+  double mean = 0.0;
+  double variance = 0.0;  // sigma2 (1 - r'R^-1 r + w'(F'R^-1F)^-1 w), w = f - F'R^-1 r; >= 0
+  Eigen::VectorXd mean_gradient;      // d / d u
+  Eigen::VectorXd variance_gradient;  // d / d u (0 where the variance is clamped at 0)
+};
+
+StandardPrediction predict_standardised(const Problem& problem, const Factorisation& f,
+                                        const Eigen::VectorXd& u);
+
+struct LeaveOneOut {
+  Eigen::VectorXd error;     // z_i - prediction at x_i from the other points (beta refitted)
+  Eigen::VectorXd variance;  // its kriging variance (of z_i, nugget included)
+};
+
+// Dubrule (1983), with the trend: P = R^-1 - R^-1 F (F'R^-1 F)^-1 F' R^-1,
+// error_i = (P z)_i / P_ii = alpha_i / P_ii, variance_i = sigma2 / P_ii.
+LeaveOneOut closed_form_loo(const Factorisation& f);
+
+}  // namespace pantopt::surrogate::kriging

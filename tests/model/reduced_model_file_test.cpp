@@ -1,0 +1,69 @@
+// Reading and writing the reduced model's parameter file.
+#include "pantopt/core/pantograph/reduced_model_file.hpp"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <string>
+
+#include "pantopt/core/error.hpp"
+
+namespace pantopt {
+namespace {
+
+const std::string kCommitted = std::string(PANTOPT_DATA_DIR) + "/models/reduced-350.toml";
+
+std::string read_text(const std::string& path) {
+  std::ifstream in(path);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+std::string write_temp(const std::string& name, const std::string& text) {
+  const std::string path = testing::TempDir() + name;
+  std::ofstream(path) << text;
+  return path;
+}
+
+void expect_error_mentions(const std::string& path, const std::string& words) {
+  try {
+    load_reduced_model_parameters(path);
+    FAIL() << "expected pantopt::Error for " << path;
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find(words), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
+  }
+}
+
+TEST(ReducedModelFile, SaveThenLoadIsExact) {
+  const ReducedModelParameters p = load_reduced_model_parameters(kCommitted);
+  const std::string path = testing::TempDir() + "roundtrip.toml";
+  save_reduced_model_parameters(p, path, "round trip\nsecond line");
+  EXPECT_EQ(read_text(path).rfind("# round trip\n# second line\n", 0), 0u);
+  const ReducedModelParameters q = load_reduced_model_parameters(path);
+  EXPECT_EQ(q.canonical_text(), p.canonical_text());
+  EXPECT_EQ(q.pack(), p.pack());
+}
+
+TEST(ReducedModelFile, MissingKeyIsNamed) {
+  std::string text = read_text(kCommitted);
+  const auto at = text.find("offset_deg");
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, 10, "offset_rad");
+  expect_error_mentions(write_temp("missing.toml", text), "offset_deg");
+}
+
+TEST(ReducedModelFile, NonPositiveAreaIsRejected) {
+  ReducedModelParameters p = load_reduced_model_parameters(kCommitted);
+  p.directions[index(Direction::upstream)].effective_area_m2 = -0.01;
+  const std::string path = testing::TempDir() + "negative.toml";
+  save_reduced_model_parameters(p, path, "");
+  expect_error_mentions(path, "upstream.effective_area_m2");
+}
+
+TEST(ReducedModelFile, SyntaxErrorIsReportedWithTheFile) {
+  expect_error_mentions(write_temp("syntax.toml", "name = \"x\"\nstall_positive_deg = = 3\n"),
+                        "line 2");
+}
+
+}  // namespace
+}  // namespace pantopt

@@ -1,0 +1,67 @@
+// AnalyticSurrogate: a Surrogate given by formulas (mean, its derivative, a constant variance), for
+// tests of the optimisers whose answers are known in closed form. fit() is not supported.
+//
+//   AnalyticSurrogate line = AnalyticSurrogate::line(10.56, 5.2, 4.0);   // 10.56 + 5.2 x, s2 = 4
+//   Prediction p = line.predict({2.0});
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <utility>
+#include <vector>
+
+#include "pantopt/core/error.hpp"
+#include "pantopt/surrogate/surrogate.hpp"
+
+namespace pantopt::testing {
+
+class AnalyticSurrogate : public surrogate::Surrogate {
+ public:
+  using Function = std::function<double(double)>;
+
+  AnalyticSurrogate(Function mean, Function mean_derivative, double variance)
+      : mean_(std::move(mean)), derivative_(std::move(mean_derivative)), variance_(variance) {}
+
+  static AnalyticSurrogate line(double intercept, double slope, double variance) {
+    return {[=](double x) { return intercept + slope * x; }, [=](double) { return slope; },
+            variance};
+  }
+  // Least-squares line through (x_i, y_i).
+  static AnalyticSurrogate fitted_line(const std::vector<double>& x, const std::vector<double>& y,
+                                       double variance) {
+    double mx = 0.0, my = 0.0;
+    for (std::size_t i = 0; i < x.size(); ++i) {
+      mx += x[i] / x.size();
+      my += y[i] / y.size();
+    }
+    double sxy = 0.0, sxx = 0.0;
+    for (std::size_t i = 0; i < x.size(); ++i) {
+      sxy += (x[i] - mx) * (y[i] - my);
+      sxx += (x[i] - mx) * (x[i] - mx);
+    }
+    return line(my - sxy / sxx * mx, sxy / sxx, variance);
+  }
+
+  double mean(double x) const { return mean_(x); }
+
+  void fit(const surrogate::SampleSet&) override {
+    throw Error("AnalyticSurrogate cannot be fitted");
+  }
+  surrogate::Prediction predict(const std::vector<double>& x) const override {
+    last_input_ = x;
+    return {mean_(x.at(0)), variance_, {derivative_(x.at(0))}, {0.0}};
+  }
+  surrogate::FitSummary summary() const override { return {}; }
+  std::unique_ptr<surrogate::Surrogate> clone() const override {
+    return std::make_unique<AnalyticSurrogate>(*this);
+  }
+  const std::vector<double>& last_input() const { return last_input_; }
+
+ private:
+  Function mean_;
+  Function derivative_;
+  double variance_;
+  mutable std::vector<double> last_input_;
+};
+
+}  // namespace pantopt::testing

@@ -1,0 +1,154 @@
+#include "pantopt/surrogate/kriging.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "pantopt/core/error.hpp"
+#include "surrogate/sample_data.hpp"
+
+namespace pantopt::surrogate {
+namespace {
+
+bool any_warning_contains(const FitSummary& s, const std::string& text) {
+  for (const std::string& w : s.warnings)
+    if (w.find(text) != std::string::npos) return true;
+  return false;
+}
+
+void expect_interpolates(const SampleSet& data, KernelKind kernel) {
+  SurrogateOptions options;
+  options.kernel = kernel;
+  Kriging model(options);
+  model.fit(data);
+  double sigma2 = 0.0;
+  for (const auto& [name, value] : model.summary().hyperparameters)
+    if (name == "sigma2") sigma2 = value;
+  ASSERT_GT(sigma2, 0.0);
+  for (std::size_t i = 0; i < data.size(); ++i) {
+    const Prediction p = model.predict(data.row(i));
+    EXPECT_NEAR(p.mean, data.outputs[i], 1e-6 * std::sqrt(sigma2)) << to_string(kernel) << i;
+    EXPECT_LT(p.variance, 1e-8 * sigma2) << to_string(kernel) << i;
+  }
+  // Between the points the variance is positive.
+  std::vector<double> between = data.row(0);
+  for (std::size_t k = 0; k < data.dim; ++k) between[k] = 0.5 * (data.row(0)[k] + data.row(1)[k]);
+  EXPECT_GT(model.predict(between).variance, 1e-8 * sigma2);
+}
+
+TEST(Kriging, InterpolatesWithoutNugget1D) {
+  expect_interpolates(testing::sample_1d(7), KernelKind::matern52);
+  expect_interpolates(testing::sample_1d(7), KernelKind::gaussian);
+}
+
+TEST(Kriging, InterpolatesWithoutNugget2D) {
+  expect_interpolates(testing::sample_2d(20), KernelKind::matern52);
+  expect_interpolates(testing::sample_2d(20), KernelKind::gaussian);
+}
+
+// Central differences of mean and variance in each raw input.
+void expect_gradients_match(const Surrogate& model, const std::vector<double>& x,
+                            const std::vector<double>& step, const std::string& label) {
+  const Prediction p = model.predict(x);
+  for (std::size_t k = 0; k < x.size(); ++k) {
+    std::vector<double> plus = x, minus = x;
+    plus[k] += step[k];
+    minus[k] -= step[k];
+    const Prediction a = model.predict(plus), b = model.predict(minus);
+    const double mean_fd = (a.mean - b.mean) / (2 * step[k]);
+    const double variance_fd = (a.variance - b.variance) / (2 * step[k]);
+    EXPECT_NEAR(p.mean_gradient[k], mean_fd, 1e-5 * (std::abs(mean_fd) + 1e-3)) << label << k;
+    EXPECT_NEAR(p.variance_gradient[k], variance_fd, 1e-4 * (std::abs(variance_fd) + 1e-6))
+        << label << k;
+  }
+}
+
+TEST(Kriging, PredictionGradientsMatchFiniteDifferences) {
+  const SampleSet data = testing::sample_2d(24);
+  for (KernelKind kernel : {KernelKind::matern52, KernelKind::gaussian})
+    for (TrendKind trend : {TrendKind::constant, TrendKind::linear, TrendKind::quadratic})
+      for (NuggetMode nugget : {NuggetMode::none, NuggetMode::fixed}) {
+        SurrogateOptions options;
+        options.kernel = kernel;
+        options.trend = trend;
+        options.nugget = nugget;
+        options.nugget_value = 1e-3;
+        options.starts = 2;
+        Kriging model(options);
+        model.fit(data);
+        const std::string label = model.summary().model + " input ";
+        for (const std::vector<double>& x : {std::vector<double>{3.3, 281.0},
+                                             std::vector<double>{-15.2, 390.0},
+                                             std::vector<double>{9.1, 222.0}})
+          expect_gradients_match(model, x, {1e-4, 1e-3}, label);
+      }
+}
+
+TEST(Kriging, SummaryReportsHyperparametersInRawUnits) {
+  Kriging model;
+  model.fit(testing::sample_2d(20));
+  const FitSummary s = model.summary();
+  EXPECT_EQ(s.model, "kriging(matern52, constant trend)");
+  ASSERT_EQ(s.hyperparameters.size(), 3u);
+  EXPECT_EQ(s.hyperparameters[0].first, "length_scale[x1]");
+  EXPECT_EQ(s.hyperparameters[1].first, "length_scale[x2]");
+  EXPECT_EQ(s.hyperparameters[2].first, "sigma2");
+  // Bounds in raw units: [0.01, 10] x range (34 deg, 190 km/h between the extreme samples).
+  EXPECT_GE(s.hyperparameters[0].second, 0.01 * 34 * 0.99);
+  EXPECT_LE(s.hyperparameters[0].second, 10 * 34 * 1.01);
+  EXPECT_TRUE(s.converged);
+  EXPECT_EQ(s.samples, 20u);
+  EXPECT_EQ(s.standardized_loo_residuals.size(), 20u);
+  EXPECT_GT(s.q2, 0.9);
+}
+
+TEST(Kriging, DuplicatePointsEstimateANugget) {
+  SampleSet data = testing::sample_1d(6);
+  data.add(data.row(2), data.outputs[2] + 0.5);  // a repeated, noisy evaluation
+  data.add(data.row(4), data.outputs[4]);        // an exact repeat
+  Kriging model;
+  model.fit(data);
+  const FitSummary s = model.summary();
+  EXPECT_TRUE(any_warning_contains(s, "2 duplicate input points")) << s.warnings.size();
+  EXPECT_EQ(s.model, "kriging(matern52, constant trend, estimated nugget)");
+  const Prediction p = model.predict(data.row(2));
+  EXPECT_TRUE(std::isfinite(p.mean));
+  EXPECT_NEAR(p.mean, data.outputs[2] + 0.25, 0.5);
+  EXPECT_GT(p.variance, 0.0);
+}
+
+TEST(Kriging, ConstantOutputsPredictTheConstant) {
+  SampleSet data(2);
+  for (int i = 0; i < 5; ++i) data.add({1.0 * i, 3.0 * i * i}, 42.0);
+  Kriging model;
+  model.fit(data);
+  const Prediction p = model.predict({1.5, 2.0});
+  EXPECT_EQ(p.mean, 42.0);
+  EXPECT_EQ(p.variance, 0.0);
+  EXPECT_EQ(p.mean_gradient, (std::vector<double>{0.0, 0.0}));
+  EXPECT_TRUE(any_warning_contains(model.summary(), "outputs equal 42"));
+}
+
+TEST(Kriging, TooFewPointsForTheTrendIsAnError) {
+  SampleSet data = testing::sample_2d(6);
+  SurrogateOptions options;
+  options.trend = TrendKind::quadratic;
+  Kriging model(options);
+  try {
+    model.fit(data);
+    FAIL() << "expected pantopt::Error";
+  } catch (const Error& e) {
+    EXPECT_STREQ(e.what(), "kriging with a quadratic trend in 2 inputs needs at least 7 points, got 6");
+  }
+  EXPECT_THROW(model.predict({0.0, 300.0}), Error);
+}
+
+TEST(Kriging, WrongInputDimensionIsAnError) {
+  Kriging model;
+  model.fit(testing::sample_1d(5));
+  EXPECT_THROW(model.predict({1.0, 2.0}), Error);
+}
+
+}  // namespace
+}  // namespace pantopt::surrogate

@@ -1,0 +1,73 @@
+#include "pantopt/surrogate/kriging/likelihood.hpp"
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "pantopt/core/error.hpp"
+
+namespace pantopt::surrogate::kriging {
+namespace {
+
+Problem random_problem(int n, int d, KernelKind kernel, int degree, NuggetMode nugget,
+                       unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  Eigen::MatrixXd points(n, d);
+  Eigen::VectorXd z(n);
+  for (int i = 0; i < n; ++i) {
+    for (int k = 0; k < d; ++k) points(i, k) = unit(rng);
+    z[i] = std::sin(3.0 * points(i, 0)) + points.row(i).squaredNorm() + 0.05 * unit(rng);
+  }
+  z = (z.array() - z.mean()) / std::sqrt((z.array() - z.mean()).square().mean());
+  return make_problem(points, z, kernel, degree, nugget, 1e-3);
+}
+
+TEST(KrigingLikelihood, GradientMatchesFiniteDifferences) {
+  for (KernelKind kernel : {KernelKind::matern52, KernelKind::gaussian})
+    for (int degree : {0, 1, 2})
+      for (NuggetMode nugget : {NuggetMode::none, NuggetMode::fixed, NuggetMode::estimated}) {
+        const Problem problem = random_problem(25, 2, kernel, degree, nugget, 7);
+        Eigen::VectorXd p(problem.num_parameters());
+        p.head(2) << std::log(0.3), std::log(0.7);
+        if (nugget == NuggetMode::estimated) p[2] = std::log(1e-2);
+        const LikelihoodValue ll = concentrated_log_likelihood(problem, p, true);
+        ASSERT_EQ(ll.jitter, 0.0);
+        for (Eigen::Index k = 0; k < p.size(); ++k) {
+          const double h = 1e-5;
+          Eigen::VectorXd plus = p, minus = p;
+          plus[k] += h;
+          minus[k] -= h;
+          const double fd = (concentrated_log_likelihood(problem, plus, false).value -
+                             concentrated_log_likelihood(problem, minus, false).value) /
+                            (2 * h);
+          EXPECT_NEAR(ll.gradient[k], fd, 1e-6 * (std::abs(fd) + 1.0))
+              << to_string(kernel) << " degree " << degree << " parameter " << k;
+        }
+      }
+}
+
+TEST(KrigingLikelihood, BlockedInverseEqualsDirectSolve) {
+  const Problem problem = random_problem(300, 3, KernelKind::matern52, 0, NuggetMode::fixed, 3);
+  const Factorisation f = factorise(problem, Eigen::VectorXd::Constant(3, std::log(0.2)));
+  const Eigen::MatrixXd lower = f.lower.triangularView<Eigen::Lower>();
+  const Eigen::MatrixXd direct = (lower * lower.transpose()).llt().solve(Eigen::MatrixXd::Identity(300, 300));
+  const Eigen::MatrixXd blocked = inverse_from_cholesky(f.lower);
+  const Eigen::MatrixXd difference =
+      (blocked - direct).triangularView<Eigen::Lower>();
+  EXPECT_LT(difference.cwiseAbs().maxCoeff(), 1e-8 * direct.cwiseAbs().maxCoeff());
+}
+
+TEST(KrigingLikelihood, SingularMatrixGetsJitter) {
+  Eigen::MatrixXd points(4, 1);
+  points << 0.0, 0.5, 0.5, 1.0;
+  const Problem problem =
+      make_problem(points, Eigen::Vector4d(-1.0, 0.2, 0.2, 1.0), KernelKind::gaussian, 0,
+                   NuggetMode::none, 0.0);
+  const Factorisation f = factorise(problem, Eigen::VectorXd::Constant(1, std::log(0.3)));
+  EXPECT_GT(f.jitter, 0.0);
+  EXPECT_TRUE(std::isfinite(f.log_likelihood));
+}
+
+}  // namespace
+}  // namespace pantopt::surrogate::kriging

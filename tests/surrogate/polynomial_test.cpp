@@ -1,0 +1,136 @@
+#include "pantopt/surrogate/polynomial.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+
+#include "pantopt/core/error.hpp"
+#include "surrogate/sample_data.hpp"
+
+namespace pantopt::surrogate {
+namespace {
+
+std::map<std::string, double> coefficients(const Surrogate& model) {
+  std::map<std::string, double> out;
+  for (const auto& [name, value] : model.summary().hyperparameters) out[name] = value;
+  return out;
+}
+
+double known_quadratic(double x1, double x2) {
+  return 3.0 + 2.0 * x1 - x2 + 0.5 * x1 * x1 - 0.25 * x1 * x2 + 1.5 * x2 * x2;
+}
+
+TEST(PolynomialLeastSquares, QuadraticIsExactOnAQuadratic) {
+  SampleSet data(2);
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 3; ++j) {
+      const double x1 = -17.0 + 11.0 * i, x2 = 200.0 + 100.0 * j;
+      data.add({x1, x2}, known_quadratic(x1, x2));
+    }
+  PolynomialLeastSquares model(2);
+  model.fit(data);
+  auto c = coefficients(model);
+  EXPECT_NEAR(c["c[1]"], 3.0, 1e-6);
+  EXPECT_NEAR(c["c[x1]"], 2.0, 1e-9);
+  EXPECT_NEAR(c["c[x2]"], -1.0, 1e-9);
+  EXPECT_NEAR(c["c[x1^2]"], 0.5, 1e-11);
+  EXPECT_NEAR(c["c[x1*x2]"], -0.25, 1e-11);
+  EXPECT_NEAR(c["c[x2^2]"], 1.5, 1e-11);
+  EXPECT_NEAR(model.summary().loo_rmse, 0.0, 1e-6);
+
+  const Prediction p = model.predict({4.75, 333.0});
+  EXPECT_NEAR(p.mean, known_quadratic(4.75, 333.0), 1e-6);
+  EXPECT_NEAR(p.mean_gradient[0], 2.0 + 4.75 - 0.25 * 333.0, 1e-8);
+  EXPECT_NEAR(p.mean_gradient[1], -1.0 - 0.25 * 4.75 + 3.0 * 333.0, 1e-8);
+  EXPECT_NEAR(p.variance, 0.0, 1e-12);
+}
+
+TEST(PolynomialLeastSquares, PaperLinesCrossAt679Degrees) {
+  SampleSet down(1), up(1);
+  down.add({-17.0}, -44.89);
+  down.add({0.0}, 10.56);
+  down.add({17.0}, 132.50);
+  up.add({-17.0}, 202.47);
+  up.add({0.0}, 81.47);
+  up.add({17.0}, 26.15);
+  PolynomialLeastSquares line_down(1), line_up(1);
+  line_down.fit(down);
+  line_up.fit(up);
+  auto d = coefficients(line_down);
+  auto u = coefficients(line_up);
+  const double crossing_deg = (u["c[1]"] - d["c[1]"]) / (d["c[x1]"] - u["c[x1]"]);
+  EXPECT_NEAR(crossing_deg, 6.79, 0.02);
+  EXPECT_NEAR(line_down.predict({crossing_deg}).mean, line_up.predict({crossing_deg}).mean, 1e-9);
+  EXPECT_EQ(line_down.summary().model, "linear");
+  EXPECT_GT(line_down.predict({crossing_deg}).variance, 0.0);
+}
+
+TEST(PolynomialLeastSquares, ReportsTooFewDistinctPoints) {
+  SampleSet data(2);
+  data.add({0.0, 1.0}, 1.0);
+  data.add({1.0, 2.0}, 2.0);
+  data.add({1.0, 2.0}, 2.5);
+  PolynomialLeastSquares model(1);
+  try {
+    model.fit(data);
+    FAIL() << "expected pantopt::Error";
+  } catch (const Error& e) {
+    EXPECT_STREQ(e.what(), "linear fit needs at least 3 distinct points, got 2");
+  }
+  SampleSet aligned(2);
+  for (int i = 0; i < 4; ++i) aligned.add({1.0 * i, 2.0 * i}, 1.0 * i);
+  EXPECT_THROW(model.fit(aligned), Error);
+}
+
+TEST(PolynomialLeastSquares, NoResidualDegreeOfFreedomIsReported) {
+  SampleSet data(1);
+  data.add({-17.0}, 1.0);
+  data.add({0.0}, 3.0);
+  data.add({17.0}, 2.0);
+  PolynomialLeastSquares model(2);
+  model.fit(data);
+  const FitSummary s = model.summary();
+  EXPECT_EQ(model.predict({3.0}).variance, 0.0);
+  EXPECT_TRUE(std::isnan(s.loo_rmse));
+  EXPECT_EQ(s.warnings.size(), 2u);
+}
+
+TEST(PolynomialLeastSquares, ClosedFormLooEqualsRefits) {
+  const SampleSet data = testing::sample_2d(15);
+  for (int degree : {1, 2}) {
+    PolynomialLeastSquares model(degree);
+    model.fit(data);
+    double press = 0.0;
+    for (std::size_t i = 0; i < data.size(); ++i) {
+      SampleSet rest(2);
+      for (std::size_t j = 0; j < data.size(); ++j)
+        if (j != i) rest.add(data.row(j), data.outputs[j]);
+      PolynomialLeastSquares refit(degree);
+      refit.fit(rest);
+      press += std::pow(data.outputs[i] - refit.predict(data.row(i)).mean, 2);
+    }
+    EXPECT_NEAR(model.summary().loo_rmse, std::sqrt(press / data.size()), 1e-9) << degree;
+  }
+}
+
+TEST(PolynomialLeastSquares, GradientsMatchFiniteDifferences) {
+  const SampleSet data = testing::sample_2d(15);
+  PolynomialLeastSquares model(2);
+  model.fit(data);
+  const std::vector<double> x{3.3, 280.0};
+  const Prediction p = model.predict(x);
+  for (std::size_t k = 0; k < 2; ++k) {
+    const double h = k == 0 ? 1e-4 : 1e-3;
+    std::vector<double> plus = x, minus = x;
+    plus[k] += h;
+    minus[k] -= h;
+    const Prediction a = model.predict(plus), b = model.predict(minus);
+    EXPECT_NEAR(p.mean_gradient[k], (a.mean - b.mean) / (2 * h), 1e-6 * std::abs(p.mean_gradient[k]) + 1e-9);
+    EXPECT_NEAR(p.variance_gradient[k], (a.variance - b.variance) / (2 * h),
+                1e-5 * std::abs(p.variance_gradient[k]) + 1e-9);
+  }
+}
+
+}  // namespace
+}  // namespace pantopt::surrogate
