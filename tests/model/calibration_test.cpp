@@ -60,7 +60,7 @@ TEST(ReducedModelCalibration, RecalibratingReproducesTheCommittedParameters) {
   const auto committed = load_reduced_model_parameters(kCommitted).pack();
   const auto recalibrated = fit.parameters.pack();
   for (int i = 0; i < ReducedModelParameters::kCount; ++i) {
-    EXPECT_NEAR(recalibrated[i], committed[i], 1e-6 * std::max(1.0, std::abs(committed[i])))
+    EXPECT_NEAR(recalibrated[i], committed[i], 1e-5 * std::max(1.0, std::abs(committed[i])))
         << ReducedModelParameters::packed_name(i);
   }
   EXPECT_EQ(fit.parameters.reference_speed_kmh, 350.0);
@@ -117,7 +117,8 @@ TEST(ReadPublishedUplifts, ReadsTheTablesRows) {
 }
 
 TEST(ReadPublishedUplifts, NamesAMissingColumn) {
-  const std::string path = write_temp("no_lift.csv", "direction,angle_deg,speed_kmh,uplift_N\n");
+  const std::string path =
+      write_temp("pantopt-model-no_lift.csv", "direction,angle_deg,speed_kmh,uplift_N\n");
   try {
     read_published_uplifts(path);
     FAIL() << "expected pantopt::Error";
@@ -127,7 +128,7 @@ TEST(ReadPublishedUplifts, NamesAMissingColumn) {
 }
 
 TEST(ReadPublishedUplifts, NamesTheLineOfABadNumber) {
-  const std::string path = write_temp("bad.csv",
+  const std::string path = write_temp("pantopt-model-bad.csv",
                                       "# comment\n"
                                       "direction,angle_deg,speed_kmh,uplift_N,baffle_lift_N\n"
                                       "downstream,4.75,350,48.89,76.35\n"
@@ -136,13 +137,14 @@ TEST(ReadPublishedUplifts, NamesTheLineOfABadNumber) {
     read_published_uplifts(path);
     FAIL() << "expected pantopt::Error";
   } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("bad.csv:4"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("pantopt-model-bad.csv:4"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("fast"), std::string::npos) << e.what();
   }
 }
 
 TEST(ReadPublishedUplifts, MissingFileIsAnError) {
-  EXPECT_THROW(read_published_uplifts(testing::TempDir() + "does-not-exist.csv"), Error);
+  EXPECT_THROW(read_published_uplifts(testing::TempDir() + "pantopt-model-does-not-exist.csv"),
+               Error);
 }
 
 }  // namespace

@@ -120,7 +120,8 @@ TEST(MakeModelEvaluator, EmptyPathLoadsTheDefaultSetFromTheDataDirectory) {
 }
 
 TEST(MakeModelEvaluator, EnvironmentOverridesTheDataDirectory) {
-  const std::filesystem::path dir = std::filesystem::path(testing::TempDir()) / "pantopt-data";
+  const std::filesystem::path dir =
+      std::filesystem::path(testing::TempDir()) / "pantopt-model-data";
   std::filesystem::create_directories(dir / "models");
   ReducedModelParameters other = load_reduced_model_parameters(kCommitted);
   other.name = "relocated";
@@ -134,7 +135,7 @@ TEST(MakeModelEvaluator, EnvironmentOverridesTheDataDirectory) {
 }
 
 TEST(MakeModelEvaluator, MissingParameterFileIsAnErrorNamingIt) {
-  const std::string path = testing::TempDir() + "no-such-model.toml";
+  const std::string path = testing::TempDir() + "pantopt-model-no-such-model.toml";
   try {
     make_model_evaluator(path);
     FAIL() << "expected pantopt::Error";

@@ -36,7 +36,7 @@ void expect_error_mentions(const std::string& path, const std::string& words) {
 
 TEST(ReducedModelFile, SaveThenLoadIsExact) {
   const ReducedModelParameters p = load_reduced_model_parameters(kCommitted);
-  const std::string path = testing::TempDir() + "roundtrip.toml";
+  const std::string path = testing::TempDir() + "pantopt-model-roundtrip.toml";
   save_reduced_model_parameters(p, path, "round trip\nsecond line");
   EXPECT_EQ(read_text(path).rfind("# round trip\n# second line\n", 0), 0u);
   const ReducedModelParameters q = load_reduced_model_parameters(path);
@@ -46,23 +46,24 @@ TEST(ReducedModelFile, SaveThenLoadIsExact) {
 
 TEST(ReducedModelFile, MissingKeyIsNamed) {
   std::string text = read_text(kCommitted);
-  const auto at = text.find("offset_deg");
+  const auto at = text.find("\noffset_deg");
   ASSERT_NE(at, std::string::npos);
-  text.replace(at, 10, "offset_rad");
-  expect_error_mentions(write_temp("missing.toml", text), "offset_deg");
+  text.replace(at + 1, 10, "offset_rad");
+  expect_error_mentions(write_temp("pantopt-model-missing.toml", text), "offset_deg");
 }
 
 TEST(ReducedModelFile, NonPositiveAreaIsRejected) {
   ReducedModelParameters p = load_reduced_model_parameters(kCommitted);
   p.directions[index(Direction::upstream)].effective_area_m2 = -0.01;
-  const std::string path = testing::TempDir() + "negative.toml";
+  const std::string path = testing::TempDir() + "pantopt-model-negative.toml";
   save_reduced_model_parameters(p, path, "");
   expect_error_mentions(path, "upstream.effective_area_m2");
 }
 
 TEST(ReducedModelFile, SyntaxErrorIsReportedWithTheFile) {
-  expect_error_mentions(write_temp("syntax.toml", "name = \"x\"\nstall_positive_deg = = 3\n"),
-                        "line 2");
+  expect_error_mentions(
+      write_temp("pantopt-model-syntax.toml", "name = \"x\"\nstall_positive_deg = = 3\n"),
+      "line 2");
 }
 
 }  // namespace

@@ -70,9 +70,11 @@ TEST(Geometry, FaultsNameFileLineAndKey) {
   expect_fault("length_m = 1.850", "", {":" + upper_arm_line + ":", "upper_arm.length_m"});
   expect_fault("lever_pin_m = [-0.085, 0.228]", "lever_pin_m = [-0.085]",
                {":" + lever_line + ":", "upper_arm.lever_pin_m", "two numbers"});
+  // An unknown key is reported at its own line.
+  const std::string length_line = std::to_string(line_of(text, "length_m = 1.850"));
   expect_fault(
       "length_m = 1.850", "lenght_m = 1.850",
-      {":" + upper_arm_line + ":", "unknown key 'upper_arm.lenght_m'", "did you mean 'length_m'"});
+      {":" + length_line + ":", "unknown key 'upper_arm.lenght_m'", "did you mean 'length_m'"});
   expect_fault("length_m = 1.626", "length_m = -1.626", {"lower_link.length_m", "positive"});
   expect_fault("branch = \"right\"", "branch = \"up\"", {"lower_link.branch", "\"left\""});
   expect_fault("body = \"upper_arm\"", "body = \"upper_armm\"",

@@ -1,0 +1,128 @@
+// pantopt status --store FILE.db [--json]: the store's evaluations by campaign, with their status
+// (ok / failed / pending), uplift or failure message and evaluator fingerprint.
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <iostream>
+#include <map>
+#include <memory>
+#include <nlohmann/json.hpp>
+
+#include "pantopt/app/commands.hpp"
+#include "pantopt/app/stored_study.hpp"
+#include "pantopt/core/results_store.hpp"
+
+namespace pantopt::app {
+namespace {
+
+struct StatusOptions {
+  std::string store_path;
+  bool json = false;
+};
+
+// Fingerprints are hashes or evaluator names; the first characters are enough to tell them apart.
+constexpr std::size_t kShortFingerprintChars = 12;
+
+std::string short_fingerprint(const std::string& fingerprint) {
+  return fingerprint.substr(0, kShortFingerprintChars);
+}
+
+struct CampaignStatus {
+  CampaignRecord record;
+  std::vector<StoredEvaluation> evaluations;
+  std::map<EvaluationStatus, std::size_t> counts;
+};
+
+std::vector<CampaignStatus> collect(const ResultsStore& store) {
+  std::vector<CampaignStatus> campaigns;
+  std::map<std::int64_t, std::size_t> index_of_id;
+  for (auto& record : store.campaigns()) {
+    index_of_id[record.id] = campaigns.size();
+    campaigns.push_back({std::move(record), {}, {}});
+  }
+  for (auto& stored : store.evaluations({})) {
+    auto& campaign = campaigns.at(index_of_id.at(stored.campaign_id));
+    ++campaign.counts[stored.evaluation.status];
+    campaign.evaluations.push_back(std::move(stored));
+  }
+  return campaigns;
+}
+
+std::size_t count(const CampaignStatus& campaign, EvaluationStatus status) {
+  const auto found = campaign.counts.find(status);
+  return found == campaign.counts.end() ? 0 : found->second;
+}
+
+nlohmann::json to_json(const StoredEvaluation& stored) {
+  const Evaluation& e = stored.evaluation;
+  return {{"id", stored.id},
+          {"point", e.point.describe()},
+          {"angle_deg", e.point.angle_deg ? nlohmann::json(*e.point.angle_deg) : nlohmann::json()},
+          {"direction", to_string(e.point.direction)},
+          {"speed_kmh", e.point.speed_kmh},
+          {"status", to_string(e.status)},
+          {"uplift_N", e.uplift_N ? nlohmann::json(*e.uplift_N) : nlohmann::json()},
+          {"message", e.message},
+          {"fingerprint", short_fingerprint(stored.fingerprint)}};
+}
+
+void print_json(const ResultsStore& store, const std::vector<CampaignStatus>& campaigns) {
+  nlohmann::json list = nlohmann::json::array();
+  for (const auto& campaign : campaigns) {
+    nlohmann::json rows = nlohmann::json::array();
+    for (const auto& stored : campaign.evaluations) rows.push_back(to_json(stored));
+    list.push_back({{"name", campaign.record.name},
+                    {"ok", count(campaign, EvaluationStatus::ok)},
+                    {"failed", count(campaign, EvaluationStatus::failed)},
+                    {"pending", count(campaign, EvaluationStatus::pending)},
+                    {"evaluations", rows}});
+  }
+  std::cout << nlohmann::json{{"store", store.path()}, {"campaigns", list}}.dump(2) << "\n";
+}
+
+std::string outcome(const Evaluation& e) {
+  if (e.status == EvaluationStatus::ok && e.uplift_N) {
+    char buffer[64];
+    std::snprintf(buffer, sizeof buffer, "uplift_N %.2f", *e.uplift_N);
+    return buffer;
+  }
+  return e.message;
+}
+
+void print_text(const ResultsStore& store, const std::vector<CampaignStatus>& campaigns) {
+  if (campaigns.empty()) std::cout << store.path() << ": no campaigns\n";
+  for (const auto& campaign : campaigns) {
+    std::cout << "campaign '" << campaign.record.name << "': " << campaign.evaluations.size()
+              << " evaluations, " << count(campaign, EvaluationStatus::ok) << " ok, "
+              << count(campaign, EvaluationStatus::failed) << " failed, "
+              << count(campaign, EvaluationStatus::pending) << " pending\n";
+    for (const auto& stored : campaign.evaluations) {
+      const Evaluation& e = stored.evaluation;
+      char head[160];
+      std::snprintf(head, sizeof head, "  #%-5lld %-36s %-8s", static_cast<long long>(stored.id),
+                    e.point.describe().c_str(), to_string(e.status).c_str());
+      std::cout << head << " " << outcome(e) << "  [" << short_fingerprint(stored.fingerprint)
+                << "]\n";
+    }
+  }
+}
+
+}  // namespace
+
+void add_status_command(CLI::App& app, int& exit_status) {
+  auto options = std::make_shared<StatusOptions>();
+  auto* command =
+      app.add_subcommand("status", "List the stored evaluations by campaign, with their status");
+  command->add_option("--store", options->store_path, "Results store (SQLite file)")->required();
+  command->add_flag("--json", options->json, "Print one JSON object");
+  command->callback([options, &exit_status] {
+    const ResultsStore store = open_existing_store(options->store_path);
+    const auto campaigns = collect(store);
+    if (options->json)
+      print_json(store, campaigns);
+    else
+      print_text(store, campaigns);
+    exit_status = 0;
+  });
+}
+
+}  // namespace pantopt::app
