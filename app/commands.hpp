@@ -12,6 +12,7 @@ namespace pantopt::app {
 void add_import_command(CLI::App& app, int& exit_status);
 void add_fit_command(CLI::App& app, int& exit_status);
 void add_optimize_command(CLI::App& app, int& exit_status);
+void add_mbs_command(CLI::App& app, int& exit_status);
 void add_status_command(CLI::App& app, int& exit_status);
 
 }  // namespace pantopt::app

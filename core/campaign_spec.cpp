@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <map>
 #include <optional>
 #include <sstream>
 
@@ -196,8 +197,27 @@ class Table {
   std::string name_;
 };
 
-const std::vector<std::string> kTables = {"campaign", "design", "evaluator", "executor",
-                                          "problem",  "refine", "surrogate"};
+const std::vector<std::string> kCommandKeys = {
+    "argv", "direction_names", "timeout_s", "kill_grace_s", "retries", "env", "result_file"};
+
+// Every table of a campaign file and its keys.
+const std::map<std::string, std::vector<std::string>>& table_keys() {
+  static const std::map<std::string, std::vector<std::string>> keys = [] {
+    std::vector<std::string> evaluator = {"kind", "case"};
+    evaluator.insert(evaluator.end(), kCommandKeys.begin(), kCommandKeys.end());
+    return std::map<std::string, std::vector<std::string>>{
+        {"campaign", {"name", "store", "work_dir"}},
+        {"problem",
+         {"angle_deg", "directions", "speed_kmh", "static_uplift_N", "window", "window_N",
+          "window_lower_N"}},
+        {"evaluator", evaluator},
+        {"executor", {"kind", "max_parallel"}},
+        {"design", {"kind", "angles_deg", "points", "seed"}},
+        {"refine", {"criterion", "tolerance_deg", "max_evaluations", "batch"}},
+        {"surrogate", {"model", "kernel", "trend", "nugget"}}};
+  }();
+  return keys;
+}
 
 Table table_of(const toml::table& root, const std::string& file, const std::string& name) {
   const toml::node* n = root.get(name);
@@ -208,11 +228,20 @@ Table table_of(const toml::table& root, const std::string& file, const std::stri
 }
 
 void check_root(const toml::table& root, const std::string& file) {
+  std::vector<std::string> tables;
+  for (const auto& [table, keys] : table_keys()) tables.push_back(table);
   for (const auto& [key, value] : root) {
     const std::string name(key.str());
-    if (std::find(kTables.begin(), kTables.end(), name) == kTables.end())
-      throw Error(file + ":" + std::to_string(key.source().begin.line) + ": unknown table [" +
-                  name + "]" + name_hint(name, kTables));
+    const std::string where = file + ":" + std::to_string(key.source().begin.line) + ": ";
+    if (table_keys().count(name)) continue;
+    if (value.is_table())
+      throw Error(where + "unknown table [" + name + "]" + name_hint(name, tables));
+    for (const auto& [table, keys] : table_keys())
+      if (std::find(keys.begin(), keys.end(), name) != keys.end())
+        throw Error(where + "key '" + name + "' is outside any table (it belongs in [" + table +
+                    "])");
+    throw Error(where + "key '" + name + "' is outside any table (keys go in the tables " +
+                "[campaign], [problem], [evaluator], ...)");
   }
 }
 
@@ -221,7 +250,7 @@ std::string absolute(const fs::path& base, const std::string& path) {
 }
 
 void read_campaign(const Table& t, const fs::path& dir, CampaignSpec& spec) {
-  t.check_keys({"name", "store", "work_dir"});
+  t.check_keys(table_keys().at("campaign"));
   t.require("name", "the campaign's name in the results store");
   spec.name = *t.string("name");
   if (spec.name.empty()) t.fail_at("name", "name must not be empty");
@@ -276,8 +305,7 @@ void read_window(const Table& t, ProblemSpec& problem) {
 }
 
 void read_problem(const Table& t, ProblemSpec& problem) {
-  t.check_keys({"angle_deg", "directions", "speed_kmh", "static_uplift_N", "window", "window_N",
-                "window_lower_N"});
+  t.check_keys(table_keys().at("problem"));
   t.require("angle_deg", "the baffle angle range [min, max] in degrees");
   const std::string bounds = "an array of two numbers [min, max]";
   const std::vector<double> angles = t.numbers("angle_deg", bounds);
@@ -401,11 +429,7 @@ CommandSettings read_command(const Table& t, const fs::path& dir) {
 }
 
 void read_evaluator(const Table& t, const fs::path& dir, EvaluatorSpec& evaluator) {
-  const std::vector<std::string> command_keys = {
-      "argv", "direction_names", "timeout_s", "kill_grace_s", "retries", "env", "result_file"};
-  std::vector<std::string> all = command_keys;
-  all.insert(all.begin(), {"kind", "case"});
-  t.check_keys(all);
+  t.check_keys(table_keys().at("evaluator"));
   t.require("kind", "\"model\" or \"command\"");
   const std::string kind = *t.choice("kind", {"model", "command", "slurm"});
   if (kind == "slurm")
@@ -414,7 +438,7 @@ void read_evaluator(const Table& t, const fs::path& dir, EvaluatorSpec& evaluato
               "\"command\" (with [executor] kind = \"local\") or \"model\"");
   if (kind == "model") {
     evaluator.kind = EvaluatorKind::model;
-    for (const std::string& key : command_keys)
+    for (const std::string& key : kCommandKeys)
       if (t.has(key)) t.fail_at(key, key + " applies to kind = \"command\" only");
     if (auto name = t.string("case")) {
       if (name->empty()) t.fail_at("case", "case must name a model case (e.g. \"paper\")");
@@ -429,7 +453,7 @@ void read_evaluator(const Table& t, const fs::path& dir, EvaluatorSpec& evaluato
 }
 
 void read_executor(const Table& t, ExecutorSpec& executor) {
-  t.check_keys({"kind", "max_parallel"});
+  t.check_keys(table_keys().at("executor"));
   const std::string kind = t.choice("kind", {"local", "slurm"}).value_or("local");
   if (kind == "slurm")
     t.fail_at("kind",
@@ -439,7 +463,7 @@ void read_executor(const Table& t, ExecutorSpec& executor) {
 }
 
 void read_design(const Table& t, const ProblemSpec& problem, DesignSpec& design) {
-  t.check_keys({"kind", "angles_deg", "points", "seed"});
+  t.check_keys(table_keys().at("design"));
   const std::string kind = t.choice("kind", {"explicit", "grid", "lhs", "sobol"})
                                .value_or(t.has("angles_deg") ? "explicit" : "grid");
   if (kind == "explicit") {
@@ -478,7 +502,7 @@ void read_design(const Table& t, const ProblemSpec& problem, DesignSpec& design)
 }
 
 void read_refine(const Table& t, const ExecutorSpec& executor, RefineSpec& refine) {
-  t.check_keys({"criterion", "tolerance_deg", "max_evaluations", "batch"});
+  t.check_keys(table_keys().at("refine"));
   const auto criterion = t.choice("criterion", {"expected-feasibility", "contour-improvement"});
   if (criterion && *criterion == "contour-improvement")
     refine.criterion = RefineCriterion::contour_improvement;
@@ -493,7 +517,7 @@ void read_refine(const Table& t, const ExecutorSpec& executor, RefineSpec& refin
 }
 
 void read_surrogate(const Table& t, SurrogateSpec& surrogate) {
-  t.check_keys({"model", "kernel", "trend", "nugget"});
+  t.check_keys(table_keys().at("surrogate"));
   surrogate.model = t.choice("model", {"kriging", "linear", "quadratic"}).value_or(surrogate.model);
   surrogate.kernel = t.choice("kernel", {"matern52", "gaussian"}).value_or(surrogate.kernel);
   surrogate.trend =

@@ -187,4 +187,9 @@ Optimum EqualisationSolver::run() const {
                     fallback.outcome.status + (use_solve ? "" : ", grid angle reported") + ")");
 }
 
+Optimum EqualisationSolver::at(double angle_deg) const {
+  const EqualisationFunctions f(problem_, down_, up_);
+  return report(f, f.at(angle_deg), "evaluated at angle");
+}
+
 }  // namespace pantopt::optimize

@@ -69,6 +69,9 @@ class EqualisationSolver {
   EqualisationSolver(EqualisationProblem problem, const surrogate::Surrogate& down,
                      const surrogate::Surrogate& up);
   Optimum run() const;
+  // The same report at a given angle (no optimisation): uplifts, contact forces, feasibility and
+  // broken limits there. Used to report an evaluated, verified angle. Status "evaluated at angle".
+  Optimum at(double angle_deg) const;
 
  private:
   EqualisationProblem problem_;

@@ -62,6 +62,14 @@ TEST(CampaignSpecErrors, UnknownTableSuggestsTheNearest) {
             "paper-350.toml:17: unknown table [surogate] (did you mean 'surrogate'?)");
 }
 
+TEST(CampaignSpecErrors, KeysOutsideTablesSayWhereTheyBelong) {
+  EXPECT_EQ(error_of("speed_kmh = 350\n" + kGood),
+            "paper-350.toml:1: key 'speed_kmh' is outside any table (it belongs in [problem])");
+  EXPECT_EQ(error_of(replaced(kGood, "[campaign]", "[campaign.extra]\nx = 1\n[campaign]")),
+            "paper-350.toml:1: [campaign] unknown key 'extra' (expected one of: name, store, "
+            "work_dir)");
+}
+
 TEST(CampaignSpecErrors, WrongTypesSayWhatWasExpectedAndWhatCame) {
   EXPECT_EQ(error_of(replaced(kGood, "angle_deg = [-17, 17]", "angle_deg = \"-17:17\"")),
             "paper-350.toml:5: [problem] angle_deg must be an array of two numbers [min, max], "

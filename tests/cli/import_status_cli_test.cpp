@@ -24,7 +24,9 @@ std::size_t data_rows(const std::string& csv_text) {
   return rows;
 }
 
-std::size_t stored_rows(const std::string& path) { return ResultsStore(path).evaluations({}).size(); }
+std::size_t stored_rows(const std::string& path) {
+  return ResultsStore(path).evaluations({}).size();
+}
 
 TEST(ImportCli, ImportingTheSameTableTwiceKeepsOneRowPerEvaluation) {
   CliWorkspace work;
@@ -55,7 +57,8 @@ TEST(StatusCli, ListsEachEvaluationWithPointStatusUpliftAndFingerprint) {
   ASSERT_EQ(json_run.exit_status, 0) << json_run.err;
   const json rows = json::parse(json_run.out)["campaigns"][0]["evaluations"];
   ASSERT_EQ(rows.size(), 10u);
-  // Row order follows the store's ids, i.e. the table's order: its second row is -17 deg downstream.
+  // Row order follows the store's ids, i.e. the table's order: its second row is -17 deg
+  // downstream.
   EXPECT_EQ(rows[1].at("point"), "angle -17 deg, downstream, 350 km/h");
   EXPECT_DOUBLE_EQ(rows[1].at("uplift_N").get<double>(), -44.89);
   EXPECT_EQ(rows[1].at("status"), "ok");
@@ -91,7 +94,8 @@ std::string table_with_bad_number(std::size_t& line) {
     ++number;
     if (row.rfind("downstream,-17,350,-44.89,", 0) == 0) {
       line = number;
-      text += "downstream,-17,350,abc," + row.substr(std::string("downstream,-17,350,-44.89,").size()) + "\n";
+      text += "downstream,-17,350,abc," +
+              row.substr(std::string("downstream,-17,350,-44.89,").size()) + "\n";
     } else {
       text += row + "\n";
     }

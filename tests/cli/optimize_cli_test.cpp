@@ -27,10 +27,10 @@ TEST(OptimizeCli, PaperTableGivesThePublishedAngleWithTheDocumentedKeys) {
   const json result = optimize_json(work, "study.db", {"--model", "kriging"});
 
   const std::set<std::string> documented{
-      "angle_deg",  "uplift_N",   "uplift_sd_N",    "contact_N",          "window_N",
-      "window_extrapolated",      "feasible",       "status",             "model",
-      "speed_kmh",  "static_uplift_N",              "mismatch_N",         "mismatch_sd_N",
-      "root_sd_deg", "active_constraints",          "broken_limits",      "violation_N"};
+      "angle_deg",           "uplift_N",   "uplift_sd_N",   "contact_N",   "window_N",
+      "window_extrapolated", "feasible",   "status",        "model",       "speed_kmh",
+      "static_uplift_N",     "mismatch_N", "mismatch_sd_N", "root_sd_deg", "active_constraints",
+      "broken_limits",       "violation_N"};
   std::set<std::string> keys;
   for (const auto& [key, value] : result.items()) keys.insert(key);
   EXPECT_EQ(keys, documented);

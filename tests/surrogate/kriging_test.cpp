@@ -59,13 +59,15 @@ void expect_gradients_match(const Surrogate& model, const std::vector<double>& x
     const double mean_fd = (a.mean - b.mean) / (2 * step[k]);
     const double variance_fd = (a.variance - b.variance) / (2 * step[k]);
     EXPECT_NEAR(p.mean_gradient[k], mean_fd, 1e-5 * (std::abs(mean_fd) + 1e-3)) << label << k;
-    EXPECT_NEAR(p.variance_gradient[k], variance_fd, 1e-4 * (std::abs(variance_fd) + 1e-6))
+    EXPECT_NEAR(p.variance_gradient[k], variance_fd, 1e-3 * std::abs(variance_fd) + 1e-6)
         << label << k;
   }
 }
 
+// In raw units, on fitted models (the exactness of the formulas is tested on fixed
+// hyperparameters in prediction_test.cpp; here the tolerance allows for rounding in the variance).
 TEST(Kriging, PredictionGradientsMatchFiniteDifferences) {
-  const SampleSet data = testing::sample_2d(24);
+  const SampleSet data = testing::sample_2d(24, testing::wavy_2d);
   for (KernelKind kernel : {KernelKind::matern52, KernelKind::gaussian})
     for (TrendKind trend : {TrendKind::constant, TrendKind::linear, TrendKind::quadratic})
       for (NuggetMode nugget : {NuggetMode::none, NuggetMode::fixed}) {

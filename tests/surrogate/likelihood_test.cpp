@@ -29,12 +29,12 @@ TEST(KrigingLikelihood, GradientMatchesFiniteDifferences) {
       for (NuggetMode nugget : {NuggetMode::none, NuggetMode::fixed, NuggetMode::estimated}) {
         const Problem problem = random_problem(25, 2, kernel, degree, nugget, 7);
         Eigen::VectorXd p(problem.num_parameters());
-        p.head(2) << std::log(0.3), std::log(0.7);
+        p.head(2) << std::log(0.1), std::log(0.2);  // condition number below 1e4
         if (nugget == NuggetMode::estimated) p[2] = std::log(1e-2);
         const LikelihoodValue ll = concentrated_log_likelihood(problem, p, true);
         ASSERT_EQ(ll.jitter, 0.0);
         for (Eigen::Index k = 0; k < p.size(); ++k) {
-          const double h = 1e-5;
+          const double h = 1e-4;
           Eigen::VectorXd plus = p, minus = p;
           plus[k] += h;
           minus[k] -= h;

@@ -28,15 +28,20 @@ inline double surface_2d(double angle_deg, double speed_kmh) {
   return q * q * (60.0 + 3.0 * angle_deg + 8.0 * std::cos(angle_deg / 5.0)) + 0.1 * speed_kmh;
 }
 
+// A wavy surface: short fitted length-scales, so a well-conditioned correlation matrix.
+inline double wavy_2d(double angle_deg, double speed_kmh) {
+  return 50.0 * std::sin(angle_deg / 3.0) * std::cos(speed_kmh / 25.0) + 0.2 * speed_kmh;
+}
+
 // n points of a scrambled lattice in [-17, 17] x [200, 400] (no two coincide).
-inline SampleSet sample_2d(int n) {
+inline SampleSet sample_2d(int n, double (*f)(double, double) = surface_2d) {
   SampleSet data(2);
   for (int i = 0; i < n; ++i) {
     const double a = (i + 0.5) / n;
     const double b = std::fmod(0.5 + i * 0.618033988749895, 1.0);
     const double angle_deg = -17.0 + 34.0 * a;
     const double speed_kmh = 200.0 + 200.0 * b;
-    data.add({angle_deg, speed_kmh}, surface_2d(angle_deg, speed_kmh));
+    data.add({angle_deg, speed_kmh}, f(angle_deg, speed_kmh));
   }
   return data;
 }
