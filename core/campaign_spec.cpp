@@ -236,12 +236,14 @@ void check_root(const toml::table& root, const std::string& file) {
     if (table_keys().count(name)) continue;
     if (value.is_table())
       throw Error(where + "unknown table [" + name + "]" + name_hint(name, tables));
+    std::string homes;
     for (const auto& [table, keys] : table_keys())
       if (std::find(keys.begin(), keys.end(), name) != keys.end())
-        throw Error(where + "key '" + name + "' is outside any table (it belongs in [" + table +
-                    "])");
-    throw Error(where + "key '" + name + "' is outside any table (keys go in the tables " +
-                "[campaign], [problem], [evaluator], ...)");
+        homes += (homes.empty() ? "[" : " or [") + table + "]";
+    throw Error(where + "key '" + name + "' is outside any table (" +
+                (homes.empty() ? "keys go in tables such as [campaign] and [problem]"
+                               : "it belongs in " + homes) +
+                ")");
   }
 }
 

@@ -2,7 +2,8 @@
 // to published uplifts and installed baffle lifts (the paper's Tables 3 and 5,
 // data/paper/uplift_350kmh.csv). Every published number is one residual, model - published in N,
 // all weighted equally; the parameters are bounded to physical ranges. The start point is generic
-// (no offsets, 20 deg stalls, 0.01 m^2 areas), so the result depends only on the data.
+// (no offsets, 20 deg stalls, 0.01 m^2 areas, no-baffle uplifts as published), so the result
+// depends only on the data (random starts reach the same minimum).
 //
 //   std::vector<PublishedUplift> rows = read_published_uplifts(default_published_uplifts_path());
 //   CalibrationResult fit = calibrate_reduced_model(rows);
