@@ -13,6 +13,7 @@ void add_import_command(CLI::App& app, int& exit_status);
 void add_fit_command(CLI::App& app, int& exit_status);
 void add_optimize_command(CLI::App& app, int& exit_status);
 void add_mbs_command(CLI::App& app, int& exit_status);
+void add_eval_command(CLI::App& app, int& exit_status);
 void add_status_command(CLI::App& app, int& exit_status);
 
 }  // namespace pantopt::app

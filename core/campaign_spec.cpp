@@ -16,6 +16,7 @@
 
 #include "pantopt/core/did_you_mean.hpp"
 #include "pantopt/core/error.hpp"
+#include "pantopt/core/pantograph/model_evaluator.hpp"
 
 namespace pantopt {
 namespace {
@@ -203,7 +204,7 @@ const std::vector<std::string> kCommandKeys = {
 // Every table of a campaign file and its keys.
 const std::map<std::string, std::vector<std::string>>& table_keys() {
   static const std::map<std::string, std::vector<std::string>> keys = [] {
-    std::vector<std::string> evaluator = {"kind", "case"};
+    std::vector<std::string> evaluator = {"kind", "case", "parameters"};
     evaluator.insert(evaluator.end(), kCommandKeys.begin(), kCommandKeys.end());
     return std::map<std::string, std::vector<std::string>>{
         {"campaign", {"name", "store", "work_dir"}},
@@ -442,15 +443,17 @@ void read_evaluator(const Table& t, const fs::path& dir, EvaluatorSpec& evaluato
     evaluator.kind = EvaluatorKind::model;
     for (const std::string& key : kCommandKeys)
       if (t.has(key)) t.fail_at(key, key + " applies to kind = \"command\" only");
-    if (auto name = t.string("case")) {
-      if (name->empty()) t.fail_at("case", "case must name a model case (e.g. \"paper\")");
-      evaluator.model_case = *name;
+    evaluator.model_case = t.choice("case", {"paper"}).value_or(evaluator.model_case);
+    if (auto parameters = t.string("parameters")) {
+      if (parameters->empty()) t.fail_at("parameters", "parameters must name a file");
+      evaluator.model_parameters = absolute(dir, *parameters);
     }
     return;
   }
   evaluator.kind = EvaluatorKind::command;
-  if (t.has("case"))
-    t.fail_at("case", "case applies to kind = \"model\" only (pass it to your command in argv)");
+  for (const std::string key : {"case", "parameters"})
+    if (t.has(key))
+      t.fail_at(key, key + " applies to kind = \"model\" only (pass it to your command in argv)");
   evaluator.command = read_command(t, dir);
 }
 
@@ -583,9 +586,15 @@ CampaignSpec load_campaign_spec(const std::string& path) {
   return parse_campaign_spec(text.str(), path, parent.empty() ? "." : parent.string());
 }
 
+std::unique_ptr<Evaluator> make_evaluator(const EvaluatorSpec& spec) {
+  if (spec.kind == EvaluatorKind::command) return std::make_unique<CommandEvaluator>(spec.command);
+  return make_model_evaluator(spec.model_parameters);
+}
+
 std::string evaluator_fingerprint(const CampaignSpec& spec) {
-  if (spec.evaluator.kind == EvaluatorKind::model) return "model:case=" + spec.evaluator.model_case;
-  return command_fingerprint(spec.evaluator.command);
+  if (spec.evaluator.kind == EvaluatorKind::command)
+    return command_fingerprint(spec.evaluator.command);
+  return make_evaluator(spec.evaluator)->fingerprint();
 }
 
 std::string to_string(EvaluatorKind kind) {

@@ -11,9 +11,11 @@
 //
 //   CampaignSpec spec = load_campaign_spec("data/campaigns/paper-350.toml");
 //   spec.problem.window.limits_at(spec.problem.speeds_kmh.front());
-//   std::string fp = evaluator_fingerprint(spec);   // stored with every result
+//   std::unique_ptr<Evaluator> evaluator = make_evaluator(spec.evaluator);
+//   std::string fp = evaluator->fingerprint();        // == evaluator_fingerprint(spec)
 #pragma once
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -37,6 +39,7 @@ enum class EvaluatorKind { model, command };
 struct EvaluatorSpec {
   EvaluatorKind kind = EvaluatorKind::model;
   std::string model_case = "paper";  // kind model: the built-in pantograph case
+  std::string model_parameters;      // kind model: parameter file (absolute); empty = default set
   CommandSettings command;           // kind command (campaign_dir filled in)
 };
 
@@ -94,8 +97,12 @@ CampaignSpec load_campaign_spec(const std::string& path);
 CampaignSpec parse_campaign_spec(const std::string& text, const std::string& file,
                                  const std::string& campaign_dir);
 
-// What decides whether a stored result applies to this campaign's evaluator: "model:case=paper"
-// or command_fingerprint() of the command settings.
+// The campaign's evaluator: a ModelEvaluator (pantograph/model_evaluator.hpp) or a
+// CommandEvaluator. Throws pantopt::Error when the model's parameter file cannot be read.
+std::unique_ptr<Evaluator> make_evaluator(const EvaluatorSpec& spec);
+
+// What decides whether a stored result applies to this campaign's evaluator: the fingerprint()
+// of make_evaluator(spec.evaluator) (for a command, command_fingerprint() of its settings).
 std::string evaluator_fingerprint(const CampaignSpec& spec);
 
 std::string to_string(EvaluatorKind kind);

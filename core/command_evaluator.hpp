@@ -16,9 +16,10 @@
 // top-level members go to Evaluation::outputs and a "components" object is kept as JSON text.
 // NaN/Infinity (as Python's json writes them) are recognised and reported as not finite.
 //
-// A non-zero exit, a signal, the timeout (the process group gets SIGTERM, then SIGKILL after
-// kill_grace_s), missing or invalid JSON: the attempt fails; it is retried up to `retries` times
-// and the Evaluation is then failed with the last reason. evaluate() may run on several threads.
+// A non-zero exit, a signal, the timeout (the process group gets SIGTERM, then SIGKILL when the
+// program has ended or after kill_grace_s), missing or invalid JSON: the attempt fails; it is
+// retried up to `retries` times and the Evaluation is then failed with the last reason. evaluate()
+// may run on several threads.
 //
 //   CommandSettings s;
 //   s.argv = {"/usr/bin/python3", "{campaign_dir}/truth.py", "--angle", "{angle_deg}"};

@@ -83,8 +83,7 @@ std::unique_ptr<Surrogate> Kriging::clone() const { return std::make_unique<Krig
 void Kriging::Impl::fit_constant(const SampleSet& data, FitSummary& s) {
   constant = true;
   s.warnings.push_back("kriging: all " + std::to_string(data.size()) + " outputs equal " +
-                       format(y_mean) +
-                       ": the model predicts this constant with zero variance");
+                       format(y_mean) + ": the model predicts this constant with zero variance");
   s.loo_rmse = 0.0;
   s.q2 = 1.0;
   s.standardized_loo_residuals.assign(data.size(), 0.0);
@@ -183,7 +182,8 @@ Prediction Kriging::predict(const std::vector<double>& x) const {
     p.variance_gradient.assign(x.size(), 0.0);
     return p;
   }
-  const kriging::StandardPrediction s = kriging::predict_standardised(m.problem, m.factorisation, u);
+  const kriging::StandardPrediction s =
+      kriging::predict_standardised(m.problem, m.factorisation, u);
   p.mean = m.y_mean + m.y_sd * s.mean;
   p.variance = m.y_sd * m.y_sd * s.variance;
   for (Eigen::Index k = 0; k < u.size(); ++k) {

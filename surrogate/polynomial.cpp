@@ -7,9 +7,9 @@
 #include <string>
 
 #include "pantopt/core/error.hpp"
+#include "pantopt/surrogate/detail/loo_statistics.hpp"
 #include "pantopt/surrogate/detail/polynomial_basis.hpp"
 #include "pantopt/surrogate/detail/unit_box.hpp"
-#include "pantopt/surrogate/detail/loo_statistics.hpp"
 
 namespace pantopt::surrogate {
 
@@ -87,7 +87,8 @@ void PolynomialLeastSquares::fit(const SampleSet& data) {
   m.box = detail::UnitBox(data);
   const Eigen::MatrixXd u = m.box.scale_all(data);
   const Eigen::MatrixXd design = detail::polynomial_design_matrix(u, m.degree);
-  const Eigen::Map<const Eigen::VectorXd> y(data.outputs.data(), static_cast<Eigen::Index>(data.size()));
+  const Eigen::Map<const Eigen::VectorXd> y(data.outputs.data(),
+                                            static_cast<Eigen::Index>(data.size()));
   const Eigen::Index n = design.rows();
   const Eigen::Index p = design.cols();
 
@@ -103,10 +104,9 @@ void PolynomialLeastSquares::fit(const SampleSet& data) {
                 "); add points that vary every input independently");
   }
   m.coefficients = qr.solve(y);
-  const Eigen::MatrixXd r_inverse = qr.matrixR()
-                                        .topLeftCorner(p, p)
-                                        .triangularView<Eigen::Upper>()
-                                        .solve(Eigen::MatrixXd::Identity(p, p));
+  const Eigen::MatrixXd r_inverse =
+      qr.matrixR().topLeftCorner(p, p).triangularView<Eigen::Upper>().solve(
+          Eigen::MatrixXd::Identity(p, p));
   const Eigen::MatrixXd permuted = qr.colsPermutation() * r_inverse;
   m.inverse_gram = permuted * permuted.transpose();
 
@@ -124,8 +124,7 @@ void PolynomialLeastSquares::fit(const SampleSet& data) {
                          " coefficients): its variance is unknown and reported as 0");
   }
 
-  const Eigen::VectorXd leverage =
-      (design * m.inverse_gram).cwiseProduct(design).rowwise().sum();
+  const Eigen::VectorXd leverage = (design * m.inverse_gram).cwiseProduct(design).rowwise().sum();
   const Eigen::VectorXd loo_error = residuals.array() / (1.0 - leverage.array());
   const Eigen::VectorXd loo_variance = m.residual_variance / (1.0 - leverage.array());
   const bool loo_defined = (1.0 - leverage.array()).minCoeff() > 1e-10 && dof > 0;

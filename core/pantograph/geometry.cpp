@@ -9,7 +9,7 @@
 
 #include "pantopt/core/did_you_mean.hpp"
 #include "pantopt/core/error.hpp"
-#include "pantopt/core/pantograph/reduced_model_file.hpp"
+#include "pantopt/core/pantograph/data_paths.hpp"
 
 namespace pantopt {
 
@@ -190,6 +190,25 @@ const ComponentSpec& PantographGeometry::component(const std::string& component_
               source + ") has: " + known);
 }
 
+double PantographGeometry::body_length_m(Body body) const {
+  switch (body) {
+    case Body::lower_arm:
+      return lower_arm_length_m;
+    case Body::upper_arm:
+      return upper_arm_length_m;
+    case Body::lower_link:
+      return lower_link_length_m;
+    case Body::upper_link:
+      return upper_link_length_m;
+    case Body::balance_arm:
+      return balance_arm_length_m;
+    case Body::base:
+    case Body::panhead:
+      break;
+  }
+  throw Error("the " + to_string(body) + " of geometry '" + name + "' has no hinge-to-hinge length");
+}
+
 std::vector<std::string> PantographGeometry::component_names() const {
   std::vector<std::string> names;
   for (const auto& c : components) names.push_back(c.name);
@@ -276,9 +295,17 @@ PantographGeometry load_geometry(const std::string& path) {
     const std::string where = "components." + name;
     const toml::table* table = value.as_table();
     if (table == nullptr) r.fail(value, "key '" + where + "' must be a table");
-    r.only(*table, where, {"body", "load_point_m"});
-    g.components.push_back(
-        ComponentSpec{name, r.body(*table, "body", where), r.point(*table, "load_point_m", where)});
+    r.only(*table, where, {"body", "load_point_m", "tube_diameter_m"});
+    ComponentSpec spec{name, r.body(*table, "body", where), r.point(*table, "load_point_m", where)};
+    if (table->get("tube_diameter_m") != nullptr) {
+      spec.tube_diameter_m = r.positive(*table, "tube_diameter_m", where);
+      if (spec.body == Body::base || spec.body == Body::panhead) {
+        r.fail(*table->get("tube_diameter_m"),
+               "key '" + where + ".tube_diameter_m': only frame members can be tubes, not the " +
+                   to_string(spec.body));
+      }
+    }
+    g.components.push_back(spec);
   }
   if (g.components.empty()) r.fail(components, "table [components] names no component");
   return g;

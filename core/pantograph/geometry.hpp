@@ -16,6 +16,9 @@
 //                 suspension point S is support_below_contact_m below it.
 // A component (panhead, baffles, upper_arm, ...) is a named load carrier on one body with its load
 // reference point: the point its forces are given at and its moment My (about +y) is taken about.
+// A frame member's component may give tube_diameter_m: the member is then a round tube along its
+// body's u axis from the origin to the body's length (its hinge to hinge span), used by the
+// built-in model's frame aerodynamics (frame_aero.hpp).
 //
 //   PantographGeometry g = load_geometry(default_geometry_path());
 //   const ComponentSpec& c = g.component("baffles");   // c.body == Body::panhead
@@ -49,7 +52,8 @@ enum class Branch { left, right };
 struct ComponentSpec {
   std::string name;
   Body body = Body::base;
-  Point2 load_point;  // in the body's local frame
+  Point2 load_point;            // in the body's local frame
+  double tube_diameter_m = 0.0;  // > 0: the member is a round tube of this diameter; 0: not a tube
 };
 
 struct PantographGeometry {
@@ -83,6 +87,9 @@ struct PantographGeometry {
   // Throws pantopt::Error listing the known component names.
   const ComponentSpec& component(const std::string& name) const;
   std::vector<std::string> component_names() const;
+  // The member's hinge-to-hinge length (lower_arm |OK|, upper_arm |KP|, lower_link |BC|,
+  // upper_link |DE|, balance_arm |PE|); throws pantopt::Error for base and panhead.
+  double body_length_m(Body body) const;
 };
 
 // Reads and validates a geometry file. Errors name the file, the line and the key at fault.

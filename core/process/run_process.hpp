@@ -3,8 +3,9 @@
 // The program runs in its own process group, in `working_dir`, with stdin from /dev/null and
 // stdout/stderr written to the given files; its environment is this process's environment with
 // `extra_env` added or overriding. argv[0] without a '/' is looked up on PATH (the PATH of
-// extra_env when it sets one). When the timeout passes, the whole process group gets SIGTERM, and
-// SIGKILL after `kill_grace_s` more seconds, so that the children of a wrapper script go too.
+// extra_env when it sets one). When the timeout passes, the whole process group gets SIGTERM, then
+// SIGKILL once the program has ended or `kill_grace_s` more seconds have passed, whichever comes
+// first, so that the children of a wrapper script go too.
 // Safe to call from several threads at once.
 //
 //   ProcessRequest request;

@@ -36,7 +36,8 @@ Eigen::VectorXd UnitBox::scale(const std::vector<double>& x) const {
 
 Eigen::MatrixXd UnitBox::scale_all(const SampleSet& data) const {
   Eigen::MatrixXd u(static_cast<Eigen::Index>(data.size()), lo.size());
-  for (std::size_t i = 0; i < data.size(); ++i) u.row(static_cast<Eigen::Index>(i)) = scale(data.row(i));
+  for (std::size_t i = 0; i < data.size(); ++i)
+    u.row(static_cast<Eigen::Index>(i)) = scale(data.row(i));
   return u;
 }
 

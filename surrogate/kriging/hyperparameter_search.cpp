@@ -2,15 +2,21 @@
 
 #include <ceres/ceres.h>
 
+#include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <exception>
 #include <limits>
 #include <random>
+#include <thread>
 
 #include "pantopt/core/error.hpp"
 
 namespace pantopt::surrogate::kriging {
 
 namespace {
+
+constexpr unsigned kMaxThreads = 2;
 
 double sigmoid(double t) { return 1.0 / (1.0 + std::exp(-t)); }
 double logit(double p) { return std::log(p / (1.0 - p)); }
@@ -80,6 +86,37 @@ std::vector<Eigen::VectorXd> start_points(const Problem& problem, int starts, un
   return points;
 }
 
+struct StartOutcome {
+  Eigen::VectorXd log_params;
+  double log_likelihood = -std::numeric_limits<double>::infinity();
+  bool converged = false;
+};
+
+StartOutcome run_start(const Problem& problem, const std::vector<ParameterBounds>& bounds,
+                       const ceres::GradientProblemSolver::Options& options,
+                       const Eigen::VectorXd& start) {
+  std::vector<double> t(static_cast<std::size_t>(start.size()));
+  for (Eigen::Index k = 0; k < start.size(); ++k) {
+    const ParameterBounds& b = bounds[static_cast<std::size_t>(k)];
+    t[static_cast<std::size_t>(k)] = logit((start[k] - b.lo) / (b.hi - b.lo));
+  }
+  // GradientProblem takes ownership of the function (Ceres API).
+  auto* function = new NegativeLogLikelihood(problem);
+  const ceres::GradientProblem gradient_problem(function);
+  ceres::GradientProblemSolver::Summary summary;
+  ceres::Solve(options, gradient_problem, t.data(), &summary);
+  // Ceres reports a line-search failure near the optimum as FAILURE: keep the last accepted
+  // point whenever its likelihood can be evaluated.
+  StartOutcome outcome;
+  outcome.log_params = function->log_params(t.data());
+  outcome.converged = summary.termination_type == ceres::CONVERGENCE;
+  try {
+    outcome.log_likelihood = concentrated_log_likelihood(problem, outcome.log_params, false).value;
+  } catch (const Error&) {
+  }
+  return outcome;
+}
+
 }  // namespace
 
 ParameterBounds length_scale_bounds() { return {std::log(0.01), std::log(10.0)}; }
@@ -95,35 +132,40 @@ SearchResult maximise_likelihood(const Problem& problem, int starts, unsigned se
   options.parameter_tolerance = 1e-8;
   options.logging_type = ceres::SILENT;
 
+  // Starts run on up to two threads; the reduction below is in start order, so the result does
+  // not depend on the scheduling.
+  const std::vector<Eigen::VectorXd> starts_log = start_points(problem, starts, seed);
+  std::vector<StartOutcome> outcomes(starts_log.size());
+  std::atomic<std::size_t> next{0};
+  std::vector<std::exception_ptr> errors(starts_log.size());
+  auto worker = [&]() {
+    for (std::size_t s = next++; s < starts_log.size(); s = next++) try {
+        outcomes[s] = run_start(problem, bounds, options, starts_log[s]);
+      } catch (...) {
+        errors[s] = std::current_exception();
+      }
+  };
+  const unsigned threads =
+      std::min<unsigned>(std::max(1u, std::thread::hardware_concurrency()), kMaxThreads);
+  std::vector<std::thread> pool;
+  for (unsigned t = 1; t < std::min<std::size_t>(threads, starts_log.size()); ++t)
+    pool.emplace_back(worker);
+  worker();
+  for (std::thread& t : pool) t.join();
+  for (const std::exception_ptr& error : errors)
+    if (error) std::rethrow_exception(error);
+
   SearchResult best;
   best.log_likelihood = -std::numeric_limits<double>::infinity();
-  for (const Eigen::VectorXd& start : start_points(problem, starts, seed)) {
-    std::vector<double> t(static_cast<std::size_t>(start.size()));
-    for (Eigen::Index k = 0; k < start.size(); ++k) {
-      const ParameterBounds& b = bounds[static_cast<std::size_t>(k)];
-      t[static_cast<std::size_t>(k)] = logit((start[k] - b.lo) / (b.hi - b.lo));
-    }
-    // GradientProblem takes ownership of the function (Ceres API).
-    auto* function = new NegativeLogLikelihood(problem);
-    const ceres::GradientProblem gradient_problem(function);
-    ceres::GradientProblemSolver::Summary summary;
-    ceres::Solve(options, gradient_problem, t.data(), &summary);
-    // Ceres reports a line-search failure near the optimum as FAILURE: keep the last accepted
-    // point whenever its likelihood can be evaluated.
-    const Eigen::VectorXd log_params = function->log_params(t.data());
-    double ll = -std::numeric_limits<double>::infinity();
-    try {
-      ll = concentrated_log_likelihood(problem, log_params, false).value;
-    } catch (const Error&) {
-    }
-    if (!std::isfinite(ll)) {
+  for (const StartOutcome& outcome : outcomes) {
+    if (!std::isfinite(outcome.log_likelihood)) {
       ++best.starts_failed;
       continue;
     }
-    if (summary.termination_type == ceres::CONVERGENCE) ++best.starts_converged;
-    if (ll > best.log_likelihood) {
-      best.log_likelihood = ll;
-      best.log_params = log_params;
+    if (outcome.converged) ++best.starts_converged;
+    if (outcome.log_likelihood > best.log_likelihood) {
+      best.log_likelihood = outcome.log_likelihood;
+      best.log_params = outcome.log_params;
     }
   }
   if (best.log_params.size() == 0)

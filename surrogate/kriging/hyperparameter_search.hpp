@@ -26,7 +26,7 @@ struct SearchResult {
   double log_likelihood = 0.0;
   bool converged = false;  // at least one start reached Ceres' convergence criteria
   int starts_converged = 0;
-  int starts_failed = 0;   // starts where the likelihood could not be evaluated
+  int starts_failed = 0;  // starts where the likelihood could not be evaluated
   bool length_scale_at_bound = false;
   bool nugget_at_upper_bound = false;
 };

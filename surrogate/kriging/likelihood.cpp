@@ -88,8 +88,9 @@ Factorisation factorise_impl(const Problem& problem, const Eigen::VectorXd& log_
     if (llt.info() == Eigen::Success) break;
     f.jitter = f.jitter == 0.0 ? kFirstJitter : 10.0 * f.jitter;
     if (f.jitter > kLargestJitter)
-      throw Error("kriging: the correlation matrix is not positive definite even with a jitter of " +
-                  std::to_string(kLargestJitter) + " (duplicate points? try a nugget)");
+      throw Error(
+          "kriging: the correlation matrix is not positive definite even with a jitter of " +
+          std::to_string(kLargestJitter) + " (duplicate points? try a nugget)");
     fill_correlation(problem, scaled, f.nugget + f.jitter, f.lower, nullptr);
   }
   const Eigen::MatrixXd& lower = f.lower;
@@ -99,8 +100,8 @@ Factorisation factorise_impl(const Problem& problem, const Eigen::VectorXd& log_
   const Eigen::VectorXd z_whitened = l.solve(problem.z);
   f.gram.compute(f.trend_whitened.transpose() * f.trend_whitened);
   if (f.gram.info() != Eigen::Success)
-    throw Error("kriging: the points do not identify the " +
-                std::to_string(problem.trend.cols()) + " trend coefficients");
+    throw Error("kriging: the points do not identify the " + std::to_string(problem.trend.cols()) +
+                " trend coefficients");
   f.beta = f.gram.solve(f.trend_whitened.transpose() * z_whitened);
   const Eigen::VectorXd residual_whitened = z_whitened - f.trend_whitened * f.beta;
   f.sigma2 = std::max(residual_whitened.squaredNorm() / static_cast<double>(n), kSmallestSigma2);
@@ -157,20 +158,26 @@ Problem without_sample(const Problem& problem, Eigen::Index i) {
 }
 
 Factorisation factorise(const Problem& problem, const Eigen::VectorXd& log_params) {
-  return factorise_impl(problem, log_params, nullptr);
+  Factorisation f = factorise_impl(problem, log_params, nullptr);
+  f.inverse_lower = inverse_of_lower(f.lower);
+  return f;
+}
+
+Eigen::MatrixXd inverse_of_lower(const Eigen::MatrixXd& lower) {
+  Eigen::MatrixXd w = lower.triangularView<Eigen::Lower>();
+  invert_lower(w);
+  return w;
 }
 
 Eigen::MatrixXd inverse_from_cholesky(const Eigen::MatrixXd& lower) {
-  Eigen::MatrixXd w = lower.triangularView<Eigen::Lower>();
-  invert_lower(w);
+  const Eigen::MatrixXd w = inverse_of_lower(lower);
   Eigen::MatrixXd inverse(lower.rows(), lower.cols());
   lower_gram(w, inverse);
   return inverse;
 }
 
 LikelihoodValue concentrated_log_likelihood(const Problem& problem,
-                                            const Eigen::VectorXd& log_params,
-                                            bool with_gradient) {
+                                            const Eigen::VectorXd& log_params, bool with_gradient) {
   Eigen::MatrixXd dk_ds;
   const Factorisation f = factorise_impl(problem, log_params, with_gradient ? &dk_ds : nullptr);
   LikelihoodValue result;
@@ -195,8 +202,7 @@ LikelihoodValue concentrated_log_likelihood(const Problem& problem,
   }
   result.gradient.head(d) = theta_gradient;
   if (problem.nugget == NuggetMode::estimated)
-    result.gradient[d] =
-        0.5 * f.nugget * (a.squaredNorm() - inverse.diagonal().sum());
+    result.gradient[d] = 0.5 * f.nugget * (a.squaredNorm() - inverse.diagonal().sum());
   return result;
 }
 

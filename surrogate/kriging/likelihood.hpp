@@ -3,8 +3,8 @@
 // concentrated log-likelihood with its analytic gradient in the log hyperparameters.
 //
 //   Problem problem = make_problem(points, z, KernelKind::matern52, 0, NuggetMode::none, 0.0);
-//   Eigen::VectorXd log_params = Eigen::VectorXd::Constant(problem.num_parameters(), std::log(0.5));
-//   LikelihoodValue ll = concentrated_log_likelihood(problem, log_params, true);
+//   Eigen::VectorXd log_params = Eigen::VectorXd::Constant(problem.num_parameters(),
+//   std::log(0.5)); LikelihoodValue ll = concentrated_log_likelihood(problem, log_params, true);
 //   Factorisation f = factorise(problem, log_params);   // beta, sigma2, alpha, ... for prediction
 //
 // Parameters: the log length-scales (unit-box units), then the log nugget when it is estimated.
@@ -40,16 +40,17 @@ Problem make_problem(const Eigen::MatrixXd& points, const Eigen::VectorXd& z, Ke
 Problem without_sample(const Problem& problem, Eigen::Index i);
 
 struct Factorisation {
-  Eigen::MatrixXd lower;            // L: R + jitter I = L L'
-  Eigen::MatrixXd trend_whitened;   // L^-1 F
-  Eigen::MatrixXd trend_solved;     // R^-1 F
+  Eigen::MatrixXd lower;             // L: R + jitter I = L L'
+  Eigen::MatrixXd inverse_lower;     // L^-1 (lower triangle; set by factorise() only)
+  Eigen::MatrixXd trend_whitened;    // L^-1 F
+  Eigen::MatrixXd trend_solved;      // R^-1 F
   Eigen::LLT<Eigen::MatrixXd> gram;  // of F' R^-1 F
-  Eigen::VectorXd beta;             // GLS trend coefficients
-  Eigen::VectorXd alpha;            // R^-1 (z - F beta)
+  Eigen::VectorXd beta;              // GLS trend coefficients
+  Eigen::VectorXd alpha;             // R^-1 (z - F beta)
   Eigen::VectorXd inv_length_scales;
-  double sigma2 = 0.0;        // ML process variance (standardised units)
-  double nugget = 0.0;        // tau
-  double jitter = 0.0;        // added to the diagonal to make R positive definite
+  double sigma2 = 0.0;  // ML process variance (standardised units)
+  double nugget = 0.0;  // tau
+  double jitter = 0.0;  // added to the diagonal to make R positive definite
   double log_likelihood = 0.0;
 };
 
@@ -57,6 +58,8 @@ struct Factorisation {
 // coefficients are not identifiable.
 Factorisation factorise(const Problem& problem, const Eigen::VectorXd& log_params);
 
+// L^-1 for L lower triangular (blocked; the upper triangle of the result is zero).
+Eigen::MatrixXd inverse_of_lower(const Eigen::MatrixXd& lower);
 // Lower triangle of R^-1 from the Cholesky factor (blocked triangular inverse and product).
 Eigen::MatrixXd inverse_from_cholesky(const Eigen::MatrixXd& lower);
 

@@ -25,9 +25,11 @@ StandardPrediction predict_standardised(const Problem& problem, const Factorisat
   p.mean = basis.dot(f.beta) + r.dot(f.alpha);
   p.mean_gradient = basis_jacobian.transpose() * f.beta + r_gradient.transpose() * f.alpha;
 
-  const auto l = f.lower.triangularView<Eigen::Lower>();
-  const Eigen::VectorXd v = l.solve(r);                      // L^-1 r
-  const Eigen::VectorXd q = l.transpose().solve(v);          // R^-1 r
+  // Products with the stored L^-1 rather than triangular solves: the same rounding, and
+  // matrix-vector products run faster.
+  const auto inverse_lower = f.inverse_lower.triangularView<Eigen::Lower>();
+  const Eigen::VectorXd v = inverse_lower * r;                         // L^-1 r
+  const Eigen::VectorXd q = inverse_lower.transpose() * v;             // R^-1 r
   const Eigen::VectorXd w = basis - f.trend_whitened.transpose() * v;  // f - F'R^-1 r
   const Eigen::VectorXd g = f.gram.solve(w);
   const double variance = f.sigma2 * (1.0 - v.squaredNorm() + w.dot(g));
@@ -45,10 +47,9 @@ StandardPrediction predict_standardised(const Problem& problem, const Factorisat
 }
 
 LeaveOneOut closed_form_loo(const Factorisation& f) {
-  const Eigen::MatrixXd inverse = inverse_from_cholesky(f.lower);
   const Eigen::MatrixXd projected = f.gram.solve(f.trend_solved.transpose());  // p x n
   const Eigen::VectorXd p_diagonal =
-      inverse.diagonal() -
+      f.inverse_lower.colwise().squaredNorm().transpose() -
       f.trend_solved.cwiseProduct(projected.transpose()).rowwise().sum();
   LeaveOneOut loo;
   loo.error = f.alpha.cwiseQuotient(p_diagonal);

@@ -104,6 +104,8 @@ TEST(CampaignSpecErrors, ImpossibleValuesAreRefused) {
 TEST(CampaignSpecErrors, MisspeltValuesGetADidYouMean) {
   EXPECT_EQ(error_of(replaced(kGood, "kind = \"model\"", "kind = \"modle\"")),
             "paper-350.toml:11: [evaluator] kind \"modle\" is not known (did you mean 'model'?)");
+  EXPECT_EQ(error_of(replaced(kGood, "kind = \"model\"", "kind = \"model\"\ncase = \"papr\"")),
+            "paper-350.toml:12: [evaluator] case \"papr\" is not known (did you mean 'paper'?)");
   EXPECT_EQ(error_of(kGood + "[surrogate]\nkernel = \"matern32\"\n"),
             "paper-350.toml:18: [surrogate] kernel \"matern32\" is not known (did you mean "
             "'matern52'?)");

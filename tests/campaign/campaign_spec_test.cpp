@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "campaign/scratch_dir.hpp"
+#include "pantopt/core/pantograph/model_evaluator.hpp"
 
 namespace pantopt {
 namespace {
@@ -61,7 +62,10 @@ TEST(CampaignSpec, ThePaperCampaignFileParses) {
   EXPECT_EQ(spec.name, "paper-350");
   EXPECT_EQ(spec.evaluator.kind, EvaluatorKind::model);
   EXPECT_EQ(spec.evaluator.model_case, "paper");
-  EXPECT_EQ(evaluator_fingerprint(spec), "model:case=paper");
+  EXPECT_TRUE(spec.evaluator.model_parameters.empty());
+  // The fingerprint is the built-in model's own, so stored results match what it evaluates.
+  EXPECT_EQ(evaluator_fingerprint(spec), make_model_evaluator("")->fingerprint());
+  EXPECT_EQ(evaluator_fingerprint(spec).rfind("model:", 0), 0u);
   EXPECT_EQ(spec.design.angles_deg, (std::vector<double>{-17.0, 0.0, 17.0}));
   EXPECT_EQ(spec.problem.speeds_kmh, std::vector<double>{350.0});
   EXPECT_EQ(spec.problem.static_uplift_N, 80.0);
@@ -191,6 +195,18 @@ TEST(CampaignSpec, NamedWindowsAndOtherDesigns) {
   EXPECT_EQ(spec.problem.window.describe(), "EN 50367 AC rule, lower 110 N");
   EXPECT_EQ(spec.design.kind, DesignKind::sobol);
   EXPECT_EQ(spec.design.points, 8);
+}
+
+TEST(CampaignSpec, ModelParametersResolveAgainstTheFile) {
+  std::string text = kMinimal;
+  text.replace(text.find("kind = \"model\""), 14,
+               "kind = \"model\"\nparameters = \"../models/reduced-350.toml\"");
+  const CampaignSpec spec =
+      parse_campaign_spec(text, "mini.toml", std::string(PANTOPT_DATA_DIR) + "/campaigns");
+  EXPECT_EQ(spec.evaluator.model_parameters,
+            std::string(PANTOPT_DATA_DIR) + "/models/reduced-350.toml");
+  EXPECT_EQ(make_evaluator(spec.evaluator)->fingerprint(),
+            make_model_evaluator(spec.evaluator.model_parameters)->fingerprint());
 }
 
 TEST(CampaignSpec, RelativePathsFollowTheFileNotTheWorkingDirectory) {

@@ -48,7 +48,8 @@ TEST(KrigingAccuracy, D2TestRmseWithinTenPercentOfScikitLearn) {
   const FitSummary s = model.summary();
   std::cout << "d2 n=200: test RMSE " << rmse << ", log-likelihood " << s.log_likelihood
             << ", LOO RMSE " << s.loo_rmse << ", fit " << fit_s << " s\n";
-  for (const auto& [name, value] : s.hyperparameters) std::cout << "  " << name << " = " << value << "\n";
+  for (const auto& [name, value] : s.hyperparameters)
+    std::cout << "  " << name << " = " << value << "\n";
   EXPECT_LE(rmse, 1.1 * 0.038);
   EXPECT_TRUE(s.converged);
 }

@@ -22,7 +22,8 @@ TEST(SurrogateFactory, UnknownNamesListTheAcceptedOnes) {
     parse_model_kind("cubic");
     FAIL() << "expected pantopt::Error";
   } catch (const Error& e) {
-    EXPECT_STREQ(e.what(), "unknown surrogate model 'cubic' (expected kriging, linear or quadratic)");
+    EXPECT_STREQ(e.what(),
+                 "unknown surrogate model 'cubic' (expected kriging, linear or quadratic)");
   }
   EXPECT_THROW(parse_kernel_kind("matern32"), Error);
   EXPECT_THROW(parse_trend_kind("cubic"), Error);

@@ -80,9 +80,9 @@ TEST(Kriging, PredictionGradientsMatchFiniteDifferences) {
         Kriging model(options);
         model.fit(data);
         const std::string label = model.summary().model + " input ";
-        for (const std::vector<double>& x : {std::vector<double>{3.3, 281.0},
-                                             std::vector<double>{-15.2, 390.0},
-                                             std::vector<double>{9.1, 222.0}})
+        for (const std::vector<double>& x :
+             {std::vector<double>{3.3, 281.0}, std::vector<double>{-15.2, 390.0},
+              std::vector<double>{9.1, 222.0}})
           expect_gradients_match(model, x, {1e-4, 1e-3}, label);
       }
 }
@@ -141,7 +141,8 @@ TEST(Kriging, TooFewPointsForTheTrendIsAnError) {
     model.fit(data);
     FAIL() << "expected pantopt::Error";
   } catch (const Error& e) {
-    EXPECT_STREQ(e.what(), "kriging with a quadratic trend in 2 inputs needs at least 7 points, got 6");
+    EXPECT_STREQ(e.what(),
+                 "kriging with a quadratic trend in 2 inputs needs at least 7 points, got 6");
   }
   EXPECT_THROW(model.predict({0.0, 300.0}), Error);
 }

@@ -51,19 +51,18 @@ TEST(KrigingLikelihood, BlockedInverseEqualsDirectSolve) {
   const Problem problem = random_problem(300, 3, KernelKind::matern52, 0, NuggetMode::fixed, 3);
   const Factorisation f = factorise(problem, Eigen::VectorXd::Constant(3, std::log(0.2)));
   const Eigen::MatrixXd lower = f.lower.triangularView<Eigen::Lower>();
-  const Eigen::MatrixXd direct = (lower * lower.transpose()).llt().solve(Eigen::MatrixXd::Identity(300, 300));
+  const Eigen::MatrixXd direct =
+      (lower * lower.transpose()).llt().solve(Eigen::MatrixXd::Identity(300, 300));
   const Eigen::MatrixXd blocked = inverse_from_cholesky(f.lower);
-  const Eigen::MatrixXd difference =
-      (blocked - direct).triangularView<Eigen::Lower>();
+  const Eigen::MatrixXd difference = (blocked - direct).triangularView<Eigen::Lower>();
   EXPECT_LT(difference.cwiseAbs().maxCoeff(), 1e-8 * direct.cwiseAbs().maxCoeff());
 }
 
 TEST(KrigingLikelihood, SingularMatrixGetsJitter) {
   Eigen::MatrixXd points(4, 1);
   points << 0.0, 0.5, 0.5, 1.0;
-  const Problem problem =
-      make_problem(points, Eigen::Vector4d(-1.0, 0.2, 0.2, 1.0), KernelKind::gaussian, 0,
-                   NuggetMode::none, 0.0);
+  const Problem problem = make_problem(points, Eigen::Vector4d(-1.0, 0.2, 0.2, 1.0),
+                                       KernelKind::gaussian, 0, NuggetMode::none, 0.0);
   const Factorisation f = factorise(problem, Eigen::VectorXd::Constant(1, std::log(0.3)));
   EXPECT_GT(f.jitter, 0.0);
   EXPECT_TRUE(std::isfinite(f.log_likelihood));

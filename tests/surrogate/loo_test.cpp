@@ -41,7 +41,8 @@ TEST(KrigingLoo, ClosedFormEqualsRefitsForEveryTrend) {
 }
 
 TEST(KrigingLoo, ClosedFormEqualsRefitsWithANugget) {
-  for (int degree : {0, 1, 2}) expect_loo_matches_refits(KernelKind::matern52, degree, NuggetMode::fixed);
+  for (int degree : {0, 1, 2})
+    expect_loo_matches_refits(KernelKind::matern52, degree, NuggetMode::fixed);
 }
 
 }  // namespace

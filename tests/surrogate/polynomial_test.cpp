@@ -126,7 +126,8 @@ TEST(PolynomialLeastSquares, GradientsMatchFiniteDifferences) {
     plus[k] += h;
     minus[k] -= h;
     const Prediction a = model.predict(plus), b = model.predict(minus);
-    EXPECT_NEAR(p.mean_gradient[k], (a.mean - b.mean) / (2 * h), 1e-6 * std::abs(p.mean_gradient[k]) + 1e-9);
+    EXPECT_NEAR(p.mean_gradient[k], (a.mean - b.mean) / (2 * h),
+                1e-6 * std::abs(p.mean_gradient[k]) + 1e-9);
     EXPECT_NEAR(p.variance_gradient[k], (a.variance - b.variance) / (2 * h),
                 1e-5 * std::abs(p.variance_gradient[k]) + 1e-9);
   }
