@@ -25,6 +25,7 @@ int run_cli(int argc, char** argv) {
   add_optimize_command(app, exit_status);
   add_mbs_command(app, exit_status);
   add_eval_command(app, exit_status);
+  add_run_command(app, exit_status);
   add_status_command(app, exit_status);
   try {
     app.parse(argc, argv);

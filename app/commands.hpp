@@ -14,6 +14,7 @@ void add_fit_command(CLI::App& app, int& exit_status);
 void add_optimize_command(CLI::App& app, int& exit_status);
 void add_mbs_command(CLI::App& app, int& exit_status);
 void add_eval_command(CLI::App& app, int& exit_status);
+void add_run_command(CLI::App& app, int& exit_status);
 void add_status_command(CLI::App& app, int& exit_status);
 
 }  // namespace pantopt::app

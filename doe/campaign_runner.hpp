@@ -34,7 +34,7 @@
 namespace pantopt::doe {
 
 struct RefinementSettings {
-  ContourCriterion criterion = ContourCriterion::expected_feasibility;
+  RefineCriterion criterion = RefineCriterion::expected_feasibility;
   double tolerance_deg = 0.05;
   int max_evaluations = 30;  // every finished evaluation of the campaign counts, failed ones too
   int batch = 1;             // angles proposed per iteration

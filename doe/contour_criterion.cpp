@@ -2,7 +2,6 @@
 
 #include <cmath>
 
-#include "pantopt/core/error.hpp"
 
 namespace pantopt::doe {
 namespace {
@@ -11,18 +10,6 @@ double normal_pdf(double z) { return std::exp(-0.5 * z * z) / std::sqrt(2.0 * M_
 double normal_cdf(double z) { return 0.5 * std::erfc(-z / std::sqrt(2.0)); }
 
 }  // namespace
-
-ContourCriterion parse_contour_criterion(const std::string& text) {
-  if (text == "expected-feasibility") return ContourCriterion::expected_feasibility;
-  if (text == "contour-improvement") return ContourCriterion::contour_improvement;
-  throw Error("unknown refinement criterion '" + text +
-              "' (expected expected-feasibility or contour-improvement)");
-}
-
-std::string to_string(ContourCriterion criterion) {
-  return criterion == ContourCriterion::expected_feasibility ? "expected-feasibility"
-                                                             : "contour-improvement";
-}
 
 double expected_feasibility(double mean, double sd) {
   if (!(sd > 0.0)) return 0.0;
@@ -42,8 +29,8 @@ double contour_improvement(double mean, double sd, double alpha) {
          2.0 * mean * sd * (normal_pdf(u2) - normal_pdf(u1));
 }
 
-double contour_score(ContourCriterion criterion, double mean, double sd) {
-  return criterion == ContourCriterion::expected_feasibility ? expected_feasibility(mean, sd)
+double contour_score(RefineCriterion criterion, double mean, double sd) {
+  return criterion == RefineCriterion::expected_feasibility ? expected_feasibility(mean, sd)
                                                              : contour_improvement(mean, sd);
 }
 

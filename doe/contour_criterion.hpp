@@ -11,18 +11,13 @@
 //   double score = expected_feasibility(m_down - m_up, std::sqrt(s2_down + s2_up));
 #pragma once
 
-#include <string>
+#include "pantopt/core/campaign_spec.hpp"
 
 namespace pantopt::doe {
 
-enum class ContourCriterion { expected_feasibility, contour_improvement };
-
-// "expected-feasibility" | "contour-improvement"; throws pantopt::Error otherwise.
-ContourCriterion parse_contour_criterion(const std::string& text);
-std::string to_string(ContourCriterion criterion);
-
 double expected_feasibility(double mean, double sd);
 double contour_improvement(double mean, double sd, double alpha = 1.96);
-double contour_score(ContourCriterion criterion, double mean, double sd);
+// The criterion named in a campaign file's [refine] table.
+double contour_score(RefineCriterion criterion, double mean, double sd);
 
 }  // namespace pantopt::doe

@@ -68,6 +68,22 @@ TEST(ArgumentsCli, BadArgumentsExitWithAOneLineReason) {
   }
 }
 
+// A range check's reason fits on a terminal line (CLI11's NonNegativeNumber/PositiveNumber
+// print the largest double in full).
+TEST(ArgumentsCli, RangeReasonsAreShort) {
+  CliWorkspace work;
+  ASSERT_EQ(work.import_paper("study.db").exit_status, 0);
+  for (const auto& args : std::vector<std::vector<std::string>>{
+           {"optimize", "--store", "study.db", "--static-uplift", "-5"},
+           {"fit", "--store", "study.db", "--speed", "-1"}}) {
+    SCOPED_TRACE(args[3]);
+    const CliResult r = work.run(args);
+    EXPECT_EQ(r.exit_status, 2);
+    EXPECT_NE(r.err.find(args[4]), std::string::npos) << r.err;
+    EXPECT_LT(r.err.size(), 160u) << r.err;
+  }
+}
+
 TEST(ArgumentsCli, ValueErrorsNameTheValue) {
   CliWorkspace work;
   ASSERT_EQ(work.import_paper("study.db").exit_status, 0);

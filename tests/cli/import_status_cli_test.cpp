@@ -76,6 +76,49 @@ TEST(StatusCli, ListsEachEvaluationWithPointStatusUpliftAndFingerprint) {
   EXPECT_NE(lines[2].find("-44.89"), std::string::npos) << lines[2];
 }
 
+TEST(StatusCli, CountsFailedAndPendingAndShowsTheFailureMessage) {
+  CliWorkspace work;
+  const std::string fingerprint(64, 'f');  // a hash-like fingerprint, shown shortened
+  {
+    ResultsStore store(work.file("study.db"));
+    const auto campaign = store.ensure_campaign("paper-350", "spec", "hash");
+    Evaluation ok;
+    ok.point.angle_deg = 0.0;
+    ok.status = EvaluationStatus::ok;
+    ok.uplift_N = 10.56;
+    Evaluation failed;
+    failed.point.angle_deg = 17.0;
+    failed.status = EvaluationStatus::failed;
+    failed.message = "command exited with code 3";
+    Evaluation pending;
+    pending.point.angle_deg = -17.0;
+    for (const auto& e : {ok, failed, pending}) store.record_evaluation(campaign, fingerprint, e);
+  }
+  const CliResult json_run = work.run({"status", "--store", "study.db", "--json"});
+  ASSERT_EQ(json_run.exit_status, 0) << json_run.err;
+  const json campaign = json::parse(json_run.out)["campaigns"][0];
+  EXPECT_EQ(campaign.at("name"), "paper-350");
+  EXPECT_EQ(campaign.at("ok").get<int>(), 1);
+  EXPECT_EQ(campaign.at("failed").get<int>(), 1);
+  EXPECT_EQ(campaign.at("pending").get<int>(), 1);
+  const json& failed_row = campaign["evaluations"][1];
+  EXPECT_EQ(failed_row.at("status"), "failed");
+  EXPECT_TRUE(failed_row.at("uplift_N").is_null());
+  EXPECT_EQ(failed_row.at("message"), "command exited with code 3");
+  const std::string shown = failed_row.at("fingerprint").get<std::string>();
+  EXPECT_LT(shown.size(), fingerprint.size());
+  EXPECT_EQ(fingerprint.rfind(shown, 0), 0u) << shown;
+
+  const CliResult text = work.run({"status", "--store", "study.db"});
+  ASSERT_EQ(text.exit_status, 0) << text.err;
+  const auto lines = split_lines(text.out);
+  ASSERT_EQ(lines.size(), 4u) << text.out;
+  EXPECT_NE(lines[0].find("1 ok, 1 failed, 1 pending"), std::string::npos) << lines[0];
+  EXPECT_NE(lines[2].find("failed"), std::string::npos) << lines[2];
+  EXPECT_NE(lines[2].find("command exited with code 3"), std::string::npos) << lines[2];
+  EXPECT_NE(lines[3].find("pending"), std::string::npos) << lines[3];
+}
+
 TEST(StatusCli, MissingStoreIsAnErrorNamingThePath) {
   CliWorkspace work;
   const CliResult r = work.run({"status", "--store", "absent.db"});

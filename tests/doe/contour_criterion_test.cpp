@@ -39,11 +39,5 @@ TEST(ContourCriterion, VanishesWhereTheMismatchIsKnownAndPeaksAtTheZero) {
   EXPECT_LT(expected_feasibility(20.0, 1.0), 1e-12);
 }
 
-TEST(ContourCriterion, ParsesNamesAndRejectsOthers) {
-  EXPECT_EQ(parse_contour_criterion("contour-improvement"), ContourCriterion::contour_improvement);
-  EXPECT_EQ(to_string(parse_contour_criterion("expected-feasibility")), "expected-feasibility");
-  EXPECT_ANY_THROW(parse_contour_criterion("ei"));
-}
-
 }  // namespace
 }  // namespace pantopt::doe

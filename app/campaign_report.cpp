@@ -1,0 +1,70 @@
+#include "pantopt/app/campaign_report.hpp"
+
+#include <iomanip>
+
+#include "pantopt/app/optimum_report.hpp"
+
+namespace pantopt::app {
+namespace {
+
+nlohmann::json evaluated(const doe::CampaignResult& result, double offset_N) {
+  if (!result.evaluated_down_uplift_N || !result.evaluated_up_uplift_N) return nullptr;
+  return {{"downstream", *result.evaluated_down_uplift_N + offset_N},
+          {"upstream", *result.evaluated_up_uplift_N + offset_N}};
+}
+
+}  // namespace
+
+nlohmann::json to_json(const doe::CampaignResult& result, const CampaignSpec& spec,
+                       double speed_kmh) {
+  const double static_N = spec.problem.static_uplift_N;
+  nlohmann::json document = to_json(result.optimum, spec.surrogate.model, speed_kmh, static_N);
+  nlohmann::json failed = nlohmann::json::array();
+  for (const auto& e : result.failed)
+    failed.push_back({{"angle_deg", e.point.angle_deg ? nlohmann::json(*e.point.angle_deg)
+                                                      : nlohmann::json(nullptr)},
+                      {"direction", to_string(e.point.direction)},
+                      {"speed_kmh", e.point.speed_kmh},
+                      {"message", e.message},
+                      {"run_dir", e.run_dir}});
+  nlohmann::json iterations = nlohmann::json::array();
+  for (const auto& it : result.iterations)
+    iterations.push_back({{"angle_deg", it.angle_deg},
+                          {"sd_deg", std::isfinite(it.sd_deg) ? nlohmann::json(it.sd_deg)
+                                                              : nlohmann::json(nullptr)},
+                          {"evaluations", it.evaluations}});
+  document["verified"] = result.verified;
+  document["stop_reason"] = result.stop_reason;
+  document["evaluations"] = result.evaluations;
+  document["failed"] = failed;
+  document["failed_count"] = result.failed.size();
+  document["angles_evaluated"] = result.angles_evaluated;
+  document["iterations"] = iterations;
+  document["evaluated_uplift_N"] = evaluated(result, 0.0);
+  document["evaluated_contact_N"] = evaluated(result, static_N);
+  document["predicted_root_deg"] = result.predicted_root_deg;
+  document["verification_error_deg"] = result.verification_error_deg;
+  document["campaign"] = spec.name;
+  document["store"] = spec.store_path;
+  return document;
+}
+
+void print_campaign_result(std::ostream& out, const doe::CampaignResult& result,
+                           const CampaignSpec& spec, double speed_kmh) {
+  out << "\ncampaign '" << spec.name << "': " << result.stop_reason << "\n";
+  print_optimum(out, result.optimum, speed_kmh);
+  if (result.evaluated_down_uplift_N && result.evaluated_up_uplift_N) {
+    const double s = spec.problem.static_uplift_N;
+    out << std::fixed << std::setprecision(2) << "  evaluated there: downstream uplift "
+        << *result.evaluated_down_uplift_N << " N (contact " << s + *result.evaluated_down_uplift_N
+        << " N), upstream uplift " << *result.evaluated_up_uplift_N << " N (contact "
+        << s + *result.evaluated_up_uplift_N << " N)\n"
+        << std::defaultfloat;
+  }
+  out << "  " << result.evaluations << " evaluations (" << result.failed.size() << " failed) at "
+      << result.angles_evaluated.size() << " angles; store " << spec.store_path << "\n";
+  for (const auto& e : result.failed)
+    out << "  failed: " << e.point.describe() << ": " << e.message << "\n";
+}
+
+}  // namespace pantopt::app

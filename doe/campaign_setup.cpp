@@ -1,0 +1,69 @@
+#include "pantopt/doe/campaign_setup.hpp"
+
+#include "pantopt/core/error.hpp"
+#include "pantopt/doe/design.hpp"
+
+namespace pantopt::doe {
+
+std::vector<double> initial_angles_deg(const DesignSpec& design, double angle_min_deg,
+                                       double angle_max_deg) {
+  if (design.kind == DesignKind::explicit_angles) return design.angles_deg;
+  const InputBox box{{angle_min_deg}, {angle_max_deg}};
+  DesignRows rows;
+  switch (design.kind) {
+    case DesignKind::grid:
+      rows = grid_design(box, design.points);
+      break;
+    case DesignKind::lhs:
+      rows = latin_hypercube_design(box, design.points, design.seed);
+      break;
+    case DesignKind::sobol:
+      rows = sobol_design(box, design.points);
+      break;
+    case DesignKind::explicit_angles:
+      break;
+  }
+  std::vector<double> angles;
+  for (const auto& row : rows) angles.push_back(row[0]);
+  return angles;
+}
+
+surrogate::SurrogateOptions surrogate_options(const SurrogateSpec& spec) {
+  surrogate::SurrogateOptions options;
+  options.kind = surrogate::parse_model_kind(spec.model);
+  options.kernel = surrogate::parse_kernel_kind(spec.kernel);
+  options.trend = surrogate::parse_trend_kind(spec.trend);
+  if (spec.nugget == "none") {
+    options.nugget = surrogate::NuggetMode::none;
+  } else if (spec.nugget == "estimated") {
+    options.nugget = surrogate::NuggetMode::estimated;
+  } else if (spec.nugget == "fixed") {
+    options.nugget = surrogate::NuggetMode::fixed;
+    options.nugget_value = spec.nugget_value;
+  } else {
+    throw Error("unknown nugget setting '" + spec.nugget + "' (expected none, estimated or fixed)");
+  }
+  return options;
+}
+
+CampaignProblem campaign_problem(const CampaignSpec& spec, double speed_kmh) {
+  if (spec.problem.directions.size() != 2)
+    throw Error(spec.file +
+                ": [problem] directions: equalising the uplift needs both running directions");
+  CampaignProblem problem;
+  problem.angle_min_deg = spec.problem.angle_min_deg;
+  problem.angle_max_deg = spec.problem.angle_max_deg;
+  problem.speed_kmh = speed_kmh;
+  problem.static_uplift_N = spec.problem.static_uplift_N;
+  problem.window = spec.problem.window.limits_at(speed_kmh);
+  problem.initial_angles_deg =
+      initial_angles_deg(spec.design, problem.angle_min_deg, problem.angle_max_deg);
+  problem.refine.criterion = spec.refine.criterion;
+  problem.refine.tolerance_deg = spec.refine.tolerance_deg;
+  problem.refine.max_evaluations = spec.refine.max_evaluations;
+  problem.refine.batch = spec.refine.batch;
+  problem.surrogate = surrogate_options(spec.surrogate);
+  return problem;
+}
+
+}  // namespace pantopt::doe
