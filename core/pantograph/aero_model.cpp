@@ -71,8 +71,7 @@ std::array<double, AeroModelParameters::kCount> AeroModelParameters::pack() cons
           stall_negative_deg};
 }
 
-AeroModelParameters AeroModelParameters::with_packed(
-    const std::array<double, kCount>& v) const {
+AeroModelParameters AeroModelParameters::with_packed(const std::array<double, kCount>& v) const {
   AeroModelParameters p = *this;
   p.frame_cd.critical_reynolds = std::pow(10.0, v[0]);
   p.strips = {v[1], v[2]};
@@ -139,8 +138,7 @@ struct AeroModel::Frame {
     for (const char* name : {"panhead", "baffles", "base"}) {
       if (g.component(name).body != (std::string(name) == "base" ? Body::base : Body::panhead)) {
         throw Error("geometry " + path + ": component '" + name + "' must be on the " +
-                    (std::string(name) == "base" ? "base" : "panhead") +
-                    " for the built-in model");
+                    (std::string(name) == "base" ? "base" : "panhead") + " for the built-in model");
       }
     }
     if (tubes.empty()) {
@@ -204,9 +202,9 @@ AeroModelOutput AeroModel::evaluate(
   if (point.angle_deg) {
     const BaffleWing& wing = p.baffle[index(direction)];
     out.alpha_eff_deg = effective_angle_deg(sign, *point.angle_deg, wing.offset_deg);
-    out.baffle_lift_N = baffle_lift_N(q, sign, *point.angle_deg, wing.offset_deg,
-                                      wing.effective_area_m2, p.stall_positive_deg,
-                                      p.stall_negative_deg);
+    out.baffle_lift_N =
+        baffle_lift_N(q, sign, *point.angle_deg, wing.offset_deg, wing.effective_area_m2,
+                      p.stall_positive_deg, p.stall_negative_deg);
     out.loads["baffles"] = {0.0, out.baffle_lift_N, 0.0};
   }
   out.drag_N = frame_drag_N + out.strip_drag_N + out.panhead_drag_N + base_drag_N;

@@ -59,12 +59,12 @@ struct AeroModelParameters {
   std::string geometry = "pantographs/generic-1600.toml";  // relative to the data folder
   // Frame tubes: critical_reynolds is calibrated (packed as its log10); the rest is fixed.
   CylinderDragCurve frame_cd;
-  ForceAreas strips;                   // the strip pair, both directions
-  std::array<ForceAreas, 2> panhead;   // the panhead without strips, by index(Direction)
-  double base_drag_area_m2 = 0.0;      // base frame and insulators (drag only)
-  std::array<BaffleWing, 2> baffle;    // by index(Direction)
-  double stall_positive_deg = 0.0;     // the baffle's smooth-stall angle for positive angles
-  double stall_negative_deg = 0.0;     // ... and for negative ones
+  ForceAreas strips;                  // the strip pair, both directions
+  std::array<ForceAreas, 2> panhead;  // the panhead without strips, by index(Direction)
+  double base_drag_area_m2 = 0.0;     // base frame and insulators (drag only)
+  std::array<BaffleWing, 2> baffle;   // by index(Direction)
+  double stall_positive_deg = 0.0;    // the baffle's smooth-stall angle for positive angles
+  double stall_negative_deg = 0.0;    // ... and for negative ones
 
   // [log10 Re_crit, strips lift, strips drag, panhead down lift, down drag, up lift, up drag,
   //  base drag, baffle down offset, down area, up offset, up area, stall+, stall-]

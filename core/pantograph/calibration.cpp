@@ -17,9 +17,9 @@ using Packed = std::array<double, AeroModelParameters::kCount>;
 // Physical bounds and the generic start of the packed values (pack() order).
 constexpr Packed kLower = {4.5,  -0.05, 1e-4, -0.05, 1e-4, -0.05, 1e-4,
                            1e-4, -20.0, 1e-5, -20.0, 1e-5, 0.5,   0.5};
-constexpr Packed kUpper = {6.0,  0.05, 0.5, 0.05, 0.5, 0.05, 0.5,
+constexpr Packed kUpper = {6.0, 0.05, 0.5, 0.05, 0.5, 0.05, 0.5,
                            0.5, 20.0, 1.0, 20.0, 1.0, 90.0, 90.0};
-constexpr Packed kStart = {5.3, 0.0, 0.05, 0.0, 0.05, 0.0, 0.05,
+constexpr Packed kStart = {5.3,  0.0, 0.05, 0.0, 0.05, 0.0,  0.05,
                            0.05, 0.0, 0.01, 0.0, 0.01, 20.0, 20.0};
 
 struct AllResiduals {
@@ -28,7 +28,8 @@ struct AllResiduals {
     std::copy(p[0], p[0] + AeroModelParameters::kCount, packed.begin());
     for (std::size_t i = 0; i < targets->size(); ++i) {
       const CalibrationTarget& t = (*targets)[i];
-      residuals[i] = (value(t, model->evaluate(t.point, packed)) - t.value) / t.tolerance;
+      residuals[i] =
+          t.weight * (value(t, model->evaluate(t.point, packed)) - t.value) / t.tolerance;
     }
     return true;
   }
@@ -53,7 +54,8 @@ std::vector<int> held_indices(const std::vector<CalibrationTarget>& targets) {
     return has([&](const CalibrationTarget& t) { return t.quantity == name; });
   };
   auto baffle_in = [&](Direction d) {
-    return has([&](const CalibrationTarget& t) { return t.point.direction == d && t.point.angle_deg; });
+    return has(
+        [&](const CalibrationTarget& t) { return t.point.direction == d && t.point.angle_deg; });
   };
   std::vector<int> held;
   if (!quantity("strip_lift_N")) held.push_back(1);
@@ -144,7 +146,8 @@ std::string format_residual_table(const std::vector<CalibrationResidual>& residu
   int passed = 0;
   for (const CalibrationResidual& r : residuals) {
     char angle[32] = "none";
-    if (r.target.point.angle_deg) std::snprintf(angle, sizeof angle, "%.2f", *r.target.point.angle_deg);
+    if (r.target.point.angle_deg)
+      std::snprintf(angle, sizeof angle, "%.2f", *r.target.point.angle_deg);
     std::snprintf(line, sizeof line, "%-10s %6s %6.1f %-15s %-8s %10.2f %10.2f %+9.3f %8.2f %s\n",
                   to_string(r.target.point.direction).c_str(), angle, r.target.point.speed_kmh,
                   r.target.quantity.c_str(), r.target.source.c_str(), r.target.value, r.model,

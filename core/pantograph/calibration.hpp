@@ -1,11 +1,11 @@
 // calibration: fits the built-in model's fourteen calibrated values (aero_model.hpp) by Ceres
 // least squares to calibration targets (calibration_targets.hpp): each target is one residual,
-// (model - target) / its bound, so the fit is in units of the bounds it must meet. Parameters are
-// bounded to physical ranges; the start is generic (no offsets, 20 deg stalls, zero lift areas,
-// Re_crit 2e5), so the result depends only on the data. Values the targets cannot identify are
-// held at the template's: the drag areas without drag targets, the strips' lift without a
-// strip_lift_N target (only the panhead's total reaches the uplift), a direction's baffle wing
-// without a baffle row in it (and the stalls without any). Derivatives by central differences
+// weight x (model - target) / its bound, so the fit is in units of the bounds it must meet.
+// Parameters are bounded to physical ranges; the start is generic (no offsets, 20 deg stalls, zero
+// lift areas, Re_crit 2e5), so the result depends only on the data. Values the targets cannot
+// identify are held at the template's: the drag areas without drag targets, the strips' lift
+// without a strip_lift_N target (only the panhead's total reaches the uplift), a direction's baffle
+// wing without a baffle row in it (and the stalls without any). Derivatives by central differences
 // through the statics (one model evaluation is ~20 us).
 //
 //   CalibrationResult fit = calibrate_aero_model(published_calibration_targets(paper_data_dir()),

@@ -83,8 +83,8 @@ std::vector<CsvRow> read_csv(const std::string& path, const std::vector<std::str
 }
 
 CalibrationTarget target(const DesignPoint& point, const std::string& quantity, double value,
-                         const std::string& source) {
-  return {point, quantity, value, calibration_tolerance(quantity, value), source};
+                         const std::string& source, double weight = 1.0) {
+  return {point, quantity, value, calibration_tolerance(quantity, value), source, weight};
 }
 
 }  // namespace
@@ -112,21 +112,24 @@ std::vector<CalibrationTarget> published_calibration_targets(const std::string& 
     if (!row.text("angle_deg").empty()) point.angle_deg = row.number("angle_deg");
     point.speed_kmh = row.number("speed_kmh");
     const std::string source = row.text("source").empty() ? "uplift" : row.text("source");
-    targets.push_back(target(point, "uplift_N", row.number("uplift_N"), source));
+    const double weight = source == "table5" ? 2.0 : 1.0;
+    targets.push_back(target(point, "uplift_N", row.number("uplift_N"), source, weight));
     if (point.angle_deg && !row.text("baffle_lift_N").empty()) {
-      targets.push_back(target(point, "baffle_lift_N", row.number("baffle_lift_N"), source));
+      targets.push_back(
+          target(point, "baffle_lift_N", row.number("baffle_lift_N"), source, weight));
     }
   }
   // Table 1: the finest mesh (most cells), knuckle-downstream, no baffle.
-  const std::vector<CsvRow> mesh =
-      read_csv(paper_dir + "/mesh_study.csv", {"cells_million", "strip_lift_N", "panhead_lift_N",
-                                               "strip_drag_N", "panhead_drag_N"});
+  const std::vector<CsvRow> mesh = read_csv(
+      paper_dir + "/mesh_study.csv",
+      {"cells_million", "strip_lift_N", "panhead_lift_N", "strip_drag_N", "panhead_drag_N"});
   const CsvRow* finest = &mesh.front();
   for (const CsvRow& row : mesh) {
     if (row.number("cells_million") > finest->number("cells_million")) finest = &row;
   }
   const DesignPoint down{std::nullopt, Direction::downstream, kPaperSpeed_kmh};
-  for (const char* quantity : {"strip_lift_N", "panhead_lift_N", "strip_drag_N", "panhead_drag_N"}) {
+  for (const char* quantity :
+       {"strip_lift_N", "panhead_lift_N", "strip_drag_N", "panhead_drag_N"}) {
     targets.push_back(target(down, quantity, finest->number(quantity), "table1"));
   }
   // Table 2: drag coefficient with S = 1 m^2.

@@ -4,8 +4,11 @@
 // Quantities and bounds: uplift_N (3 N), baffle_lift_N (5 N), strip_lift_N and panhead_lift_N
 // (3 N), drag_N, strip_drag_N and panhead_drag_N (5 % of the value).
 // Published: Tables 3 and 5 (uplift_350kmh.csv: every uplift and installed baffle lift), Table 1
-// (mesh_study.csv: the finest mesh's strip and panhead lift and drag, knuckle-downstream, 350 km/h),
-// Table 2 (drag_validation.csv: total drag = Cd_CFD x q(350 km/h) x 1 m^2 per direction).
+// (mesh_study.csv: the finest mesh's strip and panhead lift and drag, knuckle-downstream, 350
+// km/h), Table 2 (drag_validation.csv: total drag = Cd_CFD x q(350 km/h) x 1 m^2 per direction).
+// Table 5's rows (the paper's verification at its optimum, 4.75 deg) weigh twice in the fit: they
+// are the point the campaign verifies (equal weights leave its contact force 1.4 N below Table
+// 5's).
 //
 //   std::vector<CalibrationTarget> t = published_calibration_targets(paper_data_dir());
 //   t[0].quantity == "uplift_N"; t[0].tolerance == 3.0;
@@ -25,6 +28,7 @@ struct CalibrationTarget {
   double value = 0.0;      // N
   double tolerance = 0.0;  // N: |model - value| must not exceed it
   std::string source;      // "table3", "table1", "store:42", ...
+  double weight = 1.0;     // of its residual in the fit (published Table 5 rows: 2)
 };
 
 // The bound of a quantity at a value (3 N, 5 N or 5 %). Throws pantopt::Error for an unknown

@@ -33,8 +33,8 @@ struct FrameTube {
   double diameter_m = 0.0;
   double axis_x = 1.0;  // unit vector along the tube, global frame
   double axis_z = 0.0;
-  Point2 midpoint;                   // global
-  Point2 midpoint_from_load_point;   // global offset from the load reference point to the midpoint
+  Point2 midpoint;                  // global
+  Point2 midpoint_from_load_point;  // global offset from the load reference point to the midpoint
 };
 
 // The tubes of the geometry's components with a tube diameter, in geometry order, posed at the

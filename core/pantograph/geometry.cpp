@@ -206,7 +206,8 @@ double PantographGeometry::body_length_m(Body body) const {
     case Body::panhead:
       break;
   }
-  throw Error("the " + to_string(body) + " of geometry '" + name + "' has no hinge-to-hinge length");
+  throw Error("the " + to_string(body) + " of geometry '" + name +
+              "' has no hinge-to-hinge length");
 }
 
 std::vector<std::string> PantographGeometry::component_names() const {

@@ -52,7 +52,7 @@ enum class Branch { left, right };
 struct ComponentSpec {
   std::string name;
   Body body = Body::base;
-  Point2 load_point;            // in the body's local frame
+  Point2 load_point;             // in the body's local frame
   double tube_diameter_m = 0.0;  // > 0: the member is a round tube of this diameter; 0: not a tube
 };
 

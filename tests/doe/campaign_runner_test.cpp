@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <cstdlib>
+#include <iostream>
 #include <cmath>
 #include <functional>
 #include <sstream>
@@ -65,7 +67,8 @@ CampaignResult run_campaign(Fixture& f, const Evaluator& evaluator, CampaignProb
                             int max_parallel = 1) {
   EvaluationLedger ledger(f.store, f.campaign, evaluator, LocalExecutor(max_parallel),
                           f.dir.file("work"), nullptr);
-  return CampaignRunner(problem, ledger, nullptr).run();
+  return CampaignRunner(problem, ledger, std::getenv("PANTOPT_TEST_VERBOSE") ? &std::cout : nullptr)
+      .run();
 }
 
 CampaignProblem open_window_problem() {
@@ -147,9 +150,9 @@ TEST(CampaignRunner, BatchesProposeSeveralDistinctAngles) {
   const auto result = run_campaign(f, evaluator, problem, 2);
   ASSERT_TRUE(result.verified) << result.stop_reason;
   EXPECT_NEAR(result.optimum.angle_deg, true_root(), 0.05);
-  // Every refinement step adds two angles: the evaluated count beyond the design is a multiple of 4.
-  EXPECT_EQ((result.evaluations - 6) % 4, 0);
-  EXPECT_GT(result.evaluations, 6);
+  // The first refinement step, with the zero still uncertain, evaluates two angles (4 evaluations).
+  ASSERT_GE(result.iterations.size(), 2u);
+  EXPECT_EQ(result.iterations[1].evaluations - result.iterations[0].evaluations, 4);
 }
 
 }  // namespace

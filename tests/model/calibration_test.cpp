@@ -1,150 +1,153 @@
-// The reduced model against the paper's published numbers, and its calibration.
+// The built-in model against the paper's published numbers, and its calibration.
 #include "pantopt/core/pantograph/calibration.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <map>
 
 #include "pantopt/core/error.hpp"
-#include "pantopt/core/pantograph/model_evaluator.hpp"
-#include "pantopt/core/pantograph/reduced_model_file.hpp"
+#include "pantopt/core/pantograph/aero_model_file.hpp"
+#include "pantopt/core/pantograph/data_paths.hpp"
 
 namespace pantopt {
 namespace {
 
-const std::string kPublished = std::string(PANTOPT_DATA_DIR) + "/paper/uplift_350kmh.csv";
+const std::string kPaper = std::string(PANTOPT_DATA_DIR) + "/paper";
 const std::string kCommitted = std::string(PANTOPT_DATA_DIR) + "/models/reduced-350.toml";
 
-TEST(ReducedModelCalibration, CommittedModelReproducesEveryPublishedNumberWithin3N) {
-  const std::vector<PublishedUplift> rows = read_published_uplifts(kPublished);
-  ModelEvaluator model(load_reduced_model_parameters(kCommitted), kCommitted);
-  int uplifts = 0, baffle_lifts = 0, no_baffle = 0;
-  std::printf("%-10s %6s %-13s %10s %10s %9s\n", "direction", "angle", "quantity", "published",
-              "model", "residual");
-  auto check = [&](const PublishedUplift& row, const char* quantity, double published,
-                   double modelled) {
-    const double residual = modelled - published;
-    std::printf(
-        "%-10s %6s %-13s %10.2f %10.2f %+9.3f\n", to_string(row.point.direction).c_str(),
-        row.point.angle_deg ? std::to_string(*row.point.angle_deg).substr(0, 6).c_str() : "none",
-        quantity, published, modelled, residual);
-    EXPECT_LE(std::abs(residual), 3.0) << row.point.describe() << " " << quantity;
+TEST(ModelCalibration, CommittedModelMeetsEveryPublishedBound) {
+  const std::vector<CalibrationTarget> targets = published_calibration_targets(kPaper);
+  const AeroModel model(load_aero_model_parameters(kCommitted));
+  const std::vector<CalibrationResidual> residuals = model_residuals(model, targets);
+  std::cout << format_residual_table(residuals);
+  std::map<std::string, int> count;
+  for (const CalibrationResidual& r : residuals) {
+    ++count[r.target.quantity];
+    const double bound = r.target.quantity == "baffle_lift_N" ? 5.0
+                         : r.target.quantity.find("drag") != std::string::npos
+                             ? 0.05 * std::abs(r.target.value)
+                             : 3.0;
+    EXPECT_LE(std::abs(r.residual()), bound)
+        << r.target.point.describe() << " " << r.target.quantity;
+    EXPECT_TRUE(r.pass());
+  }
+  EXPECT_EQ(count["uplift_N"], 10);  // Tables 3 and 5
+  EXPECT_EQ(count["baffle_lift_N"], 8);
+  EXPECT_EQ(count["strip_lift_N"], 1);  // Table 1, finest mesh
+  EXPECT_EQ(count["panhead_lift_N"], 1);
+  EXPECT_EQ(count["drag_N"], 2);  // Table 2
+}
+
+TEST(ModelCalibration, PublishedTargetsAreTheTablesNumbers) {
+  const std::vector<CalibrationTarget> targets = published_calibration_targets(kPaper);
+  ASSERT_EQ(targets.size(), 24u);
+  auto find = [&](const std::string& quantity, Direction direction) {
+    for (const CalibrationTarget& t : targets) {
+      if (t.quantity == quantity && t.point.direction == direction && !t.point.angle_deg) return t;
+    }
+    throw Error("no target " + quantity);
   };
-  for (const PublishedUplift& row : rows) {
-    const Evaluation e = model.evaluate(row.point, {});
-    ASSERT_TRUE(e.ok()) << e.message;
-    check(row, "uplift_N", row.uplift_N, *e.uplift_N);
-    ++uplifts;
-    if (!row.point.angle_deg) ++no_baffle;
-    if (row.baffle_lift_N) {
-      check(row, "baffle_lift_N", *row.baffle_lift_N, *e.baffle_lift_N);
-      ++baffle_lifts;
+  EXPECT_DOUBLE_EQ(find("uplift_N", Direction::downstream).value, -27.10);
+  EXPECT_DOUBLE_EQ(find("strip_lift_N", Direction::downstream).value, -17.76);  // mesh 4
+  EXPECT_DOUBLE_EQ(find("panhead_lift_N", Direction::downstream).value, -11.02);
+  const double q_Pa = 0.5 * 1.225 * std::pow(350.0 / 3.6, 2);
+  EXPECT_NEAR(find("drag_N", Direction::downstream).value, 0.387 * q_Pa, 1e-9);
+  EXPECT_NEAR(find("drag_N", Direction::upstream).tolerance, 0.05 * 0.372 * q_Pa, 1e-9);
+}
+
+TEST(ModelCalibration, RecalibratingReproducesTheCommittedParameters) {
+  const AeroModelParameters committed = load_aero_model_parameters(kCommitted);
+  const CalibrationResult fit =
+      calibrate_aero_model(published_calibration_targets(kPaper), committed);
+  std::cout << fit.solver_report << "\n";
+  EXPECT_TRUE(fit.converged) << fit.solver_report;
+  EXPECT_TRUE(fit.all_pass()) << format_residual_table(fit.residuals);
+  EXPECT_TRUE(fit.held.empty());
+  const auto expected = committed.pack();
+  const auto got = fit.parameters.pack();
+  for (int i = 0; i < AeroModelParameters::kCount; ++i) {
+    EXPECT_NEAR(got[i], expected[i], 1e-5 * std::max(1e-2, std::abs(expected[i])))
+        << AeroModelParameters::packed_name(i);
+  }
+}
+
+TEST(ModelCalibration, RecoversAModelFromItsOwnEvaluations) {
+  // Evaluations of a known parameter set, read back as targets (as from a store), refit.
+  AeroModelParameters truth = load_aero_model_parameters(kCommitted);
+  truth.panhead[index(Direction::upstream)].lift_area_m2 *= 0.5;
+  truth.baffle[index(Direction::downstream)].offset_deg += 1.0;
+  const AeroModel model(truth);
+  std::vector<Evaluation> evaluations;
+  for (Direction d : kDirections) {
+    for (std::optional<double> angle :
+         {std::optional<double>(), std::optional<double>(-10.0), std::optional<double>(0.0),
+          std::optional<double>(6.0), std::optional<double>(15.0)}) {
+      const AeroModelOutput out = model.evaluate({angle, d, 350.0});
+      Evaluation e;
+      e.point = {angle, d, 350.0};
+      e.status = EvaluationStatus::ok;
+      e.uplift_N = out.uplift_N;
+      e.baffle_lift_N = out.baffle_lift_N;
+      evaluations.push_back(e);
     }
   }
-  // Tables 3 and 5: 8 rows with a baffle and 2 without, 8 installed baffle lifts.
-  EXPECT_EQ(uplifts, 10);
-  EXPECT_EQ(no_baffle, 2);
-  EXPECT_EQ(baffle_lifts, 8);
+  const std::vector<CalibrationTarget> targets = calibration_targets_from_evaluations(evaluations);
+  EXPECT_EQ(targets.size(), 18u);  // 10 uplifts, 8 baffle lifts
+  const CalibrationResult fit =
+      calibrate_aero_model(targets, load_aero_model_parameters(kCommitted));
+  // No drag or strip targets: those values stay the template's.
+  EXPECT_EQ(fit.held.size(), 5u);
+  for (const CalibrationResidual& r : fit.residuals) EXPECT_NEAR(r.residual(), 0.0, 0.05);
 }
 
-TEST(ReducedModelCalibration, RecalibratingReproducesTheCommittedParameters) {
-  const CalibrationResult fit = calibrate_reduced_model(read_published_uplifts(kPublished));
-  std::cout << fit.solver_report << "\n" << format_residual_table(fit);
-  EXPECT_TRUE(fit.converged) << fit.solver_report;
-  ASSERT_EQ(fit.residuals.size(), 18u);
-  EXPECT_LE(fit.max_abs_N, 3.0);
-
-  const auto committed = load_reduced_model_parameters(kCommitted).pack();
-  const auto recalibrated = fit.parameters.pack();
-  for (int i = 0; i < ReducedModelParameters::kCount; ++i) {
-    EXPECT_NEAR(recalibrated[i], committed[i], 1e-5 * std::max(1.0, std::abs(committed[i])))
-        << ReducedModelParameters::packed_name(i);
-  }
-  EXPECT_EQ(fit.parameters.reference_speed_kmh, 350.0);
+TEST(ModelCalibration, NoTargetsIsAnError) {
+  EXPECT_THROW(calibrate_aero_model({}, load_aero_model_parameters(kCommitted)), Error);
 }
 
-TEST(ReducedModelCalibration, ResidualTableMatchesTheModelItDescribes) {
-  const CalibrationResult fit = calibrate_reduced_model(read_published_uplifts(kPublished));
-  const ReducedModel model(fit.parameters);
-  double sum_squares = 0.0;
-  for (const CalibrationResidual& r : fit.residuals) {
-    const ReducedModelOutput out = model.evaluate(r.point);
-    const double modelled = r.quantity == "uplift_N" ? out.uplift_N : out.baffle_lift_N;
-    EXPECT_NEAR(r.model_N, modelled, 1e-9) << r.point.describe() << " " << r.quantity;
-    sum_squares += r.residual_N() * r.residual_N();
-  }
-  EXPECT_NEAR(fit.rms_N, std::sqrt(sum_squares / fit.residuals.size()), 1e-12);
+TEST(ModelCalibration, ResidualTableSaysPassOrFail) {
+  const AeroModel model(load_aero_model_parameters(kCommitted));
+  CalibrationTarget off = published_calibration_targets(kPaper).front();
+  off.value += 10.0;
+  const std::string table = format_residual_table(model_residuals(model, {off}));
+  EXPECT_NE(table.find("FAIL"), std::string::npos) << table;
+  EXPECT_NE(table.find("0 of 1 within"), std::string::npos) << table;
 }
 
-TEST(ReducedModelCalibration, RejectsTooFewPublishedNumbers) {
-  std::vector<PublishedUplift> rows = read_published_uplifts(kPublished);
-  rows.resize(3);  // downstream only: 5 numbers, no upstream baffle row
-  EXPECT_THROW(calibrate_reduced_model(rows), Error);
-}
-
-TEST(ReducedModelCalibration, RejectsARowWithoutABaffleForADirection) {
-  std::vector<PublishedUplift> rows;
-  for (const PublishedUplift& row : read_published_uplifts(kPublished)) {
-    if (row.point.direction == Direction::downstream || !row.point.angle_deg) rows.push_back(row);
-  }
+TEST(CalibrationTargets, UnknownQuantityListsTheKnownOnes) {
   try {
-    calibrate_reduced_model(rows);
-    FAIL() << "expected pantopt::Error";
-  } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("upstream"), std::string::npos) << e.what();
-  }
-}
-
-std::string write_temp(const std::string& name, const std::string& text) {
-  const std::string path = testing::TempDir() + name;
-  std::ofstream(path) << text;
-  return path;
-}
-
-TEST(ReadPublishedUplifts, ReadsTheTablesRows) {
-  const std::vector<PublishedUplift> rows = read_published_uplifts(kPublished);
-  ASSERT_EQ(rows.size(), 10u);
-  EXPECT_EQ(rows[0].point.direction, Direction::downstream);
-  EXPECT_FALSE(rows[0].point.angle_deg.has_value());
-  EXPECT_DOUBLE_EQ(rows[0].uplift_N, -27.10);
-  EXPECT_FALSE(rows[0].baffle_lift_N.has_value());
-  EXPECT_DOUBLE_EQ(*rows[9].point.angle_deg, 4.75);
-  EXPECT_DOUBLE_EQ(*rows[9].baffle_lift_N, 1.89);
-  EXPECT_EQ(rows[9].source, "table5");
-}
-
-TEST(ReadPublishedUplifts, NamesAMissingColumn) {
-  const std::string path =
-      write_temp("pantopt-model-no_lift.csv", "direction,angle_deg,speed_kmh,uplift_N\n");
-  try {
-    read_published_uplifts(path);
+    calibration_tolerance("lift", 1.0);
     FAIL() << "expected pantopt::Error";
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("baffle_lift_N"), std::string::npos) << e.what();
   }
 }
 
-TEST(ReadPublishedUplifts, NamesTheLineOfABadNumber) {
-  const std::string path = write_temp("pantopt-model-bad.csv",
-                                      "# comment\n"
-                                      "direction,angle_deg,speed_kmh,uplift_N,baffle_lift_N\n"
-                                      "downstream,4.75,350,48.89,76.35\n"
-                                      "upstream,4.75,fast,49.15,1.89\n");
+TEST(CalibrationTargets, NamesTheLineOfABadNumber) {
+  const std::string dir = testing::TempDir() + "pantopt-model-paper";
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir + "/uplift_350kmh.csv")
+      << "# comment\ndirection,angle_deg,speed_kmh,uplift_N,baffle_lift_N\n"
+         "downstream,4.75,350,48.89,76.35\nupstream,4.75,fast,49.15,1.89\n";
   try {
-    read_published_uplifts(path);
+    published_calibration_targets(dir);
     FAIL() << "expected pantopt::Error";
   } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("pantopt-model-bad.csv:4"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("uplift_350kmh.csv:4"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("fast"), std::string::npos) << e.what();
   }
 }
 
-TEST(ReadPublishedUplifts, MissingFileIsAnError) {
-  EXPECT_THROW(read_published_uplifts(testing::TempDir() + "pantopt-model-does-not-exist.csv"),
-               Error);
+TEST(CalibrationTargets, MissingTableIsAnErrorNamingIt) {
+  try {
+    published_calibration_targets(testing::TempDir() + "pantopt-model-nowhere");
+    FAIL() << "expected pantopt::Error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("uplift_350kmh.csv"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

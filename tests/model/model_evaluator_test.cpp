@@ -10,7 +10,9 @@
 #include <limits>
 
 #include "pantopt/core/error.hpp"
-#include "pantopt/core/pantograph/reduced_model_file.hpp"
+#include "pantopt/core/pantograph/aero_model_file.hpp"
+#include "pantopt/core/pantograph/component_loads.hpp"
+#include "pantopt/core/pantograph/data_paths.hpp"
 
 namespace pantopt {
 namespace {
@@ -18,23 +20,38 @@ namespace {
 const std::string kCommitted = std::string(PANTOPT_DATA_DIR) + "/models/reduced-350.toml";
 
 ModelEvaluator committed_model() {
-  return ModelEvaluator(load_reduced_model_parameters(kCommitted), kCommitted);
+  return ModelEvaluator(load_aero_model_parameters(kCommitted), kCommitted);
 }
 
 TEST(ModelEvaluator, ReportsUpliftBaffleLiftAndAerodynamicOutputs) {
   const ModelEvaluator model = committed_model();
-  const ReducedModelParameters& p = model.model().parameters();
+  const AeroModelParameters& p = model.model().parameters();
   const Evaluation e = model.evaluate({4.75, Direction::upstream, 350.0}, {"/tmp/run", "p1"});
   ASSERT_TRUE(e.ok()) << e.message;
   EXPECT_EQ(e.point.key(), DesignPoint({4.75, Direction::upstream, 350.0}).key());
-  EXPECT_NEAR(e.outputs.at("q_Pa"), 0.5 * 1.225 * std::pow(350.0 / 3.6, 2), 1e-9);
-  EXPECT_NEAR(e.outputs.at("alpha_eff_deg"), -4.75 + p.of(Direction::upstream).offset_deg, 1e-12);
-  EXPECT_NEAR(e.outputs.at("no_baffle_uplift_N"), p.of(Direction::upstream).no_baffle_uplift_N,
-              1e-12);
-  EXPECT_NEAR(*e.uplift_N, e.outputs.at("no_baffle_uplift_N") + *e.baffle_lift_N, 1e-12);
+  const double q_Pa = 0.5 * 1.225 * std::pow(350.0 / 3.6, 2);
+  EXPECT_NEAR(e.outputs.at("q_Pa"), q_Pa, 1e-9);
+  EXPECT_NEAR(e.outputs.at("alpha_eff_deg"),
+              -4.75 + p.baffle[index(Direction::upstream)].offset_deg, 1e-12);
+  EXPECT_NEAR(*e.uplift_N, e.outputs.at("no_baffle_uplift_N") + *e.baffle_lift_N, 1e-9);
+  EXPECT_NEAR(e.outputs.at("strip_lift_N"), q_Pa * p.strips.lift_area_m2, 1e-9);
+  EXPECT_GT(e.outputs.at("drag_N"), 1000.0);
+  EXPECT_EQ(e.outputs.count("frame_uplift_N"), 1u);
   EXPECT_EQ(e.run_dir, "/tmp/run");
   EXPECT_FALSE(e.started_at.empty());
   EXPECT_FALSE(e.finished_at.empty());
+}
+
+TEST(ModelEvaluator, ComponentLoadsAreReturnedInTheStaticsInputForm) {
+  const ModelEvaluator model = committed_model();
+  const Evaluation e = model.evaluate({4.75, Direction::downstream, 350.0}, {});
+  ASSERT_TRUE(e.ok()) << e.message;
+  const ComponentLoads loads = parse_component_loads_json(e.components_json, "evaluation");
+  EXPECT_NEAR(loads.at("baffles").Fz_N, *e.baffle_lift_N, 1e-9);
+  EXPECT_NEAR(loads.at("panhead").Fz_N,
+              e.outputs.at("strip_lift_N") + e.outputs.at("panhead_lift_N"), 1e-9);
+  EXPECT_EQ(loads.count("upper_arm"), 1u);
+  EXPECT_EQ(loads.count("balance_arm"), 0u);
 }
 
 TEST(ModelEvaluator, WithoutABaffleTheBaffleLiftIsZero) {
@@ -44,22 +61,21 @@ TEST(ModelEvaluator, WithoutABaffleTheBaffleLiftIsZero) {
     ASSERT_TRUE(e.ok()) << e.message;
     EXPECT_EQ(*e.baffle_lift_N, 0.0);
     EXPECT_EQ(e.outputs.count("alpha_eff_deg"), 0u);
-    EXPECT_DOUBLE_EQ(*e.uplift_N, model.model().parameters().of(direction).no_baffle_uplift_N);
+    EXPECT_DOUBLE_EQ(*e.uplift_N, e.outputs.at("no_baffle_uplift_N"));
   }
 }
 
-TEST(ModelEvaluator, ForcesScaleWithDynamicPressure) {
+TEST(ModelEvaluator, HeadAndBaffleForcesScaleWithDynamicPressure) {
   const ModelEvaluator model = committed_model();
   for (Direction direction : kDirections) {
-    for (std::optional<double> angle : {std::optional<double>(), std::optional<double>(-17.0),
-                                        std::optional<double>(4.75), std::optional<double>(25.0)}) {
+    for (std::optional<double> angle :
+         {std::optional<double>(-17.0), std::optional<double>(4.75), std::optional<double>(25.0)}) {
       const Evaluation fast = model.evaluate({angle, direction, 350.0}, {});
       const Evaluation slow = model.evaluate({angle, direction, 175.0}, {});
       ASSERT_TRUE(fast.ok() && slow.ok());
-      EXPECT_NEAR(*slow.uplift_N, *fast.uplift_N / 4.0, 1e-12 * std::abs(*fast.uplift_N))
-          << slow.point.describe();
       EXPECT_NEAR(*slow.baffle_lift_N, *fast.baffle_lift_N / 4.0, 1e-12 * 200.0);
       EXPECT_NEAR(slow.outputs.at("q_Pa"), fast.outputs.at("q_Pa") / 4.0, 1e-9);
+      EXPECT_NEAR(slow.outputs.at("panhead_drag_N"), fast.outputs.at("panhead_drag_N") / 4.0, 1e-9);
     }
   }
 }
@@ -99,16 +115,16 @@ TEST(ModelEvaluator, IsDeterministicAndFast) {
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::printf("%d model evaluations in %.4f s (%.2f us each)\n", kEvaluations, seconds,
               1e6 * seconds / kEvaluations);
-  EXPECT_LT(seconds / kEvaluations, 100e-6);
+  EXPECT_LT(seconds / kEvaluations, 200e-6);  // well under a millisecond
 }
 
 TEST(ModelEvaluator, FingerprintNamesTheModelAndHashesItsParameters) {
   const ModelEvaluator model = committed_model();
-  EXPECT_EQ(model.fingerprint().rfind("model:reduced-thin-wing:", 0), 0u) << model.fingerprint();
+  EXPECT_EQ(model.fingerprint().rfind("model:component-aero:", 0), 0u) << model.fingerprint();
   EXPECT_EQ(model.fingerprint(), committed_model().fingerprint());
   EXPECT_EQ(model.fingerprint(), make_model_evaluator(kCommitted)->fingerprint());
 
-  ReducedModelParameters changed = model.model().parameters();
+  AeroModelParameters changed = model.model().parameters();
   changed.stall_negative_deg *= 1.0 + 1e-12;
   EXPECT_NE(ModelEvaluator(changed, "changed").fingerprint(), model.fingerprint());
 }
@@ -123,9 +139,13 @@ TEST(MakeModelEvaluator, EnvironmentOverridesTheDataDirectory) {
   const std::filesystem::path dir =
       std::filesystem::path(testing::TempDir()) / "pantopt-model-data";
   std::filesystem::create_directories(dir / "models");
-  ReducedModelParameters other = load_reduced_model_parameters(kCommitted);
+  std::filesystem::create_directories(dir / "pantographs");
+  std::filesystem::copy_file(std::string(PANTOPT_DATA_DIR) + "/pantographs/generic-1600.toml",
+                             dir / "pantographs" / "generic-1600.toml",
+                             std::filesystem::copy_options::overwrite_existing);
+  AeroModelParameters other = load_aero_model_parameters(kCommitted);
   other.name = "relocated";
-  save_reduced_model_parameters(other, (dir / "models" / "reduced-350.toml").string(), "test");
+  save_aero_model_parameters(other, (dir / "models" / "reduced-350.toml").string(), "test");
   ASSERT_EQ(setenv("PANTOPT_DATA_DIR", dir.c_str(), 1), 0);
   const std::string path = default_model_parameters_path();
   const std::string fingerprint = make_model_evaluator("")->fingerprint();

@@ -1,11 +1,12 @@
-// The reduced model's uplift curves: where they cross (the equalisation angle) and their shape.
+// The built-in model's uplift curves: where they cross (the equalisation angle) and their shape.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdio>
 
+#include "pantopt/core/pantograph/aero_model_file.hpp"
+#include "pantopt/core/pantograph/data_paths.hpp"
 #include "pantopt/core/pantograph/model_evaluator.hpp"
-#include "pantopt/core/pantograph/reduced_model_file.hpp"
 
 namespace pantopt {
 namespace {
@@ -24,7 +25,7 @@ double difference_N(const Evaluator& model, double angle_deg) {
          uplift_N(model, angle_deg, Direction::upstream);
 }
 
-TEST(ReducedModelShape, EqualisationAngleAndContactForceMatchThePaper) {
+TEST(ModelShape, EqualisationAngleAndContactForceMatchThePaper) {
   const auto model = make_model_evaluator("");
   double low = 0.0, high = 17.0;  // the paper's bracket (Table 3)
   ASSERT_LT(difference_N(*model, low), 0.0);
@@ -45,7 +46,7 @@ TEST(ReducedModelShape, EqualisationAngleAndContactForceMatchThePaper) {
   EXPECT_LE(contact_down_N, 131.0);
 }
 
-TEST(ReducedModelShape, DownstreamRisesAndUpstreamFallsOverTheWholeRange) {
+TEST(ModelShape, DownstreamRisesAndUpstreamFallsOverTheWholeRange) {
   const auto model = make_model_evaluator("");
   for (double angle = -30.0; angle < 30.0; angle += 0.25) {
     EXPECT_GT(uplift_N(*model, angle + 0.25, Direction::downstream),
@@ -59,7 +60,7 @@ TEST(ReducedModelShape, DownstreamRisesAndUpstreamFallsOverTheWholeRange) {
 
 // Paper: downstream lift rises about linearly; upstream falls about linearly at small angles and
 // flattens above about 12 deg.
-TEST(ReducedModelShape, UpstreamFlattensAbove12DegWhileDownstreamKeepsRising) {
+TEST(ModelShape, UpstreamFlattensAbove12DegWhileDownstreamKeepsRising) {
   const auto model = make_model_evaluator("");
   auto slope = [&](Direction direction, double from, double to) {
     return (uplift_N(*model, to, direction) - uplift_N(*model, from, direction)) / (to - from);
@@ -75,12 +76,12 @@ TEST(ReducedModelShape, UpstreamFlattensAbove12DegWhileDownstreamKeepsRising) {
   EXPECT_GT(down_large, 0.75 * down_small);
 }
 
-TEST(ReducedModelShape, CurvesAreSmoothThroughTheStallBranchPoint) {
+TEST(ModelShape, CurvesAreSmoothThroughTheStallBranchPoint) {
   // alpha_eff = 0 is where the stall switches sides: the slope must be continuous there.
   const auto model = make_model_evaluator("");
-  const ReducedModelParameters p = load_reduced_model_parameters(default_model_parameters_path());
+  const AeroModelParameters p = load_aero_model_parameters(default_model_parameters_path());
   for (Direction direction : kDirections) {
-    const double angle = -flow_sign(direction) * p.of(direction).offset_deg;
+    const double angle = -flow_sign(direction) * p.baffle[index(direction)].offset_deg;
     const double h = 1e-4;
     const double left =
         (uplift_N(*model, angle, direction) - uplift_N(*model, angle - h, direction)) / h;

@@ -84,6 +84,24 @@ TEST(Geometry, FaultsNameFileLineAndKey) {
   expect_fault("height_m = 1.600", "height_m = \"tall\"", {"working.height_m", "number"});
 }
 
+TEST(Geometry, FrameTubesHaveDiametersAndHingeToHingeLengths) {
+  const PantographGeometry g = load_geometry(generic_geometry_path());
+  EXPECT_DOUBLE_EQ(g.component("upper_arm").tube_diameter_m, 0.040);
+  EXPECT_DOUBLE_EQ(g.component("lower_arm").tube_diameter_m, 0.120);
+  EXPECT_EQ(g.component("balance_arm").tube_diameter_m, 0.0);  // a bracket, not a tube
+  EXPECT_EQ(g.component("panhead").tube_diameter_m, 0.0);
+  EXPECT_DOUBLE_EQ(g.body_length_m(Body::upper_link), g.upper_link_length_m);
+  EXPECT_THROW(g.body_length_m(Body::panhead), Error);
+}
+
+TEST(Geometry, TubeDiameterFaultsAreNamed) {
+  expect_fault("tube_diameter_m = 0.040", "tube_diameter_m = -0.04",
+               {"components.upper_arm.tube_diameter_m", "positive"});
+  expect_fault("load_point_m = [0.0, -0.090]",
+               "load_point_m = [0.0, -0.090]\ntube_diameter_m = 0.1",
+               {"components.panhead.tube_diameter_m", "only frame members"});
+}
+
 TEST(Geometry, SyntaxErrorNamesFileAndLine) {
   std::string text = read_text(generic_geometry_path());
   const std::string line = std::to_string(line_of(text, "[lower_arm]"));

@@ -1,5 +1,5 @@
-// Reading and writing the reduced model's parameter file.
-#include "pantopt/core/pantograph/reduced_model_file.hpp"
+// Reading and writing the built-in model's parameter file.
+#include "pantopt/core/pantograph/aero_model_file.hpp"
 
 #include <gtest/gtest.h>
 
@@ -26,7 +26,7 @@ std::string write_temp(const std::string& name, const std::string& text) {
 
 void expect_error_mentions(const std::string& path, const std::string& words) {
   try {
-    load_reduced_model_parameters(path);
+    load_aero_model_parameters(path);
     FAIL() << "expected pantopt::Error for " << path;
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find(words), std::string::npos) << e.what();
@@ -34,17 +34,17 @@ void expect_error_mentions(const std::string& path, const std::string& words) {
   }
 }
 
-TEST(ReducedModelFile, SaveThenLoadIsExact) {
-  const ReducedModelParameters p = load_reduced_model_parameters(kCommitted);
+TEST(AeroModelFile, SaveThenLoadIsExact) {
+  const AeroModelParameters p = load_aero_model_parameters(kCommitted);
   const std::string path = testing::TempDir() + "pantopt-model-roundtrip.toml";
-  save_reduced_model_parameters(p, path, "round trip\nsecond line");
+  save_aero_model_parameters(p, path, "round trip\nsecond line");
   EXPECT_EQ(read_text(path).rfind("# round trip\n# second line\n", 0), 0u);
-  const ReducedModelParameters q = load_reduced_model_parameters(path);
+  const AeroModelParameters q = load_aero_model_parameters(path);
   EXPECT_EQ(q.canonical_text(), p.canonical_text());
   EXPECT_EQ(q.pack(), p.pack());
 }
 
-TEST(ReducedModelFile, MissingKeyIsNamed) {
+TEST(AeroModelFile, MissingKeyIsNamed) {
   std::string text = read_text(kCommitted);
   const auto at = text.find("\noffset_deg");
   ASSERT_NE(at, std::string::npos);
@@ -52,18 +52,25 @@ TEST(ReducedModelFile, MissingKeyIsNamed) {
   expect_error_mentions(write_temp("pantopt-model-missing.toml", text), "offset_deg");
 }
 
-TEST(ReducedModelFile, NonPositiveAreaIsRejected) {
-  ReducedModelParameters p = load_reduced_model_parameters(kCommitted);
-  p.directions[index(Direction::upstream)].effective_area_m2 = -0.01;
+TEST(AeroModelFile, NonPositiveAreaIsRejected) {
+  AeroModelParameters p = load_aero_model_parameters(kCommitted);
+  p.baffle[index(Direction::upstream)].effective_area_m2 = -0.01;
   const std::string path = testing::TempDir() + "pantopt-model-negative.toml";
-  save_reduced_model_parameters(p, path, "");
-  expect_error_mentions(path, "upstream.effective_area_m2");
+  save_aero_model_parameters(p, path, "");
+  expect_error_mentions(path, "baffle.upstream.effective_area_m2");
 }
 
-TEST(ReducedModelFile, SyntaxErrorIsReportedWithTheFile) {
-  expect_error_mentions(
-      write_temp("pantopt-model-syntax.toml", "name = \"x\"\nstall_positive_deg = = 3\n"),
-      "line 2");
+TEST(AeroModelFile, DragCrisisMustLowerTheDrag) {
+  AeroModelParameters p = load_aero_model_parameters(kCommitted);
+  p.frame_cd.supercritical_cd = 1.5;
+  const std::string path = testing::TempDir() + "pantopt-model-crisis.toml";
+  save_aero_model_parameters(p, path, "");
+  expect_error_mentions(path, "frame.subcritical_cd");
+}
+
+TEST(AeroModelFile, SyntaxErrorIsReportedWithTheFile) {
+  expect_error_mentions(write_temp("pantopt-model-syntax.toml", "name = \"x\"\ngeometry = = 3\n"),
+                        "line 2");
 }
 
 }  // namespace
