@@ -6,6 +6,7 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 
+#include "pantopt/app/number_checks.hpp"
 #include "pantopt/app/commands.hpp"
 #include "pantopt/core/direction.hpp"
 #include "pantopt/core/error.hpp"
@@ -83,7 +84,7 @@ void add_eval_command(CLI::App& app, int& exit_status) {
         }
       });
   command->add_option("--speed", options->speed_kmh, "Train speed in km/h")
-      ->check(CLI::PositiveNumber)
+      ->check(positive_number())
       ->capture_default_str();
   command->add_option("--parameters", options->parameters_path,
                       "Model parameter file (default: the committed calibrated set)");

@@ -22,9 +22,14 @@ struct ImportOptions {
 constexpr const char* kImportFingerprint = "import";
 
 void run_import(const ImportOptions& options) {
+  // Every table is read before the store is opened: a bad file leaves the store as it was (and
+  // creates none), instead of half an import.
+  std::vector<std::vector<Evaluation>> tables;
+  for (const auto& path : options.csv_paths) tables.push_back(read_evaluations_csv(path));
   ResultsStore store(options.store_path);
-  for (const auto& path : options.csv_paths) {
-    const auto evaluations = read_evaluations_csv(path);
+  for (std::size_t i = 0; i < tables.size(); ++i) {
+    const auto& path = options.csv_paths[i];
+    const auto& evaluations = tables[i];
     const std::string name = options.campaign.empty()
                                  ? "import:" + std::filesystem::path(path).stem().string()
                                  : options.campaign;

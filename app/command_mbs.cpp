@@ -5,6 +5,7 @@
 #include <memory>
 #include <optional>
 
+#include "pantopt/app/number_checks.hpp"
 #include "pantopt/app/commands.hpp"
 #include "pantopt/core/pantograph/geometry.hpp"
 #include "pantopt/core/pantograph/statics_report.hpp"
@@ -32,7 +33,7 @@ void add_mbs_command(CLI::App& app, int& exit_status) {
       ->required();
   auto* height = command->add_option("--height", options->height_m,
                                      "Contact height above the base in m (default: working height)")
-                     ->check(CLI::PositiveNumber);
+                     ->check(positive_number());
   command->add_flag("--json", options->json, "Print one JSON object");
   command->callback([options, height, &exit_status] {
     const std::string geometry =

@@ -5,6 +5,7 @@
 #include <iostream>
 #include <memory>
 
+#include "pantopt/app/number_checks.hpp"
 #include "pantopt/app/commands.hpp"
 #include "pantopt/app/optimum_report.hpp"
 #include "pantopt/app/stored_study.hpp"
@@ -74,7 +75,7 @@ void add_optimize_command(CLI::App& app, int& exit_status) {
       "optimize", "Baffle angle that equalises the uplift in both directions within the window");
   add_study_options(*command, options->study);
   command->add_option("--static-uplift", options->static_uplift_N, "Static uplift in N")
-      ->check(CLI::NonNegativeNumber)
+      ->check(non_negative_number())
       ->capture_default_str();
   command->add_option("--window", options->window,
                       "Contact-force window: MIN:MAX in N, or en50367-ac[:LOWER]")

@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 #include <filesystem>
 
+#include "pantopt/app/number_checks.hpp"
 #include "pantopt/core/error.hpp"
 #include "pantopt/core/results_store.hpp"
 
@@ -15,7 +16,7 @@ void add_study_options(CLI::App& command, StudyOptions& options) {
       ->check(CLI::IsMember({"kriging", "linear", "quadratic"}))
       ->capture_default_str();
   command.add_option("--speed", options.speed_kmh, "Train speed in km/h of the evaluations used")
-      ->check(CLI::PositiveNumber)
+      ->check(positive_number())
       ->capture_default_str();
 }
 

@@ -1,0 +1,12 @@
+// Validators for numeric CLI options with a one-line reason (CLI11's own PositiveNumber and
+// NonNegativeNumber print the largest double in full).
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+namespace pantopt::app {
+
+CLI::Validator positive_number();      // > 0
+CLI::Validator non_negative_number();  // >= 0
+
+}  // namespace pantopt::app
