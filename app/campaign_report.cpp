@@ -44,6 +44,7 @@ nlohmann::json to_json(const doe::CampaignResult& result, const CampaignSpec& sp
   document["evaluated_contact_N"] = evaluated(result, static_N);
   document["predicted_root_deg"] = result.predicted_root_deg;
   document["verification_error_deg"] = result.verification_error_deg;
+  document["noise_floor_deg"] = result.noise_floor_deg;
   document["campaign"] = spec.name;
   document["store"] = spec.store_path;
   return document;

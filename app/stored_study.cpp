@@ -5,7 +5,9 @@
 
 #include "pantopt/app/number_checks.hpp"
 #include "pantopt/core/error.hpp"
+#include "pantopt/core/campaign_spec.hpp"
 #include "pantopt/core/results_store.hpp"
+#include "pantopt/doe/campaign_setup.hpp"
 
 namespace pantopt::app {
 
@@ -14,6 +16,16 @@ void add_study_options(CLI::App& command, StudyOptions& options) {
   command.add_option("--campaign", options.campaign, "Use only this campaign's evaluations");
   command.add_option("--model", options.model, "Surrogate: kriging, linear or quadratic")
       ->check(CLI::IsMember({"kriging", "linear", "quadratic"}))
+      ->capture_default_str();
+  command.add_option("--kernel", options.kernel,
+                     "Kriging correlation: matern52, gaussian, or auto (the likelier of the two)")
+      ->check(CLI::IsMember({"matern52", "gaussian", "auto"}))
+      ->capture_default_str();
+  command.add_option("--trend", options.trend, "Kriging trend: constant, linear or quadratic")
+      ->check(CLI::IsMember({"constant", "linear", "quadratic"}))
+      ->capture_default_str();
+  command.add_option("--nugget", options.nugget,
+                     "Kriging nugget: none, estimated, auto, or a fixed value relative to the variance")
       ->capture_default_str();
   command.add_option("--speed", options.speed_kmh, "Train speed in km/h of the evaluations used")
       ->check(positive_number())
@@ -42,9 +54,24 @@ std::vector<Evaluation> load_study_evaluations(const ResultsStore& store,
 }
 
 surrogate::SurrogateOptions surrogate_options(const StudyOptions& options) {
-  surrogate::SurrogateOptions result;
-  result.kind = surrogate::parse_model_kind(options.model);
-  return result;
+  SurrogateSpec spec;
+  spec.model = options.model;
+  spec.kernel = options.kernel;
+  spec.trend = options.trend;
+  spec.nugget = options.nugget;
+  if (options.nugget != "none" && options.nugget != "estimated" && options.nugget != "auto") {
+    std::size_t used = 0;
+    try {
+      spec.nugget_value = std::stod(options.nugget, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used == 0 || used != options.nugget.size() || !(spec.nugget_value >= 0.0))
+      throw Error("--nugget '" + options.nugget +
+                  "': expected none, estimated, auto or a non-negative number");
+    spec.nugget = "fixed";
+  }
+  return doe::surrogate_options(spec);
 }
 
 }  // namespace pantopt::app

@@ -22,6 +22,9 @@ struct StudyOptions {
   std::string store_path;
   std::string campaign;  // empty = every campaign in the store
   std::string model = "kriging";
+  std::string kernel = "matern52";
+  std::string trend = "constant";
+  std::string nugget = "auto";  // none | estimated | auto | a number (fixed, relative to the variance)
   double speed_kmh = 350.0;
 };
 

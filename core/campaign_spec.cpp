@@ -524,7 +524,8 @@ void read_refine(const Table& t, const ExecutorSpec& executor, RefineSpec& refin
 void read_surrogate(const Table& t, SurrogateSpec& surrogate) {
   t.check_keys(table_keys().at("surrogate"));
   surrogate.model = t.choice("model", {"kriging", "linear", "quadratic"}).value_or(surrogate.model);
-  surrogate.kernel = t.choice("kernel", {"matern52", "gaussian"}).value_or(surrogate.kernel);
+  surrogate.kernel =
+      t.choice("kernel", {"matern52", "gaussian", "auto"}).value_or(surrogate.kernel);
   surrogate.trend =
       t.choice("trend", {"constant", "linear", "quadratic"}).value_or(surrogate.trend);
   const toml::node* nugget = t.node("nugget");
@@ -532,16 +533,16 @@ void read_surrogate(const Table& t, SurrogateSpec& surrogate) {
   if (nugget->is_number()) {
     const double value = t.as_number(*nugget, "nugget");
     if (!(value > 0.0))
-      t.fail_at("nugget", "nugget must be \"none\", \"estimated\" or a positive number, got " +
+      t.fail_at("nugget", "nugget must be \"none\", \"estimated\", \"auto\" or a positive number, got " +
                               format_number(value));
     surrogate.nugget = "fixed";
     surrogate.nugget_value = value;
     return;
   }
   if (!nugget->is_string())
-    t.fail_at("nugget", "nugget must be \"none\", \"estimated\" or a positive number, got " +
+    t.fail_at("nugget", "nugget must be \"none\", \"estimated\", \"auto\" or a positive number, got " +
                             type_name(*nugget));
-  surrogate.nugget = *t.choice("nugget", {"none", "estimated"});
+  surrogate.nugget = *t.choice("nugget", {"none", "estimated", "auto"});
 }
 
 }  // namespace

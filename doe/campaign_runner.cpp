@@ -124,14 +124,23 @@ CampaignResult CampaignRunner::run() {
     for (const auto& [angle, uplifts] : pairs)
       if (!candidate || std::abs(angle - estimate.angle_deg) < std::abs(*candidate - estimate.angle_deg))
         candidate = angle;
-    if (candidate && std::abs(*candidate - estimate.angle_deg) <= tol) {
+    // With noisy evaluations (a Kriging nugget), no evaluation pair can pin the zero more
+    // precisely than its own noise: the tolerance widens by that floor, sd(D noise) / |D'|.
+    const auto slope_here = predict_mismatch(down, up, estimate.angle_deg, equalisation.extra_inputs);
+    const double noise_sd_N = std::sqrt(down.noise_variance() + up.noise_variance());
+    const double noise_floor_deg =
+        std::abs(slope_here.slope_N_per_deg) > 0.0 ? noise_sd_N / std::abs(slope_here.slope_N_per_deg)
+                                                   : 0.0;
+    const double accepted_deg = tol + noise_floor_deg;
+    result.noise_floor_deg = noise_floor_deg;
+    if (candidate && std::abs(*candidate - estimate.angle_deg) <= accepted_deg) {
       const auto& uplifts = pairs.at(*candidate);
       const auto mismatch = predict_mismatch(down, up, *candidate, equalisation.extra_inputs);
       const double evaluated_mismatch_N = uplifts[0] - uplifts[1];
       double error_deg = std::abs(*candidate - estimate.angle_deg);
       if (!window_limit_active(estimate) && std::abs(mismatch.slope_N_per_deg) > 0.0)
         error_deg = std::max(error_deg, std::abs(evaluated_mismatch_N / mismatch.slope_N_per_deg));
-      if (error_deg <= tol && estimate.root_sd_deg <= tol) {
+      if (error_deg <= accepted_deg && estimate.root_sd_deg <= accepted_deg) {
         auto at_candidate = optimize::EqualisationSolver(equalisation, down, up).at(*candidate);
         at_candidate.root_sd_deg = estimate.root_sd_deg;
         at_candidate.active_constraints = estimate.active_constraints;

@@ -12,7 +12,9 @@
 //  3. stop when the estimate is VERIFIED: an angle evaluated in both directions lies within
 //     tolerance of the estimate, its evaluated mismatch over the local slope of D = U_down - U_up
 //     (or, with a window limit active, the move of the refitted optimum) is below tolerance_deg,
-//     and so is the root's standard deviation; or when the evaluation budget is spent (said so);
+//     and so is the root's standard deviation; or when the evaluation budget is spent (said so).
+//     With a nugget (noisy evaluations) the tolerance widens by the noise floor sd(noise of D) /
+//     |D'|: one evaluation pair cannot locate the zero more precisely than its own noise;
 //  4. otherwise evaluate next: the estimate itself (the verification candidate, and a secant-like
 //     step towards the zero of D) and, to fill a batch of max_parallel angles or when the estimate
 //     is already evaluated, the maxima of the contour criterion on D (expected feasibility or
@@ -63,6 +65,8 @@ struct CampaignResult {
   std::string stop_reason;
   double predicted_root_deg = 0.0;       // the last Ipopt optimum of the surrogates
   double verification_error_deg = 0.0;   // evaluated mismatch / slope at the reported angle
+  // sd of the mismatch's noise over its slope (0 without a nugget): the tolerance was widened by it
+  double noise_floor_deg = 0.0;
   std::optional<double> evaluated_down_uplift_N;  // at optimum.angle_deg
   std::optional<double> evaluated_up_uplift_N;
   int evaluations = 0;  // finished evaluations of the campaign, failed included

@@ -31,17 +31,20 @@ std::vector<double> initial_angles_deg(const DesignSpec& design, double angle_mi
 surrogate::SurrogateOptions surrogate_options(const SurrogateSpec& spec) {
   surrogate::SurrogateOptions options;
   options.kind = surrogate::parse_model_kind(spec.model);
-  options.kernel = surrogate::parse_kernel_kind(spec.kernel);
+  options.choose_kernel = spec.kernel == "auto";
+  if (!options.choose_kernel) options.kernel = surrogate::parse_kernel_kind(spec.kernel);
   options.trend = surrogate::parse_trend_kind(spec.trend);
   if (spec.nugget == "none") {
     options.nugget = surrogate::NuggetMode::none;
   } else if (spec.nugget == "estimated") {
     options.nugget = surrogate::NuggetMode::estimated;
+  } else if (spec.nugget == "auto") {
+    options.nugget = surrogate::NuggetMode::automatic;
   } else if (spec.nugget == "fixed") {
     options.nugget = surrogate::NuggetMode::fixed;
     options.nugget_value = spec.nugget_value;
   } else {
-    throw Error("unknown nugget setting '" + spec.nugget + "' (expected none, estimated or fixed)");
+    throw Error("unknown nugget setting '" + spec.nugget + "' (expected none, estimated, auto or fixed)");
   }
   return options;
 }

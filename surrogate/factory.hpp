@@ -16,13 +16,19 @@ namespace pantopt::surrogate {
 enum class ModelKind { kriging, linear, quadratic };
 enum class KernelKind { matern52, gaussian };
 enum class TrendKind { constant, linear, quadratic };
-enum class NuggetMode { none, fixed, estimated };
+// automatic: fit without and with an estimated nugget and keep the nugget only when the data
+// support it (log-likelihood gain above kNoiseEvidenceLogLik): noise-free data stay interpolated,
+// noisy data get smoothed.
+enum class NuggetMode { none, fixed, estimated, automatic };
+inline constexpr double kNoiseEvidenceLogLik = 2.0;
 
 struct SurrogateOptions {
   ModelKind kind = ModelKind::kriging;
   KernelKind kernel = KernelKind::matern52;
   TrendKind trend = TrendKind::constant;
   NuggetMode nugget = NuggetMode::none;
+  // Fit with both kernels and keep the one of higher likelihood (campaign files: kernel = "auto").
+  bool choose_kernel = false;
   double nugget_value = 0.0;  // relative to the standardised output variance (fixed mode)
   int starts = 5;             // likelihood optimiser starts
   unsigned seed = 1;          // for the random starts

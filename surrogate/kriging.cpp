@@ -2,6 +2,7 @@
 
 #include <Eigen/Dense>
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <string>
 
@@ -54,6 +55,7 @@ struct Kriging::Impl {
   kriging::Problem problem;
   kriging::Factorisation factorisation;
   FitSummary summary;
+  double noise_variance = 0.0;  // output units squared; 0 without a nugget
 
   void require_fitted() const {
     if (!fitted) throw Error("kriging surrogate used before fit()");
@@ -89,7 +91,44 @@ void Kriging::Impl::fit_constant(const SampleSet& data, FitSummary& s) {
   s.standardized_loo_residuals.assign(data.size(), 0.0);
 }
 
+// Model selection by likelihood over the kernels and nugget modes asked to be chosen; an estimated
+// nugget must earn its extra parameter by kNoiseEvidenceLogLik.
+void Kriging::fit_selected(const SampleSet& data) {
+  const SurrogateOptions requested = impl_->options;
+  std::vector<KernelKind> kernels{requested.kernel};
+  if (requested.choose_kernel) kernels = {KernelKind::matern52, KernelKind::gaussian};
+  std::vector<NuggetMode> nuggets{requested.nugget};
+  if (requested.nugget == NuggetMode::automatic) nuggets = {NuggetMode::none, NuggetMode::estimated};
+  std::unique_ptr<Impl> best;
+  double best_score = -std::numeric_limits<double>::infinity();
+  std::string tried;
+  for (KernelKind kernel : kernels)
+    for (NuggetMode nugget : nuggets) {
+      SurrogateOptions options = requested;
+      options.kernel = kernel;
+      options.nugget = nugget;
+      options.choose_kernel = false;
+      Kriging candidate(options);
+      candidate.fit(data);
+      const double log_likelihood = candidate.impl_->summary.log_likelihood;
+      const double score =
+          log_likelihood - (nugget == NuggetMode::estimated ? kNoiseEvidenceLogLik : 0.0);
+      tried += (tried.empty() ? "" : ", ") + candidate.impl_->summary.model + " " +
+               format(log_likelihood);
+      if (score > best_score) {
+        best_score = score;
+        best = std::move(candidate.impl_);
+      }
+    }
+  impl_ = std::move(best);
+  impl_->options = requested;
+  impl_->summary.warnings.push_back("kriging: chose " + impl_->summary.model +
+                                    " by log-likelihood (" + tried + ")");
+}
+
 void Kriging::fit(const SampleSet& data) {
+  if (impl_->options.nugget == NuggetMode::automatic || impl_->options.choose_kernel)
+    return fit_selected(data);
   Impl& m = *impl_;
   const SurrogateOptions& o = m.options;
   m.fitted = false;
@@ -115,6 +154,7 @@ void Kriging::fit(const SampleSet& data) {
 
   FitSummary s;
   s.samples = static_cast<std::size_t>(n);
+  m.noise_variance = 0.0;
   m.y_mean = y.mean();
   m.y_sd = std::sqrt((y.array() - m.y_mean).square().mean());
   NuggetMode nugget = o.nugget;
@@ -163,8 +203,9 @@ void Kriging::fit(const SampleSet& data) {
   const double sigma2 = f.sigma2 * m.y_sd * m.y_sd;
   s.hyperparameters.emplace_back("sigma2", sigma2);
   if (nugget != NuggetMode::none) {
+    m.noise_variance = f.nugget * sigma2;
     s.hyperparameters.emplace_back("nugget", f.nugget);
-    s.hyperparameters.emplace_back("noise_variance", f.nugget * sigma2);
+    s.hyperparameters.emplace_back("noise_variance", m.noise_variance);
   }
   s.log_likelihood = f.log_likelihood - static_cast<double>(n) * std::log(m.y_sd);
   m.summary = std::move(s);
@@ -196,6 +237,11 @@ Prediction Kriging::predict(const std::vector<double>& x) const {
 FitSummary Kriging::summary() const {
   impl_->require_fitted();
   return impl_->summary;
+}
+
+double Kriging::noise_variance() const {
+  impl_->require_fitted();
+  return impl_->noise_variance;
 }
 
 }  // namespace pantopt::surrogate

@@ -33,8 +33,10 @@ class Kriging : public Surrogate {
   Prediction predict(const std::vector<double>& x) const override;
   FitSummary summary() const override;
   std::unique_ptr<Surrogate> clone() const override;
+  double noise_variance() const override;
 
  private:
+  void fit_selected(const SampleSet& data);
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };

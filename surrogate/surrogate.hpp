@@ -48,6 +48,9 @@ class Surrogate {
   virtual Prediction predict(const std::vector<double>& x) const = 0;
   virtual FitSummary summary() const = 0;
   virtual std::unique_ptr<Surrogate> clone() const = 0;
+  // Variance of the noise the fit attributes to the observations (output units squared): the
+  // Kriging nugget times the process variance; 0 for a model that interpolates or does not say.
+  virtual double noise_variance() const { return 0.0; }
 };
 
 }  // namespace pantopt::surrogate

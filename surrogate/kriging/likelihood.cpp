@@ -124,6 +124,8 @@ double Problem::nugget_of(const Eigen::VectorXd& log_params) const {
       return fixed_nugget;
     case NuggetMode::estimated:
       return std::exp(log_params[dim()]);
+    case NuggetMode::automatic:  // resolved by Kriging::fit into none or estimated
+      break;
   }
   return 0.0;
 }

@@ -94,7 +94,7 @@ TEST(CampaignSpec, DefaultsFillWhatTheFileLeavesOut) {
   EXPECT_EQ(spec.surrogate.model, "kriging");
   EXPECT_EQ(spec.surrogate.kernel, "matern52");
   EXPECT_EQ(spec.surrogate.trend, "constant");
-  EXPECT_EQ(spec.surrogate.nugget, "none");
+  EXPECT_EQ(spec.surrogate.nugget, "auto");
 }
 
 TEST(CampaignSpec, ReadsEveryKey) {
