@@ -199,7 +199,8 @@ class Table {
 };
 
 const std::vector<std::string> kCommandKeys = {
-    "argv", "direction_names", "timeout_s", "kill_grace_s", "retries", "env", "result_file"};
+    "argv", "direction_names", "timeout_s", "kill_grace_s", "retries", "env", "result_file",
+    "geometry"};
 
 // Every table of a campaign file and its keys.
 const std::map<std::string, std::vector<std::string>>& table_keys() {
@@ -421,6 +422,10 @@ CommandSettings read_command(const Table& t, const fs::path& dir) {
   if (auto file = t.string("result_file")) {
     if (file->empty()) t.fail_at("result_file", "result_file must name a file");
     command.result_file = *file;
+  }
+  if (auto geometry = t.string("geometry")) {
+    if (geometry->empty()) t.fail_at("geometry", "geometry must name a pantograph geometry file");
+    command.geometry_path = absolute(dir, *geometry);
   }
 
   try {

@@ -11,6 +11,10 @@
 
 #include "pantopt/core/did_you_mean.hpp"
 #include "pantopt/core/error.hpp"
+#include "pantopt/core/pantograph/component_loads.hpp"
+#include "pantopt/core/pantograph/geometry.hpp"
+#include "pantopt/core/pantograph/kinematics.hpp"
+#include "pantopt/core/pantograph/statics.hpp"
 #include "pantopt/core/process/json_result.hpp"
 #include "pantopt/core/process/run_process.hpp"
 
@@ -160,7 +164,35 @@ const std::vector<std::string>& command_placeholders() {
 std::string command_fingerprint(const CommandSettings& settings) {
   const nlohmann::json argv = settings.argv;
   return "command:argv=" + argv.dump() + ";directions=downstream:" + settings.direction_names[0] +
-         ",upstream:" + settings.direction_names[1] + ";result_file=" + settings.result_file;
+         ",upstream:" + settings.direction_names[1] + ";result_file=" + settings.result_file +
+         (settings.geometry_path.empty() ? "" : ";geometry=" + settings.geometry_path);
+}
+
+std::string CommandEvaluator::apply_component_statics(Evaluation& evaluation) const {
+  if (evaluation.components_json.empty()) return {};
+  try {
+    std::shared_ptr<const Kinematics> kinematics;
+    {
+      std::lock_guard<std::mutex> lock(kinematics_mutex_);
+      if (!kinematics_) {
+        const std::string path =
+            settings_.geometry_path.empty() ? default_geometry_path() : settings_.geometry_path;
+        kinematics_ = std::make_shared<const Kinematics>(load_geometry(path));
+      }
+      kinematics = kinematics_;
+    }
+    const double statics_N =
+        uplift_from_loads(*kinematics,
+                          parse_component_loads_json(evaluation.components_json, "components"))
+            .uplift_N;
+    if (evaluation.uplift_N)
+      evaluation.outputs["statics_uplift_N"] = statics_N;
+    else
+      evaluation.uplift_N = statics_N;
+    return {};
+  } catch (const Error& e) {
+    return std::string("\"components\" could not go through the multibody statics: ") + e.what();
+  }
 }
 
 CommandEvaluator::CommandEvaluator(CommandSettings settings) : settings_(std::move(settings)) {
@@ -260,6 +292,7 @@ Evaluation CommandEvaluator::evaluate(const DesignPoint& point,
         break;
     }
     e.finished_at = utc_now_iso8601();
+    if (reason.empty()) reason = apply_component_statics(e);
     if (reason.empty()) {
       e.status = EvaluationStatus::ok;
       return e;

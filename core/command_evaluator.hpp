@@ -16,6 +16,10 @@
 // top-level members go to Evaluation::outputs and a "components" object is kept as JSON text.
 // NaN/Infinity (as Python's json writes them) are recognised and reported as not finite.
 //
+// A result with a "components" object of loads ({name: {Fx_N, Fz_N, My_Nm}}) and no "uplift_N" gets
+// its uplift from the multibody statics of geometry_path (core/pantograph/statics.hpp); with both,
+// the statics' figure is kept as the extra output statics_uplift_N, a check of the pipeline's MBS.
+//
 // A non-zero exit, a signal, the timeout (the process group gets SIGTERM, then SIGKILL when the
 // program has ended or after kill_grace_s), missing or invalid JSON: the attempt fails; it is
 // retried up to `retries` times and the Evaluation is then failed with the last reason. evaluate()
@@ -30,12 +34,16 @@
 
 #include <array>
 #include <map>
+#include <memory>
+#include <mutex>
 #include <string>
 #include <vector>
 
 #include "pantopt/core/evaluator.hpp"
 
 namespace pantopt {
+
+class Kinematics;
 
 struct CommandSettings {
   std::vector<std::string> argv;
@@ -45,6 +53,9 @@ struct CommandSettings {
   int retries = 0;
   std::map<std::string, std::string> env;
   std::string result_file;   // relative to the run directory; empty: last JSON line of stdout
+  // Pantograph geometry for results that carry component loads (absolute; empty: the default
+  // generic-1600 frame): their uplift comes from the multibody statics.
+  std::string geometry_path;
   std::string campaign_dir;  // what {campaign_dir} stands for
 };
 
@@ -71,7 +82,12 @@ class CommandEvaluator : public Evaluator {
   const CommandSettings& settings() const { return settings_; }
 
  private:
+  // Empty when the result is good; otherwise why the components could not be used.
+  std::string apply_component_statics(Evaluation& evaluation) const;
+
   CommandSettings settings_;
+  mutable std::mutex kinematics_mutex_;
+  mutable std::shared_ptr<const Kinematics> kinematics_;  // built on first use
 };
 
 }  // namespace pantopt

@@ -87,11 +87,19 @@ void add_note(Evaluation& evaluation, const std::string& note) {
 
 std::string apply(const json& object, Evaluation& evaluation) {
   const auto uplift = object.find("uplift_N");
-  if (uplift == object.end()) return "the result has no \"uplift_N\"";
-  if (auto token = non_finite_token(*uplift)) return "\"uplift_N\" is not finite (" + *token + ")";
-  if (!uplift->is_number()) return "\"uplift_N\" is " + type_name(*uplift) + ", not a number";
-  const double uplift_N = uplift->get<double>();
-  if (!std::isfinite(uplift_N)) return "\"uplift_N\" is not finite";
+  const auto components = object.find("components");
+  const bool has_components = components != object.end() && components->is_object();
+  std::optional<double> uplift_N;
+  if (uplift == object.end()) {
+    // Component loads alone: the caller turns them into an uplift by the multibody statics.
+    if (!has_components) return "the result has neither \"uplift_N\" nor a \"components\" object";
+  } else {
+    if (auto token = non_finite_token(*uplift))
+      return "\"uplift_N\" is not finite (" + *token + ")";
+    if (!uplift->is_number()) return "\"uplift_N\" is " + type_name(*uplift) + ", not a number";
+    uplift_N = uplift->get<double>();
+    if (!std::isfinite(*uplift_N)) return "\"uplift_N\" is not finite";
+  }
 
   for (const auto& [name, value] : object.items()) {
     if (name == "uplift_N") continue;

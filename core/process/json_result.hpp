@@ -1,7 +1,8 @@
 // Reading an evaluation pipeline's JSON result into an Evaluation (used by CommandEvaluator).
 //
-// The result is a JSON object with a finite number "uplift_N"; "baffle_lift_N" goes to its own
-// field, other numeric top-level members to outputs, a "components" object to components_json.
+// The result is a JSON object with a finite number "uplift_N" or a "components" object of loads
+// (then uplift_N stays empty, for the caller's multibody statics), or both; "baffle_lift_N" goes to
+// its own field, other numeric top-level members to outputs, "components" to components_json.
 // NaN, Infinity and -Infinity (which Python's json module writes) are read as non-finite numbers:
 // fatal for uplift_N, skipped with a note in message for the others.
 //

@@ -45,7 +45,8 @@ TEST(CommandEvaluator, ReadsTheLastJsonLineWithOutputsAndComponents) {
   ASSERT_TRUE(e.ok()) << e.message;
   EXPECT_EQ(*e.uplift_N, 12.5);
   EXPECT_EQ(*e.baffle_lift_N, 3.25);
-  EXPECT_EQ(e.outputs, (std::map<std::string, double>{{"drag_N", 40.0}}));
+  // The pipeline's own uplift is kept; the statics of its components is the check beside it.
+  EXPECT_EQ(e.outputs, (std::map<std::string, double>{{"drag_N", 40.0}, {"statics_uplift_N", 1.5}}));
   EXPECT_EQ(e.components_json, R"({"panhead":{"Fz_N":1.5}})");
   EXPECT_EQ(e.attempt, 1);
   EXPECT_EQ(e.run_dir, dir / "runs/p1");
@@ -123,7 +124,8 @@ TEST(CommandEvaluator, NonFiniteOrMissingUpliftIsAFailure) {
   };
   EXPECT_EQ(message_for(R"({"uplift_N": NaN, "drag_N": 1})"), "\"uplift_N\" is not finite (NaN)");
   EXPECT_EQ(message_for(R"({"uplift_N": -Infinity})"), "\"uplift_N\" is not finite (-Infinity)");
-  EXPECT_EQ(message_for(R"({"drag_N": 1})"), "the result has no \"uplift_N\"");
+  EXPECT_EQ(message_for(R"({"drag_N": 1})"),
+            "the result has neither \"uplift_N\" nor a \"components\" object");
   EXPECT_EQ(message_for(R"({"uplift_N": "12"})"), "\"uplift_N\" is a string, not a number");
   EXPECT_EQ(message_for(R"({"uplift_N": null})"), "\"uplift_N\" is null, not a number");
 }
@@ -280,4 +282,25 @@ TEST(CommandEvaluator, NeedsARunDirectory) {
 }
 
 }  // namespace
+TEST(CommandEvaluator, ComponentLoadsAloneGoThroughTheMultibodyStatics) {
+  ScratchDir dir;
+  const std::string script = dir.script(
+      "eval.sh", "echo '{\"components\": {\"panhead\": {\"Fz_N\": 10}, \"baffles\": {\"Fz_N\": 2.5, "
+                 "\"Fx_N\": 40}}}'\n");
+  const Evaluation e = run(settings_for(script, dir), dir);
+  ASSERT_TRUE(e.ok()) << e.message;
+  // Lift on panhead-borne components reaches the contact 1:1; their drag goes into the wire.
+  EXPECT_NEAR(*e.uplift_N, 12.5, 1e-9);
+}
+
+TEST(CommandEvaluator, UnknownComponentsFailTheEvaluationNamingThem) {
+  ScratchDir dir;
+  const std::string script =
+      dir.script("eval.sh", "echo '{\"components\": {\"pantograph_roof\": {\"Fz_N\": 1}}}'\n");
+  const Evaluation e = run(settings_for(script, dir), dir);
+  EXPECT_EQ(e.status, EvaluationStatus::failed);
+  EXPECT_NE(e.message.find("multibody statics"), std::string::npos) << e.message;
+  EXPECT_NE(e.message.find("pantograph_roof"), std::string::npos) << e.message;
+}
+
 }  // namespace pantopt
