@@ -62,6 +62,11 @@ void print_campaign_result(std::ostream& out, const doe::CampaignResult& result,
         << s + *result.evaluated_up_uplift_N << " N)\n"
         << std::defaultfloat;
   }
+  out << std::setprecision(3) << std::fixed << "  surrogates' root " << result.predicted_root_deg
+      << " deg; evaluated mismatch over slope " << result.verification_error_deg << " deg";
+  if (result.noise_floor_deg > 0.0)
+    out << "; noise floor " << result.noise_floor_deg << " deg (tolerance widened by it)";
+  out << "\n" << std::defaultfloat;
   out << "  " << result.evaluations << " evaluations (" << result.failed.size() << " failed) at "
       << result.angles_evaluated.size() << " angles; store " << spec.store_path << "\n";
   for (const auto& e : result.failed)
