@@ -10,6 +10,7 @@
 #include "pantopt/app/commands.hpp"
 #include "pantopt/core/direction.hpp"
 #include "pantopt/core/error.hpp"
+#include "pantopt/core/number_text.hpp"
 #include "pantopt/core/pantograph/model_evaluator.hpp"
 
 namespace pantopt::app {
@@ -25,14 +26,8 @@ struct EvalOptions {
 
 std::optional<double> parse_angle(const std::string& text) {
   if (text.empty() || text == "none") return std::nullopt;
-  std::size_t used = 0;
-  double value = 0.0;
-  try {
-    value = std::stod(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used == 0 || used != text.size())
+  const auto value = parse_finite_number(text);
+  if (!value)
     throw CLI::ValidationError("--angle", "'" + text + "' is not a number of deg (or 'none')");
   return value;
 }

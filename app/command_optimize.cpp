@@ -11,6 +11,7 @@
 #include "pantopt/app/stored_study.hpp"
 #include "pantopt/core/contact_window.hpp"
 #include "pantopt/core/error.hpp"
+#include "pantopt/core/number_text.hpp"
 #include "pantopt/core/results_store.hpp"
 #include "pantopt/doe/direction_models.hpp"
 
@@ -28,14 +29,10 @@ struct OptimizeOptions {
 
 std::pair<double, double> parse_angle_range(const std::string& text) {
   const auto colon = text.find(':', 1);  // skip a leading minus sign
-  try {
-    if (colon != std::string::npos) {
-      std::size_t used_min = 0, used_max = 0;
-      const double lo = std::stod(text.substr(0, colon), &used_min);
-      const double hi = std::stod(text.substr(colon + 1), &used_max);
-      if (used_min == colon && used_max == text.size() - colon - 1 && lo < hi) return {lo, hi};
-    }
-  } catch (const std::exception&) {
+  if (colon != std::string::npos) {
+    const auto lo = parse_finite_number(text.substr(0, colon));
+    const auto hi = parse_finite_number(text.substr(colon + 1));
+    if (lo && hi && *lo < *hi) return {*lo, *hi};
   }
   throw Error("--angles '" + text + "': expected MIN:MAX in deg with MIN < MAX, e.g. -17:17");
 }

@@ -1,7 +1,8 @@
 #include "pantopt/app/number_checks.hpp"
 
-#include <cmath>
 #include <string>
+
+#include "pantopt/core/number_text.hpp"
 
 namespace pantopt::app {
 namespace {
@@ -9,16 +10,9 @@ namespace {
 CLI::Validator number_at_least(double lower, bool strict, const std::string& description) {
   return CLI::Validator(
       [=](const std::string& text) {
-        std::size_t used = 0;
-        double value = 0.0;
-        try {
-          value = std::stod(text, &used);
-        } catch (const std::exception&) {
-          used = 0;
-        }
-        if (used == 0 || used != text.size() || !std::isfinite(value))
-          return "'" + text + "' is not a number";
-        if (strict ? !(value > lower) : !(value >= lower))
+        const auto value = parse_finite_number(text);
+        if (!value) return "'" + text + "' is not a number";
+        if (strict ? !(*value > lower) : !(*value >= lower))
           return "'" + text + "' must be " + description;
         return std::string();
       },

@@ -5,6 +5,7 @@
 
 #include "pantopt/app/number_checks.hpp"
 #include "pantopt/core/error.hpp"
+#include "pantopt/core/number_text.hpp"
 #include "pantopt/core/campaign_spec.hpp"
 #include "pantopt/core/results_store.hpp"
 #include "pantopt/doe/campaign_setup.hpp"
@@ -60,16 +61,12 @@ surrogate::SurrogateOptions surrogate_options(const StudyOptions& options) {
   spec.trend = options.trend;
   spec.nugget = options.nugget;
   if (options.nugget != "none" && options.nugget != "estimated" && options.nugget != "auto") {
-    std::size_t used = 0;
-    try {
-      spec.nugget_value = std::stod(options.nugget, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used == 0 || used != options.nugget.size() || !(spec.nugget_value >= 0.0))
+    const auto value = parse_finite_number(options.nugget);
+    if (!value || !(*value >= 0.0))
       throw Error("--nugget '" + options.nugget +
                   "': expected none, estimated, auto or a non-negative number");
     spec.nugget = "fixed";
+    spec.nugget_value = *value;
   }
   return doe::surrogate_options(spec);
 }

@@ -2,24 +2,17 @@
 
 #include <cmath>
 #include <cstdio>
-#include <stdexcept>
 
 #include "pantopt/core/error.hpp"
+#include "pantopt/core/number_text.hpp"
 
 namespace pantopt {
 namespace {
 
 double parse_number(const std::string& text, const std::string& whole) {
-  std::size_t used = 0;
-  double value = 0.0;
-  try {
-    value = std::stod(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used == 0 || used != text.size() || !std::isfinite(value))
-    throw Error("contact window '" + whole + "': '" + text + "' is not a number");
-  return value;
+  const auto value = parse_finite_number(text);
+  if (!value) throw Error("contact window '" + whole + "': '" + text + "' is not a number");
+  return *value;
 }
 
 std::string format_N(double value) {

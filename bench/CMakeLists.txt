@@ -1,0 +1,5 @@
+# Benchmarks (not run by CI): bench_kriging times a Kriging fit and prediction on CSV data; see
+# bench/README.md and bench/run_kriging_bench.sh for the comparison with the peer libraries.
+add_executable(bench_kriging kriging_bench.cpp)
+target_link_libraries(bench_kriging PRIVATE pantopt::surrogate pantopt::core CLI11::CLI11
+                                            nlohmann_json::nlohmann_json pantopt_warnings)
