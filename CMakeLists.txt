@@ -50,6 +50,11 @@ add_subdirectory(optimize)
 add_subdirectory(doe)
 add_subdirectory(app)
 
+option(PANTOPT_BUILD_BENCH "Build the benchmarks in bench/ (not run by CI)" ON)
+if(PANTOPT_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
+
 include(CTest)
 if(BUILD_TESTING)
   find_package(GTest REQUIRED)

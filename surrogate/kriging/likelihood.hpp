@@ -69,7 +69,10 @@ struct LikelihoodValue {
   double jitter = 0.0;
 };
 
+// threads: 1, or 2 to split the O(n^3) work over two threads (worth it from n ~ 300); the result
+// is bit-identical for either.
 LikelihoodValue concentrated_log_likelihood(const Problem& problem,
-                                            const Eigen::VectorXd& log_params, bool with_gradient);
+                                            const Eigen::VectorXd& log_params, bool with_gradient,
+                                            int threads = 1);
 
 }  // namespace pantopt::surrogate::kriging

@@ -20,6 +20,8 @@
 #include <string>
 #include <vector>
 
+#include "support/temp_dir.hpp"
+
 namespace pantopt::testing {
 
 struct CliResult {
@@ -44,26 +46,9 @@ inline std::string paper_table() {
   return std::string(PANTOPT_DATA_DIR) + "/paper/uplift_350kmh.csv";
 }
 
-class CliWorkspace {
+class CliWorkspace : public TempDir {
  public:
-  CliWorkspace() {
-    std::string pattern = (std::filesystem::temp_directory_path() / "pantopt-cli-XXXXXX").string();
-    if (::mkdtemp(pattern.data()) == nullptr) throw std::runtime_error("mkdtemp failed");
-    path_ = pattern;
-  }
-  ~CliWorkspace() {
-    std::error_code ignored;
-    std::filesystem::remove_all(path_, ignored);
-  }
-  CliWorkspace(const CliWorkspace&) = delete;
-  CliWorkspace& operator=(const CliWorkspace&) = delete;
-
-  std::string file(const std::string& name) const { return (path_ / name).string(); }
-
-  std::string write(const std::string& name, const std::string& text) const {
-    std::ofstream(path_ / name) << text;
-    return file(name);
-  }
+  CliWorkspace() : TempDir("pantopt-cli") {}
 
   // Runs PANTOPT_EXE with `args` in this folder; stdout and stderr go to files that are read back.
   CliResult run(const std::vector<std::string>& args) const {
@@ -78,7 +63,7 @@ class CliWorkspace {
     if (pid == 0) {
       const int out = ::open(out_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
       const int err = ::open(err_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-      if (out < 0 || err < 0 || ::chdir(path_.c_str()) != 0 || ::dup2(out, 1) < 0 ||
+      if (out < 0 || err < 0 || ::chdir(path().c_str()) != 0 || ::dup2(out, 1) < 0 ||
           ::dup2(err, 2) < 0)
         ::_exit(127);
       ::execv(argv[0], argv.data());
@@ -100,8 +85,6 @@ class CliWorkspace {
     return run({"import", "--store", store, paper_table()});
   }
 
- private:
-  std::filesystem::path path_;
 };
 
 // The paper's table with only the comment lines, the header and the rows whose angle_deg cell

@@ -10,7 +10,7 @@
 #include <sstream>
 
 #include "pantopt/core/results_store.hpp"
-#include "store/temp_dir.hpp"
+#include "support/temp_dir.hpp"
 
 namespace pantopt::doe {
 namespace {

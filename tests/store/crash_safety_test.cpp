@@ -8,7 +8,7 @@
 #include <string>
 
 #include "pantopt/core/results_store.hpp"
-#include "store/temp_dir.hpp"
+#include "support/temp_dir.hpp"
 
 namespace pantopt {
 namespace {

@@ -6,7 +6,7 @@
 #include <sstream>
 
 #include "pantopt/core/error.hpp"
-#include "store/temp_dir.hpp"
+#include "support/temp_dir.hpp"
 
 namespace pantopt {
 namespace {

@@ -10,7 +10,7 @@
 
 #include "pantopt/core/error.hpp"
 #include "pantopt/core/evaluation_csv.hpp"
-#include "store/temp_dir.hpp"
+#include "support/temp_dir.hpp"
 
 namespace pantopt {
 namespace {
