@@ -29,10 +29,10 @@ nlohmann::json to_json(const doe::CampaignResult& result, const CampaignSpec& sp
                       {"run_dir", e.run_dir}});
   nlohmann::json iterations = nlohmann::json::array();
   for (const auto& it : result.iterations)
-    iterations.push_back({{"angle_deg", it.angle_deg},
-                          {"sd_deg", std::isfinite(it.sd_deg) ? nlohmann::json(it.sd_deg)
-                                                              : nlohmann::json(nullptr)},
-                          {"evaluations", it.evaluations}});
+    iterations.push_back(
+        {{"angle_deg", it.angle_deg},
+         {"sd_deg", std::isfinite(it.sd_deg) ? nlohmann::json(it.sd_deg) : nlohmann::json(nullptr)},
+         {"evaluations", it.evaluations}});
   document["verified"] = result.verified;
   document["stop_reason"] = result.stop_reason;
   document["evaluations"] = result.evaluations;

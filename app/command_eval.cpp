@@ -6,8 +6,8 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 
-#include "pantopt/app/number_checks.hpp"
 #include "pantopt/app/commands.hpp"
+#include "pantopt/app/number_checks.hpp"
 #include "pantopt/core/direction.hpp"
 #include "pantopt/core/error.hpp"
 #include "pantopt/core/number_text.hpp"
@@ -38,12 +38,12 @@ int run_eval(const EvalOptions& options) {
   const auto evaluator = make_model_evaluator(options.parameters_path);
   const Evaluation e = evaluator->evaluate(point, {});
   if (options.json) {
-    nlohmann::json document = {{"angle_deg", point.angle_deg ? nlohmann::json(*point.angle_deg)
-                                                             : nlohmann::json(nullptr)},
-                               {"direction", to_string(point.direction)},
-                               {"speed_kmh", point.speed_kmh},
-                               {"status", to_string(e.status)},
-                               {"source", evaluator->fingerprint()}};
+    nlohmann::json document = {
+        {"angle_deg", point.angle_deg ? nlohmann::json(*point.angle_deg) : nlohmann::json(nullptr)},
+        {"direction", to_string(point.direction)},
+        {"speed_kmh", point.speed_kmh},
+        {"status", to_string(e.status)},
+        {"source", evaluator->fingerprint()}};
     if (e.uplift_N) document["uplift_N"] = *e.uplift_N;
     if (e.baffle_lift_N) document["baffle_lift_N"] = *e.baffle_lift_N;
     for (const auto& [name, value] : e.outputs) document[name] = value;
@@ -67,8 +67,9 @@ void add_eval_command(CLI::App& app, int& exit_status) {
       app.add_subcommand("eval", "Evaluate the built-in pantograph model at one design point");
   command->add_option("--angle", options->angle, "Baffle angle in deg ('none': no baffle)")
       ->required();
-  command->add_option("--direction", options->direction,
-                      "Running direction: downstream (knuckle-downstream, down) or upstream")
+  command
+      ->add_option("--direction", options->direction,
+                   "Running direction: downstream (knuckle-downstream, down) or upstream")
       ->required()
       ->check([](const std::string& text) {
         try {

@@ -5,8 +5,8 @@
 #include <memory>
 #include <optional>
 
-#include "pantopt/app/number_checks.hpp"
 #include "pantopt/app/commands.hpp"
+#include "pantopt/app/number_checks.hpp"
 #include "pantopt/core/pantograph/geometry.hpp"
 #include "pantopt/core/pantograph/statics_report.hpp"
 
@@ -28,19 +28,21 @@ void add_mbs_command(CLI::App& app, int& exit_status) {
       "mbs", "Uplift at the contact from component loads (forces, moments) by multibody statics");
   command->add_option("--geometry", options->geometry_path,
                       "Pantograph geometry (TOML; default: data/pantographs/generic-1600.toml)");
-  command->add_option("--loads", options->loads_path,
-                      "Component loads (JSON: {\"components\": {name: {Fx_N, Fz_N, My_Nm}}})")
+  command
+      ->add_option("--loads", options->loads_path,
+                   "Component loads (JSON: {\"components\": {name: {Fx_N, Fz_N, My_Nm}}})")
       ->required();
-  auto* height = command->add_option("--height", options->height_m,
-                                     "Contact height above the base in m (default: working height)")
+  auto* height = command
+                     ->add_option("--height", options->height_m,
+                                  "Contact height above the base in m (default: working height)")
                      ->check(positive_number());
   command->add_flag("--json", options->json, "Print one JSON object");
   command->callback([options, height, &exit_status] {
     const std::string geometry =
         options->geometry_path.empty() ? default_geometry_path() : options->geometry_path;
-    const auto result =
-        uplift_from_files(geometry, options->loads_path,
-                          height->count() ? std::optional<double>(options->height_m) : std::nullopt);
+    const auto result = uplift_from_files(
+        geometry, options->loads_path,
+        height->count() ? std::optional<double>(options->height_m) : std::nullopt);
     std::cout << (options->json ? statics_report_json(result) : statics_report_text(result));
     if (options->json) std::cout << "\n";
     exit_status = 0;

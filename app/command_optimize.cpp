@@ -5,8 +5,8 @@
 #include <iostream>
 #include <memory>
 
-#include "pantopt/app/number_checks.hpp"
 #include "pantopt/app/commands.hpp"
+#include "pantopt/app/number_checks.hpp"
 #include "pantopt/app/optimum_report.hpp"
 #include "pantopt/app/stored_study.hpp"
 #include "pantopt/core/contact_window.hpp"
@@ -55,8 +55,7 @@ int run_optimize(const OptimizeOptions& options) {
                            .run();
   const auto document =
       to_json(optimum, options.study.model, options.study.speed_kmh, options.static_uplift_N);
-  store.record_optimum(std::nullopt, options.study.model, options.study.speed_kmh,
-                       document.dump());
+  store.record_optimum(std::nullopt, options.study.model, options.study.speed_kmh, document.dump());
   if (options.json)
     std::cout << document.dump(2) << "\n";
   else
@@ -74,8 +73,9 @@ void add_optimize_command(CLI::App& app, int& exit_status) {
   command->add_option("--static-uplift", options->static_uplift_N, "Static uplift in N")
       ->check(non_negative_number())
       ->capture_default_str();
-  command->add_option("--window", options->window,
-                      "Contact-force window: MIN:MAX in N, or en50367-ac[:LOWER]")
+  command
+      ->add_option("--window", options->window,
+                   "Contact-force window: MIN:MAX in N, or en50367-ac[:LOWER]")
       ->capture_default_str();
   command->add_option("--angles", options->angles, "Baffle angle bounds MIN:MAX in deg")
       ->capture_default_str();

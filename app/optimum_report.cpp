@@ -17,8 +17,8 @@ nlohmann::json finite_or_null(double value) {
 
 }  // namespace
 
-nlohmann::json to_json(const optimize::Optimum& optimum, const std::string& model,
-                       double speed_kmh, double static_uplift_N) {
+nlohmann::json to_json(const optimize::Optimum& optimum, const std::string& model, double speed_kmh,
+                       double static_uplift_N) {
   return {{"angle_deg", optimum.angle_deg},
           {"uplift_N", per_direction(optimum.down.uplift_N, optimum.up.uplift_N)},
           {"uplift_sd_N", per_direction(optimum.down.uplift_sd_N, optimum.up.uplift_sd_N)},

@@ -13,8 +13,8 @@
 
 namespace pantopt::app {
 
-nlohmann::json to_json(const optimize::Optimum& optimum, const std::string& model,
-                       double speed_kmh, double static_uplift_N);
+nlohmann::json to_json(const optimize::Optimum& optimum, const std::string& model, double speed_kmh,
+                       double static_uplift_N);
 void print_optimum(std::ostream& out, const optimize::Optimum& optimum, double speed_kmh);
 
 }  // namespace pantopt::app

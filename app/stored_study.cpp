@@ -4,9 +4,9 @@
 #include <filesystem>
 
 #include "pantopt/app/number_checks.hpp"
+#include "pantopt/core/campaign_spec.hpp"
 #include "pantopt/core/error.hpp"
 #include "pantopt/core/number_text.hpp"
-#include "pantopt/core/campaign_spec.hpp"
 #include "pantopt/core/results_store.hpp"
 #include "pantopt/doe/campaign_setup.hpp"
 
@@ -18,15 +18,18 @@ void add_study_options(CLI::App& command, StudyOptions& options) {
   command.add_option("--model", options.model, "Surrogate: kriging, linear or quadratic")
       ->check(CLI::IsMember({"kriging", "linear", "quadratic"}))
       ->capture_default_str();
-  command.add_option("--kernel", options.kernel,
-                     "Kriging correlation: matern52, gaussian, or auto (the likelier of the two)")
+  command
+      .add_option("--kernel", options.kernel,
+                  "Kriging correlation: matern52, gaussian, or auto (the likelier of the two)")
       ->check(CLI::IsMember({"matern52", "gaussian", "auto"}))
       ->capture_default_str();
   command.add_option("--trend", options.trend, "Kriging trend: constant, linear or quadratic")
       ->check(CLI::IsMember({"constant", "linear", "quadratic"}))
       ->capture_default_str();
-  command.add_option("--nugget", options.nugget,
-                     "Kriging nugget: none, estimated, auto, or a fixed value relative to the variance")
+  command
+      .add_option(
+          "--nugget", options.nugget,
+          "Kriging nugget: none, estimated, auto, or a fixed value relative to the variance")
       ->capture_default_str();
   command.add_option("--speed", options.speed_kmh, "Train speed in km/h of the evaluations used")
       ->check(positive_number())
@@ -50,7 +53,8 @@ std::vector<Evaluation> load_study_evaluations(const ResultsStore& store,
     filter.campaign_id = campaign->id;
   }
   std::vector<Evaluation> evaluations;
-  for (auto& stored : store.evaluations(filter)) evaluations.push_back(std::move(stored.evaluation));
+  for (auto& stored : store.evaluations(filter))
+    evaluations.push_back(std::move(stored.evaluation));
   return evaluations;
 }
 

@@ -24,7 +24,8 @@ struct StudyOptions {
   std::string model = "kriging";
   std::string kernel = "matern52";
   std::string trend = "constant";
-  std::string nugget = "auto";  // none | estimated | auto | a number (fixed, relative to the variance)
+  std::string nugget =
+      "auto";  // none | estimated | auto | a number (fixed, relative to the variance)
   double speed_kmh = 350.0;
 };
 

@@ -198,9 +198,9 @@ class Table {
   std::string name_;
 };
 
-const std::vector<std::string> kCommandKeys = {
-    "argv", "direction_names", "timeout_s", "kill_grace_s", "retries", "env", "result_file",
-    "geometry"};
+const std::vector<std::string> kCommandKeys = {"argv",         "direction_names", "timeout_s",
+                                               "kill_grace_s", "retries",         "env",
+                                               "result_file",  "geometry"};
 
 // Every table of a campaign file and its keys.
 const std::map<std::string, std::vector<std::string>>& table_keys() {
@@ -538,15 +538,17 @@ void read_surrogate(const Table& t, SurrogateSpec& surrogate) {
   if (nugget->is_number()) {
     const double value = t.as_number(*nugget, "nugget");
     if (!(value > 0.0))
-      t.fail_at("nugget", "nugget must be \"none\", \"estimated\", \"auto\" or a positive number, got " +
-                              format_number(value));
+      t.fail_at("nugget",
+                "nugget must be \"none\", \"estimated\", \"auto\" or a positive number, got " +
+                    format_number(value));
     surrogate.nugget = "fixed";
     surrogate.nugget_value = value;
     return;
   }
   if (!nugget->is_string())
-    t.fail_at("nugget", "nugget must be \"none\", \"estimated\", \"auto\" or a positive number, got " +
-                            type_name(*nugget));
+    t.fail_at("nugget",
+              "nugget must be \"none\", \"estimated\", \"auto\" or a positive number, got " +
+                  type_name(*nugget));
   surrogate.nugget = *t.choice("nugget", {"none", "estimated", "auto"});
 }
 

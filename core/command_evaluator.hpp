@@ -52,7 +52,7 @@ struct CommandSettings {
   double kill_grace_s = 10.0;
   int retries = 0;
   std::map<std::string, std::string> env;
-  std::string result_file;   // relative to the run directory; empty: last JSON line of stdout
+  std::string result_file;  // relative to the run directory; empty: last JSON line of stdout
   // Pantograph geometry for results that carry component loads (absolute; empty: the default
   // generic-1600 frame): their uplift comes from the multibody statics.
   std::string geometry_path;

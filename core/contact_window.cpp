@@ -48,7 +48,8 @@ ContactWindow ContactWindow::parse(const std::string& text) {
   if (colon == std::string::npos)
     throw Error("contact window '" + text +
                 "': expected MIN:MAX in N (e.g. 110:180) or en50367-ac[:LOWER]");
-  return fixed(parse_number(text.substr(0, colon), text), parse_number(text.substr(colon + 1), text));
+  return fixed(parse_number(text.substr(0, colon), text),
+               parse_number(text.substr(colon + 1), text));
 }
 
 WindowLimits ContactWindow::limits_at(double speed_kmh) const {

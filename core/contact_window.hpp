@@ -41,7 +41,8 @@ class ContactWindow {
   std::string describe() const;  // "fixed 110-180 N" / "EN 50367 AC rule, lower 110 N"
 
  private:
-  ContactWindow(Kind kind, double min_N, double max_N) : kind_(kind), min_N_(min_N), max_N_(max_N) {}
+  ContactWindow(Kind kind, double min_N, double max_N)
+      : kind_(kind), min_N_(min_N), max_N_(max_N) {}
   Kind kind_;
   double min_N_;
   double max_N_;  // unused by the rule

@@ -20,7 +20,8 @@
 namespace pantopt {
 
 struct EvaluationContext {
-  std::string run_dir;   // a directory of this evaluation's own (created by the caller), may be empty
+  std::string
+      run_dir;  // a directory of this evaluation's own (created by the caller), may be empty
   std::string point_id;  // a short identifier, unique within the campaign
 };
 

@@ -30,7 +30,8 @@ std::vector<DesignPoint> both_directions(const std::vector<double>& angles, doub
 std::map<double, std::array<double, 2>> evaluated_pairs(const std::vector<Evaluation>& evals) {
   std::map<double, std::array<std::optional<double>, 2>> seen;
   for (const auto& e : evals)
-    if (e.ok() && e.point.angle_deg) seen[*e.point.angle_deg][index(e.point.direction)] = e.uplift_N;
+    if (e.ok() && e.point.angle_deg)
+      seen[*e.point.angle_deg][index(e.point.direction)] = e.uplift_N;
   std::map<double, std::array<double, 2>> pairs;
   for (const auto& [angle, uplifts] : seen)
     if (uplifts[0] && uplifts[1]) pairs[angle] = {*uplifts[0], *uplifts[1]};
@@ -74,13 +75,13 @@ double distance_to_nearest(double angle, const std::vector<double>& angles) {
 CampaignRunner::CampaignRunner(CampaignProblem problem, EvaluationLedger& ledger,
                                std::ostream* progress)
     : problem_(std::move(problem)), ledger_(ledger), progress_(progress) {
-  if (!(problem_.refine.tolerance_deg > 0.0))
-    throw Error("refine.tolerance_deg must be positive");
+  if (!(problem_.refine.tolerance_deg > 0.0)) throw Error("refine.tolerance_deg must be positive");
   if (problem_.refine.batch < 1) throw Error("refine.batch must be at least 1");
   if (problem_.initial_angles_deg.empty()) throw Error("the initial design has no angle");
   for (double a : problem_.initial_angles_deg)
     if (a < problem_.angle_min_deg || a > problem_.angle_max_deg)
-      throw Error("initial design angle " + std::to_string(a) + " deg lies outside the angle bounds");
+      throw Error("initial design angle " + std::to_string(a) +
+                  " deg lies outside the angle bounds");
 }
 
 CampaignResult CampaignRunner::run() {
@@ -95,8 +96,9 @@ CampaignResult CampaignRunner::run() {
   equalisation.static_uplift_N = problem_.static_uplift_N;
   equalisation.window = problem_.window;
 
-  if (progress_) *progress_ << "initial design: " << problem_.initial_angles_deg.size()
-                            << " angles x 2 directions at " << problem_.speed_kmh << " km/h\n";
+  if (progress_)
+    *progress_ << "initial design: " << problem_.initial_angles_deg.size()
+               << " angles x 2 directions at " << problem_.speed_kmh << " km/h\n";
   ledger_.evaluate(both_directions(problem_.initial_angles_deg, problem_.speed_kmh));
 
   CampaignResult result;
@@ -122,15 +124,17 @@ CampaignResult CampaignRunner::run() {
     const auto pairs = evaluated_pairs(evals);
     std::optional<double> candidate;
     for (const auto& [angle, uplifts] : pairs)
-      if (!candidate || std::abs(angle - estimate.angle_deg) < std::abs(*candidate - estimate.angle_deg))
+      if (!candidate ||
+          std::abs(angle - estimate.angle_deg) < std::abs(*candidate - estimate.angle_deg))
         candidate = angle;
     // With noisy evaluations (a Kriging nugget), no evaluation pair can pin the zero more
     // precisely than its own noise: the tolerance widens by that floor, sd(D noise) / |D'|.
-    const auto slope_here = predict_mismatch(down, up, estimate.angle_deg, equalisation.extra_inputs);
+    const auto slope_here =
+        predict_mismatch(down, up, estimate.angle_deg, equalisation.extra_inputs);
     const double noise_sd_N = std::sqrt(down.noise_variance() + up.noise_variance());
-    const double noise_floor_deg =
-        std::abs(slope_here.slope_N_per_deg) > 0.0 ? noise_sd_N / std::abs(slope_here.slope_N_per_deg)
-                                                   : 0.0;
+    const double noise_floor_deg = std::abs(slope_here.slope_N_per_deg) > 0.0
+                                       ? noise_sd_N / std::abs(slope_here.slope_N_per_deg)
+                                       : 0.0;
     const double accepted_deg = tol + noise_floor_deg;
     result.noise_floor_deg = noise_floor_deg;
     if (candidate && std::abs(*candidate - estimate.angle_deg) <= accepted_deg) {
@@ -190,8 +194,9 @@ CampaignResult CampaignRunner::run() {
       excluded.insert(excluded.end(), next.begin(), next.end());
       double best_score = 0.0, best_angle = 0.0;
       for (int i = 0; i < kCriterionGridPoints; ++i) {
-        const double angle = problem_.angle_min_deg + (problem_.angle_max_deg - problem_.angle_min_deg) *
-                                                          i / (kCriterionGridPoints - 1);
+        const double angle =
+            problem_.angle_min_deg +
+            (problem_.angle_max_deg - problem_.angle_min_deg) * i / (kCriterionGridPoints - 1);
         if (distance_to_nearest(angle, excluded) < min_spacing_deg) continue;
         const auto m = predict_mismatch(*md, *mu, angle, equalisation.extra_inputs);
         const double score = contour_score(refine.criterion, m.mean_N, m.sd_N);
@@ -204,8 +209,9 @@ CampaignResult CampaignRunner::run() {
       next.push_back(best_angle);
     }
     if (next.empty()) {
-      result.stop_reason = "no angle left to evaluate: the surrogates are certain everywhere, "
-                           "but the estimate is not verified";
+      result.stop_reason =
+          "no angle left to evaluate: the surrogates are certain everywhere, "
+          "but the estimate is not verified";
       break;
     }
     if (progress_) {

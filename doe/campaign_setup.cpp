@@ -44,7 +44,8 @@ surrogate::SurrogateOptions surrogate_options(const SurrogateSpec& spec) {
     options.nugget = surrogate::NuggetMode::fixed;
     options.nugget_value = spec.nugget_value;
   } else {
-    throw Error("unknown nugget setting '" + spec.nugget + "' (expected none, estimated, auto or fixed)");
+    throw Error("unknown nugget setting '" + spec.nugget +
+                "' (expected none, estimated, auto or fixed)");
   }
   return options;
 }

@@ -2,7 +2,6 @@
 
 #include <cmath>
 
-
 namespace pantopt::doe {
 namespace {
 
@@ -31,7 +30,7 @@ double contour_improvement(double mean, double sd, double alpha) {
 
 double contour_score(RefineCriterion criterion, double mean, double sd) {
   return criterion == RefineCriterion::expected_feasibility ? expected_feasibility(mean, sd)
-                                                             : contour_improvement(mean, sd);
+                                                            : contour_improvement(mean, sd);
 }
 
 }  // namespace pantopt::doe

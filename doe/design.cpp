@@ -16,7 +16,8 @@ namespace {
 
 void check_box(const InputBox& box, int points, const char* design) {
   if (box.lower.empty() || box.lower.size() != box.upper.size())
-    throw Error(std::string(design) + " design: the input box needs one lower and upper bound per input");
+    throw Error(std::string(design) +
+                " design: the input box needs one lower and upper bound per input");
   for (std::size_t j = 0; j < box.lower.size(); ++j)
     if (!(box.lower[j] < box.upper[j]))
       throw Error(std::string(design) + " design: input " + std::to_string(j) +

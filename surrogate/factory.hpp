@@ -35,7 +35,7 @@ struct SurrogateOptions {
 };
 
 // Parsers throw pantopt::Error naming the text and the accepted names.
-ModelKind parse_model_kind(const std::string& text);  // kriging | linear | quadratic
+ModelKind parse_model_kind(const std::string& text);    // kriging | linear | quadratic
 KernelKind parse_kernel_kind(const std::string& text);  // matern52 | gaussian
 TrendKind parse_trend_kind(const std::string& text);    // constant | linear | quadratic
 std::string to_string(ModelKind kind);

@@ -1,6 +1,6 @@
 // Surrogate: the interface every metamodel of pantopt implements (polynomial least squares,
-// Kriging). One model maps a continuous input vector (the baffle angle, later also the speed) to one
-// output (an uplift in N).
+// Kriging). One model maps a continuous input vector (the baffle angle, later also the speed) to
+// one output (an uplift in N).
 //
 // Algorithms follow construct -> fit() -> predict()/summary():
 //

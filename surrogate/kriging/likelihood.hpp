@@ -69,10 +69,7 @@ struct LikelihoodValue {
   double jitter = 0.0;
 };
 
-// threads: 1, or 2 to split the O(n^3) work over two threads (worth it from n ~ 300); the result
-// is bit-identical for either.
 LikelihoodValue concentrated_log_likelihood(const Problem& problem,
-                                            const Eigen::VectorXd& log_params, bool with_gradient,
-                                            int threads = 1);
+                                            const Eigen::VectorXd& log_params, bool with_gradient);
 
 }  // namespace pantopt::surrogate::kriging

@@ -12,8 +12,9 @@ StandardPrediction predict_standardised(const Problem& problem, const Factorisat
   const Eigen::VectorXd scaled_u = f.inv_length_scales.cwiseProduct(u);
   Eigen::VectorXd r(n);
   Eigen::MatrixXd r_gradient(n, d);  // d r_i / d u_k
+  Eigen::VectorXd h(d);              // allocated once: this loop runs n times per prediction
   for (Eigen::Index i = 0; i < n; ++i) {
-    const Eigen::VectorXd h = scaled_u - f.inv_length_scales.cwiseProduct(problem.points.col(i));
+    h = scaled_u - f.inv_length_scales.cwiseProduct(problem.points.col(i));
     const CorrelationValue c = correlation(problem.kernel, h.squaredNorm());
     r[i] = c.value;
     r_gradient.row(i) = (2.0 * c.ds) * h.cwiseProduct(f.inv_length_scales).transpose();

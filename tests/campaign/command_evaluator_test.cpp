@@ -46,7 +46,8 @@ TEST(CommandEvaluator, ReadsTheLastJsonLineWithOutputsAndComponents) {
   EXPECT_EQ(*e.uplift_N, 12.5);
   EXPECT_EQ(*e.baffle_lift_N, 3.25);
   // The pipeline's own uplift is kept; the statics of its components is the check beside it.
-  EXPECT_EQ(e.outputs, (std::map<std::string, double>{{"drag_N", 40.0}, {"statics_uplift_N", 1.5}}));
+  EXPECT_EQ(e.outputs,
+            (std::map<std::string, double>{{"drag_N", 40.0}, {"statics_uplift_N", 1.5}}));
   EXPECT_EQ(e.components_json, R"({"panhead":{"Fz_N":1.5}})");
   EXPECT_EQ(e.attempt, 1);
   EXPECT_EQ(e.run_dir, dir / "runs/p1");
@@ -285,8 +286,9 @@ TEST(CommandEvaluator, NeedsARunDirectory) {
 TEST(CommandEvaluator, ComponentLoadsAloneGoThroughTheMultibodyStatics) {
   ScratchDir dir;
   const std::string script = dir.script(
-      "eval.sh", "echo '{\"components\": {\"panhead\": {\"Fz_N\": 10}, \"baffles\": {\"Fz_N\": 2.5, "
-                 "\"Fx_N\": 40}}}'\n");
+      "eval.sh",
+      "echo '{\"components\": {\"panhead\": {\"Fz_N\": 10}, \"baffles\": {\"Fz_N\": 2.5, "
+      "\"Fx_N\": 40}}}'\n");
   const Evaluation e = run(settings_for(script, dir), dir);
   ASSERT_TRUE(e.ok()) << e.message;
   // Lift on panhead-borne components reaches the contact 1:1; their drag goes into the wire.

@@ -84,7 +84,6 @@ class CliWorkspace : public TempDir {
   CliResult import_paper(const std::string& store) const {
     return run({"import", "--store", store, paper_table()});
   }
-
 };
 
 // The paper's table with only the comment lines, the header and the rows whose angle_deg cell

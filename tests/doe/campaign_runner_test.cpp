@@ -3,10 +3,10 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
-#include <cstdlib>
-#include <iostream>
 #include <cmath>
+#include <cstdlib>
 #include <functional>
+#include <iostream>
 #include <sstream>
 
 #include "pantopt/core/results_store.hpp"

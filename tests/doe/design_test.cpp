@@ -41,8 +41,8 @@ TEST(Design, LatinHypercubeHasOnePointPerStratumInEveryInput) {
   for (std::size_t j = 0; j < 2; ++j) {
     std::set<int> strata;
     for (const auto& row : rows) {
-      const double unit = (row[j] - kAngleSpeedBox.lower[j]) /
-                          (kAngleSpeedBox.upper[j] - kAngleSpeedBox.lower[j]);
+      const double unit =
+          (row[j] - kAngleSpeedBox.lower[j]) / (kAngleSpeedBox.upper[j] - kAngleSpeedBox.lower[j]);
       strata.insert(static_cast<int>(std::floor(unit * n)));
     }
     EXPECT_EQ(strata.size(), static_cast<std::size_t>(n)) << "input " << j;
@@ -55,8 +55,8 @@ TEST(Design, MaximinSpreadsPointsBetterThanOneRandomHypercube) {
     double best = 1e300;
     for (std::size_t a = 0; a < rows.size(); ++a)
       for (std::size_t b = a + 1; b < rows.size(); ++b)
-        best = std::min(best, std::hypot((rows[a][0] - rows[b][0]) / 34.0,
-                                         (rows[a][1] - rows[b][1]) / 150.0));
+        best = std::min(
+            best, std::hypot((rows[a][0] - rows[b][0]) / 34.0, (rows[a][1] - rows[b][1]) / 150.0));
     return best;
   };
   const double chosen = min_distance(latin_hypercube_design(kAngleSpeedBox, 10, 3, 200));
