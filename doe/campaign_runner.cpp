@@ -70,6 +70,90 @@ double distance_to_nearest(double angle, const std::vector<double>& angles) {
   return best;
 }
 
+struct Verification {
+  std::optional<double> angle_deg;  // the verified, evaluated angle; empty: not verified
+  std::array<double, 2> uplifts_N{0.0, 0.0};
+  double error_deg = 0.0;
+  double noise_floor_deg = 0.0;
+};
+
+// Largest amount by which the contact forces static + uplift leave the window.
+double window_violation_N(const std::array<double, 2>& uplifts_N, double static_N,
+                          const WindowLimits& window) {
+  double worst = 0.0;
+  for (double u : uplifts_N)
+    worst = std::max({worst, static_N + u - window.max_N, window.min_N - static_N - u});
+  return worst;
+}
+
+// Is the estimate verified by an evaluated angle?
+//  - feasible estimate: the evaluated angle c nearest to it must lie within tolerance, with the
+//    mismatch over the slope at c within tolerance too (unless a window limit is active, where
+//    the mismatch need not vanish): the evaluated mismatch, or with noisy evaluations (a Kriging
+//    nugget) the surrogates' denoised one there; and the root's sd within tolerance, or within
+//    half the noise floor sd(D noise) / |D'| when that is larger, since no evaluation pair pins
+//    the zero more precisely than its own noise;
+//  - no angle satisfies the window: the least violation may sit on a plateau (a saturated
+//    direction) where its angle is ill-defined, so the evaluated angle of least evaluated
+//    violation is verified when that violation is within tol x slope + 2 noise sd of the
+//    surrogates' least violation.
+Verification verify(const optimize::Optimum& estimate,
+                    const std::map<double, std::array<double, 2>>& pairs,
+                    const surrogate::Surrogate& down, const surrogate::Surrogate& up,
+                    const optimize::EqualisationProblem& equalisation, double tol) {
+  Verification v;
+  const auto at_estimate =
+      predict_mismatch(down, up, estimate.angle_deg, equalisation.extra_inputs);
+  const double noise_sd_N = std::sqrt(down.noise_variance() + up.noise_variance());
+  const double slope = std::abs(at_estimate.slope_N_per_deg);
+  v.noise_floor_deg = slope > 0.0 ? noise_sd_N / slope : 0.0;
+  // The root's sd may reach half the noise floor (about four evaluation pairs' worth of averaging)
+  // when that exceeds the tolerance.
+  const double accepted_sd_deg = std::max(tol, 0.5 * v.noise_floor_deg);
+  if (pairs.empty()) return v;
+
+  if (!estimate.feasible) {
+    double best_violation = std::numeric_limits<double>::infinity();
+    for (const auto& [angle, uplifts] : pairs) {
+      const double violation =
+          window_violation_N(uplifts, equalisation.static_uplift_N, equalisation.window);
+      if (violation < best_violation) {
+        best_violation = violation;
+        v.angle_deg = angle;
+        v.uplifts_N = uplifts;
+      }
+    }
+    std::vector<double> x{*v.angle_deg};
+    x.insert(x.end(), equalisation.extra_inputs.begin(), equalisation.extra_inputs.end());
+    const double steepest_N_per_deg = std::max(std::abs(down.predict(x).mean_gradient[0]),
+                                               std::abs(up.predict(x).mean_gradient[0]));
+    const double accepted_N = tol * steepest_N_per_deg + 2.0 * noise_sd_N;
+    v.error_deg = std::abs(*v.angle_deg - estimate.angle_deg);
+    if (!(best_violation <= estimate.violation_N + accepted_N)) v.angle_deg.reset();
+    return v;
+  }
+
+  double candidate = pairs.begin()->first;
+  for (const auto& [angle, uplifts] : pairs)
+    if (std::abs(angle - estimate.angle_deg) < std::abs(candidate - estimate.angle_deg))
+      candidate = angle;
+  if (std::abs(candidate - estimate.angle_deg) > tol) return v;
+  const auto& uplifts = pairs.at(candidate);
+  const auto mismatch = predict_mismatch(down, up, candidate, equalisation.extra_inputs);
+  // With a nugget the surrogates' mean at c is the denoised mismatch there; without one it equals
+  // the evaluated mismatch.
+  const double mismatch_N = v.noise_floor_deg > 0.0 ? mismatch.mean_N : uplifts[0] - uplifts[1];
+  double error_deg = std::abs(candidate - estimate.angle_deg);
+  if (!window_limit_active(estimate) && std::abs(mismatch.slope_N_per_deg) > 0.0)
+    error_deg = std::max(error_deg, std::abs(mismatch_N / mismatch.slope_N_per_deg));
+  if (error_deg <= tol && estimate.root_sd_deg <= accepted_sd_deg) {
+    v.angle_deg = candidate;
+    v.uplifts_N = uplifts;
+    v.error_deg = error_deg;
+  }
+  return v;
+}
+
 }  // namespace
 
 CampaignRunner::CampaignRunner(CampaignProblem problem, EvaluationLedger& ledger,
@@ -120,43 +204,22 @@ CampaignResult CampaignRunner::run() {
                  << (estimate.feasible ? "" : " (no angle satisfies the window)") << std::endl
                  << std::defaultfloat;
 
-    // Verification at the evaluated angle nearest to the estimate.
-    const auto pairs = evaluated_pairs(evals);
-    std::optional<double> candidate;
-    for (const auto& [angle, uplifts] : pairs)
-      if (!candidate ||
-          std::abs(angle - estimate.angle_deg) < std::abs(*candidate - estimate.angle_deg))
-        candidate = angle;
-    // With noisy evaluations (a Kriging nugget), no evaluation pair can pin the zero more
-    // precisely than its own noise: the tolerance widens by that floor, sd(D noise) / |D'|.
-    const auto slope_here =
-        predict_mismatch(down, up, estimate.angle_deg, equalisation.extra_inputs);
-    const double noise_sd_N = std::sqrt(down.noise_variance() + up.noise_variance());
-    const double noise_floor_deg = std::abs(slope_here.slope_N_per_deg) > 0.0
-                                       ? noise_sd_N / std::abs(slope_here.slope_N_per_deg)
-                                       : 0.0;
-    const double accepted_deg = tol + noise_floor_deg;
-    result.noise_floor_deg = noise_floor_deg;
-    if (candidate && std::abs(*candidate - estimate.angle_deg) <= accepted_deg) {
-      const auto& uplifts = pairs.at(*candidate);
-      const auto mismatch = predict_mismatch(down, up, *candidate, equalisation.extra_inputs);
-      const double evaluated_mismatch_N = uplifts[0] - uplifts[1];
-      double error_deg = std::abs(*candidate - estimate.angle_deg);
-      if (!window_limit_active(estimate) && std::abs(mismatch.slope_N_per_deg) > 0.0)
-        error_deg = std::max(error_deg, std::abs(evaluated_mismatch_N / mismatch.slope_N_per_deg));
-      if (error_deg <= accepted_deg && estimate.root_sd_deg <= accepted_deg) {
-        auto at_candidate = optimize::EqualisationSolver(equalisation, down, up).at(*candidate);
-        at_candidate.root_sd_deg = estimate.root_sd_deg;
-        at_candidate.active_constraints = estimate.active_constraints;
-        at_candidate.status = estimate.status;
-        result.optimum = at_candidate;
-        result.verified = true;
-        result.verification_error_deg = error_deg;
-        result.evaluated_down_uplift_N = uplifts[0];
-        result.evaluated_up_uplift_N = uplifts[1];
-        result.stop_reason = "verified: evaluated at " + std::to_string(*candidate) + " deg";
-        break;
-      }
+    const auto verification = verify(estimate, evaluated_pairs(evals), down, up, equalisation, tol);
+    result.noise_floor_deg = verification.noise_floor_deg;
+    if (verification.angle_deg) {
+      auto at_angle =
+          optimize::EqualisationSolver(equalisation, down, up).at(*verification.angle_deg);
+      at_angle.root_sd_deg = estimate.root_sd_deg;
+      at_angle.active_constraints = estimate.active_constraints;
+      at_angle.status = estimate.status;
+      result.optimum = at_angle;
+      result.verified = true;
+      result.verification_error_deg = verification.error_deg;
+      result.evaluated_down_uplift_N = verification.uplifts_N[0];
+      result.evaluated_up_uplift_N = verification.uplifts_N[1];
+      result.stop_reason = "verified: evaluated at " + std::to_string(*verification.angle_deg) +
+                           " deg" + (estimate.feasible ? "" : " (least-violating angle)");
+      break;
     }
     result.optimum = estimate;
     const int directions = 2;
