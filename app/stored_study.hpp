@@ -22,7 +22,7 @@ struct StudyOptions {
   std::string store_path;
   std::string campaign;  // empty = every campaign in the store
   std::string model = "kriging";
-  std::string kernel = "matern52";
+  std::string kernel = "auto";  // matern52 | gaussian | auto (the likelier of the two)
   std::string trend = "constant";
   std::string nugget =
       "auto";  // none | estimated | auto | a number (fixed, relative to the variance)

@@ -8,7 +8,8 @@ For each case a campaign file is written that runs `truth.py eval` through panto
 evaluator (direction names down/up, initial design -17, 0, 17 deg, 350 km/h, 80 N static uplift);
 `pantopt run --json` runs it; the reported angle is compared with the case's theta_star. The limit
 on the error is tolerance + 0.1 x noise_sd deg, the limit on evaluations 12 for noise-free cases and
-20 for noisy ones (verification included). Prints one JSON object per case on stdout and a table on
+20 for noisy ones (verification included). A case reported infeasible (no angle keeps both contact
+forces in the window) is answered by its least-violating angle and is not compared with theta_star. Prints one JSON object per case on stdout and a table on
 stderr; exits 1 when a case misses either limit.
 """
 import argparse
@@ -85,7 +86,8 @@ def main():
         limit = a.tolerance + 0.1 * noise
         max_evals = 20 if noise > 0 else 12
         error = abs(r["angle_deg"] - c["theta_star"])
-        ok = error <= limit and r["evaluations"] <= max_evals and r["verified"]
+        # An infeasible case is answered by its least-violating angle, which need not be theta_star.
+        ok = (error <= limit or not r["feasible"]) and r["evaluations"] <= max_evals and r["verified"]
         failures += 0 if ok else 1
         row = {"case": name, "theta_star": c["theta_star"], "angle_deg": r["angle_deg"],
                "error_deg": error, "limit_deg": limit, "evaluations": r["evaluations"],

@@ -237,6 +237,27 @@ CampaignResult CampaignRunner::run() {
     std::vector<double> next;
     if (distance_to_nearest(estimate.angle_deg, taken) >= min_spacing_deg)
       next.push_back(estimate.angle_deg);
+    // The angle of the grid, away from `excluded`, where the criterion on D is largest; none when
+    // it vanishes everywhere.
+    const auto best_contour_angle = [&](const surrogate::Surrogate& md,
+                                        const surrogate::Surrogate& mu,
+                                        const std::vector<double>& excluded, double spacing_deg) {
+      std::optional<double> best_angle;
+      double best_score = 0.0;
+      for (int i = 0; i < kCriterionGridPoints; ++i) {
+        const double angle =
+            problem_.angle_min_deg +
+            (problem_.angle_max_deg - problem_.angle_min_deg) * i / (kCriterionGridPoints - 1);
+        if (distance_to_nearest(angle, excluded) < spacing_deg) continue;
+        const auto m = predict_mismatch(md, mu, angle, equalisation.extra_inputs);
+        const double score = contour_score(refine.criterion, m.mean_N, m.sd_N);
+        if (score > best_score) {
+          best_score = score;
+          best_angle = angle;
+        }
+      }
+      return best_angle;
+    };
     auto believer = models.samples;
     std::array<std::unique_ptr<surrogate::Surrogate>, 2> believed;
     const int batch = std::min(refine.batch, angles_left);
@@ -255,21 +276,13 @@ CampaignResult CampaignRunner::run() {
       }
       std::vector<double> excluded = taken;
       excluded.insert(excluded.end(), next.begin(), next.end());
-      double best_score = 0.0, best_angle = 0.0;
-      for (int i = 0; i < kCriterionGridPoints; ++i) {
-        const double angle =
-            problem_.angle_min_deg +
-            (problem_.angle_max_deg - problem_.angle_min_deg) * i / (kCriterionGridPoints - 1);
-        if (distance_to_nearest(angle, excluded) < min_spacing_deg) continue;
-        const auto m = predict_mismatch(*md, *mu, angle, equalisation.extra_inputs);
-        const double score = contour_score(refine.criterion, m.mean_N, m.sd_N);
-        if (score > best_score) {
-          best_score = score;
-          best_angle = angle;
-        }
-      }
-      if (!(best_score > 0.0)) break;  // nothing left to learn about the zero on this grid
-      next.push_back(best_angle);
+      auto best = best_contour_angle(*md, *mu, excluded, min_spacing_deg);
+      // A believer refit can be so sure of itself (a Gaussian kernel) that the criterion vanishes
+      // everywhere; the batch is then filled from the fitted models, a tolerance away from what is
+      // proposed.
+      if (!best && md != &down) best = best_contour_angle(down, up, excluded, tol);
+      if (!best) break;  // nothing left to learn about the zero on this grid
+      next.push_back(*best);
     }
     if (next.empty()) {
       result.stop_reason =

@@ -92,7 +92,7 @@ TEST(CampaignSpec, DefaultsFillWhatTheFileLeavesOut) {
   EXPECT_EQ(spec.refine.max_evaluations, 30);
   EXPECT_EQ(spec.refine.batch, 1);
   EXPECT_EQ(spec.surrogate.model, "kriging");
-  EXPECT_EQ(spec.surrogate.kernel, "matern52");
+  EXPECT_EQ(spec.surrogate.kernel, "auto");
   EXPECT_EQ(spec.surrogate.trend, "constant");
   EXPECT_EQ(spec.surrogate.nugget, "auto");
 }
