@@ -67,11 +67,11 @@ struct RefineSpec {
 
 // Names as the surrogate layer's parsers take them (core does not know the surrogate layer).
 struct SurrogateSpec {
-  std::string model = "kriging";    // kriging | linear | quadratic
-  std::string kernel = "auto";      // matern52 | gaussian | auto (the likelier of the two)
-  std::string trend = "constant";   // constant | linear | quadratic
-  std::string nugget = "auto";      // none | estimated | auto | fixed
-  double nugget_value = 0.0;        // nugget == "fixed"
+  std::string model = "kriging";   // kriging | linear | quadratic
+  std::string kernel = "auto";     // matern52 | gaussian | auto (the likelier of the two)
+  std::string trend = "constant";  // constant | linear | quadratic
+  std::string nugget = "auto";     // none | estimated | auto | fixed
+  double nugget_value = 0.0;       // nugget == "fixed"
 };
 
 struct CampaignSpec {

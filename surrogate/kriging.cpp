@@ -98,7 +98,8 @@ void Kriging::fit_selected(const SampleSet& data) {
   std::vector<KernelKind> kernels{requested.kernel};
   if (requested.choose_kernel) kernels = {KernelKind::matern52, KernelKind::gaussian};
   std::vector<NuggetMode> nuggets{requested.nugget};
-  if (requested.nugget == NuggetMode::automatic) nuggets = {NuggetMode::none, NuggetMode::estimated};
+  if (requested.nugget == NuggetMode::automatic)
+    nuggets = {NuggetMode::none, NuggetMode::estimated};
   std::unique_ptr<Impl> best;
   double best_score = -std::numeric_limits<double>::infinity();
   std::string tried;
