@@ -2,5 +2,5 @@ file(GLOB_RECURSE PANTOPT_DOE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_D
 pantopt_layer(doe
   SOURCES ${PANTOPT_DOE_SOURCES}
   PUBLIC_DEPS pantopt::optimize pantopt::surrogate pantopt::core
-  PRIVATE_DEPS Boost::boost nlohmann_json::nlohmann_json
+  PRIVATE_DEPS Boost::boost
 )
