@@ -42,7 +42,7 @@ nlohmann::json to_json(const doe::CampaignResult& result, const CampaignSpec& sp
   document["iterations"] = iterations;
   document["evaluated_uplift_N"] = evaluated(result, 0.0);
   document["evaluated_contact_N"] = evaluated(result, static_N);
-  document["predicted_root_deg"] = result.predicted_root_deg;
+  document["predicted_root_deg"] = result.iterations.back().angle_deg;
   document["verification_error_deg"] = result.verification_error_deg;
   document["noise_floor_deg"] = result.noise_floor_deg;
   document["campaign"] = spec.name;
@@ -62,8 +62,9 @@ void print_campaign_result(std::ostream& out, const doe::CampaignResult& result,
         << s + *result.evaluated_up_uplift_N << " N)\n"
         << std::defaultfloat;
   }
-  out << std::setprecision(3) << std::fixed << "  surrogates' root " << result.predicted_root_deg
-      << " deg; evaluated mismatch over slope " << result.verification_error_deg << " deg";
+  out << std::setprecision(3) << std::fixed << "  surrogates' root "
+      << result.iterations.back().angle_deg << " deg; evaluated mismatch over slope "
+      << result.verification_error_deg << " deg";
   if (result.noise_floor_deg > 0.0)
     out << "; noise floor " << result.noise_floor_deg << " deg (tolerance widened by it)";
   out << "\n" << std::defaultfloat;

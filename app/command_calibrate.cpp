@@ -10,6 +10,7 @@
 #include <memory>
 
 #include "pantopt/app/commands.hpp"
+#include "pantopt/app/stored_study.hpp"
 #include "pantopt/core/error.hpp"
 #include "pantopt/core/pantograph/aero_model_file.hpp"
 #include "pantopt/core/pantograph/calibration.hpp"
@@ -33,13 +34,8 @@ int run_calibrate(const CalibrateOptions& options) {
     targets = published_calibration_targets(paper_data_dir());
     described = "the paper's Tables 1, 2, 3 and 5 (" + paper_data_dir() + ")";
   } else {
-    const ResultsStore store(options.store_path);
-    EvaluationFilter filter;
-    filter.ok_only = true;
-    std::vector<Evaluation> evaluations;
-    for (const StoredEvaluation& stored : store.evaluations(filter)) {
-      evaluations.push_back(stored.evaluation);
-    }
+    const ResultsStore store = open_existing_store(options.store_path);
+    const std::vector<Evaluation> evaluations = load_study_evaluations(store, StudyOptions{});
     targets = calibration_targets_from_evaluations(evaluations, "store:");
     if (targets.empty()) {
       throw Error("store " + options.store_path +

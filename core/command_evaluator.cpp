@@ -258,6 +258,12 @@ Evaluation CommandEvaluator::evaluate(const DesignPoint& point,
     e.attempt = attempt;
     e.started_at = result.started_at;
 
+    // The run directory outlives attempts and reruns: a result file left by an earlier one must not
+    // pass for this one's.
+    if (!settings_.result_file.empty()) {
+      std::error_code ignored;
+      fs::remove(run_dir / settings_.result_file, ignored);
+    }
     const ProcessOutcome outcome = run_process(request);
     std::string reason;
     switch (outcome.end) {

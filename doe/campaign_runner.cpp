@@ -12,12 +12,7 @@
 namespace pantopt::doe {
 namespace {
 
-constexpr double kSpeedToleranceKmh = 1e-6;
 constexpr int kCriterionGridPoints = 2001;
-
-bool at_speed(const Evaluation& e, double speed_kmh) {
-  return std::abs(e.point.speed_kmh - speed_kmh) <= kSpeedToleranceKmh;
-}
 
 std::vector<DesignPoint> both_directions(const std::vector<double>& angles, double speed_kmh) {
   std::vector<DesignPoint> points;
@@ -44,11 +39,17 @@ struct MismatchPrediction {
   double slope_N_per_deg = 0.0;
 };
 
+// A surrogate's input vector: the angle, then the problem's extra inputs.
+std::vector<double> model_input(double angle_deg, const std::vector<double>& extra_inputs) {
+  std::vector<double> x{angle_deg};
+  x.insert(x.end(), extra_inputs.begin(), extra_inputs.end());
+  return x;
+}
+
 MismatchPrediction predict_mismatch(const surrogate::Surrogate& down,
                                     const surrogate::Surrogate& up, double angle_deg,
                                     const std::vector<double>& extra_inputs) {
-  std::vector<double> x{angle_deg};
-  x.insert(x.end(), extra_inputs.begin(), extra_inputs.end());
+  const auto x = model_input(angle_deg, extra_inputs);
   const auto pd = down.predict(x);
   const auto pu = up.predict(x);
   return {pd.mean - pu.mean, std::sqrt(std::max(0.0, pd.variance + pu.variance)),
@@ -123,8 +124,7 @@ Verification verify(const optimize::Optimum& estimate,
         v.uplifts_N = uplifts;
       }
     }
-    std::vector<double> x{*v.angle_deg};
-    x.insert(x.end(), equalisation.extra_inputs.begin(), equalisation.extra_inputs.end());
+    const auto x = model_input(*v.angle_deg, equalisation.extra_inputs);
     const double steepest_N_per_deg = std::max(std::abs(down.predict(x).mean_gradient[0]),
                                                std::abs(up.predict(x).mean_gradient[0]));
     const double accepted_N = tol * steepest_N_per_deg + 2.0 * noise_sd_N;
@@ -183,20 +183,22 @@ CampaignResult CampaignRunner::run() {
   if (progress_)
     *progress_ << "initial design: " << problem_.initial_angles_deg.size()
                << " angles x 2 directions at " << problem_.speed_kmh << " km/h\n";
-  ledger_.evaluate(both_directions(problem_.initial_angles_deg, problem_.speed_kmh));
+  // A killed run may have left points of any step pending (a refinement angle finished in one
+  // direction only): they are finished with the design, or they could never be proposed again.
+  auto first_points = both_directions(problem_.initial_angles_deg, problem_.speed_kmh);
+  for (const auto& point : ledger_.pending(problem_.speed_kmh)) first_points.push_back(point);
+  ledger_.evaluate(first_points);
 
   CampaignResult result;
+  std::vector<Evaluation> evals;  // finished at this speed; every stop happens after a fresh read
   for (;;) {
-    std::vector<Evaluation> evals;
-    for (auto& e : ledger_.finished())
-      if (at_speed(e, problem_.speed_kmh)) evals.push_back(std::move(e));
+    evals = ledger_.finished(problem_.speed_kmh);
     const int spent = static_cast<int>(evals.size());
     const auto models = fit_direction_models(evals, problem_.speed_kmh, problem_.surrogate);
     const auto& down = models.model(Direction::downstream);
     const auto& up = models.model(Direction::upstream);
     const auto estimate = optimize::EqualisationSolver(equalisation, down, up).run();
     result.iterations.push_back({estimate.angle_deg, estimate.root_sd_deg, spent});
-    result.predicted_root_deg = estimate.angle_deg;
     if (progress_)
       *progress_ << "iteration " << result.iterations.size() << ": estimate " << std::fixed
                  << std::setprecision(3) << estimate.angle_deg << " deg, sd "
@@ -261,13 +263,14 @@ CampaignResult CampaignRunner::run() {
     auto believer = models.samples;
     std::array<std::unique_ptr<surrogate::Surrogate>, 2> believed;
     const int batch = std::min(refine.batch, angles_left);
-    while (static_cast<int>(next.size()) < batch || next.empty()) {
+    while (static_cast<int>(next.size()) < batch) {
       const surrogate::Surrogate* md = &down;
       const surrogate::Surrogate* mu = &up;
       if (!next.empty()) {
         for (Direction d : kDirections) {
           const auto& model = models.model(d);
-          believer[index(d)].add({next.back()}, model.predict({next.back()}).mean);
+          const auto x = model_input(next.back(), equalisation.extra_inputs);
+          believer[index(d)].add(x, model.predict(x).mean);
           believed[index(d)] = model.clone();
           believed[index(d)]->fit(believer[index(d)]);
         }
@@ -303,8 +306,7 @@ CampaignResult CampaignRunner::run() {
     }
   }
 
-  for (auto& e : ledger_.finished()) {
-    if (!at_speed(e, problem_.speed_kmh)) continue;
+  for (auto& e : evals) {
     ++result.evaluations;
     if (e.point.angle_deg &&
         std::find(result.angles_evaluated.begin(), result.angles_evaluated.end(),

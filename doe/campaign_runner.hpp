@@ -63,7 +63,6 @@ struct CampaignResult {
   optimize::Optimum optimum;  // the surrogates' values at the reported angle
   bool verified = false;
   std::string stop_reason;
-  double predicted_root_deg = 0.0;      // the last Ipopt optimum of the surrogates
   double verification_error_deg = 0.0;  // evaluated mismatch / slope at the reported angle
   // sd of the mismatch's noise over its slope (0 without a nugget): the tolerance was widened by it
   double noise_floor_deg = 0.0;

@@ -89,15 +89,26 @@ std::vector<Evaluation> EvaluationLedger::evaluate(const std::vector<DesignPoint
   return results;
 }
 
-std::vector<Evaluation> EvaluationLedger::finished() const {
+std::vector<Evaluation> EvaluationLedger::rows_at(double speed_kmh, bool want_pending) const {
   EvaluationFilter filter;
   filter.campaign_id = campaign_id_;
   filter.fingerprint = fingerprint_;
+  filter.speed_kmh = speed_kmh;
   std::vector<Evaluation> result;
   for (auto& stored : store_.evaluations(filter))
-    if (stored.evaluation.status != EvaluationStatus::pending)
+    if ((stored.evaluation.status == EvaluationStatus::pending) == want_pending)
       result.push_back(std::move(stored.evaluation));
   return result;
+}
+
+std::vector<Evaluation> EvaluationLedger::finished(double speed_kmh) const {
+  return rows_at(speed_kmh, false);
+}
+
+std::vector<DesignPoint> EvaluationLedger::pending(double speed_kmh) const {
+  std::vector<DesignPoint> points;
+  for (const auto& e : rows_at(speed_kmh, true)) points.push_back(e.point);
+  return points;
 }
 
 }  // namespace pantopt::doe

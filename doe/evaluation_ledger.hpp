@@ -31,11 +31,15 @@ class EvaluationLedger {
 
   std::vector<Evaluation> evaluate(const std::vector<DesignPoint>& points);
 
-  // Finished evaluations of this campaign and evaluator, in the order they were stored.
-  std::vector<Evaluation> finished() const;
+  // Finished evaluations of this campaign and evaluator at a speed, in the order they were stored.
+  std::vector<Evaluation> finished(double speed_kmh) const;
+  // Points started but never finished (the coordinator was killed) at a speed.
+  std::vector<DesignPoint> pending(double speed_kmh) const;
   int evaluations_run() const { return evaluations_run_; }  // by this ledger, this process
 
  private:
+  std::vector<Evaluation> rows_at(double speed_kmh, bool want_pending) const;
+
   ResultsStore& store_;
   std::int64_t campaign_id_;
   const Evaluator& evaluator_;

@@ -6,6 +6,7 @@
 #include <set>
 #include <utility>
 
+#include "pantopt/core/error.hpp"
 #include "pantopt/optimize/detail/equalisation_functions.hpp"
 #include "pantopt/optimize/detail/ipopt_solve.hpp"
 #include "pantopt/optimize/detail/limit_report.hpp"
@@ -188,6 +189,12 @@ Optimum EqualisationSolver::run() const {
 }
 
 Optimum EqualisationSolver::at(double angle_deg) const {
+  constexpr double kBoundToleranceDeg = 1e-6;
+  if (!std::isfinite(angle_deg) || angle_deg < problem_.angle_min_deg - kBoundToleranceDeg ||
+      angle_deg > problem_.angle_max_deg + kBoundToleranceDeg)
+    throw Error("angle " + std::to_string(angle_deg) + " deg lies outside the angle bounds [" +
+                std::to_string(problem_.angle_min_deg) + ", " +
+                std::to_string(problem_.angle_max_deg) + "] deg");
   const EqualisationFunctions f(problem_, down_, up_);
   return report(f, f.at(angle_deg), "evaluated at angle");
 }

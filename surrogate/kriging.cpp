@@ -94,6 +94,7 @@ void Kriging::Impl::fit_constant(const SampleSet& data, FitSummary& s) {
 // Model selection by likelihood over the kernels and nugget modes asked to be chosen; an estimated
 // nugget must earn its extra parameter by kNoiseEvidenceLogLik.
 void Kriging::fit_selected(const SampleSet& data) {
+  impl_->fitted = false;  // a candidate that throws leaves no model of the previous data
   const SurrogateOptions requested = impl_->options;
   std::vector<KernelKind> kernels{requested.kernel};
   if (requested.choose_kernel) kernels = {KernelKind::matern52, KernelKind::gaussian};
@@ -112,8 +113,9 @@ void Kriging::fit_selected(const SampleSet& data) {
       Kriging candidate(options);
       candidate.fit(data);
       const double log_likelihood = candidate.impl_->summary.log_likelihood;
-      const double score =
-          log_likelihood - (nugget == NuggetMode::estimated ? kNoiseEvidenceLogLik : 0.0);
+      // The nugget actually used: duplicate inputs turn "none" into "estimated".
+      const bool with_nugget = candidate.impl_->problem.nugget == NuggetMode::estimated;
+      const double score = log_likelihood - (with_nugget ? kNoiseEvidenceLogLik : 0.0);
       tried += (tried.empty() ? "" : ", ") + candidate.impl_->summary.model + " " +
                format(log_likelihood);
       if (score > best_score) {

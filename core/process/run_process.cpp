@@ -11,6 +11,7 @@
 #include <cerrno>
 #include <chrono>
 #include <cstring>
+#include <filesystem>
 #include <thread>
 
 #include "pantopt/core/error.hpp"
@@ -71,7 +72,8 @@ std::string resolve_program(const ProcessRequest& request, std::string& error) {
     std::size_t end = path.find(':', begin);
     if (end == std::string::npos) end = path.size();
     const std::string folder = end > begin ? path.substr(begin, end - begin) : ".";
-    const std::string candidate = folder + "/" + name;
+    // Absolute: the program starts after chdir() into the run directory.
+    const std::string candidate = std::filesystem::absolute(folder + "/" + name).string();
     if (is_executable_file(candidate)) return candidate;
     begin = end + 1;
   }

@@ -206,6 +206,13 @@ TEST(CommandEvaluator, ReadsAResultFileWhenConfigured) {
 
   s.result_file = "missing.json";
   EXPECT_EQ(run(s, dir).message, "result file 'missing.json' was not written");
+
+  // A rerun in the same run directory whose command writes nothing does not pass the earlier
+  // run's file off as its own.
+  s.result_file = "out/result.json";
+  const std::string silent = dir.script("silent.sh", "exit 0\n");
+  s.argv = {silent};
+  EXPECT_EQ(run(s, dir).message, "result file 'out/result.json' was not written");
 }
 
 TEST(CommandEvaluator, PassesTheExtraEnvironmentWithPlaceholders) {

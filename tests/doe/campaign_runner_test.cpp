@@ -121,6 +121,27 @@ TEST(CampaignRunner, PendingRowsOfAKilledRunAreEvaluatedAgain) {
   EXPECT_EQ(static_cast<int>(f.store.evaluations(filter).size()), result.evaluations);
 }
 
+TEST(CampaignRunner, AHalfFinishedRefinementPairOfAKilledRunIsCompleted) {
+  Fixture f;
+  // A refinement angle (not in the design) finished downstream, still pending upstream.
+  Evaluation done;
+  done.point = {7.3, Direction::downstream, 350.0};
+  done.status = EvaluationStatus::ok;
+  done.uplift_N = down_uplift(7.3);
+  f.store.record_evaluation(f.campaign, "formula:test", done);
+  Evaluation pending;
+  pending.point = {7.3, Direction::upstream, 350.0};
+  pending.status = EvaluationStatus::pending;
+  f.store.record_evaluation(f.campaign, "formula:test", pending);
+  FormulaEvaluator evaluator(down_uplift, up_uplift);
+  const auto result = run_campaign(f, evaluator, open_window_problem());
+  EXPECT_TRUE(result.verified);
+  const auto row = f.store.find_evaluation(f.campaign, "formula:test", pending.point);
+  ASSERT_TRUE(row.has_value());
+  EXPECT_EQ(row->evaluation.status, EvaluationStatus::ok);
+  EXPECT_DOUBLE_EQ(*row->evaluation.uplift_N, up_uplift(7.3));
+}
+
 TEST(CampaignRunner, FailedEvaluationsAreListedAndTheOthersStillVerify) {
   Fixture f;
   FormulaEvaluator evaluator(down_uplift, up_uplift, {17.0});
