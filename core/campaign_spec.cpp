@@ -599,12 +599,6 @@ std::unique_ptr<Evaluator> make_evaluator(const EvaluatorSpec& spec) {
   return make_model_evaluator(spec.model_parameters);
 }
 
-std::string evaluator_fingerprint(const CampaignSpec& spec) {
-  if (spec.evaluator.kind == EvaluatorKind::command)
-    return command_fingerprint(spec.evaluator.command);
-  return make_evaluator(spec.evaluator)->fingerprint();
-}
-
 std::string to_string(EvaluatorKind kind) {
   return kind == EvaluatorKind::model ? "model" : "command";
 }

@@ -12,7 +12,7 @@
 //   CampaignSpec spec = load_campaign_spec("data/campaigns/paper-350.toml");
 //   spec.problem.window.limits_at(spec.problem.speeds_kmh.front());
 //   std::unique_ptr<Evaluator> evaluator = make_evaluator(spec.evaluator);
-//   std::string fp = evaluator->fingerprint();        // == evaluator_fingerprint(spec)
+//   std::string fp = evaluator->fingerprint();        // stored with every result
 #pragma once
 
 #include <memory>
@@ -100,10 +100,6 @@ CampaignSpec parse_campaign_spec(const std::string& text, const std::string& fil
 // The campaign's evaluator: a ModelEvaluator (pantograph/model_evaluator.hpp) or a
 // CommandEvaluator. Throws pantopt::Error when the model's parameter file cannot be read.
 std::unique_ptr<Evaluator> make_evaluator(const EvaluatorSpec& spec);
-
-// What decides whether a stored result applies to this campaign's evaluator: the fingerprint()
-// of make_evaluator(spec.evaluator) (for a command, command_fingerprint() of its settings).
-std::string evaluator_fingerprint(const CampaignSpec& spec);
 
 std::string to_string(EvaluatorKind kind);
 std::string to_string(DesignKind kind);  // explicit | grid | lhs | sobol

@@ -52,10 +52,13 @@ DirectionState EqualisationFunctions::predict(const surrogate::Surrogate& model,
   input.push_back(angle_deg);
   input.insert(input.end(), problem_.extra_inputs.begin(), problem_.extra_inputs.end());
   const surrogate::Prediction p = model.predict(input);
-  const std::string where = std::string(name) + " surrogate at angle " + number(angle_deg) + " deg";
-  if (p.mean_gradient.empty()) throw Error(where + " returned no mean gradient");
+  // Built only on failure: this runs for every grid point and every Ipopt evaluation.
+  const auto where = [&] {
+    return std::string(name) + " surrogate at angle " + number(angle_deg) + " deg";
+  };
+  if (p.mean_gradient.empty()) throw Error(where() + " returned no mean gradient");
   if (!std::isfinite(p.mean) || !std::isfinite(p.variance) || !std::isfinite(p.mean_gradient[0])) {
-    throw Error(where + " returned a non-finite prediction (mean " + number(p.mean) +
+    throw Error(where() + " returned a non-finite prediction (mean " + number(p.mean) +
                 ", variance " + number(p.variance) + ")");
   }
   return {p.mean, std::max(0.0, p.variance), p.mean_gradient[0]};

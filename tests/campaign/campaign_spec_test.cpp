@@ -64,8 +64,8 @@ TEST(CampaignSpec, ThePaperCampaignFileParses) {
   EXPECT_EQ(spec.evaluator.model_case, "paper");
   EXPECT_TRUE(spec.evaluator.model_parameters.empty());
   // The fingerprint is the built-in model's own, so stored results match what it evaluates.
-  EXPECT_EQ(evaluator_fingerprint(spec), make_model_evaluator("")->fingerprint());
-  EXPECT_EQ(evaluator_fingerprint(spec).rfind("model:", 0), 0u);
+  EXPECT_EQ(make_evaluator(spec.evaluator)->fingerprint(), make_model_evaluator("")->fingerprint());
+  EXPECT_EQ(make_evaluator(spec.evaluator)->fingerprint().rfind("model:", 0), 0u);
   EXPECT_EQ(spec.design.angles_deg, (std::vector<double>{-17.0, 0.0, 17.0}));
   EXPECT_EQ(spec.problem.speeds_kmh, std::vector<double>{350.0});
   EXPECT_EQ(spec.problem.static_uplift_N, 80.0);
@@ -220,14 +220,14 @@ TEST(CampaignSpec, RelativePathsFollowTheFileNotTheWorkingDirectory) {
 TEST(CampaignSpec, FingerprintDependsOnWhatDecidesResultsOnly) {
   const std::string dir = PANTOPT_CAMPAIGN_TEST_DIR;
   CampaignSpec spec = load_campaign_spec(dir + "/issue-example.toml");
-  const std::string base = evaluator_fingerprint(spec);
+  const std::string base = make_evaluator(spec.evaluator)->fingerprint();
   EXPECT_EQ(base.rfind("command:", 0), 0u);
   spec.evaluator.command.timeout_s = 5;
   spec.evaluator.command.retries = 2;
   spec.evaluator.command.campaign_dir = "/elsewhere";
-  EXPECT_EQ(evaluator_fingerprint(spec), base);
+  EXPECT_EQ(make_evaluator(spec.evaluator)->fingerprint(), base);
   spec.evaluator.command.direction_names[1] = "upstream";
-  EXPECT_NE(evaluator_fingerprint(spec), base);
+  EXPECT_NE(make_evaluator(spec.evaluator)->fingerprint(), base);
 }
 
 }  // namespace
