@@ -75,10 +75,10 @@ Factorisation factorise_impl(const Problem& problem, const Eigen::VectorXd& log_
   Factorisation f;
   f.inv_length_scales = (-log_params.head(d)).array().exp();
   f.nugget = problem.nugget_of(log_params);
-  const Eigen::MatrixXd scaled = f.inv_length_scales.asDiagonal() * problem.points;
+  f.scaled_points = f.inv_length_scales.asDiagonal() * problem.points;
 
   f.lower.resize(n, n);
-  fill_correlation(problem, scaled, f.nugget, f.lower);
+  fill_correlation(problem, f.scaled_points, f.nugget, f.lower);
   for (;;) {
     Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>, Eigen::Lower> llt(f.lower);
     if (llt.info() == Eigen::Success) break;
@@ -87,7 +87,7 @@ Factorisation factorise_impl(const Problem& problem, const Eigen::VectorXd& log_
       throw Error(
           "kriging: the correlation matrix is not positive definite even with a jitter of " +
           std::to_string(kLargestJitter) + " (duplicate points? try a nugget)");
-    fill_correlation(problem, scaled, f.nugget + f.jitter, f.lower);
+    fill_correlation(problem, f.scaled_points, f.nugget + f.jitter, f.lower);
   }
   const Eigen::MatrixXd& lower = f.lower;
   const auto l = lower.triangularView<Eigen::Lower>();
@@ -191,19 +191,19 @@ LikelihoodValue concentrated_log_likelihood(const Problem& problem,
   invert_lower(inverse);
   lower_gram(inverse);
   const Eigen::VectorXd a = f.alpha / std::sqrt(f.sigma2);
-  const Eigen::MatrixXd scaled = f.inv_length_scales.asDiagonal() * problem.points;
+  const Eigen::MatrixXd& scaled = f.scaled_points;
   result.gradient = Eigen::VectorXd::Zero(problem.num_parameters());
   if (problem.nugget == NuggetMode::estimated)
     result.gradient[d] = 0.5 * f.nugget * (a.squaredNorm() - inverse.diagonal().sum());
   Eigen::VectorXd theta_gradient = Eigen::VectorXd::Zero(d);
-  Eigen::VectorXd h2(d);
+  Eigen::VectorXd h(d), h2(d);
   for (Eigen::Index j = 0; j < n; ++j) {
     for (Eigen::Index i = j + 1; i < n; ++i) {
-      // The same expression as in fill_correlation: bit-identical dk/ds. Both triangles
+      // The same distance as in fill_correlation: bit-identical dk/ds. Both triangles
       // (factor 2) times 1/2, and d k / d log theta_k = dk/ds * (-2 h_k^2).
-      const double dk_ds =
-          correlation(problem.kernel, (scaled.col(i) - scaled.col(j)).squaredNorm()).ds;
-      h2 = (scaled.col(i) - scaled.col(j)).cwiseAbs2();
+      h = scaled.col(i) - scaled.col(j);
+      const double dk_ds = correlation(problem.kernel, h.squaredNorm()).ds;
+      h2 = h.cwiseAbs2();
       theta_gradient += (-2.0 * (a[i] * a[j] - inverse(i, j)) * dk_ds) * h2;
     }
   }

@@ -48,9 +48,10 @@ struct Factorisation {
   Eigen::VectorXd beta;              // GLS trend coefficients
   Eigen::VectorXd alpha;             // R^-1 (z - F beta)
   Eigen::VectorXd inv_length_scales;
-  double sigma2 = 0.0;  // ML process variance (standardised units)
-  double nugget = 0.0;  // tau
-  double jitter = 0.0;  // added to the diagonal to make R positive definite
+  Eigen::MatrixXd scaled_points;  // diag(inv_length_scales) * points, one column per sample
+  double sigma2 = 0.0;            // ML process variance (standardised units)
+  double nugget = 0.0;            // tau
+  double jitter = 0.0;            // added to the diagonal to make R positive definite
   double log_likelihood = 0.0;
 };
 

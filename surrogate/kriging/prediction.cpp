@@ -14,7 +14,7 @@ StandardPrediction predict_standardised(const Problem& problem, const Factorisat
   Eigen::MatrixXd r_gradient(n, d);  // d r_i / d u_k
   Eigen::VectorXd h(d);              // allocated once: this loop runs n times per prediction
   for (Eigen::Index i = 0; i < n; ++i) {
-    h = scaled_u - f.inv_length_scales.cwiseProduct(problem.points.col(i));
+    h = scaled_u - f.scaled_points.col(i);
     const CorrelationValue c = correlation(problem.kernel, h.squaredNorm());
     r[i] = c.value;
     r_gradient.row(i) = (2.0 * c.ds) * h.cwiseProduct(f.inv_length_scales).transpose();
