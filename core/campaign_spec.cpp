@@ -16,18 +16,13 @@
 
 #include "pantopt/core/did_you_mean.hpp"
 #include "pantopt/core/error.hpp"
+#include "pantopt/core/number_text.hpp"
 #include "pantopt/core/pantograph/model_evaluator.hpp"
 
 namespace pantopt {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string format_number(double value) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%g", value);
-  return buffer;
-}
 
 std::string type_name(const toml::node& node) {
   switch (node.type()) {
@@ -317,8 +312,8 @@ void read_problem(const Table& t, ProblemSpec& problem) {
     t.fail_at("angle_deg", "angle_deg must be " + bounds + ", got " +
                                std::to_string(angles.size()) + " numbers");
   if (!(angles[0] < angles[1]))
-    t.fail_at("angle_deg", "angle_deg [min, max]: min " + format_number(angles[0]) +
-                               " must be below max " + format_number(angles[1]));
+    t.fail_at("angle_deg", "angle_deg [min, max]: min " + format_compact(angles[0]) +
+                               " must be below max " + format_compact(angles[1]));
   problem.angle_min_deg = angles[0];
   problem.angle_max_deg = angles[1];
 
@@ -357,11 +352,11 @@ void read_problem(const Table& t, ProblemSpec& problem) {
   for (std::size_t i = 0; i < problem.speeds_kmh.size(); ++i) {
     if (!(problem.speeds_kmh[i] > 0.0))
       t.fail_at("speed_kmh",
-                "speed_kmh must be positive, got " + format_number(problem.speeds_kmh[i]));
+                "speed_kmh must be positive, got " + format_compact(problem.speeds_kmh[i]));
     for (std::size_t j = 0; j < i; ++j)
       if (problem.speeds_kmh[j] == problem.speeds_kmh[i])
         t.fail_at("speed_kmh",
-                  "speed_kmh: " + format_number(problem.speeds_kmh[i]) + " is given twice");
+                  "speed_kmh: " + format_compact(problem.speeds_kmh[i]) + " is given twice");
   }
 
   t.require("static_uplift_N", "the static contact force in N");
@@ -397,7 +392,7 @@ CommandSettings read_command(const Table& t, const fs::path& dir) {
   if (auto timeout = t.number("timeout_s")) {
     if (!(*timeout > 0.0))
       t.fail_at("timeout_s",
-                "timeout_s must be a positive number of seconds, got " + format_number(*timeout));
+                "timeout_s must be a positive number of seconds, got " + format_compact(*timeout));
     command.timeout_s = *timeout;
   }
   if (auto grace = t.number("kill_grace_s")) {
@@ -489,12 +484,12 @@ void read_design(const Table& t, const ProblemSpec& problem, DesignSpec& design)
     for (std::size_t i = 0; i < design.angles_deg.size(); ++i) {
       const double a = design.angles_deg[i];
       if (a < problem.angle_min_deg || a > problem.angle_max_deg)
-        t.fail_at("angles_deg", "angles_deg: " + format_number(a) + " is outside [problem] " +
-                                    "angle_deg [" + format_number(problem.angle_min_deg) + ", " +
-                                    format_number(problem.angle_max_deg) + "]");
+        t.fail_at("angles_deg", "angles_deg: " + format_compact(a) + " is outside [problem] " +
+                                    "angle_deg [" + format_compact(problem.angle_min_deg) + ", " +
+                                    format_compact(problem.angle_max_deg) + "]");
       for (std::size_t j = 0; j < i; ++j)
         if (design.angles_deg[j] == a)
-          t.fail_at("angles_deg", "angles_deg: " + format_number(a) + " is given twice");
+          t.fail_at("angles_deg", "angles_deg: " + format_compact(a) + " is given twice");
     }
     return;
   }
@@ -519,7 +514,7 @@ void read_refine(const Table& t, const ExecutorSpec& executor, RefineSpec& refin
   if (auto tolerance = t.number("tolerance_deg")) {
     if (!(*tolerance > 0.0))
       t.fail_at("tolerance_deg",
-                "tolerance_deg must be positive, got " + format_number(*tolerance));
+                "tolerance_deg must be positive, got " + format_compact(*tolerance));
     refine.tolerance_deg = *tolerance;
   }
   refine.max_evaluations = t.count("max_evaluations", 0, refine.max_evaluations);
@@ -540,7 +535,7 @@ void read_surrogate(const Table& t, SurrogateSpec& surrogate) {
     if (!(value > 0.0))
       t.fail_at("nugget",
                 "nugget must be \"none\", \"estimated\", \"auto\" or a positive number, got " +
-                    format_number(value));
+                    format_compact(value));
     surrogate.nugget = "fixed";
     surrogate.nugget_value = value;
     return;

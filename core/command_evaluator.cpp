@@ -11,6 +11,7 @@
 
 #include "pantopt/core/did_you_mean.hpp"
 #include "pantopt/core/error.hpp"
+#include "pantopt/core/number_text.hpp"
 #include "pantopt/core/pantograph/component_loads.hpp"
 #include "pantopt/core/pantograph/geometry.hpp"
 #include "pantopt/core/pantograph/kinematics.hpp"
@@ -147,12 +148,6 @@ void keep_attempt_output(const fs::path& run_dir, int attempt) {
   }
 }
 
-std::string format_seconds(double seconds) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%g", seconds);
-  return buffer;
-}
-
 }  // namespace
 
 const std::vector<std::string>& command_placeholders() {
@@ -201,7 +196,7 @@ CommandEvaluator::CommandEvaluator(CommandSettings settings) : settings_(std::mo
     if (name.empty()) throw Error("command evaluator: a direction name is empty");
   if (!(settings_.timeout_s > 0.0) || !std::isfinite(settings_.timeout_s))
     throw Error("command evaluator: timeout_s must be a positive number of seconds, got " +
-                format_seconds(settings_.timeout_s));
+                format_compact(settings_.timeout_s));
   if (!(settings_.kill_grace_s >= 0.0) || !std::isfinite(settings_.kill_grace_s))
     throw Error("command evaluator: kill_grace_s must be zero or a positive number of seconds");
   if (settings_.retries < 0)
@@ -271,7 +266,7 @@ Evaluation CommandEvaluator::evaluate(const DesignPoint& point,
         reason = "could not start the command: " + outcome.error;
         break;
       case ProcessEnd::timed_out:
-        reason = "timed out after " + format_seconds(settings_.timeout_s) +
+        reason = "timed out after " + format_compact(settings_.timeout_s) +
                  " s (process group terminated)";
         break;
       case ProcessEnd::signalled:

@@ -15,24 +15,18 @@ double parse_number(const std::string& text, const std::string& whole) {
   return *value;
 }
 
-std::string format_N(double value) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%g", value);
-  return buffer;
-}
-
 }  // namespace
 
 ContactWindow ContactWindow::fixed(double min_N, double max_N) {
   if (!std::isfinite(min_N) || !std::isfinite(max_N) || !(min_N < max_N))
-    throw Error("contact window " + format_N(min_N) + ":" + format_N(max_N) +
+    throw Error("contact window " + format_compact(min_N) + ":" + format_compact(max_N) +
                 " N: the minimum must be below the maximum");
   return ContactWindow(Kind::fixed, min_N, max_N);
 }
 
 ContactWindow ContactWindow::en50367_ac(double lower_N) {
   if (!std::isfinite(lower_N) || lower_N < 0.0)
-    throw Error("contact window en50367-ac: lower limit " + format_N(lower_N) +
+    throw Error("contact window en50367-ac: lower limit " + format_compact(lower_N) +
                 " N must be a non-negative number");
   return ContactWindow(Kind::en50367_ac, lower_N, 0.0);
 }
@@ -60,8 +54,9 @@ WindowLimits ContactWindow::limits_at(double speed_kmh) const {
 }
 
 std::string ContactWindow::describe() const {
-  if (kind_ == Kind::fixed) return "fixed " + format_N(min_N_) + "-" + format_N(max_N_) + " N";
-  return "EN 50367 AC rule, lower " + format_N(min_N_) + " N";
+  if (kind_ == Kind::fixed)
+    return "fixed " + format_compact(min_N_) + "-" + format_compact(max_N_) + " N";
+  return "EN 50367 AC rule, lower " + format_compact(min_N_) + " N";
 }
 
 }  // namespace pantopt

@@ -1,4 +1,5 @@
 #include "pantopt/core/design_point.hpp"
+#include "pantopt/core/number_text.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -13,12 +14,6 @@ std::string fixed(double value, int decimals) {
   return buffer;
 }
 
-std::string compact(double value) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, "%g", value);
-  return buffer;
-}
-
 }  // namespace
 
 std::string DesignPoint::key() const {
@@ -27,8 +22,9 @@ std::string DesignPoint::key() const {
 }
 
 std::string DesignPoint::describe() const {
-  const std::string angle = angle_deg ? "angle " + compact(*angle_deg) + " deg" : "no baffle";
-  return angle + ", " + to_string(direction) + ", " + compact(speed_kmh) + " km/h";
+  const std::string angle =
+      angle_deg ? "angle " + format_compact(*angle_deg) + " deg" : "no baffle";
+  return angle + ", " + to_string(direction) + ", " + format_compact(speed_kmh) + " km/h";
 }
 
 }  // namespace pantopt

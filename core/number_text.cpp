@@ -1,6 +1,7 @@
 #include "pantopt/core/number_text.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 namespace pantopt {
@@ -15,6 +16,12 @@ std::optional<double> parse_finite_number(const std::string& text) {
   }
   if (used != text.size() || !std::isfinite(value)) return std::nullopt;
   return value;
+}
+
+std::string format_compact(double value) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%g", value);
+  return buffer;
 }
 
 }  // namespace pantopt

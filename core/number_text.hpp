@@ -1,3 +1,4 @@
+// Numbers as short text, both ways.
 // parse_finite_number: the whole of `text` as a finite double, or nothing ("12abc", "", "nan",
 // "1e999" give nothing). For command-line values and short settings, where std::stod alone would
 // accept a number followed by garbage or throw.
@@ -11,5 +12,8 @@
 namespace pantopt {
 
 std::optional<double> parse_finite_number(const std::string& text);
+
+// `value` with up to 6 significant digits and no trailing zeros ("%g"): for messages.
+std::string format_compact(double value);
 
 }  // namespace pantopt
