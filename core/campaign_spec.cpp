@@ -278,28 +278,31 @@ void read_window(const Table& t, ProblemSpec& problem) {
     t.fail_at("window_lower_N",
               "window_lower_N goes with window = \"en50367-ac\"; window_N "
               "already gives the lower limit");
-  try {
-    if (fixed) {
-      const std::string expected = "an array of two numbers [min, max] in N";
-      const std::vector<double> limits = t.numbers("window_N", expected);
-      if (limits.size() != 2)
-        t.fail_at("window_N", "window_N must be " + expected + ", got " +
-                                  std::to_string(limits.size()) + " numbers");
-      problem.window = ContactWindow::fixed(limits[0], limits[1]);
-      return;
+  // Only ContactWindow's own errors get the key and line here; the table reads report theirs.
+  const auto make = [&](const char* key, const auto& build) {
+    try {
+      problem.window = build();
+    } catch (const Error& e) {
+      t.fail_at(key, e.what());
     }
-    const std::string rule = *t.string("window");
-    if (t.has("window_lower_N")) {
-      if (rule != "en50367-ac")
-        t.fail_at("window_lower_N", "window_lower_N goes with window = \"en50367-ac\" only");
-      problem.window = ContactWindow::en50367_ac(*t.number("window_lower_N"));
-    } else {
-      problem.window = ContactWindow::parse(rule);
-    }
-  } catch (const Error& e) {
-    const std::string what = e.what();
-    if (what.compare(0, t.file().size(), t.file()) == 0) throw;
-    t.fail_at(fixed ? "window_N" : "window", what);
+  };
+  if (fixed) {
+    const std::string expected = "an array of two numbers [min, max] in N";
+    const std::vector<double> limits = t.numbers("window_N", expected);
+    if (limits.size() != 2)
+      t.fail_at("window_N", "window_N must be " + expected + ", got " +
+                                std::to_string(limits.size()) + " numbers");
+    make("window_N", [&] { return ContactWindow::fixed(limits[0], limits[1]); });
+    return;
+  }
+  const std::string rule = *t.string("window");
+  if (t.has("window_lower_N")) {
+    if (rule != "en50367-ac")
+      t.fail_at("window_lower_N", "window_lower_N goes with window = \"en50367-ac\" only");
+    const double lower_N = *t.number("window_lower_N");
+    make("window_lower_N", [&] { return ContactWindow::en50367_ac(lower_N); });
+  } else {
+    make("window", [&] { return ContactWindow::parse(rule); });
   }
 }
 

@@ -47,7 +47,7 @@ std::optional<std::string> closest_name(std::string_view word,
   for (const std::string& candidate : candidates) {
     const std::string_view shorter = word.size() < candidate.size() ? word : candidate;
     const std::string_view longer = word.size() < candidate.size() ? candidate : word;
-    const bool prefix = edit_distance(shorter, longer.substr(0, shorter.size())) == 0;
+    const bool prefix = std::equal(shorter.begin(), shorter.end(), longer.begin(), same_letter);
     if (prefix && (!best || candidate.size() < best->size())) best = candidate;
   }
   return best;
