@@ -19,16 +19,8 @@ find_package(CLI11 REQUIRED)
 find_package(Boost 1.74 REQUIRED)
 find_package(Threads REQUIRED)
 
-# Public headers sit beside their sources and are included as <pantopt/LAYER/NAME.hpp>: the build
-# tree maps include/pantopt/LAYER onto the source folder LAYER.
-set(PANTOPT_INCLUDE_ROOT ${CMAKE_BINARY_DIR}/include)
-file(MAKE_DIRECTORY ${PANTOPT_INCLUDE_ROOT}/pantopt)
-foreach(layer core surrogate optimize doe app)
-  if(NOT EXISTS ${PANTOPT_INCLUDE_ROOT}/pantopt/${layer})
-    file(CREATE_LINK ${CMAKE_SOURCE_DIR}/${layer} ${PANTOPT_INCLUDE_ROOT}/pantopt/${layer} SYMBOLIC)
-  endif()
-endforeach()
-
+# Headers sit beside their sources under pantopt/<layer>/ and are included by their path from the
+# repository root, "pantopt/<layer>/<file>.hpp": the include names the file on disk.
 # Warnings as errors on the project's own code only (not on third-party headers).
 add_library(pantopt_warnings INTERFACE)
 target_compile_options(pantopt_warnings INTERFACE -Wall -Wextra -Werror)
@@ -38,17 +30,18 @@ function(pantopt_layer name)
   cmake_parse_arguments(L "" "" "SOURCES;PUBLIC_DEPS;PRIVATE_DEPS" ${ARGN})
   add_library(pantopt_${name} STATIC ${L_SOURCES})
   add_library(pantopt::${name} ALIAS pantopt_${name})
-  target_include_directories(pantopt_${name} PUBLIC ${PANTOPT_INCLUDE_ROOT})
+  target_include_directories(pantopt_${name} PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
   target_link_libraries(pantopt_${name} PUBLIC ${L_PUBLIC_DEPS} PRIVATE pantopt_warnings ${L_PRIVATE_DEPS})
 endfunction()
 
 set(PANTOPT_DATA_DIR ${CMAKE_SOURCE_DIR}/data)
 
-add_subdirectory(core)
-add_subdirectory(surrogate)
-add_subdirectory(optimize)
-add_subdirectory(doe)
-add_subdirectory(app)
+add_subdirectory(pantopt/core)
+add_subdirectory(pantopt/pantograph)
+add_subdirectory(pantopt/surrogate)
+add_subdirectory(pantopt/optimize)
+add_subdirectory(pantopt/doe)
+add_subdirectory(pantopt/app)
 
 option(PANTOPT_BUILD_BENCH "Build the benchmarks in bench/ (not run by CI)" ON)
 if(PANTOPT_BUILD_BENCH)

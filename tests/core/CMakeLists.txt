@@ -1,3 +1,9 @@
 pantopt_test(test_core_vocabulary
-  SOURCES direction_test.cpp contact_window_test.cpp
+  SOURCES contact_window_test.cpp did_you_mean_test.cpp direction_test.cpp
+  LIBS pantopt::core)
+pantopt_test(test_core_store
+  SOURCES crash_safety_test.cpp evaluation_csv_test.cpp results_store_test.cpp
+  LIBS pantopt::core SQLite::SQLite3)
+pantopt_test(test_core_evaluation
+  SOURCES command_evaluator_test.cpp local_executor_test.cpp
   LIBS pantopt::core)

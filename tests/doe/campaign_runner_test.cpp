@@ -58,7 +58,7 @@ double true_root() {
 }
 
 struct Fixture {
-  testing::TempDir dir;
+  test_support::TempDir dir;
   ResultsStore store{dir.file("campaign.db")};
   std::int64_t campaign = store.ensure_campaign("test", "", "");
 };

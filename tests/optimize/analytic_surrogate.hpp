@@ -13,7 +13,7 @@
 #include "pantopt/core/error.hpp"
 #include "pantopt/surrogate/surrogate.hpp"
 
-namespace pantopt::testing {
+namespace pantopt::test_support {
 
 class AnalyticSurrogate : public surrogate::Surrogate {
  public:
@@ -64,4 +64,4 @@ class AnalyticSurrogate : public surrogate::Surrogate {
   mutable std::vector<double> last_input_;
 };
 
-}  // namespace pantopt::testing
+}  // namespace pantopt::test_support

@@ -10,7 +10,7 @@
 namespace pantopt::optimize::detail {
 namespace {
 
-using pantopt::testing::AnalyticSurrogate;
+using pantopt::test_support::AnalyticSurrogate;
 
 // Nonlinear models, so that a gradient from the wrong formula cannot agree with differences.
 AnalyticSurrogate cubic_down() {

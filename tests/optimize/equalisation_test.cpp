@@ -13,7 +13,7 @@
 namespace pantopt::optimize {
 namespace {
 
-using pantopt::testing::AnalyticSurrogate;
+using pantopt::test_support::AnalyticSurrogate;
 
 // The paper's uplift at 350 km/h, -17, 0, 17 deg, least-squares lines.
 AnalyticSurrogate paper_down() {

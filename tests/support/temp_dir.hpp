@@ -13,7 +13,7 @@
 #include <stdexcept>
 #include <string>
 
-namespace pantopt::testing {
+namespace pantopt::test_support {
 
 class TempDir {
  public:
@@ -45,4 +45,11 @@ class TempDir {
   std::filesystem::path path_;
 };
 
-}  // namespace pantopt::testing
+// One TempDir for the whole test process, removed when it exits: for file-scope helpers whose
+// files must outlive the call that writes them.
+inline const TempDir& process_temp_dir() {
+  static const TempDir dir;
+  return dir;
+}
+
+}  // namespace pantopt::test_support

@@ -30,7 +30,7 @@ TEST(SurrogateFactory, UnknownNamesListTheAcceptedOnes) {
 }
 
 TEST(SurrogateFactory, BuildsTheRequestedModel) {
-  const SampleSet data = testing::sample_1d(6);
+  const SampleSet data = test_support::sample_1d(6);
   SurrogateOptions options;
   options.kernel = KernelKind::gaussian;
   options.trend = TrendKind::linear;

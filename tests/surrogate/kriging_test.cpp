@@ -38,13 +38,13 @@ void expect_interpolates(const SampleSet& data, KernelKind kernel) {
 }
 
 TEST(Kriging, InterpolatesWithoutNugget1D) {
-  expect_interpolates(testing::sample_1d(7), KernelKind::matern52);
-  expect_interpolates(testing::sample_1d(7), KernelKind::gaussian);
+  expect_interpolates(test_support::sample_1d(7), KernelKind::matern52);
+  expect_interpolates(test_support::sample_1d(7), KernelKind::gaussian);
 }
 
 TEST(Kriging, InterpolatesWithoutNugget2D) {
-  expect_interpolates(testing::sample_2d(20), KernelKind::matern52);
-  expect_interpolates(testing::sample_2d(20), KernelKind::gaussian);
+  expect_interpolates(test_support::sample_2d(20), KernelKind::matern52);
+  expect_interpolates(test_support::sample_2d(20), KernelKind::gaussian);
 }
 
 // Central differences of mean and variance in each raw input.
@@ -67,7 +67,7 @@ void expect_gradients_match(const Surrogate& model, const std::vector<double>& x
 // In raw units, on fitted models (the exactness of the formulas is tested on fixed
 // hyperparameters in prediction_test.cpp; here the tolerance allows for rounding in the variance).
 TEST(Kriging, PredictionGradientsMatchFiniteDifferences) {
-  const SampleSet data = testing::sample_2d(24, testing::wavy_2d);
+  const SampleSet data = test_support::sample_2d(24, test_support::wavy_2d);
   for (KernelKind kernel : {KernelKind::matern52, KernelKind::gaussian})
     for (TrendKind trend : {TrendKind::constant, TrendKind::linear, TrendKind::quadratic})
       for (NuggetMode nugget : {NuggetMode::none, NuggetMode::fixed}) {
@@ -89,7 +89,7 @@ TEST(Kriging, PredictionGradientsMatchFiniteDifferences) {
 
 TEST(Kriging, SummaryReportsHyperparametersInRawUnits) {
   Kriging model;
-  model.fit(testing::sample_2d(20));
+  model.fit(test_support::sample_2d(20));
   const FitSummary s = model.summary();
   EXPECT_EQ(s.model, "kriging(matern52, constant trend)");
   ASSERT_EQ(s.hyperparameters.size(), 3u);
@@ -106,7 +106,7 @@ TEST(Kriging, SummaryReportsHyperparametersInRawUnits) {
 }
 
 TEST(Kriging, DuplicatePointsEstimateANugget) {
-  SampleSet data = testing::sample_1d(6);
+  SampleSet data = test_support::sample_1d(6);
   data.add(data.row(2), data.outputs[2] + 0.5);  // a repeated, noisy evaluation
   data.add(data.row(4), data.outputs[4]);        // an exact repeat
   Kriging model;
@@ -133,7 +133,7 @@ TEST(Kriging, ConstantOutputsPredictTheConstant) {
 }
 
 TEST(Kriging, TooFewPointsForTheTrendIsAnError) {
-  SampleSet data = testing::sample_2d(6);
+  SampleSet data = test_support::sample_2d(6);
   SurrogateOptions options;
   options.trend = TrendKind::quadratic;
   Kriging model(options);
@@ -149,7 +149,7 @@ TEST(Kriging, TooFewPointsForTheTrendIsAnError) {
 
 TEST(Kriging, WrongInputDimensionIsAnError) {
   Kriging model;
-  model.fit(testing::sample_1d(5));
+  model.fit(test_support::sample_1d(5));
   EXPECT_THROW(model.predict({1.0, 2.0}), Error);
 }
 

@@ -97,7 +97,7 @@ TEST(PolynomialLeastSquares, NoResidualDegreeOfFreedomIsReported) {
 }
 
 TEST(PolynomialLeastSquares, ClosedFormLooEqualsRefits) {
-  const SampleSet data = testing::sample_2d(15);
+  const SampleSet data = test_support::sample_2d(15);
   for (int degree : {1, 2}) {
     PolynomialLeastSquares model(degree);
     model.fit(data);
@@ -115,7 +115,7 @@ TEST(PolynomialLeastSquares, ClosedFormLooEqualsRefits) {
 }
 
 TEST(PolynomialLeastSquares, GradientsMatchFiniteDifferences) {
-  const SampleSet data = testing::sample_2d(15);
+  const SampleSet data = test_support::sample_2d(15);
   PolynomialLeastSquares model(2);
   model.fit(data);
   const std::vector<double> x{3.3, 280.0};

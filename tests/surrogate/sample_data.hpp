@@ -6,7 +6,7 @@
 
 #include "pantopt/surrogate/sample_set.hpp"
 
-namespace pantopt::surrogate::testing {
+namespace pantopt::surrogate::test_support {
 
 // A smooth 1-D uplift-like curve over the baffle angle in deg.
 inline double curve_1d(double angle_deg) {
@@ -46,4 +46,4 @@ inline SampleSet sample_2d(int n, double (*f)(double, double) = surface_2d) {
   return data;
 }
 
-}  // namespace pantopt::surrogate::testing
+}  // namespace pantopt::surrogate::test_support

@@ -1,0 +1,21 @@
+pantopt_layer(app
+  SOURCES
+    campaign_report.cpp
+    cli.cpp
+    command_calibrate.cpp
+    command_eval.cpp
+    command_fit.cpp
+    command_import.cpp
+    command_mbs.cpp
+    command_optimize.cpp
+    command_run.cpp
+    command_status.cpp
+    fit_summary_json.cpp
+    number_checks.cpp
+    optimum_report.cpp
+    stored_study.cpp
+  PUBLIC_DEPS pantopt::doe pantopt::optimize pantopt::surrogate pantopt::pantograph pantopt::core
+  PRIVATE_DEPS CLI11::CLI11 nlohmann_json::nlohmann_json
+)
+add_executable(pantopt main.cpp)
+target_link_libraries(pantopt PRIVATE pantopt::app pantopt_warnings)

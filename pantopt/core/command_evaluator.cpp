@@ -1,0 +1,278 @@
+#include "pantopt/core/command_evaluator.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "pantopt/core/did_you_mean.hpp"
+#include "pantopt/core/error.hpp"
+#include "pantopt/core/number_text.hpp"
+#include "pantopt/core/process/json_result.hpp"
+#include "pantopt/core/process/run_process.hpp"
+
+namespace pantopt {
+namespace {
+
+namespace fs = std::filesystem;
+using Values = std::map<std::string, std::string>;
+
+// The shortest of %.15g / %.17g that reads back as the same double.
+std::string round_trip(double value) {
+  char buffer[40];
+  std::snprintf(buffer, sizeof buffer, "%.15g", value);
+  if (std::strtod(buffer, nullptr) != value) std::snprintf(buffer, sizeof buffer, "%.17g", value);
+  return buffer;
+}
+
+// Replaces {name} by values.at(name); {{ and }} are literal braces. `where` names the text in
+// errors.
+std::string expand(const std::string& text, const Values& values, const std::string& where) {
+  std::string out;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if ((c == '{' || c == '}') && i + 1 < text.size() && text[i + 1] == c) {
+      out += c;
+      ++i;
+      continue;
+    }
+    if (c == '}')
+      throw Error(where + " '" + text + "': unmatched '}' (write '}}' for a literal brace)");
+    if (c != '{') {
+      out += c;
+      continue;
+    }
+    const std::size_t close = text.find('}', i + 1);
+    if (close == std::string::npos)
+      throw Error(where + " '" + text + "': unmatched '{' (write '{{' for a literal brace)");
+    const std::string name = text.substr(i + 1, close - i - 1);
+    const auto it = values.find(name);
+    if (it == values.end())
+      throw Error(where + " '" + text + "': unknown placeholder {" + name + "}" +
+                  name_hint(name, command_placeholders()));
+    out += it->second;
+    i = close;
+  }
+  return out;
+}
+
+Values placeholder_values(const CommandSettings& settings, const DesignPoint& point,
+                          const EvaluationContext& context) {
+  return {{"angle_deg", point.angle_deg ? round_trip(*point.angle_deg) : "none"},
+          {"direction", settings.direction_names[index(point.direction)]},
+          {"speed_kmh", round_trip(point.speed_kmh)},
+          {"run_dir", context.run_dir},
+          {"point_id", context.point_id},
+          {"campaign_dir", settings.campaign_dir}};
+}
+
+std::map<std::string, std::string> expand_env(const CommandSettings& settings,
+                                              const Values& values) {
+  std::map<std::string, std::string> env;
+  for (const auto& [name, value] : settings.env)
+    env[name] = expand(value, values, "command env " + name);
+  return env;
+}
+
+// The text of the last `max_bytes` of a file (from a line start when cut), empty if unreadable.
+std::string read_tail(const fs::path& path, std::size_t max_bytes) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return {};
+  in.seekg(0, std::ios::end);
+  const std::streamoff size = in.tellg();
+  const std::streamoff start = size > static_cast<std::streamoff>(max_bytes)
+                                   ? size - static_cast<std::streamoff>(max_bytes)
+                                   : 0;
+  in.seekg(start);
+  std::string text(static_cast<std::size_t>(size - start), '\0');
+  in.read(text.data(), static_cast<std::streamsize>(text.size()));
+  if (start > 0) {
+    const std::size_t newline = text.find('\n');
+    text.erase(0, newline == std::string::npos ? text.size() : newline + 1);
+  }
+  return text;
+}
+
+std::string last_line_of(const fs::path& path) {
+  const std::string text = read_tail(path, 64 * 1024);
+  std::size_t end = text.find_last_not_of(" \t\r\n");
+  if (end == std::string::npos) return {};
+  const std::size_t newline = text.rfind('\n', end);
+  const std::size_t begin = newline == std::string::npos ? 0 : newline + 1;
+  std::string line = text.substr(begin, end + 1 - begin);
+  if (line.size() > 300) line = line.substr(0, 300) + "...";
+  return line;
+}
+
+std::string signal_name(int sig) {
+  const char* description = strsignal(sig);
+  return "signal " + std::to_string(sig) +
+         (description ? " (" + std::string(description) + ")" : "");
+}
+
+std::string shell_quoted(const std::vector<std::string>& argv) {
+  std::string line;
+  for (const std::string& arg : argv) {
+    if (!line.empty()) line += ' ';
+    const bool plain = !arg.empty() && arg.find_first_not_of(
+                                           "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
+                                           "0123456789_-+=/.,:@%") == std::string::npos;
+    if (plain) {
+      line += arg;
+      continue;
+    }
+    line += '\'';
+    for (char c : arg) line += c == '\'' ? std::string("'\\''") : std::string(1, c);
+    line += '\'';
+  }
+  return line;
+}
+
+// Keeps an earlier attempt's output as NAME.attemptN.txt.
+void keep_attempt_output(const fs::path& run_dir, int attempt) {
+  for (const char* stem : {"stdout", "stderr"}) {
+    const fs::path from = run_dir / (std::string(stem) + ".txt");
+    std::error_code ignored;
+    if (fs::exists(from, ignored))
+      fs::rename(from,
+                 run_dir / (std::string(stem) + ".attempt" + std::to_string(attempt) + ".txt"),
+                 ignored);
+  }
+}
+
+}  // namespace
+
+const std::vector<std::string>& command_placeholders() {
+  static const std::vector<std::string> names = {"angle_deg", "direction", "speed_kmh",
+                                                 "run_dir",   "point_id",  "campaign_dir"};
+  return names;
+}
+
+std::string command_fingerprint(const CommandSettings& settings) {
+  const nlohmann::json argv = settings.argv;
+  return "command:argv=" + argv.dump() + ";directions=downstream:" + settings.direction_names[0] +
+         ",upstream:" + settings.direction_names[1] + ";result_file=" + settings.result_file;
+}
+
+CommandEvaluator::CommandEvaluator(CommandSettings settings) : settings_(std::move(settings)) {
+  if (settings_.argv.empty()) throw Error("command evaluator: argv is empty (name a program)");
+  for (const std::string& name : settings_.direction_names)
+    if (name.empty()) throw Error("command evaluator: a direction name is empty");
+  if (!(settings_.timeout_s > 0.0) || !std::isfinite(settings_.timeout_s))
+    throw Error("command evaluator: timeout_s must be a positive number of seconds, got " +
+                format_compact(settings_.timeout_s));
+  if (!(settings_.kill_grace_s >= 0.0) || !std::isfinite(settings_.kill_grace_s))
+    throw Error("command evaluator: kill_grace_s must be zero or a positive number of seconds");
+  if (settings_.retries < 0)
+    throw Error("command evaluator: retries must be zero or more, got " +
+                std::to_string(settings_.retries));
+  // Expanding once with stand-in values finds every unknown placeholder now, not at the first run.
+  const DesignPoint example{0.0, Direction::downstream, 350.0};
+  expand_argv(example, {"run", "p"});
+  expand_env(settings_, placeholder_values(settings_, example, {"run", "p"}));
+}
+
+std::string CommandEvaluator::fingerprint() const { return command_fingerprint(settings_); }
+
+std::vector<std::string> CommandEvaluator::expand_argv(const DesignPoint& point,
+                                                       const EvaluationContext& context) const {
+  const Values values = placeholder_values(settings_, point, context);
+  std::vector<std::string> argv;
+  for (std::size_t i = 0; i < settings_.argv.size(); ++i)
+    argv.push_back(expand(settings_.argv[i], values, "command argv[" + std::to_string(i) + "]"));
+  return argv;
+}
+
+Evaluation CommandEvaluator::evaluate(const DesignPoint& point,
+                                      const EvaluationContext& context) const {
+  if (context.run_dir.empty())
+    throw Error("command evaluator: no run directory given for " + point.describe());
+  const fs::path run_dir = context.run_dir;
+  std::error_code error;
+  fs::create_directories(run_dir, error);
+  if (error)
+    throw Error("command evaluator: cannot create run directory '" + context.run_dir +
+                "': " + error.message());
+
+  const Values values = placeholder_values(settings_, point, context);
+  ProcessRequest request;
+  request.argv = expand_argv(point, context);
+  request.working_dir = context.run_dir;
+  request.stdout_path = (run_dir / "stdout.txt").string();
+  request.stderr_path = (run_dir / "stderr.txt").string();
+  request.extra_env = expand_env(settings_, values);
+  request.timeout_s = settings_.timeout_s;
+  request.kill_grace_s = settings_.kill_grace_s;
+  std::ofstream(run_dir / "command.txt") << shell_quoted(request.argv) << "\n";
+
+  Evaluation result;
+  result.started_at = utc_now_iso8601();
+  const int attempts = settings_.retries + 1;
+  for (int attempt = 1; attempt <= attempts; ++attempt) {
+    if (attempt > 1) keep_attempt_output(run_dir, attempt - 1);
+    Evaluation e;
+    e.point = point;
+    e.source = "command";
+    e.run_dir = context.run_dir;
+    e.attempt = attempt;
+    e.started_at = result.started_at;
+
+    // The run directory outlives attempts and reruns: a result file left by an earlier one must not
+    // pass for this one's.
+    if (!settings_.result_file.empty()) {
+      std::error_code ignored;
+      fs::remove(run_dir / settings_.result_file, ignored);
+    }
+    const ProcessOutcome outcome = run_process(request);
+    std::string reason;
+    switch (outcome.end) {
+      case ProcessEnd::not_started:
+        reason = "could not start the command: " + outcome.error;
+        break;
+      case ProcessEnd::timed_out:
+        reason = "timed out after " + format_compact(settings_.timeout_s) +
+                 " s (process group terminated)";
+        break;
+      case ProcessEnd::signalled:
+        reason = "killed by " + signal_name(outcome.signal);
+        break;
+      case ProcessEnd::exited:
+        if (outcome.exit_code != 0) {
+          const std::string last = last_line_of(request.stderr_path);
+          reason = "exit code " + std::to_string(outcome.exit_code) +
+                   (last.empty() ? " (stderr is empty)" : ": " + last);
+        } else if (settings_.result_file.empty()) {
+          reason = read_stdout_result(read_tail(request.stdout_path, 4 << 20), e);
+        } else {
+          const fs::path file = run_dir / settings_.result_file;
+          std::ifstream in(file, std::ios::binary);
+          if (!in) {
+            reason = "result file '" + settings_.result_file + "' was not written";
+          } else {
+            std::stringstream text;
+            text << in.rdbuf();
+            reason = read_file_result(text.str(), settings_.result_file, e);
+          }
+        }
+        break;
+    }
+    e.finished_at = utc_now_iso8601();
+    if (reason.empty()) {
+      e.status = EvaluationStatus::ok;
+      return e;
+    }
+    e.status = EvaluationStatus::failed;
+    e.uplift_N.reset();
+    e.message = reason + (attempts > 1 ? " (attempt " + std::to_string(attempt) + " of " +
+                                             std::to_string(attempts) + ")"
+                                       : "");
+    result = std::move(e);
+  }
+  return result;
+}
+
+}  // namespace pantopt

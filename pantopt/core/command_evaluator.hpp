@@ -1,0 +1,81 @@
+// CommandEvaluator: evaluates a design point by running an external program (a CFD + multibody
+// pipeline, a script), never through a shell.
+//
+// argv is a template: each argument may hold placeholders, replaced per point:
+//   {angle_deg} {direction} {speed_kmh} {run_dir} {point_id} {campaign_dir}
+// ({{ and }} give literal braces). Numbers are written with the fewest digits that read back to the
+// same double; {angle_deg} is "none" for a point without a baffle; {direction} is
+// direction_names[index(direction)]. env values take the same placeholders. An unknown placeholder
+// is a pantopt::Error at construction.
+//
+// The program runs in the run directory (created if missing) with stdout and stderr kept there as
+// stdout.txt and stderr.txt (an earlier attempt's as stdout.attempt1.txt, ...) and the expanded
+// command line in command.txt. Its result is the last line of stdout that is a JSON object, or the
+// JSON object in result_file (relative to the run directory) when that is set. The object must
+// hold a finite number "uplift_N"; "baffle_lift_N" fills Evaluation::baffle_lift_N, other numeric
+// top-level members go to Evaluation::outputs and a "components" object is kept as JSON text.
+// NaN/Infinity (as Python's json writes them) are recognised and reported as not finite.
+//
+// A result with a "components" object of loads ({name: {Fx_N, Fz_N, My_Nm}}) and no "uplift_N" is
+// ok with uplift_N empty: wrap the evaluator in pantograph::ComponentStaticsEvaluator
+// (pantopt/pantograph/component_statics_evaluator.hpp) to turn the loads into an uplift.
+//
+// A non-zero exit, a signal, the timeout (the process group gets SIGTERM, then SIGKILL when the
+// program has ended or after kill_grace_s), missing or invalid JSON: the attempt fails; it is
+// retried up to `retries` times and the Evaluation is then failed with the last reason. evaluate()
+// may run on several threads.
+//
+//   CommandSettings s;
+//   s.argv = {"/usr/bin/python3", "{campaign_dir}/truth.py", "--angle", "{angle_deg}"};
+//   s.campaign_dir = "/home/me/study";
+//   CommandEvaluator evaluator(s);
+//   Evaluation e = evaluator.evaluate(point, {"/home/me/study/runs/p0001", "p0001"});
+#pragma once
+
+#include <array>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "pantopt/core/evaluator.hpp"
+
+namespace pantopt {
+
+struct CommandSettings {
+  std::vector<std::string> argv;
+  std::array<std::string, 2> direction_names = {"downstream", "upstream"};  // by index(Direction)
+  double timeout_s = 3600.0;
+  double kill_grace_s = 10.0;
+  int retries = 0;
+  std::map<std::string, std::string> env;
+  std::string result_file;   // relative to the run directory; empty: last JSON line of stdout
+  std::string campaign_dir;  // what {campaign_dir} stands for
+};
+
+// "command:" + the argv template, the direction names and the result file: what decides the
+// results (timeouts, retries, env and the campaign folder do not).
+std::string command_fingerprint(const CommandSettings& settings);
+
+// Every placeholder CommandEvaluator knows, without braces.
+const std::vector<std::string>& command_placeholders();
+
+class CommandEvaluator : public Evaluator {
+ public:
+  // Throws pantopt::Error for an empty argv, an unknown placeholder, an empty direction name, a
+  // non-positive timeout or negative retries.
+  explicit CommandEvaluator(CommandSettings settings);
+
+  std::string fingerprint() const override;
+  // Throws pantopt::Error when context.run_dir is empty or cannot be created.
+  Evaluation evaluate(const DesignPoint& point, const EvaluationContext& context) const override;
+
+  // The command line evaluate() runs for that point.
+  std::vector<std::string> expand_argv(const DesignPoint& point,
+                                       const EvaluationContext& context) const;
+  const CommandSettings& settings() const { return settings_; }
+
+ private:
+  CommandSettings settings_;
+};
+
+}  // namespace pantopt

@@ -1,0 +1,111 @@
+// CampaignSpec: a campaign file (TOML), read and checked: what to optimise, how to evaluate a
+// point, where results go, the initial design, the refinement and the surrogate settings.
+//
+// Paths in the file are relative to the file's folder and are stored here absolute. Every key has
+// a default except [campaign] name, the [problem] bounds, speed, static uplift and window,
+// [evaluator] kind and, for kind "command", argv. Unknown keys, wrong types and impossible values
+// are pantopt::Error naming the file, the line, the table and the key, with a did-you-mean for
+// misspelt names:
+//   paper-350.toml:12: [refine] unknown key 'tolerence_deg' (did you mean 'tolerance_deg'?)
+// The user-facing contract, key by key: docs/campaign-file.md.
+//
+//   CampaignSpec spec = load_campaign_spec("data/campaigns/paper-350.toml");
+//   spec.problem.window.limits_at(spec.problem.speeds_kmh.front());
+//   std::unique_ptr<Evaluator> evaluator = make_evaluator(spec.evaluator);
+//   std::string fp = evaluator->fingerprint();        // stored with every result
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "pantopt/core/command_evaluator.hpp"
+#include "pantopt/core/contact_window.hpp"
+#include "pantopt/core/direction.hpp"
+
+namespace pantopt {
+
+struct ProblemSpec {
+  double angle_min_deg = 0.0;
+  double angle_max_deg = 0.0;
+  std::vector<Direction> directions = {Direction::downstream, Direction::upstream};
+  std::vector<double> speeds_kmh;
+  double static_uplift_N = 0.0;
+  ContactWindow window = ContactWindow::paper_default();
+};
+
+enum class EvaluatorKind { model, command };
+
+struct EvaluatorSpec {
+  EvaluatorKind kind = EvaluatorKind::model;
+  std::string model_case = "paper";  // kind model: the built-in pantograph case
+  std::string model_parameters;      // kind model: parameter file (absolute); empty = default set
+  CommandSettings command;           // kind command (campaign_dir filled in)
+  // kind command: geometry for results carrying component loads (absolute; empty: the default
+  // generic-1600 frame), through pantograph::ComponentStaticsEvaluator
+  std::string geometry_path;
+};
+
+struct ExecutorSpec {  // kind "local": evaluations on this machine
+  int max_parallel = 1;
+};
+
+enum class DesignKind { explicit_angles, grid, lhs, sobol };
+
+struct DesignSpec {
+  DesignKind kind = DesignKind::grid;
+  std::vector<double> angles_deg;  // explicit_angles
+  int points = 3;                  // grid (levels, ends included), lhs, sobol
+  unsigned seed = 1;               // lhs
+};
+
+enum class RefineCriterion { expected_feasibility, contour_improvement };
+
+struct RefineSpec {
+  RefineCriterion criterion = RefineCriterion::expected_feasibility;
+  double tolerance_deg = 0.05;
+  int max_evaluations = 30;
+  int batch = 1;  // angles per refinement step; defaults to executor.max_parallel
+};
+
+// Names as the surrogate layer's parsers take them (core does not know the surrogate layer).
+struct SurrogateSpec {
+  std::string model = "kriging";   // kriging | linear | quadratic
+  std::string kernel = "auto";     // matern52 | gaussian | auto (the likelier of the two)
+  std::string trend = "constant";  // constant | linear | quadratic
+  std::string nugget = "auto";     // none | estimated | auto | fixed
+  double nugget_value = 0.0;       // nugget == "fixed"
+};
+
+struct CampaignSpec {
+  std::string name;
+  std::string file;          // the campaign file as named by the caller (for messages)
+  std::string campaign_dir;  // absolute: the campaign file's folder
+  std::string store_path;    // absolute
+  std::string work_dir;      // absolute: run directories go here
+  ProblemSpec problem;
+  EvaluatorSpec evaluator;
+  ExecutorSpec executor;
+  DesignSpec design;
+  RefineSpec refine;
+  SurrogateSpec surrogate;
+  std::string text;       // the file as read
+  std::string text_hash;  // 16 hex digits (FNV-1a, 64 bit) of text
+};
+
+// Throws pantopt::Error when the file cannot be read or is not a valid campaign file.
+CampaignSpec load_campaign_spec(const std::string& path);
+
+// `file` names the text in messages; relative paths resolve against campaign_dir.
+CampaignSpec parse_campaign_spec(const std::string& text, const std::string& file,
+                                 const std::string& campaign_dir);
+
+// The campaign's evaluator: a ModelEvaluator (pantograph/model_evaluator.hpp) or a
+// CommandEvaluator. Throws pantopt::Error when the model's parameter file cannot be read.
+std::unique_ptr<Evaluator> make_evaluator(const EvaluatorSpec& spec);
+
+std::string to_string(EvaluatorKind kind);
+std::string to_string(DesignKind kind);  // explicit | grid | lhs | sobol
+std::string to_string(RefineCriterion criterion);
+
+}  // namespace pantopt

@@ -1,0 +1,23 @@
+// Contour criteria: how much an evaluation at x is expected to teach about where a Gaussian
+// process crosses a level (here the zero of the mismatch D = U_down - U_up).
+//
+// With D(x) ~ N(mean, sd^2) at a candidate x:
+//  - expected_feasibility (Bichon et al. 2008, as in Dakota's EGRA), band eps = 2 sd:
+//      E[max(eps - |D|, 0)]
+//  - contour_improvement (Ranjan et al. 2008), band eps = alpha sd (alpha = 1.96):
+//      E[max(eps^2 - D^2, 0)]
+// Both are large where the zero is likely and uncertain, and vanish where D is known.
+//
+//   double score = expected_feasibility(m_down - m_up, std::sqrt(s2_down + s2_up));
+#pragma once
+
+#include "pantopt/doe/campaign/campaign_spec.hpp"
+
+namespace pantopt::doe {
+
+double expected_feasibility(double mean, double sd);
+double contour_improvement(double mean, double sd, double alpha = 1.96);
+// The criterion named in a campaign file's [refine] table.
+double contour_score(RefineCriterion criterion, double mean, double sd);
+
+}  // namespace pantopt::doe

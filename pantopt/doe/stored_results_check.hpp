@@ -1,0 +1,22 @@
+// Stored-results check: before a campaign resumes, make sure that what its store holds under its
+// name still applies to the campaign file as it is now.
+//
+// Results of another evaluator (another command, another model calibration) or at a speed the file
+// no longer asks for would be mixed into the fits silently; instead this throws pantopt::Error
+// saying how many rows differ and how, and what to do (a new campaign name or store).
+//
+//   check_stored_results_apply(store, campaign_id, spec, evaluator->fingerprint());
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include "pantopt/core/results_store.hpp"
+#include "pantopt/doe/campaign/campaign_spec.hpp"
+
+namespace pantopt::doe {
+
+void check_stored_results_apply(const ResultsStore& store, std::int64_t campaign_id,
+                                const CampaignSpec& spec, const std::string& fingerprint);
+
+}  // namespace pantopt::doe

@@ -1,0 +1,9 @@
+pantopt_layer(optimize
+  SOURCES
+    detail/equalisation_functions.cpp
+    detail/ipopt_solve.cpp
+    detail/limit_report.cpp
+    equalisation.cpp
+  PUBLIC_DEPS pantopt::surrogate pantopt::core
+  PRIVATE_DEPS PkgConfig::IPOPT
+)

@@ -1,0 +1,54 @@
+// ComponentStaticsEvaluator: wraps any Evaluator and turns the component loads in its results into
+// an uplift at the contact by the multibody statics of a pantograph geometry (statics.hpp).
+//
+// A CFD pipeline often reports forces per component (frame tubes, panhead, baffle) rather than the
+// uplift itself. For each ok result of the inner evaluator that carries components_json
+// ({name: {Fx_N, Fz_N, My_Nm}}):
+//  - without uplift_N, the statics' uplift becomes uplift_N;
+//  - with uplift_N (the pipeline ran its own MBS), the statics' figure is kept beside it as the
+//    extra output statics_uplift_N, a check of the pipeline's multibody step;
+//  - loads the statics cannot use (an unknown component, a bad number) make the evaluation failed,
+//    saying why.
+// Failed results and results without components pass through unchanged. The geometry is read on
+// the first result that needs it; evaluate() may run on several threads if the inner one may.
+//
+// fingerprint() is the inner one's, plus ";geometry=<path>" when a geometry path was given, so a
+// store written before this decorator existed resumes unchanged.
+//
+//   auto command = std::make_unique<CommandEvaluator>(settings);
+//   ComponentStaticsEvaluator evaluator(std::move(command), "");  // default generic-1600 frame
+//   Evaluation e = evaluator.evaluate(point, {run_dir, point_id});
+#pragma once
+
+#include <memory>
+#include <mutex>
+#include <string>
+
+#include "pantopt/core/evaluator.hpp"
+
+namespace pantopt::pantograph {
+
+class Kinematics;
+
+class ComponentStaticsEvaluator : public Evaluator {
+ public:
+  // geometry_path: a pantograph geometry file (absolute); empty: default_geometry_path().
+  ComponentStaticsEvaluator(std::unique_ptr<Evaluator> inner, std::string geometry_path);
+  ~ComponentStaticsEvaluator() override;
+
+  std::string fingerprint() const override;
+  Evaluation evaluate(const DesignPoint& point, const EvaluationContext& context) const override;
+
+  const Evaluator& inner() const { return *inner_; }
+
+ private:
+  // Empty when the result is good; otherwise why the components could not be used.
+  std::string apply_statics(Evaluation& evaluation) const;
+
+  std::unique_ptr<Evaluator> inner_;
+  std::string geometry_path_;
+  mutable std::mutex kinematics_mutex_;
+  mutable std::shared_ptr<const Kinematics> kinematics_;  // built on first use
+};
+
+}  // namespace pantopt::pantograph

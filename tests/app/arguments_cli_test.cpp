@@ -1,0 +1,111 @@
+// pantopt's command line itself: --help everywhere, bad arguments exit 2 with a one-line reason,
+// values checked after parsing and missing files exit 1 naming what is wrong.
+#include <gtest/gtest.h>
+
+#include "support/pantopt_process.hpp"
+
+namespace pantopt::test_support {
+namespace {
+
+// A failure the user can read: nothing on stdout, exactly one line on stderr starting "pantopt:".
+void expect_one_line_reason(const CliResult& r) {
+  EXPECT_TRUE(r.out.empty()) << r.out;
+  const auto lines = split_lines(r.err);
+  ASSERT_EQ(lines.size(), 1u) << r.err;
+  EXPECT_EQ(lines[0].rfind("pantopt:", 0), 0u) << r.err;
+}
+
+TEST(ArgumentsCli, EveryCommandHasHelp) {
+  CliWorkspace work;
+  const std::vector<std::pair<std::string, std::string>> commands{{"", "import"},
+                                                                  {"import", "--store"},
+                                                                  {"fit", "--model"},
+                                                                  {"optimize", "--window"},
+                                                                  {"status", "--store"}};
+  for (const auto& [command, mentions] : commands) {
+    std::vector<std::string> args;
+    if (!command.empty()) args.push_back(command);
+    args.push_back("--help");
+    const CliResult r = work.run(args);
+    EXPECT_EQ(r.exit_status, 0) << command << ": " << r.err;
+    EXPECT_NE(r.out.find("Usage"), std::string::npos) << command << ": " << r.out;
+    EXPECT_NE(r.out.find(mentions), std::string::npos) << command << ": " << r.out;
+  }
+}
+
+struct BadArguments {
+  std::vector<std::string> args;
+  int exit_status;
+};
+
+TEST(ArgumentsCli, BadArgumentsExitWithAOneLineReason) {
+  CliWorkspace work;
+  ASSERT_EQ(work.import_paper("study.db").exit_status, 0);
+  const std::vector<BadArguments> cases{
+      {{}, 2},                                                      // no subcommand
+      {{"frobnicate"}, 2},                                          // unknown subcommand
+      {{"optimize", "--store", "study.db", "--speeed", "350"}, 2},  // unknown option
+      {{"fit"}, 2},                                                 // missing --store
+      {{"optimize"}, 2},
+      {{"status"}, 2},
+      {{"import", "--store", "study.db"}, 2},                             // no CSV
+      {{"import", "--store", "study.db", "absent.csv"}, 2},               // CSV does not exist
+      {{"fit", "--store", "study.db", "--model", "foo"}, 2},              // not a model
+      {{"optimize", "--store", "study.db", "--speed", "fast"}, 2},        // not a number
+      {{"optimize", "--store", "study.db", "--static-uplift", "-5"}, 2},  // negative
+      {{"optimize", "--store", "study.db", "--window", "180:110"}, 1},    // checked after parsing
+      {{"optimize", "--store", "study.db", "--window", "wide"}, 1},
+      {{"optimize", "--store", "study.db", "--angles", "x"}, 1},
+      {{"optimize", "--store", "study.db", "--angles", "17:-17"}, 1},
+  };
+  for (const auto& c : cases) {
+    std::string joined;
+    for (const auto& a : c.args) joined += " " + a;
+    SCOPED_TRACE("pantopt" + joined);
+    const CliResult r = work.run(c.args);
+    EXPECT_EQ(r.exit_status, c.exit_status) << r.err;
+    expect_one_line_reason(r);
+  }
+}
+
+// A range check's reason fits on a terminal line (CLI11's NonNegativeNumber/PositiveNumber
+// print the largest double in full).
+TEST(ArgumentsCli, RangeReasonsAreShort) {
+  CliWorkspace work;
+  ASSERT_EQ(work.import_paper("study.db").exit_status, 0);
+  for (const auto& args : std::vector<std::vector<std::string>>{
+           {"optimize", "--store", "study.db", "--static-uplift", "-5"},
+           {"fit", "--store", "study.db", "--speed", "-1"}}) {
+    SCOPED_TRACE(args[3]);
+    const CliResult r = work.run(args);
+    EXPECT_EQ(r.exit_status, 2);
+    EXPECT_NE(r.err.find(args[4]), std::string::npos) << r.err;
+    EXPECT_LT(r.err.size(), 160u) << r.err;
+  }
+}
+
+TEST(ArgumentsCli, ValueErrorsNameTheValue) {
+  CliWorkspace work;
+  ASSERT_EQ(work.import_paper("study.db").exit_status, 0);
+  const CliResult window = work.run({"optimize", "--store", "study.db", "--window", "180:110"});
+  EXPECT_NE(window.err.find("180:110"), std::string::npos) << window.err;
+  const CliResult angles = work.run({"optimize", "--store", "study.db", "--angles", "x"});
+  EXPECT_NE(angles.err.find("--angles 'x'"), std::string::npos) << angles.err;
+  const CliResult model = work.run({"fit", "--store", "study.db", "--model", "foo"});
+  EXPECT_NE(model.err.find("foo"), std::string::npos) << model.err;
+}
+
+TEST(ArgumentsCli, MissingStoreIsAnErrorNamingItsPath) {
+  CliWorkspace work;
+  for (const std::string command : {"fit", "optimize", "status"}) {
+    SCOPED_TRACE(command);
+    const CliResult r = work.run({command, "--store", "no-such-study.db"});
+    EXPECT_EQ(r.exit_status, 1) << r.err;
+    EXPECT_NE(r.err.find("no-such-study.db"), std::string::npos) << r.err;
+    expect_one_line_reason(r);
+    EXPECT_FALSE(std::filesystem::exists(work.file("no-such-study.db")));
+  }
+}
+
+}  // namespace
+}  // namespace pantopt::test_support

@@ -1,0 +1,63 @@
+// pantopt fit --json, end to end: one summary per direction with its leave-one-out statistics.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+#include <set>
+
+#include "support/pantopt_process.hpp"
+
+namespace pantopt::test_support {
+namespace {
+
+using nlohmann::json;
+
+// Distinct baffle angles per direction in the paper's table (the no-baffle rows are not fitted).
+std::size_t baffle_angles(const std::string& direction) {
+  std::set<std::string> angles;
+  for (const auto& line : split_lines(read_text(paper_table()))) {
+    if (line.rfind(direction + ",", 0) != 0) continue;
+    const auto angle = line.substr(direction.size() + 1,
+                                   line.find(',', direction.size() + 1) - direction.size() - 1);
+    if (!angle.empty()) angles.insert(angle);
+  }
+  return angles.size();
+}
+
+TEST(FitCli, JsonHasLeaveOneOutStatisticsForBothDirections) {
+  CliWorkspace work;
+  ASSERT_EQ(work.import_paper("study.db").exit_status, 0);
+  for (const std::string model : {"kriging", "linear"}) {
+    SCOPED_TRACE(model);
+    const CliResult r = work.run({"fit", "--store", "study.db", "--model", model, "--json"});
+    ASSERT_EQ(r.exit_status, 0) << r.err;
+    const json document = json::parse(r.out);
+    EXPECT_EQ(document.at("model"), model);
+    for (const std::string d : {"downstream", "upstream"}) {
+      SCOPED_TRACE(d);
+      const json& summary = document.at(d);
+      const std::size_t samples = baffle_angles(d);
+      ASSERT_EQ(samples, 4u);  // -17, 0, 4.75, 17 deg
+      EXPECT_EQ(summary.at("samples").get<std::size_t>(), samples);
+      const double rmse = summary.at("loo_rmse").get<double>();
+      EXPECT_TRUE(std::isfinite(rmse) && rmse > 0.0) << rmse;
+      EXPECT_TRUE(summary.at("q2").is_number());
+      const json& residuals = summary.at("standardized_loo_residuals");
+      ASSERT_EQ(residuals.size(), samples);
+      for (const auto& residual : residuals) EXPECT_TRUE(std::isfinite(residual.get<double>()));
+    }
+  }
+}
+
+TEST(FitCli, TextSummaryNamesBothDirections) {
+  CliWorkspace work;
+  ASSERT_EQ(work.import_paper("study.db").exit_status, 0);
+  const CliResult r = work.run({"fit", "--store", "study.db"});
+  ASSERT_EQ(r.exit_status, 0) << r.err;
+  EXPECT_EQ(r.out.find("downstream: "), 0u) << r.out;
+  EXPECT_NE(r.out.find("\nupstream: "), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("LOO RMSE"), std::string::npos) << r.out;
+}
+
+}  // namespace
+}  // namespace pantopt::test_support

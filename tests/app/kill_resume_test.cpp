@@ -1,0 +1,84 @@
+// SIGKILL in the middle of a campaign, then `pantopt run` again: the campaign verifies, the store
+// holds one row per point and none pending, and no point that had finished is evaluated again.
+#include <gtest/gtest.h>
+
+#include <map>
+#include <set>
+
+#include "support/campaign_workspace.hpp"
+
+namespace pantopt::test_support {
+namespace {
+
+using nlohmann::json;
+
+int count_events(const std::string& log_file, const std::string& event) {
+  int n = 0;
+  for (const auto& call : read_calls(log_file)) n += call.event == event;
+  return n;
+}
+
+std::string describe(const PointKey& point) {
+  return std::to_string(point.first) + " deg " + point.second;
+}
+
+TEST(KilledCampaign, ResumesWithoutRepeatingFinishedPoints) {
+  CliWorkspace work;
+  work.write("truth.py", pipeline_script("time.sleep(0.3)"));
+  CampaignText campaign;
+  work.write("truth.toml", campaign.text());
+  const std::string log = work.file("calls.log");
+
+  {
+    BackgroundPantopt run(work.file("."), {"run", "truth.toml", "--json"});
+    // Kill while the 5th evaluation is sleeping: 4 have finished.
+    ASSERT_TRUE(wait_until([&] { return count_events(log, "start") >= 5 || !run.running(); },
+                           std::chrono::seconds(20)));
+    ASSERT_TRUE(run.running()) << "the campaign ended before it could be killed";
+    run.kill_group_and_wait();
+  }
+  // The pipeline runs in a process group of its own: kill the one in flight too.
+  std::map<int, int> events_by_pid;
+  for (const auto& call : read_calls(log)) ++events_by_pid[call.pid];
+  for (const auto& [pid, events] : events_by_pid)
+    if (events == 1) ::kill(-pid, SIGKILL);  // started, not done
+
+  const json rows_at_kill = status_rows(work, campaign.store(), campaign.name);
+  std::set<PointKey> finished_at_kill, pending_at_kill;
+  for (const auto& row : rows_at_kill)
+    (row.at("status") == "pending" ? pending_at_kill : finished_at_kill).insert(point_of_row(row));
+  EXPECT_GE(finished_at_kill.size(), 3u) << rows_at_kill.dump(2);
+  EXPECT_GE(pending_at_kill.size(), 1u) << "the kill should have left the point in flight pending";
+  const auto starts_at_kill = starts_by_point(read_calls(log));
+  RecordProperty("finished_at_kill", static_cast<int>(finished_at_kill.size()));
+  RecordProperty("pending_at_kill", static_cast<int>(pending_at_kill.size()));
+
+  const json result = run_json(work, "truth.toml");
+  ASSERT_TRUE(result.is_object());
+  EXPECT_TRUE(result.at("verified").get<bool>()) << result.dump(2);
+  EXPECT_NEAR(result.at("angle_deg").get<double>(), truth_root_deg(), 0.05);
+
+  const json rows = status_rows(work, campaign.store(), campaign.name);
+  std::set<PointKey> points;
+  for (const auto& row : rows) {
+    EXPECT_NE(row.at("status"), "pending") << row.dump();
+    EXPECT_TRUE(points.insert(point_of_row(row)).second) << "duplicate row " << row.dump();
+  }
+  EXPECT_EQ(result.at("evaluations").get<std::size_t>(), rows.size());
+
+  const auto starts = starts_by_point(read_calls(log));
+  RecordProperty("evaluations", static_cast<int>(rows.size()));
+  RecordProperty("pipeline_starts", count_events(log, "start"));
+  for (const auto& point : finished_at_kill) {
+    const auto found = starts.find(point);
+    EXPECT_EQ(found == starts.end() ? 0 : found->second, 1)
+        << describe(point) << " finished before the kill, started again after it";
+  }
+  for (const auto& [point, n] : starts) {
+    const bool in_flight = starts_at_kill.count(point) && !finished_at_kill.count(point);
+    EXPECT_LE(n, in_flight ? 2 : 1) << describe(point);
+  }
+}
+
+}  // namespace
+}  // namespace pantopt::test_support

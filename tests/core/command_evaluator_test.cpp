@@ -1,0 +1,303 @@
+#include "pantopt/core/command_evaluator.hpp"
+
+#include <gtest/gtest.h>
+#include <signal.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <thread>
+
+#include "pantopt/core/error.hpp"
+#include "support/scratch_dir.hpp"
+
+namespace pantopt {
+namespace {
+
+using test_support::read_text;
+using test_support::ScratchDir;
+
+const DesignPoint kPoint{4.75, Direction::upstream, 350.0};
+
+CommandSettings settings_for(const std::string& script, const ScratchDir& dir) {
+  CommandSettings s;
+  s.argv = {script, "{angle_deg}", "{direction}", "{speed_kmh}"};
+  s.campaign_dir = dir.path().string();
+  s.timeout_s = 20.0;
+  return s;
+}
+
+Evaluation run(const CommandSettings& settings, const ScratchDir& dir,
+               const DesignPoint& point = kPoint) {
+  return CommandEvaluator(settings).evaluate(point, {dir / "runs/p1", "p1"});
+}
+
+TEST(CommandEvaluator, ReadsTheLastJsonLineWithOutputsAndComponents) {
+  ScratchDir dir;
+  const std::string script = dir.script("eval.sh",
+                                        "printf '%s\\n' \"$@\" > args.txt\n"
+                                        "echo 'solver log {not json}'\n"
+                                        "echo '{\"uplift_N\": 1.0}'\n"
+                                        "echo '{\"uplift_N\": 12.5, \"baffle_lift_N\": 3.25, "
+                                        "\"drag_N\": 40, \"label\": \"x\", \"converged\": true, "
+                                        "\"components\": {\"panhead\": {\"Fz_N\": 1.5}}}'\n"
+                                        "echo 'done'\n");
+  const Evaluation e = run(settings_for(script, dir), dir);
+  ASSERT_TRUE(e.ok()) << e.message;
+  EXPECT_EQ(*e.uplift_N, 12.5);
+  EXPECT_EQ(*e.baffle_lift_N, 3.25);
+  // Component loads are kept as they are (pantograph::ComponentStaticsEvaluator turns them into
+  // an uplift).
+  EXPECT_EQ(e.outputs, (std::map<std::string, double>{{"drag_N", 40.0}}));
+  EXPECT_EQ(e.components_json, R"({"panhead":{"Fz_N":1.5}})");
+  EXPECT_EQ(e.attempt, 1);
+  EXPECT_EQ(e.run_dir, dir / "runs/p1");
+  EXPECT_EQ(e.point.key(), kPoint.key());
+  EXPECT_FALSE(e.started_at.empty());
+  EXPECT_LE(e.started_at, e.finished_at);
+  // Run in the run directory, whose stdout, stderr and command line are kept.
+  EXPECT_EQ(read_text(dir.path() / "runs/p1/args.txt"), "4.75\nupstream\n350\n");
+  EXPECT_NE(read_text(dir.path() / "runs/p1/stdout.txt").find("solver log"), std::string::npos);
+  EXPECT_TRUE(std::filesystem::exists(dir.path() / "runs/p1/stderr.txt"));
+  EXPECT_EQ(read_text(dir.path() / "runs/p1/command.txt"), script + " 4.75 upstream 350\n");
+}
+
+TEST(CommandEvaluator, MapsDirectionNamesAndPassesArgumentsIntactWithoutAShell) {
+  ScratchDir dir;
+  const std::string script = dir.script("eval.sh",
+                                        "printf '[%s]\\n' \"$@\" > args.txt\n"
+                                        "echo '{\"uplift_N\": 1}'\n");
+  CommandSettings s = settings_for(script, dir);
+  s.argv = {script,        "--direction={direction}", "two words; $(touch hacked) *",
+            "{{literal}}", "{campaign_dir}/case",     "{run_dir}",
+            "{point_id}"};
+  s.direction_names = {"down", "up"};
+  const Evaluation e = run(s, dir);
+  ASSERT_TRUE(e.ok()) << e.message;
+  EXPECT_EQ(read_text(dir.path() / "runs/p1/args.txt"),
+            "[--direction=up]\n[two words; $(touch hacked) *]\n[{literal}]\n[" +
+                dir.path().string() + "/case]\n[" + (dir / "runs/p1") + "]\n[p1]\n");
+  EXPECT_FALSE(std::filesystem::exists(dir.path() / "runs/p1/hacked"));
+}
+
+TEST(CommandEvaluator, NumbersAreWrittenToReadBackExactly) {
+  ScratchDir dir;
+  CommandSettings s = settings_for("/bin/true", dir);
+  CommandEvaluator evaluator(s);
+  const double third = 1.0 / 3.0;
+  const auto argv = evaluator.expand_argv({third, Direction::downstream, 0.1}, {"r", "p"});
+  EXPECT_EQ(std::strtod(argv[1].c_str(), nullptr), third);
+  EXPECT_EQ(argv[2], "downstream");
+  EXPECT_EQ(argv[3], "0.1");
+  EXPECT_EQ(evaluator.expand_argv({-17.0, Direction::downstream, 350.0}, {"r", "p"})[1], "-17");
+  EXPECT_EQ(evaluator.expand_argv({std::nullopt, Direction::downstream, 350.0}, {"r", "p"})[1],
+            "none");
+}
+
+TEST(CommandEvaluator, NonZeroExitGivesTheCodeAndTheLastStderrLine) {
+  ScratchDir dir;
+  const std::string script = dir.script("eval.sh",
+                                        "echo 'starting' >&2\necho 'mesh failed: 3 bad cells' >&2\n"
+                                        "echo '{\"uplift_N\": 1}'\nexit 3\n");
+  const Evaluation e = run(settings_for(script, dir), dir);
+  EXPECT_EQ(e.status, EvaluationStatus::failed);
+  EXPECT_FALSE(e.uplift_N.has_value());
+  EXPECT_EQ(e.message, "exit code 3: mesh failed: 3 bad cells");
+}
+
+TEST(CommandEvaluator, GarbageOnStdoutIsAFailure) {
+  ScratchDir dir;
+  const Evaluation e = run(settings_for(dir.script("eval.sh", "echo 'Segmentation?'\n"), dir), dir);
+  EXPECT_EQ(e.status, EvaluationStatus::failed);
+  EXPECT_EQ(e.message, "no JSON object on stdout (last line: 'Segmentation?')");
+  const Evaluation half =
+      run(settings_for(dir.script("half.sh", "echo '{\"uplift_N\": 1,}'\n"), dir), dir);
+  EXPECT_EQ(half.status, EvaluationStatus::failed);
+  EXPECT_EQ(half.message.rfind("no JSON object on stdout: the last line that looks like one", 0),
+            0u)
+      << half.message;
+}
+
+TEST(CommandEvaluator, NonFiniteOrMissingUpliftIsAFailure) {
+  ScratchDir dir;
+  const auto message_for = [&](const std::string& json) {
+    const std::string script = dir.script("eval.sh", "echo '" + json + "'\n");
+    return run(settings_for(script, dir), dir).message;
+  };
+  EXPECT_EQ(message_for(R"({"uplift_N": NaN, "drag_N": 1})"), "\"uplift_N\" is not finite (NaN)");
+  EXPECT_EQ(message_for(R"({"uplift_N": -Infinity})"), "\"uplift_N\" is not finite (-Infinity)");
+  EXPECT_EQ(message_for(R"({"drag_N": 1})"),
+            "the result has neither \"uplift_N\" nor a \"components\" object");
+  EXPECT_EQ(message_for(R"({"uplift_N": "12"})"), "\"uplift_N\" is a string, not a number");
+  EXPECT_EQ(message_for(R"({"uplift_N": null})"), "\"uplift_N\" is null, not a number");
+}
+
+TEST(CommandEvaluator, NonFiniteExtraOutputsAreSkippedWithANote) {
+  ScratchDir dir;
+  const std::string script =
+      dir.script("eval.sh", "echo '{\"uplift_N\": 2, \"drag_N\": NaN, \"note\": \"NaN\"}'\n");
+  const Evaluation e = run(settings_for(script, dir), dir);
+  ASSERT_TRUE(e.ok()) << e.message;
+  EXPECT_TRUE(e.outputs.empty());
+  EXPECT_EQ(e.message, "\"drag_N\" is not finite (NaN): ignored");
+}
+
+TEST(CommandEvaluator, TimeoutKillsTheWholeProcessGroup) {
+  ScratchDir dir;
+  // The grandchild ignores SIGTERM, so only the SIGKILL after the grace period ends it.
+  const std::string script =
+      dir.script("eval.sh", "sh -c 'trap \"\" TERM; sleep 30' &\necho $! > child.pid\nsleep 30\n");
+  CommandSettings s = settings_for(script, dir);
+  s.timeout_s = 0.5;
+  s.kill_grace_s = 0.5;
+  const auto start = std::chrono::steady_clock::now();
+  const Evaluation e = run(s, dir);
+  const double elapsed =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  EXPECT_EQ(e.status, EvaluationStatus::failed);
+  EXPECT_EQ(e.message, "timed out after 0.5 s (process group terminated)");
+  EXPECT_LT(elapsed, 2.0);
+  EXPECT_GE(elapsed, 0.5);
+  const int child = std::atoi(read_text(dir.path() / "runs/p1/child.pid").c_str());
+  ASSERT_GT(child, 0);
+  std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  // Gone, or a zombie waiting for init to reap it.
+  const std::string stat = read_text("/proc/" + std::to_string(child) + "/stat");
+  EXPECT_TRUE(stat.empty() || stat.find(") Z ") != std::string::npos) << stat;
+}
+
+TEST(CommandEvaluator, RetriesKeepEarlierOutputAndCountAttempts) {
+  ScratchDir dir;
+  // Fails on the first call, succeeds on the second (a counter beside the script).
+  const std::string script = dir.script(
+      "eval.sh",
+      "n=$(cat \"$0.count\" 2>/dev/null || echo 0); n=$((n + 1)); echo $n > \"$0.count\"\n"
+      "echo \"attempt $n\"\n"
+      "if [ $n -lt 2 ]; then echo 'licence server busy' >&2; exit 2; fi\n"
+      "echo '{\"uplift_N\": 5}'\n");
+  CommandSettings s = settings_for(script, dir);
+  s.retries = 2;
+  const Evaluation e = run(s, dir);
+  ASSERT_TRUE(e.ok()) << e.message;
+  EXPECT_EQ(e.attempt, 2);
+  EXPECT_EQ(read_text(dir.path() / "runs/p1/stdout.attempt1.txt"), "attempt 1\n");
+  EXPECT_EQ(read_text(dir.path() / "runs/p1/stderr.attempt1.txt"), "licence server busy\n");
+
+  s.retries = 1;
+  std::filesystem::remove(script + ".count");
+  const std::string always = dir.script("fail.sh", "echo 'no' >&2\nexit 1\n");
+  s.argv = {always};
+  const Evaluation failed = run(s, dir);
+  EXPECT_EQ(failed.attempt, 2);
+  EXPECT_EQ(failed.message, "exit code 1: no (attempt 2 of 2)");
+}
+
+TEST(CommandEvaluator, ReadsAResultFileWhenConfigured) {
+  ScratchDir dir;
+  const std::string script =
+      dir.script("eval.sh",
+                 "mkdir -p out\nprintf '{\\n  \"uplift_N\": -7.5,\\n  \"lift_N\": 2\\n}\\n' > "
+                 "out/result.json\necho '{\"uplift_N\": 99}'\n");
+  CommandSettings s = settings_for(script, dir);
+  s.result_file = "out/result.json";
+  const Evaluation e = run(s, dir);
+  ASSERT_TRUE(e.ok()) << e.message;
+  EXPECT_EQ(*e.uplift_N, -7.5);
+  EXPECT_EQ(e.outputs.at("lift_N"), 2.0);
+
+  s.result_file = "missing.json";
+  EXPECT_EQ(run(s, dir).message, "result file 'missing.json' was not written");
+
+  // A rerun in the same run directory whose command writes nothing does not pass the earlier
+  // run's file off as its own.
+  s.result_file = "out/result.json";
+  const std::string silent = dir.script("silent.sh", "exit 0\n");
+  s.argv = {silent};
+  EXPECT_EQ(run(s, dir).message, "result file 'out/result.json' was not written");
+}
+
+TEST(CommandEvaluator, PassesTheExtraEnvironmentWithPlaceholders) {
+  ScratchDir dir;
+  const std::string script = dir.script(
+      "eval.sh", "echo \"{\\\"uplift_N\\\": $PANTOPT_TEST_VALUE}\"\necho \"$CASE\" > case.txt\n");
+  CommandSettings s = settings_for(script, dir);
+  s.env = {{"PANTOPT_TEST_VALUE", "42.5"}, {"CASE", "{campaign_dir}/case-{point_id}"}};
+  const Evaluation e = run(s, dir);
+  ASSERT_TRUE(e.ok()) << e.message;
+  EXPECT_EQ(*e.uplift_N, 42.5);
+  EXPECT_EQ(read_text(dir.path() / "runs/p1/case.txt"), dir.path().string() + "/case-p1\n");
+}
+
+TEST(CommandEvaluator, SignalsAndMissingProgramsAreFailures) {
+  ScratchDir dir;
+  const Evaluation killed = run(settings_for(dir.script("eval.sh", "kill -9 $$\n"), dir), dir);
+  EXPECT_EQ(killed.status, EvaluationStatus::failed);
+  EXPECT_EQ(killed.message.rfind("killed by signal 9", 0), 0u) << killed.message;
+
+  CommandSettings s = settings_for("no-such-pantopt-pipeline", dir);
+  const Evaluation missing = run(s, dir);
+  EXPECT_EQ(missing.status, EvaluationStatus::failed);
+  EXPECT_EQ(missing.message.rfind("could not start the command: 'no-such-pantopt-pipeline' was "
+                                  "not found on PATH",
+                                  0),
+            0u)
+      << missing.message;
+
+  const std::string not_executable = dir.write("plain.txt", "hello\n");
+  s.argv = {not_executable};
+  const Evaluation refused = run(s, dir);
+  EXPECT_NE(refused.message.find("Permission denied"), std::string::npos) << refused.message;
+}
+
+TEST(CommandEvaluator, BadTemplatesAreRefusedAtConstruction) {
+  ScratchDir dir;
+  CommandSettings s = settings_for("/bin/true", dir);
+  s.argv.push_back("--speed={speed}");
+  try {
+    CommandEvaluator evaluator(s);
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_STREQ(e.what(),
+                 "command argv[4] '--speed={speed}': unknown placeholder {speed} (did you mean "
+                 "'speed_kmh'?)");
+  }
+  s.argv = {"/bin/true", "{angle_deg"};
+  EXPECT_THROW(CommandEvaluator{s}, Error);
+  s.argv = {};
+  EXPECT_THROW(CommandEvaluator{s}, Error);
+  s.argv = {"/bin/true"};
+  s.env = {{"X", "{nope}"}};
+  EXPECT_THROW(CommandEvaluator{s}, Error);
+}
+
+TEST(CommandEvaluator, FingerprintNamesTheTemplateNotTheTimeouts) {
+  ScratchDir dir;
+  CommandSettings s = settings_for("/opt/cfd/run", dir);
+  const std::string base = CommandEvaluator(s).fingerprint();
+  EXPECT_EQ(base,
+            "command:argv=[\"/opt/cfd/run\",\"{angle_deg}\",\"{direction}\",\"{speed_kmh}\"];"
+            "directions=downstream:downstream,upstream:upstream;result_file=");
+  s.timeout_s = 1.0;
+  s.retries = 4;
+  EXPECT_EQ(CommandEvaluator(s).fingerprint(), base);
+  s.result_file = "r.json";
+  EXPECT_NE(CommandEvaluator(s).fingerprint(), base);
+}
+
+TEST(CommandEvaluator, NeedsARunDirectory) {
+  ScratchDir dir;
+  CommandEvaluator evaluator(settings_for("/bin/true", dir));
+  EXPECT_THROW(evaluator.evaluate(kPoint, {"", "p1"}), Error);
+}
+
+TEST(CommandEvaluator, ComponentLoadsAloneGiveAnOkResultWithoutUplift) {
+  ScratchDir dir;
+  const std::string script =
+      dir.script("eval.sh", "echo '{\"components\": {\"panhead\": {\"Fz_N\": 10}}}'\n");
+  const Evaluation e = run(settings_for(script, dir), dir);
+  ASSERT_EQ(e.status, EvaluationStatus::ok) << e.message;
+  EXPECT_FALSE(e.uplift_N.has_value());
+  EXPECT_EQ(e.components_json, R"({"panhead":{"Fz_N":10}})");
+}
+
+}  // namespace
+}  // namespace pantopt

@@ -1,0 +1,173 @@
+#include "pantopt/core/evaluation_csv.hpp"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+
+#include "pantopt/core/error.hpp"
+#include "support/temp_dir.hpp"
+
+namespace pantopt {
+namespace {
+
+const std::string kPaperTable = std::string(PANTOPT_DATA_DIR) + "/paper/uplift_350kmh.csv";
+
+std::vector<Evaluation> parse(const std::string& text, const std::string& name = "uplift.csv") {
+  std::istringstream in(text);
+  return read_evaluations_csv(in, name);
+}
+
+std::string error_of(const std::string& text) {
+  try {
+    parse(text);
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "no pantopt::Error thrown";
+}
+
+const Evaluation& row(const std::vector<Evaluation>& rows, Direction direction,
+                      std::optional<double> angle_deg) {
+  for (const Evaluation& e : rows)
+    if (e.point.direction == direction && e.point.angle_deg == angle_deg) return e;
+  throw std::runtime_error("no such row");
+}
+
+TEST(EvaluationCsv, ReadsThePapersTable) {
+  const std::vector<Evaluation> rows = read_evaluations_csv(kPaperTable);
+  ASSERT_EQ(rows.size(), 10u);
+  for (const Evaluation& e : rows) {
+    EXPECT_TRUE(e.ok());
+    EXPECT_EQ(e.point.speed_kmh, 350.0);
+  }
+  const Evaluation& up = row(rows, Direction::upstream, 4.75);
+  EXPECT_EQ(*up.uplift_N, 49.15);
+  EXPECT_EQ(*up.baffle_lift_N, 1.89);
+  EXPECT_EQ(up.source, "table5");
+  EXPECT_TRUE(up.outputs.empty());  // the table 5 rows leave the part lifts empty
+
+  const Evaluation& bare = row(rows, Direction::downstream, std::nullopt);
+  EXPECT_EQ(*bare.uplift_N, -27.10);
+  EXPECT_FALSE(bare.baffle_lift_N);
+  EXPECT_EQ(bare.source, "table3");
+
+  const Evaluation& minus17 = row(rows, Direction::downstream, -17.0);
+  EXPECT_EQ(*minus17.uplift_N, -44.89);
+  EXPECT_EQ(*minus17.baffle_lift_N, -17.91);
+  EXPECT_EQ(minus17.outputs.at("baffle_upper_lift_N"), 12.92);
+  EXPECT_EQ(minus17.outputs.at("baffle_lower_lift_N"), -62.73);
+  EXPECT_EQ(minus17.outputs.size(), 2u);
+  EXPECT_EQ(*row(rows, Direction::upstream, 17.0).uplift_N, 26.15);
+}
+
+TEST(EvaluationCsv, AcceptsDirectionSpellingsQuotesBlanksAndWindowsLineEnds) {
+  const std::vector<Evaluation> rows = parse(
+      "\xEF\xBB\xBF# comment\r\n"
+      "\r\n"
+      "direction, angle_deg ,speed_kmh,uplift_N,source\r\n"
+      "knuckle-downstream, -17 ,\"350\",+12.5,\"CFD, run \"\"7\"\"\"\r\n"
+      "  # an indented comment\r\n"
+      "KU,,300,1e1,\"two\nlines\"\r\n");
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_EQ(rows[0].point.direction, Direction::downstream);
+  EXPECT_EQ(*rows[0].point.angle_deg, -17.0);
+  EXPECT_EQ(rows[0].point.speed_kmh, 350.0);
+  EXPECT_EQ(*rows[0].uplift_N, 12.5);
+  EXPECT_EQ(rows[0].source, "CFD, run \"7\"");
+  EXPECT_EQ(rows[1].point.direction, Direction::upstream);
+  EXPECT_FALSE(rows[1].point.angle_deg);
+  EXPECT_EQ(*rows[1].uplift_N, 10.0);
+  EXPECT_EQ(rows[1].source, "two\nlines");
+}
+
+TEST(EvaluationCsv, SourceDefaultsToTheFileName) {
+  const std::vector<Evaluation> rows =
+      parse("direction,angle_deg,speed_kmh,uplift_N,source\nup,0,350,81.47,\nup,17,350,26.15,cfd\n",
+            "/some/where/old_study.csv");
+  EXPECT_EQ(rows[0].source, "old_study.csv");
+  EXPECT_EQ(rows[1].source, "cfd");
+  EXPECT_EQ(parse("direction,angle_deg,speed_kmh,uplift_N\nup,0,350,81.47\n", "a/b.csv")[0].source,
+            "b.csv");
+}
+
+TEST(EvaluationCsv, KeepsUnknownNumericColumnsAsOutputsAndSkipsTheirEmptyCells) {
+  const std::vector<Evaluation> rows = parse(
+      "direction,angle_deg,speed_kmh,uplift_N,drag_N,notes\nup,0,350,1,,\ndown,0,350,2,3.5,\n");
+  EXPECT_TRUE(rows[0].outputs.empty());
+  EXPECT_EQ(rows[1].outputs, (std::map<std::string, double>{{"drag_N", 3.5}}));
+}
+
+TEST(EvaluationCsv, ErrorsNameFileLineColumnAndValue) {
+  const std::string header = "# a\n# b\ndirection,angle_deg,speed_kmh,uplift_N,baffle_lift_N,x\n";
+  EXPECT_EQ(error_of(header + "up,0,350,1,,\nup,1,350,2,,\n\nup,2,350,abc,,\n"),
+            "uplift.csv:7: column 'uplift_N': 'abc' is not a number");
+  EXPECT_EQ(error_of("# a\n# b\ndirection,angle_deg,speed_kmh,baffle_lift_N\n"),
+            "uplift.csv:3: header lacks required column 'uplift_N'");
+  EXPECT_EQ(error_of(header + "up,0,350,1,,fine\n"),
+            "uplift.csv:4: column 'x': 'fine' is not a number");
+  EXPECT_EQ(error_of(header + "up,0,350,,,\n"), "uplift.csv:4: column 'uplift_N' is empty");
+  EXPECT_EQ(error_of(header + "up,0,,1,,\n"), "uplift.csv:4: column 'speed_kmh' is empty");
+  EXPECT_EQ(error_of(header + "up,4.75deg,350,1,,\n"),
+            "uplift.csv:4: column 'angle_deg': '4.75deg' is not a number");
+  EXPECT_EQ(error_of(header + "up,0,350,inf,,\n"),
+            "uplift.csv:4: column 'uplift_N': 'inf' is not a finite number");
+  EXPECT_EQ(error_of(header + "up,0,350,1\n"),
+            "uplift.csv:4: 4 fields, but the header has 6 columns");
+  EXPECT_EQ(error_of(header + "\"up,0,350,1,,\n"), "uplift.csv:4: quoted field is not closed");
+  EXPECT_NE(error_of(header + "sideways,0,350,1,,\n")
+                .find("uplift.csv:4: column 'direction': "
+                      "unknown direction 'sideways'"),
+            std::string::npos);
+  EXPECT_EQ(error_of("direction,angle_deg,speed_kmh,uplift_N,uplift_N\n"),
+            "uplift.csv:1: header names column 'uplift_N' twice");
+  EXPECT_EQ(error_of("# only comments\n").rfind("uplift.csv: no header line", 0), 0u);
+}
+
+TEST(EvaluationCsv, NamesAFileThatCannotBeOpened) {
+  try {
+    read_evaluations_csv("/nonexistent/uplift.csv");
+    FAIL() << "no exception";
+  } catch (const Error& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("/nonexistent/uplift.csv: cannot open", 0), 0u)
+        << e.what();
+  }
+}
+
+TEST(EvaluationCsv, WrittenTablesReadBackToTheSameEvaluations) {
+  std::vector<Evaluation> rows = read_evaluations_csv(kPaperTable);
+  rows[0].source = " spaced, \"quoted\" ";
+  rows[1].outputs["odd,name"] = 0.1 + 0.2;  // not 0.3: the text must keep every bit
+  rows[2].point.angle_deg = 1.0 / 3.0;
+
+  test_support::TempDir dir;
+  const std::string path = dir.file("export.csv");
+  {
+    std::ofstream out(path);
+    write_evaluations_csv(out, rows);
+  }
+  const std::vector<Evaluation> back = read_evaluations_csv(path);
+  ASSERT_EQ(back.size(), rows.size());
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    EXPECT_EQ(back[i].point.angle_deg, rows[i].point.angle_deg) << i;
+    EXPECT_EQ(back[i].point.direction, rows[i].point.direction) << i;
+    EXPECT_EQ(back[i].point.speed_kmh, rows[i].point.speed_kmh) << i;
+    EXPECT_EQ(back[i].uplift_N, rows[i].uplift_N) << i;
+    EXPECT_EQ(back[i].baffle_lift_N, rows[i].baffle_lift_N) << i;
+    EXPECT_EQ(back[i].outputs, rows[i].outputs) << i;
+    EXPECT_EQ(back[i].source, rows[i].source) << i;
+  }
+}
+
+TEST(EvaluationCsv, RefusesToWriteWhatATableCannotHold) {
+  std::vector<Evaluation> rows = read_evaluations_csv(kPaperTable);
+  rows[3].status = EvaluationStatus::failed;
+  std::ostringstream out;
+  EXPECT_THROW(write_evaluations_csv(out, rows), Error);
+  rows = read_evaluations_csv(kPaperTable);
+  rows[3].outputs["source"] = 1.0;
+  EXPECT_THROW(write_evaluations_csv(out, rows), Error);
+}
+
+}  // namespace
+}  // namespace pantopt

@@ -1,0 +1,376 @@
+#include "pantopt/core/results_store.hpp"
+
+#include <gtest/gtest.h>
+#include <sqlite3.h>
+
+#include <cmath>
+#include <fstream>
+#include <iterator>
+#include <limits>
+
+#include "pantopt/core/error.hpp"
+#include "pantopt/core/evaluation_csv.hpp"
+#include "support/temp_dir.hpp"
+
+namespace pantopt {
+namespace {
+
+using test_support::TempDir;
+
+const std::string kPaperTable = std::string(PANTOPT_DATA_DIR) + "/paper/uplift_350kmh.csv";
+
+// Direct SQLite access, to inspect or tamper with a file behind the store's back.
+class RawDb {
+ public:
+  explicit RawDb(const std::string& path) {
+    if (sqlite3_open(path.c_str(), &db_) != SQLITE_OK) ADD_FAILURE() << sqlite3_errmsg(db_);
+  }
+  ~RawDb() { sqlite3_close(db_); }
+  void exec(const std::string& sql) {
+    char* message = nullptr;
+    if (sqlite3_exec(db_, sql.c_str(), nullptr, nullptr, &message) != SQLITE_OK)
+      ADD_FAILURE() << sql << ": " << (message ? message : "?");
+    sqlite3_free(message);
+  }
+  std::int64_t integer(const std::string& sql) {
+    sqlite3_stmt* statement = nullptr;
+    std::int64_t value = -1;
+    if (sqlite3_prepare_v2(db_, sql.c_str(), -1, &statement, nullptr) == SQLITE_OK &&
+        sqlite3_step(statement) == SQLITE_ROW)
+      value = sqlite3_column_int64(statement, 0);
+    else
+      ADD_FAILURE() << sql << ": " << sqlite3_errmsg(db_);
+    sqlite3_finalize(statement);
+    return value;
+  }
+
+ private:
+  sqlite3* db_ = nullptr;
+};
+
+std::string read_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+Evaluation full_evaluation() {
+  Evaluation e;
+  e.point = {4.75, Direction::upstream, 350.0};
+  e.status = EvaluationStatus::ok;
+  e.uplift_N = 49.15;
+  e.baffle_lift_N = 1.89;
+  e.outputs = {{"drag_N", 312.5}, {"panhead_lift_N", -3.25}};
+  e.components_json = R"({"panhead":{"Fx":1.5,"Fz":2.5}})";
+  e.source = "rom";
+  e.message = "converged";
+  e.started_at = "2024-01-02T03:04:05.000Z";
+  e.finished_at = "2024-01-02T04:05:06.000Z";
+  e.run_dir = "runs/0007";
+  e.attempt = 2;
+  return e;
+}
+
+void expect_same(const Evaluation& a, const Evaluation& b) {
+  EXPECT_EQ(a.point.key(), b.point.key());
+  EXPECT_EQ(a.point.angle_deg.has_value(), b.point.angle_deg.has_value());
+  EXPECT_EQ(a.status, b.status);
+  EXPECT_EQ(a.uplift_N, b.uplift_N);
+  EXPECT_EQ(a.baffle_lift_N, b.baffle_lift_N);
+  EXPECT_EQ(a.outputs, b.outputs);
+  EXPECT_EQ(a.components_json, b.components_json);
+  EXPECT_EQ(a.source, b.source);
+  EXPECT_EQ(a.message, b.message);
+  EXPECT_EQ(a.started_at, b.started_at);
+  EXPECT_EQ(a.finished_at, b.finished_at);
+  EXPECT_EQ(a.run_dir, b.run_dir);
+  EXPECT_EQ(a.attempt, b.attempt);
+}
+
+template <typename F>
+std::string error_of(F&& f) {
+  try {
+    f();
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "no pantopt::Error thrown";
+}
+
+TEST(ResultsStore, CreatesAStoreAtTheCurrentSchemaVersionMarkedAsPantopt) {
+  TempDir dir;
+  const std::string path = dir.file("study.db");
+  {
+    ResultsStore store(path);
+    EXPECT_EQ(store.schema_version(), ResultsStore::kSchemaVersion);
+    EXPECT_EQ(store.path(), path);
+  }
+  RawDb raw(path);
+  EXPECT_EQ(raw.integer("PRAGMA user_version"), ResultsStore::kSchemaVersion);
+  EXPECT_EQ(raw.integer("PRAGMA application_id"), 0x50414E54);
+  EXPECT_EQ(raw.integer("SELECT count(*) FROM sqlite_schema WHERE type = 'table' AND name IN "
+                        "('campaigns', 'evaluations', 'fits', 'optima')"),
+            4);
+}
+
+TEST(ResultsStore, RunsInWalMode) {
+  TempDir dir;
+  const std::string path = dir.file("study.db");
+  ResultsStore store(path);
+  store.record_evaluation(store.ensure_campaign("c", "", ""), "f", full_evaluation());
+  // Bytes 18 and 19 of the database header are the read/write format versions: 2 = WAL.
+  const std::string header = read_file(path).substr(0, 20);
+  ASSERT_EQ(header.substr(0, 16), std::string("SQLite format 3\0", 16));
+  EXPECT_EQ(header[18], 2);
+  EXPECT_EQ(header[19], 2);
+  EXPECT_TRUE(std::ifstream(path + "-wal").good());
+}
+
+TEST(ResultsStore, RecordsAnEvaluationAndReadsBackEveryField) {
+  TempDir dir;
+  ResultsStore store(dir.file("study.db"));
+  const std::int64_t c = store.ensure_campaign("paper", "spec", "hash");
+  const Evaluation e = full_evaluation();
+  const std::int64_t id = store.record_evaluation(c, "rom-v1", e);
+
+  const std::vector<StoredEvaluation> rows = store.evaluations({});
+  ASSERT_EQ(rows.size(), 1u);
+  EXPECT_EQ(rows[0].id, id);
+  EXPECT_EQ(rows[0].campaign_id, c);
+  EXPECT_EQ(rows[0].campaign, "paper");
+  EXPECT_EQ(rows[0].fingerprint, "rom-v1");
+  expect_same(rows[0].evaluation, e);
+  EXPECT_EQ(*rows[0].evaluation.point.angle_deg, 4.75);
+  EXPECT_EQ(rows[0].evaluation.point.direction, Direction::upstream);
+
+  const std::optional<StoredEvaluation> found = store.find_evaluation(c, "rom-v1", e.point);
+  ASSERT_TRUE(found);
+  EXPECT_EQ(found->id, id);
+  EXPECT_FALSE(store.find_evaluation(c, "rom-v2", e.point));
+  EXPECT_FALSE(store.find_evaluation(c, "rom-v1", {4.75, Direction::downstream, 350.0}));
+}
+
+TEST(ResultsStore, KeepsNoBaffleApartFromZeroDegrees) {
+  TempDir dir;
+  ResultsStore store(dir.file("study.db"));
+  const std::int64_t c = store.ensure_campaign("c", "", "");
+  Evaluation none = full_evaluation();
+  none.point.angle_deg.reset();
+  Evaluation zero = full_evaluation();
+  zero.point.angle_deg = 0.0;
+  store.record_evaluation(c, "f", none);
+  store.record_evaluation(c, "f", zero);
+  const std::vector<StoredEvaluation> rows = store.evaluations({});
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_FALSE(rows[0].evaluation.point.angle_deg.has_value());
+  ASSERT_TRUE(rows[1].evaluation.point.angle_deg.has_value());
+  EXPECT_EQ(*rows[1].evaluation.point.angle_deg, 0.0);
+}
+
+TEST(ResultsStore, RecordingThePointAgainUpdatesItsRow) {
+  TempDir dir;
+  ResultsStore store(dir.file("study.db"));
+  const std::int64_t c = store.ensure_campaign("c", "", "");
+  Evaluation pending = full_evaluation();
+  pending.status = EvaluationStatus::pending;
+  pending.uplift_N.reset();
+  const std::int64_t first = store.record_evaluation(c, "f", pending);
+  const Evaluation done = full_evaluation();
+  EXPECT_EQ(store.record_evaluation(c, "f", done), first);
+
+  std::vector<StoredEvaluation> rows = store.evaluations({});
+  ASSERT_EQ(rows.size(), 1u);
+  expect_same(rows[0].evaluation, done);
+
+  // Another fingerprint or campaign is another row.
+  EXPECT_NE(store.record_evaluation(c, "g", done), first);
+  EXPECT_NE(store.record_evaluation(store.ensure_campaign("d", "", ""), "f", done), first);
+  EXPECT_EQ(store.evaluations({}).size(), 3u);
+}
+
+TEST(ResultsStore, ImportingATableTwiceKeepsOneRowPerPoint) {
+  TempDir dir;
+  ResultsStore store(dir.file("study.db"));
+  const std::int64_t c = store.ensure_campaign("paper", "import", "");
+  const std::vector<Evaluation> table = read_evaluations_csv(kPaperTable);
+  for (int pass = 0; pass < 2; ++pass)
+    for (const Evaluation& e : table) store.record_evaluation(c, "import", e);
+  const std::vector<StoredEvaluation> rows = store.evaluations({});
+  ASSERT_EQ(rows.size(), table.size());
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    expect_same(rows[i].evaluation, table[i]);
+    if (i > 0) {
+      EXPECT_LT(rows[i - 1].id, rows[i].id);
+    }
+  }
+}
+
+TEST(ResultsStore, FiltersByCampaignSpeedFingerprintAndStatus) {
+  TempDir dir;
+  ResultsStore store(dir.file("study.db"));
+  const std::int64_t a = store.ensure_campaign("a", "", "");
+  const std::int64_t b = store.ensure_campaign("b", "", "");
+  Evaluation e = full_evaluation();
+  store.record_evaluation(a, "f", e);  // 1
+  e.point.speed_kmh = 300.0;
+  store.record_evaluation(a, "f", e);  // 2
+  e.status = EvaluationStatus::failed;
+  e.uplift_N.reset();
+  e.point.angle_deg = 1.0;
+  store.record_evaluation(a, "g", e);                  // 3
+  store.record_evaluation(b, "f", full_evaluation());  // 4
+
+  const auto ids = [&](const EvaluationFilter& filter) {
+    std::vector<std::int64_t> result;
+    for (const StoredEvaluation& row : store.evaluations(filter)) result.push_back(row.id);
+    return result;
+  };
+  EXPECT_EQ(ids({}), (std::vector<std::int64_t>{1, 2, 3, 4}));
+  EXPECT_EQ(ids({a, {}, {}, false}), (std::vector<std::int64_t>{1, 2, 3}));
+  EXPECT_EQ(ids({{}, 350.0 + 1e-7, {}, false}), (std::vector<std::int64_t>{1, 4}));
+  EXPECT_EQ(ids({{}, 300.0, {}, false}), (std::vector<std::int64_t>{2, 3}));
+  EXPECT_EQ(ids({{}, {}, std::string("g"), false}), (std::vector<std::int64_t>{3}));
+  EXPECT_EQ(ids({a, 300.0, {}, true}), (std::vector<std::int64_t>{2}));
+  EXPECT_EQ(store.evaluations({a, 300.0, std::string("g"), false})[0].evaluation.status,
+            EvaluationStatus::failed);
+}
+
+TEST(ResultsStore, EnforcesForeignKeysNamingTheMissingCampaign) {
+  TempDir dir;
+  const std::string path = dir.file("study.db");
+  ResultsStore store(path);
+  const std::string message =
+      error_of([&] { store.record_evaluation(999, "f", full_evaluation()); });
+  EXPECT_NE(message.find(path), std::string::npos) << message;
+  EXPECT_NE(message.find("no campaign with id 999"), std::string::npos) << message;
+  EXPECT_NE(error_of([&] {
+              store.record_fit(999, "upstream", "kriging", "{}");
+            }).find("no campaign with id 999"),
+            std::string::npos);
+  EXPECT_TRUE(store.evaluations({}).empty());
+  EXPECT_EQ(store.count_fits(), 0u);
+}
+
+TEST(ResultsStore, CampaignsAreUniqueByNameAndKeepTheirFirstSpecUntilUpdated) {
+  TempDir dir;
+  ResultsStore store(dir.file("study.db"));
+  const std::int64_t id = store.ensure_campaign("paper", "angles = [0]", "h1");
+  EXPECT_EQ(store.ensure_campaign("paper", "angles = [1]", "h2"), id);
+  EXPECT_EQ(store.campaign("paper")->spec_hash, "h1");
+  store.update_campaign_spec(id, "angles = [1]", "h2");
+  const CampaignRecord record = *store.campaign("paper");
+  EXPECT_EQ(record.spec_text, "angles = [1]");
+  EXPECT_EQ(record.spec_hash, "h2");
+  EXPECT_FALSE(record.created_at.empty());
+  EXPECT_FALSE(store.campaign("other"));
+  store.ensure_campaign("other", "", "");
+  ASSERT_EQ(store.campaigns().size(), 2u);
+  EXPECT_EQ(store.campaigns()[1].name, "other");
+  EXPECT_NE(
+      error_of([&] { store.update_campaign_spec(42, "", ""); }).find("no campaign with id 42"),
+      std::string::npos);
+}
+
+TEST(ResultsStore, RecordsFitsAndOptimaAsJsonDocuments) {
+  TempDir dir;
+  ResultsStore store(dir.file("study.db"));
+  const std::int64_t c = store.ensure_campaign("c", "", "");
+  EXPECT_EQ(store.record_fit(c, "upstream", "kriging", R"({"q2":0.98})"), 1);
+  EXPECT_EQ(store.record_fit(std::nullopt, "downstream", "poly2", "{}"), 2);
+  EXPECT_EQ(store.record_optimum(c, "kriging", 350.0, R"({"angle_deg":4.9})"), 1);
+  EXPECT_EQ(store.count_fits(), 2u);
+  EXPECT_EQ(store.count_optima(), 1u);
+  EXPECT_NE(
+      error_of([&] { store.record_optimum(c, "kriging", 350.0, "{angle"); }).find("not valid JSON"),
+      std::string::npos);
+  EXPECT_EQ(store.count_optima(), 1u);
+}
+
+TEST(ResultsStore, RefusesNonFiniteValues) {
+  TempDir dir;
+  ResultsStore store(dir.file("study.db"));
+  const std::int64_t c = store.ensure_campaign("c", "", "");
+  Evaluation e = full_evaluation();
+  e.uplift_N = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_NE(error_of([&] { store.record_evaluation(c, "f", e); }).find("uplift_N is not finite"),
+            std::string::npos);
+  e = full_evaluation();
+  e.outputs["drag_N"] = std::numeric_limits<double>::infinity();
+  EXPECT_NE(error_of([&] { store.record_evaluation(c, "f", e); }).find("'drag_N'"),
+            std::string::npos);
+  EXPECT_TRUE(store.evaluations({}).empty());
+}
+
+TEST(ResultsStore, ReopeningKeepsEverything) {
+  TempDir dir;
+  const std::string path = dir.file("study.db");
+  std::int64_t c = 0;
+  {
+    ResultsStore store(path);
+    c = store.ensure_campaign("paper", "spec", "hash");
+    store.record_evaluation(c, "f", full_evaluation());
+    store.record_fit(c, "upstream", "kriging", "{}");
+  }
+  ResultsStore store(path);
+  EXPECT_EQ(store.schema_version(), ResultsStore::kSchemaVersion);
+  EXPECT_EQ(store.campaign("paper")->id, c);
+  const std::vector<StoredEvaluation> rows = store.evaluations({});
+  ASSERT_EQ(rows.size(), 1u);
+  expect_same(rows[0].evaluation, full_evaluation());
+  EXPECT_EQ(store.count_fits(), 1u);
+  EXPECT_EQ(store.integrity_check(), "ok");
+}
+
+TEST(ResultsStore, TwoConnectionsSeeEachOthersWrites) {
+  TempDir dir;
+  const std::string path = dir.file("study.db");
+  ResultsStore writer(path);
+  ResultsStore reader(path);
+  const std::int64_t c = writer.ensure_campaign("c", "", "");
+  writer.record_evaluation(c, "f", full_evaluation());
+  EXPECT_EQ(reader.evaluations({}).size(), 1u);
+  reader.record_evaluation(c, "g", full_evaluation());
+  EXPECT_EQ(writer.evaluations({}).size(), 2u);
+}
+
+TEST(ResultsStore, RefusesAStoreFromANewerBuildNamingThePath) {
+  TempDir dir;
+  const std::string path = dir.file("future.db");
+  { ResultsStore store(path); }
+  RawDb(path).exec("PRAGMA user_version = " + std::to_string(ResultsStore::kSchemaVersion + 1));
+  const std::string message = error_of([&] { ResultsStore store(path); });
+  EXPECT_NE(message.find(path), std::string::npos) << message;
+  EXPECT_NE(message.find("schema version 2, newer than this build"), std::string::npos) << message;
+  EXPECT_EQ(RawDb(path).integer("PRAGMA user_version"), ResultsStore::kSchemaVersion + 1);
+}
+
+TEST(ResultsStore, RefusesAFileThatIsNotSqliteAndLeavesItAlone) {
+  TempDir dir;
+  const std::string path = dir.file("notes.txt");
+  const std::string text = "direction,angle_deg\nthis is not a database, but it is long enough\n";
+  std::ofstream(path) << text;
+  const std::string message = error_of([&] { ResultsStore store(path); });
+  EXPECT_NE(message.find(path), std::string::npos) << message;
+  EXPECT_NE(message.find("not a database"), std::string::npos) << message;
+  EXPECT_EQ(read_file(path), text);
+}
+
+TEST(ResultsStore, RefusesAnotherProgramsSqliteFile) {
+  TempDir dir;
+  const std::string path = dir.file("other.db");
+  RawDb(path).exec("CREATE TABLE things (x); INSERT INTO things VALUES (1)");
+  const std::string message = error_of([&] { ResultsStore store(path); });
+  EXPECT_NE(message.find(path), std::string::npos) << message;
+  EXPECT_NE(message.find("not a pantopt results store"), std::string::npos) << message;
+  EXPECT_EQ(RawDb(path).integer("SELECT count(*) FROM things"), 1);
+}
+
+TEST(ResultsStore, NamesThePathWhenTheFileCannotBeCreated) {
+  TempDir dir;
+  const std::string path = dir.file("missing-folder/study.db");
+  const std::string message = error_of([&] { ResultsStore store(path); });
+  EXPECT_NE(message.find(path), std::string::npos) << message;
+  EXPECT_NE(message.find("cannot open"), std::string::npos) << message;
+}
+
+}  // namespace
+}  // namespace pantopt

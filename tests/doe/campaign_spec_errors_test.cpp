@@ -1,0 +1,183 @@
+#include <gtest/gtest.h>
+
+#include "pantopt/core/error.hpp"
+#include "pantopt/doe/campaign/campaign_spec.hpp"
+
+namespace pantopt {
+namespace {
+
+// Lines 1-16; tests append or replace lines to make one mistake at a known line.
+const std::string kGood =
+    "[campaign]\n"             // 1
+    "name = \"paper-350\"\n"   // 2
+    "\n"                       // 3
+    "[problem]\n"              // 4
+    "angle_deg = [-17, 17]\n"  // 5
+    "speed_kmh = 350\n"        // 6
+    "static_uplift_N = 80\n"   // 7
+    "window_N = [110, 180]\n"  // 8
+    "\n"                       // 9
+    "[evaluator]\n"            // 10
+    "kind = \"model\"\n"       // 11
+    "\n"                       // 12
+    "[refine]\n"               // 13
+    "tolerance_deg = 0.05\n"   // 14
+    "max_evaluations = 30\n"   // 15
+    "\n";                      // 16
+
+std::string replaced(std::string text, const std::string& from, const std::string& to) {
+  const auto at = text.find(from);
+  if (at == std::string::npos) throw std::logic_error("no '" + from + "' in the test text");
+  return text.replace(at, from.size(), to);
+}
+
+std::string error_of(const std::string& text) {
+  try {
+    parse_campaign_spec(text, "paper-350.toml", "/studies");
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+TEST(CampaignSpecErrors, TheGoodTextParses) { EXPECT_EQ(error_of(kGood), "(no error)"); }
+
+TEST(CampaignSpecErrors, UnknownKeyNamesFileLineTableAndTheNearestKey) {
+  EXPECT_EQ(error_of(replaced(kGood, "tolerance_deg", "tolerence_deg")),
+            "paper-350.toml:14: [refine] unknown key 'tolerence_deg' (did you mean "
+            "'tolerance_deg'?)");
+  EXPECT_EQ(error_of(kGood + "[executor]\nmax_parralel = 2\n"),
+            "paper-350.toml:18: [executor] unknown key 'max_parralel' (did you mean "
+            "'max_parallel'?)");
+}
+
+TEST(CampaignSpecErrors, UnknownKeyFarFromAnyListsTheKeys) {
+  EXPECT_EQ(error_of(kGood + "[executor]\nhosts = 2\n"),
+            "paper-350.toml:18: [executor] unknown key 'hosts' (expected one of: kind, "
+            "max_parallel)");
+}
+
+TEST(CampaignSpecErrors, UnknownTableSuggestsTheNearest) {
+  EXPECT_EQ(error_of(kGood + "[surogate]\nmodel = \"linear\"\n"),
+            "paper-350.toml:17: unknown table [surogate] (did you mean 'surrogate'?)");
+}
+
+TEST(CampaignSpecErrors, KeysOutsideTablesSayWhereTheyBelong) {
+  EXPECT_EQ(error_of("speed_kmh = 350\n" + kGood),
+            "paper-350.toml:1: key 'speed_kmh' is outside any table (it belongs in [problem])");
+  EXPECT_EQ(error_of(replaced(kGood, "[campaign]", "[campaign.extra]\nx = 1\n[campaign]")),
+            "paper-350.toml:1: [campaign] unknown key 'extra' (expected one of: name, store, "
+            "work_dir)");
+}
+
+TEST(CampaignSpecErrors, WrongTypesSayWhatWasExpectedAndWhatCame) {
+  EXPECT_EQ(error_of(replaced(kGood, "angle_deg = [-17, 17]", "angle_deg = \"-17:17\"")),
+            "paper-350.toml:5: [problem] angle_deg must be an array of two numbers [min, max], "
+            "got a string");
+  EXPECT_EQ(error_of(replaced(kGood, "angle_deg = [-17, 17]", "angle_deg = [-17, 0, 17]")),
+            "paper-350.toml:5: [problem] angle_deg must be an array of two numbers [min, max], "
+            "got 3 numbers");
+  EXPECT_EQ(error_of(replaced(kGood, "static_uplift_N = 80", "static_uplift_N = \"80\"")),
+            "paper-350.toml:7: [problem] static_uplift_N must be a number, got a string");
+  EXPECT_EQ(error_of(replaced(kGood, "max_evaluations = 30", "max_evaluations = 30.5")),
+            "paper-350.toml:15: [refine] max_evaluations must be an integer, got a "
+            "floating-point number");
+  EXPECT_EQ(error_of(replaced(kGood, "speed_kmh = 350", "speed_kmh = [350, \"fast\"]")),
+            "paper-350.toml:6: [problem] speed_kmh must be a number or an array of numbers "
+            "(km/h), got an element that is a string");
+}
+
+TEST(CampaignSpecErrors, ImpossibleValuesAreRefused) {
+  EXPECT_EQ(error_of(replaced(kGood, "angle_deg = [-17, 17]", "angle_deg = [17, -17]")),
+            "paper-350.toml:5: [problem] angle_deg [min, max]: min 17 must be below max -17");
+  EXPECT_EQ(error_of(replaced(kGood, "tolerance_deg = 0.05", "tolerance_deg = 0")),
+            "paper-350.toml:14: [refine] tolerance_deg must be positive, got 0");
+  EXPECT_EQ(error_of(replaced(kGood, "window_N = [110, 180]", "window_N = [180, 110]")),
+            "paper-350.toml:8: [problem] contact window 180:110 N: the minimum must be below "
+            "the maximum");
+  EXPECT_EQ(error_of(kGood + "[design]\nangles_deg = [-17, 0, 20]\n"),
+            "paper-350.toml:18: [design] angles_deg: 20 is outside [problem] angle_deg [-17, 17]");
+  EXPECT_EQ(error_of(kGood + "[executor]\nmax_parallel = 0\n"),
+            "paper-350.toml:18: [executor] max_parallel must be at least 1, got 0");
+}
+
+TEST(CampaignSpecErrors, MisspeltValuesGetADidYouMean) {
+  EXPECT_EQ(error_of(replaced(kGood, "kind = \"model\"", "kind = \"modle\"")),
+            "paper-350.toml:11: [evaluator] kind \"modle\" is not known (did you mean 'model'?)");
+  EXPECT_EQ(error_of(replaced(kGood, "kind = \"model\"", "kind = \"model\"\ncase = \"papr\"")),
+            "paper-350.toml:12: [evaluator] case \"papr\" is not known (did you mean 'paper'?)");
+  EXPECT_EQ(error_of(kGood + "[surrogate]\nkernel = \"matern32\"\n"),
+            "paper-350.toml:18: [surrogate] kernel \"matern32\" is not known (did you mean "
+            "'matern52'?)");
+  EXPECT_EQ(error_of(replaced(kGood, "speed_kmh = 350", "speed_kmh = 350\ndirections = [\"dwn\"]")),
+            "paper-350.toml:7: [problem] directions: unknown direction 'dwn' (expected downstream "
+            "/ knuckle-downstream / down, or upstream / knuckle-upstream / up)");
+}
+
+TEST(CampaignSpecErrors, MissingRequiredKeysNameTheTable) {
+  EXPECT_EQ(error_of(replaced(kGood, "static_uplift_N = 80\n", "")),
+            "paper-350.toml:4: [problem] missing required key 'static_uplift_N' (the static "
+            "contact force in N)");
+  EXPECT_EQ(error_of(replaced(kGood, "window_N = [110, 180]\n", "")),
+            "paper-350.toml:4: [problem] missing required key 'window_N' (the contact-force "
+            "window [min, max] in N) or 'window' (\"en50367-ac\")");
+  EXPECT_EQ(error_of(replaced(kGood, "[evaluator]\nkind = \"model\"\n", "")),
+            "paper-350.toml: missing table [evaluator] (it needs kind: \"model\" or \"command\")");
+  EXPECT_EQ(error_of(replaced(kGood, "kind = \"model\"", "kind = \"command\"")),
+            "paper-350.toml:10: [evaluator] missing required key 'argv' (the command to run, an "
+            "array of strings with placeholders such as {angle_deg})");
+}
+
+TEST(CampaignSpecErrors, KeysOfAnotherKindAreRefused) {
+  EXPECT_EQ(error_of(replaced(kGood, "kind = \"model\"", "kind = \"model\"\ntimeout_s = 60")),
+            "paper-350.toml:12: [evaluator] timeout_s applies to kind = \"command\" only");
+  EXPECT_EQ(error_of(kGood + "[design]\nkind = \"grid\"\npoints = 5\nseed = 3\n"),
+            "paper-350.toml:20: [design] seed applies to kind = \"lhs\" only (\"grid\" is "
+            "deterministic)");
+}
+
+TEST(CampaignSpecErrors, SlurmIsRecognisedButNotSupportedHere) {
+  const std::string message = error_of(replaced(kGood, "kind = \"model\"", "kind = \"slurm\""));
+  EXPECT_EQ(message.rfind("paper-350.toml:11: [evaluator] kind \"slurm\" is recognised but not "
+                          "supported by this build",
+                          0),
+            0u)
+      << message;
+}
+
+TEST(CampaignSpecErrors, UnknownPlaceholderInArgvIsCaughtWhenReading) {
+  const std::string text = replaced(
+      kGood, "kind = \"model\"", "kind = \"command\"\nargv = [\"run\", \"--angle={angel_deg}\"]");
+  EXPECT_EQ(error_of(text),
+            "paper-350.toml:12: [evaluator] command argv[1] '--angle={angel_deg}': unknown "
+            "placeholder {angel_deg} (did you mean 'angle_deg'?)");
+}
+
+TEST(CampaignSpecErrors, DirectionNamesTakeOnlyTheTwoDirections) {
+  const std::string text = replaced(kGood, "kind = \"model\"",
+                                    "kind = \"command\"\nargv = [\"run\"]\n"
+                                    "direction_names = { downstream = \"d\", upstram = \"u\" }");
+  EXPECT_EQ(error_of(text),
+            "paper-350.toml:13: [evaluator.direction_names] unknown key 'upstram' (did you mean "
+            "'upstream'?)");
+}
+
+TEST(CampaignSpecErrors, TomlSyntaxErrorsGiveLineAndColumn) {
+  const std::string message = error_of(replaced(kGood, "speed_kmh = 350", "speed_kmh = = 350"));
+  EXPECT_EQ(message.rfind("paper-350.toml:6:", 0), 0u) << message;
+  EXPECT_NE(message.find("TOML syntax error"), std::string::npos) << message;
+}
+
+TEST(CampaignSpecErrors, AMissingFileSaysSo) {
+  try {
+    load_campaign_spec("/nonexistent/campaign.toml");
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_STREQ(e.what(),
+                 "campaign file '/nonexistent/campaign.toml' cannot be read: No such file or "
+                 "directory");
+  }
+}
+
+}  // namespace
+}  // namespace pantopt

@@ -1,0 +1,235 @@
+#include "pantopt/doe/campaign/campaign_spec.hpp"
+
+#include <gtest/gtest.h>
+
+#include "pantopt/pantograph/model_evaluator.hpp"
+#include "support/scratch_dir.hpp"
+
+namespace pantopt {
+namespace {
+
+const char* kMinimal = R"(
+[campaign]
+name = "mini"
+
+[problem]
+angle_deg = [-10, 10]
+speed_kmh = 300
+static_uplift_N = 70
+window_N = [100, 170]
+
+[evaluator]
+kind = "model"
+)";
+
+TEST(CampaignSpec, TheIssueExampleParsesAsWritten) {
+  const std::string dir = PANTOPT_CAMPAIGN_TEST_DIR;
+  const CampaignSpec spec = load_campaign_spec(dir + "/issue-example.toml");
+  EXPECT_EQ(spec.name, "truth-paper");
+  EXPECT_EQ(spec.campaign_dir, dir);
+  EXPECT_EQ(spec.store_path, dir + "/truth-paper.db");
+  EXPECT_EQ(spec.work_dir, dir + "/truth-paper.work");
+  EXPECT_EQ(spec.problem.angle_min_deg, -17.0);
+  EXPECT_EQ(spec.problem.angle_max_deg, 17.0);
+  EXPECT_EQ(spec.problem.directions,
+            (std::vector<Direction>{Direction::downstream, Direction::upstream}));
+  EXPECT_EQ(spec.problem.speeds_kmh, std::vector<double>{350.0});
+  EXPECT_EQ(spec.problem.static_uplift_N, 80.0);
+  EXPECT_EQ(spec.problem.window.describe(), "fixed 110-180 N");
+  ASSERT_EQ(spec.evaluator.kind, EvaluatorKind::command);
+  const CommandSettings& command = spec.evaluator.command;
+  ASSERT_EQ(command.argv.size(), 11u);
+  EXPECT_EQ(command.argv[1], "{campaign_dir}/truth.py");
+  EXPECT_EQ(command.argv[10], "{speed_kmh}");
+  EXPECT_EQ(command.direction_names[index(Direction::downstream)], "down");
+  EXPECT_EQ(command.direction_names[index(Direction::upstream)], "up");
+  EXPECT_EQ(command.timeout_s, 600.0);
+  EXPECT_EQ(command.retries, 0);
+  EXPECT_EQ(command.campaign_dir, dir);
+  EXPECT_EQ(spec.executor.max_parallel, 1);
+  EXPECT_EQ(spec.design.kind, DesignKind::explicit_angles);
+  EXPECT_EQ(spec.design.angles_deg, (std::vector<double>{-17.0, 0.0, 17.0}));
+  EXPECT_EQ(spec.refine.tolerance_deg, 0.05);
+  EXPECT_EQ(spec.refine.max_evaluations, 30);
+  EXPECT_EQ(spec.refine.criterion, RefineCriterion::expected_feasibility);
+  EXPECT_NE(spec.text.find("truth-paper"), std::string::npos);
+  EXPECT_EQ(spec.text_hash.size(), 16u);
+}
+
+TEST(CampaignSpec, ThePaperCampaignFileParses) {
+  const CampaignSpec spec =
+      load_campaign_spec(std::string(PANTOPT_DATA_DIR) + "/campaigns/paper-350.toml");
+  EXPECT_EQ(spec.name, "paper-350");
+  EXPECT_EQ(spec.evaluator.kind, EvaluatorKind::model);
+  EXPECT_EQ(spec.evaluator.model_case, "paper");
+  EXPECT_TRUE(spec.evaluator.model_parameters.empty());
+  // The fingerprint is the built-in model's own, so stored results match what it evaluates.
+  EXPECT_EQ(make_evaluator(spec.evaluator)->fingerprint(),
+            pantograph::make_model_evaluator("")->fingerprint());
+  EXPECT_EQ(make_evaluator(spec.evaluator)->fingerprint().rfind("model:", 0), 0u);
+  EXPECT_EQ(spec.design.angles_deg, (std::vector<double>{-17.0, 0.0, 17.0}));
+  EXPECT_EQ(spec.problem.speeds_kmh, std::vector<double>{350.0});
+  EXPECT_EQ(spec.problem.static_uplift_N, 80.0);
+  const WindowLimits limits = spec.problem.window.limits_at(350.0);
+  EXPECT_EQ(limits.min_N, 110.0);
+  EXPECT_EQ(limits.max_N, 180.0);
+  EXPECT_EQ(spec.refine.tolerance_deg, 0.05);
+  EXPECT_EQ(spec.refine.max_evaluations, 30);
+  EXPECT_EQ(std::filesystem::path(spec.store_path).filename(), "paper-350.db");
+}
+
+TEST(CampaignSpec, DefaultsFillWhatTheFileLeavesOut) {
+  const CampaignSpec spec = parse_campaign_spec(kMinimal, "mini.toml", "/studies/a");
+  EXPECT_EQ(spec.campaign_dir, "/studies/a");
+  EXPECT_EQ(spec.store_path, "/studies/a/mini.db");
+  EXPECT_EQ(spec.work_dir, "/studies/a/mini.work");
+  EXPECT_EQ(spec.problem.directions.size(), 2u);
+  EXPECT_EQ(spec.evaluator.model_case, "paper");
+  EXPECT_EQ(spec.executor.max_parallel, 1);
+  EXPECT_EQ(spec.design.kind, DesignKind::grid);
+  EXPECT_EQ(spec.design.points, 3);
+  EXPECT_EQ(spec.refine.criterion, RefineCriterion::expected_feasibility);
+  EXPECT_EQ(spec.refine.tolerance_deg, 0.05);
+  EXPECT_EQ(spec.refine.max_evaluations, 30);
+  EXPECT_EQ(spec.refine.batch, 1);
+  EXPECT_EQ(spec.surrogate.model, "kriging");
+  EXPECT_EQ(spec.surrogate.kernel, "auto");
+  EXPECT_EQ(spec.surrogate.trend, "constant");
+  EXPECT_EQ(spec.surrogate.nugget, "auto");
+}
+
+TEST(CampaignSpec, ReadsEveryKey) {
+  const char* text = R"(
+[campaign]
+name = "full"
+store = "../results/full.sqlite"
+work_dir = "runs"
+
+[problem]
+angle_deg = [-5.5, 12]
+directions = ["knuckle-upstream"]
+speed_kmh = [250, 300.5, 350]
+static_uplift_N = 75.5
+window = "en50367-ac"
+window_lower_N = 95
+
+[evaluator]
+kind = "command"
+argv = ["pipeline", "--at={angle_deg}", "{direction}", "{speed_kmh}", "{run_dir}", "{point_id}"]
+direction_names = { upstream = "U" }
+timeout_s = 7200.5
+kill_grace_s = 2
+retries = 3
+env = { OMP_NUM_THREADS = "4", CASE_DIR = "{campaign_dir}/case" }
+result_file = "out/result.json"
+
+[executor]
+kind = "local"
+max_parallel = 2
+
+[design]
+kind = "lhs"
+points = 7
+seed = 42
+
+[refine]
+criterion = "contour-improvement"
+tolerance_deg = 0.1
+max_evaluations = 12
+batch = 3
+
+[surrogate]
+model = "quadratic"
+kernel = "gaussian"
+trend = "linear"
+nugget = 1e-6
+)";
+  const CampaignSpec spec = parse_campaign_spec(text, "full.toml", "/s/b/");
+  EXPECT_EQ(spec.campaign_dir, "/s/b");
+  EXPECT_EQ(spec.store_path, "/s/results/full.sqlite");
+  EXPECT_EQ(spec.work_dir, "/s/b/runs");
+  EXPECT_EQ(spec.problem.angle_min_deg, -5.5);
+  EXPECT_EQ(spec.problem.angle_max_deg, 12.0);
+  EXPECT_EQ(spec.problem.directions, std::vector<Direction>{Direction::upstream});
+  EXPECT_EQ(spec.problem.speeds_kmh, (std::vector<double>{250.0, 300.5, 350.0}));
+  EXPECT_EQ(spec.problem.static_uplift_N, 75.5);
+  EXPECT_EQ(spec.problem.window.kind(), ContactWindow::Kind::en50367_ac);
+  EXPECT_EQ(spec.problem.window.limits_at(300.0).min_N, 95.0);
+  const CommandSettings& c = spec.evaluator.command;
+  EXPECT_EQ(c.argv[1], "--at={angle_deg}");
+  EXPECT_EQ(c.direction_names[0], "downstream");
+  EXPECT_EQ(c.direction_names[1], "U");
+  EXPECT_EQ(c.timeout_s, 7200.5);
+  EXPECT_EQ(c.kill_grace_s, 2.0);
+  EXPECT_EQ(c.retries, 3);
+  EXPECT_EQ(c.env.at("OMP_NUM_THREADS"), "4");
+  EXPECT_EQ(c.env.at("CASE_DIR"), "{campaign_dir}/case");
+  EXPECT_EQ(c.result_file, "out/result.json");
+  EXPECT_EQ(spec.executor.max_parallel, 2);
+  EXPECT_EQ(spec.design.kind, DesignKind::lhs);
+  EXPECT_EQ(spec.design.points, 7);
+  EXPECT_EQ(spec.design.seed, 42u);
+  EXPECT_EQ(spec.refine.criterion, RefineCriterion::contour_improvement);
+  EXPECT_EQ(spec.refine.tolerance_deg, 0.1);
+  EXPECT_EQ(spec.refine.max_evaluations, 12);
+  EXPECT_EQ(spec.refine.batch, 3);
+  EXPECT_EQ(spec.surrogate.model, "quadratic");
+  EXPECT_EQ(spec.surrogate.kernel, "gaussian");
+  EXPECT_EQ(spec.surrogate.trend, "linear");
+  EXPECT_EQ(spec.surrogate.nugget, "fixed");
+  EXPECT_EQ(spec.surrogate.nugget_value, 1e-6);
+}
+
+TEST(CampaignSpec, BatchDefaultsToMaxParallelAndStoreToTheName) {
+  std::string text = kMinimal;
+  text += "[executor]\nmax_parallel = 4\n[surrogate]\nnugget = \"estimated\"\n";
+  const CampaignSpec spec = parse_campaign_spec(text, "mini.toml", "/x");
+  EXPECT_EQ(spec.refine.batch, 4);
+  EXPECT_EQ(spec.surrogate.nugget, "estimated");
+}
+
+TEST(CampaignSpec, NamedWindowsAndOtherDesigns) {
+  std::string text = kMinimal;
+  text.replace(text.find("window_N = [100, 170]"), 21, "window = \"en50367-ac\"");
+  text += "[design]\nkind = \"sobol\"\npoints = 8\n";
+  const CampaignSpec spec = parse_campaign_spec(text, "mini.toml", "/x");
+  EXPECT_EQ(spec.problem.window.describe(), "EN 50367 AC rule, lower 110 N");
+  EXPECT_EQ(spec.design.kind, DesignKind::sobol);
+  EXPECT_EQ(spec.design.points, 8);
+}
+
+TEST(CampaignSpec, ModelParametersResolveAgainstTheFile) {
+  std::string text = kMinimal;
+  text.replace(text.find("kind = \"model\""), 14,
+               "kind = \"model\"\nparameters = \"../models/reduced-350.toml\"");
+  const CampaignSpec spec =
+      parse_campaign_spec(text, "mini.toml", std::string(PANTOPT_DATA_DIR) + "/campaigns");
+  EXPECT_EQ(spec.evaluator.model_parameters,
+            std::string(PANTOPT_DATA_DIR) + "/models/reduced-350.toml");
+  EXPECT_EQ(make_evaluator(spec.evaluator)->fingerprint(),
+            pantograph::make_model_evaluator(spec.evaluator.model_parameters)->fingerprint());
+}
+
+TEST(CampaignSpec, RelativePathsFollowTheFileNotTheWorkingDirectory) {
+  test_support::ScratchDir dir;
+  const std::string file = dir.write("sub/study.toml", kMinimal);
+  const CampaignSpec spec = load_campaign_spec(file);
+  EXPECT_EQ(spec.campaign_dir, (dir.path() / "sub").string());
+  EXPECT_EQ(spec.store_path, (dir.path() / "sub" / "mini.db").string());
+}
+
+TEST(CampaignSpec, FingerprintDependsOnWhatDecidesResultsOnly) {
+  const std::string dir = PANTOPT_CAMPAIGN_TEST_DIR;
+  CampaignSpec spec = load_campaign_spec(dir + "/issue-example.toml");
+  const std::string base = make_evaluator(spec.evaluator)->fingerprint();
+  EXPECT_EQ(base.rfind("command:", 0), 0u);
+  spec.evaluator.command.timeout_s = 5;
+  spec.evaluator.command.retries = 2;
+  spec.evaluator.command.campaign_dir = "/elsewhere";
+  EXPECT_EQ(make_evaluator(spec.evaluator)->fingerprint(), base);
+  spec.evaluator.command.direction_names[1] = "upstream";
+  EXPECT_NE(make_evaluator(spec.evaluator)->fingerprint(), base);
+}
+
+}  // namespace
+}  // namespace pantopt
