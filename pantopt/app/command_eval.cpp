@@ -11,6 +11,7 @@
 #include "pantopt/core/direction.hpp"
 #include "pantopt/core/error.hpp"
 #include "pantopt/core/number_text.hpp"
+#include "pantopt/core/paper_case.hpp"
 #include "pantopt/pantograph/model_evaluator.hpp"
 
 namespace pantopt::app {
@@ -19,7 +20,7 @@ namespace {
 struct EvalOptions {
   std::string angle = "";  // empty or "none": no baffle
   std::string direction;
-  double speed_kmh = 350.0;
+  double speed_kmh = paper_case::kSpeedKmh;
   std::string parameters_path;
   bool json = false;
 };

@@ -20,9 +20,11 @@ namespace {
 
 struct OptimizeOptions {
   StudyOptions study;
-  double static_uplift_N = 80.0;
-  std::string window = "110:180";
-  std::string angles = "-17:17";
+  double static_uplift_N = paper_case::kStaticUpliftN;
+  std::string window =
+      format_compact(paper_case::kWindowMinN) + ":" + format_compact(paper_case::kWindowMaxN);
+  std::string angles =
+      format_compact(paper_case::kAngleMinDeg) + ":" + format_compact(paper_case::kAngleMaxDeg);
   bool json = false;
   bool verbose_ipopt = false;
 };

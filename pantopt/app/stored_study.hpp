@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "pantopt/core/evaluation.hpp"
+#include "pantopt/core/paper_case.hpp"
 #include "pantopt/surrogate/factory.hpp"
 
 namespace CLI {
@@ -26,7 +27,7 @@ struct StudyOptions {
   std::string trend = "constant";
   std::string nugget =
       "auto";  // none | estimated | auto | a number (fixed, relative to the variance)
-  double speed_kmh = 350.0;
+  double speed_kmh = paper_case::kSpeedKmh;
 };
 
 void add_study_options(CLI::App& command, StudyOptions& options);

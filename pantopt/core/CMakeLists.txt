@@ -14,5 +14,6 @@ pantopt_layer(core
     results_store.cpp
     store/schema.cpp
     store/sqlite.cpp
+    text_hash.cpp
   PRIVATE_DEPS SQLite::SQLite3 nlohmann_json::nlohmann_json Threads::Threads
 )

@@ -21,14 +21,6 @@ namespace {
 namespace fs = std::filesystem;
 using Values = std::map<std::string, std::string>;
 
-// The shortest of %.15g / %.17g that reads back as the same double.
-std::string round_trip(double value) {
-  char buffer[40];
-  std::snprintf(buffer, sizeof buffer, "%.15g", value);
-  if (std::strtod(buffer, nullptr) != value) std::snprintf(buffer, sizeof buffer, "%.17g", value);
-  return buffer;
-}
-
 // Replaces {name} by values.at(name); {{ and }} are literal braces. `where` names the text in
 // errors.
 std::string expand(const std::string& text, const Values& values, const std::string& where) {
@@ -62,9 +54,9 @@ std::string expand(const std::string& text, const Values& values, const std::str
 
 Values placeholder_values(const CommandSettings& settings, const DesignPoint& point,
                           const EvaluationContext& context) {
-  return {{"angle_deg", point.angle_deg ? round_trip(*point.angle_deg) : "none"},
+  return {{"angle_deg", point.angle_deg ? format_round_trip(*point.angle_deg) : "none"},
           {"direction", settings.direction_names[index(point.direction)]},
-          {"speed_kmh", round_trip(point.speed_kmh)},
+          {"speed_kmh", format_round_trip(point.speed_kmh)},
           {"run_dir", context.run_dir},
           {"point_id", context.point_id},
           {"campaign_dir", settings.campaign_dir}};

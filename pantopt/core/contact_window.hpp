@@ -13,6 +13,8 @@
 
 #include <string>
 
+#include "pantopt/core/paper_case.hpp"
+
 namespace pantopt {
 
 struct WindowLimits {
@@ -25,13 +27,15 @@ class ContactWindow {
  public:
   enum class Kind { fixed, en50367_ac };
 
-  static constexpr double kDefaultLowerN = 110.0;  // the paper's lower limit at 350 km/h
+  static constexpr double kDefaultLowerN = paper_case::kWindowMinN;
   static constexpr double kRulePublishedUpToKmh = 320.0;
 
   static ContactWindow fixed(double min_N, double max_N);
   static ContactWindow en50367_ac(double lower_N = kDefaultLowerN);
   // The paper's window: fixed 110-180 N.
-  static ContactWindow paper_default() { return fixed(110.0, 180.0); }
+  static ContactWindow paper_default() {
+    return fixed(paper_case::kWindowMinN, paper_case::kWindowMaxN);
+  }
 
   // "MIN:MAX" (N), "en50367-ac" or "en50367-ac:LOWER". Throws pantopt::Error naming the text.
   static ContactWindow parse(const std::string& text);

@@ -14,6 +14,7 @@
 #include <sstream>
 
 #include "pantopt/core/error.hpp"
+#include "pantopt/core/number_text.hpp"
 
 namespace pantopt {
 namespace {
@@ -199,13 +200,6 @@ class RowParser {
   std::map<std::string, std::size_t> columns_;
 };
 
-std::string number(double value) {
-  char buffer[64];
-  const auto [end, error] = std::to_chars(buffer, buffer + sizeof buffer, value);
-  (void)error;  // 64 characters hold any double
-  return std::string(buffer, end);
-}
-
 // Quotes a field when reading it back would otherwise change it.
 std::string quoted(const std::string& text) {
   const auto blank = [](char c) { return c == ' ' || c == '\t'; };
@@ -262,11 +256,12 @@ void write_evaluations_csv(std::ostream& out, const std::vector<Evaluation>& eva
   out << ",source\n";
   for (const Evaluation& e : evaluations) {
     out << to_string(e.point.direction) << ','
-        << (e.point.angle_deg ? number(*e.point.angle_deg) : "") << ',' << number(e.point.speed_kmh)
-        << ',' << number(*e.uplift_N) << ',' << (e.baffle_lift_N ? number(*e.baffle_lift_N) : "");
+        << (e.point.angle_deg ? format_round_trip(*e.point.angle_deg) : "") << ','
+        << format_round_trip(e.point.speed_kmh) << ',' << format_round_trip(*e.uplift_N) << ','
+        << (e.baffle_lift_N ? format_round_trip(*e.baffle_lift_N) : "");
     for (const std::string& name : outputs) {
       const auto found = e.outputs.find(name);
-      out << ',' << (found != e.outputs.end() ? number(found->second) : "");
+      out << ',' << (found != e.outputs.end() ? format_round_trip(found->second) : "");
     }
     out << ',' << quoted(e.source) << '\n';
   }

@@ -1,5 +1,6 @@
 #include "pantopt/core/number_text.hpp"
 
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
@@ -21,6 +22,19 @@ std::optional<double> parse_finite_number(const std::string& text) {
 std::string format_compact(double value) {
   char buffer[32];
   std::snprintf(buffer, sizeof buffer, "%g", value);
+  return buffer;
+}
+
+std::string format_round_trip(double value) {
+  char buffer[64];
+  const auto [end, error] = std::to_chars(buffer, buffer + sizeof buffer, value);
+  (void)error;  // 64 characters hold any double
+  return std::string(buffer, end);
+}
+
+std::string format_full_precision(double value) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.17g", value);
   return buffer;
 }
 

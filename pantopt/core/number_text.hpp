@@ -16,4 +16,12 @@ std::optional<double> parse_finite_number(const std::string& text);
 // `value` with up to 6 significant digits and no trailing zeros ("%g"): for messages.
 std::string format_compact(double value);
 
+// The shortest text that reads back as the same double ("4.75", "0.1", "1e-07"): for values a
+// program reads back (CSV tables, a pipeline's command line).
+std::string format_round_trip(double value);
+
+// "%.17g": 17 significant digits, which read back exactly; for canonical texts that are hashed
+// into fingerprints, whose bytes must stay the same from release to release.
+std::string format_full_precision(double value);
+
 }  // namespace pantopt

@@ -6,6 +6,8 @@
 #include <nlohmann/json.hpp>
 
 #include "pantopt/core/error.hpp"
+#include "pantopt/core/number_text.hpp"
+#include "pantopt/core/speed.hpp"
 #include "pantopt/core/store/schema.hpp"
 #include "pantopt/core/store/sqlite.hpp"
 
@@ -247,7 +249,8 @@ WHERE e.campaign_id = :campaign_id AND e.point_key = :point_key
 std::vector<StoredEvaluation> ResultsStore::evaluations(const EvaluationFilter& filter) const {
   std::string sql = std::string(kSelectEvaluation) + "WHERE 1";
   if (filter.campaign_id) sql += " AND e.campaign_id = :campaign_id";
-  if (filter.speed_kmh) sql += " AND abs(e.speed_kmh - :speed_kmh) <= 1e-6";
+  if (filter.speed_kmh)
+    sql += " AND abs(e.speed_kmh - :speed_kmh) <= " + format_full_precision(kSpeedToleranceKmh);
   if (filter.fingerprint) sql += " AND e.fingerprint = :fingerprint";
   if (filter.ok_only) sql += " AND e.status = 'ok' AND e.uplift_N IS NOT NULL";
   sql += " ORDER BY e.id";

@@ -28,6 +28,7 @@
 #include <vector>
 
 #include "pantopt/core/contact_window.hpp"
+#include "pantopt/core/paper_case.hpp"
 #include "pantopt/doe/contour_criterion.hpp"
 #include "pantopt/doe/evaluation_ledger.hpp"
 #include "pantopt/optimize/equalisation.hpp"
@@ -43,12 +44,13 @@ struct RefinementSettings {
 };
 
 struct CampaignProblem {
-  double angle_min_deg = -17.0;
-  double angle_max_deg = 17.0;
-  double speed_kmh = 350.0;
-  double static_uplift_N = 80.0;
-  WindowLimits window{110.0, 180.0, false};
-  std::vector<double> initial_angles_deg{-17.0, 0.0, 17.0};
+  double angle_min_deg = paper_case::kAngleMinDeg;
+  double angle_max_deg = paper_case::kAngleMaxDeg;
+  double speed_kmh = paper_case::kSpeedKmh;
+  double static_uplift_N = paper_case::kStaticUpliftN;
+  WindowLimits window{paper_case::kWindowMinN, paper_case::kWindowMaxN, false};
+  std::vector<double> initial_angles_deg{std::begin(paper_case::kDesignAnglesDeg),
+                                         std::end(paper_case::kDesignAnglesDeg)};
   RefinementSettings refine;
   surrogate::SurrogateOptions surrogate;
 };

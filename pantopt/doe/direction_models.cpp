@@ -6,11 +6,11 @@
 #include <sstream>
 
 #include "pantopt/core/error.hpp"
+#include "pantopt/core/speed.hpp"
 
 namespace pantopt::doe {
 namespace {
 
-constexpr double kSpeedToleranceKmh = 1e-6;
 constexpr double kAngleResolutionDeg = 1e-9;
 
 std::string speeds_present(const std::vector<Evaluation>& evaluations) {
@@ -35,7 +35,7 @@ std::array<surrogate::SampleSet, 2> angle_samples(const std::vector<Evaluation>&
   std::array<std::map<long long, std::pair<double, int>>, 2> by_angle;
   for (const auto& e : evaluations) {
     if (!e.ok() || !e.point.angle_deg) continue;
-    if (std::abs(e.point.speed_kmh - speed_kmh) > kSpeedToleranceKmh) continue;
+    if (!same_speed(e.point.speed_kmh, speed_kmh)) continue;
     const auto key = std::llround(*e.point.angle_deg / kAngleResolutionDeg);
     auto& slot = by_angle[index(e.point.direction)][key];
     slot.first += *e.uplift_N;

@@ -5,13 +5,14 @@
 #include <sstream>
 
 #include "pantopt/core/error.hpp"
+#include "pantopt/core/speed.hpp"
 
 namespace pantopt::doe {
 namespace {
 
 bool speed_listed(double speed_kmh, const std::vector<double>& speeds_kmh) {
   for (double v : speeds_kmh)
-    if (std::abs(v - speed_kmh) <= 1e-6) return true;
+    if (same_speed(v, speed_kmh)) return true;
   return false;
 }
 

@@ -21,15 +21,16 @@
 #include <vector>
 
 #include "pantopt/core/contact_window.hpp"
+#include "pantopt/core/paper_case.hpp"
 #include "pantopt/surrogate/surrogate.hpp"
 
 namespace pantopt::optimize {
 
 struct EqualisationProblem {
-  double angle_min_deg = -17.0;
-  double angle_max_deg = 17.0;
-  double static_uplift_N = 80.0;
-  WindowLimits window{110.0, 180.0, false};
+  double angle_min_deg = paper_case::kAngleMinDeg;
+  double angle_max_deg = paper_case::kAngleMaxDeg;
+  double static_uplift_N = paper_case::kStaticUpliftN;
+  WindowLimits window{paper_case::kWindowMinN, paper_case::kWindowMaxN, false};
   // Inputs appended after the angle in each surrogate's input vector (e.g. {speed_kmh}); empty
   // when the models take the angle alone.
   std::vector<double> extra_inputs;

@@ -5,6 +5,7 @@
 #include <utility>
 
 #include "pantopt/core/error.hpp"
+#include "pantopt/core/number_text.hpp"
 #include "pantopt/pantograph/baffle_aero.hpp"
 #include "pantopt/pantograph/data_paths.hpp"
 #include "pantopt/pantograph/frame_aero.hpp"
@@ -28,15 +29,9 @@ constexpr const char* kPackedNames[AeroModelParameters::kCount] = {
     "baffle.stall_positive_deg",
     "baffle.stall_negative_deg"};
 
-std::string full_precision(double value) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, "%.17g", value);
-  return buffer;
-}
-
 void require_finite(double value, const std::string& field) {
   if (!std::isfinite(value)) {
-    throw Error("model parameter " + field + " is " + full_precision(value) +
+    throw Error("model parameter " + field + " is " + format_full_precision(value) +
                 ", expected a finite number");
   }
 }
@@ -44,7 +39,7 @@ void require_finite(double value, const std::string& field) {
 void require_positive(double value, const std::string& field) {
   require_finite(value, field);
   if (value <= 0.0) {
-    throw Error("model parameter " + field + " is " + full_precision(value) +
+    throw Error("model parameter " + field + " is " + format_full_precision(value) +
                 ", expected a positive number");
   }
 }
@@ -94,12 +89,12 @@ const char* AeroModelParameters::packed_name(int i) {
 
 std::string AeroModelParameters::canonical_text() const {
   std::string text = "name=" + name + ";geometry=" + geometry +
-                     ";frame.subcritical_cd=" + full_precision(frame_cd.subcritical_cd) +
-                     ";frame.supercritical_cd=" + full_precision(frame_cd.supercritical_cd) +
-                     ";frame.steepness=" + full_precision(frame_cd.steepness);
+                     ";frame.subcritical_cd=" + format_full_precision(frame_cd.subcritical_cd) +
+                     ";frame.supercritical_cd=" + format_full_precision(frame_cd.supercritical_cd) +
+                     ";frame.steepness=" + format_full_precision(frame_cd.steepness);
   const auto values = pack();
   for (int i = 0; i < kCount; ++i) {
-    text += ";" + std::string(kPackedNames[i]) + "=" + full_precision(values[i]);
+    text += ";" + std::string(kPackedNames[i]) + "=" + format_full_precision(values[i]);
   }
   return text;
 }
@@ -113,9 +108,10 @@ void validate(const AeroModelParameters& p) {
   require_positive(p.frame_cd.critical_reynolds, "frame.critical_reynolds");
   if (!(p.frame_cd.subcritical_cd > p.frame_cd.supercritical_cd)) {
     throw Error("model parameter frame.subcritical_cd (" +
-                full_precision(p.frame_cd.subcritical_cd) +
+                format_full_precision(p.frame_cd.subcritical_cd) +
                 ") must exceed frame.supercritical_cd (" +
-                full_precision(p.frame_cd.supercritical_cd) + "): the drag crisis lowers Cd");
+                format_full_precision(p.frame_cd.supercritical_cd) +
+                "): the drag crisis lowers Cd");
   }
   const auto values = p.pack();
   for (int i = 0; i < AeroModelParameters::kCount; ++i) require_finite(values[i], kPackedNames[i]);
@@ -169,12 +165,12 @@ AeroModelOutput AeroModel::evaluate(const DesignPoint& point) const {
 AeroModelOutput AeroModel::evaluate(
     const DesignPoint& point, const std::array<double, AeroModelParameters::kCount>& packed) const {
   if (!std::isfinite(point.speed_kmh) || point.speed_kmh <= 0.0) {
-    throw Error("model: speed " + full_precision(point.speed_kmh) +
+    throw Error("model: speed " + format_full_precision(point.speed_kmh) +
                 " km/h is not a positive number");
   }
   if (point.angle_deg &&
       !(std::isfinite(*point.angle_deg) && std::abs(*point.angle_deg) <= kMaxAbsAngle_deg)) {
-    throw Error("model: baffle angle " + full_precision(*point.angle_deg) +
+    throw Error("model: baffle angle " + format_full_precision(*point.angle_deg) +
                 " deg is outside the model's range [-30, 30] deg");
   }
   const AeroModelParameters p = parameters_.with_packed(packed);

@@ -6,14 +6,13 @@
 #include <sstream>
 
 #include "pantopt/core/error.hpp"
+#include "pantopt/core/number_text.hpp"
 
 namespace pantopt::pantograph {
 namespace {
 
 std::string full_precision(double value) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, "%.17g", value);
-  std::string text = buffer;
+  std::string text = format_full_precision(value);
   // TOML floats need a fraction or exponent.
   if (text.find_first_of(".eEn") == std::string::npos) text += ".0";
   return text;

@@ -8,21 +8,12 @@
 #include <utility>
 
 #include "pantopt/core/error.hpp"
+#include "pantopt/core/text_hash.hpp"
 #include "pantopt/pantograph/aero_model_file.hpp"
 #include "pantopt/pantograph/data_paths.hpp"
 
 namespace pantopt::pantograph {
 namespace {
-
-// FNV-1a 64: a hash that is the same on every platform and build (unlike std::hash).
-std::uint64_t fnv1a64(const std::string& text) {
-  std::uint64_t hash = 14695981039346656037ull;
-  for (unsigned char c : text) {
-    hash ^= c;
-    hash *= 1099511628211ull;
-  }
-  return hash;
-}
 
 std::string file_text(const std::string& path) {
   std::ifstream file(path);
@@ -43,11 +34,9 @@ std::string components_json(const ComponentLoads& loads) {
 
 ModelEvaluator::ModelEvaluator(AeroModelParameters parameters, std::string source)
     : model_(std::move(parameters)), source_(std::move(source)) {
-  char hex[17];
   const std::string hashed =
       model_.parameters().canonical_text() + ";geometry_text=" + file_text(model_.geometry_path());
-  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(fnv1a64(hashed)));
-  fingerprint_ = "model:" + model_.parameters().name + ":" + hex;
+  fingerprint_ = "model:" + model_.parameters().name + ":" + fnv1a64_hex(hashed);
 }
 
 std::string ModelEvaluator::fingerprint() const { return fingerprint_; }

@@ -17,6 +17,7 @@
 #include "pantopt/core/did_you_mean.hpp"
 #include "pantopt/core/error.hpp"
 #include "pantopt/core/number_text.hpp"
+#include "pantopt/core/text_hash.hpp"
 #include "pantopt/pantograph/component_statics_evaluator.hpp"
 #include "pantopt/pantograph/model_evaluator.hpp"
 
@@ -48,17 +49,6 @@ std::string type_name(const toml::node& node) {
     default:
       return "nothing";
   }
-}
-
-std::string fnv1a_hex(const std::string& text) {
-  std::uint64_t hash = 14695981039346656037ull;
-  for (unsigned char c : text) {
-    hash ^= c;
-    hash *= 1099511628211ull;
-  }
-  char buffer[17];
-  std::snprintf(buffer, sizeof buffer, "%016llx", static_cast<unsigned long long>(hash));
-  return buffer;
 }
 
 // One table of the campaign file: typed, checked reads, with errors that name the file, the line,
@@ -571,7 +561,7 @@ CampaignSpec parse_campaign_spec(const std::string& text, const std::string& fil
   if (!spec.campaign_dir.empty() && spec.campaign_dir.size() > 1 && spec.campaign_dir.back() == '/')
     spec.campaign_dir.pop_back();
   spec.text = text;
-  spec.text_hash = fnv1a_hex(text);
+  spec.text_hash = fnv1a64_hex(text);
 
   check_root(root, file);
   read_campaign(table_of(root, file, "campaign"), spec.campaign_dir, spec);
