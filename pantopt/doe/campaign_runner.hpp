@@ -27,33 +27,12 @@
 #include <string>
 #include <vector>
 
-#include "pantopt/core/contact_window.hpp"
-#include "pantopt/core/paper_case.hpp"
-#include "pantopt/doe/contour_criterion.hpp"
+#include "pantopt/doe/campaign_problem.hpp"
 #include "pantopt/doe/evaluation_ledger.hpp"
 #include "pantopt/optimize/equalisation.hpp"
 #include "pantopt/surrogate/factory.hpp"
 
 namespace pantopt::doe {
-
-struct RefinementSettings {
-  RefineCriterion criterion = RefineCriterion::expected_feasibility;
-  double tolerance_deg = 0.05;
-  int max_evaluations = 30;  // every finished evaluation of the campaign counts, failed ones too
-  int batch = 1;             // angles proposed per iteration
-};
-
-struct CampaignProblem {
-  double angle_min_deg = paper_case::kAngleMinDeg;
-  double angle_max_deg = paper_case::kAngleMaxDeg;
-  double speed_kmh = paper_case::kSpeedKmh;
-  double static_uplift_N = paper_case::kStaticUpliftN;
-  WindowLimits window{paper_case::kWindowMinN, paper_case::kWindowMaxN, false};
-  std::vector<double> initial_angles_deg{std::begin(paper_case::kDesignAnglesDeg),
-                                         std::end(paper_case::kDesignAnglesDeg)};
-  RefinementSettings refine;
-  surrogate::SurrogateOptions surrogate;
-};
 
 struct IterationRecord {
   double angle_deg = 0.0;

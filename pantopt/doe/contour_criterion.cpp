@@ -28,6 +28,11 @@ double contour_improvement(double mean, double sd, double alpha) {
          2.0 * mean * sd * (normal_pdf(u2) - normal_pdf(u1));
 }
 
+std::string to_string(RefineCriterion criterion) {
+  return criterion == RefineCriterion::expected_feasibility ? "expected-feasibility"
+                                                            : "contour-improvement";
+}
+
 double contour_score(RefineCriterion criterion, double mean, double sd) {
   return criterion == RefineCriterion::expected_feasibility ? expected_feasibility(mean, sd)
                                                             : contour_improvement(mean, sd);

@@ -11,9 +11,13 @@
 //   double score = expected_feasibility(m_down - m_up, std::sqrt(s2_down + s2_up));
 #pragma once
 
-#include "pantopt/doe/campaign/campaign_spec.hpp"
+#include <string>
 
 namespace pantopt::doe {
+
+// The refinement criterion a campaign maximises to choose its next angles.
+enum class RefineCriterion { expected_feasibility, contour_improvement };
+std::string to_string(RefineCriterion criterion);  // expected-feasibility | contour-improvement
 
 double expected_feasibility(double mean, double sd);
 double contour_improvement(double mean, double sd, double alpha = 1.96);

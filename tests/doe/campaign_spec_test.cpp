@@ -51,7 +51,7 @@ TEST(CampaignSpec, TheIssueExampleParsesAsWritten) {
   EXPECT_EQ(spec.design.angles_deg, (std::vector<double>{-17.0, 0.0, 17.0}));
   EXPECT_EQ(spec.refine.tolerance_deg, 0.05);
   EXPECT_EQ(spec.refine.max_evaluations, 30);
-  EXPECT_EQ(spec.refine.criterion, RefineCriterion::expected_feasibility);
+  EXPECT_EQ(spec.refine.criterion, doe::RefineCriterion::expected_feasibility);
   EXPECT_NE(spec.text.find("truth-paper"), std::string::npos);
   EXPECT_EQ(spec.text_hash.size(), 16u);
 }
@@ -88,7 +88,7 @@ TEST(CampaignSpec, DefaultsFillWhatTheFileLeavesOut) {
   EXPECT_EQ(spec.executor.max_parallel, 1);
   EXPECT_EQ(spec.design.kind, DesignKind::grid);
   EXPECT_EQ(spec.design.points, 3);
-  EXPECT_EQ(spec.refine.criterion, RefineCriterion::expected_feasibility);
+  EXPECT_EQ(spec.refine.criterion, doe::RefineCriterion::expected_feasibility);
   EXPECT_EQ(spec.refine.tolerance_deg, 0.05);
   EXPECT_EQ(spec.refine.max_evaluations, 30);
   EXPECT_EQ(spec.refine.batch, 1);
@@ -169,7 +169,7 @@ nugget = 1e-6
   EXPECT_EQ(spec.design.kind, DesignKind::lhs);
   EXPECT_EQ(spec.design.points, 7);
   EXPECT_EQ(spec.design.seed, 42u);
-  EXPECT_EQ(spec.refine.criterion, RefineCriterion::contour_improvement);
+  EXPECT_EQ(spec.refine.criterion, doe::RefineCriterion::contour_improvement);
   EXPECT_EQ(spec.refine.tolerance_deg, 0.1);
   EXPECT_EQ(spec.refine.max_evaluations, 12);
   EXPECT_EQ(spec.refine.batch, 3);

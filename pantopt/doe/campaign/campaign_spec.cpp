@@ -504,7 +504,7 @@ void read_refine(const Table& t, const ExecutorSpec& executor, RefineSpec& refin
   t.check_keys(table_keys().at("refine"));
   const auto criterion = t.choice("criterion", {"expected-feasibility", "contour-improvement"});
   if (criterion && *criterion == "contour-improvement")
-    refine.criterion = RefineCriterion::contour_improvement;
+    refine.criterion = doe::RefineCriterion::contour_improvement;
   if (auto tolerance = t.number("tolerance_deg")) {
     if (!(*tolerance > 0.0))
       t.fail_at("tolerance_deg",
@@ -606,11 +606,6 @@ std::string to_string(DesignKind kind) {
       return "sobol";
   }
   return "unknown";
-}
-
-std::string to_string(RefineCriterion criterion) {
-  return criterion == RefineCriterion::expected_feasibility ? "expected-feasibility"
-                                                            : "contour-improvement";
 }
 
 }  // namespace pantopt

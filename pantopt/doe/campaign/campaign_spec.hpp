@@ -22,6 +22,7 @@
 #include "pantopt/core/command_evaluator.hpp"
 #include "pantopt/core/contact_window.hpp"
 #include "pantopt/core/direction.hpp"
+#include "pantopt/doe/contour_criterion.hpp"
 
 namespace pantopt {
 
@@ -59,10 +60,8 @@ struct DesignSpec {
   unsigned seed = 1;               // lhs
 };
 
-enum class RefineCriterion { expected_feasibility, contour_improvement };
-
 struct RefineSpec {
-  RefineCriterion criterion = RefineCriterion::expected_feasibility;
+  doe::RefineCriterion criterion = doe::RefineCriterion::expected_feasibility;
   double tolerance_deg = 0.05;
   int max_evaluations = 30;
   int batch = 1;  // angles per refinement step; defaults to executor.max_parallel
@@ -106,6 +105,5 @@ std::unique_ptr<Evaluator> make_evaluator(const EvaluatorSpec& spec);
 
 std::string to_string(EvaluatorKind kind);
 std::string to_string(DesignKind kind);  // explicit | grid | lhs | sobol
-std::string to_string(RefineCriterion criterion);
 
 }  // namespace pantopt

@@ -1,0 +1,39 @@
+// CampaignProblem: what a campaign solves at one speed, in the doe layer's own types: the angle
+// bounds, the static uplift and the window's limits there, the initial design, the refinement
+// settings and the surrogate options. Defaults are the paper's case (core/paper_case.hpp).
+//
+//   CampaignProblem problem;              // -17..17 deg, 350 km/h, 80 N, 110-180 N
+//   problem.refine.tolerance_deg = 0.02;
+//   problem.surrogate.kind = surrogate::ModelKind::kriging;
+#pragma once
+
+#include <iterator>
+#include <vector>
+
+#include "pantopt/core/contact_window.hpp"
+#include "pantopt/core/paper_case.hpp"
+#include "pantopt/doe/contour_criterion.hpp"
+#include "pantopt/surrogate/factory.hpp"
+
+namespace pantopt::doe {
+
+struct RefinementSettings {
+  RefineCriterion criterion = RefineCriterion::expected_feasibility;
+  double tolerance_deg = 0.05;
+  int max_evaluations = 30;  // every finished evaluation of the campaign counts, failed ones too
+  int batch = 1;             // angles proposed per iteration
+};
+
+struct CampaignProblem {
+  double angle_min_deg = paper_case::kAngleMinDeg;
+  double angle_max_deg = paper_case::kAngleMaxDeg;
+  double speed_kmh = paper_case::kSpeedKmh;
+  double static_uplift_N = paper_case::kStaticUpliftN;
+  WindowLimits window{paper_case::kWindowMinN, paper_case::kWindowMaxN, false};
+  std::vector<double> initial_angles_deg{std::begin(paper_case::kDesignAnglesDeg),
+                                         std::end(paper_case::kDesignAnglesDeg)};
+  RefinementSettings refine;
+  surrogate::SurrogateOptions surrogate;
+};
+
+}  // namespace pantopt::doe
