@@ -1,6 +1,12 @@
 // The pantopt subcommands. Each add_*_command registers one subcommand with its options on the
 // CLI11 application; its callback runs the command and stores its exit status in `exit_status`
 // (0 done, 1 error). Errors are thrown as pantopt::Error and reported by run_cli().
+//
+// Example:
+//   #include <CLI/CLI.hpp>
+//   CLI::App app{"pantopt"};
+//   int exit_status = 0;
+//   add_eval_command(app, exit_status);  // `pantopt eval ...` sets exit_status when it runs
 #pragma once
 
 namespace CLI {

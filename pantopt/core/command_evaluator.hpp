@@ -25,10 +25,12 @@
 // retried up to `retries` times and the Evaluation is then failed with the last reason. evaluate()
 // may run on several threads.
 //
+// Example:
 //   CommandSettings s;
 //   s.argv = {"/usr/bin/python3", "{campaign_dir}/truth.py", "--angle", "{angle_deg}"};
 //   s.campaign_dir = "/home/me/study";
 //   CommandEvaluator evaluator(s);
+//   const DesignPoint point{4.75, Direction::upstream, 350.0};
 //   Evaluation e = evaluator.evaluate(point, {"/home/me/study/runs/p0001", "p0001"});
 #pragma once
 

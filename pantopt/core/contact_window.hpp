@@ -7,6 +7,7 @@
 //    fixed parameter. The rule is published up to 320 km/h: above that, limits_at() flags the
 //    result as extrapolated.
 //
+// Example:
 //   ContactWindow w = ContactWindow::parse("110:180");      // or "en50367-ac"
 //   WindowLimits l = w.limits_at(350.0);                    // l.min_N, l.max_N, l.extrapolated
 #pragma once

@@ -7,9 +7,10 @@
 // starts with the word or with which the word starts ("speed" for "speed_kmh"); name_hint() turns
 // that into the text appended to an error message.
 //
-//   name_hint("tolerence_deg", {"criterion", "tolerance_deg"})
-//       == " (did you mean 'tolerance_deg'?)"
-//   name_hint("zzz", {"a", "b"}) == " (expected one of: a, b)"
+// Example:
+//   std::string hint = name_hint("tolerence_deg", {"criterion", "tolerance_deg"});
+//   // hint == " (did you mean 'tolerance_deg'?)"
+//   hint = name_hint("zzz", {"a", "b"});  // " (expected one of: a, b)"
 #pragma once
 
 #include <cstddef>

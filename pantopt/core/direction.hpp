@@ -4,6 +4,11 @@
 // leads). parse_direction() accepts the spellings found in studies and pipelines
 // ("knuckle-downstream", "downstream", "down", "d", "kd", ... case-insensitive) and to_string()
 // always prints the canonical names "downstream" / "upstream".
+//
+// Example:
+//   Direction d = parse_direction("knuckle-upstream");  // Direction::upstream
+//   std::string name = to_string(d);                    // "upstream"
+//   for (Direction each : kDirections) name = to_string(each);
 #pragma once
 
 #include <array>

@@ -2,7 +2,13 @@
 // (bad input files, impossible settings, a store that cannot be opened). Its message is meant to be
 // printed as it is, so it names the file, line, key or value at fault.
 //
-//   try { store.open(path); } catch (const pantopt::Error& e) { std::cerr << e.what() << "\n"; }
+// Example:
+//   #include <iostream>
+//   try {
+//     throw Error("study.db: not a pantopt results store");
+//   } catch (const pantopt::Error& e) {
+//     std::cerr << "pantopt: error: " << e.what() << "\n";
+//   }
 #pragma once
 
 #include <stdexcept>

@@ -4,6 +4,15 @@
 // saying why (exit code, timeout, unparsable output). outputs holds any further numeric results by
 // name (baffle_lift_N, drag_N, ...), components the raw per-component loads a pipeline returned
 // (JSON text, empty if none). Times are ISO 8601 UTC strings.
+//
+// Example:
+//   Evaluation e;
+//   e.point = {4.75, Direction::upstream, 350.0};
+//   e.status = EvaluationStatus::ok;
+//   e.uplift_N = 49.15;
+//   e.outputs["baffle_lift_N"] = 1.89;
+//   e.finished_at = utc_now_iso8601();
+//   bool usable = e.ok();  // ok status with an uplift
 #pragma once
 
 #include <map>

@@ -8,6 +8,8 @@
 // Errors name the file, line, column and value: "uplift.csv:7: column 'uplift_N': 'abc' is not a
 // number".
 //
+// Example:
+//   #include <iostream>
 //   std::vector<Evaluation> rows = read_evaluations_csv("data/paper/uplift_350kmh.csv");
 //   write_evaluations_csv(std::cout, rows);  // reads back to the same evaluations
 #pragma once

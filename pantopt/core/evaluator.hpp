@@ -8,8 +8,13 @@
 // model parameters); it is stored with every result so that a resumed campaign reuses only results
 // of the same evaluator.
 //
-//   std::unique_ptr<Evaluator> e = ...;
-//   Evaluation r = e->evaluate(point, {run_dir, point_id});
+// Example:
+//   #include "pantopt/core/command_evaluator.hpp"
+//   CommandSettings settings;
+//   settings.argv = {"./pipeline.sh", "{angle_deg}", "{direction}"};
+//   std::unique_ptr<Evaluator> e = std::make_unique<CommandEvaluator>(settings);
+//   const std::string fingerprint = e->fingerprint();  // stored with every result
+//   Evaluation r = e->evaluate({4.75, Direction::downstream, 350.0}, {"runs/p1", "p1"});
 #pragma once
 
 #include <string>

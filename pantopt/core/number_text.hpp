@@ -3,7 +3,10 @@
 // "1e999" give nothing). For command-line values and short settings, where std::stod alone would
 // accept a number followed by garbage or throw.
 //
+// Example:
 //   std::optional<double> v = parse_finite_number("-17");   // -17.0
+//   std::string exact = format_round_trip(0.1);             // "0.1"
+//   std::string message = format_compact(129.04123);        // "129.041"
 #pragma once
 
 #include <optional>

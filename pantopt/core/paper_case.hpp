@@ -5,8 +5,10 @@
 // contact force window 110-180 N; the study found equal uplift in both running directions at
 // 4.75 deg.
 //
-//   EqualisationProblem p;  // its defaults are these
-//   p.angle_max_deg == paper_case::kAngleMaxDeg;
+// Example:
+//   #include "pantopt/core/contact_window.hpp"
+//   WindowLimits window{paper_case::kWindowMinN, paper_case::kWindowMaxN, false};
+//   double contact_N = paper_case::kStaticUpliftN + 49.0;  // inside 110-180 N
 #pragma once
 
 namespace pantopt::paper_case {

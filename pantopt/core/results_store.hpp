@@ -9,8 +9,13 @@
 // connection: use it from one thread; several processes may open the same file (writers queue for
 // up to 10 s).
 //
+// Example:
 //   ResultsStore store("study.db");                          // creates or migrates
-//   std::int64_t c = store.ensure_campaign("paper", spec_text, spec_hash);
+//   std::int64_t c = store.ensure_campaign("paper", "[campaign] ...", "0123456789abcdef");
+//   Evaluation evaluation;
+//   evaluation.point = {4.75, Direction::upstream, 350.0};
+//   evaluation.status = EvaluationStatus::ok;
+//   evaluation.uplift_N = 49.15;
 //   store.record_evaluation(c, "import", evaluation);
 //   std::vector<StoredEvaluation> rows = store.evaluations({});  // all campaigns
 #pragma once

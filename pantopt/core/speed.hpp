@@ -3,7 +3,9 @@
 // 349.9999999 computed from m/s name the same speed. The store's speed filter uses the same
 // tolerance.
 //
-//   if (same_speed(evaluation.point.speed_kmh, 350.0)) ...
+// Example:
+//   const double stored_kmh = 97.2222222222 * 3.6;  // 350 km/h from m/s, to 1e-8
+//   bool same = same_speed(stored_kmh, 350.0);      // true
 #pragma once
 
 #include <cmath>

@@ -2,6 +2,7 @@
 // bounds, the static uplift and the window's limits there, the initial design, the refinement
 // settings and the surrogate options. Defaults are the paper's case (core/paper_case.hpp).
 //
+// Example:
 //   CampaignProblem problem;              // -17..17 deg, 350 km/h, 80 N, 110-180 N
 //   problem.refine.tolerance_deg = 0.02;
 //   problem.surrogate.kind = surrogate::ModelKind::kriging;

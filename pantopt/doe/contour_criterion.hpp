@@ -8,7 +8,11 @@
 //      E[max(eps^2 - D^2, 0)]
 // Both are large where the zero is likely and uncertain, and vanish where D is known.
 //
+// Example:
+//   #include <cmath>
+//   const double m_down = 49.2, m_up = 48.6, s2_down = 0.3, s2_up = 0.2;  // N, N^2
 //   double score = expected_feasibility(m_down - m_up, std::sqrt(s2_down + s2_up));
+//   score = contour_score(RefineCriterion::contour_improvement, m_down - m_up, 0.7);
 #pragma once
 
 #include <string>

@@ -6,8 +6,10 @@
 //    smallest pairwise distance in the unit box), deterministic for a seed;
 //  - sobol_design: the first n points of the Sobol sequence (Boost.Random), scaled to the box.
 //
+// Example:
 //   InputBox box{{-17.0}, {17.0}};
-//   auto rows = latin_hypercube_design(box, 6, /*seed=*/1);
+//   DesignRows rows = latin_hypercube_design(box, 6, /*seed=*/1);
+//   rows = grid_design(box, 3);  // -17, 0, 17
 #pragma once
 
 #include <vector>

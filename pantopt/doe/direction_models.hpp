@@ -6,7 +6,11 @@
 // imported from two studies, or a verification run at a point already evaluated, does not make
 // the Kriging correlation matrix singular.
 //
-//   auto models = fit_direction_models(evaluations, 350.0, options);
+// Example:
+//   #include "pantopt/core/evaluation_csv.hpp"
+//   const std::vector<Evaluation> evaluations = read_evaluations_csv("uplift_350kmh.csv");
+//   const surrogate::SurrogateOptions options;  // Kriging
+//   DirectionModels models = fit_direction_models(evaluations, 350.0, options);
 //   double m = models.model(Direction::upstream).predict({4.75}).mean;
 #pragma once
 

@@ -16,6 +16,9 @@
 // (+1 downstream) is the same convention. Fourteen calibrated values (aero_calibration.hpp), stored
 // in data/models/reduced-350.toml (aero_model_file.hpp).
 //
+// Example:
+//   #include "pantopt/pantograph/aero_model_file.hpp"
+//   #include "pantopt/pantograph/data_paths.hpp"
 //   AeroModel model(load_aero_model_parameters(default_model_parameters_path()));
 //   AeroModelOutput out = model.evaluate({4.75, Direction::upstream, 350.0});
 //   // out.uplift_N, out.no_baffle_uplift_N, out.baffle_lift_N, out.drag_N, out.loads

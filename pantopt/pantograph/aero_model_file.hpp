@@ -1,6 +1,8 @@
 // aero_model_file: the built-in model's parameter set (aero_model.hpp) as a TOML file, the form it
 // is committed in (data/models/reduced-350.toml) and `pantopt calibrate --out` writes.
 //
+// Example:
+//   #include "pantopt/pantograph/data_paths.hpp"
 //   AeroModelParameters p = load_aero_model_parameters(default_model_parameters_path());
 //   save_aero_model_parameters(p, "my-model.toml", "calibrated to my CFD table");
 //

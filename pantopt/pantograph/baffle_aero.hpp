@@ -11,9 +11,10 @@
 // of the planform area and a lift-slope efficiency), where alpha_stalled follows alpha_eff for
 // small angles and saturates smoothly at the stall angle on its side (tanh).
 //
-//   const double q_Pa = pantopt::pantograph::dynamic_pressure_Pa(350.0);  // 5789.6 Pa
-//   const double lift_N = pantopt::pantograph::baffle_lift_N(q_Pa, -1.0, 4.75, 5.0,
-//   0.012, 40.0, 4.0);
+// Example:
+//   const double q_Pa = dynamic_pressure_Pa(350.0);  // 5789.6 Pa
+//   // flow sign -1, 4.75 deg, offset 5 deg, 0.012 m2, stall at +40 / -4 deg
+//   const double lift_N = baffle_lift_N(q_Pa, -1.0, 4.75, 5.0, 0.012, 40.0, 4.0);
 #pragma once
 
 #include <cmath>

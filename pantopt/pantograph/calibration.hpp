@@ -8,8 +8,13 @@
 // wing without a baffle row in it (and the stalls without any). Derivatives by central differences
 // through the statics (one model evaluation is ~20 us).
 //
-//   CalibrationResult fit = calibrate_aero_model(published_calibration_targets(paper_data_dir()),
-//                                                load_aero_model_parameters(path));
+// Example:
+//   #include <iostream>
+//   #include "pantopt/pantograph/aero_model_file.hpp"
+//   #include "pantopt/pantograph/data_paths.hpp"
+//   CalibrationResult fit =
+//       calibrate_aero_model(published_calibration_targets(paper_data_dir()),
+//                            load_aero_model_parameters(default_model_parameters_path()));
 //   std::cout << format_residual_table(fit.residuals);
 //   save_aero_model_parameters(fit.parameters, "reduced-350.toml", "calibrated ...");
 #pragma once

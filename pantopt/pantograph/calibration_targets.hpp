@@ -10,8 +10,11 @@
 // are the point the campaign verifies (equal weights leave its contact force 1.4 N below Table
 // 5's).
 //
+// Example:
+//   #include "pantopt/pantograph/data_paths.hpp"
 //   std::vector<CalibrationTarget> t = published_calibration_targets(paper_data_dir());
-//   t[0].quantity == "uplift_N"; t[0].tolerance == 3.0;
+//   // t[0].quantity == "uplift_N", t[0].tolerance == 3.0
+//   const double bound = calibration_tolerance("uplift_N", 49.0);  // 3 N
 #pragma once
 
 #include <string>

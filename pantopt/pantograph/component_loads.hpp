@@ -3,8 +3,9 @@
 // inner object alone). Forces act at the component's load reference point (geometry file), My is
 // about +y through that point; z up, x along the track.
 //
+// Example:
 //   ComponentLoads loads = parse_component_loads_json(R"({"panhead": {"Fz_N": 10}})", "inline");
-//   loads.at("panhead").Fz_N == 10.0;   // absent fields are 0
+//   const double fz_N = loads.at("panhead").Fz_N;   // 10; absent fields are 0
 #pragma once
 
 #include <map>

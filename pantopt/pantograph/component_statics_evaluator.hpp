@@ -15,9 +15,13 @@
 // fingerprint() is the inner one's, plus ";geometry=<path>" when a geometry path was given, so a
 // store written before this decorator existed resumes unchanged.
 //
+// Example:
+//   #include "pantopt/core/command_evaluator.hpp"
+//   CommandSettings settings;
+//   settings.argv = {"./cfd-forces.sh", "{angle_deg}", "{direction}"};
 //   auto command = std::make_unique<CommandEvaluator>(settings);
 //   ComponentStaticsEvaluator evaluator(std::move(command), "");  // default generic-1600 frame
-//   Evaluation e = evaluator.evaluate(point, {run_dir, point_id});
+//   Evaluation e = evaluator.evaluate({4.75, Direction::upstream, 350.0}, {"runs/p1", "p1"});
 #pragma once
 
 #include <memory>

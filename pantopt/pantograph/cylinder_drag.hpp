@@ -6,6 +6,7 @@
 // 300-400 km/h sit near the crisis, so the critical Reynolds number (which depends on the tubes'
 // roughness and the flow's turbulence) is a calibrated value of the built-in model.
 //
+// Example:
 //   const CylinderDragCurve curve{1.2, 0.4, 2.5e5, 4.0};
 //   const double re = reynolds_number(30.0, 0.05);          // 30 m/s normal to a 50 mm tube
 //   const double cd = cylinder_drag_coefficient(re, curve);  // ~1.2 (subcritical)

@@ -12,6 +12,7 @@
 // Reversing the flow reverses every tube load exactly: any difference between the running
 // directions comes from the geometry through the statics.
 //
+// Example:
 //   Kinematics k(load_geometry(default_geometry_path()));
 //   std::vector<FrameTube> tubes = frame_tubes(k, k.raising_angle_for_height(1.6));
 //   TubeLoad l = tube_load(tubes[0], 97.22, CylinderDragCurve{});  // l.load.Fx_N, l.reynolds

@@ -20,6 +20,7 @@
 // body's u axis from the origin to the body's length (its hinge to hinge span), used by the
 // built-in model's frame aerodynamics (frame_aero.hpp).
 //
+// Example:
 //   PantographGeometry g = load_geometry(default_geometry_path());
 //   const ComponentSpec& c = g.component("baffles");   // c.body == Body::panhead
 #pragma once

@@ -10,6 +10,7 @@
 // angle where a link cannot close throws pantopt::Error naming the link and the angle. The
 // constructor checks that the frame closes over the geometry's whole stated range.
 //
+// Example:
 //   Kinematics k(load_geometry(default_geometry_path()));
 //   double a = k.raising_angle_for_height(1.6);               // contact strip at 1.6 m
 //   PointMotion m = k.motion(Body::upper_arm, {0.925, 0.0}, a);  // mid-span of the upper arm

@@ -10,6 +10,7 @@
 // failed evaluation saying why. fingerprint() names the model and hashes its parameter values and
 // its geometry file's text, so results of a recalibrated model are not mixed with older ones.
 //
+// Example:
 //   std::unique_ptr<Evaluator> model = make_model_evaluator("");  // default parameter set
 //   Evaluation e = model->evaluate({4.75, Direction::downstream, 350.0}, {});
 //   // *e.uplift_N ~ 49 N

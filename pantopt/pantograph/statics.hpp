@@ -21,6 +21,7 @@
 // Each result also carries the same uplift from a direct solve of all joint reactions
 // (statics_equilibrium.hpp), an independent check of the virtual-work figure.
 //
+// Example:
 //   Kinematics k(load_geometry(default_geometry_path()));
 //   StaticsResult r = uplift_from_loads(k, {{"panhead", {0.0, 10.0, 0.0}}});  // r.uplift_N == 10
 #pragma once

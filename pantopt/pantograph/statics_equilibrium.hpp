@@ -7,6 +7,9 @@
 // reaction on the strip (x, z, moment). The 18 x 18 system is solved densely (Eigen, in the .cpp);
 // the uplift is minus the wire's vertical reaction. It uses the poses, never their derivatives.
 //
+// Example:
+//   Kinematics kinematics(load_geometry(default_geometry_path()));
+//   const ComponentLoads loads{{"panhead", {0.0, 10.0, 0.0}}};
 //   double u = uplift_by_equilibrium(kinematics, loads, kinematics.raising_angle_for_height(1.6));
 #pragma once
 

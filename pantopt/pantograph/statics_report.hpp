@@ -2,6 +2,8 @@
 // read from files, and its report as text or JSON (each component's contribution, the total
 // uplift, the direct-equilibrium check).
 //
+// Example:
+//   #include <iostream>
 //   StaticsResult r = uplift_from_files("data/pantographs/generic-1600.toml", "loads.json");
 //   std::cout << statics_report_text(r);   // or statics_report_json(r)
 #pragma once

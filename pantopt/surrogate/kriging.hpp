@@ -3,6 +3,10 @@
 // unit box and outputs standardised internally; the length-scales (and nugget) maximise the
 // concentrated log-likelihood (L-BFGS, several starts, analytic gradients).
 //
+// Example:
+//   #include "pantopt/surrogate/factory.hpp"
+//   SampleSet data(1);                        // uplift (N) over the baffle angle (deg)
+//   for (double angle_deg : {-17.0, -8.0, 0.0, 8.0, 17.0}) data.add({angle_deg}, 40.0 + angle_deg);
 //   SurrogateOptions options;                 // Matern-5/2, constant trend, no nugget, 5 starts
 //   options.trend = TrendKind::linear;
 //   Kriging model(options);

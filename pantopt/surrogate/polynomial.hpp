@@ -1,6 +1,11 @@
 // PolynomialLeastSquares: the full polynomial of degree 1 ("linear") or 2 ("quadratic") in all
 // inputs, fitted by least squares (column-pivoted QR on inputs scaled to the unit box).
 //
+// Example:
+//   SampleSet data(1);
+//   data.add({-17.0}, -44.89);
+//   data.add({0.0}, 10.56);
+//   data.add({17.0}, 77.95);
 //   PolynomialLeastSquares model(1);        // a straight line per output, as in the paper
 //   model.fit(data);                         // throws pantopt::Error when the points cannot
 //                                            // identify the coefficients

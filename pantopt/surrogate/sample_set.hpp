@@ -2,6 +2,7 @@
 //
 // Plain storage (row-major), so that headers that pass data around do not pull in Eigen.
 //
+// Example:
 //   SampleSet data(1);               // one input: the baffle angle in deg
 //   data.add({-17.0}, -44.89);
 //   data.add({0.0}, 10.56);

@@ -4,7 +4,11 @@
 //
 // Algorithms follow construct -> fit() -> predict()/summary():
 //
-//   auto model = make_surrogate(ModelKind::kriging);   // see surrogate/factory.hpp
+// Example:
+//   #include "pantopt/surrogate/factory.hpp"
+//   SampleSet data(1);
+//   for (double angle_deg : {-17.0, 0.0, 17.0}) data.add({angle_deg}, 10.0 + 3.0 * angle_deg);
+//   std::unique_ptr<Surrogate> model = make_surrogate(SurrogateOptions{});  // Kriging
 //   model->fit(data);                                 // throws pantopt::Error on unusable data
 //   Prediction p = model->predict({4.75});            // mean, variance and their gradients in x
 //   FitSummary s = model->summary();                  // hyperparameters, LOO RMSE, Q2, warnings

@@ -11,6 +11,7 @@
 #include "pantopt/core/error.hpp"
 #include "pantopt/core/evaluation_csv.hpp"
 #include "support/temp_dir.hpp"
+#include "support/text_files.hpp"
 
 namespace pantopt {
 namespace {
@@ -47,11 +48,6 @@ class RawDb {
  private:
   sqlite3* db_ = nullptr;
 };
-
-std::string read_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
 
 Evaluation full_evaluation() {
   Evaluation e;
@@ -118,7 +114,7 @@ TEST(ResultsStore, RunsInWalMode) {
   ResultsStore store(path);
   store.record_evaluation(store.ensure_campaign("c", "", ""), "f", full_evaluation());
   // Bytes 18 and 19 of the database header are the read/write format versions: 2 = WAL.
-  const std::string header = read_file(path).substr(0, 20);
+  const std::string header = test_support::read_text(path).substr(0, 20);
   ASSERT_EQ(header.substr(0, 16), std::string("SQLite format 3\0", 16));
   EXPECT_EQ(header[18], 2);
   EXPECT_EQ(header[19], 2);
@@ -351,7 +347,7 @@ TEST(ResultsStore, RefusesAFileThatIsNotSqliteAndLeavesItAlone) {
   const std::string message = error_of([&] { ResultsStore store(path); });
   EXPECT_NE(message.find(path), std::string::npos) << message;
   EXPECT_NE(message.find("not a database"), std::string::npos) << message;
-  EXPECT_EQ(read_file(path), text);
+  EXPECT_EQ(test_support::read_text(path), text);
 }
 
 TEST(ResultsStore, RefusesAnotherProgramsSqliteFile) {

@@ -8,16 +8,14 @@
 
 #include "pantopt/core/error.hpp"
 #include "support/temp_dir.hpp"
+#include "support/text_files.hpp"
 
 namespace pantopt::pantograph {
 namespace {
 
 const std::string kCommitted = std::string(PANTOPT_DATA_DIR) + "/models/reduced-350.toml";
 
-std::string read_text(const std::string& path) {
-  std::ifstream in(path);
-  return std::string(std::istreambuf_iterator<char>(in), {});
-}
+using test_support::read_text;
 
 std::string write_temp(const std::string& name, const std::string& text) {
   const std::string path = test_support::process_temp_dir().file(name);

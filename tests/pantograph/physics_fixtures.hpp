@@ -8,24 +8,18 @@
 
 #include "pantopt/pantograph/geometry.hpp"
 
+#include "support/temp_dir.hpp"
+#include "support/text_files.hpp"
+
 namespace pantopt::test_support {
 
 inline std::string generic_geometry_path() {
   return std::string(PANTOPT_DATA_DIR) + "/pantographs/generic-1600.toml";
 }
 
-inline std::string read_text(const std::string& path) {
-  std::ifstream file(path);
-  std::ostringstream text;
-  text << file.rdbuf();
-  return text.str();
-}
-
-// Writes text to a fresh file under the system temp folder and returns its path.
+// Writes text to a file in the test process's temporary folder and returns its path.
 inline std::string write_temp(const std::string& name, const std::string& text) {
-  const auto path = std::filesystem::temp_directory_path() / ("pantopt-physics-" + name);
-  std::ofstream(path) << text;
-  return path.string();
+  return process_temp_dir().write(name, text);
 }
 
 // 1-based line of the first occurrence of `needle` in `text`.

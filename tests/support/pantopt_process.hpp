@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "support/temp_dir.hpp"
+#include "support/text_files.hpp"
 
 namespace pantopt::test_support {
 
@@ -29,11 +30,6 @@ struct CliResult {
   std::string out;
   std::string err;
 };
-
-inline std::string read_text(const std::filesystem::path& file) {
-  std::ifstream in(file);
-  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-}
 
 inline std::vector<std::string> split_lines(const std::string& text) {
   std::vector<std::string> lines;

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "support/temp_dir.hpp"
+#include "support/text_files.hpp"
 
 namespace pantopt::test_support {
 
@@ -24,10 +25,5 @@ class ScratchDir : public TempDir {
     return path;
   }
 };
-
-inline std::string read_text(const std::filesystem::path& file) {
-  std::ifstream in(file);
-  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-}
 
 }  // namespace pantopt::test_support
