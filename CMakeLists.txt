@@ -19,22 +19,43 @@ find_package(CLI11 REQUIRED)
 find_package(Boost 1.74 REQUIRED)
 find_package(Threads REQUIRED)
 
-# Headers sit beside their sources under pantopt/<layer>/ and are included by their path from the
-# repository root, "pantopt/<layer>/<file>.hpp": the include names the file on disk.
-# Warnings as errors on the project's own code only (not on third-party headers).
-add_library(pantopt_warnings INTERFACE)
-target_compile_options(pantopt_warnings INTERFACE -Wall -Wextra -Werror)
+include(GNUInstallDirs)
 
-# pantopt_layer(NAME SOURCES... DEPS ...): one static library target per layer, pantopt::NAME.
+# Warnings on the project's own code only (not on third-party headers); as errors with
+# PANTOPT_WERROR (CI turns it on, scripts/test.sh). Build-only: never exported or installed.
+option(PANTOPT_WERROR "Treat compiler warnings as errors" OFF)
+add_library(pantopt_warnings INTERFACE)
+target_compile_options(pantopt_warnings INTERFACE -Wall -Wextra $<$<BOOL:${PANTOPT_WERROR}>:-Werror>)
+
+# The version, from project(VERSION), in one generated header: "pantopt/core/version.hpp".
+set(PANTOPT_GENERATED_INCLUDE_DIR ${PROJECT_BINARY_DIR}/generated)
+configure_file(cmake/version.hpp.in ${PANTOPT_GENERATED_INCLUDE_DIR}/pantopt/core/version.hpp @ONLY)
+
+# Headers sit beside their sources under pantopt/<layer>/ and are included by their path from the
+# repository root, "pantopt/<layer>/<file>.hpp": the include names the file on disk. Installed,
+# the same names resolve under <prefix>/include.
+# pantopt_layer(NAME SOURCES... DEPS ...): one static library target per layer, pantopt::NAME,
+# installed and exported (cmake/install.cmake).
 function(pantopt_layer name)
   cmake_parse_arguments(L "" "" "SOURCES;PUBLIC_DEPS;PRIVATE_DEPS" ${ARGN})
   add_library(pantopt_${name} STATIC ${L_SOURCES})
   add_library(pantopt::${name} ALIAS pantopt_${name})
-  target_include_directories(pantopt_${name} PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
-  target_link_libraries(pantopt_${name} PUBLIC ${L_PUBLIC_DEPS} PRIVATE pantopt_warnings ${L_PRIVATE_DEPS})
+  set_target_properties(pantopt_${name} PROPERTIES EXPORT_NAME ${name})
+  target_include_directories(pantopt_${name} PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+                                                    $<BUILD_INTERFACE:${PANTOPT_GENERATED_INCLUDE_DIR}>
+                                                    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+  target_link_libraries(pantopt_${name} PUBLIC ${L_PUBLIC_DEPS}
+                                        PRIVATE $<BUILD_INTERFACE:pantopt_warnings> ${L_PRIVATE_DEPS})
+  set_property(GLOBAL APPEND PROPERTY PANTOPT_LAYER_TARGETS pantopt_${name})
 endfunction()
 
-set(PANTOPT_DATA_DIR ${CMAKE_SOURCE_DIR}/data)
+# The data folder: the source tree's data/ for the build tree (compiled in), installed to
+# <prefix>/share/pantopt and found there from <prefix>/bin at run time
+# (pantopt/pantograph/data_paths.hpp).
+set(PANTOPT_DATA_DIR ${PROJECT_SOURCE_DIR}/data)
+set(PANTOPT_INSTALL_DATADIR ${CMAKE_INSTALL_DATADIR}/pantopt)
+file(RELATIVE_PATH PANTOPT_DATA_DIR_FROM_BINDIR ${CMAKE_INSTALL_FULL_BINDIR}
+     ${CMAKE_INSTALL_FULL_DATADIR}/pantopt)
 
 add_subdirectory(pantopt/core)
 add_subdirectory(pantopt/pantograph)
@@ -42,6 +63,10 @@ add_subdirectory(pantopt/surrogate)
 add_subdirectory(pantopt/optimize)
 add_subdirectory(pantopt/doe)
 add_subdirectory(pantopt/app)
+# The executable where the README's commands run it: build/app/pantopt.
+set_target_properties(pantopt PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/app)
+
+include(cmake/install.cmake)
 
 option(PANTOPT_BUILD_BENCH "Build the benchmarks in bench/ (not run by CI)" ON)
 if(PANTOPT_BUILD_BENCH)

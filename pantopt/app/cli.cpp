@@ -5,6 +5,7 @@
 
 #include "pantopt/app/commands.hpp"
 #include "pantopt/core/error.hpp"
+#include "pantopt/core/version.hpp"
 
 namespace pantopt::app {
 namespace {
@@ -18,7 +19,7 @@ int run_cli(int argc, char** argv) {
   CLI::App app{"pantopt: surrogate-based design optimisation of a pantograph's aerodynamic uplift",
                "pantopt"};
   app.require_subcommand(1, 1);
-  app.set_version_flag("--version", "pantopt 0.1.0");
+  app.set_version_flag("--version", std::string("pantopt ") + kVersion);
   int exit_status = 0;
   add_import_command(app, exit_status);
   add_fit_command(app, exit_status);
@@ -37,7 +38,7 @@ int run_cli(int argc, char** argv) {
     std::cout << app.help("", CLI::AppFormatMode::All);
     return 0;
   } catch (const CLI::CallForVersion&) {
-    std::cout << "pantopt 0.1.0\n";
+    std::cout << "pantopt " << kVersion << "\n";
     return 0;
   } catch (const CLI::ParseError& e) {
     std::cerr << "pantopt: " << first_line(e.what()) << " (see pantopt --help)\n";

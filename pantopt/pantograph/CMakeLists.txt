@@ -18,3 +18,5 @@ pantopt_layer(pantograph
   PRIVATE_DEPS Ceres::ceres Eigen3::Eigen tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json
 )
 target_compile_definitions(pantopt_pantograph PRIVATE PANTOPT_DATA_DIR="${PANTOPT_DATA_DIR}")
+target_compile_definitions(pantopt_pantograph
+                           PRIVATE PANTOPT_DATA_DIR_FROM_BINDIR="${PANTOPT_DATA_DIR_FROM_BINDIR}")

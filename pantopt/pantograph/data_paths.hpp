@@ -1,8 +1,12 @@
 // data_paths: where pantopt's data folder is, and the files of the built-in model in it: the
 // default calibrated parameter set and the paper's published tables it is calibrated to.
 //
-// The data folder is PANTOPT_DATA_DIR from the environment when set (an installed binary), else the
-// source tree's data/ compiled in.
+// The data folder is, first found:
+//   1. $PANTOPT_DATA_DIR, when set and not empty (used as given, not checked);
+//   2. <folder of the running executable>/../share/pantopt, when that folder exists: an installed
+//      pantopt (`cmake --install`: <prefix>/bin/pantopt, data in <prefix>/share/pantopt); the
+//      executable is read from /proc/self/exe;
+//   3. the source tree's data/, compiled in: the build tree.
 //
 //   AeroModelParameters p = load_aero_model_parameters(default_model_parameters_path());
 //   std::string tables = paper_data_dir();  // <data>/paper
@@ -12,7 +16,8 @@
 
 namespace pantopt::pantograph {
 
-// The data folder: $PANTOPT_DATA_DIR if set and not empty, else the compiled-in data/.
+// The data folder, in the order above; never empty. Looked up again on every call (the
+// environment may change in between).
 std::string pantopt_data_dir();
 
 // <data>/models/reduced-350.toml: the calibrated set the `model` evaluator uses by default.

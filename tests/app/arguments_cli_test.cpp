@@ -2,6 +2,7 @@
 // values checked after parsing and missing files exit 1 naming what is wrong.
 #include <gtest/gtest.h>
 
+#include "pantopt/core/version.hpp"
 #include "support/pantopt_process.hpp"
 
 namespace pantopt::test_support {
@@ -105,6 +106,20 @@ TEST(ArgumentsCli, MissingStoreIsAnErrorNamingItsPath) {
     expect_one_line_reason(r);
     EXPECT_FALSE(std::filesystem::exists(work.file("no-such-study.db")));
   }
+}
+
+// The version comes from project(VERSION) in CMakeLists.txt, through the generated
+// pantopt/core/version.hpp.
+TEST(ArgumentsCli, VersionPrintsTheProjectVersion) {
+  CliWorkspace work;
+  const std::string expected = std::to_string(PANTOPT_VERSION_MAJOR) + "." +
+                               std::to_string(PANTOPT_VERSION_MINOR) + "." +
+                               std::to_string(PANTOPT_VERSION_PATCH);
+  EXPECT_EQ(std::string(kVersion), expected);
+  const CliResult r = work.run({"--version"});
+  EXPECT_EQ(r.exit_status, 0) << r.err;
+  EXPECT_EQ(r.out, "pantopt " + expected + "\n");
+  EXPECT_TRUE(r.err.empty()) << r.err;
 }
 
 }  // namespace
