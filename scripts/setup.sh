@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # Installs pantopt's build and test dependencies from Debian 12 packages (run as root), then
 # configures and builds pantopt in build/. Safe to re-run: installed packages and an up-to-date
-# build are left as they are.
+# build are left as they are. Arguments are passed to the configure step as cmake options, e.g.
+#   scripts/setup.sh -DPANTOPT_WERROR=ON       # warnings as errors (scripts/test.sh, CI)
+# (cmake keeps them in build/CMakeCache.txt for later runs).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -22,5 +24,5 @@ if [ ${#missing[@]} -gt 0 ]; then
 fi
 
 jobs=$(nproc 2>/dev/null || echo 2)
-cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >/dev/null
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release "$@" >/dev/null
 cmake --build build -j"$jobs"
