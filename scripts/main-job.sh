@@ -6,7 +6,7 @@
 # ./paper-350-run/ (a fresh campaign each time).
 set -euo pipefail
 repo="$(cd "$(dirname "$0")/.." && pwd)"
-"$repo/scripts/setup.sh"
+"$repo/scripts/setup.sh" >&2  # stdout is pantopt's alone (e.g. one JSON object with --json)
 out="$PWD/paper-350-run"
 rm -rf "$out"
 mkdir -p "$out"
