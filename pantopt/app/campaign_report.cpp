@@ -15,10 +15,11 @@ nlohmann::json evaluated(const doe::CampaignResult& result, double offset_N) {
 
 }  // namespace
 
-nlohmann::json to_json(const doe::CampaignResult& result, const CampaignSpec& spec,
+nlohmann::json to_json(const doe::CampaignResult& result, const doe::CampaignSpec& spec,
                        double speed_kmh) {
   const double static_N = spec.problem.static_uplift_N;
-  nlohmann::json document = to_json(result.optimum, spec.surrogate.model, speed_kmh, static_N);
+  nlohmann::json document =
+      to_json(result.optimum, surrogate::to_string(spec.surrogate.kind), speed_kmh, static_N);
   nlohmann::json failed = nlohmann::json::array();
   for (const auto& e : result.failed)
     failed.push_back({{"angle_deg", e.point.angle_deg ? nlohmann::json(*e.point.angle_deg)
@@ -51,7 +52,7 @@ nlohmann::json to_json(const doe::CampaignResult& result, const CampaignSpec& sp
 }
 
 void print_campaign_result(std::ostream& out, const doe::CampaignResult& result,
-                           const CampaignSpec& spec, double speed_kmh) {
+                           const doe::CampaignSpec& spec, double speed_kmh) {
   out << "\ncampaign '" << spec.name << "': " << result.stop_reason << "\n";
   print_optimum(out, result.optimum, speed_kmh);
   if (result.evaluated_down_uplift_N && result.evaluated_up_uplift_N) {

@@ -15,9 +15,9 @@
 
 namespace pantopt::app {
 
-nlohmann::json to_json(const doe::CampaignResult& result, const CampaignSpec& spec,
+nlohmann::json to_json(const doe::CampaignResult& result, const doe::CampaignSpec& spec,
                        double speed_kmh);
 void print_campaign_result(std::ostream& out, const doe::CampaignResult& result,
-                           const CampaignSpec& spec, double speed_kmh);
+                           const doe::CampaignSpec& spec, double speed_kmh);
 
 }  // namespace pantopt::app

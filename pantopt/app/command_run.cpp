@@ -22,8 +22,8 @@ struct RunOptions {
 };
 
 int run_campaign(const RunOptions& options) {
-  const CampaignSpec spec = load_campaign_spec(options.campaign_path);
-  const auto evaluator = make_evaluator(spec.evaluator);
+  const doe::CampaignSpec spec = doe::load_campaign_spec(options.campaign_path);
+  const auto evaluator = doe::make_evaluator(spec.evaluator);
   const std::string fingerprint = evaluator->fingerprint();
   std::filesystem::create_directories(std::filesystem::path(spec.store_path).parent_path());
   ResultsStore store(spec.store_path);
@@ -43,7 +43,8 @@ int run_campaign(const RunOptions& options) {
     doe::CampaignRunner runner(doe::campaign_problem(spec, speed_kmh), ledger, &progress);
     const auto result = runner.run();
     auto document = to_json(result, spec, speed_kmh);
-    store.record_optimum(campaign_id, spec.surrogate.model, speed_kmh, document.dump());
+    store.record_optimum(campaign_id, surrogate::to_string(spec.surrogate.kind), speed_kmh,
+                         document.dump());
     if (options.json)
       results.push_back(document);
     else

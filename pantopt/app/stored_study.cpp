@@ -5,31 +5,31 @@
 
 #include "pantopt/app/number_checks.hpp"
 #include "pantopt/core/error.hpp"
-#include "pantopt/core/number_text.hpp"
 #include "pantopt/core/results_store.hpp"
-#include "pantopt/doe/campaign/campaign_spec.hpp"
-#include "pantopt/doe/campaign_setup.hpp"
 
 namespace pantopt::app {
 
 void add_study_options(CLI::App& command, StudyOptions& options) {
+  namespace sg = surrogate;
   command.add_option("--store", options.store_path, "Results store (SQLite file)")->required();
   command.add_option("--campaign", options.campaign, "Use only this campaign's evaluations");
-  command.add_option("--model", options.model, "Surrogate: kriging, linear or quadratic")
-      ->check(CLI::IsMember({"kriging", "linear", "quadratic"}))
+  command.add_option("--model", options.model, "Surrogate: " + sg::names_text(sg::model_names()))
+      ->check(CLI::IsMember(sg::model_names()))
       ->capture_default_str();
   command
       .add_option("--kernel", options.kernel,
-                  "Kriging correlation: matern52, gaussian, or auto (the likelier of the two)")
-      ->check(CLI::IsMember({"matern52", "gaussian", "auto"}))
-      ->capture_default_str();
-  command.add_option("--trend", options.trend, "Kriging trend: constant, linear or quadratic")
-      ->check(CLI::IsMember({"constant", "linear", "quadratic"}))
+                  "Kriging correlation: " + sg::names_text(sg::kernel_setting_names()) +
+                      " (auto: the likeliest of the kernels)")
+      ->check(CLI::IsMember(sg::kernel_setting_names()))
       ->capture_default_str();
   command
-      .add_option(
-          "--nugget", options.nugget,
-          "Kriging nugget: none, estimated, auto, or a fixed value relative to the variance")
+      .add_option("--trend", options.trend, "Kriging trend: " + sg::names_text(sg::trend_names()))
+      ->check(CLI::IsMember(sg::trend_names()))
+      ->capture_default_str();
+  command
+      .add_option("--nugget", options.nugget,
+                  "Kriging nugget: " + sg::names_text(sg::nugget_setting_names()) +
+                      ", or a fixed value >= 0 relative to the variance")
       ->capture_default_str();
   command.add_option("--speed", options.speed_kmh, "Train speed in km/h of the evaluations used")
       ->check(positive_number())
@@ -59,20 +59,17 @@ std::vector<Evaluation> load_study_evaluations(const ResultsStore& store,
 }
 
 surrogate::SurrogateOptions surrogate_options(const StudyOptions& options) {
-  SurrogateSpec spec;
-  spec.model = options.model;
-  spec.kernel = options.kernel;
-  spec.trend = options.trend;
-  spec.nugget = options.nugget;
-  if (options.nugget != "none" && options.nugget != "estimated" && options.nugget != "auto") {
-    const auto value = parse_finite_number(options.nugget);
-    if (!value || !(*value >= 0.0))
-      throw Error("--nugget '" + options.nugget +
-                  "': expected none, estimated, auto or a non-negative number");
-    spec.nugget = "fixed";
-    spec.nugget_value = *value;
+  surrogate::SurrogateOptions result = surrogate::user_defaults();
+  result.kind = surrogate::parse_model_kind(options.model);
+  surrogate::set_kernel_setting(result, options.kernel);
+  result.trend = surrogate::parse_trend_kind(options.trend);
+  try {
+    surrogate::set_nugget_setting(result, options.nugget);
+  } catch (const Error& e) {
+    throw Error("--nugget " + options.nugget + ": " + e.what());
   }
-  return doe::surrogate_options(spec);
+  surrogate::validate(result);
+  return result;
 }
 
 }  // namespace pantopt::app

@@ -1,5 +1,11 @@
 // Stored study: the evaluations of a results store that a fit or an optimisation uses, and the
-// options shared by the subcommands that fit models to them (--store, --campaign, --model).
+// options shared by the subcommands that fit models to them (--store, --campaign, --model,
+// --kernel, --trend, --nugget, --speed).
+//
+//   StudyOptions options;                      // filled by add_study_options(command, options)
+//   auto evaluations = load_study_evaluations(open_existing_store(options.store_path), options);
+//   auto models = doe::fit_direction_models(evaluations, options.speed_kmh,
+//                                           surrogate_options(options));
 #pragma once
 
 #include <string>
@@ -7,7 +13,7 @@
 
 #include "pantopt/core/evaluation.hpp"
 #include "pantopt/core/paper_case.hpp"
-#include "pantopt/surrogate/factory.hpp"
+#include "pantopt/surrogate/surrogate_options.hpp"
 
 namespace CLI {
 class App;
@@ -19,14 +25,15 @@ class ResultsStore;
 
 namespace pantopt::app {
 
+// The surrogate settings as the command line gives them; names, defaults and rules are the
+// surrogate layer's (surrogate/surrogate_options.hpp).
 struct StudyOptions {
   std::string store_path;
   std::string campaign;  // empty = every campaign in the store
-  std::string model = "kriging";
-  std::string kernel = "auto";  // matern52 | gaussian | auto (the likelier of the two)
-  std::string trend = "constant";
-  std::string nugget =
-      "auto";  // none | estimated | auto | a number (fixed, relative to the variance)
+  std::string model = surrogate::to_string(surrogate::user_defaults().kind);
+  std::string kernel = surrogate::kernel_setting(surrogate::user_defaults());  // or "auto"
+  std::string trend = surrogate::to_string(surrogate::user_defaults().trend);
+  std::string nugget = surrogate::nugget_setting(surrogate::user_defaults());  // or a number
   double speed_kmh = paper_case::kSpeedKmh;
 };
 
@@ -40,6 +47,8 @@ ResultsStore open_existing_store(const std::string& path);
 std::vector<Evaluation> load_study_evaluations(const ResultsStore& store,
                                                const StudyOptions& options);
 
+// The options the command line asks for; throws pantopt::Error naming the option for a nugget
+// setting that is not a name nor an allowed number (the rule: surrogate::validate()).
 surrogate::SurrogateOptions surrogate_options(const StudyOptions& options);
 
 }  // namespace pantopt::app

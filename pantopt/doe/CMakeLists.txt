@@ -1,6 +1,14 @@
 pantopt_layer(doe
   SOURCES
     campaign/campaign_spec.cpp
+    campaign/campaign_table.cpp
+    campaign/design_table.cpp
+    campaign/detail/toml_table.cpp
+    campaign/evaluator_table.cpp
+    campaign/executor_table.cpp
+    campaign/problem_table.cpp
+    campaign/refine_table.cpp
+    campaign/surrogate_table.cpp
     campaign_runner.cpp
     campaign_setup.cpp
     contour_criterion.cpp

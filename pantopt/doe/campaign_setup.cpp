@@ -28,28 +28,6 @@ std::vector<double> initial_angles_deg(const DesignSpec& design, double angle_mi
   return angles;
 }
 
-surrogate::SurrogateOptions surrogate_options(const SurrogateSpec& spec) {
-  surrogate::SurrogateOptions options;
-  options.kind = surrogate::parse_model_kind(spec.model);
-  options.choose_kernel = spec.kernel == "auto";
-  if (!options.choose_kernel) options.kernel = surrogate::parse_kernel_kind(spec.kernel);
-  options.trend = surrogate::parse_trend_kind(spec.trend);
-  if (spec.nugget == "none") {
-    options.nugget = surrogate::NuggetMode::none;
-  } else if (spec.nugget == "estimated") {
-    options.nugget = surrogate::NuggetMode::estimated;
-  } else if (spec.nugget == "auto") {
-    options.nugget = surrogate::NuggetMode::automatic;
-  } else if (spec.nugget == "fixed") {
-    options.nugget = surrogate::NuggetMode::fixed;
-    options.nugget_value = spec.nugget_value;
-  } else {
-    throw Error("unknown nugget setting '" + spec.nugget +
-                "' (expected none, estimated, auto or fixed)");
-  }
-  return options;
-}
-
 CampaignProblem campaign_problem(const CampaignSpec& spec, double speed_kmh) {
   if (spec.problem.directions.size() != 2)
     throw Error(spec.file +
@@ -62,11 +40,8 @@ CampaignProblem campaign_problem(const CampaignSpec& spec, double speed_kmh) {
   problem.window = spec.problem.window.limits_at(speed_kmh);
   problem.initial_angles_deg =
       initial_angles_deg(spec.design, problem.angle_min_deg, problem.angle_max_deg);
-  problem.refine.criterion = spec.refine.criterion;
-  problem.refine.tolerance_deg = spec.refine.tolerance_deg;
-  problem.refine.max_evaluations = spec.refine.max_evaluations;
-  problem.refine.batch = spec.refine.batch;
-  problem.surrogate = surrogate_options(spec.surrogate);
+  problem.refine = spec.refine;
+  problem.surrogate = spec.surrogate;
   return problem;
 }
 

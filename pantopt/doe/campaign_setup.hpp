@@ -1,6 +1,6 @@
 // Campaign setup: from a campaign file's CampaignSpec to what the doe layer runs: the
 // CampaignProblem at one speed (bounds, window limits at that speed, initial design angles,
-// refinement and surrogate options).
+// refinement and surrogate options, as the file gives them).
 //
 //   CampaignSpec spec = load_campaign_spec("paper-350.toml");
 //   CampaignProblem problem = campaign_problem(spec, spec.problem.speeds_kmh.front());
@@ -16,9 +16,6 @@ namespace pantopt::doe {
 // Angles of the initial design: explicit, or a grid / Latin hypercube / Sobol over the bounds.
 std::vector<double> initial_angles_deg(const DesignSpec& design, double angle_min_deg,
                                        double angle_max_deg);
-
-// Throws pantopt::Error for a surrogate name the surrogate layer does not know.
-surrogate::SurrogateOptions surrogate_options(const SurrogateSpec& spec);
 
 CampaignProblem campaign_problem(const CampaignSpec& spec, double speed_kmh);
 

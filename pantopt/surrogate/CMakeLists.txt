@@ -10,6 +10,7 @@ pantopt_layer(surrogate
     kriging/prediction.cpp
     polynomial.cpp
     sample_set.cpp
+    surrogate_options.cpp
   PUBLIC_DEPS pantopt::core
   PRIVATE_DEPS Eigen3::Eigen Ceres::ceres
 )

@@ -3,7 +3,7 @@
 #include "pantopt/core/error.hpp"
 #include "pantopt/doe/campaign/campaign_spec.hpp"
 
-namespace pantopt {
+namespace pantopt::doe {
 namespace {
 
 // Lines 1-16; tests append or replace lines to make one mistake at a known line.
@@ -180,4 +180,4 @@ TEST(CampaignSpecErrors, AMissingFileSaysSo) {
 }
 
 }  // namespace
-}  // namespace pantopt
+}  // namespace pantopt::doe

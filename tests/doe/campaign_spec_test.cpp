@@ -5,7 +5,7 @@
 #include "pantopt/pantograph/model_evaluator.hpp"
 #include "support/scratch_dir.hpp"
 
-namespace pantopt {
+namespace pantopt::doe {
 namespace {
 
 const char* kMinimal = R"(
@@ -92,10 +92,10 @@ TEST(CampaignSpec, DefaultsFillWhatTheFileLeavesOut) {
   EXPECT_EQ(spec.refine.tolerance_deg, 0.05);
   EXPECT_EQ(spec.refine.max_evaluations, 30);
   EXPECT_EQ(spec.refine.batch, 1);
-  EXPECT_EQ(spec.surrogate.model, "kriging");
-  EXPECT_EQ(spec.surrogate.kernel, "auto");
-  EXPECT_EQ(spec.surrogate.trend, "constant");
-  EXPECT_EQ(spec.surrogate.nugget, "auto");
+  EXPECT_EQ(spec.surrogate.kind, surrogate::ModelKind::kriging);
+  EXPECT_TRUE(spec.surrogate.choose_kernel);  // kernel "auto"
+  EXPECT_EQ(spec.surrogate.trend, surrogate::TrendKind::constant);
+  EXPECT_EQ(spec.surrogate.nugget, surrogate::NuggetMode::automatic);
 }
 
 TEST(CampaignSpec, ReadsEveryKey) {
@@ -173,10 +173,11 @@ nugget = 1e-6
   EXPECT_EQ(spec.refine.tolerance_deg, 0.1);
   EXPECT_EQ(spec.refine.max_evaluations, 12);
   EXPECT_EQ(spec.refine.batch, 3);
-  EXPECT_EQ(spec.surrogate.model, "quadratic");
-  EXPECT_EQ(spec.surrogate.kernel, "gaussian");
-  EXPECT_EQ(spec.surrogate.trend, "linear");
-  EXPECT_EQ(spec.surrogate.nugget, "fixed");
+  EXPECT_EQ(spec.surrogate.kind, surrogate::ModelKind::quadratic);
+  EXPECT_FALSE(spec.surrogate.choose_kernel);
+  EXPECT_EQ(spec.surrogate.kernel, surrogate::KernelKind::gaussian);
+  EXPECT_EQ(spec.surrogate.trend, surrogate::TrendKind::linear);
+  EXPECT_EQ(spec.surrogate.nugget, surrogate::NuggetMode::fixed);
   EXPECT_EQ(spec.surrogate.nugget_value, 1e-6);
 }
 
@@ -185,7 +186,7 @@ TEST(CampaignSpec, BatchDefaultsToMaxParallelAndStoreToTheName) {
   text += "[executor]\nmax_parallel = 4\n[surrogate]\nnugget = \"estimated\"\n";
   const CampaignSpec spec = parse_campaign_spec(text, "mini.toml", "/x");
   EXPECT_EQ(spec.refine.batch, 4);
-  EXPECT_EQ(spec.surrogate.nugget, "estimated");
+  EXPECT_EQ(spec.surrogate.nugget, surrogate::NuggetMode::estimated);
 }
 
 TEST(CampaignSpec, NamedWindowsAndOtherDesigns) {
@@ -232,4 +233,4 @@ TEST(CampaignSpec, FingerprintDependsOnWhatDecidesResultsOnly) {
 }
 
 }  // namespace
-}  // namespace pantopt
+}  // namespace pantopt::doe

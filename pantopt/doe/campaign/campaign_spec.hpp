@@ -1,5 +1,8 @@
 // CampaignSpec: a campaign file (TOML), read and checked: what to optimise, how to evaluate a
-// point, where results go, the initial design, the refinement and the surrogate settings.
+// point, where results go, the initial design, the refinement and the surrogate settings. The
+// refinement and surrogate settings are read straight into the types the doe and surrogate layers
+// run with (doe::RefinementSettings, surrogate::SurrogateOptions); the surrogate names and rules
+// come from surrogate/surrogate_options.hpp.
 //
 // Paths in the file are relative to the file's folder and are stored here absolute. Every key has
 // a default except [campaign] name, the [problem] bounds, speed, static uplift and window,
@@ -13,6 +16,7 @@
 //   spec.problem.window.limits_at(spec.problem.speeds_kmh.front());
 //   std::unique_ptr<Evaluator> evaluator = make_evaluator(spec.evaluator);
 //   std::string fp = evaluator->fingerprint();        // stored with every result
+//   spec.surrogate.kind == surrogate::ModelKind::kriging;  // spec.refine.tolerance_deg, ...
 #pragma once
 
 #include <memory>
@@ -22,9 +26,10 @@
 #include "pantopt/core/command_evaluator.hpp"
 #include "pantopt/core/contact_window.hpp"
 #include "pantopt/core/direction.hpp"
-#include "pantopt/doe/contour_criterion.hpp"
+#include "pantopt/doe/campaign_problem.hpp"
+#include "pantopt/surrogate/surrogate_options.hpp"
 
-namespace pantopt {
+namespace pantopt::doe {
 
 struct ProblemSpec {
   double angle_min_deg = 0.0;
@@ -60,22 +65,6 @@ struct DesignSpec {
   unsigned seed = 1;               // lhs
 };
 
-struct RefineSpec {
-  doe::RefineCriterion criterion = doe::RefineCriterion::expected_feasibility;
-  double tolerance_deg = 0.05;
-  int max_evaluations = 30;
-  int batch = 1;  // angles per refinement step; defaults to executor.max_parallel
-};
-
-// Names as the surrogate layer's parsers take them (core does not know the surrogate layer).
-struct SurrogateSpec {
-  std::string model = "kriging";   // kriging | linear | quadratic
-  std::string kernel = "auto";     // matern52 | gaussian | auto (the likelier of the two)
-  std::string trend = "constant";  // constant | linear | quadratic
-  std::string nugget = "auto";     // none | estimated | auto | fixed
-  double nugget_value = 0.0;       // nugget == "fixed"
-};
-
 struct CampaignSpec {
   std::string name;
   std::string file;          // the campaign file as named by the caller (for messages)
@@ -86,8 +75,8 @@ struct CampaignSpec {
   EvaluatorSpec evaluator;
   ExecutorSpec executor;
   DesignSpec design;
-  RefineSpec refine;
-  SurrogateSpec surrogate;
+  RefinementSettings refine;  // batch defaults to executor.max_parallel
+  surrogate::SurrogateOptions surrogate = surrogate::user_defaults();
   std::string text;       // the file as read
   std::string text_hash;  // 16 hex digits (FNV-1a, 64 bit) of text
 };
@@ -106,4 +95,4 @@ std::unique_ptr<Evaluator> make_evaluator(const EvaluatorSpec& spec);
 std::string to_string(EvaluatorKind kind);
 std::string to_string(DesignKind kind);  // explicit | grid | lhs | sobol
 
-}  // namespace pantopt
+}  // namespace pantopt::doe

@@ -1,0 +1,29 @@
+#include "pantopt/doe/campaign/detail/campaign_tables.hpp"
+
+#include <filesystem>
+
+namespace pantopt::doe::campaign_file {
+
+const std::vector<std::string>& campaign_table_keys() {
+  static const std::vector<std::string> keys = {"name", "store", "work_dir"};
+  return keys;
+}
+
+void read_campaign_table(const TomlTable& t, const std::string& dir, CampaignSpec& spec) {
+  t.check_keys(campaign_table_keys());
+  t.require("name", "the campaign's name in the results store");
+  spec.name = *t.string("name");
+  if (spec.name.empty()) t.fail_at("name", "name must not be empty");
+  const std::string store = t.string("store").value_or(spec.name + ".db");
+  if (store.empty()) t.fail_at("store", "store must name a file");
+  spec.store_path = absolute_path(dir, store);
+  if (auto work = t.string("work_dir")) {
+    if (work->empty()) t.fail_at("work_dir", "work_dir must name a folder");
+    spec.work_dir = absolute_path(dir, *work);
+  } else {
+    std::filesystem::path store_path(spec.store_path);
+    spec.work_dir = (store_path.parent_path() / (store_path.stem().string() + ".work")).string();
+  }
+}
+
+}  // namespace pantopt::doe::campaign_file

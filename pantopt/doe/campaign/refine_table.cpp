@@ -1,0 +1,29 @@
+#include "pantopt/doe/campaign/detail/campaign_tables.hpp"
+
+#include "pantopt/core/number_text.hpp"
+
+namespace pantopt::doe::campaign_file {
+
+const std::vector<std::string>& refine_table_keys() {
+  static const std::vector<std::string> keys = {"criterion", "tolerance_deg", "max_evaluations",
+                                                "batch"};
+  return keys;
+}
+
+void read_refine_table(const TomlTable& t, const ExecutorSpec& executor,
+                       RefinementSettings& refine) {
+  t.check_keys(refine_table_keys());
+  const auto criterion = t.choice("criterion", {"expected-feasibility", "contour-improvement"});
+  if (criterion && *criterion == "contour-improvement")
+    refine.criterion = RefineCriterion::contour_improvement;
+  if (auto tolerance = t.number("tolerance_deg")) {
+    if (!(*tolerance > 0.0))
+      t.fail_at("tolerance_deg",
+                "tolerance_deg must be positive, got " + format_compact(*tolerance));
+    refine.tolerance_deg = *tolerance;
+  }
+  refine.max_evaluations = t.count("max_evaluations", 0, refine.max_evaluations);
+  refine.batch = t.count("batch", 1, executor.max_parallel);
+}
+
+}  // namespace pantopt::doe::campaign_file
