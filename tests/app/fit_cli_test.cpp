@@ -59,5 +59,31 @@ TEST(FitCli, TextSummaryNamesBothDirections) {
   EXPECT_NE(r.out.find("LOO RMSE"), std::string::npos) << r.out;
 }
 
+// The same values as CampaignSpecSurrogate.NuggetValuesFollowTheSurrogateRule: one rule
+// (surrogate::validate) for the command line and campaign files; 0 is a fixed nugget of zero.
+TEST(FitCli, NuggetValuesFollowTheSurrogateRule) {
+  CliWorkspace work;
+  ASSERT_EQ(work.import_paper("study.db").exit_status, 0);
+  for (const std::string value : {"0", "0.0", "1e-6", "2.5"}) {
+    SCOPED_TRACE(value);
+    const CliResult r = work.run(
+        {"fit", "--store", "study.db", "--kernel", "gaussian", "--nugget", value, "--json"});
+    ASSERT_EQ(r.exit_status, 0) << r.err;
+    EXPECT_EQ(json::parse(r.out).at("downstream").at("model"),
+              "kriging(gaussian, constant trend, fixed nugget)");
+  }
+  for (const std::string value : {"-1", "-1e-9", "inf", "nan", "1e-6x"}) {
+    SCOPED_TRACE(value);
+    const CliResult r = work.run({"fit", "--store", "study.db", "--nugget=" + value});
+    EXPECT_EQ(r.exit_status, 1) << r.err;
+    EXPECT_TRUE(r.out.empty()) << r.out;
+    EXPECT_NE(r.err.find("--nugget " + value + ": "), std::string::npos) << r.err;
+  }
+  const CliResult negative = work.run({"fit", "--store", "study.db", "--nugget=-1"});
+  EXPECT_NE(negative.err.find("the fixed nugget must be a finite number >= 0, got -1"),
+            std::string::npos)
+      << negative.err;
+}
+
 }  // namespace
 }  // namespace pantopt::test_support
