@@ -10,7 +10,9 @@
 // are pantopt::Error naming the file, the line, the table and the key, with a did-you-mean for
 // misspelt names:
 //   paper-350.toml:12: [refine] unknown key 'tolerence_deg' (did you mean 'tolerance_deg'?)
-// The user-facing contract, key by key: docs/campaign-file.md.
+// The user-facing contract, key by key: docs/campaign-file.md. The reader: campaign_spec.cpp (the
+// root and the tables in order) and one <table>_table.cpp per table, each with its key list
+// (detail/campaign_tables.hpp).
 //
 //   CampaignSpec spec = load_campaign_spec("data/campaigns/paper-350.toml");
 //   spec.problem.window.limits_at(spec.problem.speeds_kmh.front());

@@ -1,8 +1,9 @@
+// [surrogate]: the names, the defaults and the rule for the nugget are the surrogate layer's
+// (surrogate/surrogate_options.hpp); this reader only adds the file's line to its errors.
 #include "pantopt/core/error.hpp"
 #include "pantopt/doe/campaign/detail/campaign_tables.hpp"
+#include "pantopt/surrogate/surrogate_options.hpp"
 
-// [surrogate]: the names, and the rule for the nugget, are the surrogate layer's
-// (surrogate/surrogate_options.hpp); this reader only adds the file's line to its errors.
 namespace pantopt::doe::campaign_file {
 namespace {
 
