@@ -1,7 +1,8 @@
 // The readers of a campaign file's tables (internal to the campaign file reader), one per table,
-// each with its list of keys. parse_campaign_spec() (campaign_spec.cpp) calls them in file order;
-// a new key goes into its table's key list and reader, its field into CampaignSpec (or the type
-// the table reads into) and its row into docs/campaign-file.md.
+// each with its list of keys. parse_campaign_spec() (campaign_spec.cpp) calls them in a fixed order
+// (problem before design, executor before refine); a new key goes into its table's key list and
+// reader, its field into CampaignSpec (or the type the table reads into) and its row into
+// docs/campaign-file.md.
 //
 //   read_refine_table(TomlTable(file, root["refine"].as_table(), "refine"), executor, refine);
 #pragma once
