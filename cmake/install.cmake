@@ -19,17 +19,19 @@ install(TARGETS ${pantopt_layer_targets} pantopt
         RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
         INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 
-# Public headers: every pantopt/<layer>/**.hpp except the internal ones, which only their own layer
-# includes. The same list is in tests/layering/check_layering.py (INTERNAL); keep the two alike.
+# Public headers: every pantopt/<layer>/**.hpp except the internal ones (cmake/internal_headers.txt),
+# which only their own layer includes.
+file(STRINGS ${PROJECT_SOURCE_DIR}/cmake/internal_headers.txt pantopt_internal_headers
+     REGEX "^pantopt/")
+set(pantopt_internal_excludes)
+foreach(entry ${pantopt_internal_headers})
+  string(REGEX REPLACE "/$" "" entry "${entry}")
+  string(REPLACE "." "\\." entry "${entry}")
+  list(APPEND pantopt_internal_excludes REGEX "/${entry}$" EXCLUDE)
+endforeach()
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/pantopt/
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/pantopt
-        FILES_MATCHING PATTERN "*.hpp"
-        REGEX "/pantopt/surrogate/detail$" EXCLUDE
-        REGEX "/pantopt/surrogate/kriging$" EXCLUDE
-        REGEX "/pantopt/optimize/detail$" EXCLUDE
-        REGEX "/pantopt/core/store$" EXCLUDE
-        REGEX "/pantopt/core/process$" EXCLUDE
-        REGEX "/pantopt/pantograph/kinematics_impl\\.hpp$" EXCLUDE)
+        FILES_MATCHING PATTERN "*.hpp" ${pantopt_internal_excludes})
 install(FILES ${PANTOPT_GENERATED_INCLUDE_DIR}/pantopt/core/version.hpp
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/pantopt/core)
 

@@ -1,4 +1,10 @@
 // JSON and text forms of a surrogate's FitSummary, for `pantopt fit` and the store's fits table.
+//
+// Example:
+//   #include <iostream>
+//   surrogate::FitSummary summary;  // from Surrogate::summary()
+//   nlohmann::json document = to_json(summary);
+//   print_fit_summary(std::cout, "downstream", summary);
 #pragma once
 
 #include <nlohmann/json.hpp>

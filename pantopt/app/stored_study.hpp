@@ -2,7 +2,13 @@
 // options shared by the subcommands that fit models to them (--store, --campaign, --model,
 // --kernel, --trend, --nugget, --speed).
 //
-//   StudyOptions options;                      // filled by add_study_options(command, options)
+// Example:
+//   #include <CLI/CLI.hpp>
+//   #include "pantopt/core/results_store.hpp"
+//   #include "pantopt/doe/direction_models.hpp"
+//   CLI::App command{"fit"};
+//   StudyOptions options;
+//   add_study_options(command, options);       // --store, --campaign, --speed, --model, ...
 //   auto evaluations = load_study_evaluations(open_existing_store(options.store_path), options);
 //   auto models = doe::fit_direction_models(evaluations, options.speed_kmh,
 //                                           surrogate_options(options));

@@ -14,7 +14,7 @@
 #include "pantopt/core/contact_window.hpp"
 #include "pantopt/core/paper_case.hpp"
 #include "pantopt/doe/contour_criterion.hpp"
-#include "pantopt/surrogate/factory.hpp"
+#include "pantopt/surrogate/surrogate_options.hpp"
 
 namespace pantopt::doe {
 

@@ -2,6 +2,7 @@
 // CampaignProblem at one speed (bounds, window limits at that speed, initial design angles,
 // refinement and surrogate options, as the file gives them).
 //
+// Example:
 //   CampaignSpec spec = load_campaign_spec("paper-350.toml");
 //   CampaignProblem problem = campaign_problem(spec, spec.problem.speeds_kmh.front());
 #pragma once

@@ -5,7 +5,11 @@
 // no longer asks for would be mixed into the fits silently; instead this throws pantopt::Error
 // saying how many rows differ and how, and what to do (a new campaign name or store).
 //
-//   check_stored_results_apply(store, campaign_id, spec, evaluator->fingerprint());
+// Example:
+//   const CampaignSpec spec = load_campaign_spec("paper-350.toml");
+//   ResultsStore store(spec.store_path);
+//   const std::int64_t campaign_id = store.ensure_campaign(spec.name, spec.text, spec.text_hash);
+//   check_stored_results_apply(store, campaign_id, spec, make_evaluator(spec.evaluator)->fingerprint());
 #pragma once
 
 #include <cstdint>

@@ -8,6 +8,8 @@
 //      executable is read from /proc/self/exe;
 //   3. the source tree's data/, compiled in: the build tree.
 //
+// Example:
+//   #include "pantopt/pantograph/aero_model_file.hpp"
 //   AeroModelParameters p = load_aero_model_parameters(default_model_parameters_path());
 //   std::string tables = paper_data_dir();  // <data>/paper
 #pragma once

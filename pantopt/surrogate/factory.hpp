@@ -2,6 +2,7 @@
 // model without knowing its class. The options, their names and their rule:
 // surrogate/surrogate_options.hpp.
 //
+// Example:
 //   SurrogateOptions options;                 // Kriging, Matern-5/2, constant trend, no nugget
 //   options.kind = parse_model_kind("linear");
 //   std::unique_ptr<Surrogate> model = make_surrogate(options);

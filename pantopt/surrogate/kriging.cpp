@@ -64,10 +64,11 @@ struct Kriging::Impl {
 };
 
 Kriging::Kriging(const SurrogateOptions& options) : impl_(std::make_unique<Impl>()) {
-  if (options.nugget == NuggetMode::fixed &&
-      !(options.nugget_value >= 0.0 && std::isfinite(options.nugget_value)))
-    throw Error("kriging: the fixed nugget must be finite and >= 0, got " +
-                format(options.nugget_value));
+  try {
+    validate(options);
+  } catch (const Error& e) {
+    throw Error(std::string("kriging: ") + e.what());
+  }
   impl_->options = options;
 }
 
@@ -97,7 +98,7 @@ void Kriging::fit_selected(const SampleSet& data) {
   impl_->fitted = false;  // a candidate that throws leaves no model of the previous data
   const SurrogateOptions requested = impl_->options;
   std::vector<KernelKind> kernels{requested.kernel};
-  if (requested.choose_kernel) kernels = {KernelKind::matern52, KernelKind::gaussian};
+  if (requested.choose_kernel) kernels = kernel_kinds();
   std::vector<NuggetMode> nuggets{requested.nugget};
   if (requested.nugget == NuggetMode::automatic)
     nuggets = {NuggetMode::none, NuggetMode::estimated};

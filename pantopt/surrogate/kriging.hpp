@@ -4,7 +4,7 @@
 // concentrated log-likelihood (L-BFGS, several starts, analytic gradients).
 //
 // Example:
-//   #include "pantopt/surrogate/factory.hpp"
+//   #include "pantopt/surrogate/surrogate_options.hpp"
 //   SampleSet data(1);                        // uplift (N) over the baffle angle (deg)
 //   for (double angle_deg : {-17.0, -8.0, 0.0, 8.0, 17.0}) data.add({angle_deg}, 40.0 + angle_deg);
 //   SurrogateOptions options;                 // Matern-5/2, constant trend, no nugget, 5 starts
@@ -21,8 +21,8 @@
 
 #include <memory>
 
-#include "pantopt/surrogate/factory.hpp"
 #include "pantopt/surrogate/surrogate.hpp"
+#include "pantopt/surrogate/surrogate_options.hpp"
 
 namespace pantopt::surrogate {
 

@@ -4,6 +4,7 @@
 // make_surrogate() all take names and rules from here, so a new kernel or trend is added in this
 // layer only.
 //
+// Example:
 //   SurrogateOptions options = user_defaults();     // kriging, kernel auto, constant, nugget auto
 //   set_kernel_setting(options, "gaussian");         // or "auto": the likeliest of kernel_kinds()
 //   set_nugget_setting(options, "1e-6");             // none | estimated | auto | a number (fixed)

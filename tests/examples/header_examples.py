@@ -15,7 +15,7 @@ the block of lines after a line `// Example:` that start with `//   ` (three spa
     header_examples.py check --root REPO
         exits 1 naming every public header without an example.
 
-Internal headers (detail/, kriging/, store/, process/, *_impl.hpp) are not public and not read.
+Internal headers (cmake/internal_headers.txt) are not public and not read.
 """
 import argparse
 import pathlib
@@ -23,14 +23,17 @@ import re
 import sys
 
 LAYERS = ["core", "pantograph", "surrogate", "optimize", "doe", "app"]
-INTERNAL_DIRS = {"detail", "kriging", "store", "process"}
+# The one list of internal headers (folders end in "/").
+INTERNAL = [line.strip() for line in
+            (pathlib.Path(__file__).resolve().parents[2] / "cmake" / "internal_headers.txt").read_text().splitlines()
+            if line.startswith("pantopt/")]
 
 
 def public_headers(root, layer):
     base = root / "pantopt" / layer
     for path in sorted(base.rglob("*.hpp")):
-        rel = path.relative_to(base)
-        if INTERNAL_DIRS.intersection(rel.parts[:-1]) or path.name.endswith("_impl.hpp"):
+        rel = path.relative_to(root).as_posix()
+        if any(rel == entry or (entry.endswith("/") and rel.startswith(entry)) for entry in INTERNAL):
             continue
         yield path
 

@@ -26,15 +26,10 @@ USES = {
 }
 
 # Internal headers: a folder (ends in "/") or a file, only included from within its own layer and
-# not installed. The same list is in cmake/install.cmake (the install's EXCLUDEs); keep them alike.
-INTERNAL = [
-    "pantopt/surrogate/detail/",
-    "pantopt/surrogate/kriging/",
-    "pantopt/optimize/detail/",
-    "pantopt/core/store/",
-    "pantopt/core/process/",
-    "pantopt/pantograph/kinematics_impl.hpp",
-]
+# not installed; the one list is cmake/internal_headers.txt.
+INTERNAL = [line.strip() for line in
+            (Path(__file__).resolve().parents[2] / "cmake" / "internal_headers.txt").read_text().splitlines()
+            if line.startswith("pantopt/")]
 
 SOURCE_SUFFIXES = {".hpp", ".cpp", ".h", ".cc", ".cxx", ".hxx", ".ipp", ".inl", ".tpp"}
 INCLUDE = re.compile(r'^\s*#\s*include\s*[<"](pantopt/[^">]*)[">]')

@@ -14,11 +14,12 @@
 // root and the tables in order) and one <table>_table.cpp per table, each with its key list
 // (detail/campaign_tables.hpp).
 //
+// Example:
 //   CampaignSpec spec = load_campaign_spec("data/campaigns/paper-350.toml");
-//   spec.problem.window.limits_at(spec.problem.speeds_kmh.front());
+//   WindowLimits limits = spec.problem.window.limits_at(spec.problem.speeds_kmh.front());
 //   std::unique_ptr<Evaluator> evaluator = make_evaluator(spec.evaluator);
 //   std::string fp = evaluator->fingerprint();        // stored with every result
-//   spec.surrogate.kind == surrogate::ModelKind::kriging;  // spec.refine.tolerance_deg, ...
+//   surrogate::ModelKind kind = spec.surrogate.kind;  // typed: spec.refine.tolerance_deg, ...
 #pragma once
 
 #include <memory>

@@ -8,7 +8,7 @@
 
 #include <cmath>
 
-#include "pantopt/surrogate/factory.hpp"
+#include "pantopt/surrogate/surrogate_options.hpp"
 
 namespace pantopt::surrogate::kriging {
 
