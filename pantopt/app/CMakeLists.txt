@@ -1,5 +1,6 @@
 pantopt_layer(app
   SOURCES
+    campaign_progress.cpp
     campaign_report.cpp
     cli.cpp
     command_calibrate.cpp

@@ -35,6 +35,7 @@ nlohmann::json to_json(const doe::CampaignResult& result, const CampaignSpec& sp
          {"evaluations", it.evaluations}});
   document["verified"] = result.verified;
   document["stop_reason"] = result.stop_reason;
+  document["stop_code"] = doe::to_string(result.stop);
   document["evaluations"] = result.evaluations;
   document["failed"] = failed;
   document["failed_count"] = result.failed.size();

@@ -1,8 +1,9 @@
 // JSON and text forms of a CampaignResult, for `pantopt run`.
 //
 // JSON: the fields of `optimize --json` (optimum_report.hpp) at the reported angle, plus verified,
-// stop_reason, evaluations (finished evaluations spent, failed included), failed (list of
-// {angle_deg, direction, speed_kmh, message}), failed_count, angles_evaluated, iterations
+// stop_reason, stop_code (doe::StopReason as text: "verified", "budget-spent", ...), evaluations
+// (finished evaluations spent, failed included), failed (list of {angle_deg, direction, speed_kmh,
+// message}), failed_count, angles_evaluated, iterations
 // ([{angle_deg, sd_deg, evaluations}]), evaluated_uplift_N / evaluated_contact_N {downstream,
 // upstream} (null when not verified), predicted_root_deg, verification_error_deg, campaign, store.
 #pragma once

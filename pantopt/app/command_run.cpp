@@ -5,8 +5,10 @@
 #include <iostream>
 #include <memory>
 
+#include "pantopt/app/campaign_progress.hpp"
 #include "pantopt/app/campaign_report.hpp"
 #include "pantopt/app/commands.hpp"
+#include "pantopt/core/local_executor.hpp"
 #include "pantopt/core/results_store.hpp"
 #include "pantopt/doe/campaign/campaign_spec.hpp"
 #include "pantopt/doe/campaign_setup.hpp"
@@ -36,11 +38,12 @@ int run_campaign(const RunOptions& options) {
   std::ostream& progress = options.json ? std::cerr : std::cout;
   progress << (resumed ? "resuming" : "starting") << " campaign '" << spec.name << "' ("
            << spec.store_path << ")\n";
-  doe::EvaluationLedger ledger(store, campaign_id, *evaluator,
-                               LocalExecutor(spec.executor.max_parallel), spec.work_dir, &progress);
+  TextProgress printer(progress);
+  LocalExecutor executor(spec.executor.max_parallel);
+  doe::EvaluationLedger ledger(store, campaign_id, *evaluator, executor, spec.work_dir, &printer);
   nlohmann::json results = nlohmann::json::array();
   for (double speed_kmh : spec.problem.speeds_kmh) {
-    doe::CampaignRunner runner(doe::campaign_problem(spec, speed_kmh), ledger, &progress);
+    doe::CampaignRunner runner(doe::campaign_problem(spec, speed_kmh), ledger, &printer);
     const auto result = runner.run();
     auto document = to_json(result, spec, speed_kmh);
     store.record_optimum(campaign_id, spec.surrogate.model, speed_kmh, document.dump());

@@ -7,6 +7,7 @@ pantopt_layer(core
     direction.cpp
     evaluation.cpp
     evaluation_csv.cpp
+    executor.cpp
     local_executor.cpp
     number_text.cpp
     process/json_result.cpp

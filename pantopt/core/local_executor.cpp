@@ -1,6 +1,5 @@
 #include "pantopt/core/local_executor.hpp"
 
-#include <algorithm>
 #include <condition_variable>
 #include <deque>
 #include <exception>
@@ -36,71 +35,110 @@ Evaluation evaluate_safely(const Evaluator& evaluator, const EvaluationJob& job)
   }
 }
 
+struct QueuedJob {
+  std::string id;
+  const Evaluator* evaluator = nullptr;
+  EvaluationJob job;
+};
+
 }  // namespace
 
-LocalExecutor::LocalExecutor(int max_parallel) : max_parallel_(max_parallel) {
+struct LocalExecutor::Pool {
+  std::mutex mutex;
+  std::condition_variable work_cv;      // a job was queued, or stopping
+  std::condition_variable finished_cv;  // a job finished
+  std::deque<QueuedJob> queued;
+  std::deque<FinishedJob> finished;
+  int running = 0;
+  int idle_workers = 0;
+  bool stopping = false;
+  long long next_id = 1;
+  std::vector<std::thread> workers;
+
+  void work() {
+    std::unique_lock<std::mutex> lock(mutex);
+    for (;;) {
+      ++idle_workers;
+      work_cv.wait(lock, [&] { return stopping || !queued.empty(); });
+      --idle_workers;
+      if (stopping) return;
+      QueuedJob item = std::move(queued.front());
+      queued.pop_front();
+      ++running;
+      lock.unlock();
+      Evaluation evaluation = evaluate_safely(*item.evaluator, item.job);
+      lock.lock();
+      --running;
+      finished.push_back({std::move(item.id), std::move(evaluation)});
+      finished_cv.notify_all();
+    }
+  }
+};
+
+LocalExecutor::LocalExecutor(int max_parallel)
+    : max_parallel_(max_parallel), pool_(std::make_unique<Pool>()) {
   if (max_parallel < 1)
     throw Error("local executor: max_parallel must be 1 or more, got " +
                 std::to_string(max_parallel));
 }
 
-void LocalExecutor::run(const Evaluator& evaluator, const std::vector<EvaluationJob>& jobs,
-                        const OnFinished& on_finished) const {
-  std::mutex mutex;
-  std::condition_variable finished_cv;
-  std::deque<std::pair<std::size_t, Evaluation>> finished;
-  std::size_t next = 0;
-  bool stop = false;
-
-  auto worker = [&] {
-    for (;;) {
-      std::size_t index = 0;
-      {
-        std::lock_guard<std::mutex> lock(mutex);
-        if (stop || next == jobs.size()) return;
-        index = next++;
-      }
-      Evaluation evaluation = evaluate_safely(evaluator, jobs[index]);
-      {
-        std::lock_guard<std::mutex> lock(mutex);
-        finished.emplace_back(index, std::move(evaluation));
-      }
-      finished_cv.notify_one();
-    }
-  };
-
-  const std::size_t workers = std::min<std::size_t>(jobs.size(), max_parallel_);
-  std::vector<std::thread> threads;
-  try {
-    for (std::size_t i = 0; i < workers; ++i) threads.emplace_back(worker);
-  } catch (...) {  // no thread to be had: let the started ones finish their job, then give up
-    {
-      std::lock_guard<std::mutex> lock(mutex);
-      stop = true;
-    }
-    for (std::thread& thread : threads) thread.join();
-    throw;
+LocalExecutor::~LocalExecutor() {
+  {
+    std::lock_guard<std::mutex> lock(pool_->mutex);
+    pool_->stopping = true;
+    pool_->queued.clear();
   }
+  pool_->work_cv.notify_all();
+  for (std::thread& worker : pool_->workers) worker.join();
+}
 
-  std::exception_ptr callback_error;
-  for (std::size_t reported = 0; reported < jobs.size() && !callback_error; ++reported) {
-    std::pair<std::size_t, Evaluation> item;
-    {
-      std::unique_lock<std::mutex> lock(mutex);
-      finished_cv.wait(lock, [&] { return !finished.empty(); });
-      item = std::move(finished.front());
-      finished.pop_front();
-    }
+std::string LocalExecutor::submit(const Evaluator& evaluator, const EvaluationJob& job) {
+  std::unique_lock<std::mutex> lock(pool_->mutex);
+  const std::string id = "local-" + std::to_string(pool_->next_id++);
+  pool_->queued.push_back({id, &evaluator, job});
+  // One more worker while every worker is busy, up to max_parallel.
+  const int busy = static_cast<int>(pool_->workers.size()) - pool_->idle_workers;
+  const bool want_worker = static_cast<int>(
+      pool_->workers.size())<max_parallel_&& static_cast<int>(pool_->queued.size()) +
+                             busy> static_cast<int>(pool_->workers.size());
+  if (want_worker) {
     try {
-      on_finished(item.first, item.second);
-    } catch (...) {
-      callback_error = std::current_exception();
-      std::lock_guard<std::mutex> lock(mutex);
-      stop = true;
+      pool_->workers.emplace_back([pool = pool_.get()] { pool->work(); });
+    } catch (...) {  // no thread to be had: the running workers take the job, if there are any
+      if (pool_->workers.empty()) {
+        pool_->queued.pop_back();
+        throw Error("local executor: cannot start a worker thread for " + job.point.describe());
+      }
     }
   }
-  for (std::thread& thread : threads) thread.join();
-  if (callback_error) std::rethrow_exception(callback_error);
+  lock.unlock();
+  pool_->work_cv.notify_one();
+  return id;
+}
+
+std::vector<FinishedJob> LocalExecutor::poll(std::chrono::milliseconds wait) {
+  std::unique_lock<std::mutex> lock(pool_->mutex);
+  pool_->finished_cv.wait_for(lock, wait, [&] {
+    return !pool_->finished.empty() || (pool_->queued.empty() && pool_->running == 0);
+  });
+  std::vector<FinishedJob> result(std::make_move_iterator(pool_->finished.begin()),
+                                  std::make_move_iterator(pool_->finished.end()));
+  pool_->finished.clear();
+  return result;
+}
+
+bool LocalExecutor::cancel(const std::string& job_id) {
+  std::lock_guard<std::mutex> lock(pool_->mutex);
+  for (auto it = pool_->queued.begin(); it != pool_->queued.end(); ++it)
+    if (it->id == job_id) {
+      pool_->queued.erase(it);
+      return true;
+    }
+  return false;
+}
+
+bool LocalExecutor::reattach(const std::string& /*job_id*/, const EvaluationJob& /*job*/) {
+  return false;
 }
 
 }  // namespace pantopt

@@ -1,45 +1,50 @@
-// LocalExecutor: evaluates a batch of design points on this machine, up to max_parallel at once.
+// LocalExecutor: an Executor (executor.hpp) that evaluates jobs on this machine, up to
+// max_parallel at once, on worker threads of its own.
 //
 // Each job runs evaluator.evaluate() on a worker thread (so the Evaluator must allow concurrent
-// calls, as CommandEvaluator does). on_finished(index, evaluation) is called on the thread that
-// called run(), once per job, in the order the jobs finish: that thread is the only one that sees
-// results, so it can write them to the store without locks. An exception from evaluate() becomes a
-// failed Evaluation whose message says so. If on_finished throws, no further job starts; the
-// running ones are waited for and the exception is rethrown from run().
+// calls, as CommandEvaluator does); jobs start in the order they were submitted. Results wait
+// for poll(), which hands them to the coordinator's thread in the order the jobs finished. An
+// exception from evaluate() becomes a failed Evaluation whose message says so. cancel() removes a
+// job that has not started; a running one cannot be stopped. reattach() always returns false: a
+// job of a previous process died with it, so the point is evaluated again. The destructor drops
+// the jobs not started and waits for the running ones.
 //
 //   LocalExecutor executor(2);
-//   executor.run(evaluator, jobs, [&](std::size_t i, const Evaluation& e) {
+//   run_jobs(executor, evaluator, jobs, nullptr, [&](std::size_t i, const Evaluation& e) {
 //     store.record_evaluation(campaign_id, evaluator.fingerprint(), e);
 //   });
 #pragma once
 
-#include <cstddef>
-#include <functional>
+#include <chrono>
+#include <memory>
+#include <string>
 #include <vector>
 
-#include "pantopt/core/evaluator.hpp"
+#include "pantopt/core/executor.hpp"
 
 namespace pantopt {
 
-struct EvaluationJob {
-  DesignPoint point;
-  EvaluationContext context;
-};
-
-class LocalExecutor {
+class LocalExecutor final : public Executor {
  public:
-  using OnFinished = std::function<void(std::size_t index, const Evaluation& evaluation)>;
-
   // Throws pantopt::Error when max_parallel < 1.
   explicit LocalExecutor(int max_parallel);
+  ~LocalExecutor() override;
+  LocalExecutor(const LocalExecutor&) = delete;
+  LocalExecutor& operator=(const LocalExecutor&) = delete;
 
-  void run(const Evaluator& evaluator, const std::vector<EvaluationJob>& jobs,
-           const OnFinished& on_finished) const;
+  // Throws pantopt::Error when no worker thread can be started and none is running.
+  std::string submit(const Evaluator& evaluator, const EvaluationJob& job) override;
+  std::vector<FinishedJob> poll(std::chrono::milliseconds wait) override;
+  bool cancel(const std::string& job_id) override;
+  bool reattach(const std::string& job_id, const EvaluationJob& job) override;
+  int capacity() const override { return max_parallel_; }
 
   int max_parallel() const { return max_parallel_; }
 
  private:
+  struct Pool;
   int max_parallel_;
+  std::unique_ptr<Pool> pool_;
 };
 
 }  // namespace pantopt

@@ -2,7 +2,8 @@
 //
 // construct -> run() -> CampaignResult, in the style of OpenTURNS algorithms:
 //
-//   CampaignRunner runner(problem, ledger, &std::cout);
+//   app::TextProgress progress(std::cout);              // or nullptr: silent
+//   CampaignRunner runner(problem, ledger, &progress);
 //   CampaignResult result = runner.run();
 //
 // The loop, at one speed:
@@ -20,50 +21,28 @@
 //     is already evaluated, the maxima of the contour criterion on D (expected feasibility or
 //     contour improvement) with kriging-believer updates; then back to 2.
 // A surrogate's confidence alone never stops the loop: the answer is an evaluated angle.
+// Its policies are in their own files: MismatchModel (mismatch_model.hpp), verify()
+// (verification.hpp), propose_angles() (batch_proposal.hpp); progress goes to a CampaignObserver
+// (campaign_observer.hpp) and the stop is a StopReason (stop_reason.hpp).
 #pragma once
 
-#include <optional>
-#include <ostream>
-#include <string>
-#include <vector>
-
+#include "pantopt/doe/campaign_observer.hpp"
 #include "pantopt/doe/campaign_problem.hpp"
+#include "pantopt/doe/campaign_result.hpp"
 #include "pantopt/doe/evaluation_ledger.hpp"
-#include "pantopt/optimize/equalisation.hpp"
-#include "pantopt/surrogate/factory.hpp"
 
 namespace pantopt::doe {
 
-struct IterationRecord {
-  double angle_deg = 0.0;
-  double sd_deg = 0.0;
-  int evaluations = 0;  // finished evaluations when the estimate was made
-};
-
-struct CampaignResult {
-  optimize::Optimum optimum;  // the surrogates' values at the reported angle
-  bool verified = false;
-  std::string stop_reason;
-  double verification_error_deg = 0.0;  // evaluated mismatch / slope at the reported angle
-  // sd of the mismatch's noise over its slope (0 without a nugget): the tolerance was widened by it
-  double noise_floor_deg = 0.0;
-  std::optional<double> evaluated_down_uplift_N;  // at optimum.angle_deg
-  std::optional<double> evaluated_up_uplift_N;
-  int evaluations = 0;  // finished evaluations of the campaign, failed included
-  std::vector<Evaluation> failed;
-  std::vector<double> angles_evaluated;  // distinct angles, in evaluation order
-  std::vector<IterationRecord> iterations;
-};
-
 class CampaignRunner {
  public:
-  CampaignRunner(CampaignProblem problem, EvaluationLedger& ledger, std::ostream* progress);
+  // observer may be null (silent); it must outlive run().
+  CampaignRunner(CampaignProblem problem, EvaluationLedger& ledger, CampaignObserver* observer);
   CampaignResult run();
 
  private:
   CampaignProblem problem_;
   EvaluationLedger& ledger_;
-  std::ostream* progress_;
+  CampaignObserver* observer_;
 };
 
 }  // namespace pantopt::doe

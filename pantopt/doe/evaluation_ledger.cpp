@@ -22,28 +22,23 @@ std::string point_id(const DesignPoint& point) {
   return std::string(angle) + "_" + to_string(point.direction) + "_" + speed;
 }
 
-void report(std::ostream* progress, int done, int total, const Evaluation& e) {
-  if (!progress) return;
-  *progress << "  [" << done << "/" << total << "] " << e.point.describe() << ": ";
-  if (e.ok())
-    *progress << "uplift " << *e.uplift_N << " N";
-  else
-    *progress << "FAILED: " << e.message;
-  *progress << std::endl;
+CampaignObserver& silent() {
+  static CampaignObserver none;
+  return none;
 }
 
 }  // namespace
 
 EvaluationLedger::EvaluationLedger(ResultsStore& store, std::int64_t campaign_id,
-                                   const Evaluator& evaluator, LocalExecutor executor,
-                                   std::string work_dir, std::ostream* progress)
+                                   const Evaluator& evaluator, Executor& executor,
+                                   std::string work_dir, CampaignObserver* observer)
     : store_(store),
       campaign_id_(campaign_id),
       evaluator_(evaluator),
       executor_(executor),
       work_dir_(std::move(work_dir)),
       fingerprint_(evaluator.fingerprint()),
-      progress_(progress) {}
+      observer_(observer ? observer : &silent()) {}
 
 std::vector<Evaluation> EvaluationLedger::evaluate(const std::vector<DesignPoint>& points) {
   std::vector<Evaluation> results(points.size());
@@ -73,16 +68,20 @@ std::vector<Evaluation> EvaluationLedger::evaluate(const std::vector<DesignPoint
   }
   const int total = static_cast<int>(jobs.size());
   int done = 0;
-  executor_.run(evaluator_, jobs, [&](std::size_t job, const Evaluation& evaluation) {
-    Evaluation finished = evaluation;
-    finished.point = jobs[job].point;  // stored under the requested point's key
-    if (finished.run_dir.empty()) finished.run_dir = jobs[job].context.run_dir;
-    if (finished.source.empty()) finished.source = fingerprint_;
-    store_.record_evaluation(campaign_id_, fingerprint_, finished);
-    results[job_slot[job]] = finished;
-    ++evaluations_run_;
-    report(progress_, ++done, total, finished);
-  });
+  const auto started = [&](std::size_t job, const std::string& job_id) {
+    observer_->on_evaluation_started(jobs[job].point, job_id);
+  };
+  run_jobs(executor_, evaluator_, jobs, started,
+           [&](std::size_t job, const Evaluation& evaluation) {
+             Evaluation finished = evaluation;
+             finished.point = jobs[job].point;  // stored under the requested point's key
+             if (finished.run_dir.empty()) finished.run_dir = jobs[job].context.run_dir;
+             if (finished.source.empty()) finished.source = fingerprint_;
+             store_.record_evaluation(campaign_id_, fingerprint_, finished);
+             results[job_slot[job]] = finished;
+             ++evaluations_run_;
+             observer_->on_evaluation_finished(++done, total, finished);
+           });
   for (std::size_t i = 0; i < points.size(); ++i)
     if (results[i].status == EvaluationStatus::pending)
       results[i] = results[first_slot_of_key.at(points[i].key())];

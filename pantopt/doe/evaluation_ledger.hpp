@@ -7,27 +7,31 @@
 //    row is written first (with its run directory), then the evaluation runs and its result
 //    replaces that row in one transaction the moment it finishes.
 // Run directories are <work_dir>/<point id> (e.g. a4.750000_downstream_v350), the same in every
-// run, so a rerun of a killed evaluation reuses its folder.
+// run, so a rerun of a killed evaluation reuses its folder. Jobs go to any Executor
+// (core/executor.hpp) by submit/poll; only this (the polling) thread writes to the store. The
+// observer (may be null) hears of each job started and finished.
 //
-//   EvaluationLedger ledger(store, campaign_id, evaluator, LocalExecutor(2), work_dir, &std::cout);
+//   LocalExecutor executor(2);
+//   EvaluationLedger ledger(store, campaign_id, evaluator, executor, work_dir, &observer);
 //   std::vector<Evaluation> results = ledger.evaluate(points);   // in the order of `points`
 #pragma once
 
 #include <cstdint>
-#include <ostream>
 #include <string>
 #include <vector>
 
 #include "pantopt/core/evaluator.hpp"
-#include "pantopt/core/local_executor.hpp"
+#include "pantopt/core/executor.hpp"
 #include "pantopt/core/results_store.hpp"
+#include "pantopt/doe/campaign_observer.hpp"
 
 namespace pantopt::doe {
 
 class EvaluationLedger {
  public:
+  // store, evaluator, executor and observer must outlive the ledger.
   EvaluationLedger(ResultsStore& store, std::int64_t campaign_id, const Evaluator& evaluator,
-                   LocalExecutor executor, std::string work_dir, std::ostream* progress);
+                   Executor& executor, std::string work_dir, CampaignObserver* observer);
 
   std::vector<Evaluation> evaluate(const std::vector<DesignPoint>& points);
 
@@ -43,10 +47,10 @@ class EvaluationLedger {
   ResultsStore& store_;
   std::int64_t campaign_id_;
   const Evaluator& evaluator_;
-  LocalExecutor executor_;
+  Executor& executor_;
   std::string work_dir_;
   std::string fingerprint_;
-  std::ostream* progress_;
+  CampaignObserver* observer_;
   int evaluations_run_ = 0;
 };
 

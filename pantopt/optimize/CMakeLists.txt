@@ -4,6 +4,7 @@ pantopt_layer(optimize
     detail/ipopt_solve.cpp
     detail/limit_report.cpp
     equalisation.cpp
+    solve_status.cpp
   PUBLIC_DEPS pantopt::surrogate pantopt::core
   PRIVATE_DEPS PkgConfig::IPOPT
 )

@@ -95,7 +95,8 @@ std::string distinct_statuses(const std::vector<Candidate>& candidates) {
   return text;
 }
 
-Optimum report(const EqualisationFunctions& f, const AngleState& s, std::string status) {
+Optimum report(const EqualisationFunctions& f, const AngleState& s, SolveStatus code,
+               std::string status) {
   const EqualisationProblem& p = f.problem();
   Optimum o;
   o.angle_deg = s.angle_deg;
@@ -119,6 +120,7 @@ Optimum report(const EqualisationFunctions& f, const AngleState& s, std::string 
     o.root_sd_deg = o.mismatch_sd_N / slope;
   }
   o.status = std::move(status);
+  o.solve_status = code;
   o.active_constraints = detail::active_constraints(f, s);
   o.broken_limits = detail::broken_limits(f, s);
   return o;
@@ -160,16 +162,16 @@ Optimum EqualisationSolver::run() const {
   }
 
   if (best != nullptr && best->outcome.converged)
-    return report(f, best->state, best->outcome.status);
+    return report(f, best->state, SolveStatus::solved, best->outcome.status);
   const std::string statuses = distinct_statuses(candidates);
   if (grid.best_feasible &&
       (best == nullptr || grid.best_feasible->objective_N2() < best->state.objective_N2())) {
-    return report(f, *grid.best_feasible,
+    return report(f, *grid.best_feasible, SolveStatus::no_start_converged,
                   "no start converged to a feasible point (" + statuses +
                       "); best feasible grid angle reported");
   }
   if (best != nullptr) {
-    return report(f, best->state,
+    return report(f, best->state, SolveStatus::no_start_converged,
                   "no start converged to a feasible point (" + statuses +
                       "); best feasible Ipopt point reported");
   }
@@ -180,12 +182,14 @@ Optimum EqualisationSolver::run() const {
   const bool use_solve = fallback.violation_N <= grid.least_violation_N;
   const AngleState& least = use_solve ? fallback.state : grid.least_violating;
   // A window narrower than the grid step that every start missed: say so rather than "infeasible".
-  const std::string verdict = f.violation_N(least) <= kFeasibilityToleranceN
+  const bool reached = f.violation_N(least) <= kFeasibilityToleranceN;
+  const std::string verdict = reached
                                   ? "only the least-violation solve reached the window"
                                   : "infeasible: no angle keeps both contact forces in the window";
-  return report(f, least,
-                verdict + " (equalisation: " + statuses + "; least violation: " +
-                    fallback.outcome.status + (use_solve ? "" : ", grid angle reported") + ")");
+  return report(
+      f, least, reached ? SolveStatus::least_violation_reached_window : SolveStatus::infeasible,
+      verdict + " (equalisation: " + statuses + "; least violation: " + fallback.outcome.status +
+          (use_solve ? "" : ", grid angle reported") + ")");
 }
 
 Optimum EqualisationSolver::at(double angle_deg) const {
@@ -196,7 +200,7 @@ Optimum EqualisationSolver::at(double angle_deg) const {
                 std::to_string(problem_.angle_min_deg) + ", " +
                 std::to_string(problem_.angle_max_deg) + "] deg");
   const EqualisationFunctions f(problem_, down_, up_);
-  return report(f, f.at(angle_deg), "evaluated at angle");
+  return report(f, f.at(angle_deg), SolveStatus::evaluated_at_angle, "evaluated at angle");
 }
 
 }  // namespace pantopt::optimize

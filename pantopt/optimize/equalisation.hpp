@@ -22,6 +22,7 @@
 
 #include "pantopt/core/contact_window.hpp"
 #include "pantopt/core/paper_case.hpp"
+#include "pantopt/optimize/solve_status.hpp"
 #include "pantopt/surrogate/surrogate.hpp"
 
 namespace pantopt::optimize {
@@ -58,11 +59,21 @@ struct Optimum {
   // Ipopt's return status of the solve that gave angle_deg, e.g. "Solve_Succeeded"; otherwise text
   // starting "no start converged to a feasible point (...)" or "infeasible: ...".
   std::string status;
+  // The same as a code: solved, no_start_converged, least_violation_reached_window, infeasible or
+  // evaluated_at_angle.
+  SolveStatus solve_status = SolveStatus::solved;
   // Within 1e-5 N / 1e-6 deg of a limit: "downstream contact >= 110 N", "angle <= 17 deg".
   std::vector<std::string> active_constraints;
   // When infeasible: "upstream contact 183.1 N > 180 N by 3.1 N".
   std::vector<std::string> broken_limits;
   double violation_N = 0.0;  // largest window violation at angle_deg
+
+  // The angle can stand as the equalisation angle: inside the window, from a converged solve or
+  // evaluated there (not a grid fallback, not the least-violating angle).
+  bool is_usable() const {
+    return feasible &&
+           (solve_status == SolveStatus::solved || solve_status == SolveStatus::evaluated_at_angle);
+  }
 };
 
 class EqualisationSolver {
@@ -71,7 +82,8 @@ class EqualisationSolver {
                      const surrogate::Surrogate& up);
   Optimum run() const;
   // The same report at a given angle (no optimisation): uplifts, contact forces, feasibility and
-  // broken limits there. Used to report an evaluated, verified angle. Status "evaluated at angle".
+  // broken limits there. Used to report an evaluated, verified angle. Status "evaluated at angle"
+  // (SolveStatus::evaluated_at_angle).
   Optimum at(double angle_deg) const;
 
  private:

@@ -9,6 +9,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "pantopt/core/local_executor.hpp"
 #include "pantopt/core/results_store.hpp"
 #include "support/temp_dir.hpp"
 
@@ -63,12 +64,25 @@ struct Fixture {
   std::int64_t campaign = store.ensure_campaign("test", "", "");
 };
 
+// With PANTOPT_TEST_VERBOSE set, the estimates and evaluations on stdout.
+class VerboseObserver : public CampaignObserver {
+ public:
+  void on_iteration(int iteration, const optimize::Optimum& estimate, int evaluations) override {
+    std::cout << "iteration " << iteration << ": estimate " << estimate.angle_deg << " deg, sd "
+              << estimate.root_sd_deg << " deg, " << evaluations << " evaluations\n";
+  }
+  void on_evaluation_finished(int done, int total, const Evaluation& e) override {
+    std::cout << "  [" << done << "/" << total << "] " << e.point.describe() << "\n";
+  }
+};
+
 CampaignResult run_campaign(Fixture& f, const Evaluator& evaluator, CampaignProblem problem,
-                            int max_parallel = 1) {
-  EvaluationLedger ledger(f.store, f.campaign, evaluator, LocalExecutor(max_parallel),
-                          f.dir.file("work"), nullptr);
-  return CampaignRunner(problem, ledger, std::getenv("PANTOPT_TEST_VERBOSE") ? &std::cout : nullptr)
-      .run();
+                            int max_parallel = 1, CampaignObserver* observer = nullptr) {
+  VerboseObserver verbose;
+  if (!observer && std::getenv("PANTOPT_TEST_VERBOSE")) observer = &verbose;
+  LocalExecutor executor(max_parallel);
+  EvaluationLedger ledger(f.store, f.campaign, evaluator, executor, f.dir.file("work"), observer);
+  return CampaignRunner(problem, ledger, observer).run();
 }
 
 CampaignProblem open_window_problem() {
@@ -159,7 +173,7 @@ TEST(CampaignRunner, ASpentBudgetIsSaidAsSuch) {
   problem.refine.max_evaluations = 7;  // the design (6) and not one more pair
   const auto result = run_campaign(f, evaluator, problem);
   EXPECT_FALSE(result.verified);
-  EXPECT_NE(result.stop_reason.find("budget"), std::string::npos) << result.stop_reason;
+  EXPECT_EQ(result.stop, StopReason::budget_spent) << result.stop_reason;
   EXPECT_EQ(result.evaluations, 6);
 }
 
@@ -174,6 +188,96 @@ TEST(CampaignRunner, BatchesProposeSeveralDistinctAngles) {
   // The first refinement step, with the zero still uncertain, evaluates two angles (4 evaluations).
   ASSERT_GE(result.iterations.size(), 2u);
   EXPECT_EQ(result.iterations[1].evaluations - result.iterations[0].evaluations, 4);
+}
+
+TEST(CampaignRunner, AVerifiedStopSaysSoAsCodeAndSentence) {
+  Fixture f;
+  FormulaEvaluator evaluator(down_uplift, up_uplift);
+  const auto result = run_campaign(f, evaluator, open_window_problem());
+  ASSERT_EQ(result.stop, StopReason::verified) << result.stop_reason;
+  EXPECT_EQ(result.stop_reason,
+            "verified: evaluated at " + std::to_string(result.optimum.angle_deg) + " deg");
+  // The verified optimum keeps the estimate's solve status.
+  EXPECT_EQ(result.optimum.solve_status, optimize::SolveStatus::solved);
+}
+
+// Records the events in order, one letter each: d(esign) i(teration) p(roposal) s(tarted)
+// f(inished) c(ampaign finished).
+class RecordingObserver : public CampaignObserver {
+ public:
+  void on_design(const CampaignProblem& problem) override {
+    events += 'd';
+    design_angles = problem.initial_angles_deg.size();
+  }
+  void on_iteration(int iteration, const optimize::Optimum& estimate, int) override {
+    events += 'i';
+    iterations.push_back(iteration);
+    estimates.push_back(estimate.angle_deg);
+  }
+  void on_proposal(const std::vector<double>& angles) override {
+    events += 'p';
+    proposed.push_back(angles);
+  }
+  void on_evaluation_started(const DesignPoint&, const std::string& job_id) override {
+    events += 's';
+    job_ids.push_back(job_id);
+  }
+  void on_evaluation_finished(int done, int total, const Evaluation& e) override {
+    events += 'f';
+    EXPECT_LE(done, total);
+    EXPECT_TRUE(e.ok());
+  }
+  void on_campaign_finished(const CampaignResult& result) override {
+    events += 'c';
+    finished_evaluations = result.evaluations;
+  }
+  std::string events;
+  std::size_t design_angles = 0;
+  std::vector<int> iterations;
+  std::vector<double> estimates;
+  std::vector<std::vector<double>> proposed;
+  std::vector<std::string> job_ids;
+  int finished_evaluations = -1;
+};
+
+TEST(CampaignRunner, TheObserverHearsEveryStepInOrder) {
+  Fixture f;
+  FormulaEvaluator evaluator(down_uplift, up_uplift);
+  RecordingObserver observer;
+  const auto result = run_campaign(f, evaluator, open_window_problem(), 1, &observer);
+  ASSERT_TRUE(result.verified) << result.stop_reason;
+  const int design_points = static_cast<int>(observer.design_angles) * 2;
+  // d, then the design's jobs started and finished one by one (one worker), then per iteration i
+  // and, unless the last, p and its pairs.
+  std::string expected = "d";
+  for (int i = 0; i < design_points; ++i) expected += "s";
+  for (int i = 0; i < design_points; ++i) expected += "f";
+  for (std::size_t it = 0; it < result.iterations.size(); ++it) {
+    expected += "i";
+    if (it + 1 == result.iterations.size()) break;
+    expected += "p";
+    const std::size_t jobs = 2 * observer.proposed.at(it).size();
+    expected += std::string(jobs, 's') + std::string(jobs, 'f');
+  }
+  expected += "c";
+  EXPECT_EQ(observer.events, expected);
+  ASSERT_EQ(observer.estimates.size(), result.iterations.size());
+  for (std::size_t i = 0; i < result.iterations.size(); ++i) {
+    EXPECT_EQ(observer.iterations[i], static_cast<int>(i) + 1);
+    EXPECT_DOUBLE_EQ(observer.estimates[i], result.iterations[i].angle_deg);
+  }
+  EXPECT_EQ(static_cast<int>(observer.job_ids.size()), result.evaluations);
+  EXPECT_EQ(observer.finished_evaluations, result.evaluations);
+}
+
+TEST(CampaignRunner, ABudgetStopSaysSoAsCodeAndSentence) {
+  Fixture f;
+  FormulaEvaluator evaluator(down_uplift, up_uplift);
+  auto problem = open_window_problem();
+  problem.refine.max_evaluations = 7;
+  const auto first = run_campaign(f, evaluator, problem);
+  EXPECT_EQ(first.stop, StopReason::budget_spent);
+  EXPECT_EQ(first.stop_reason, "evaluation budget of 7 spent before the optimum was verified");
 }
 
 }  // namespace

@@ -174,7 +174,7 @@ TEST(Equalisation, ReportsTheLeastViolatingAngleOfThePaperLinesInA110To120Window
       [&](double x) { return largest_violation(down, up, problem.window, x); }, -17.0, 17.0);
   const Optimum o = EqualisationSolver(problem, down, up).run();
   EXPECT_FALSE(o.feasible);
-  EXPECT_NE(o.status.find("infeasible"), std::string::npos) << o.status;
+  EXPECT_EQ(o.solve_status, SolveStatus::infeasible) << o.status;
   EXPECT_NEAR(o.angle_deg, expected, 1e-6);
   EXPECT_NEAR(o.violation_N, largest_violation(down, up, problem.window, expected), 1e-6);
   EXPECT_NEAR(o.violation_N, 28.1502, 1e-4);  // both contacts at 148.1502 N
@@ -210,11 +210,29 @@ TEST(Equalisation, FlagsAResultWhenNoStartConverges) {
                                1.0);
   const AnalyticSurrogate up = AnalyticSurrogate::line(60.0, -2.0, 1.0);
   const Optimum o = EqualisationSolver(EqualisationProblem{}, down, up).run();
-  EXPECT_EQ(o.status.rfind("no start converged", 0), 0u) << o.status;
+  EXPECT_EQ(o.solve_status, SolveStatus::no_start_converged) << o.status;
   EXPECT_TRUE(o.feasible);
   EXPECT_GE(o.down.contact_N, 110.0);
   EXPECT_LE(o.up.contact_N, 180.0);
   EXPECT_NEAR(o.angle_deg, 25.0 / 3.0, 0.034);
+}
+
+TEST(Equalisation, SolveStatusSaysHowTheAngleWasObtained) {
+  const AnalyticSurrogate down = paper_down(), up = paper_up();
+  const EqualisationSolver solver(EqualisationProblem{}, down, up);
+  const Optimum solved = solver.run();
+  EXPECT_EQ(solved.solve_status, SolveStatus::solved);
+  EXPECT_TRUE(solved.is_usable());
+  const Optimum at = solver.at(6.0);
+  EXPECT_EQ(at.solve_status, SolveStatus::evaluated_at_angle);
+  EXPECT_EQ(at.status, "evaluated at angle");
+  EXPECT_TRUE(at.is_usable());
+  EqualisationProblem narrow;
+  narrow.window = {110.0, 120.0, false};
+  const Optimum infeasible = EqualisationSolver(narrow, down, up).run();
+  EXPECT_EQ(infeasible.solve_status, SolveStatus::infeasible);
+  EXPECT_FALSE(infeasible.is_usable());
+  EXPECT_EQ(to_string(SolveStatus::no_start_converged), "no-start-converged");
 }
 
 TEST(Equalisation, PrintsNothingUnlessAskedTo) {

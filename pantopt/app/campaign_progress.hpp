@@ -1,0 +1,54 @@
+// Campaign progress printers for `pantopt run`: CampaignObservers (doe/campaign_observer.hpp)
+// that write each event as it happens.
+//
+//  - TextProgress: the lines `pantopt run` has always printed ("initial design: ...",
+//    "  [3/8] angle 5 deg, downstream, 350 km/h: uplift 36.6 N", "iteration 2: estimate ...",
+//    "  next: 4.8 deg"). It never changes the stream's format flags: it formats its own numbers,
+//    with 6 significant digits until its first iteration line and 3 after it (the format of
+//    those lines since the first release).
+//  - JsonLinesProgress: one JSON object per event and line, {"event": "iteration", ...}, for
+//    programs that follow a campaign.
+//
+//   app::TextProgress progress(std::cout);
+//   doe::EvaluationLedger ledger(store, id, evaluator, executor, work_dir, &progress);
+//   doe::CampaignRunner(problem, ledger, &progress).run();
+#pragma once
+
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "pantopt/doe/campaign_observer.hpp"
+
+namespace pantopt::app {
+
+class TextProgress : public doe::CampaignObserver {
+ public:
+  explicit TextProgress(std::ostream& out) : out_(out) {}
+  void on_design(const doe::CampaignProblem& problem) override;
+  void on_iteration(int iteration, const optimize::Optimum& estimate, int evaluations) override;
+  void on_proposal(const std::vector<double>& angles_deg) override;
+  void on_evaluation_finished(int done, int total, const Evaluation& evaluation) override;
+
+ private:
+  std::string number(double value) const;  // general format, significant_digits_
+
+  std::ostream& out_;
+  int significant_digits_ = 6;
+};
+
+class JsonLinesProgress : public doe::CampaignObserver {
+ public:
+  explicit JsonLinesProgress(std::ostream& out) : out_(out) {}
+  void on_design(const doe::CampaignProblem& problem) override;
+  void on_iteration(int iteration, const optimize::Optimum& estimate, int evaluations) override;
+  void on_proposal(const std::vector<double>& angles_deg) override;
+  void on_evaluation_started(const DesignPoint& point, const std::string& job_id) override;
+  void on_evaluation_finished(int done, int total, const Evaluation& evaluation) override;
+  void on_campaign_finished(const doe::CampaignResult& result) override;
+
+ private:
+  std::ostream& out_;
+};
+
+}  // namespace pantopt::app

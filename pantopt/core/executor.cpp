@@ -1,0 +1,50 @@
+#include "pantopt/core/executor.hpp"
+
+#include <exception>
+#include <map>
+#include <utility>
+
+namespace pantopt {
+namespace {
+
+constexpr std::chrono::milliseconds kPollWait{1000};
+
+// After a failure: cancels what can be cancelled, waits for the rest and drops their results.
+void abandon(Executor& executor, std::map<std::string, std::size_t>& outstanding) {
+  for (auto it = outstanding.begin(); it != outstanding.end();)
+    it = executor.cancel(it->first) ? outstanding.erase(it) : std::next(it);
+  while (!outstanding.empty())
+    for (const auto& job : executor.poll(kPollWait)) outstanding.erase(job.job_id);
+}
+
+}  // namespace
+
+void run_jobs(Executor& executor, const Evaluator& evaluator,
+              const std::vector<EvaluationJob>& jobs, const OnJobSubmitted& on_submitted,
+              const OnJobFinished& on_finished) {
+  std::map<std::string, std::size_t> outstanding;  // job id -> index in jobs
+  try {
+    for (std::size_t i = 0; i < jobs.size(); ++i) {
+      const std::string id = executor.submit(evaluator, jobs[i]);
+      outstanding[id] = i;
+      if (on_submitted) on_submitted(i, id);
+    }
+    while (!outstanding.empty()) {
+      // Taken off `outstanding` before any callback runs: if one throws, the rest of this poll
+      // has finished too and must not be waited for.
+      std::vector<std::pair<std::size_t, Evaluation>> ready;
+      for (auto& job : executor.poll(kPollWait)) {
+        const auto it = outstanding.find(job.job_id);
+        if (it == outstanding.end()) continue;  // not of this batch
+        ready.emplace_back(it->second, std::move(job.evaluation));
+        outstanding.erase(it);
+      }
+      for (const auto& [index, evaluation] : ready) on_finished(index, evaluation);
+    }
+  } catch (...) {
+    abandon(executor, outstanding);
+    throw;
+  }
+}
+
+}  // namespace pantopt

@@ -1,0 +1,70 @@
+// Executor: where evaluations run, shaped for a batch scheduler: submit a job and get an id the
+// store can keep, poll for finished jobs, cancel one, re-attach to jobs of a previous process.
+// LocalExecutor (local_executor.hpp) runs them on worker threads of this process; a Slurm
+// executor would submit them with sbatch and poll squeue/sacct, without touching the campaign.
+//
+// Contract: every method is called from one thread, the coordinator's; results come back from
+// poll() on that thread, so only the coordinator writes to the store. Each submitted or
+// re-attached job is reported by poll() exactly once unless cancel() returned true for it. An
+// exception from the evaluator (or a job the scheduler lost) is a failed Evaluation, not a throw.
+// The evaluator given to submit() must outlive the job.
+//
+//   LocalExecutor executor(2);
+//   const std::string id = executor.submit(evaluator, {point, {run_dir, point_id}});
+//   for (const FinishedJob& job : executor.poll(std::chrono::seconds(1)))
+//     store.record_evaluation(campaign_id, evaluator.fingerprint(), job.evaluation);
+//
+// run_jobs() drives a whole batch through any executor (submit all, poll until all reported).
+#pragma once
+
+#include <chrono>
+#include <cstddef>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "pantopt/core/evaluator.hpp"
+
+namespace pantopt {
+
+struct EvaluationJob {
+  DesignPoint point;
+  EvaluationContext context;
+};
+
+struct FinishedJob {
+  std::string job_id;
+  Evaluation evaluation;
+};
+
+class Executor {
+ public:
+  virtual ~Executor() = default;
+
+  // Queues the job and returns at once with an id, unique within this executor, that a later
+  // process may pass to reattach() (a Slurm job id; "local-3" for a LocalExecutor).
+  virtual std::string submit(const Evaluator& evaluator, const EvaluationJob& job) = 0;
+  // Jobs finished since the last poll, in the order they finished. Waits up to `wait` for the
+  // first one; returns at once (empty) when no job is queued or running.
+  virtual std::vector<FinishedJob> poll(std::chrono::milliseconds wait) = 0;
+  // True: the job will not run (or was stopped) and poll() will not report it. False: it is
+  // running and cannot be stopped, already finished, or unknown; poll() reports it if it can.
+  virtual bool cancel(const std::string& job_id) = 0;
+  // Follows a job submitted by a previous process (its id from the store): true when poll() will
+  // report it under that id; false when it cannot (the caller evaluates the point again).
+  virtual bool reattach(const std::string& job_id, const EvaluationJob& job) = 0;
+  // How many jobs run at once (a hint for batch sizes; more may be submitted).
+  virtual int capacity() const = 0;
+};
+
+// Submits every job and polls until each has reported. on_submitted(index, job_id) right after
+// each submission; on_finished(index, evaluation) on the calling thread the moment a job is
+// polled, in the order they finish. If a callback throws, the jobs not yet started are cancelled,
+// the running ones are waited for (their results dropped) and the exception is rethrown.
+using OnJobSubmitted = std::function<void(std::size_t index, const std::string& job_id)>;
+using OnJobFinished = std::function<void(std::size_t index, const Evaluation& evaluation)>;
+void run_jobs(Executor& executor, const Evaluator& evaluator,
+              const std::vector<EvaluationJob>& jobs, const OnJobSubmitted& on_submitted,
+              const OnJobFinished& on_finished);
+
+}  // namespace pantopt

@@ -1,0 +1,40 @@
+// CampaignResult: what a campaign at one speed found: the reported (evaluated) angle, whether it
+// was verified and why the campaign stopped, the evaluations it spent and its iterations.
+//
+//   CampaignResult result = CampaignRunner(problem, ledger, nullptr).run();
+//   if (result.stop == StopReason::verified) use(result.optimum.angle_deg);
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "pantopt/core/evaluation.hpp"
+#include "pantopt/doe/stop_reason.hpp"
+#include "pantopt/optimize/equalisation.hpp"
+
+namespace pantopt::doe {
+
+struct IterationRecord {
+  double angle_deg = 0.0;
+  double sd_deg = 0.0;
+  int evaluations = 0;  // finished evaluations when the estimate was made
+};
+
+struct CampaignResult {
+  optimize::Optimum optimum;  // the surrogates' values at the reported angle
+  bool verified = false;
+  StopReason stop = StopReason::budget_spent;
+  std::string stop_reason;              // stop_message() of `stop`, for people
+  double verification_error_deg = 0.0;  // evaluated mismatch / slope at the reported angle
+  // sd of the mismatch's noise over its slope (0 without a nugget): the tolerance was widened by it
+  double noise_floor_deg = 0.0;
+  std::optional<double> evaluated_down_uplift_N;  // at optimum.angle_deg
+  std::optional<double> evaluated_up_uplift_N;
+  int evaluations = 0;  // finished evaluations of the campaign, failed included
+  std::vector<Evaluation> failed;
+  std::vector<double> angles_evaluated;  // distinct angles, in evaluation order
+  std::vector<IterationRecord> iterations;
+};
+
+}  // namespace pantopt::doe

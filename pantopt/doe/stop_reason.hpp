@@ -1,0 +1,29 @@
+// StopReason: why a campaign stopped, as a code beside the sentence `pantopt run` prints.
+//
+//   CampaignResult result = runner.run();
+//   if (result.stop == StopReason::budget_spent) raise_the_budget();
+//   std::cout << result.stop_reason;   // stop_message(...): "evaluation budget of 30 spent ..."
+#pragma once
+
+#include <string>
+
+namespace pantopt::doe {
+
+enum class StopReason {
+  verified,                     // an evaluated angle verifies the estimate
+  verified_least_violating,     // no angle satisfies the window; the least-violating one verified
+  budget_spent,                 // max_evaluations reached before the estimate was verified
+  nothing_left_to_evaluate,     // the criterion vanishes everywhere, the estimate is not verified
+  proposals_already_evaluated,  // every proposed angle had been evaluated already
+};
+
+// A short machine-readable name: "verified", "verified-least-violating", "budget-spent",
+// "nothing-left-to-evaluate", "proposals-already-evaluated".
+std::string to_string(StopReason reason);
+
+// The sentence for people, e.g. "verified: evaluated at 4.730656 deg (least-violating angle)" or
+// "evaluation budget of 30 spent before the optimum was verified". verified_angle_deg is used by
+// the verified reasons only, max_evaluations by budget_spent only.
+std::string stop_message(StopReason reason, double verified_angle_deg, int max_evaluations);
+
+}  // namespace pantopt::doe

@@ -1,0 +1,113 @@
+#include "pantopt/doe/verification.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace pantopt::doe {
+namespace {
+
+bool window_limit_active(const optimize::Optimum& optimum) {
+  constexpr double kActiveN = 1e-3;
+  for (const auto* r : {&optimum.down, &optimum.up})
+    if (std::abs(r->contact_N - optimum.window.min_N) < kActiveN ||
+        std::abs(r->contact_N - optimum.window.max_N) < kActiveN)
+      return true;
+  return false;
+}
+
+// Largest amount by which the contact forces static + uplift leave the window.
+double window_violation_N(const std::array<double, 2>& uplifts_N, double static_N,
+                          const WindowLimits& window) {
+  double worst = 0.0;
+  for (double u : uplifts_N)
+    worst = std::max({worst, static_N + u - window.max_N, window.min_N - static_N - u});
+  return worst;
+}
+
+// No angle satisfies the window: the evaluated angle of least evaluated violation.
+Verification verify_least_violation(Verification v, const optimize::Optimum& estimate,
+                                    const EvaluatedPairs& pairs, const MismatchModel& mismatch,
+                                    const optimize::EqualisationProblem& equalisation, double tol) {
+  double best_violation = std::numeric_limits<double>::infinity();
+  for (const auto& [angle, uplifts] : pairs) {
+    const double violation =
+        window_violation_N(uplifts, equalisation.static_uplift_N, equalisation.window);
+    if (violation < best_violation) {
+      best_violation = violation;
+      v.angle_deg = angle;
+      v.uplifts_N = uplifts;
+    }
+  }
+  const auto x = mismatch.input(*v.angle_deg);
+  const double steepest_N_per_deg = std::max(std::abs(mismatch.down().predict(x).mean_gradient[0]),
+                                             std::abs(mismatch.up().predict(x).mean_gradient[0]));
+  const double accepted_N = tol * steepest_N_per_deg + 2.0 * mismatch.noise_sd_N();
+  v.error_deg = std::abs(*v.angle_deg - estimate.angle_deg);
+  if (best_violation <= estimate.violation_N + accepted_N) {
+    v.verdict = VerificationVerdict::verified;
+  } else {
+    v.verdict = VerificationVerdict::violation_above_least;
+    v.angle_deg.reset();
+  }
+  return v;
+}
+
+}  // namespace
+
+EvaluatedPairs evaluated_pairs(const std::vector<Evaluation>& evaluations) {
+  std::map<double, std::array<std::optional<double>, 2>> seen;
+  for (const auto& e : evaluations)
+    if (e.ok() && e.point.angle_deg)
+      seen[*e.point.angle_deg][index(e.point.direction)] = e.uplift_N;
+  EvaluatedPairs pairs;
+  for (const auto& [angle, uplifts] : seen)
+    if (uplifts[0] && uplifts[1]) pairs[angle] = {*uplifts[0], *uplifts[1]};
+  return pairs;
+}
+
+Verification verify(const optimize::Optimum& estimate, const EvaluatedPairs& pairs,
+                    const MismatchModel& mismatch,
+                    const optimize::EqualisationProblem& equalisation, double tol) {
+  Verification v;
+  const auto at_estimate = mismatch.predict(estimate.angle_deg);
+  const double noise_sd_N = mismatch.noise_sd_N();
+  const double slope = std::abs(at_estimate.slope_N_per_deg);
+  v.noise_floor_deg = slope > 0.0 ? noise_sd_N / slope : 0.0;
+  // The root's sd may reach half the noise floor (about four evaluation pairs' worth of averaging)
+  // when that exceeds the tolerance.
+  v.accepted_sd_deg = std::max(tol, 0.5 * v.noise_floor_deg);
+  if (pairs.empty()) return v;
+  if (!estimate.feasible)
+    return verify_least_violation(v, estimate, pairs, mismatch, equalisation, tol);
+
+  double candidate = pairs.begin()->first;
+  for (const auto& [angle, uplifts] : pairs)
+    if (std::abs(angle - estimate.angle_deg) < std::abs(candidate - estimate.angle_deg))
+      candidate = angle;
+  if (std::abs(candidate - estimate.angle_deg) > tol) {
+    v.verdict = VerificationVerdict::candidate_too_far;
+    return v;
+  }
+  const auto& uplifts = pairs.at(candidate);
+  const auto at_candidate = mismatch.predict(candidate);
+  // With a nugget the surrogates' mean at c is the denoised mismatch there; without one it equals
+  // the evaluated mismatch.
+  const double mismatch_N = v.noise_floor_deg > 0.0 ? at_candidate.mean_N : uplifts[0] - uplifts[1];
+  double error_deg = std::abs(candidate - estimate.angle_deg);
+  if (!window_limit_active(estimate) && std::abs(at_candidate.slope_N_per_deg) > 0.0)
+    error_deg = std::max(error_deg, std::abs(mismatch_N / at_candidate.slope_N_per_deg));
+  if (!(error_deg <= tol)) {
+    v.verdict = VerificationVerdict::mismatch_too_large;
+  } else if (!(estimate.root_sd_deg <= v.accepted_sd_deg)) {
+    v.verdict = VerificationVerdict::root_sd_too_large;
+  } else {
+    v.verdict = VerificationVerdict::verified;
+    v.angle_deg = candidate;
+    v.uplifts_N = uplifts;
+    v.error_deg = error_deg;
+  }
+  return v;
+}
+
+}  // namespace pantopt::doe

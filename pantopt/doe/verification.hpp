@@ -1,0 +1,63 @@
+// Verification: is a surrogate estimate of the equalisation angle confirmed by an angle evaluated
+// in both directions? The campaign stops on a verified estimate; the answer is the evaluated angle.
+//
+//  - feasible estimate: the evaluated angle c nearest to it must lie within tolerance, with the
+//    mismatch over the slope at c within tolerance too (unless a window limit is active, where
+//    the mismatch need not vanish): the evaluated mismatch, or with noisy evaluations (a Kriging
+//    nugget) the surrogates' denoised one there; and the root's sd within tolerance, or within
+//    half the noise floor sd(D noise) / |D'| when that is larger, since no evaluation pair pins
+//    the zero more precisely than its own noise;
+//  - no angle satisfies the window: the least violation may sit on a plateau (a saturated
+//    direction) where its angle is ill-defined, so the evaluated angle of least evaluated
+//    violation is verified when that violation is within tol x slope + 2 noise sd of the
+//    surrogates' least violation.
+//
+//   const MismatchModel mismatch(down, up, equalisation.extra_inputs);
+//   Verification v = verify(estimate, evaluated_pairs(evaluations), mismatch, equalisation, 0.05);
+//   if (v.verified()) report(*v.angle_deg, v.uplifts_N);
+#pragma once
+
+#include <array>
+#include <map>
+#include <optional>
+#include <vector>
+
+#include "pantopt/core/evaluation.hpp"
+#include "pantopt/doe/mismatch_model.hpp"
+#include "pantopt/optimize/equalisation.hpp"
+
+namespace pantopt::doe {
+
+// Evaluated uplifts {downstream, upstream} (N) by angle, for angles that succeeded in both
+// directions.
+using EvaluatedPairs = std::map<double, std::array<double, 2>>;
+EvaluatedPairs evaluated_pairs(const std::vector<Evaluation>& evaluations);
+
+// Which test decided (the first that failed, or verified).
+enum class VerificationVerdict {
+  verified,
+  nothing_evaluated,      // no angle was evaluated in both directions
+  candidate_too_far,      // feasible: the nearest evaluated angle lies beyond tolerance
+  mismatch_too_large,     // feasible: its mismatch over the slope exceeds tolerance
+  root_sd_too_large,      // feasible: the root's sd exceeds the accepted sd
+  violation_above_least,  // infeasible: the evaluated least violation exceeds the accepted
+};
+
+struct Verification {
+  VerificationVerdict verdict = VerificationVerdict::nothing_evaluated;
+  std::optional<double> angle_deg;            // the verified, evaluated angle; empty: not verified
+  std::array<double, 2> uplifts_N{0.0, 0.0};  // evaluated there {downstream, upstream}
+  // When verified: |c - estimate| or the mismatch over the slope at c, whichever is larger
+  // (infeasible: |c - estimate|).
+  double error_deg = 0.0;
+  double noise_floor_deg = 0.0;  // sd(noise of D) / |D'| at the estimate (0 without a nugget)
+  double accepted_sd_deg = 0.0;  // max(tolerance, noise floor / 2): the root sd accepted
+
+  bool verified() const { return angle_deg.has_value(); }
+};
+
+Verification verify(const optimize::Optimum& estimate, const EvaluatedPairs& pairs,
+                    const MismatchModel& mismatch,
+                    const optimize::EqualisationProblem& equalisation, double tolerance_deg);
+
+}  // namespace pantopt::doe
