@@ -9,3 +9,6 @@ target_compile_definitions(test_doe_campaign_file PRIVATE
 pantopt_test(test_doe_campaign
   SOURCES campaign_runner_test.cpp
   LIBS pantopt::doe)
+pantopt_test(test_doe_policies
+  SOURCES batch_proposal_test.cpp mismatch_model_test.cpp verification_test.cpp
+  LIBS pantopt::doe)

@@ -3,6 +3,7 @@
 //
 //   AnalyticSurrogate line = AnalyticSurrogate::line(10.56, 5.2, 4.0);   // 10.56 + 5.2 x, s2 = 4
 //   Prediction p = line.predict({2.0});
+//   line.set_noise_variance(0.5);   // as a Kriging nugget would report it (default 0)
 #pragma once
 
 #include <functional>
@@ -56,11 +57,14 @@ class AnalyticSurrogate : public surrogate::Surrogate {
     return std::make_unique<AnalyticSurrogate>(*this);
   }
   const std::vector<double>& last_input() const { return last_input_; }
+  double noise_variance() const override { return noise_variance_; }
+  void set_noise_variance(double variance) { noise_variance_ = variance; }
 
  private:
   Function mean_;
   Function derivative_;
   double variance_;
+  double noise_variance_ = 0.0;
   mutable std::vector<double> last_input_;
 };
 

@@ -1,0 +1,220 @@
+// verify(), branch by branch, on straight-line surrogates whose mismatch D = U_down - U_up is
+// known in closed form: down 10 + 4x, up 40 - 2x, so D = -30 + 6x, root 5 deg, slope 6 N/deg.
+#include "pantopt/doe/verification.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "optimize/analytic_surrogate.hpp"
+
+namespace pantopt::doe {
+namespace {
+
+using test_support::AnalyticSurrogate;
+
+constexpr double kTol = 0.05;
+
+struct Lines {
+  AnalyticSurrogate down = AnalyticSurrogate::line(10.0, 4.0, 1.0);
+  AnalyticSurrogate up = AnalyticSurrogate::line(40.0, -2.0, 1.0);
+  double down_at(double x) const { return down.mean(x); }
+  double up_at(double x) const { return up.mean(x); }
+  // The evaluated pair at x: the lines' values, the downstream one offset by extra_down_N.
+  EvaluatedPairs pair_at(double x, double extra_down_N = 0.0) const {
+    return {{x, {down_at(x) + extra_down_N, up_at(x)}}};
+  }
+};
+
+// A feasible estimate in an open window (no limit active), as the solver would report it.
+optimize::Optimum estimate_at(double angle_deg, double root_sd_deg) {
+  optimize::Optimum o;
+  o.angle_deg = angle_deg;
+  o.feasible = true;
+  o.root_sd_deg = root_sd_deg;
+  o.window = {0.0, 1000.0, false};
+  o.down.contact_N = 500.0;
+  o.up.contact_N = 500.0;
+  return o;
+}
+
+optimize::EqualisationProblem open_window() {
+  optimize::EqualisationProblem p;
+  p.window = {0.0, 1000.0, false};
+  return p;
+}
+
+TEST(Verification, AFeasibleEstimateIsVerifiedByTheNearestEvaluatedAngle) {
+  const Lines lines;
+  const MismatchModel mismatch(lines.down, lines.up, {});
+  EvaluatedPairs pairs = lines.pair_at(5.01);
+  pairs[2.0] = {lines.down_at(2.0), lines.up_at(2.0)};
+  const auto v = verify(estimate_at(5.0, 0.01), pairs, mismatch, open_window(), kTol);
+  EXPECT_EQ(v.verdict, VerificationVerdict::verified);
+  ASSERT_TRUE(v.verified());
+  EXPECT_DOUBLE_EQ(*v.angle_deg, 5.01);
+  EXPECT_DOUBLE_EQ(v.uplifts_N[0], lines.down_at(5.01));
+  EXPECT_DOUBLE_EQ(v.uplifts_N[1], lines.up_at(5.01));
+  // |c - estimate| = 0.01 deg and the evaluated mismatch 0.06 N over the slope 6 N/deg = 0.01 deg.
+  EXPECT_NEAR(v.error_deg, 0.01, 1e-9);
+  EXPECT_EQ(v.noise_floor_deg, 0.0);
+  EXPECT_EQ(v.accepted_sd_deg, kTol);
+}
+
+TEST(Verification, ACandidateBeyondToleranceIsRejected) {
+  const Lines lines;
+  const MismatchModel mismatch(lines.down, lines.up, {});
+  const auto v = verify(estimate_at(5.0, 0.01), lines.pair_at(5.06), mismatch, open_window(), kTol);
+  EXPECT_EQ(v.verdict, VerificationVerdict::candidate_too_far);
+  EXPECT_FALSE(v.verified());
+}
+
+TEST(Verification, AnEvaluatedMismatchOverTheSlopeAboveToleranceIsRejected) {
+  const Lines lines;
+  const MismatchModel mismatch(lines.down, lines.up, {});
+  // Evaluated 0.6 N off the line at the estimate itself: 0.6 / 6 = 0.1 deg > 0.05 deg. Without a
+  // nugget the evaluated mismatch counts, not the surrogates' (0 there).
+  const auto v =
+      verify(estimate_at(5.0, 0.01), lines.pair_at(5.0, 0.6), mismatch, open_window(), kTol);
+  EXPECT_EQ(v.verdict, VerificationVerdict::mismatch_too_large);
+  EXPECT_FALSE(v.verified());
+  // 0.29 N / 6 = 0.048 deg is still accepted.
+  const auto close =
+      verify(estimate_at(5.0, 0.01), lines.pair_at(5.0, 0.29), mismatch, open_window(), kTol);
+  ASSERT_TRUE(close.verified());
+  EXPECT_NEAR(close.error_deg, 0.29 / 6.0, 1e-9);
+}
+
+TEST(Verification, ARootSdAboveToleranceIsRejected) {
+  const Lines lines;
+  const MismatchModel mismatch(lines.down, lines.up, {});
+  const auto v = verify(estimate_at(5.0, 0.06), lines.pair_at(5.0), mismatch, open_window(), kTol);
+  EXPECT_EQ(v.verdict, VerificationVerdict::root_sd_too_large);
+  EXPECT_FALSE(v.verified());
+  EXPECT_EQ(v.accepted_sd_deg, kTol);
+  EXPECT_TRUE(
+      verify(estimate_at(5.0, 0.05), lines.pair_at(5.0), mismatch, open_window(), kTol).verified());
+}
+
+TEST(Verification, NothingEvaluatedInBothDirectionsVerifiesNothing) {
+  const Lines lines;
+  const MismatchModel mismatch(lines.down, lines.up, {});
+  const auto v = verify(estimate_at(5.0, 0.01), {}, mismatch, open_window(), kTol);
+  EXPECT_EQ(v.verdict, VerificationVerdict::nothing_evaluated);
+  EXPECT_FALSE(v.verified());
+}
+
+TEST(Verification, AnActiveWindowLimitSkipsTheMismatchTerm) {
+  const Lines lines;
+  const MismatchModel mismatch(lines.down, lines.up, {});
+  // The estimate sits on the window's lower limit (downstream contact 110 N): the mismatch need
+  // not vanish there, so 0.6 N (0.1 deg over the slope) does not reject it; only |c - x| counts.
+  optimize::EqualisationProblem problem;
+  problem.window = {110.0, 180.0, false};
+  auto estimate = estimate_at(5.0, 0.01);
+  estimate.window = problem.window;
+  estimate.down.contact_N = 110.0;
+  estimate.up.contact_N = 150.0;
+  const auto v = verify(estimate, lines.pair_at(5.02, 0.6), mismatch, problem, kTol);
+  EXPECT_EQ(v.verdict, VerificationVerdict::verified);
+  ASSERT_TRUE(v.verified());
+  EXPECT_NEAR(v.error_deg, 0.02, 1e-9);
+  // The same pair, the limit not active: rejected on the mismatch.
+  EXPECT_EQ(
+      verify(estimate_at(5.0, 0.01), lines.pair_at(5.02, 0.6), mismatch, problem, kTol).verdict,
+      VerificationVerdict::mismatch_too_large);
+}
+
+// Contacts 80 + uplift in a 104-106 N window. At 1 deg the evaluated pair {30, 20} N breaks it by
+// 4 N both ways; at 3 deg {35, 21} N by 9 N. Accepted: least evaluated violation (4 N) within
+// the surrogates' least violation + tol x steepest slope (0.05 x 4 N/deg = 0.2 N).
+struct Infeasible {
+  Lines lines;
+  optimize::EqualisationProblem problem;
+  EvaluatedPairs pairs{{1.0, {30.0, 20.0}}, {3.0, {35.0, 21.0}}};
+  Infeasible() { problem.window = {104.0, 106.0, false}; }
+  optimize::Optimum estimate(double violation_N) const {
+    optimize::Optimum o;
+    o.angle_deg = 1.2;
+    o.feasible = false;
+    o.violation_N = violation_N;
+    o.root_sd_deg = 1.0;  // not looked at
+    o.window = problem.window;
+    return o;
+  }
+};
+
+TEST(Verification, TheLeastViolatingEvaluatedAngleIsAcceptedWithinTheSlopeAllowance) {
+  const Infeasible c;
+  const MismatchModel mismatch(c.lines.down, c.lines.up, {});
+  const auto v = verify(c.estimate(3.81), c.pairs, mismatch, c.problem, kTol);
+  EXPECT_EQ(v.verdict, VerificationVerdict::verified);
+  ASSERT_TRUE(v.verified());
+  EXPECT_DOUBLE_EQ(*v.angle_deg, 1.0);
+  EXPECT_DOUBLE_EQ(v.uplifts_N[0], 30.0);
+  EXPECT_DOUBLE_EQ(v.uplifts_N[1], 20.0);
+  EXPECT_NEAR(v.error_deg, 0.2, 1e-12);  // |1.0 - 1.2|
+}
+
+TEST(Verification, TheLeastViolatingEvaluatedAngleIsRejectedBeyondTheSlopeAllowance) {
+  const Infeasible c;
+  const MismatchModel mismatch(c.lines.down, c.lines.up, {});
+  const auto v = verify(c.estimate(3.79), c.pairs, mismatch, c.problem, kTol);
+  EXPECT_EQ(v.verdict, VerificationVerdict::violation_above_least);
+  EXPECT_FALSE(v.verified());
+}
+
+TEST(Verification, NoiseWidensTheViolationAllowanceByTwoNoiseSd) {
+  Infeasible c;
+  c.lines.down.set_noise_variance(0.005);
+  c.lines.up.set_noise_variance(0.005);  // noise sd 0.1 N: allowance 0.2 + 0.2 N
+  const MismatchModel mismatch(c.lines.down, c.lines.up, {});
+  EXPECT_TRUE(verify(c.estimate(3.61), c.pairs, mismatch, c.problem, kTol).verified());
+  EXPECT_FALSE(verify(c.estimate(3.59), c.pairs, mismatch, c.problem, kTol).verified());
+}
+
+TEST(Verification, WithANuggetTheDenoisedMismatchCountsAndTheSdAcceptanceWidens) {
+  Lines lines;
+  lines.down.set_noise_variance(18.0);
+  lines.up.set_noise_variance(18.0);  // noise sd 6 N over the slope 6 N/deg: floor 1 deg
+  const MismatchModel mismatch(lines.down, lines.up, {});
+  // Evaluated 3 N off the line (0.5 deg over the slope), but the surrogates' denoised mismatch at
+  // 5.01 is 0.06 N (0.01 deg); a root sd of 0.3 deg is within half the noise floor.
+  const auto v =
+      verify(estimate_at(5.0, 0.3), lines.pair_at(5.01, 3.0), mismatch, open_window(), kTol);
+  EXPECT_NEAR(v.noise_floor_deg, 1.0, 1e-12);
+  EXPECT_NEAR(v.accepted_sd_deg, 0.5, 1e-12);
+  EXPECT_EQ(v.verdict, VerificationVerdict::verified);
+  ASSERT_TRUE(v.verified());
+  EXPECT_NEAR(v.error_deg, 0.01, 1e-9);
+  EXPECT_DOUBLE_EQ(v.uplifts_N[0], lines.down_at(5.01) + 3.0);  // the evaluated values
+  // Beyond half the noise floor the root sd still rejects.
+  EXPECT_EQ(verify(estimate_at(5.0, 0.51), lines.pair_at(5.01, 3.0), mismatch, open_window(), kTol)
+                .verdict,
+            VerificationVerdict::root_sd_too_large);
+}
+
+TEST(Verification, EvaluatedPairsKeepAnglesOkInBothDirectionsOnly) {
+  const auto at = [](std::optional<double> angle, Direction d, EvaluationStatus status,
+                     double uplift) {
+    Evaluation e;
+    e.point = {angle, d, 350.0};
+    e.status = status;
+    if (status == EvaluationStatus::ok) e.uplift_N = uplift;
+    return e;
+  };
+  const std::vector<Evaluation> evaluations{
+      at(1.0, Direction::downstream, EvaluationStatus::ok, 11.0),
+      at(1.0, Direction::upstream, EvaluationStatus::ok, 12.0),
+      at(2.0, Direction::downstream, EvaluationStatus::ok, 21.0),
+      at(2.0, Direction::upstream, EvaluationStatus::failed, 0.0),
+      at(3.0, Direction::upstream, EvaluationStatus::ok, 32.0),
+      at(std::nullopt, Direction::downstream, EvaluationStatus::ok, 1.0),
+      at(std::nullopt, Direction::upstream, EvaluationStatus::ok, 2.0)};
+  const auto pairs = evaluated_pairs(evaluations);
+  ASSERT_EQ(pairs.size(), 1u);
+  EXPECT_EQ(pairs.at(1.0), (std::array<double, 2>{11.0, 12.0}));
+}
+
+}  // namespace
+}  // namespace pantopt::doe
