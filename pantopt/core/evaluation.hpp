@@ -31,6 +31,7 @@ struct Evaluation {
   std::string started_at;
   std::string finished_at;
   std::string run_dir;
+  std::string job_id;  // the executor's job id (core/executor.hpp); empty: none (NULL in the store)
   int attempt = 1;
 
   bool ok() const { return status == EvaluationStatus::ok && uplift_N.has_value(); }

@@ -19,7 +19,7 @@ constexpr int kBusyTimeout_ms = 10000;
 const char* const kSelectEvaluation = R"sql(
 SELECT e.id, e.campaign_id, c.name, e.fingerprint, e.angle_deg, e.direction, e.speed_kmh, e.status,
        e.uplift_N, e.baffle_lift_N, e.outputs_json, e.components_json, e.source, e.message,
-       e.started_at, e.finished_at, e.attempt, e.run_dir
+       e.started_at, e.finished_at, e.attempt, e.run_dir, e.job_id
 FROM evaluations e JOIN campaigns c ON c.id = e.campaign_id
 )sql";
 
@@ -75,6 +75,7 @@ StoredEvaluation read_evaluation(const store::Statement& row, const std::string&
   e.finished_at = row.text(15);
   e.attempt = static_cast<int>(row.integer(16));
   e.run_dir = row.text(17);
+  if (!row.is_null(18)) e.job_id = row.text(18);
   return stored;
 }
 
@@ -201,16 +202,17 @@ std::int64_t ResultsStore::record_evaluation(std::int64_t campaign_id,
   store::Statement upsert(impl_->db, R"sql(
 INSERT INTO evaluations (campaign_id, point_key, angle_deg, direction, speed_kmh, fingerprint,
                          status, uplift_N, baffle_lift_N, outputs_json, components_json, source,
-                         message, started_at, finished_at, attempt, run_dir)
+                         message, started_at, finished_at, attempt, run_dir, job_id)
 VALUES (:campaign_id, :point_key, :angle_deg, :direction, :speed_kmh, :fingerprint, :status,
         :uplift_N, :baffle_lift_N, :outputs_json, :components_json, :source, :message,
-        :started_at, :finished_at, :attempt, :run_dir)
+        :started_at, :finished_at, :attempt, :run_dir, NULLIF(:job_id, ''))
 ON CONFLICT (campaign_id, point_key, fingerprint) DO UPDATE SET
   angle_deg = excluded.angle_deg, direction = excluded.direction, speed_kmh = excluded.speed_kmh,
   status = excluded.status, uplift_N = excluded.uplift_N, baffle_lift_N = excluded.baffle_lift_N,
   outputs_json = excluded.outputs_json, components_json = excluded.components_json,
   source = excluded.source, message = excluded.message, started_at = excluded.started_at,
-  finished_at = excluded.finished_at, attempt = excluded.attempt, run_dir = excluded.run_dir
+  finished_at = excluded.finished_at, attempt = excluded.attempt, run_dir = excluded.run_dir,
+  job_id = excluded.job_id
 RETURNING id)sql");
   upsert.bind(":campaign_id", campaign_id)
       .bind(":point_key", evaluation.point.key())
@@ -228,7 +230,8 @@ RETURNING id)sql");
       .bind(":started_at", evaluation.started_at)
       .bind(":finished_at", evaluation.finished_at)
       .bind(":attempt", static_cast<std::int64_t>(evaluation.attempt))
-      .bind(":run_dir", evaluation.run_dir);
+      .bind(":run_dir", evaluation.run_dir)
+      .bind(":job_id", evaluation.job_id);
   return impl_->insert(upsert, "recording evaluation (" + evaluation.point.describe() + ")",
                        campaign_id);
 }

@@ -50,7 +50,7 @@ struct EvaluationFilter {
 
 class ResultsStore {
  public:
-  static constexpr int kSchemaVersion = 1;
+  static constexpr int kSchemaVersion = 2;  // 2: evaluations.job_id
 
   // Opens (creating if needed) and migrates. Throws pantopt::Error naming the path when the file
   // is not a pantopt store, is newer than this build, or cannot be opened.

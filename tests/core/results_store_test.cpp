@@ -66,6 +66,7 @@ Evaluation full_evaluation() {
   e.started_at = "2024-01-02T03:04:05.000Z";
   e.finished_at = "2024-01-02T04:05:06.000Z";
   e.run_dir = "runs/0007";
+  e.job_id = "slurm-4242";
   e.attempt = 2;
   return e;
 }
@@ -83,6 +84,7 @@ void expect_same(const Evaluation& a, const Evaluation& b) {
   EXPECT_EQ(a.started_at, b.started_at);
   EXPECT_EQ(a.finished_at, b.finished_at);
   EXPECT_EQ(a.run_dir, b.run_dir);
+  EXPECT_EQ(a.job_id, b.job_id);
   EXPECT_EQ(a.attempt, b.attempt);
 }
 
@@ -339,7 +341,10 @@ TEST(ResultsStore, RefusesAStoreFromANewerBuildNamingThePath) {
   RawDb(path).exec("PRAGMA user_version = " + std::to_string(ResultsStore::kSchemaVersion + 1));
   const std::string message = error_of([&] { ResultsStore store(path); });
   EXPECT_NE(message.find(path), std::string::npos) << message;
-  EXPECT_NE(message.find("schema version 2, newer than this build"), std::string::npos) << message;
+  EXPECT_NE(message.find("schema version " + std::to_string(ResultsStore::kSchemaVersion + 1) +
+                         ", newer than this build"),
+            std::string::npos)
+      << message;
   EXPECT_EQ(RawDb(path).integer("PRAGMA user_version"), ResultsStore::kSchemaVersion + 1);
 }
 
@@ -370,6 +375,87 @@ TEST(ResultsStore, NamesThePathWhenTheFileCannotBeCreated) {
   const std::string message = error_of([&] { ResultsStore store(path); });
   EXPECT_NE(message.find(path), std::string::npos) << message;
   EXPECT_NE(message.find("cannot open"), std::string::npos) << message;
+}
+
+// A store written by a build of schema version 1 (no job_id column), made by hand here with that
+// version's tables: it opens, migrates to the current version and keeps its rows.
+TEST(ResultsStore, AVersion1StoreOpensAndGainsTheJobIdColumn) {
+  TempDir dir;
+  const std::string path = dir.file("v1.db");
+  {
+    RawDb raw(path);
+    raw.exec(R"sql(
+CREATE TABLE campaigns (id INTEGER PRIMARY KEY, name TEXT NOT NULL UNIQUE,
+  spec_text TEXT NOT NULL, spec_hash TEXT NOT NULL, created_at TEXT NOT NULL);
+CREATE TABLE evaluations (
+  id INTEGER PRIMARY KEY,
+  campaign_id INTEGER NOT NULL REFERENCES campaigns(id) ON DELETE CASCADE,
+  point_key TEXT NOT NULL, angle_deg REAL,
+  direction TEXT NOT NULL CHECK (direction IN ('downstream', 'upstream')),
+  speed_kmh REAL NOT NULL, fingerprint TEXT NOT NULL,
+  status TEXT NOT NULL CHECK (status IN ('pending', 'ok', 'failed')),
+  uplift_N REAL, baffle_lift_N REAL,
+  outputs_json TEXT NOT NULL DEFAULT '{}' CHECK (json_valid(outputs_json)),
+  components_json TEXT NOT NULL DEFAULT '', source TEXT NOT NULL DEFAULT '',
+  message TEXT NOT NULL DEFAULT '', started_at TEXT NOT NULL DEFAULT '',
+  finished_at TEXT NOT NULL DEFAULT '', attempt INTEGER NOT NULL DEFAULT 1,
+  run_dir TEXT NOT NULL DEFAULT '', UNIQUE (campaign_id, point_key, fingerprint));
+CREATE INDEX evaluations_by_speed ON evaluations (speed_kmh);
+CREATE TABLE fits (id INTEGER PRIMARY KEY,
+  campaign_id INTEGER REFERENCES campaigns(id) ON DELETE CASCADE, direction TEXT NOT NULL,
+  model TEXT NOT NULL, summary_json TEXT NOT NULL CHECK (json_valid(summary_json)),
+  created_at TEXT NOT NULL);
+CREATE TABLE optima (id INTEGER PRIMARY KEY,
+  campaign_id INTEGER REFERENCES campaigns(id) ON DELETE CASCADE, model TEXT NOT NULL,
+  speed_kmh REAL NOT NULL, optimum_json TEXT NOT NULL CHECK (json_valid(optimum_json)),
+  created_at TEXT NOT NULL);
+INSERT INTO campaigns VALUES (1, 'old', 'spec', 'hash', '2024-01-01T00:00:00.000Z');
+PRAGMA application_id = 1346457172;
+PRAGMA user_version = 1;
+)sql");
+  }
+  const Evaluation row = [] {
+    Evaluation e = full_evaluation();
+    e.status = EvaluationStatus::pending;
+    e.job_id.clear();
+    return e;
+  }();
+  {
+    // Written at version 1 through the same columns a version-1 build used.
+    RawDb raw(path);
+    raw.exec(
+        "INSERT INTO evaluations (campaign_id, point_key, angle_deg, direction, speed_kmh, "
+        "fingerprint, status, run_dir, attempt) VALUES (1, '" +
+        row.point.key() + "', 4.75, 'upstream', 350.0, 'f', 'pending', 'runs/0007', 2)");
+  }
+  ResultsStore store(path);
+  EXPECT_EQ(store.schema_version(), ResultsStore::kSchemaVersion);
+  EXPECT_EQ(RawDb(path).integer("PRAGMA user_version"), 2);
+  const auto old = store.find_evaluation(1, "f", row.point);
+  ASSERT_TRUE(old.has_value());
+  EXPECT_EQ(old->evaluation.status, EvaluationStatus::pending);
+  EXPECT_EQ(old->evaluation.run_dir, "runs/0007");
+  EXPECT_EQ(old->evaluation.job_id, "");
+  EXPECT_EQ(RawDb(path).integer("SELECT count(*) FROM evaluations WHERE job_id IS NULL"), 1);
+  // The migrated row takes a job id like any other.
+  Evaluation pending = row;
+  pending.job_id = "local-1";
+  store.record_evaluation(1, "f", pending);
+  EXPECT_EQ(store.find_evaluation(1, "f", row.point)->evaluation.job_id, "local-1");
+  EXPECT_EQ(store.integrity_check(), "ok");
+}
+
+TEST(ResultsStore, AnEmptyJobIdIsStoredAsNull) {
+  TempDir dir;
+  const std::string path = dir.file("study.db");
+  {
+    ResultsStore store(path);
+    const std::int64_t c = store.ensure_campaign("c", "", "");
+    Evaluation e = full_evaluation();
+    e.job_id.clear();
+    store.record_evaluation(c, "f", e);
+  }
+  EXPECT_EQ(RawDb(path).integer("SELECT count(*) FROM evaluations WHERE job_id IS NULL"), 1);
 }
 
 }  // namespace

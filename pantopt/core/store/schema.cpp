@@ -65,6 +65,11 @@ CREATE TABLE optima (
   created_at TEXT NOT NULL
 );
 )sql"},
+    // The executor's id of the job evaluating a pending row (a Slurm job id, "local-3"), so that a
+    // resumed campaign can re-attach to it; NULL for rows written before version 2 or imported.
+    {2, R"sql(
+ALTER TABLE evaluations ADD COLUMN job_id TEXT;
+)sql"},
 };
 
 std::int64_t pragma_integer(Database& db, const std::string& pragma, const std::string& what) {
