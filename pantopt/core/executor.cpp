@@ -1,6 +1,9 @@
 #include "pantopt/core/executor.hpp"
 
+#include "pantopt/core/error.hpp"
+
 #include <exception>
+#include <iterator>
 #include <map>
 #include <utility>
 
@@ -22,9 +25,22 @@ void abandon(Executor& executor, std::map<std::string, std::size_t>& outstanding
 void run_jobs(Executor& executor, const Evaluator& evaluator,
               const std::vector<EvaluationJob>& jobs, const OnJobSubmitted& on_submitted,
               const OnJobFinished& on_finished) {
+  run_jobs(executor, evaluator, jobs, {}, on_submitted, on_finished);
+}
+
+void run_jobs(Executor& executor, const Evaluator& evaluator,
+              const std::vector<EvaluationJob>& jobs, const std::vector<std::string>& attached_ids,
+              const OnJobSubmitted& on_submitted, const OnJobFinished& on_finished) {
+  if (!attached_ids.empty() && attached_ids.size() != jobs.size())
+    throw Error("run_jobs: " + std::to_string(attached_ids.size()) + " attached ids for " +
+                std::to_string(jobs.size()) + " jobs; give one per job or none");
   std::map<std::string, std::size_t> outstanding;  // job id -> index in jobs
   try {
     for (std::size_t i = 0; i < jobs.size(); ++i) {
+      if (!attached_ids.empty() && !attached_ids[i].empty()) {
+        outstanding[attached_ids[i]] = i;
+        continue;
+      }
       const std::string id = executor.submit(evaluator, jobs[i]);
       outstanding[id] = i;
       if (on_submitted) on_submitted(i, id);

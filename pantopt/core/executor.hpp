@@ -57,14 +57,19 @@ class Executor {
   virtual int capacity() const = 0;
 };
 
-// Submits every job and polls until each has reported. on_submitted(index, job_id) right after
-// each submission; on_finished(index, evaluation) on the calling thread the moment a job is
-// polled, in the order they finish. If a callback throws, the jobs not yet started are cancelled,
-// the running ones are waited for (their results dropped) and the exception is rethrown.
+// Submits every job and polls until each has reported. A job whose attached_ids[index] is not empty
+// already runs under that id (re-attached by the caller): it is polled for, not submitted again
+// (attached_ids is empty or one per job). on_submitted(index, job_id) right after each submission;
+// on_finished(index, evaluation) on the calling thread the moment a job is polled, in the order
+// they finish. If a callback throws, the jobs not yet started are cancelled, the running ones are
+// waited for (their results dropped) and the exception is rethrown.
 using OnJobSubmitted = std::function<void(std::size_t index, const std::string& job_id)>;
 using OnJobFinished = std::function<void(std::size_t index, const Evaluation& evaluation)>;
 void run_jobs(Executor& executor, const Evaluator& evaluator,
               const std::vector<EvaluationJob>& jobs, const OnJobSubmitted& on_submitted,
               const OnJobFinished& on_finished);
+void run_jobs(Executor& executor, const Evaluator& evaluator,
+              const std::vector<EvaluationJob>& jobs, const std::vector<std::string>& attached_ids,
+              const OnJobSubmitted& on_submitted, const OnJobFinished& on_finished);
 
 }  // namespace pantopt

@@ -43,7 +43,9 @@ EvaluationLedger::EvaluationLedger(ResultsStore& store, std::int64_t campaign_id
 std::vector<Evaluation> EvaluationLedger::evaluate(const std::vector<DesignPoint>& points) {
   std::vector<Evaluation> results(points.size());
   std::vector<EvaluationJob> jobs;
-  std::vector<std::size_t> job_slot;  // job index -> index in points
+  std::vector<std::size_t> job_slot;      // job index -> index in points
+  std::vector<Evaluation> pending_rows;   // job index -> its pending row
+  std::vector<std::string> attached_ids;  // job index -> id of a previous process's job, or empty
   std::map<std::string, std::size_t> first_slot_of_key;
   for (std::size_t i = 0; i < points.size(); ++i) {
     const auto stored = store_.find_evaluation(campaign_id_, fingerprint_, points[i]);
@@ -55,33 +57,46 @@ std::vector<Evaluation> EvaluationLedger::evaluate(const std::vector<DesignPoint
     first_slot_of_key[points[i].key()] = i;
     const std::string id = point_id(points[i]);
     const std::string run_dir = (std::filesystem::path(work_dir_) / id).string();
-    Evaluation pending;
-    pending.point = points[i];
-    pending.status = EvaluationStatus::pending;
-    pending.source = fingerprint_;
-    pending.started_at = utc_now_iso8601();
-    pending.run_dir = run_dir;
-    pending.attempt = stored ? stored->evaluation.attempt + 1 : 1;
-    store_.record_evaluation(campaign_id_, fingerprint_, pending);
-    jobs.push_back({points[i], {run_dir, id}});
+    const EvaluationJob job{points[i], {run_dir, id}};
+    // Pending with a job id: a previous process submitted it; follow that job if the executor can.
+    if (stored && !stored->evaluation.job_id.empty() &&
+        executor_.reattach(stored->evaluation.job_id, job)) {
+      pending_rows.push_back(stored->evaluation);
+      attached_ids.push_back(stored->evaluation.job_id);
+    } else {
+      Evaluation pending;
+      pending.point = points[i];
+      pending.status = EvaluationStatus::pending;
+      pending.source = fingerprint_;
+      pending.started_at = utc_now_iso8601();
+      pending.run_dir = run_dir;
+      pending.attempt = stored ? stored->evaluation.attempt + 1 : 1;
+      store_.record_evaluation(campaign_id_, fingerprint_, pending);
+      pending_rows.push_back(pending);
+      attached_ids.emplace_back();
+    }
+    jobs.push_back(job);
     job_slot.push_back(i);
   }
   const int total = static_cast<int>(jobs.size());
   int done = 0;
   const auto started = [&](std::size_t job, const std::string& job_id) {
+    pending_rows[job].job_id = job_id;  // so that a later process can re-attach to it
+    store_.record_evaluation(campaign_id_, fingerprint_, pending_rows[job]);
     observer_->on_evaluation_started(jobs[job].point, job_id);
   };
-  run_jobs(executor_, evaluator_, jobs, started,
-           [&](std::size_t job, const Evaluation& evaluation) {
-             Evaluation finished = evaluation;
-             finished.point = jobs[job].point;  // stored under the requested point's key
-             if (finished.run_dir.empty()) finished.run_dir = jobs[job].context.run_dir;
-             if (finished.source.empty()) finished.source = fingerprint_;
-             store_.record_evaluation(campaign_id_, fingerprint_, finished);
-             results[job_slot[job]] = finished;
-             ++evaluations_run_;
-             observer_->on_evaluation_finished(++done, total, finished);
-           });
+  const auto finished = [&](std::size_t job, const Evaluation& evaluation) {
+    Evaluation row = evaluation;
+    row.point = jobs[job].point;  // stored under the requested point's key
+    if (row.run_dir.empty()) row.run_dir = jobs[job].context.run_dir;
+    if (row.source.empty()) row.source = fingerprint_;
+    row.job_id = pending_rows[job].job_id;
+    store_.record_evaluation(campaign_id_, fingerprint_, row);
+    results[job_slot[job]] = row;
+    ++evaluations_run_;
+    observer_->on_evaluation_finished(++done, total, row);
+  };
+  run_jobs(executor_, evaluator_, jobs, attached_ids, started, finished);
   for (std::size_t i = 0; i < points.size(); ++i)
     if (results[i].status == EvaluationStatus::pending)
       results[i] = results[first_slot_of_key.at(points[i].key())];

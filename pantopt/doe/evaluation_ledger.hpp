@@ -4,8 +4,12 @@
 // For each requested point it looks up the row of (campaign, point, evaluator fingerprint):
 //  - finished (ok or failed): reused as it is, no evaluation runs;
 //  - missing or pending (started but never finished, e.g. the coordinator was killed): a pending
-//    row is written first (with its run directory), then the evaluation runs and its result
-//    replaces that row in one transaction the moment it finishes.
+//    row is written first (with its run directory), then the job is submitted and its job id
+//    written to that row, and its result replaces that row in one transaction the moment it
+//    finishes (keeping the job id);
+//  - pending with the job id of a previous process that the executor can re-attach to (a batch
+//    scheduler's job outlives the coordinator): not submitted again; its result is awaited and
+//    recorded the same way. A LocalExecutor cannot re-attach, so the point is evaluated again.
 // Run directories are <work_dir>/<point id> (e.g. a4.750000_downstream_v350), the same in every
 // run, so a rerun of a killed evaluation reuses its folder. Jobs go to any Executor
 // (core/executor.hpp) by submit/poll; only this (the polling) thread writes to the store. The

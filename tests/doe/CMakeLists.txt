@@ -7,7 +7,7 @@ pantopt_test(test_doe_campaign_file
 target_compile_definitions(test_doe_campaign_file PRIVATE
   PANTOPT_CAMPAIGN_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 pantopt_test(test_doe_campaign
-  SOURCES campaign_runner_test.cpp
+  SOURCES campaign_runner_test.cpp evaluation_ledger_test.cpp
   LIBS pantopt::doe)
 pantopt_test(test_doe_policies
   SOURCES batch_proposal_test.cpp mismatch_model_test.cpp verification_test.cpp
