@@ -1,5 +1,6 @@
 pantopt_layer(doe
   SOURCES
+    batch_proposal.cpp
     campaign/campaign_spec.cpp
     campaign/campaign_table.cpp
     campaign/design_table.cpp
@@ -15,7 +16,10 @@ pantopt_layer(doe
     design.cpp
     direction_models.cpp
     evaluation_ledger.cpp
+    mismatch_model.cpp
+    stop_reason.cpp
     stored_results_check.cpp
+    verification.cpp
   PUBLIC_DEPS pantopt::optimize pantopt::surrogate pantopt::pantograph pantopt::core
   PRIVATE_DEPS Boost::boost tomlplusplus::tomlplusplus
 )
