@@ -34,6 +34,12 @@ std::string TextProgress::number(double value) const {
   return text.str();
 }
 
+void TextProgress::on_campaign_started(const std::string& name, const std::string& store_path,
+                                       bool resumed) {
+  out_ << (resumed ? "resuming" : "starting") << " campaign '" << name << "' (" << store_path
+       << ")\n";
+}
+
 void TextProgress::on_design(const doe::CampaignProblem& problem) {
   out_ << "initial design: " << problem.initial_angles_deg.size() << " angles x 2 directions at "
        << number(problem.speed_kmh) << " km/h\n";
@@ -59,6 +65,14 @@ void TextProgress::on_evaluation_finished(int done, int total, const Evaluation&
   else
     out_ << "FAILED: " << e.message;
   out_ << std::endl;
+}
+
+void JsonLinesProgress::on_campaign_started(const std::string& name, const std::string& store_path,
+                                            bool resumed) {
+  write_line(out_, {{"event", "campaign_started"},
+                    {"campaign", name},
+                    {"store", store_path},
+                    {"resumed", resumed}});
 }
 
 void JsonLinesProgress::on_design(const doe::CampaignProblem& problem) {

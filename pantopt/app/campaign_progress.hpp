@@ -9,9 +9,12 @@
 //  - JsonLinesProgress: one JSON object per event and line, {"event": "iteration", ...}, for
 //    programs that follow a campaign.
 //
-//   app::TextProgress progress(std::cout);
-//   doe::EvaluationLedger ledger(store, id, evaluator, executor, work_dir, &progress);
-//   doe::CampaignRunner(problem, ledger, &progress).run();
+// Example:
+//   #include <iostream>
+//   #include "pantopt/doe/campaign/run_campaign.hpp"
+//   TextProgress progress(std::cout);  // or JsonLinesProgress(std::cerr)
+//   doe::run_campaign(doe::load_campaign_spec("paper-350.toml"), &progress,
+//                     [](const doe::CampaignResult&, double) { return std::string("{}"); });
 #pragma once
 
 #include <ostream>
@@ -25,6 +28,8 @@ namespace pantopt::app {
 class TextProgress : public doe::CampaignObserver {
  public:
   explicit TextProgress(std::ostream& out) : out_(out) {}
+  void on_campaign_started(const std::string& name, const std::string& store_path,
+                           bool resumed) override;
   void on_design(const doe::CampaignProblem& problem) override;
   void on_iteration(int iteration, const optimize::Optimum& estimate, int evaluations) override;
   void on_proposal(const std::vector<double>& angles_deg) override;
@@ -40,6 +45,8 @@ class TextProgress : public doe::CampaignObserver {
 class JsonLinesProgress : public doe::CampaignObserver {
  public:
   explicit JsonLinesProgress(std::ostream& out) : out_(out) {}
+  void on_campaign_started(const std::string& name, const std::string& store_path,
+                           bool resumed) override;
   void on_design(const doe::CampaignProblem& problem) override;
   void on_iteration(int iteration, const optimize::Optimum& estimate, int evaluations) override;
   void on_proposal(const std::vector<double>& angles_deg) override;

@@ -6,6 +6,15 @@
 // message}), failed_count, angles_evaluated, iterations
 // ([{angle_deg, sd_deg, evaluations}]), evaluated_uplift_N / evaluated_contact_N {downstream,
 // upstream} (null when not verified), predicted_root_deg, verification_error_deg, campaign, store.
+//
+// Example:
+//   #include <iostream>
+//   #include "pantopt/doe/campaign/run_campaign.hpp"
+//   const doe::CampaignSpec spec = doe::load_campaign_spec("paper-350.toml");
+//   doe::run_campaign(spec, nullptr, [&](const doe::CampaignResult& result, double speed_kmh) {
+//     print_campaign_result(std::cout, result, spec, speed_kmh);
+//     return to_json(result, spec, speed_kmh).dump();
+//   });
 #pragma once
 
 #include <nlohmann/json.hpp>

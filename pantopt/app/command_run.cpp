@@ -1,19 +1,14 @@
-// pantopt run CAMPAIGN.toml [--json]: a DOE campaign from its initial design to a verified
-// optimum, resumable: every finished evaluation in the store is reused.
+// pantopt run CAMPAIGN.toml [--json] [--log-format plain|json]: a DOE campaign from its initial
+// design to a verified optimum, resumable: every finished evaluation in the store is reused
+// (doe::run_campaign).
 #include <CLI/CLI.hpp>
-#include <filesystem>
 #include <iostream>
 #include <memory>
 
 #include "pantopt/app/campaign_progress.hpp"
 #include "pantopt/app/campaign_report.hpp"
 #include "pantopt/app/commands.hpp"
-#include "pantopt/core/local_executor.hpp"
-#include "pantopt/core/results_store.hpp"
-#include "pantopt/doe/campaign/campaign_spec.hpp"
-#include "pantopt/doe/campaign_setup.hpp"
-#include "pantopt/doe/evaluation_ledger.hpp"
-#include "pantopt/doe/stored_results_check.hpp"
+#include "pantopt/doe/campaign/run_campaign.hpp"
 
 namespace pantopt::app {
 namespace {
@@ -21,38 +16,27 @@ namespace {
 struct RunOptions {
   std::string campaign_path;
   bool json = false;
+  std::string log_format = "plain";
 };
+
+std::unique_ptr<doe::CampaignObserver> make_progress(const std::string& format, std::ostream& out) {
+  if (format == "json") return std::make_unique<JsonLinesProgress>(out);
+  return std::make_unique<TextProgress>(out);
+}
 
 int run_campaign(const RunOptions& options) {
   const doe::CampaignSpec spec = doe::load_campaign_spec(options.campaign_path);
-  const auto evaluator = doe::make_evaluator(spec.evaluator);
-  const std::string fingerprint = evaluator->fingerprint();
-  std::filesystem::create_directories(std::filesystem::path(spec.store_path).parent_path());
-  ResultsStore store(spec.store_path);
-  const bool resumed = store.campaign(spec.name).has_value();
-  const auto campaign_id = store.ensure_campaign(spec.name, spec.text, spec.text_hash);
-  doe::check_stored_results_apply(store, campaign_id, spec, fingerprint);
-  store.update_campaign_spec(campaign_id, spec.text, spec.text_hash);
-
   // Progress goes to stderr with --json, so that stdout is the one JSON object.
-  std::ostream& progress = options.json ? std::cerr : std::cout;
-  progress << (resumed ? "resuming" : "starting") << " campaign '" << spec.name << "' ("
-           << spec.store_path << ")\n";
-  TextProgress printer(progress);
-  LocalExecutor executor(spec.executor.max_parallel);
-  doe::EvaluationLedger ledger(store, campaign_id, *evaluator, executor, spec.work_dir, &printer);
+  const auto progress = make_progress(options.log_format, options.json ? std::cerr : std::cout);
   nlohmann::json results = nlohmann::json::array();
-  for (double speed_kmh : spec.problem.speeds_kmh) {
-    doe::CampaignRunner runner(doe::campaign_problem(spec, speed_kmh), ledger, &printer);
-    const auto result = runner.run();
-    auto document = to_json(result, spec, speed_kmh);
-    store.record_optimum(campaign_id, surrogate::to_string(spec.surrogate.kind), speed_kmh,
-                         document.dump());
+  doe::run_campaign(spec, progress.get(), [&](const doe::CampaignResult& result, double speed) {
+    const nlohmann::json document = to_json(result, spec, speed);
     if (options.json)
       results.push_back(document);
     else
-      print_campaign_result(std::cout, result, spec, speed_kmh);
-  }
+      print_campaign_result(std::cout, result, spec, speed);
+    return document.dump();
+  });
   if (options.json) std::cout << (results.size() == 1 ? results[0] : results).dump(2) << "\n";
   return 0;
 }
@@ -68,6 +52,10 @@ void add_run_command(CLI::App& app, int& exit_status) {
       ->check(CLI::ExistingFile);
   command->add_flag("--json", options->json,
                     "Print one final JSON object on stdout (progress goes to stderr)");
+  command
+      ->add_option("--log-format", options->log_format,
+                   "Progress as plain text lines (default) or one JSON object per event (json)")
+      ->check(CLI::IsMember({"plain", "json"}));
   command->callback([options, &exit_status] { exit_status = run_campaign(*options); });
 }
 

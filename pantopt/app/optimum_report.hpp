@@ -3,6 +3,12 @@
 // JSON fields: angle_deg, uplift_N {downstream, upstream}, uplift_sd_N {...}, contact_N {...},
 // window_N [min, max], window_extrapolated, feasible, status, model, speed_kmh, static_uplift_N,
 // mismatch_N, mismatch_sd_N, root_sd_deg, active_constraints, broken_limits, violation_N.
+//
+// Example:
+//   #include <iostream>
+//   optimize::Optimum optimum;  // from optimize::EqualisationSolver::run()
+//   std::cout << to_json(optimum, "kriging", 350.0, 80.0).dump(2) << "\n";
+//   print_optimum(std::cout, optimum, 350.0);
 #pragma once
 
 #include <nlohmann/json.hpp>

@@ -9,8 +9,18 @@
 // exception from the evaluator (or a job the scheduler lost) is a failed Evaluation, not a throw.
 // The evaluator given to submit() must outlive the job.
 //
+// Example:
+//   #include "pantopt/core/command_evaluator.hpp"
+//   #include "pantopt/core/local_executor.hpp"
+//   #include "pantopt/core/results_store.hpp"
+//   CommandSettings settings;
+//   settings.argv = {"./pipeline.sh", "{angle_deg}", "{direction}"};
+//   const CommandEvaluator evaluator(settings);
+//   ResultsStore store("study.db");
+//   const std::int64_t campaign_id = store.ensure_campaign("study", "", "");
 //   LocalExecutor executor(2);
-//   const std::string id = executor.submit(evaluator, {point, {run_dir, point_id}});
+//   const DesignPoint point{4.75, Direction::upstream, 350.0};
+//   const std::string id = executor.submit(evaluator, {point, {"runs/p1", "p1"}});
 //   for (const FinishedJob& job : executor.poll(std::chrono::seconds(1)))
 //     store.record_evaluation(campaign_id, evaluator.fingerprint(), job.evaluation);
 //

@@ -9,8 +9,18 @@
 // job of a previous process died with it, so the point is evaluated again. The destructor drops
 // the jobs not started and waits for the running ones.
 //
+// Example:
+//   #include "pantopt/core/command_evaluator.hpp"
+//   #include "pantopt/core/results_store.hpp"
+//   CommandSettings settings;
+//   settings.argv = {"./pipeline.sh", "{angle_deg}", "{direction}"};
+//   const CommandEvaluator evaluator(settings);
+//   ResultsStore store("study.db");
+//   const std::int64_t campaign_id = store.ensure_campaign("study", "", "");
+//   const std::vector<EvaluationJob> jobs = {{{0.0, Direction::downstream, 350.0}, {"runs/a", "a"}},
+//                                            {{0.0, Direction::upstream, 350.0}, {"runs/b", "b"}}};
 //   LocalExecutor executor(2);
-//   run_jobs(executor, evaluator, jobs, nullptr, [&](std::size_t i, const Evaluation& e) {
+//   run_jobs(executor, evaluator, jobs, nullptr, [&](std::size_t, const Evaluation& e) {
 //     store.record_evaluation(campaign_id, evaluator.fingerprint(), e);
 //   });
 #pragma once

@@ -9,6 +9,7 @@ pantopt_layer(doe
     campaign/executor_table.cpp
     campaign/problem_table.cpp
     campaign/refine_table.cpp
+    campaign/run_campaign.cpp
     campaign/surrogate_table.cpp
     campaign_runner.cpp
     campaign_setup.cpp

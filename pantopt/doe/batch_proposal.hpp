@@ -9,8 +9,13 @@
 // refit is so sure of itself that the criterion vanishes everywhere, the batch is filled from the
 // fitted models, a tolerance away from what is proposed. Empty: nothing left to learn on the grid.
 //
+// Example:
+//   #include "pantopt/core/evaluation_csv.hpp"
+//   const DirectionModels models =
+//       fit_direction_models(read_evaluations_csv("uplift_350kmh.csv"), 350.0, {});
+//   const std::vector<double> evaluated = {-17.0, 0.0, 17.0};
 //   ProposalSettings settings{-17.0, 17.0, {}, RefineCriterion::expected_feasibility, 0.05, 2};
-//   std::vector<double> next = propose_angles(models, estimate.angle_deg, evaluated, settings);
+//   std::vector<double> next = propose_angles(models, 4.8, evaluated, settings);  // 4.8 first
 #pragma once
 
 #include <vector>

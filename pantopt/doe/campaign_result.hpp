@@ -1,8 +1,10 @@
 // CampaignResult: what a campaign at one speed found: the reported (evaluated) angle, whether it
 // was verified and why the campaign stopped, the evaluations it spent and its iterations.
 //
-//   CampaignResult result = CampaignRunner(problem, ledger, nullptr).run();
-//   if (result.stop == StopReason::verified) use(result.optimum.angle_deg);
+// Example:
+//   #include <iostream>
+//   CampaignResult result;  // from CampaignRunner::run()
+//   if (result.stop == StopReason::verified) std::cout << result.optimum.angle_deg << " deg\n";
 #pragma once
 
 #include <optional>

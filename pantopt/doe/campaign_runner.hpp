@@ -2,8 +2,16 @@
 //
 // construct -> run() -> CampaignResult, in the style of OpenTURNS algorithms:
 //
-//   app::TextProgress progress(std::cout);              // or nullptr: silent
-//   CampaignRunner runner(problem, ledger, &progress);
+// Example:
+//   #include "pantopt/core/local_executor.hpp"
+//   #include "pantopt/pantograph/model_evaluator.hpp"
+//   ResultsStore store("study.db");
+//   const std::int64_t campaign_id = store.ensure_campaign("study", "", "");
+//   const auto evaluator = pantograph::make_model_evaluator("");  // the built-in model
+//   LocalExecutor executor(1);
+//   EvaluationLedger ledger(store, campaign_id, *evaluator, executor, "runs", nullptr);
+//   CampaignProblem problem;                       // the paper's case at 350 km/h
+//   CampaignRunner runner(problem, ledger, nullptr);  // or an observer (app::TextProgress)
 //   CampaignResult result = runner.run();
 //
 // The loop, at one speed:

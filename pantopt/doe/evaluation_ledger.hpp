@@ -15,8 +15,17 @@
 // (core/executor.hpp) by submit/poll; only this (the polling) thread writes to the store. The
 // observer (may be null) hears of each job started and finished.
 //
+// Example:
+//   #include "pantopt/core/local_executor.hpp"
+//   #include "pantopt/pantograph/model_evaluator.hpp"
+//   ResultsStore store("study.db");
+//   const std::int64_t campaign_id = store.ensure_campaign("study", "", "");
+//   const auto evaluator = pantograph::make_model_evaluator("");
+//   CampaignObserver observer;  // no-op
 //   LocalExecutor executor(2);
-//   EvaluationLedger ledger(store, campaign_id, evaluator, executor, work_dir, &observer);
+//   EvaluationLedger ledger(store, campaign_id, *evaluator, executor, "runs", &observer);
+//   const std::vector<DesignPoint> points = {{0.0, Direction::downstream, 350.0},
+//                                            {0.0, Direction::upstream, 350.0}};
 //   std::vector<Evaluation> results = ledger.evaluate(points);   // in the order of `points`
 #pragma once
 

@@ -4,6 +4,11 @@
 // It refers to the two surrogates (they must outlive it) and appends the extra inputs after the
 // angle in every surrogate input vector.
 //
+// Example:
+//   #include "pantopt/core/evaluation_csv.hpp"
+//   #include "pantopt/doe/direction_models.hpp"
+//   const DirectionModels models =
+//       fit_direction_models(read_evaluations_csv("uplift_350kmh.csv"), 350.0, {});
 //   MismatchModel d(models.model(Direction::downstream), models.model(Direction::upstream), {});
 //   MismatchPrediction p = d.predict(4.75);   // p.mean_N, p.sd_N, p.slope_N_per_deg
 #pragma once

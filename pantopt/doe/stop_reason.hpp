@@ -1,8 +1,10 @@
 // StopReason: why a campaign stopped, as a code beside the sentence `pantopt run` prints.
 //
-//   CampaignResult result = runner.run();
-//   if (result.stop == StopReason::budget_spent) raise_the_budget();
-//   std::cout << result.stop_reason;   // stop_message(...): "evaluation budget of 30 spent ..."
+// Example:
+//   #include <iostream>
+//   const StopReason stop = StopReason::budget_spent;  // CampaignResult::stop
+//   std::cout << to_string(stop) << ": " << stop_message(stop, 0.0, 30) << "\n";
+//   // "evaluation budget of 30 spent before the optimum was verified"
 #pragma once
 
 #include <string>

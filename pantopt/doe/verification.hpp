@@ -12,9 +12,19 @@
 //    violation is verified when that violation is within tol x slope + 2 noise sd of the
 //    surrogates' least violation.
 //
+// Example:
+//   #include <iostream>
+//   #include "pantopt/core/evaluation_csv.hpp"
+//   #include "pantopt/doe/direction_models.hpp"
+//   const std::vector<Evaluation> evaluations = read_evaluations_csv("uplift_350kmh.csv");
+//   const DirectionModels models = fit_direction_models(evaluations, 350.0, {});
+//   const optimize::EqualisationProblem equalisation;
+//   const auto& down = models.model(Direction::downstream);
+//   const auto& up = models.model(Direction::upstream);
+//   const optimize::Optimum estimate = optimize::EqualisationSolver(equalisation, down, up).run();
 //   const MismatchModel mismatch(down, up, equalisation.extra_inputs);
 //   Verification v = verify(estimate, evaluated_pairs(evaluations), mismatch, equalisation, 0.05);
-//   if (v.verified()) report(*v.angle_deg, v.uplifts_N);
+//   if (v.verified()) std::cout << *v.angle_deg << " deg, " << v.uplifts_N[0] << " N\n";
 #pragma once
 
 #include <array>

@@ -1,9 +1,12 @@
 // SolveStatus: how an equalisation Optimum was obtained, as a code beside its free-text status
 // (Optimum::status keeps Ipopt's own words for people; code compares the enum).
 //
-//   const Optimum o = EqualisationSolver(problem, down, up).run();
-//   if (o.solve_status == SolveStatus::infeasible) warn(to_string(o.solve_status));
-//   if (o.is_usable()) use(o.angle_deg);
+// Example:
+//   #include <iostream>
+//   #include "pantopt/optimize/equalisation.hpp"
+//   Optimum o;  // from EqualisationSolver::run()
+//   if (o.solve_status == SolveStatus::infeasible) std::cerr << to_string(o.solve_status) << "\n";
+//   if (o.is_usable()) std::cout << o.angle_deg << "\n";
 #pragma once
 
 #include <string>

@@ -21,3 +21,5 @@ target_link_libraries(pantopt_header_examples PRIVATE pantopt::app nlohmann_json
 # Examples declare what they show and do not use all of it.
 target_compile_options(pantopt_header_examples PRIVATE -Wall -Wno-unused-variable
                                                        -Wno-unused-but-set-variable)
+add_test(NAME header_examples_present
+         COMMAND ${Python3_EXECUTABLE} ${extractor} check --root ${PROJECT_SOURCE_DIR})

@@ -1,0 +1,56 @@
+// run_campaign: a campaign file's whole run, as `pantopt run` does it: open (or create) its store,
+// check that the stored results still apply to the file, then one CampaignRunner per speed of
+// [problem] speed_kmh, every evaluation through one EvaluationLedger on the file's executor.
+//
+// Resumable: running the same file again reuses every finished evaluation in the store and
+// re-evaluates only pending and missing points. After each speed the caller's `document` turns
+// that speed's result into the optimum document (JSON text) that is recorded in the store's
+// optima table at once, so a crash at a later speed keeps it. Progress goes to the observer,
+// starting with on_campaign_started. Throws pantopt::Error for a store that cannot be opened or
+// stored results of another evaluator or of speeds the file no longer lists.
+//
+// Example:
+//   #include <iostream>
+//   const CampaignSpec spec = load_campaign_spec("data/campaigns/paper-350.toml");
+//   CampaignObserver silent;
+//   CampaignRun run = run_campaign(spec, &silent, [](const CampaignResult& r, double speed_kmh) {
+//     return "{\"angle_deg\": " + std::to_string(r.optimum.angle_deg) + "}";
+//   });
+//   for (const SpeedResult& s : run.speeds) std::cout << s.result.optimum.angle_deg << "\n";
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "pantopt/core/executor.hpp"
+#include "pantopt/doe/campaign/campaign_spec.hpp"
+#include "pantopt/doe/campaign_observer.hpp"
+#include "pantopt/doe/campaign_result.hpp"
+
+namespace pantopt::doe {
+
+struct SpeedResult {
+  double speed_kmh = 0.0;
+  CampaignResult result;
+};
+
+struct CampaignRun {
+  std::int64_t campaign_id = 0;
+  bool resumed = false;             // the store already held the campaign
+  std::vector<SpeedResult> speeds;  // in the order of spec.problem.speeds_kmh
+};
+
+// The optimum document to record for a speed's result (JSON text).
+using OptimumDocument = std::function<std::string(const CampaignResult& result, double speed_kmh)>;
+
+// The executor a campaign file's [executor] table names (kind "local": LocalExecutor).
+std::unique_ptr<Executor> make_executor(const ExecutorSpec& spec);
+
+// observer may be null (silent).
+CampaignRun run_campaign(const CampaignSpec& spec, CampaignObserver* observer,
+                         const OptimumDocument& document);
+
+}  // namespace pantopt::doe
