@@ -15,8 +15,9 @@ pantopt_layer(app
     number_checks.cpp
     optimum_report.cpp
     stored_study.cpp
+  # app's printers and validators expose nlohmann::json and CLI11 in their headers.
   PUBLIC_DEPS pantopt::doe pantopt::optimize pantopt::surrogate pantopt::pantograph pantopt::core
-  PRIVATE_DEPS CLI11::CLI11 nlohmann_json::nlohmann_json
+              CLI11::CLI11 nlohmann_json::nlohmann_json
 )
 add_executable(pantopt main.cpp)
 target_link_libraries(pantopt PRIVATE pantopt::app pantopt_warnings)

@@ -7,7 +7,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "optimize/analytic_surrogate.hpp"
+#include "support/analytic_surrogate.hpp"
 
 namespace pantopt::doe {
 namespace {

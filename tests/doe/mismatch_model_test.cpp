@@ -6,7 +6,7 @@
 
 #include <cmath>
 
-#include "optimize/analytic_surrogate.hpp"
+#include "support/analytic_surrogate.hpp"
 #include "pantopt/doe/stop_reason.hpp"
 
 namespace pantopt::doe {

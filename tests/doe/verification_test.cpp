@@ -6,7 +6,7 @@
 
 #include <cmath>
 
-#include "optimize/analytic_surrogate.hpp"
+#include "support/analytic_surrogate.hpp"
 
 namespace pantopt::doe {
 namespace {

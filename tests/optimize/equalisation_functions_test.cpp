@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "analytic_surrogate.hpp"
+#include "support/analytic_surrogate.hpp"
 #include "pantopt/core/error.hpp"
 
 namespace pantopt::optimize::detail {

@@ -7,7 +7,7 @@
 #include <functional>
 #include <limits>
 
-#include "analytic_surrogate.hpp"
+#include "support/analytic_surrogate.hpp"
 #include "pantopt/core/error.hpp"
 
 namespace pantopt::optimize {

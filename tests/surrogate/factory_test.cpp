@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "pantopt/core/error.hpp"
-#include "surrogate/sample_data.hpp"
+#include "support/sample_data.hpp"
 
 namespace pantopt::surrogate {
 namespace {

@@ -6,7 +6,7 @@
 #include <map>
 
 #include "pantopt/core/error.hpp"
-#include "surrogate/sample_data.hpp"
+#include "support/sample_data.hpp"
 
 namespace pantopt::surrogate {
 namespace {

@@ -1,4 +1,7 @@
-// Deterministic training data for the surrogate tests.
+// Test curves: deterministic training data for the surrogate tests (a 1-D uplift-like curve over
+// the angle, a 2-D surface).
+//
+//   surrogate::SampleSet data = sample_1d(6);
 #pragma once
 
 #include <cmath>
@@ -6,15 +9,15 @@
 
 #include "pantopt/surrogate/sample_set.hpp"
 
-namespace pantopt::surrogate::test_support {
+namespace pantopt::test_support {
 
 // A smooth 1-D uplift-like curve over the baffle angle in deg.
 inline double curve_1d(double angle_deg) {
   return 80.0 + 4.0 * angle_deg + 0.05 * angle_deg * angle_deg + 15.0 * std::sin(angle_deg / 6.0);
 }
 
-inline SampleSet sample_1d(int n) {
-  SampleSet data(1);
+inline surrogate::SampleSet sample_1d(int n) {
+  surrogate::SampleSet data(1);
   for (int i = 0; i < n; ++i) {
     const double angle_deg = -17.0 + 34.0 * i / (n - 1);
     data.add({angle_deg}, curve_1d(angle_deg));
@@ -34,8 +37,8 @@ inline double wavy_2d(double angle_deg, double speed_kmh) {
 }
 
 // n points of a scrambled lattice in [-17, 17] x [200, 400] (no two coincide).
-inline SampleSet sample_2d(int n, double (*f)(double, double) = surface_2d) {
-  SampleSet data(2);
+inline surrogate::SampleSet sample_2d(int n, double (*f)(double, double) = surface_2d) {
+  surrogate::SampleSet data(2);
   for (int i = 0; i < n; ++i) {
     const double a = (i + 0.5) / n;
     const double b = std::fmod(0.5 + i * 0.618033988749895, 1.0);
@@ -46,4 +49,4 @@ inline SampleSet sample_2d(int n, double (*f)(double, double) = surface_2d) {
   return data;
 }
 
-}  // namespace pantopt::surrogate::test_support
+}  // namespace pantopt::test_support
