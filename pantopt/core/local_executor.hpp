@@ -17,8 +17,9 @@
 //   const CommandEvaluator evaluator(settings);
 //   ResultsStore store("study.db");
 //   const std::int64_t campaign_id = store.ensure_campaign("study", "", "");
-//   const std::vector<EvaluationJob> jobs = {{{0.0, Direction::downstream, 350.0}, {"runs/a", "a"}},
-//                                            {{0.0, Direction::upstream, 350.0}, {"runs/b", "b"}}};
+//   const std::vector<EvaluationJob> jobs = {
+//       {{0.0, Direction::downstream, 350.0}, {"runs/a", "a"}},
+//       {{0.0, Direction::upstream, 350.0}, {"runs/b", "b"}}};
 //   LocalExecutor executor(2);
 //   run_jobs(executor, evaluator, jobs, nullptr, [&](std::size_t, const Evaluation& e) {
 //     store.record_evaluation(campaign_id, evaluator.fingerprint(), e);

@@ -9,7 +9,8 @@
 //   const CampaignSpec spec = load_campaign_spec("paper-350.toml");
 //   ResultsStore store(spec.store_path);
 //   const std::int64_t campaign_id = store.ensure_campaign(spec.name, spec.text, spec.text_hash);
-//   check_stored_results_apply(store, campaign_id, spec, make_evaluator(spec.evaluator)->fingerprint());
+//   const std::string fingerprint = make_evaluator(spec.evaluator)->fingerprint();
+//   check_stored_results_apply(store, campaign_id, spec, fingerprint);
 #pragma once
 
 #include <cstdint>

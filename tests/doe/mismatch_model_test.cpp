@@ -6,8 +6,8 @@
 
 #include <cmath>
 
-#include "support/analytic_surrogate.hpp"
 #include "pantopt/doe/stop_reason.hpp"
+#include "support/analytic_surrogate.hpp"
 
 namespace pantopt::doe {
 namespace {

@@ -4,8 +4,8 @@
 
 #include <cmath>
 
-#include "support/analytic_surrogate.hpp"
 #include "pantopt/core/error.hpp"
+#include "support/analytic_surrogate.hpp"
 
 namespace pantopt::optimize::detail {
 namespace {

@@ -7,8 +7,8 @@
 #include <functional>
 #include <limits>
 
-#include "support/analytic_surrogate.hpp"
 #include "pantopt/core/error.hpp"
+#include "support/analytic_surrogate.hpp"
 
 namespace pantopt::optimize {
 namespace {

@@ -46,7 +46,8 @@ int main(int argc, char** argv) {
   model_up->fit(up);
 
   bool ok = near("down at a sample (0 deg)", model_down->predict({0.0}).mean, down_N(0.0), 1e-6);
-  ok = near("down between samples (4 deg)", model_down->predict({4.0}).mean, down_N(4.0), 0.5) && ok;
+  ok =
+      near("down between samples (4 deg)", model_down->predict({4.0}).mean, down_N(4.0), 0.5) && ok;
   ok = near("up between samples (-9 deg)", model_up->predict({-9.0}).mean, up_N(-9.0), 0.5) && ok;
 
   const optimize::Optimum best =
