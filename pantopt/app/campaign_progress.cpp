@@ -119,6 +119,7 @@ void JsonLinesProgress::on_evaluation_finished(int done, int total, const Evalua
 
 void JsonLinesProgress::on_campaign_finished(const doe::CampaignResult& result) {
   write_line(out_, {{"event", "campaign_finished"},
+                    {"speed_kmh", result.speed_kmh},
                     {"verified", result.verified},
                     {"stop_code", doe::to_string(result.stop)},
                     {"stop_reason", result.stop_reason},

@@ -26,16 +26,20 @@ std::unique_ptr<doe::CampaignObserver> make_progress(const std::string& format, 
 
 int run_campaign(const RunOptions& options) {
   const doe::CampaignSpec spec = doe::load_campaign_spec(options.campaign_path);
-  // Progress goes to stderr with --json, so that stdout is the one JSON object.
-  const auto progress = make_progress(options.log_format, options.json ? std::cerr : std::cout);
+  // Plain progress shares stdout with the text result; JSON progress lines, and any progress with
+  // --json, go to stderr, so that stdout holds one format.
+  const bool progress_on_stderr = options.json || options.log_format == "json";
+  const auto progress =
+      make_progress(options.log_format, progress_on_stderr ? std::cerr : std::cout);
   nlohmann::json results = nlohmann::json::array();
-  doe::run_campaign(spec, progress.get(), [&](const doe::CampaignResult& result, double speed) {
-    const nlohmann::json document = to_json(result, spec, speed);
+  const auto document = [&](const doe::CampaignResult& result, double speed_kmh) {
+    return to_json(result, spec, speed_kmh).dump();
+  };
+  doe::run_campaign(spec, progress.get(), document, [&](const doe::SpeedResult& done) {
     if (options.json)
-      results.push_back(document);
+      results.push_back(to_json(done.result, spec, done.speed_kmh));
     else
-      print_campaign_result(std::cout, result, spec, speed);
-    return document.dump();
+      print_campaign_result(std::cout, done.result, spec, done.speed_kmh);
   });
   if (options.json) std::cout << (results.size() == 1 ? results[0] : results).dump(2) << "\n";
   return 0;
@@ -54,7 +58,8 @@ void add_run_command(CLI::App& app, int& exit_status) {
                     "Print one final JSON object on stdout (progress goes to stderr)");
   command
       ->add_option("--log-format", options->log_format,
-                   "Progress as plain text lines (default) or one JSON object per event (json)")
+                   "Progress as plain text lines (default) or one JSON object per event on "
+                   "stderr (json)")
       ->check(CLI::IsMember({"plain", "json"}));
   command->callback([options, &exit_status] { exit_status = run_campaign(*options); });
 }

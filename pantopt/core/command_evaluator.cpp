@@ -54,9 +54,9 @@ std::string expand(const std::string& text, const Values& values, const std::str
 
 Values placeholder_values(const CommandSettings& settings, const DesignPoint& point,
                           const EvaluationContext& context) {
-  return {{"angle_deg", point.angle_deg ? format_round_trip(*point.angle_deg) : "none"},
+  return {{"angle_deg", point.angle_deg ? format_command_number(*point.angle_deg) : "none"},
           {"direction", settings.direction_names[index(point.direction)]},
-          {"speed_kmh", format_round_trip(point.speed_kmh)},
+          {"speed_kmh", format_command_number(point.speed_kmh)},
           {"run_dir", context.run_dir},
           {"point_id", context.point_id},
           {"campaign_dir", settings.campaign_dir}};

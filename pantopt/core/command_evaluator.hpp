@@ -12,12 +12,14 @@
 // stdout.txt and stderr.txt (an earlier attempt's as stdout.attempt1.txt, ...) and the expanded
 // command line in command.txt. Its result is the last line of stdout that is a JSON object, or the
 // JSON object in result_file (relative to the run directory) when that is set. The object must
-// hold a finite number "uplift_N"; "baffle_lift_N" fills Evaluation::baffle_lift_N, other numeric
-// top-level members go to Evaluation::outputs and a "components" object is kept as JSON text.
-// NaN/Infinity (as Python's json writes them) are recognised and reported as not finite.
+// hold a finite number "uplift_N" or a "components" object (below); "baffle_lift_N" fills
+// Evaluation::baffle_lift_N, other numeric top-level members go to Evaluation::outputs and a
+// "components" object is kept as JSON text. NaN/Infinity (as Python's json writes them) are
+// recognised and reported as not finite.
 //
-// A result with a "components" object of loads ({name: {Fx_N, Fz_N, My_Nm}}) and no "uplift_N" is
-// ok with uplift_N empty: wrap the evaluator in pantograph::ComponentStaticsEvaluator
+// A result with a "components" object of loads ({name: {Fx_N, Fz_N, My_Nm}}) and no "uplift_N" has
+// status ok and uplift_N empty (so Evaluation::ok() is false until the uplift is filled in): wrap
+// the evaluator in pantograph::ComponentStaticsEvaluator
 // (pantopt/pantograph/component_statics_evaluator.hpp) to turn the loads into an uplift.
 //
 // A non-zero exit, a signal, the timeout (the process group gets SIGTERM, then SIGKILL when the

@@ -19,9 +19,14 @@ std::optional<double> parse_finite_number(const std::string& text);
 // `value` with up to 6 significant digits and no trailing zeros ("%g"): for messages.
 std::string format_compact(double value);
 
-// The shortest text that reads back as the same double ("4.75", "0.1", "1e-07"): for values a
-// program reads back (CSV tables, a pipeline's command line).
+// The shortest text that reads back as the same double ("4.75", "0.1", "1e-07"): for tables a
+// program reads back (CSV).
 std::string format_round_trip(double value);
+
+// "%.15g", or "%.17g" when that does not read back as the same double ("4.75", "0.0001",
+// "0.33333333333333331"): the numbers of a pipeline's command line, whose text may name its files
+// and caches, so it stays as it has always been.
+std::string format_command_number(double value);
 
 // "%.17g": 17 significant digits, which read back exactly; for canonical texts that are hashed
 // into fingerprints, whose bytes must stay the same from release to release.

@@ -48,4 +48,10 @@ class CampaignObserver {
   virtual void on_campaign_finished(const CampaignResult& /*result*/) {}
 };
 
+// The observer that hears nothing: what a null observer pointer stands for.
+inline CampaignObserver& no_observer() {
+  static CampaignObserver none;
+  return none;
+}
+
 }  // namespace pantopt::doe

@@ -24,6 +24,7 @@ struct IterationRecord {
 };
 
 struct CampaignResult {
+  double speed_kmh = 0.0;     // the speed the campaign ran at
   optimize::Optimum optimum;  // the surrogates' values at the reported angle
   bool verified = false;
   StopReason stop = StopReason::budget_spent;

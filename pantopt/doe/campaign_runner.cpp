@@ -12,11 +12,6 @@
 namespace pantopt::doe {
 namespace {
 
-CampaignObserver& silent() {
-  static CampaignObserver none;
-  return none;
-}
-
 std::vector<DesignPoint> both_directions(const std::vector<double>& angles, double speed_kmh) {
   std::vector<DesignPoint> points;
   for (double angle : angles)
@@ -73,7 +68,9 @@ void summarise(CampaignResult& result, std::vector<Evaluation> evals) {
 
 CampaignRunner::CampaignRunner(CampaignProblem problem, EvaluationLedger& ledger,
                                CampaignObserver* observer)
-    : problem_(std::move(problem)), ledger_(ledger), observer_(observer ? observer : &silent()) {
+    : problem_(std::move(problem)),
+      ledger_(ledger),
+      observer_(observer ? observer : &no_observer()) {
   if (!(problem_.refine.tolerance_deg > 0.0)) throw Error("refine.tolerance_deg must be positive");
   if (problem_.refine.batch < 1) throw Error("refine.batch must be at least 1");
   if (problem_.initial_angles_deg.empty()) throw Error("the initial design has no angle");
@@ -98,6 +95,7 @@ CampaignResult CampaignRunner::run() {
   ledger_.evaluate(first_points);
 
   CampaignResult result;
+  result.speed_kmh = problem_.speed_kmh;
   std::vector<Evaluation> evals;  // finished at this speed; every stop happens after a fresh read
   for (;;) {
     evals = ledger_.finished(problem_.speed_kmh);

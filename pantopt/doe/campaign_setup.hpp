@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "pantopt/doe/campaign/campaign_spec.hpp"
-#include "pantopt/doe/campaign_runner.hpp"
+#include "pantopt/doe/campaign_problem.hpp"
 
 namespace pantopt::doe {
 

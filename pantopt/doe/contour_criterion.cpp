@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "pantopt/core/error.hpp"
+
 namespace pantopt::doe {
 namespace {
 
@@ -28,9 +30,21 @@ double contour_improvement(double mean, double sd, double alpha) {
          2.0 * mean * sd * (normal_pdf(u2) - normal_pdf(u1));
 }
 
+const std::vector<std::string>& refine_criterion_names() {
+  static const std::vector<std::string> names = {"expected-feasibility", "contour-improvement"};
+  return names;
+}
+
 std::string to_string(RefineCriterion criterion) {
-  return criterion == RefineCriterion::expected_feasibility ? "expected-feasibility"
-                                                            : "contour-improvement";
+  return refine_criterion_names()[static_cast<std::size_t>(criterion)];
+}
+
+RefineCriterion parse_refine_criterion(const std::string& text) {
+  const auto& names = refine_criterion_names();
+  for (std::size_t i = 0; i < names.size(); ++i)
+    if (text == names[i]) return static_cast<RefineCriterion>(i);
+  throw Error("unknown refinement criterion '" + text + "' (expected " + names[0] + " or " +
+              names[1] + ")");
 }
 
 double contour_score(RefineCriterion criterion, double mean, double sd) {

@@ -16,12 +16,17 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 namespace pantopt::doe {
 
 // The refinement criterion a campaign maximises to choose its next angles.
 enum class RefineCriterion { expected_feasibility, contour_improvement };
 std::string to_string(RefineCriterion criterion);  // expected-feasibility | contour-improvement
+// Every criterion's name, in enum order; parse_refine_criterion() throws pantopt::Error naming
+// them.
+const std::vector<std::string>& refine_criterion_names();
+RefineCriterion parse_refine_criterion(const std::string& text);
 
 double expected_feasibility(double mean, double sd);
 double contour_improvement(double mean, double sd, double alpha = 1.96);

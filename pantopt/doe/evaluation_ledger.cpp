@@ -22,11 +22,6 @@ std::string point_id(const DesignPoint& point) {
   return std::string(angle) + "_" + to_string(point.direction) + "_" + speed;
 }
 
-CampaignObserver& silent() {
-  static CampaignObserver none;
-  return none;
-}
-
 }  // namespace
 
 EvaluationLedger::EvaluationLedger(ResultsStore& store, std::int64_t campaign_id,
@@ -38,7 +33,7 @@ EvaluationLedger::EvaluationLedger(ResultsStore& store, std::int64_t campaign_id
       executor_(executor),
       work_dir_(std::move(work_dir)),
       fingerprint_(evaluator.fingerprint()),
-      observer_(observer ? observer : &silent()) {}
+      observer_(observer ? observer : &no_observer()) {}
 
 std::vector<Evaluation> EvaluationLedger::evaluate(const std::vector<DesignPoint>& points) {
   std::vector<Evaluation> results(points.size());

@@ -8,7 +8,8 @@
 //  - with uplift_N (the pipeline ran its own MBS), the statics' figure is kept beside it as the
 //    extra output statics_uplift_N, a check of the pipeline's multibody step;
 //  - loads the statics cannot use (an unknown component, a bad number) make the evaluation failed,
-//    saying why.
+//    saying why. This happens after the inner evaluator's own attempts: a CommandEvaluator's
+//    retries are not spent on it (a pipeline writes the same names and types on every run).
 // Failed results and results without components pass through unchanged. The geometry is read on
 // the first result that needs it; evaluate() may run on several threads if the inner one may.
 //

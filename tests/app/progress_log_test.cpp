@@ -32,6 +32,7 @@ TEST(ProgressLog, JsonLogFormatWritesOneEventPerLineInCampaignOrder) {
   EXPECT_EQ(events.back().at("event"), "campaign_finished");
   EXPECT_EQ(events.back().at("verified"), result.at("verified"));
   EXPECT_EQ(events.back().at("angle_deg"), result.at("angle_deg"));
+  EXPECT_EQ(events.back().at("speed_kmh"), 350.0);
 
   int started = 0, finished = 0, iterations = 0;
   for (const json& e : events) {
@@ -44,6 +45,21 @@ TEST(ProgressLog, JsonLogFormatWritesOneEventPerLineInCampaignOrder) {
   EXPECT_EQ(finished, result.at("evaluations").get<int>());
   EXPECT_EQ(started, finished);
   EXPECT_EQ(iterations, static_cast<int>(result.at("iterations").size()));
+}
+
+TEST(ProgressLog, WithoutJsonResultTheEventsGoToStderrAndStdoutKeepsTheTextResult) {
+  CliWorkspace work;
+  std::filesystem::copy_file(std::string(PANTOPT_DATA_DIR) + "/campaigns/paper-350.toml",
+                             work.file("paper-350.toml"));
+  ASSERT_EQ(work.run({"run", "paper-350.toml"}).exit_status, 0);
+  const CliResult resumed = work.run({"run", "paper-350.toml", "--log-format", "json"});
+  ASSERT_EQ(resumed.exit_status, 0) << resumed.err;
+  const std::vector<std::string> lines = split_lines(resumed.err);
+  ASSERT_FALSE(lines.empty());
+  for (const std::string& line : lines) EXPECT_TRUE(json::accept(line)) << line;
+  EXPECT_TRUE(json::parse(lines.front()).at("resumed").get<bool>());
+  EXPECT_EQ(resumed.out.find("\"event\""), std::string::npos) << resumed.out;
+  EXPECT_FALSE(resumed.out.empty());
 }
 
 TEST(ProgressLog, AnUnknownLogFormatIsAnArgumentError) {

@@ -86,9 +86,11 @@ TEST(CommandEvaluator, NumbersAreWrittenToReadBackExactly) {
   const double third = 1.0 / 3.0;
   const auto argv = evaluator.expand_argv({third, Direction::downstream, 0.1}, {"r", "p"});
   EXPECT_EQ(std::strtod(argv[1].c_str(), nullptr), third);
+  EXPECT_EQ(argv[1], "0.33333333333333331");  // the text earlier releases wrote
   EXPECT_EQ(argv[2], "downstream");
   EXPECT_EQ(argv[3], "0.1");
   EXPECT_EQ(evaluator.expand_argv({-17.0, Direction::downstream, 350.0}, {"r", "p"})[1], "-17");
+  EXPECT_EQ(evaluator.expand_argv({0.0001, Direction::downstream, 350.0}, {"r", "p"})[1], "0.0001");
   EXPECT_EQ(evaluator.expand_argv({std::nullopt, Direction::downstream, 350.0}, {"r", "p"})[1],
             "none");
 }

@@ -174,6 +174,7 @@ TEST(CampaignRunner, ASpentBudgetIsSaidAsSuch) {
   const auto result = run_campaign(f, evaluator, problem);
   EXPECT_FALSE(result.verified);
   EXPECT_EQ(result.stop, StopReason::budget_spent) << result.stop_reason;
+  EXPECT_NE(result.stop_reason.find("budget"), std::string::npos) << result.stop_reason;
   EXPECT_EQ(result.evaluations, 6);
 }
 

@@ -175,6 +175,7 @@ TEST(Equalisation, ReportsTheLeastViolatingAngleOfThePaperLinesInA110To120Window
   const Optimum o = EqualisationSolver(problem, down, up).run();
   EXPECT_FALSE(o.feasible);
   EXPECT_EQ(o.solve_status, SolveStatus::infeasible) << o.status;
+  EXPECT_NE(o.status.find("infeasible"), std::string::npos) << o.status;
   EXPECT_NEAR(o.angle_deg, expected, 1e-6);
   EXPECT_NEAR(o.violation_N, largest_violation(down, up, problem.window, expected), 1e-6);
   EXPECT_NEAR(o.violation_N, 28.1502, 1e-4);  // both contacts at 148.1502 N
@@ -211,6 +212,7 @@ TEST(Equalisation, FlagsAResultWhenNoStartConverges) {
   const AnalyticSurrogate up = AnalyticSurrogate::line(60.0, -2.0, 1.0);
   const Optimum o = EqualisationSolver(EqualisationProblem{}, down, up).run();
   EXPECT_EQ(o.solve_status, SolveStatus::no_start_converged) << o.status;
+  EXPECT_EQ(o.status.rfind("no start converged", 0), 0u) << o.status;
   EXPECT_TRUE(o.feasible);
   EXPECT_GE(o.down.contact_N, 110.0);
   EXPECT_LE(o.up.contact_N, 180.0);

@@ -54,6 +54,22 @@ TEST(ComponentStaticsEvaluator, UnknownComponentsFailTheEvaluationNamingThem) {
   EXPECT_NE(e.message.find("pantograph_roof"), std::string::npos) << e.message;
 }
 
+TEST(ComponentStaticsEvaluator, UnusableLoadsFailOnceTheAttemptsAreOverWithoutAnotherRun) {
+  ScratchDir dir;
+  CommandSettings s;
+  s.argv = {dir.script("eval.sh",
+                       "echo run >> runs.log\n"
+                       "echo '{\"components\": {\"roof\": {\"Fz_N\": 1}}}'\n")};
+  s.campaign_dir = dir.path().string();
+  s.retries = 2;
+  ComponentStaticsEvaluator evaluator(std::make_unique<CommandEvaluator>(s), "");
+  const Evaluation e = evaluator.evaluate(kPoint, {dir / "runs/p1", "p1"});
+  EXPECT_EQ(e.status, EvaluationStatus::failed);
+  EXPECT_EQ(e.attempt, 1);
+  EXPECT_EQ(test_support::read_text(dir.path() / "runs/p1/runs.log"), "run\n");
+  EXPECT_NE(e.message.find("multibody statics"), std::string::npos) << e.message;
+}
+
 TEST(ComponentStaticsEvaluator, FailuresAndPlainUpliftsPassThrough) {
   ScratchDir dir;
   const Evaluation plain = run(R"({"uplift_N": 3.5})", dir);
@@ -75,6 +91,11 @@ TEST(ComponentStaticsEvaluator, FingerprintIsTheInnerOnePlusAGivenGeometry) {
   EXPECT_EQ(
       ComponentStaticsEvaluator(std::make_unique<CommandEvaluator>(s), "/g.toml").fingerprint(),
       inner + ";geometry=/g.toml");
+  // The text stores of earlier releases hold for this command: they resume only while it stays.
+  EXPECT_EQ(
+      ComponentStaticsEvaluator(std::make_unique<CommandEvaluator>(s), "/g.toml").fingerprint(),
+      "command:argv=[\"/bin/true\"];directions=downstream:downstream,upstream:upstream;"
+      "result_file=;geometry=/g.toml");
   EXPECT_THROW(ComponentStaticsEvaluator(nullptr, ""), Error);
 }
 

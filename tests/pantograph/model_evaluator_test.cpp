@@ -130,6 +130,12 @@ TEST(ModelEvaluator, FingerprintNamesTheModelAndHashesItsParameters) {
   EXPECT_NE(ModelEvaluator(changed, "changed").fingerprint(), model.fingerprint());
 }
 
+// Stores written by earlier releases resume only while this text stays the same: it hashes the
+// default parameter values and the default geometry file's whole text (comments included).
+TEST(ModelEvaluator, TheDefaultFingerprintIsThatOfEarlierReleases) {
+  EXPECT_EQ(make_model_evaluator("")->fingerprint(), "model:component-aero:b1bb19aad335784d");
+}
+
 TEST(MakeModelEvaluator, EmptyPathLoadsTheDefaultSetFromTheDataDirectory) {
   ASSERT_EQ(std::getenv("PANTOPT_DATA_DIR"), nullptr);
   EXPECT_EQ(default_model_parameters_path(), kCommitted);

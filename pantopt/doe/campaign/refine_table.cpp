@@ -13,9 +13,8 @@ const std::vector<std::string>& refine_table_keys() {
 void read_refine_table(const TomlTable& t, const ExecutorSpec& executor,
                        RefinementSettings& refine) {
   t.check_keys(refine_table_keys());
-  const auto criterion = t.choice("criterion", {"expected-feasibility", "contour-improvement"});
-  if (criterion && *criterion == "contour-improvement")
-    refine.criterion = RefineCriterion::contour_improvement;
+  if (const auto criterion = t.choice("criterion", refine_criterion_names()))
+    refine.criterion = parse_refine_criterion(*criterion);
   if (auto tolerance = t.number("tolerance_deg")) {
     if (!(*tolerance > 0.0))
       t.fail_at("tolerance_deg",

@@ -16,7 +16,7 @@ std::unique_ptr<Executor> make_executor(const ExecutorSpec& spec) {
 }
 
 CampaignRun run_campaign(const CampaignSpec& spec, CampaignObserver* observer,
-                         const OptimumDocument& document) {
+                         const OptimumDocument& document, const OnSpeedResult& on_result) {
   const auto evaluator = make_evaluator(spec.evaluator);
   std::filesystem::create_directories(std::filesystem::path(spec.store_path).parent_path());
   ResultsStore store(spec.store_path);
@@ -35,6 +35,7 @@ CampaignRun run_campaign(const CampaignSpec& spec, CampaignObserver* observer,
     run.speeds.push_back({speed_kmh, runner.run()});
     store.record_optimum(run.campaign_id, model_name, speed_kmh,
                          document(run.speeds.back().result, speed_kmh));
+    if (on_result) on_result(run.speeds.back());
   }
   return run;
 }

@@ -5,15 +5,16 @@
 // Resumable: running the same file again reuses every finished evaluation in the store and
 // re-evaluates only pending and missing points. After each speed the caller's `document` turns
 // that speed's result into the optimum document (JSON text) that is recorded in the store's
-// optima table at once, so a crash at a later speed keeps it. Progress goes to the observer,
-// starting with on_campaign_started. Throws pantopt::Error for a store that cannot be opened or
-// stored results of another evaluator or of speeds the file no longer lists.
+// optima table at once, so a crash at a later speed keeps it; then `on_result` hears that result
+// (for printing it). Progress goes to the observer, starting with on_campaign_started. Throws
+// pantopt::Error for a store that cannot be opened or stored results of another evaluator or of
+// speeds the file no longer lists.
 //
 // Example:
 //   #include <iostream>
 //   const CampaignSpec spec = load_campaign_spec("data/campaigns/paper-350.toml");
 //   CampaignObserver silent;
-//   CampaignRun run = run_campaign(spec, &silent, [](const CampaignResult& r, double speed_kmh) {
+//   CampaignRun run = run_campaign(spec, &silent, [](const CampaignResult& r, double) {
 //     return "{\"angle_deg\": " + std::to_string(r.optimum.angle_deg) + "}";
 //   });
 //   for (const SpeedResult& s : run.speeds) std::cout << s.result.optimum.angle_deg << "\n";
@@ -45,12 +46,14 @@ struct CampaignRun {
 
 // The optimum document to record for a speed's result (JSON text).
 using OptimumDocument = std::function<std::string(const CampaignResult& result, double speed_kmh)>;
+// A speed's result, once its optimum document is in the store.
+using OnSpeedResult = std::function<void(const SpeedResult& speed)>;
 
 // The executor a campaign file's [executor] table names (kind "local": LocalExecutor).
 std::unique_ptr<Executor> make_executor(const ExecutorSpec& spec);
 
-// observer may be null (silent).
+// observer and on_result may be null.
 CampaignRun run_campaign(const CampaignSpec& spec, CampaignObserver* observer,
-                         const OptimumDocument& document);
+                         const OptimumDocument& document, const OnSpeedResult& on_result = nullptr);
 
 }  // namespace pantopt::doe
