@@ -18,6 +18,7 @@ pantopt_layer(doe
     direction_models.cpp
     evaluation_ledger.cpp
     mismatch_model.cpp
+    speed_model.cpp
     stop_reason.cpp
     stored_results_check.cpp
     verification.cpp

@@ -1,0 +1,210 @@
+#include "pantopt/doe/speed_model.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <sstream>
+
+#include "pantopt/core/error.hpp"
+#include "pantopt/core/number_text.hpp"
+#include "pantopt/core/speed.hpp"
+#include "pantopt/doe/direction_models.hpp"
+
+namespace pantopt::doe {
+namespace {
+
+constexpr double kAngleResolutionDeg = 1e-9;  // as direction_models.cpp
+
+long long speed_key(double speed_kmh) { return std::llround(speed_kmh / kSpeedToleranceKmh); }
+
+bool usable(const Evaluation& e) { return e.ok() && e.point.angle_deg && e.uplift_N; }
+
+std::string speeds_text(const std::vector<double>& speeds_kmh) {
+  std::string text;
+  for (double v : speeds_kmh) text += (text.empty() ? "" : ", ") + format_compact(v);
+  return text + " km/h";
+}
+
+// (angle, speed) -> C = U / q(speed), one sample per distinct point (repeats averaged).
+surrogate::SampleSet coefficient_samples_2d(const std::vector<Evaluation>& evaluations, Direction d,
+                                            double air_density_kg_m3) {
+  std::map<std::pair<long long, long long>, std::pair<double, int>> by_point;
+  for (const auto& e : evaluations) {
+    if (!usable(e) || e.point.direction != d) continue;
+    const auto key = std::make_pair(std::llround(*e.point.angle_deg / kAngleResolutionDeg),
+                                    speed_key(e.point.speed_kmh));
+    auto& slot = by_point[key];
+    slot.first += *e.uplift_N / dynamic_pressure_Pa(e.point.speed_kmh, air_density_kg_m3);
+    slot.second += 1;
+  }
+  surrogate::SampleSet samples(2);
+  for (const auto& [key, sum_count] : by_point)
+    samples.add({static_cast<double>(key.first) * kAngleResolutionDeg,
+                 static_cast<double>(key.second) * kSpeedToleranceKmh},
+                sum_count.first / sum_count.second);
+  return samples;
+}
+
+std::size_t distinct_speeds(const surrogate::SampleSet& samples) {
+  std::vector<long long> keys;
+  for (std::size_t i = 0; i < samples.size(); ++i) keys.push_back(speed_key(samples.input(i, 1)));
+  std::sort(keys.begin(), keys.end());
+  return static_cast<std::size_t>(std::unique(keys.begin(), keys.end()) - keys.begin());
+}
+
+}  // namespace
+
+double dynamic_pressure_Pa(double speed_kmh, double air_density_kg_m3) {
+  const double speed_m_s = speed_kmh / 3.6;
+  return 0.5 * air_density_kg_m3 * speed_m_s * speed_m_s;
+}
+
+std::string to_string(SpeedModelKind kind) {
+  return kind == SpeedModelKind::one_speed ? "one-speed" : "angle-and-speed";
+}
+
+UpliftAtSpeed::UpliftAtSpeed(std::shared_ptr<const surrogate::Surrogate> coefficient_model,
+                             bool speed_is_input, double speed_kmh, double scale)
+    : coefficient_(std::move(coefficient_model)),
+      speed_is_input_(speed_is_input),
+      speed_kmh_(speed_kmh),
+      scale_(scale) {
+  if (!coefficient_) throw Error("UpliftAtSpeed needs a coefficient model");
+  if (!std::isfinite(scale) || scale <= 0.0)
+    throw Error(
+        "UpliftAtSpeed: the scale (the dynamic pressure in Pa) must be finite and > 0, got " +
+        format_compact(scale));
+}
+
+void UpliftAtSpeed::fit(const surrogate::SampleSet&) {
+  throw Error(
+      "an uplift-at-speed view is not fitted itself: fit the coefficient model "
+      "(doe::fit_speed_models)");
+}
+
+surrogate::Prediction UpliftAtSpeed::predict(const std::vector<double>& x) const {
+  if (x.size() != 1)
+    throw Error("UpliftAtSpeed::predict takes one input (the angle in deg), got " +
+                std::to_string(x.size()));
+  std::vector<double> input = x;
+  if (speed_is_input_) input.push_back(speed_kmh_);
+  const surrogate::Prediction c = coefficient_->predict(input);
+  surrogate::Prediction u;
+  u.mean = scale_ * c.mean;
+  u.variance = scale_ * scale_ * c.variance;
+  u.mean_gradient = {c.mean_gradient.empty() ? 0.0 : scale_ * c.mean_gradient[0]};
+  u.variance_gradient = {c.variance_gradient.empty() ? 0.0
+                                                     : scale_ * scale_ * c.variance_gradient[0]};
+  return u;
+}
+
+surrogate::FitSummary UpliftAtSpeed::summary() const {
+  surrogate::FitSummary s = coefficient_->summary();
+  std::ostringstream model;
+  model << "uplift at " << format_compact(speed_kmh_) << " km/h = " << format_compact(scale_)
+        << " x coefficient " << s.model;
+  s.model = model.str();
+  s.loo_rmse *= scale_;
+  return s;
+}
+
+std::unique_ptr<surrogate::Surrogate> UpliftAtSpeed::clone() const {
+  return std::make_unique<UpliftAtSpeed>(*this);
+}
+
+double UpliftAtSpeed::noise_variance() const {
+  return scale_ * scale_ * coefficient_->noise_variance();
+}
+
+bool SpeedModels::extrapolates(double speed_kmh) const {
+  if (speeds_kmh_.empty()) return true;
+  return speed_kmh < speeds_kmh_.front() - kSpeedToleranceKmh ||
+         speed_kmh > speeds_kmh_.back() + kSpeedToleranceKmh;
+}
+
+std::vector<std::string> SpeedModels::assumptions() const {
+  if (kind_ != SpeedModelKind::one_speed) return {};
+  return {"uplift coefficient U/q independent of speed (data at one speed, " +
+          speeds_text(speeds_kmh_) + "; U scaled by v^2)"};
+}
+
+std::unique_ptr<surrogate::Surrogate> SpeedModels::at_speed(Direction d, double speed_kmh) const {
+  if (!std::isfinite(speed_kmh) || speed_kmh <= 0.0)
+    throw Error("the speed must be a finite number > 0 km/h, got " + format_compact(speed_kmh));
+  const auto& model = models_[index(d)];
+  if (kind_ == SpeedModelKind::one_speed) {
+    // q(V) / q(V0) = (V / V0)^2 whatever rho: exactly 1 at V0.
+    const double ratio = speed_kmh / speeds_kmh_.front();
+    return std::make_unique<UpliftAtSpeed>(model, false, speed_kmh, ratio * ratio);
+  }
+  return std::make_unique<UpliftAtSpeed>(model, true, speed_kmh,
+                                         dynamic_pressure_Pa(speed_kmh, air_density_kg_m3_));
+}
+
+std::vector<double> stored_speeds_kmh(const std::vector<Evaluation>& evaluations) {
+  std::map<long long, double> speeds;
+  for (const auto& e : evaluations)
+    if (usable(e)) speeds.emplace(speed_key(e.point.speed_kmh), e.point.speed_kmh);
+  std::vector<double> result;
+  for (const auto& [key, speed] : speeds) result.push_back(speed);
+  return result;
+}
+
+SpeedModels fit_speed_models(const std::vector<Evaluation>& evaluations,
+                             const SpeedModelSettings& settings) {
+  if (!std::isfinite(settings.air_density_kg_m3) || settings.air_density_kg_m3 <= 0.0)
+    throw Error("the air density must be a finite number > 0 kg/m^3, got " +
+                format_compact(settings.air_density_kg_m3));
+  SpeedModels result;
+  result.air_density_kg_m3_ = settings.air_density_kg_m3;
+  result.speeds_kmh_ = stored_speeds_kmh(evaluations);
+  if (result.speeds_kmh_.empty())
+    throw Error(
+        "no successful evaluations with a baffle in the store: nothing to fit a speed model to");
+
+  if (result.speeds_kmh_.size() == 1) {
+    result.kind_ = SpeedModelKind::one_speed;
+    const double speed_kmh = result.speeds_kmh_.front();
+    DirectionModels per_speed = fit_direction_models(evaluations, speed_kmh, settings.surrogate);
+    const double q_Pa = dynamic_pressure_Pa(speed_kmh, settings.air_density_kg_m3);
+    for (Direction d : kDirections) {
+      result.models_[index(d)] =
+          std::shared_ptr<const surrogate::Surrogate>(std::move(per_speed.models[index(d)]));
+      auto& samples = result.samples_[index(d)];
+      samples = per_speed.samples[index(d)];
+      for (double& y : samples.outputs) y /= q_Pa;
+    }
+    return result;
+  }
+
+  result.kind_ = SpeedModelKind::angle_and_speed;
+  surrogate::SurrogateOptions options = settings.surrogate;
+  options.trend = settings.trend_with_speed;
+  for (Direction d : kDirections) {
+    auto samples = coefficient_samples_2d(evaluations, d, settings.air_density_kg_m3);
+    if (distinct_speeds(samples) < 2) {
+      std::ostringstream message;
+      message << "the " << to_string(d) << " evaluations are at "
+              << (samples.size() == 0 ? std::string("no speed")
+                                      : "one speed only, while the store has evaluations at " +
+                                            speeds_text(result.speeds_kmh_))
+              << ": a model of the uplift coefficient over angle and speed needs each direction "
+                 "at two speeds or more (evaluate it there, or select one speed's campaign with "
+                 "--campaign)";
+      throw Error(message.str());
+    }
+    auto model = surrogate::make_surrogate(options);
+    try {
+      model->fit(samples);
+    } catch (const Error& e) {
+      throw Error("fitting the " + to_string(d) + " uplift coefficient over angle and speed (" +
+                  std::to_string(samples.size()) + " samples at " +
+                  speeds_text(result.speeds_kmh_) + "): " + e.what());
+    }
+    result.models_[index(d)] = std::shared_ptr<const surrogate::Surrogate>(std::move(model));
+    result.samples_[index(d)] = std::move(samples);
+  }
+  return result;
+}
+
+}  // namespace pantopt::doe

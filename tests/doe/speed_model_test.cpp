@@ -1,0 +1,192 @@
+// The speed model (doe/speed_model.hpp): the UpliftAtSpeed adapter scales mean, variance and angle
+// gradient by q, q^2 and q exactly; one stored speed gives the v^2 scaling of the per-speed model
+// (exactly the per-speed model at its own speed); two stored speeds give a model over (angle,
+// speed) whose adapter gradient agrees with finite differences.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+
+#include "pantopt/core/error.hpp"
+#include "pantopt/doe/direction_models.hpp"
+#include "pantopt/doe/speed_model.hpp"
+#include "support/analytic_surrogate.hpp"
+
+namespace pantopt::doe {
+namespace {
+
+using test_support::AnalyticSurrogate;
+
+// A surrogate of two inputs (angle, speed) given by formulas, recording its last input.
+class PlaneSurrogate : public surrogate::Surrogate {
+ public:
+  void fit(const surrogate::SampleSet&) override { throw Error("not fittable"); }
+  surrogate::Prediction predict(const std::vector<double>& x) const override {
+    last_input = x;
+    const double a = x.at(0), v = x.at(1);
+    return {1e-3 * a * a + 2e-5 * v, 1e-8 + 1e-10 * a * a, {2e-3 * a, 2e-5}, {2e-10 * a, 7.0}};
+  }
+  surrogate::FitSummary summary() const override { return {}; }
+  std::unique_ptr<surrogate::Surrogate> clone() const override {
+    return std::make_unique<PlaneSurrogate>(*this);
+  }
+  mutable std::vector<double> last_input;
+};
+
+// Smooth per-direction coefficient curves C(angle, speed) in m^2 (a weak speed dependence, like a
+// Reynolds effect), and evaluations U = q C at the given angles and speeds.
+double coefficient_m2(Direction d, double angle_deg, double speed_kmh) {
+  const double sign = d == Direction::downstream ? 1.0 : -1.0;
+  return 8e-3 + sign * 4e-4 * std::tanh((angle_deg - 4.0) / 9.0) + 1e-8 * (speed_kmh - 340.0) +
+         2e-6 * angle_deg;
+}
+
+std::vector<Evaluation> evaluations_at(const std::vector<double>& speeds_kmh) {
+  std::vector<Evaluation> result;
+  for (double v : speeds_kmh)
+    for (Direction d : kDirections)
+      for (double a : {-17.0, -10.0, -4.0, 0.0, 4.0, 8.0, 12.0, 17.0}) {
+        Evaluation e;
+        e.point = {a, d, v};
+        e.status = EvaluationStatus::ok;
+        e.uplift_N = dynamic_pressure_Pa(v, 1.225) * coefficient_m2(d, a, v);
+        result.push_back(e);
+      }
+  return result;
+}
+
+surrogate::SurrogateOptions interpolating_kriging() {
+  surrogate::SurrogateOptions options;  // Matern-5/2, no nugget
+  return options;
+}
+
+TEST(SpeedModel, DynamicPressureIsTheModelsFormula) {
+  EXPECT_NEAR(dynamic_pressure_Pa(350.0, pantograph::kAirDensity_kg_m3),
+              pantograph::dynamic_pressure_Pa(350.0), 1e-12 * pantograph::dynamic_pressure_Pa(350));
+  EXPECT_NEAR(dynamic_pressure_Pa(360.0, 1.0), 0.5 * 100.0 * 100.0, 1e-9);
+}
+
+TEST(SpeedModel, AdapterScalesMeanVarianceAndAngleGradientExactly) {
+  const auto c = std::make_shared<AnalyticSurrogate>([](double a) { return 0.008 + 1e-4 * a; },
+                                                     [](double) { return 1e-4; }, 4e-8);
+  const double q = 4253.5;
+  const UpliftAtSpeed u(c, false, 300.0, q);
+  const auto pc = c->predict({4.75});
+  const auto pu = u.predict({4.75});
+  EXPECT_EQ(pu.mean, q * pc.mean);
+  EXPECT_EQ(pu.variance, q * q * pc.variance);
+  ASSERT_EQ(pu.mean_gradient.size(), 1u);
+  EXPECT_EQ(pu.mean_gradient[0], q * pc.mean_gradient[0]);
+  ASSERT_EQ(pu.variance_gradient.size(), 1u);
+  EXPECT_EQ(pu.variance_gradient[0], q * q * pc.variance_gradient[0]);
+  EXPECT_EQ(c->last_input(), std::vector<double>{4.75});
+  auto clone = u.clone();
+  EXPECT_EQ(clone->predict({4.75}).mean, pu.mean);
+  surrogate::SampleSet data(1);
+  EXPECT_THROW(clone->fit(data), Error);
+  EXPECT_THROW(u.predict({4.75, 300.0}), Error);
+}
+
+TEST(SpeedModel, AdapterAsksATwoInputModelAtItsSpeedAndDropsTheSpeedGradient) {
+  const auto c = std::make_shared<PlaneSurrogate>();
+  const double q = dynamic_pressure_Pa(340.0, 1.225);
+  const UpliftAtSpeed u(c, true, 340.0, q);
+  const auto pu = u.predict({3.0});
+  EXPECT_EQ(c->last_input, (std::vector<double>{3.0, 340.0}));
+  EXPECT_EQ(pu.mean, q * (1e-3 * 9.0 + 2e-5 * 340.0));
+  EXPECT_EQ(pu.mean_gradient, std::vector<double>{q * 6e-3});
+  EXPECT_EQ(pu.variance_gradient, std::vector<double>{q * q * 6e-10});
+}
+
+TEST(SpeedModel, OneStoredSpeedScalesThePerSpeedModelByVSquared) {
+  const auto evaluations = evaluations_at({350.0});
+  SpeedModelSettings settings;
+  settings.surrogate = interpolating_kriging();
+  const SpeedModels models = fit_speed_models(evaluations, settings);
+  EXPECT_EQ(models.kind(), SpeedModelKind::one_speed);
+  EXPECT_EQ(models.stored_speeds_kmh(), std::vector<double>{350.0});
+  EXPECT_FALSE(models.extrapolates(350.0));
+  EXPECT_TRUE(models.extrapolates(300.0));
+  ASSERT_EQ(models.assumptions().size(), 1u);
+  EXPECT_NE(models.assumptions()[0].find("independent of speed"), std::string::npos);
+  EXPECT_NE(models.assumptions()[0].find("350 km/h"), std::string::npos);
+
+  const auto per_speed = fit_direction_models(evaluations, 350.0, settings.surrogate);
+  const double ratio = (300.0 / 350.0) * (300.0 / 350.0);
+  for (Direction d : kDirections) {
+    SCOPED_TRACE(to_string(d));
+    const auto at_350 = models.at_speed(d, 350.0);
+    const auto at_300 = models.at_speed(d, 300.0);
+    for (double a : {-13.0, 2.5, 4.75, 15.0}) {
+      const auto p = per_speed.model(d).predict({a});
+      EXPECT_EQ(at_350->predict({a}).mean, p.mean);  // exactly the per-speed model at 350
+      EXPECT_EQ(at_350->predict({a}).variance, p.variance);
+      const auto s = at_300->predict({a});
+      EXPECT_NEAR(s.mean, ratio * p.mean, 1e-13 * std::abs(p.mean));
+      EXPECT_NEAR(s.variance, ratio * ratio * p.variance, 1e-13 * p.variance + 1e-300);
+      EXPECT_NEAR(s.mean_gradient[0], ratio * p.mean_gradient[0],
+                  1e-13 * std::abs(p.mean_gradient[0]));
+    }
+    // The samples are the coefficients U / q(350).
+    const auto& c = models.coefficient_samples(d);
+    ASSERT_EQ(c.size(), 8u);
+    EXPECT_NEAR(c.outputs[3], coefficient_m2(d, c.input(3, 0), 350.0), 1e-15);
+  }
+}
+
+TEST(SpeedModel, TwoStoredSpeedsModelTheCoefficientOverAngleAndSpeed) {
+  const auto evaluations = evaluations_at({300.0, 380.0});
+  SpeedModelSettings settings;
+  settings.surrogate = interpolating_kriging();
+  const SpeedModels models = fit_speed_models(evaluations, settings);
+  EXPECT_EQ(models.kind(), SpeedModelKind::angle_and_speed);
+  EXPECT_EQ(models.stored_speeds_kmh(), (std::vector<double>{300.0, 380.0}));
+  EXPECT_TRUE(models.assumptions().empty());
+  EXPECT_FALSE(models.extrapolates(300.0));
+  EXPECT_FALSE(models.extrapolates(340.0));
+  EXPECT_FALSE(models.extrapolates(380.0));
+  EXPECT_TRUE(models.extrapolates(420.0));
+  EXPECT_TRUE(models.extrapolates(299.0));
+
+  for (Direction d : kDirections) {
+    SCOPED_TRACE(to_string(d));
+    EXPECT_EQ(models.coefficient_samples(d).dim, 2u);
+    EXPECT_EQ(models.coefficient_samples(d).size(), 16u);
+    // Interpolating at a stored point: U back to 1e-6 relative.
+    const double stored_N = dynamic_pressure_Pa(380.0, 1.225) * coefficient_m2(d, 8.0, 380.0);
+    EXPECT_NEAR(models.at_speed(d, 380.0)->predict({8.0}).mean, stored_N, 1e-6 * stored_N);
+    // Between the speeds: the truth to 0.1 % (smooth curves, linear trend in speed).
+    const auto at_340 = models.at_speed(d, 340.0);
+    const double truth_N = dynamic_pressure_Pa(340.0, 1.225) * coefficient_m2(d, 5.0, 340.0);
+    EXPECT_NEAR(at_340->predict({5.0}).mean, truth_N, 1e-3 * truth_N);
+    // The adapter's angle gradient against central differences of its mean.
+    for (double a : {-9.0, 1.0, 4.75, 11.0}) {
+      const double h = 1e-4;
+      const double fd = (at_340->predict({a + h}).mean - at_340->predict({a - h}).mean) / (2.0 * h);
+      const auto p = at_340->predict({a});
+      EXPECT_NEAR(p.mean_gradient[0], fd, 1e-6 * std::abs(fd) + 1e-9) << a;
+      const double fd_var =
+          (at_340->predict({a + h}).variance - at_340->predict({a - h}).variance) / (2.0 * h);
+      EXPECT_NEAR(p.variance_gradient[0], fd_var, 1e-4 * std::abs(fd_var) + 1e-9) << a;
+    }
+  }
+}
+
+TEST(SpeedModel, ADirectionAtOneSpeedOnlyIsAnErrorNamingTheSpeeds) {
+  auto evaluations = evaluations_at({300.0});
+  for (auto e : evaluations_at({380.0}))
+    if (e.point.direction == Direction::downstream) evaluations.push_back(e);
+  try {
+    fit_speed_models(evaluations, SpeedModelSettings{});
+    FAIL() << "expected an error";
+  } catch (const Error& e) {
+    const std::string message = e.what();
+    EXPECT_NE(message.find("upstream evaluations are at one speed only"), std::string::npos)
+        << message;
+    EXPECT_NE(message.find("300, 380 km/h"), std::string::npos) << message;
+  }
+  EXPECT_THROW(fit_speed_models({}, SpeedModelSettings{}), Error);
+}
+
+}  // namespace
+}  // namespace pantopt::doe
