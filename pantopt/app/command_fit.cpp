@@ -1,6 +1,9 @@
 // pantopt fit --store FILE.db [--model kriging|linear|quadratic] [--json]: one surrogate per
 // running direction, fitted to the stored evaluations at a speed; prints their summaries and
-// records them in the store.
+// records them in the store. The speed and the surrogate settings default to the campaign's
+// (stored_study.hpp: study_problem(); the speed when the campaign has one), else the paper's;
+// --speed, --model, --kernel, --trend and --nugget given override them. The fit is per speed,
+// over the angle, on the evaluations at that speed only.
 #include <CLI/CLI.hpp>
 #include <iostream>
 #include <memory>
@@ -8,6 +11,7 @@
 #include "pantopt/app/commands.hpp"
 #include "pantopt/app/fit_summary_json.hpp"
 #include "pantopt/app/stored_study.hpp"
+#include "pantopt/core/number_text.hpp"
 #include "pantopt/core/results_store.hpp"
 #include "pantopt/doe/direction_models.hpp"
 
@@ -21,19 +25,26 @@ struct FitOptions {
 
 void run_fit(const FitOptions& options) {
   ResultsStore store = open_existing_store(options.study.store_path);
+  const StudyProblem study = study_problem(store, options.study);
+  const double speed_kmh = study_speed_kmh(study, options.study);
+  const auto surrogate = surrogate_options(options.study, study);
+  const std::string model_name = surrogate::to_string(surrogate.kind);
   const auto evaluations = load_study_evaluations(store, options.study);
-  const auto models = doe::fit_direction_models(evaluations, options.study.speed_kmh,
-                                                surrogate_options(options.study));
-  nlohmann::json document = {{"speed_kmh", options.study.speed_kmh},
-                             {"model", options.study.model}};
+  const auto models = doe::fit_direction_models(evaluations, speed_kmh, surrogate);
+  nlohmann::json document = {
+      {"speed_kmh", speed_kmh}, {"model", model_name}, {"problem_source", study.source}};
   for (Direction d : kDirections) {
     const auto summary = models.model(d).summary();
     const auto summary_json = to_json(summary);
-    store.record_fit(std::nullopt, to_string(d), options.study.model, summary_json.dump());
+    store.record_fit(std::nullopt, to_string(d), model_name, summary_json.dump());
     document[to_string(d)] = summary_json;
     if (!options.json) print_fit_summary(std::cout, to_string(d), summary);
   }
-  if (options.json) std::cout << document.dump(2) << "\n";
+  if (options.json)
+    std::cout << document.dump(2) << "\n";
+  else
+    std::cout << "speed " << format_compact(speed_kmh) << " km/h, problem: " << study.source
+              << "\n";
 }
 
 }  // namespace
@@ -44,7 +55,8 @@ void add_fit_command(CLI::App& app, int& exit_status) {
       "fit", "Fit one surrogate per running direction to the stored evaluations and summarise it");
   add_study_options(*command, options->study);
   command->add_flag("--json", options->json, "Print one JSON object");
-  command->callback([options, &exit_status] {
+  command->callback([options, command, &exit_status] {
+    note_given_options(*command, options->study);
     run_fit(*options);
     exit_status = 0;
   });

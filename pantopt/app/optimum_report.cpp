@@ -3,6 +3,8 @@
 #include <cmath>
 #include <iomanip>
 
+#include "pantopt/core/number_text.hpp"
+
 namespace pantopt::app {
 namespace {
 
@@ -60,6 +62,40 @@ void print_optimum(std::ostream& out, const optimize::Optimum& optimum, double s
   for (const auto& active : optimum.active_constraints) out << "  active: " << active << "\n";
   for (const auto& broken : optimum.broken_limits) out << "  broken: " << broken << "\n";
   out.unsetf(std::ios::floatfield);
+}
+
+void add_basis(nlohmann::json& document, const AnswerBasis& basis) {
+  if (basis.problem_source != "defaults") {
+    document["problem_source"] = basis.problem_source;
+    document["problem_overrides"] = basis.problem_overrides;
+  }
+  if (basis.speed_model) {
+    const auto& m = *basis.speed_model;
+    document["speed_model"] = m.kind;
+    document["stored_speeds_kmh"] = m.stored_speeds_kmh;
+    document["air_density_kg_m3"] = m.air_density_kg_m3;
+    document["extrapolated"] = m.extrapolated;
+    document["assumptions"] = m.assumptions;
+  }
+}
+
+void print_basis(std::ostream& out, const AnswerBasis& basis) {
+  out << "  problem: " << basis.problem_source;
+  if (!basis.problem_text.empty()) out << " (" << basis.problem_text << ")";
+  if (!basis.problem_overrides.empty()) {
+    out << "; given on the command line:";
+    for (const auto& o : basis.problem_overrides) out << " " << o;
+  }
+  out << "\n";
+  if (!basis.speed_model) return;
+  const auto& m = *basis.speed_model;
+  std::string speeds;
+  for (double v : m.stored_speeds_kmh) speeds += (speeds.empty() ? "" : ", ") + format_compact(v);
+  out << "  speed model: uplift coefficient U/q over "
+      << (m.kind == "one-speed" ? "the angle" : "angle and speed") << " (" << m.kind
+      << "), stored speeds " << speeds << " km/h, rho " << format_compact(m.air_density_kg_m3)
+      << " kg/m^3" << (m.extrapolated ? ", EXTRAPOLATED in speed" : "") << "\n";
+  for (const auto& a : m.assumptions) out << "  assumption: " << a << "\n";
 }
 
 }  // namespace pantopt::app

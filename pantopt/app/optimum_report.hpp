@@ -4,16 +4,32 @@
 // window_N [min, max], window_extrapolated, feasible, status, model, speed_kmh, static_uplift_N,
 // mismatch_N, mismatch_sd_N, root_sd_deg, active_constraints, broken_limits, violation_N.
 //
+// `pantopt optimize` adds what the answer rests on (AnswerBasis, add_basis()), each key only when
+// it says something beyond today's per-speed answer to the paper's defaults:
+//   problem_source ("campaign NAME") and problem_overrides (the options given that replaced the
+//   campaign's values) when a campaign's file gave the problem;
+//   speed_model ("one-speed" | "angle-and-speed"), stored_speeds_kmh, air_density_kg_m3,
+//   extrapolated (the speed lies outside the stored speeds) and assumptions (sentences; the v^2
+//   scaling for one stored speed, empty otherwise) when the uplift at the speed comes from the
+//   uplift-coefficient model (doe/speed_model.hpp) instead of evaluations at that speed alone.
+//
 // Example:
 //   #include <iostream>
 //   optimize::Optimum optimum;  // from optimize::EqualisationSolver::run()
-//   std::cout << to_json(optimum, "kriging", 350.0, 80.0).dump(2) << "\n";
+//   nlohmann::json document = to_json(optimum, "kriging", 350.0, 80.0);
+//   AnswerBasis basis;
+//   basis.problem_source = "campaign paper-350";
+//   add_basis(document, basis);
+//   std::cout << document.dump(2) << "\n";
 //   print_optimum(std::cout, optimum, 350.0);
+//   print_basis(std::cout, basis);
 #pragma once
 
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <ostream>
 #include <string>
+#include <vector>
 
 #include "pantopt/optimize/equalisation.hpp"
 
@@ -22,5 +38,26 @@ namespace pantopt::app {
 nlohmann::json to_json(const optimize::Optimum& optimum, const std::string& model, double speed_kmh,
                        double static_uplift_N);
 void print_optimum(std::ostream& out, const optimize::Optimum& optimum, double speed_kmh);
+
+// How the uplift at the requested speed was modelled, when not from evaluations there alone.
+struct SpeedModelBasis {
+  std::string kind;  // doe::to_string(SpeedModelKind): "one-speed" | "angle-and-speed"
+  std::vector<double> stored_speeds_kmh;
+  double air_density_kg_m3 = 0.0;
+  bool extrapolated = false;
+  std::vector<std::string> assumptions;
+};
+
+struct AnswerBasis {
+  // "defaults" or "campaign NAME"; written to JSON only when it is a campaign.
+  std::string problem_source = "defaults";
+  std::vector<std::string> problem_overrides;  // e.g. "--static-uplift"
+  std::string problem_text;                    // "static uplift 70 N, window ..., angles ..."
+  std::optional<SpeedModelBasis> speed_model;
+};
+
+void add_basis(nlohmann::json& document, const AnswerBasis& basis);
+// Lines "  problem: ...", "  speed model: ..." and one "  assumption: ..." per assumption.
+void print_basis(std::ostream& out, const AnswerBasis& basis);
 
 }  // namespace pantopt::app

@@ -2,9 +2,11 @@
 
 #include <CLI/CLI.hpp>
 #include <filesystem>
+#include <sstream>
 
 #include "pantopt/app/number_checks.hpp"
 #include "pantopt/core/error.hpp"
+#include "pantopt/core/number_text.hpp"
 #include "pantopt/core/results_store.hpp"
 
 namespace pantopt::app {
@@ -12,7 +14,8 @@ namespace pantopt::app {
 void add_study_options(CLI::App& command, StudyOptions& options) {
   namespace sg = surrogate;
   command.add_option("--store", options.store_path, "Results store (SQLite file)")->required();
-  command.add_option("--campaign", options.campaign, "Use only this campaign's evaluations");
+  command.add_option("--campaign", options.campaign,
+                     "Use only this campaign's evaluations, and its problem as the defaults");
   command.add_option("--model", options.model, "Surrogate: " + sg::names_text(sg::model_names()))
       ->check(CLI::IsMember(sg::model_names()))
       ->capture_default_str();
@@ -31,9 +34,74 @@ void add_study_options(CLI::App& command, StudyOptions& options) {
                   "Kriging nugget: " + sg::names_text(sg::nugget_setting_names()) +
                       ", or a fixed value >= 0 relative to the variance")
       ->capture_default_str();
-  command.add_option("--speed", options.speed_kmh, "Train speed in km/h of the evaluations used")
+  command
+      .add_option("--speed", options.speed_kmh,
+                  "Train speed in km/h (default: the campaign's when it has one, else the paper's)")
       ->check(positive_number())
       ->capture_default_str();
+}
+
+void note_given_options(const CLI::App& command, StudyOptions& options) {
+  options.given.clear();
+  for (const CLI::Option* option : command.get_options())
+    if (option->count() > 0)
+      for (const auto& name : option->get_lnames()) options.given.insert("--" + name);
+}
+
+namespace {
+
+// A campaign written by `pantopt run` keeps its campaign file (with its hash); an imported table
+// keeps a description and no hash.
+bool holds_campaign_file(const CampaignRecord& record) {
+  return !record.spec_hash.empty() && !record.spec_text.empty();
+}
+
+}  // namespace
+
+StudyProblem study_problem(const ResultsStore& store, const StudyOptions& options) {
+  StudyProblem result;
+  result.problem.angle_min_deg = paper_case::kAngleMinDeg;
+  result.problem.angle_max_deg = paper_case::kAngleMaxDeg;
+  result.problem.speeds_kmh = {paper_case::kSpeedKmh};
+  result.problem.static_uplift_N = paper_case::kStaticUpliftN;
+  result.problem.window = ContactWindow::paper_default();
+
+  std::optional<CampaignRecord> record;
+  if (!options.campaign.empty()) {
+    record = store.campaign(options.campaign);
+    if (!record) throw Error("no campaign '" + options.campaign + "' in " + store.path());
+  } else {
+    const auto all = store.campaigns();
+    if (all.size() == 1) record = all.front();
+  }
+  if (!record || !holds_campaign_file(*record)) return result;
+
+  const std::string file = "campaign '" + record->name + "' (stored in " + store.path() + ")";
+  doe::CampaignSpec spec;
+  try {
+    const auto dir = std::filesystem::absolute(store.path()).parent_path().string();
+    spec = doe::parse_campaign_spec(record->spec_text, file, dir);
+  } catch (const Error& e) {
+    throw Error(std::string(e.what()) +
+                " -- the stored campaign file no longer reads as one; run it again with "
+                "`pantopt run FILE` to store its current text");
+  }
+  result.source = "campaign " + record->name;
+  result.campaign = record->name;
+  result.problem = spec.problem;
+  result.surrogate = spec.surrogate;
+  return result;
+}
+
+double study_speed_kmh(const StudyProblem& problem, const StudyOptions& options) {
+  if (options.was_given("--speed")) return options.speed_kmh;
+  const auto& speeds = problem.problem.speeds_kmh;
+  if (speeds.size() == 1) return speeds.front();
+  if (speeds.empty()) return paper_case::kSpeedKmh;
+  std::ostringstream text;
+  for (double v : speeds) text << (text.tellp() > 0 ? ", " : "") << format_compact(v);
+  throw Error(problem.source + " has several speeds (" + text.str() +
+              " km/h): give the one to use with --speed");
 }
 
 ResultsStore open_existing_store(const std::string& path) {
@@ -67,6 +135,24 @@ surrogate::SurrogateOptions surrogate_options(const StudyOptions& options) {
     surrogate::set_nugget_setting(result, options.nugget);
   } catch (const Error& e) {
     throw Error("--nugget " + options.nugget + ": " + e.what());
+  }
+  surrogate::validate(result);
+  return result;
+}
+
+surrogate::SurrogateOptions surrogate_options(const StudyOptions& options,
+                                              const StudyProblem& problem) {
+  if (!problem.campaign) return surrogate_options(options);
+  surrogate::SurrogateOptions result = problem.surrogate;
+  if (options.was_given("--model")) result.kind = surrogate::parse_model_kind(options.model);
+  if (options.was_given("--kernel")) surrogate::set_kernel_setting(result, options.kernel);
+  if (options.was_given("--trend")) result.trend = surrogate::parse_trend_kind(options.trend);
+  if (options.was_given("--nugget")) {
+    try {
+      surrogate::set_nugget_setting(result, options.nugget);
+    } catch (const Error& e) {
+      throw Error("--nugget " + options.nugget + ": " + e.what());
+    }
   }
   surrogate::validate(result);
   return result;

@@ -1,6 +1,12 @@
-// Stored study: the evaluations of a results store that a fit or an optimisation uses, and the
+// Stored study: the evaluations of a results store that a fit or an optimisation uses, the
 // options shared by the subcommands that fit models to them (--store, --campaign, --model,
-// --kernel, --trend, --nugget, --speed).
+// --kernel, --trend, --nugget, --speed), and the problem they answer: the campaign's own (its
+// stored campaign file) or the paper's defaults, options given on the command line overriding.
+//
+// Which campaign's problem applies (study_problem()): the campaign named by --campaign, or,
+// without --campaign, the store's only campaign; in both cases only when its stored text is a
+// campaign file (written by `pantopt run`). Imported tables have none, and a store holding
+// several campaigns without --campaign mixes them: the paper's defaults apply then.
 //
 // Example:
 //   #include <CLI/CLI.hpp>
@@ -9,16 +15,22 @@
 //   CLI::App command{"fit"};
 //   StudyOptions options;
 //   add_study_options(command, options);       // --store, --campaign, --speed, --model, ...
-//   auto evaluations = load_study_evaluations(open_existing_store(options.store_path), options);
-//   auto models = doe::fit_direction_models(evaluations, options.speed_kmh,
-//                                           surrogate_options(options));
+//   command.callback([&] { note_given_options(command, options); });
+//   ResultsStore store = open_existing_store(options.store_path);
+//   StudyProblem problem = study_problem(store, options);   // problem.source: "defaults", ...
+//   auto evaluations = load_study_evaluations(store, options);
+//   auto models = doe::fit_direction_models(evaluations, study_speed_kmh(problem, options),
+//                                           surrogate_options(options, problem));
 #pragma once
 
+#include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
 #include "pantopt/core/evaluation.hpp"
 #include "pantopt/core/paper_case.hpp"
+#include "pantopt/doe/campaign/campaign_spec.hpp"
 #include "pantopt/surrogate/surrogate_options.hpp"
 
 namespace CLI {
@@ -41,9 +53,35 @@ struct StudyOptions {
   std::string trend = surrogate::to_string(surrogate::user_defaults().trend);
   std::string nugget = surrogate::nugget_setting(surrogate::user_defaults());  // or a number
   double speed_kmh = paper_case::kSpeedKmh;
+  // The options given on the command line ("--speed", "--trend", ...): note_given_options().
+  std::set<std::string> given;
+
+  bool was_given(const std::string& option) const { return given.count(option) > 0; }
 };
 
 void add_study_options(CLI::App& command, StudyOptions& options);
+
+// Records in options.given which of the command's options the command line gave (CLI11 count()),
+// so that only those override a campaign's problem. Call it from the command's callback.
+void note_given_options(const CLI::App& command, StudyOptions& options);
+
+// The problem a fit or an optimisation answers, before command-line overrides.
+struct StudyProblem {
+  std::string source = "defaults";  // or "campaign NAME"
+  std::optional<std::string> campaign;
+  // Angle bounds, speeds, static uplift, window: the campaign's, or the paper's case (one speed).
+  doe::ProblemSpec problem;
+  surrogate::SurrogateOptions surrogate = surrogate::user_defaults();
+};
+
+// The campaign's problem (see the top of this file), or the paper's defaults. Throws
+// pantopt::Error when the campaign named does not exist or its stored campaign file no longer
+// reads as one.
+StudyProblem study_problem(const ResultsStore& store, const StudyOptions& options);
+
+// --speed when given; else the campaign's speed when it has one; else the paper's 350 km/h.
+// Throws pantopt::Error when the campaign has several speeds and --speed was not given.
+double study_speed_kmh(const StudyProblem& problem, const StudyOptions& options);
 
 // Opens an existing store; throws pantopt::Error when the file does not exist.
 ResultsStore open_existing_store(const std::string& path);
@@ -56,5 +94,9 @@ std::vector<Evaluation> load_study_evaluations(const ResultsStore& store,
 // The options the command line asks for; throws pantopt::Error naming the option for a nugget
 // setting that is not a name nor an allowed number (the rule: surrogate::validate()).
 surrogate::SurrogateOptions surrogate_options(const StudyOptions& options);
+// The problem's surrogate settings with each of --model, --kernel, --trend, --nugget that was
+// given replacing its part (with the defaults' problem: the same as surrogate_options(options)).
+surrogate::SurrogateOptions surrogate_options(const StudyOptions& options,
+                                              const StudyProblem& problem);
 
 }  // namespace pantopt::app

@@ -1,0 +1,252 @@
+// pantopt optimize and fit at any speed, end to end on campaigns of the built-in model: the
+// campaign's own problem as the defaults (options given override it), the v^2 scaling from one
+// stored speed (said as an assumption), a model over (angle, speed) from two stored speeds
+// (against the model's own equalisation angle by bisection with `pantopt eval`), and a speed
+// outside the stored ones flagged as extrapolated.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <iomanip>
+#include <regex>
+#include <sstream>
+
+#include "support/campaign_workspace.hpp"
+
+namespace pantopt::test_support {
+namespace {
+
+using nlohmann::json;
+
+// data/campaigns/paper-350.toml renamed, with other [problem] lines.
+std::string paper_campaign(const std::string& name, const std::string& speed_line,
+                           const std::string& window_line = "window_N = [110, 180]",
+                           const std::string& static_line = "static_uplift_N = 80") {
+  std::string text = read_text(std::string(PANTOPT_DATA_DIR) + "/campaigns/paper-350.toml");
+  text = std::regex_replace(text, std::regex("name = \"paper-350\""), "name = \"" + name + "\"");
+  text = std::regex_replace(text, std::regex("paper-350\\.db"), name + ".db");
+  text = std::regex_replace(text, std::regex("speed_kmh = 350"), speed_line);
+  text = std::regex_replace(text, std::regex("window_N = \\[110, 180\\]"), window_line);
+  text = std::regex_replace(text, std::regex("static_uplift_N = 80"), static_line);
+  return text;
+}
+
+std::string format_number(double value) {
+  std::ostringstream text;
+  text << std::setprecision(17) << value;
+  return text.str();
+}
+
+struct Answer {
+  CliResult result;
+  json document;
+};
+
+Answer optimize(const CliWorkspace& work, std::vector<std::string> args) {
+  args.insert(args.begin(), "optimize");
+  args.push_back("--json");
+  Answer answer{work.run(args), nullptr};
+  EXPECT_EQ(answer.result.exit_status, 0) << answer.result.err;
+  if (answer.result.exit_status == 0) answer.document = json::parse(answer.result.out);
+  return answer;
+}
+
+double model_uplift_N(const CliWorkspace& work, double angle_deg, const std::string& direction,
+                      double speed_kmh) {
+  const CliResult r = work.run({"eval", "--angle", format_number(angle_deg), "--direction",
+                                direction, "--speed", format_number(speed_kmh), "--json"});
+  EXPECT_EQ(r.exit_status, 0) << r.err;
+  return json::parse(r.out).at("uplift_N").get<double>();
+}
+
+// The built-in model's equal-uplift angle at speed_kmh: bisection on U_down - U_up over [0, 17].
+double model_equalisation_angle_deg(const CliWorkspace& work, double speed_kmh) {
+  auto mismatch_N = [&](double a) {
+    return model_uplift_N(work, a, "downstream", speed_kmh) -
+           model_uplift_N(work, a, "upstream", speed_kmh);
+  };
+  double lo = 0.0, hi = 17.0;
+  const double at_lo = mismatch_N(lo);
+  EXPECT_LT(at_lo * mismatch_N(hi), 0.0) << "no sign change of the mismatch over [0, 17] deg";
+  while (hi - lo > 1e-4) {
+    const double mid = 0.5 * (lo + hi);
+    ((mismatch_N(mid) < 0.0) == (at_lo < 0.0) ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
+TEST(SpeedCli, OneStoredSpeedScalesTheUpliftByVSquaredAndSaysSo) {
+  CliWorkspace work;
+  std::filesystem::copy_file(std::string(PANTOPT_DATA_DIR) + "/campaigns/paper-350.toml",
+                             work.file("paper-350.toml"));
+  ASSERT_FALSE(run_json(work, "paper-350.toml").is_null());
+
+  const Answer at_350 = optimize(work, {"--store", "paper-350.db", "--campaign", "paper-350"});
+  const Answer at_300 =
+      optimize(work, {"--store", "paper-350.db", "--campaign", "paper-350", "--speed", "300"});
+  const json& a = at_350.document;
+  const json& b = at_300.document;
+  ASSERT_TRUE(a.is_object() && b.is_object());
+
+  // At its own speed: today's per-speed model, no speed-model keys.
+  EXPECT_FALSE(a.contains("speed_model"));
+  EXPECT_FALSE(a.contains("assumptions"));
+  EXPECT_EQ(a.at("problem_source"), "campaign paper-350");
+
+  // At 300 km/h: U = q(300) C(angle), so the root of D is the same and the uplifts scale by
+  // (300/350)^2 (the window stays inactive: contact about 116 N inside 110-180 N).
+  EXPECT_TRUE(b.at("feasible").get<bool>());
+  EXPECT_NEAR(b.at("angle_deg").get<double>(), a.at("angle_deg").get<double>(), 1e-6);
+  const double ratio = (300.0 / 350.0) * (300.0 / 350.0);
+  for (const char* d : {"downstream", "upstream"}) {
+    const double expected_N = ratio * a.at("uplift_N").at(d).get<double>();
+    EXPECT_NEAR(b.at("uplift_N").at(d).get<double>(), expected_N, 1e-6 * expected_N) << d;
+  }
+  EXPECT_DOUBLE_EQ(b.at("speed_kmh").get<double>(), 300.0);
+  EXPECT_EQ(b.at("speed_model"), "one-speed");
+  EXPECT_EQ(b.at("stored_speeds_kmh"), json::array({350.0}));
+  EXPECT_DOUBLE_EQ(b.at("air_density_kg_m3").get<double>(), 1.225);
+  EXPECT_TRUE(b.at("extrapolated").get<bool>());  // one stored speed: every other one is
+  ASSERT_EQ(b.at("assumptions").size(), 1u);
+  const std::string assumption = b.at("assumptions")[0].get<std::string>();
+  EXPECT_NE(assumption.find("uplift coefficient U/q independent of speed"), std::string::npos);
+  EXPECT_NE(assumption.find("350 km/h"), std::string::npos) << assumption;
+  EXPECT_EQ(b.at("problem_source"), "campaign paper-350");
+  EXPECT_EQ(b.at("problem_overrides"), json::array({"--speed"}));
+  EXPECT_NE(at_300.result.err.find("warning: 300 km/h is outside the stored speeds"),
+            std::string::npos)
+      << at_300.result.err;
+
+  const CliResult text = work.run({"optimize", "--store", "paper-350.db", "--speed", "300"});
+  ASSERT_EQ(text.exit_status, 0) << text.err;
+  EXPECT_EQ(text.out.find("optimal baffle angle"), 0u) << text.out;
+  EXPECT_NE(text.out.find("assumption: " + assumption), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("problem: campaign paper-350"), std::string::npos) << text.out;
+}
+
+// The case: a campaign at 300 km/h; fit needs no --speed, optimize works at 320 km/h.
+TEST(SpeedCli, CampaignAt300DefaultsFitsSpeedAndOptimizesAt320) {
+  CliWorkspace work;
+  work.write("at-300.toml", paper_campaign("at-300", "speed_kmh = 300"));
+  ASSERT_FALSE(run_json(work, "at-300.toml").is_null());
+
+  const CliResult fit = work.run({"fit", "--store", "at-300.db", "--json"});
+  ASSERT_EQ(fit.exit_status, 0) << fit.err;
+  const json fitted = json::parse(fit.out);
+  EXPECT_DOUBLE_EQ(fitted.at("speed_kmh").get<double>(), 300.0);
+  EXPECT_EQ(fitted.at("problem_source"), "campaign at-300");
+  EXPECT_EQ(fitted.at("model"), "kriging");
+
+  const Answer at_320 = optimize(work, {"--store", "at-300.db", "--speed", "320"});
+  ASSERT_TRUE(at_320.document.is_object());
+  EXPECT_TRUE(at_320.document.at("feasible").get<bool>());
+  EXPECT_NE(at_320.document.at("assumptions")[0].get<std::string>().find("300 km/h"),
+            std::string::npos);
+}
+
+TEST(SpeedCli, TwoStoredSpeedsGiveOneModelOverAngleAndSpeed) {
+  CliWorkspace work;
+  work.write("two.toml", paper_campaign("two", "speed_kmh = [300, 380]"));
+  const json run = run_json(work, "two.toml");
+  ASSERT_TRUE(run.is_array());
+  ASSERT_EQ(run.size(), 2u);
+
+  // Inside the stored speeds: no v^2 assumption, not extrapolated, no warning.
+  const Answer at_340 = optimize(work, {"--store", "two.db", "--speed", "340"});
+  const json& m = at_340.document;
+  ASSERT_TRUE(m.is_object());
+  EXPECT_EQ(m.at("speed_model"), "angle-and-speed");
+  EXPECT_EQ(m.at("stored_speeds_kmh"), json::array({300.0, 380.0}));
+  EXPECT_FALSE(m.at("extrapolated").get<bool>());
+  EXPECT_TRUE(m.at("assumptions").empty());
+  EXPECT_EQ(at_340.result.err.find("warning"), std::string::npos) << at_340.result.err;
+  EXPECT_TRUE(m.at("feasible").get<bool>());
+
+  // The model's own equalisation angle drifts with speed (Reynolds-dependent frame drag: about
+  // 4.81 deg at 300, 4.76 at 340 and 4.70 at 380 km/h). Each speed's campaign verified its angle
+  // to tolerance_deg = 0.05; the model over (angle, speed) at 340 (measured 0.01 deg off) must be
+  // within 0.03 deg, and lie between its own answers at the stored speeds.
+  const double truth_deg = model_equalisation_angle_deg(work, 340.0);
+  const double angle = m.at("angle_deg").get<double>();
+  EXPECT_NEAR(angle, truth_deg, 0.03);
+  const double at_300 =
+      optimize(work, {"--store", "two.db", "--speed", "300"}).document.at("angle_deg");
+  const double at_380 =
+      optimize(work, {"--store", "two.db", "--speed", "380"}).document.at("angle_deg");
+  EXPECT_GT(at_300, angle);
+  EXPECT_LT(at_380, angle);
+  // The predicted uplift against the model's at the answer's angle: within 0.2 N (0.4 %).
+  for (const char* d : {"downstream", "upstream"})
+    EXPECT_NEAR(m.at("uplift_N").at(d).get<double>(), model_uplift_N(work, angle, d, 340.0), 0.2)
+        << d;
+
+  // Outside: extrapolated, with a warning, still no v^2 assumption.
+  const Answer at_420 = optimize(work, {"--store", "two.db", "--speed", "420"});
+  ASSERT_TRUE(at_420.document.is_object());
+  EXPECT_TRUE(at_420.document.at("extrapolated").get<bool>());
+  EXPECT_TRUE(at_420.document.at("assumptions").empty());
+  EXPECT_NE(at_420.result.err.find(
+                "warning: 420 km/h is outside the stored speeds (300-380 km/h): the uplift "
+                "coefficient is extrapolated in speed"),
+            std::string::npos)
+      << at_420.result.err;
+
+  // Without --speed, a campaign of two speeds names them.
+  const CliResult no_speed = work.run({"optimize", "--store", "two.db"});
+  EXPECT_EQ(no_speed.exit_status, 1);
+  EXPECT_NE(no_speed.err.find("campaign two has several speeds (300, 380 km/h): give the one to "
+                              "use with --speed"),
+            std::string::npos)
+      << no_speed.err;
+}
+
+TEST(SpeedCli, CampaignWindowAndStaticUpliftAreTheDefaultsAndOptionsOverrideThem) {
+  CliWorkspace work;
+  work.write("en.toml", paper_campaign("en", "speed_kmh = 350", "window = \"en50367-ac\"",
+                                       "static_uplift_N = 70"));
+  ASSERT_FALSE(run_json(work, "en.toml").is_null());
+  const double upper_N = 0.00097 * 350.0 * 350.0 + 70.0;  // EN 50367 AC above 200 km/h
+
+  const json own = optimize(work, {"--store", "en.db", "--campaign", "en"}).document;
+  ASSERT_TRUE(own.is_object());
+  EXPECT_EQ(own.at("problem_source"), "campaign en");
+  EXPECT_TRUE(own.at("problem_overrides").empty());
+  EXPECT_DOUBLE_EQ(own.at("static_uplift_N").get<double>(), 70.0);
+  EXPECT_DOUBLE_EQ(own.at("window_N")[0].get<double>(), 110.0);
+  EXPECT_NEAR(own.at("window_N")[1].get<double>(), upper_N, 1e-9);
+  EXPECT_TRUE(own.at("window_extrapolated").get<bool>());  // the rule is published to 320 km/h
+  for (const char* d : {"downstream", "upstream"})
+    EXPECT_NEAR(own.at("contact_N").at(d).get<double>(),
+                70.0 + own.at("uplift_N").at(d).get<double>(), 1e-9);
+
+  const json given =
+      optimize(work, {"--store", "en.db", "--campaign", "en", "--static-uplift", "80"}).document;
+  ASSERT_TRUE(given.is_object());
+  EXPECT_DOUBLE_EQ(given.at("static_uplift_N").get<double>(), 80.0);
+  EXPECT_NEAR(given.at("window_N")[1].get<double>(), upper_N, 1e-9);
+  EXPECT_EQ(given.at("problem_overrides"), json::array({"--static-uplift"}));
+  EXPECT_NEAR(given.at("angle_deg").get<double>(), own.at("angle_deg").get<double>(), 1e-6);
+  for (const char* d : {"downstream", "upstream"})
+    EXPECT_NEAR(given.at("contact_N").at(d).get<double>(),
+                80.0 + given.at("uplift_N").at(d).get<double>(), 1e-9);
+
+  const CliResult text = work.run({"optimize", "--store", "en.db", "--campaign", "en"});
+  ASSERT_EQ(text.exit_status, 0) << text.err;
+  EXPECT_NE(text.out.find("problem: campaign en (static uplift 70 N, window EN 50367 AC rule"),
+            std::string::npos)
+      << text.out;
+}
+
+TEST(SpeedCli, ImportedTablesKeepTheDefaults) {
+  CliWorkspace work;
+  ASSERT_EQ(work.import_paper("study.db").exit_status, 0);
+  const CliResult fit = work.run({"fit", "--store", "study.db", "--json"});
+  ASSERT_EQ(fit.exit_status, 0) << fit.err;
+  EXPECT_EQ(json::parse(fit.out).at("problem_source"), "defaults");
+  const json result = optimize(work, {"--store", "study.db"}).document;
+  EXPECT_FALSE(result.contains("problem_source"));
+  EXPECT_DOUBLE_EQ(result.at("static_uplift_N").get<double>(), 80.0);
+}
+
+}  // namespace
+}  // namespace pantopt::test_support
