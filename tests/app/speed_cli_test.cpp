@@ -127,7 +127,10 @@ TEST(SpeedCli, OneStoredSpeedScalesTheUpliftByVSquaredAndSaysSo) {
 // The case: a campaign at 300 km/h; fit needs no --speed, optimize works at 320 km/h.
 TEST(SpeedCli, CampaignAt300DefaultsFitsSpeedAndOptimizesAt320) {
   CliWorkspace work;
-  work.write("at-300.toml", paper_campaign("at-300", "speed_kmh = 300"));
+  // Its [surrogate] trend is linear (the paper's is constant): fit and optimize take it too.
+  work.write("at-300.toml",
+             std::regex_replace(paper_campaign("at-300", "speed_kmh = 300"),
+                                std::regex("trend = \"constant\""), "trend = \"linear\""));
   ASSERT_FALSE(run_json(work, "at-300.toml").is_null());
 
   const CliResult fit = work.run({"fit", "--store", "at-300.db", "--json"});
@@ -136,6 +139,22 @@ TEST(SpeedCli, CampaignAt300DefaultsFitsSpeedAndOptimizesAt320) {
   EXPECT_DOUBLE_EQ(fitted.at("speed_kmh").get<double>(), 300.0);
   EXPECT_EQ(fitted.at("problem_source"), "campaign at-300");
   EXPECT_EQ(fitted.at("model"), "kriging");
+  for (const char* d : {"downstream", "upstream"})
+    EXPECT_NE(fitted.at(d).at("model").get<std::string>().find("linear trend"), std::string::npos)
+        << fitted.at(d).at("model");
+  const CliResult constant =
+      work.run({"fit", "--store", "at-300.db", "--trend", "constant", "--json"});
+  ASSERT_EQ(constant.exit_status, 0) << constant.err;
+  EXPECT_NE(json::parse(constant.out)
+                .at("downstream")
+                .at("model")
+                .get<std::string>()
+                .find("constant trend"),
+            std::string::npos);
+  const CliResult text = work.run({"fit", "--store", "at-300.db"});
+  ASSERT_EQ(text.exit_status, 0) << text.err;
+  EXPECT_NE(text.out.find("speed 300 km/h, problem: campaign at-300"), std::string::npos)
+      << text.out;
 
   const Answer at_320 = optimize(work, {"--store", "at-300.db", "--speed", "320"});
   ASSERT_TRUE(at_320.document.is_object());
