@@ -11,10 +11,12 @@
 //    stored speed that assumes U/q independent of speed (said in text and JSON); outside the
 //    stored speeds it is an extrapolation (a warning on stderr, "extrapolated": true).
 #include <CLI/CLI.hpp>
+#include <array>
 #include <iostream>
 #include <memory>
 #include <optional>
 #include <sstream>
+#include <utility>
 
 #include "pantopt/app/commands.hpp"
 #include "pantopt/app/number_checks.hpp"
