@@ -126,28 +126,18 @@ std::vector<Evaluation> load_study_evaluations(const ResultsStore& store,
   return evaluations;
 }
 
-surrogate::SurrogateOptions surrogate_options(const StudyOptions& options) {
-  surrogate::SurrogateOptions result = surrogate::user_defaults();
-  result.kind = surrogate::parse_model_kind(options.model);
-  surrogate::set_kernel_setting(result, options.kernel);
-  result.trend = surrogate::parse_trend_kind(options.trend);
-  try {
-    surrogate::set_nugget_setting(result, options.nugget);
-  } catch (const Error& e) {
-    throw Error("--nugget " + options.nugget + ": " + e.what());
-  }
-  surrogate::validate(result);
-  return result;
-}
-
 surrogate::SurrogateOptions surrogate_options(const StudyOptions& options,
                                               const StudyProblem& problem) {
-  if (!problem.campaign) return surrogate_options(options);
-  surrogate::SurrogateOptions result = problem.surrogate;
-  if (options.was_given("--model")) result.kind = surrogate::parse_model_kind(options.model);
-  if (options.was_given("--kernel")) surrogate::set_kernel_setting(result, options.kernel);
-  if (options.was_given("--trend")) result.trend = surrogate::parse_trend_kind(options.trend);
-  if (options.was_given("--nugget")) {
+  // Without a campaign the options' own values (given or the defaults) are the settings.
+  const auto applies = [&](const char* name) {
+    return !problem.campaign || options.was_given(name);
+  };
+  surrogate::SurrogateOptions result =
+      problem.campaign ? problem.surrogate : surrogate::user_defaults();
+  if (applies("--model")) result.kind = surrogate::parse_model_kind(options.model);
+  if (applies("--kernel")) surrogate::set_kernel_setting(result, options.kernel);
+  if (applies("--trend")) result.trend = surrogate::parse_trend_kind(options.trend);
+  if (applies("--nugget")) {
     try {
       surrogate::set_nugget_setting(result, options.nugget);
     } catch (const Error& e) {

@@ -91,11 +91,10 @@ ResultsStore open_existing_store(const std::string& path);
 std::vector<Evaluation> load_study_evaluations(const ResultsStore& store,
                                                const StudyOptions& options);
 
-// The options the command line asks for; throws pantopt::Error naming the option for a nugget
-// setting that is not a name nor an allowed number (the rule: surrogate::validate()).
-surrogate::SurrogateOptions surrogate_options(const StudyOptions& options);
 // The problem's surrogate settings with each of --model, --kernel, --trend, --nugget that was
-// given replacing its part (with the defaults' problem: the same as surrogate_options(options)).
+// given replacing its part; without a campaign, the options as they are (given or defaults).
+// Throws pantopt::Error naming the option for a nugget setting that is not a name nor an allowed
+// number (the rule: surrogate::validate()).
 surrogate::SurrogateOptions surrogate_options(const StudyOptions& options,
                                               const StudyProblem& problem);
 

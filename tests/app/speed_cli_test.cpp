@@ -7,11 +7,10 @@
 
 #include <cmath>
 #include <filesystem>
-#include <iomanip>
 #include <regex>
-#include <sstream>
 
 #include "support/campaign_workspace.hpp"
+#include "support/model_truth.hpp"
 
 namespace pantopt::test_support {
 namespace {
@@ -31,12 +30,6 @@ std::string paper_campaign(const std::string& name, const std::string& speed_lin
   return text;
 }
 
-std::string format_number(double value) {
-  std::ostringstream text;
-  text << std::setprecision(17) << value;
-  return text.str();
-}
-
 struct Answer {
   CliResult result;
   json document;
@@ -49,30 +42,6 @@ Answer optimize(const CliWorkspace& work, std::vector<std::string> args) {
   EXPECT_EQ(answer.result.exit_status, 0) << answer.result.err;
   if (answer.result.exit_status == 0) answer.document = json::parse(answer.result.out);
   return answer;
-}
-
-double model_uplift_N(const CliWorkspace& work, double angle_deg, const std::string& direction,
-                      double speed_kmh) {
-  const CliResult r = work.run({"eval", "--angle", format_number(angle_deg), "--direction",
-                                direction, "--speed", format_number(speed_kmh), "--json"});
-  EXPECT_EQ(r.exit_status, 0) << r.err;
-  return json::parse(r.out).at("uplift_N").get<double>();
-}
-
-// The built-in model's equal-uplift angle at speed_kmh: bisection on U_down - U_up over [0, 17].
-double model_equalisation_angle_deg(const CliWorkspace& work, double speed_kmh) {
-  auto mismatch_N = [&](double a) {
-    return model_uplift_N(work, a, "downstream", speed_kmh) -
-           model_uplift_N(work, a, "upstream", speed_kmh);
-  };
-  double lo = 0.0, hi = 17.0;
-  const double at_lo = mismatch_N(lo);
-  EXPECT_LT(at_lo * mismatch_N(hi), 0.0) << "no sign change of the mismatch over [0, 17] deg";
-  while (hi - lo > 1e-4) {
-    const double mid = 0.5 * (lo + hi);
-    ((mismatch_N(mid) < 0.0) == (at_lo < 0.0) ? lo : hi) = mid;
-  }
-  return 0.5 * (lo + hi);
 }
 
 TEST(SpeedCli, OneStoredSpeedScalesTheUpliftByVSquaredAndSaysSo) {
