@@ -54,11 +54,6 @@ std::size_t distinct_speeds(const surrogate::SampleSet& samples) {
 
 }  // namespace
 
-double dynamic_pressure_Pa(double speed_kmh, double air_density_kg_m3) {
-  const double speed_m_s = speed_kmh / 3.6;
-  return 0.5 * air_density_kg_m3 * speed_m_s * speed_m_s;
-}
-
 std::string to_string(SpeedModelKind kind) {
   return kind == SpeedModelKind::one_speed ? "one-speed" : "angle-and-speed";
 }

@@ -1,6 +1,6 @@
 // Speed model: the aerodynamic uplift of each running direction at any train speed, from stored
 // evaluations at one or more speeds, through the uplift coefficient C = U / q (m^2, N per Pa),
-// q = rho v^2 / 2 the dynamic pressure (dynamic_pressure_Pa(), the doe layer's one formula).
+// q = rho v^2 / 2 the dynamic pressure (pantograph::dynamic_pressure_Pa(), the one formula).
 //
 //  - one stored speed V0 (SpeedModelKind::one_speed): C over the angle alone, so
 //    U(angle, V) = q(V) C(angle), the v^2 scaling. It ASSUMES that C does not depend on speed
@@ -41,8 +41,8 @@
 
 namespace pantopt::doe {
 
-// q = rho v^2 / 2 in Pa, v given in km/h, rho in kg/m^3.
-double dynamic_pressure_Pa(double speed_kmh, double air_density_kg_m3);
+// q = rho v^2 / 2 in Pa, v given in km/h, rho in kg/m^3 (pantograph/baffle_aero.hpp).
+using pantograph::dynamic_pressure_Pa;
 
 enum class SpeedModelKind { one_speed, angle_and_speed };
 std::string to_string(SpeedModelKind kind);  // "one-speed" | "angle-and-speed"

@@ -12,7 +12,7 @@
 // small angles and saturates smoothly at the stall angle on its side (tanh).
 //
 // Example:
-//   const double q_Pa = dynamic_pressure_Pa(350.0);  // 5789.6 Pa
+//   const double q_Pa = dynamic_pressure_Pa(350.0);  // 5789.45 Pa
 //   // flow sign -1, 4.75 deg, offset 5 deg, 0.012 m2, stall at +40 / -4 deg
 //   const double lift_N = baffle_lift_N(q_Pa, -1.0, 4.75, 5.0, 0.012, 40.0, 4.0);
 #pragma once
@@ -24,10 +24,10 @@ namespace pantopt::pantograph {
 inline constexpr double kAirDensity_kg_m3 = 1.225;  // ISA sea level (15 C, 101325 Pa)
 inline constexpr double kPi = 3.14159265358979323846;
 
-// q = rho v^2 / 2 with v in m/s from km/h.
-inline double dynamic_pressure_Pa(double speed_kmh) {
+// q = rho v^2 / 2 with v in m/s from km/h: pantopt's one formula of the dynamic pressure.
+inline double dynamic_pressure_Pa(double speed_kmh, double air_density_kg_m3 = kAirDensity_kg_m3) {
   const double speed_m_s = speed_kmh / 3.6;
-  return 0.5 * kAirDensity_kg_m3 * speed_m_s * speed_m_s;
+  return 0.5 * air_density_kg_m3 * speed_m_s * speed_m_s;
 }
 
 // Smooth stall: a * tanh(alpha / a) with a = stall_positive_deg for alpha >= 0 and

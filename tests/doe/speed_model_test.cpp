@@ -60,10 +60,9 @@ surrogate::SurrogateOptions interpolating_kriging() {
   return options;
 }
 
-TEST(SpeedModel, DynamicPressureIsTheModelsFormula) {
-  EXPECT_NEAR(dynamic_pressure_Pa(350.0, pantograph::kAirDensity_kg_m3),
-              pantograph::dynamic_pressure_Pa(350.0), 1e-12 * pantograph::dynamic_pressure_Pa(350));
-  EXPECT_NEAR(dynamic_pressure_Pa(360.0, 1.0), 0.5 * 100.0 * 100.0, 1e-9);
+TEST(SpeedModel, DynamicPressureTakesTheAirDensity) {
+  EXPECT_NEAR(dynamic_pressure_Pa(360.0, 1.0), 0.5 * 100.0 * 100.0, 1e-9);  // 100 m/s
+  EXPECT_NEAR(dynamic_pressure_Pa(350.0), 5789.45, 0.01);                   // ISA sea level
 }
 
 TEST(SpeedModel, AdapterScalesMeanVarianceAndAngleGradientExactly) {
