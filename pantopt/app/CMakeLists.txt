@@ -11,9 +11,11 @@ pantopt_layer(app
     command_optimize.cpp
     command_run.cpp
     command_status.cpp
+    command_sweep.cpp
     fit_summary_json.cpp
     number_checks.cpp
     optimum_report.cpp
+    speed_answer.cpp
     stored_study.cpp
   # app's printers and validators expose nlohmann::json and CLI11 in their headers.
   PUBLIC_DEPS pantopt::doe pantopt::optimize pantopt::surrogate pantopt::pantograph pantopt::core

@@ -24,6 +24,7 @@ int run_cli(int argc, char** argv) {
   add_import_command(app, exit_status);
   add_fit_command(app, exit_status);
   add_optimize_command(app, exit_status);
+  add_sweep_command(app, exit_status);
   add_mbs_command(app, exit_status);
   add_eval_command(app, exit_status);
   add_run_command(app, exit_status);

@@ -79,6 +79,12 @@ void add_basis(nlohmann::json& document, const AnswerBasis& basis) {
   }
 }
 
+void add_band(nlohmann::json& document, const std::optional<AngleBand>& band, bool contiguous) {
+  document["band_deg"] =
+      band ? nlohmann::json::array({band->min_deg, band->max_deg}) : nlohmann::json(nullptr);
+  document["band_contiguous"] = contiguous;
+}
+
 void print_basis(std::ostream& out, const AnswerBasis& basis) {
   out << "  problem: " << basis.problem_source;
   if (!basis.problem_text.empty()) out << " (" << basis.problem_text << ")";

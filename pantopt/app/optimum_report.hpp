@@ -13,6 +13,10 @@
 //   scaling for one stored speed, empty otherwise) when the uplift at the speed comes from the
 //   uplift-coefficient model (doe/speed_model.hpp) instead of evaluations at that speed alone.
 //
+// `pantopt sweep` adds, per speed, the band of angles inside the window (add_band()): band_deg
+// [min, max] or null when no angle within the bounds is inside, and band_contiguous (false when
+// some angle between the band's edges is outside).
+//
 // Example:
 //   #include <iostream>
 //   optimize::Optimum optimum;  // from optimize::EqualisationSolver::run()
@@ -23,6 +27,7 @@
 //   std::cout << document.dump(2) << "\n";
 //   print_optimum(std::cout, optimum, 350.0);
 //   print_basis(std::cout, basis);
+//   add_band(document, AngleBand{-3.0, 12.5}, true);
 #pragma once
 
 #include <nlohmann/json.hpp>
@@ -57,6 +62,15 @@ struct AnswerBasis {
 };
 
 void add_basis(nlohmann::json& document, const AnswerBasis& basis);
+
+// A closed range of baffle angles, in deg.
+struct AngleBand {
+  double min_deg = 0.0;
+  double max_deg = 0.0;
+};
+
+// Adds band_deg ([min, max], or null without a band) and band_contiguous.
+void add_band(nlohmann::json& document, const std::optional<AngleBand>& band, bool contiguous);
 // Lines "  problem: ...", "  speed model: ..." and one "  assumption: ..." per assumption.
 void print_basis(std::ostream& out, const AnswerBasis& basis);
 

@@ -1,0 +1,210 @@
+// pantopt sweep, end to end on the built-in model's paper campaign (data/campaigns/paper-350.toml
+// run with `pantopt run`): one answer per speed, the same as `pantopt optimize --speed V`; the
+// EN 50367 AC window, whose upper limit grows with the speed, active at the lowest speed of the
+// sweep; CSV; bad --speeds refused before the store is opened.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "support/campaign_workspace.hpp"
+#include "support/model_truth.hpp"
+
+namespace pantopt::test_support {
+namespace {
+
+using nlohmann::json;
+
+// The paper's campaign run in `work`: store paper-350.db, evaluations at 350 km/h only.
+void run_paper_campaign(const CliWorkspace& work) {
+  std::filesystem::copy_file(std::string(PANTOPT_DATA_DIR) + "/campaigns/paper-350.toml",
+                             work.file("paper-350.toml"));
+  ASSERT_FALSE(run_json(work, "paper-350.toml").is_null());
+}
+
+json run_for_json(const CliWorkspace& work, std::vector<std::string> args) {
+  args.push_back("--json");
+  const CliResult r = work.run(args);
+  EXPECT_EQ(r.exit_status, 0) << r.err;
+  if (r.exit_status != 0) return nullptr;
+  return json::parse(r.out);
+}
+
+json sweep(const CliWorkspace& work, std::vector<std::string> extra = {}) {
+  std::vector<std::string> args{"sweep", "--store", "paper-350.db", "--speeds", "300:400:50"};
+  args.insert(args.end(), extra.begin(), extra.end());
+  return run_for_json(work, args);
+}
+
+double upper_of_both(const json& answer, const char* field) {
+  return std::max(answer.at(field).at("downstream").get<double>(),
+                  answer.at(field).at("upstream").get<double>());
+}
+
+// EN 50367 AC upper limit above 200 km/h.
+double ac_upper_N(double speed_kmh) { return 0.00097 * speed_kmh * speed_kmh + 70.0; }
+
+TEST(SweepCli, OneAnswerPerSpeedAsOptimizeGivesIt) {
+  CliWorkspace work;
+  run_paper_campaign(work);
+
+  const json result = sweep(work);
+  ASSERT_TRUE(result.is_object());
+  const json& answers = result.at("answers");
+  ASSERT_EQ(answers.size(), 3u);
+  EXPECT_EQ(result.at("problem_source"), "campaign paper-350");
+  EXPECT_EQ(result.at("problem_overrides"), json::array({"--speeds"}));
+  // 300 and 400 km/h come from the one-speed model (v^2 scaling), said once.
+  ASSERT_EQ(result.at("assumptions").size(), 1u);
+  EXPECT_NE(result.at("assumptions")[0].get<std::string>().find(
+                "uplift coefficient U/q independent of speed"),
+            std::string::npos);
+
+  const double speeds[] = {300.0, 350.0, 400.0};
+  for (std::size_t i = 0; i < 3; ++i) {
+    const json& a = answers[i];
+    EXPECT_DOUBLE_EQ(a.at("speed_kmh").get<double>(), speeds[i]);
+    EXPECT_TRUE(a.at("feasible").get<bool>()) << speeds[i];
+    EXPECT_TRUE(a.at("active_constraints").empty()) << speeds[i];
+    // The equal-uplift angle lies inside its band (110-180 N keeps contact 115-143 N inside).
+    ASSERT_TRUE(a.at("band_deg").is_array()) << speeds[i];
+    EXPECT_LT(a.at("band_deg")[0].get<double>(), a.at("angle_deg").get<double>());
+    EXPECT_GT(a.at("band_deg")[1].get<double>(), a.at("angle_deg").get<double>());
+    EXPECT_TRUE(a.at("band_contiguous").get<bool>());
+
+    // The same answer as optimize --speed V: the angle to 1e-9 deg, and every other optimize key
+    // (the same models, fitted the same way) but the options given.
+    const json alone = run_for_json(
+        work, {"optimize", "--store", "paper-350.db", "--speed", exact_text(speeds[i])});
+    ASSERT_TRUE(alone.is_object());
+    EXPECT_NEAR(a.at("angle_deg").get<double>(), alone.at("angle_deg").get<double>(), 1e-9);
+    for (const auto& [key, value] : alone.items())
+      if (key != "problem_overrides") {
+        EXPECT_EQ(a.at(key), value) << speeds[i] << " " << key;
+      }
+  }
+  // At its own speed the per-speed model, no speed-model keys; elsewhere extrapolated.
+  EXPECT_FALSE(answers[1].contains("speed_model"));
+  EXPECT_TRUE(answers[0].at("extrapolated").get<bool>());
+  EXPECT_TRUE(answers[2].at("extrapolated").get<bool>());
+
+  // A comma list, text output.
+  const CliResult text = work.run({"sweep", "--store", "paper-350.db", "--speeds", "300,350,400"});
+  ASSERT_EQ(text.exit_status, 0) << text.err;
+  const auto lines = split_lines(text.out);
+  ASSERT_GE(lines.size(), 5u) << text.out;
+  EXPECT_EQ(lines[0].find("300 km/h: angle "), 0u) << text.out;
+  EXPECT_EQ(lines[1].find("350 km/h: angle "), 0u) << text.out;
+  EXPECT_EQ(lines[2].find("400 km/h: angle "), 0u) << text.out;
+  EXPECT_NE(text.out.find("  problem: campaign paper-350"), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("  assumption: uplift coefficient U/q independent of speed"),
+            std::string::npos)
+      << text.out;
+  EXPECT_NE(text.err.find("warning: 300, 400 km/h lie outside the stored speeds (350 km/h)"),
+            std::string::npos)
+      << text.err;
+
+  // CSV: the header and one row per speed.
+  const CliResult csv =
+      work.run({"sweep", "--store", "paper-350.db", "--speeds", "300:400:50", "--csv"});
+  ASSERT_EQ(csv.exit_status, 0) << csv.err;
+  const auto rows = split_lines(csv.out);
+  ASSERT_EQ(rows.size(), 4u) << csv.out;
+  EXPECT_EQ(rows[0],
+            "speed_kmh,angle_deg,root_sd_deg,uplift_downstream_N,uplift_upstream_N,"
+            "contact_downstream_N,contact_upstream_N,feasible,active_limit,band_min_deg,"
+            "band_max_deg,extrapolated");
+  EXPECT_EQ(rows[1].find("300,"), 0u);
+  EXPECT_EQ(rows[2].find("350,"), 0u);
+  EXPECT_EQ(rows[3].find("400,"), 0u);
+  EXPECT_NE(rows[2].find(",true,,"), std::string::npos) << rows[2];  // feasible, no active limit
+  EXPECT_EQ(rows[2].substr(rows[2].rfind(',')), ",false");  // 350: stored speed, fixed window
+}
+
+// The built-in model's downstream uplift rises and its upstream uplift falls with the angle, so
+// with one static uplift for both directions max(contact) is lowest at the equal-uplift angle: a
+// window upper limit below the contact there leaves no angle inside, and the limit is active at a
+// feasible answer only when it touches that contact. The AC upper limit grows faster with speed
+// (157.3 N at 300, 188.8 at 350, 225.2 at 400 km/h) than the uplift (about 35.5, 48.4, 63.2 N),
+// so a static uplift of 157.3 N - U(300) (about 121.8 N) makes it active at 300 km/h alone.
+TEST(SweepCli, AcUpperLimitActiveAtTheLowestSpeedOfTheSweep) {
+  CliWorkspace work;
+  run_paper_campaign(work);
+
+  const json plain = sweep(work);
+  ASSERT_TRUE(plain.is_object());
+  const json& at_300 = plain.at("answers")[0];
+  const double uplift_300_N = upper_of_both(at_300, "uplift_N");
+  const double equal_angle_deg = at_300.at("angle_deg").get<double>();
+  // The sweep's uplift at 300 km/h (v^2 scaled from 350) against the model's own there.
+  EXPECT_NEAR(uplift_300_N, 35.5, 0.1);
+  EXPECT_NEAR(uplift_300_N, model_uplift_N(work, equal_angle_deg, "downstream", 300.0), 0.5);
+  // 3e-6 N below the touching value: inside the window, within the 1e-5 N of an active limit.
+  const double static_N = ac_upper_N(300.0) - uplift_300_N - 3e-6;
+  EXPECT_NEAR(static_N, 121.78, 0.01);
+
+  const json ac = sweep(work, {"--window", "en50367-ac", "--static-uplift", exact_text(static_N)});
+  ASSERT_TRUE(ac.is_object());
+  const json& answers = ac.at("answers");
+  ASSERT_EQ(answers.size(), 3u);
+  const json& limited = answers[0];
+  EXPECT_TRUE(limited.at("feasible").get<bool>());
+  EXPECT_NEAR(limited.at("window_N")[1].get<double>(), 157.3, 1e-9);
+  EXPECT_FALSE(limited.at("window_extrapolated").get<bool>());  // published up to 320 km/h
+  ASSERT_FALSE(limited.at("active_constraints").empty());
+  for (const auto& active : limited.at("active_constraints"))
+    EXPECT_NE(active.get<std::string>().find("contact <= 157.3 N"), std::string::npos) << active;
+  EXPECT_NEAR(upper_of_both(limited, "contact_N"), 157.3, 1e-5);
+  const double angle_deg = limited.at("angle_deg").get<double>();
+  EXPECT_NEAR(angle_deg, equal_angle_deg, 1e-3);
+  // The band shrinks to the constrained optimum: both edges at its angle.
+  ASSERT_TRUE(limited.at("band_deg").is_array());
+  EXPECT_NEAR(limited.at("band_deg")[0].get<double>(), angle_deg, 1e-3);
+  EXPECT_NEAR(limited.at("band_deg")[1].get<double>(), angle_deg, 1e-3);
+  for (std::size_t i = 1; i < 3; ++i) {
+    const double v = answers[i].at("speed_kmh").get<double>();
+    EXPECT_TRUE(answers[i].at("feasible").get<bool>()) << v;
+    EXPECT_TRUE(answers[i].at("active_constraints").empty()) << v;
+    EXPECT_NEAR(answers[i].at("window_N")[1].get<double>(), ac_upper_N(v), 1e-9);
+    EXPECT_TRUE(answers[i].at("window_extrapolated").get<bool>()) << v;  // above 320 km/h
+    EXPECT_LT(upper_of_both(answers[i], "contact_N"), ac_upper_N(v) - 10.0) << v;
+  }
+
+  // 0.2 N more static uplift: no angle is inside at 300 km/h; said, with no band.
+  const json over =
+      sweep(work, {"--window", "en50367-ac", "--static-uplift", exact_text(static_N + 0.2)});
+  ASSERT_TRUE(over.is_object());
+  const json& broken = over.at("answers")[0];
+  EXPECT_FALSE(broken.at("feasible").get<bool>());
+  EXPECT_TRUE(broken.at("band_deg").is_null());
+  ASSERT_FALSE(broken.at("broken_limits").empty());
+  EXPECT_NE(broken.at("broken_limits")[0].get<std::string>().find("> 157.3 N"), std::string::npos);
+  EXPECT_TRUE(over.at("answers")[1].at("feasible").get<bool>());
+}
+
+TEST(SweepCli, BadSpeedsAreRefusedNamingTheText) {
+  CliWorkspace work;
+  for (const std::string text : {"300:400", "fast", "400:300:50", "300:400:0", "0:100:10",
+                                 "300,,350", "300:400:x", "1:1001:1"}) {
+    const CliResult r = work.run({"sweep", "--store", "none.db", "--speeds", text});
+    EXPECT_EQ(r.exit_status, 1) << text;
+    EXPECT_NE(r.err.find("--speeds '" + text + "'"), std::string::npos) << r.err;
+    EXPECT_TRUE(r.out.empty()) << text;
+  }
+  const CliResult too_many = work.run({"sweep", "--store", "none.db", "--speeds", "1:1001:1"});
+  EXPECT_NE(too_many.err.find("more than 1000 speeds"), std::string::npos) << too_many.err;
+  // Without --speeds, or with both --json and --csv: a usage error.
+  EXPECT_EQ(work.run({"sweep", "--store", "none.db"}).exit_status, 2);
+  EXPECT_EQ(
+      work.run({"sweep", "--store", "none.db", "--speeds", "300", "--json", "--csv"}).exit_status,
+      2);
+  // A good list and a missing store: the store's error.
+  const CliResult no_store = work.run({"sweep", "--store", "none.db", "--speeds", "300"});
+  EXPECT_EQ(no_store.exit_status, 1);
+  EXPECT_NE(no_store.err.find("'none.db' does not exist"), std::string::npos) << no_store.err;
+}
+
+}  // namespace
+}  // namespace pantopt::test_support
