@@ -116,10 +116,12 @@ struct SpeedAnswer {
   std::array<std::shared_ptr<const surrogate::Surrogate>, 2> models;
 
   // The lowest and highest angle within the bounds at which both directions' contact forces lie
-  // inside the window at this speed (EqualisationSolver::at(): 1e-6 N), from a grid of
-  // kBandGridIntervals intervals refined by bisection at both edges; nothing when no grid angle
-  // is inside. `contiguous` (when given) is set false when an angle between the edges on the grid
-  // is outside the window.
+  // inside the window at this speed (EqualisationSolver::at(): 1e-6 N): the inside angles of a
+  // grid of kBandGridIntervals intervals and the answer's own angle when it is inside (a limit
+  // that touches the contact at the equal-uplift angle leaves that angle alone inside), each
+  // outermost one refined by bisection towards its outside grid neighbour. Nothing when no angle
+  // is inside. `contiguous` (when given) is set false when a grid angle between the edges is
+  // outside the window.
   std::optional<AngleBand> band(bool* contiguous = nullptr) const;
   // to_json(optimum, ...) with add_basis(): `pantopt optimize --json`'s object.
   nlohmann::json to_json(const std::string& model_name) const;
