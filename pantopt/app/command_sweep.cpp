@@ -27,6 +27,7 @@
 #include "pantopt/app/speed_answer.hpp"
 #include "pantopt/app/stored_study.hpp"
 #include "pantopt/core/error.hpp"
+#include "pantopt/core/evaluation_csv.hpp"
 #include "pantopt/core/number_text.hpp"
 #include "pantopt/core/results_store.hpp"
 
@@ -110,13 +111,6 @@ std::string joined(const std::vector<std::string>& items, const std::string& sep
   std::string text;
   for (const auto& item : items) text += (text.empty() ? "" : separator) + item;
   return text;
-}
-
-std::string csv_field(const std::string& text) {
-  if (text.find_first_of(",\"\n") == std::string::npos) return text;
-  std::string quoted = "\"";
-  for (char c : text) quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return quoted + "\"";
 }
 
 void print_csv(std::ostream& out, const std::vector<SweepRow>& rows) {

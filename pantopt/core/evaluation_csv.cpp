@@ -200,20 +200,6 @@ class RowParser {
   std::map<std::string, std::size_t> columns_;
 };
 
-// Quotes a field when reading it back would otherwise change it.
-std::string quoted(const std::string& text) {
-  const auto blank = [](char c) { return c == ' ' || c == '\t'; };
-  if (text.empty() || (text.find_first_of(",\"\r\n") == std::string::npos && !blank(text.front()) &&
-                       !blank(text.back())))
-    return text;
-  std::string result = "\"";
-  for (const char c : text) {
-    if (c == '"') result += '"';
-    result += c;
-  }
-  return result + "\"";
-}
-
 }  // namespace
 
 std::vector<Evaluation> read_evaluations_csv(std::istream& in, const std::string& name) {
@@ -252,7 +238,7 @@ void write_evaluations_csv(std::ostream& out, const std::vector<Evaluation>& eva
   out << "# Evaluations exported by pantopt. angle_deg empty = no baffle fitted; an empty output "
          "cell = not measured.\n";
   out << "direction,angle_deg,speed_kmh,uplift_N,baffle_lift_N";
-  for (const std::string& name : outputs) out << ',' << quoted(name);
+  for (const std::string& name : outputs) out << ',' << csv_field(name);
   out << ",source\n";
   for (const Evaluation& e : evaluations) {
     out << to_string(e.point.direction) << ','
@@ -263,9 +249,22 @@ void write_evaluations_csv(std::ostream& out, const std::vector<Evaluation>& eva
       const auto found = e.outputs.find(name);
       out << ',' << (found != e.outputs.end() ? format_round_trip(found->second) : "");
     }
-    out << ',' << quoted(e.source) << '\n';
+    out << ',' << csv_field(e.source) << '\n';
   }
   if (!out) throw Error("writing evaluations as CSV failed");
+}
+
+std::string csv_field(const std::string& text) {
+  const auto blank = [](char c) { return c == ' ' || c == '\t'; };
+  if (text.empty() || (text.find_first_of(",\"\r\n") == std::string::npos && !blank(text.front()) &&
+                       !blank(text.back())))
+    return text;
+  std::string result = "\"";
+  for (const char c : text) {
+    if (c == '"') result += '"';
+    result += c;
+  }
+  return result + "\"";
 }
 
 }  // namespace pantopt

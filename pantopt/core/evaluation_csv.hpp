@@ -35,4 +35,8 @@ std::vector<Evaluation> read_evaluations_csv(std::istream& in, const std::string
 // is refused too.
 void write_evaluations_csv(std::ostream& out, const std::vector<Evaluation>& evaluations);
 
+// `text` as one CSV field that reads back as it is: quoted (quotes doubled) when it holds a comma,
+// a quote or a line break, or starts or ends with a blank; as it is otherwise.
+std::string csv_field(const std::string& text);
+
 }  // namespace pantopt

@@ -11,8 +11,6 @@
 namespace pantopt::doe {
 namespace {
 
-constexpr double kAngleResolutionDeg = 1e-9;
-
 std::string speeds_present(const std::vector<Evaluation>& evaluations) {
   std::set<double> speeds;
   for (const auto& e : evaluations)

@@ -24,6 +24,10 @@
 
 namespace pantopt::doe {
 
+// Evaluations whose angles agree to this are repeats of one sample, averaged (here and in the
+// speed model, speed_model.hpp).
+inline constexpr double kAngleResolutionDeg = 1e-9;
+
 // Samples of uplift_N over angle_deg, one set per direction (indexed by index(Direction)).
 std::array<surrogate::SampleSet, 2> angle_samples(const std::vector<Evaluation>& evaluations,
                                                   double speed_kmh);

@@ -13,8 +13,6 @@
 namespace pantopt::doe {
 namespace {
 
-constexpr double kAngleResolutionDeg = 1e-9;  // as direction_models.cpp
-
 long long speed_key(double speed_kmh) { return std::llround(speed_kmh / kSpeedToleranceKmh); }
 
 bool usable(const Evaluation& e) { return e.ok() && e.point.angle_deg && e.uplift_N; }
