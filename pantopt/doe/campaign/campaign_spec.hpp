@@ -30,6 +30,7 @@
 #include "pantopt/core/contact_window.hpp"
 #include "pantopt/core/direction.hpp"
 #include "pantopt/doe/campaign_problem.hpp"
+#include "pantopt/pantograph/baffle_aero.hpp"
 #include "pantopt/surrogate/surrogate_options.hpp"
 
 namespace pantopt::doe {
@@ -41,6 +42,7 @@ struct ProblemSpec {
   std::vector<double> speeds_kmh;
   double static_uplift_N = 0.0;
   ContactWindow window = ContactWindow::paper_default();
+  double air_density_kg_m3 = pantograph::kAirDensity_kg_m3;  // q = rho v^2 / 2 over speeds
 };
 
 enum class EvaluatorKind { model, command };
