@@ -45,15 +45,17 @@ void TextProgress::on_design(const doe::CampaignProblem& problem) {
        << number(problem.speed_kmh) << " km/h\n";
 }
 
-void TextProgress::on_iteration(int iteration, const optimize::Optimum& estimate, int evaluations) {
-  out_ << "iteration " << iteration << ": estimate " << fixed3(estimate.angle_deg) << " deg, sd "
-       << fixed3(estimate.root_sd_deg) << " deg, " << evaluations << " evaluations"
+void TextProgress::on_iteration(int iteration, double speed_kmh, const optimize::Optimum& estimate,
+                                int evaluations) {
+  out_ << "iteration " << iteration << " at " << number(speed_kmh) << " km/h: estimate "
+       << fixed3(estimate.angle_deg) << " deg, sd " << fixed3(estimate.root_sd_deg) << " deg, "
+       << evaluations << " evaluations"
        << (estimate.feasible ? "" : " (no angle satisfies the window)") << std::endl;
   significant_digits_ = 3;
 }
 
-void TextProgress::on_proposal(const std::vector<double>& angles_deg) {
-  out_ << "  next:";
+void TextProgress::on_proposal(double speed_kmh, const std::vector<double>& angles_deg) {
+  out_ << "  next at " << number(speed_kmh) << " km/h:";
   for (double a : angles_deg) out_ << " " << number(a) << " deg";
   out_ << "\n";
 }
@@ -81,10 +83,11 @@ void JsonLinesProgress::on_design(const doe::CampaignProblem& problem) {
                     {"speed_kmh", problem.speed_kmh}});
 }
 
-void JsonLinesProgress::on_iteration(int iteration, const optimize::Optimum& estimate,
-                                     int evaluations) {
+void JsonLinesProgress::on_iteration(int iteration, double speed_kmh,
+                                     const optimize::Optimum& estimate, int evaluations) {
   write_line(out_, {{"event", "iteration"},
                     {"iteration", iteration},
+                    {"speed_kmh", speed_kmh},
                     {"angle_deg", estimate.angle_deg},
                     {"sd_deg", finite_or_null(estimate.root_sd_deg)},
                     {"evaluations", evaluations},
@@ -92,8 +95,8 @@ void JsonLinesProgress::on_iteration(int iteration, const optimize::Optimum& est
                     {"solve_status", optimize::to_string(estimate.solve_status)}});
 }
 
-void JsonLinesProgress::on_proposal(const std::vector<double>& angles_deg) {
-  write_line(out_, {{"event", "proposal"}, {"angles_deg", angles_deg}});
+void JsonLinesProgress::on_proposal(double speed_kmh, const std::vector<double>& angles_deg) {
+  write_line(out_, {{"event", "proposal"}, {"speed_kmh", speed_kmh}, {"angles_deg", angles_deg}});
 }
 
 void JsonLinesProgress::on_evaluation_started(const DesignPoint& point, const std::string& job_id) {

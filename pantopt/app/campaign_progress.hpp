@@ -1,11 +1,11 @@
 // Campaign progress printers for `pantopt run`: CampaignObservers (doe/campaign_observer.hpp)
 // that write each event as it happens.
 //
-//  - TextProgress: the lines `pantopt run` has always printed ("initial design: ...",
-//    "  [3/8] angle 5 deg, downstream, 350 km/h: uplift 36.6 N", "iteration 2: estimate ...",
-//    "  next: 4.8 deg"). It never changes the stream's format flags: it formats its own numbers,
-//    with 6 significant digits until its first iteration line and 3 after it (the format of
-//    those lines since the first release).
+//  - TextProgress: plain lines ("initial design: ...",
+//    "  [3/8] angle 5 deg, downstream, 350 km/h: uplift 36.6 N",
+//    "iteration 2 at 350 km/h: estimate ...", "  next at 350 km/h: 4.8 deg"). It never changes
+//    the stream's format flags: it formats its own numbers, with 6 significant digits until its
+//    first iteration line and 3 after it.
 //  - JsonLinesProgress: one JSON object per event and line, {"event": "iteration", ...}, for
 //    programs that follow a campaign.
 //
@@ -31,8 +31,9 @@ class TextProgress : public doe::CampaignObserver {
   void on_campaign_started(const std::string& name, const std::string& store_path,
                            bool resumed) override;
   void on_design(const doe::CampaignProblem& problem) override;
-  void on_iteration(int iteration, const optimize::Optimum& estimate, int evaluations) override;
-  void on_proposal(const std::vector<double>& angles_deg) override;
+  void on_iteration(int iteration, double speed_kmh, const optimize::Optimum& estimate,
+                    int evaluations) override;
+  void on_proposal(double speed_kmh, const std::vector<double>& angles_deg) override;
   void on_evaluation_finished(int done, int total, const Evaluation& evaluation) override;
 
  private:
@@ -48,8 +49,9 @@ class JsonLinesProgress : public doe::CampaignObserver {
   void on_campaign_started(const std::string& name, const std::string& store_path,
                            bool resumed) override;
   void on_design(const doe::CampaignProblem& problem) override;
-  void on_iteration(int iteration, const optimize::Optimum& estimate, int evaluations) override;
-  void on_proposal(const std::vector<double>& angles_deg) override;
+  void on_iteration(int iteration, double speed_kmh, const optimize::Optimum& estimate,
+                    int evaluations) override;
+  void on_proposal(double speed_kmh, const std::vector<double>& angles_deg) override;
   void on_evaluation_started(const DesignPoint& point, const std::string& job_id) override;
   void on_evaluation_finished(int done, int total, const Evaluation& evaluation) override;
   void on_campaign_finished(const doe::CampaignResult& result) override;

@@ -15,10 +15,12 @@ pantopt_layer(doe
     campaign_setup.cpp
     contour_criterion.cpp
     design.cpp
+    detail/campaign_steps.cpp
     direction_models.cpp
     evaluation_ledger.cpp
     mismatch_model.cpp
     speed_model.cpp
+    speed_range_runner.cpp
     stop_reason.cpp
     stored_results_check.cpp
     verification.cpp

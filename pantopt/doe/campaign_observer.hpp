@@ -1,8 +1,10 @@
 // CampaignObserver: what a campaign tells about its progress, as it happens. Every method has a
 // no-op default; override the ones you need. Called on the coordinator's thread, in this order:
-// on_campaign_started (from run_campaign), then per speed on_design, then per batch
-// on_evaluation_started / on_evaluation_finished (from the ledger), per refit on_iteration, then
-// on_proposal before the next batch, and on_campaign_finished last. Text and JSON-lines printers
+// on_campaign_started (from run_campaign), then on_design (per speed of a one-speed campaign; for
+// the lowest and the highest speed of a campaign over speeds), then per batch
+// on_evaluation_started / on_evaluation_finished (from the ledger), per refit and speed
+// on_iteration, then on_proposal (per speed) before the next batch, and on_campaign_finished
+// when a speed's answer is final. Text and JSON-lines printers
 // are in app/campaign_progress.hpp.
 //
 // Example:
@@ -34,12 +36,12 @@ class CampaignObserver {
                                    bool /*resumed*/) {}
   // The initial design is about to be evaluated (with any pending points of a killed run).
   virtual void on_design(const CampaignProblem& /*problem*/) {}
-  // The models were refitted and solved: the estimate of iteration `iteration` (from 1), made
-  // from `evaluations` finished evaluations.
-  virtual void on_iteration(int /*iteration*/, const optimize::Optimum& /*estimate*/,
-                            int /*evaluations*/) {}
-  // The angles to evaluate next, in both directions.
-  virtual void on_proposal(const std::vector<double>& /*angles_deg*/) {}
+  // The models were refitted and solved: the estimate at speed_kmh of iteration `iteration` (from
+  // 1, counted per speed), made from `evaluations` finished evaluations of the campaign.
+  virtual void on_iteration(int /*iteration*/, double /*speed_kmh*/,
+                            const optimize::Optimum& /*estimate*/, int /*evaluations*/) {}
+  // The angles to evaluate next at speed_kmh, in both directions.
+  virtual void on_proposal(double /*speed_kmh*/, const std::vector<double>& /*angles_deg*/) {}
   // A job was submitted to the executor (its pending row is in the store).
   virtual void on_evaluation_started(const DesignPoint& /*point*/, const std::string& /*job_id*/) {}
   // The done-th of the batch's `total` jobs finished; its row is in the store.

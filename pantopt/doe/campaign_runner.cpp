@@ -3,86 +3,27 @@
 #include <algorithm>
 #include <utility>
 
-#include "pantopt/core/error.hpp"
 #include "pantopt/doe/batch_proposal.hpp"
+#include "pantopt/doe/detail/campaign_steps.hpp"
 #include "pantopt/doe/direction_models.hpp"
 #include "pantopt/doe/mismatch_model.hpp"
 #include "pantopt/doe/verification.hpp"
 
 namespace pantopt::doe {
-namespace {
-
-std::vector<DesignPoint> both_directions(const std::vector<double>& angles, double speed_kmh) {
-  std::vector<DesignPoint> points;
-  for (double angle : angles)
-    for (Direction d : kDirections) points.push_back({angle, d, speed_kmh});
-  return points;
-}
-
-optimize::EqualisationProblem equalisation_of(const CampaignProblem& problem) {
-  optimize::EqualisationProblem equalisation;
-  equalisation.angle_min_deg = problem.angle_min_deg;
-  equalisation.angle_max_deg = problem.angle_max_deg;
-  equalisation.static_uplift_N = problem.static_uplift_N;
-  equalisation.window = problem.window;
-  return equalisation;
-}
-
-// Every evaluated angle, failed ones included: none is proposed again.
-std::vector<double> angles_of(const std::vector<Evaluation>& evals) {
-  std::vector<double> angles;
-  for (const auto& e : evals)
-    if (e.point.angle_deg) angles.push_back(*e.point.angle_deg);
-  return angles;
-}
-
-// The verified angle as the result: the surrogates' values there, the estimate's solve status.
-void report_verified(CampaignResult& result, const optimize::Optimum& estimate,
-                     const Verification& verification, const optimize::EqualisationSolver& solver) {
-  auto at_angle = solver.at(*verification.angle_deg);
-  at_angle.root_sd_deg = estimate.root_sd_deg;
-  at_angle.active_constraints = estimate.active_constraints;
-  at_angle.status = estimate.status;
-  at_angle.solve_status = estimate.solve_status;
-  result.optimum = at_angle;
-  result.verified = true;
-  result.verification_error_deg = verification.error_deg;
-  result.evaluated_down_uplift_N = verification.uplifts_N[0];
-  result.evaluated_up_uplift_N = verification.uplifts_N[1];
-  result.stop = estimate.feasible ? StopReason::verified : StopReason::verified_least_violating;
-}
-
-// Totals over the finished evaluations: count, distinct angles in order, failures.
-void summarise(CampaignResult& result, std::vector<Evaluation> evals) {
-  for (auto& e : evals) {
-    ++result.evaluations;
-    if (e.point.angle_deg &&
-        std::find(result.angles_evaluated.begin(), result.angles_evaluated.end(),
-                  *e.point.angle_deg) == result.angles_evaluated.end())
-      result.angles_evaluated.push_back(*e.point.angle_deg);
-    if (e.status == EvaluationStatus::failed) result.failed.push_back(std::move(e));
-  }
-}
-
-}  // namespace
+using detail::angles_of;
+using detail::both_directions;
 
 CampaignRunner::CampaignRunner(CampaignProblem problem, EvaluationLedger& ledger,
                                CampaignObserver* observer)
     : problem_(std::move(problem)),
       ledger_(ledger),
       observer_(observer ? observer : &no_observer()) {
-  if (!(problem_.refine.tolerance_deg > 0.0)) throw Error("refine.tolerance_deg must be positive");
-  if (problem_.refine.batch < 1) throw Error("refine.batch must be at least 1");
-  if (problem_.initial_angles_deg.empty()) throw Error("the initial design has no angle");
-  for (double a : problem_.initial_angles_deg)
-    if (a < problem_.angle_min_deg || a > problem_.angle_max_deg)
-      throw Error("initial design angle " + std::to_string(a) +
-                  " deg lies outside the angle bounds");
+  detail::check_problem(problem_);
 }
 
 CampaignResult CampaignRunner::run() {
   const auto& refine = problem_.refine;
-  const auto equalisation = equalisation_of(problem_);
+  const auto equalisation = detail::equalisation_of(problem_);
   const ProposalSettings proposal{problem_.angle_min_deg,    problem_.angle_max_deg,
                                   equalisation.extra_inputs, refine.criterion,
                                   refine.tolerance_deg,      refine.batch};
@@ -106,14 +47,15 @@ CampaignResult CampaignRunner::run() {
     const optimize::EqualisationSolver solver(equalisation, down, up);
     const auto estimate = solver.run();
     result.iterations.push_back({estimate.angle_deg, estimate.root_sd_deg, spent});
-    observer_->on_iteration(static_cast<int>(result.iterations.size()), estimate, spent);
+    observer_->on_iteration(static_cast<int>(result.iterations.size()), problem_.speed_kmh,
+                            estimate, spent);
 
     const MismatchModel mismatch(down, up, equalisation.extra_inputs);
     const auto verification =
         verify(estimate, evaluated_pairs(evals), mismatch, equalisation, refine.tolerance_deg);
     result.noise_floor_deg = verification.noise_floor_deg;
     if (verification.verified()) {
-      report_verified(result, estimate, verification, solver);
+      detail::report_verified(result, estimate, verification, solver);
       break;
     }
     result.optimum = estimate;
@@ -129,7 +71,7 @@ CampaignResult CampaignRunner::run() {
       result.stop = StopReason::nothing_left_to_evaluate;
       break;
     }
-    observer_->on_proposal(next);
+    observer_->on_proposal(problem_.speed_kmh, next);
     const int before = ledger_.evaluations_run();
     ledger_.evaluate(both_directions(next, problem_.speed_kmh));
     if (ledger_.evaluations_run() == before) {
@@ -138,7 +80,7 @@ CampaignResult CampaignRunner::run() {
     }
   }
   result.stop_reason = stop_message(result.stop, result.optimum.angle_deg, refine.max_evaluations);
-  summarise(result, std::move(evals));
+  detail::summarise(result, std::move(evals));
   observer_->on_campaign_finished(result);
   return result;
 }

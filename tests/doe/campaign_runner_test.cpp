@@ -67,7 +67,8 @@ struct Fixture {
 // With PANTOPT_TEST_VERBOSE set, the estimates and evaluations on stdout.
 class VerboseObserver : public CampaignObserver {
  public:
-  void on_iteration(int iteration, const optimize::Optimum& estimate, int evaluations) override {
+  void on_iteration(int iteration, double, const optimize::Optimum& estimate,
+                    int evaluations) override {
     std::cout << "iteration " << iteration << ": estimate " << estimate.angle_deg << " deg, sd "
               << estimate.root_sd_deg << " deg, " << evaluations << " evaluations\n";
   }
@@ -210,12 +211,12 @@ class RecordingObserver : public CampaignObserver {
     events += 'd';
     design_angles = problem.initial_angles_deg.size();
   }
-  void on_iteration(int iteration, const optimize::Optimum& estimate, int) override {
+  void on_iteration(int iteration, double, const optimize::Optimum& estimate, int) override {
     events += 'i';
     iterations.push_back(iteration);
     estimates.push_back(estimate.angle_deg);
   }
-  void on_proposal(const std::vector<double>& angles) override {
+  void on_proposal(double, const std::vector<double>& angles) override {
     events += 'p';
     proposed.push_back(angles);
   }

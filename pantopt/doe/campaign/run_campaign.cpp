@@ -1,12 +1,15 @@
 #include "pantopt/doe/campaign/run_campaign.hpp"
 
 #include <filesystem>
+#include <utility>
+#include <vector>
 
 #include "pantopt/core/local_executor.hpp"
 #include "pantopt/core/results_store.hpp"
 #include "pantopt/doe/campaign_runner.hpp"
 #include "pantopt/doe/campaign_setup.hpp"
 #include "pantopt/doe/evaluation_ledger.hpp"
+#include "pantopt/doe/speed_range_runner.hpp"
 #include "pantopt/doe/stored_results_check.hpp"
 
 namespace pantopt::doe {
@@ -30,11 +33,20 @@ CampaignRun run_campaign(const CampaignSpec& spec, CampaignObserver* observer,
   const auto executor = make_executor(spec.executor);
   EvaluationLedger ledger(store, run.campaign_id, *evaluator, *executor, spec.work_dir, observer);
   const std::string model_name = surrogate::to_string(spec.surrogate.kind);
-  for (double speed_kmh : spec.problem.speeds_kmh) {
-    CampaignRunner runner(campaign_problem(spec, speed_kmh), ledger, observer);
-    run.speeds.push_back({speed_kmh, runner.run()});
-    store.record_optimum(run.campaign_id, model_name, speed_kmh,
-                         document(run.speeds.back().result, speed_kmh));
+  const auto& speeds_kmh = spec.problem.speeds_kmh;
+  std::vector<CampaignResult> results;
+  if (speeds_kmh.size() == 1) {
+    results.push_back(
+        CampaignRunner(campaign_problem(spec, speeds_kmh.front()), ledger, observer).run());
+  } else {
+    std::vector<CampaignProblem> problems;
+    for (double speed_kmh : speeds_kmh) problems.push_back(campaign_problem(spec, speed_kmh));
+    results = SpeedRangeRunner(std::move(problems), ledger, observer).run();
+  }
+  for (std::size_t i = 0; i < results.size(); ++i) {
+    run.speeds.push_back({speeds_kmh[i], std::move(results[i])});
+    store.record_optimum(run.campaign_id, model_name, speeds_kmh[i],
+                         document(run.speeds.back().result, speeds_kmh[i]));
     if (on_result) on_result(run.speeds.back());
   }
   return run;

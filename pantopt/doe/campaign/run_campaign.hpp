@@ -1,14 +1,14 @@
 // run_campaign: a campaign file's whole run, as `pantopt run` does it: open (or create) its store,
-// check that the stored results still apply to the file, then one CampaignRunner per speed of
-// [problem] speed_kmh, every evaluation through one EvaluationLedger on the file's executor.
+// check that the stored results still apply to the file, then a CampaignRunner for one speed in
+// [problem] speed_kmh or a SpeedRangeRunner (one campaign, one pair of surrogates over angle and
+// speed) for several, every evaluation through one EvaluationLedger on the file's executor.
 //
 // Resumable: running the same file again reuses every finished evaluation in the store and
-// re-evaluates only pending and missing points. After each speed the caller's `document` turns
-// that speed's result into the optimum document (JSON text) that is recorded in the store's
-// optima table at once, so a crash at a later speed keeps it; then `on_result` hears that result
-// (for printing it). Progress goes to the observer, starting with on_campaign_started. Throws
-// pantopt::Error for a store that cannot be opened or stored results of another evaluator or of
-// speeds the file no longer lists.
+// re-evaluates only pending and missing points. When the run is over, the caller's `document`
+// turns each speed's result into the optimum document (JSON text) recorded in the store's optima
+// table; then `on_result` hears that result (for printing it), in the order of speed_kmh. Progress
+// goes to the observer, starting with on_campaign_started. Throws pantopt::Error for a store that
+// cannot be opened or stored results of another evaluator or of speeds the file no longer lists.
 //
 // Example:
 //   #include <iostream>

@@ -1,0 +1,195 @@
+#include "pantopt/doe/speed_range_runner.hpp"
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cmath>
+#include <vector>
+
+#include "pantopt/core/error.hpp"
+#include "pantopt/core/local_executor.hpp"
+#include "pantopt/core/results_store.hpp"
+#include "pantopt/doe/campaign_runner.hpp"
+#include "support/temp_dir.hpp"
+
+namespace pantopt::doe {
+namespace {
+
+// Uplift curves shaped like the paper's, scaled by (v/350)^2, with a Reynolds-like drift: the
+// upstream curve moves by 0.004 deg per km/h, so the equal-uplift angle moves with the speed
+// (about -0.6 deg from 250 to 400 km/h).
+double down_uplift_N(double a, double v) {
+  return (v / 350.0) * (v / 350.0) * (12.0 + 6.5 * a + 0.08 * a * a);
+}
+double up_uplift_N(double a, double v) {
+  const double shift_deg = 0.004 * (v - 300.0);
+  return (v / 350.0) * (v / 350.0) * (80.0 - 60.0 * std::tanh((a + shift_deg) / 12.0));
+}
+
+double true_root_deg(double v) {
+  double lo = -17.0, hi = 17.0;
+  for (int i = 0; i < 200; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (down_uplift_N(mid, v) - up_uplift_N(mid, v) < 0.0 ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
+class DriftEvaluator : public Evaluator {
+ public:
+  std::string fingerprint() const override { return "formula:drift"; }
+  Evaluation evaluate(const DesignPoint& p, const EvaluationContext&) const override {
+    ++calls;
+    Evaluation e;
+    e.point = p;
+    e.status = EvaluationStatus::ok;
+    e.uplift_N = p.direction == Direction::downstream ? down_uplift_N(*p.angle_deg, p.speed_kmh)
+                                                      : up_uplift_N(*p.angle_deg, p.speed_kmh);
+    return e;
+  }
+  mutable std::atomic<int> calls{0};
+};
+
+struct Fixture {
+  test_support::TempDir dir;
+  ResultsStore store{dir.file("campaign.db")};
+  std::int64_t campaign = store.ensure_campaign("speeds", "", "");
+};
+
+const std::vector<double> kSpeedsKmh = {250.0, 300.0, 350.0, 400.0};
+
+std::vector<CampaignProblem> problems_at(const std::vector<double>& speeds_kmh) {
+  std::vector<CampaignProblem> problems;
+  for (double v : speeds_kmh) {
+    CampaignProblem problem;
+    problem.speed_kmh = v;
+    problem.window = {0.0, 1000.0, false};
+    problems.push_back(problem);
+  }
+  return problems;
+}
+
+std::vector<CampaignResult> run_over_speeds(Fixture& f, const Evaluator& evaluator,
+                                            std::vector<CampaignProblem> problems,
+                                            int max_parallel = 1) {
+  LocalExecutor executor(max_parallel);
+  EvaluationLedger ledger(f.store, f.campaign, evaluator, executor, f.dir.file("work"), nullptr);
+  return SpeedRangeRunner(std::move(problems), ledger, nullptr).run();
+}
+
+TEST(SpeedRangeRunner, VerifiesEverySpeedInFewerEvaluationsThanOneCampaignPerSpeed) {
+  Fixture f;
+  DriftEvaluator evaluator;
+  const auto results = run_over_speeds(f, evaluator, problems_at(kSpeedsKmh));
+  ASSERT_EQ(results.size(), kSpeedsKmh.size());
+  int per_speed_total = 0;
+  for (std::size_t i = 0; i < results.size(); ++i) {
+    const auto& r = results[i];
+    EXPECT_DOUBLE_EQ(r.speed_kmh, kSpeedsKmh[i]);  // in the order given
+    ASSERT_TRUE(r.verified) << kSpeedsKmh[i] << " km/h: " << r.stop_reason;
+    EXPECT_NEAR(r.optimum.angle_deg, true_root_deg(kSpeedsKmh[i]), 0.05) << kSpeedsKmh[i];
+    // The reported angle was evaluated in both directions at its own speed.
+    ASSERT_TRUE(r.evaluated_down_uplift_N.has_value());
+    EXPECT_DOUBLE_EQ(*r.evaluated_down_uplift_N, down_uplift_N(r.optimum.angle_deg, kSpeedsKmh[i]));
+    per_speed_total += r.evaluations;
+  }
+  // Each result counts the evaluations at its speed; together, every evaluation once.
+  EXPECT_EQ(per_speed_total, evaluator.calls.load());
+
+  int separate_total = 0;
+  for (const auto& problem : problems_at(kSpeedsKmh)) {
+    Fixture g;
+    DriftEvaluator separate;
+    LocalExecutor executor(1);
+    EvaluationLedger ledger(g.store, g.campaign, separate, executor, g.dir.file("work"), nullptr);
+    const auto r = CampaignRunner(problem, ledger, nullptr).run();
+    EXPECT_TRUE(r.verified);
+    separate_total += separate.calls.load();
+  }
+  // Measured: 24 against 40 (10 per speed).
+  EXPECT_LT(evaluator.calls.load(), separate_total);
+}
+
+TEST(SpeedRangeRunner, TheDesignRunsAtTheLowestAndHighestSpeedOnly) {
+  Fixture f;
+  DriftEvaluator evaluator;
+  run_over_speeds(f, evaluator, problems_at({300.0, 400.0, 250.0, 350.0}));
+  EvaluationFilter filter;
+  filter.campaign_id = f.campaign;
+  for (const auto& stored : f.store.evaluations(filter)) {
+    const auto& p = stored.evaluation.point;
+    const bool design_angle = *p.angle_deg == -17.0 || *p.angle_deg == 0.0 || *p.angle_deg == 17.0;
+    if (p.speed_kmh == 300.0 || p.speed_kmh == 350.0) {
+      EXPECT_FALSE(design_angle) << p.describe();
+    }
+  }
+  // All six design points at each extreme speed.
+  for (double v : {250.0, 400.0}) {
+    filter.speed_kmh = v;
+    int design_points = 0;
+    for (const auto& stored : f.store.evaluations(filter)) {
+      const double a = *stored.evaluation.point.angle_deg;
+      design_points += a == -17.0 || a == 0.0 || a == 17.0;
+    }
+    EXPECT_EQ(design_points, 6) << v;
+  }
+}
+
+TEST(SpeedRangeRunner, TheBudgetCountsEveryEvaluationOfTheCampaign) {
+  Fixture f;
+  DriftEvaluator evaluator;
+  auto problems = problems_at(kSpeedsKmh);
+  for (auto& p : problems) p.refine.max_evaluations = 14;  // the design (12) and one pair
+  const auto results = run_over_speeds(f, evaluator, problems);
+  EXPECT_EQ(evaluator.calls.load(), 14);
+  int spent = 0;
+  for (const auto& r : results) {
+    EXPECT_NE(r.stop, StopReason::proposals_already_evaluated);
+    spent += r.stop == StopReason::budget_spent;
+    if (r.stop == StopReason::budget_spent) {
+      EXPECT_NE(r.stop_reason.find("14"), std::string::npos) << r.stop_reason;
+    }
+  }
+  EXPECT_GE(spent, 3);  // one pair verifies at most one speed
+}
+
+TEST(SpeedRangeRunner, AParallelBatchProposesOneAngleAtEachSpeedLeft) {
+  Fixture f;
+  DriftEvaluator evaluator;
+  auto problems = problems_at(kSpeedsKmh);
+  for (auto& p : problems) p.refine.batch = 8;
+  const auto results = run_over_speeds(f, evaluator, problems, 4);
+  for (const auto& r : results) {
+    ASSERT_TRUE(r.verified) << r.speed_kmh << ": " << r.stop_reason;
+    EXPECT_NEAR(r.optimum.angle_deg, true_root_deg(r.speed_kmh), 0.05) << r.speed_kmh;
+  }
+  // The first refinement batch holds one angle per speed: 4 pairs after the design's 12.
+  ASSERT_GE(results[1].iterations.size(), 2u);
+  EXPECT_EQ(results[1].iterations[0].evaluations, 12);
+  EXPECT_EQ(results[1].iterations[1].evaluations, 20);
+}
+
+TEST(SpeedRangeRunner, ResumingEvaluatesNothingAgain) {
+  Fixture f;
+  DriftEvaluator first;
+  const auto a = run_over_speeds(f, first, problems_at(kSpeedsKmh));
+  DriftEvaluator second;
+  const auto b = run_over_speeds(f, second, problems_at(kSpeedsKmh));
+  EXPECT_EQ(second.calls.load(), 0);
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    EXPECT_TRUE(b[i].verified);
+    EXPECT_DOUBLE_EQ(b[i].optimum.angle_deg, a[i].optimum.angle_deg);
+  }
+}
+
+TEST(SpeedRangeRunner, RefusesOneSpeedAndARepeatedSpeed) {
+  Fixture f;
+  DriftEvaluator evaluator;
+  LocalExecutor executor(1);
+  EvaluationLedger ledger(f.store, f.campaign, evaluator, executor, f.dir.file("work"), nullptr);
+  EXPECT_THROW(SpeedRangeRunner(problems_at({350.0}), ledger, nullptr), Error);
+  EXPECT_THROW(SpeedRangeRunner(problems_at({300.0, 350.0, 300.0}), ledger, nullptr), Error);
+}
+
+}  // namespace
+}  // namespace pantopt::doe
