@@ -80,5 +80,31 @@ TEST(KilledCampaign, ResumesWithoutRepeatingFinishedPoints) {
   }
 }
 
+TEST(ConcurrentCampaign, ASecondRunOnTheSameStoreIsRefusedWhileTheFirstRuns) {
+  CliWorkspace work;
+  work.write("truth.py", pipeline_script("time.sleep(0.3)"));
+  CampaignText campaign;
+  work.write("truth.toml", campaign.text());
+  const std::string log = work.file("calls.log");
+  {
+    BackgroundPantopt first(work.file("."), {"run", "truth.toml", "--json"});
+    ASSERT_TRUE(wait_until([&] { return count_events(log, "start") >= 1 || !first.running(); },
+                           std::chrono::seconds(20)));
+    ASSERT_TRUE(first.running());
+    const CliResult second = work.run({"run", "truth.toml"});
+    EXPECT_EQ(second.exit_status, 1);
+    EXPECT_NE(second.err.find("is in use by another pantopt run (pid "), std::string::npos)
+        << second.err;
+    ASSERT_TRUE(wait_until([&] { return !first.running(); }, std::chrono::seconds(60)));
+  }
+  // The first run went on alone: every point once; a later run reuses them all.
+  const auto starts = starts_by_point(read_calls(log));
+  for (const auto& [point, count] : starts) EXPECT_EQ(count, 1) << describe(point);
+  const json again = run_json(work, "truth.toml");
+  ASSERT_TRUE(again.is_object());
+  EXPECT_TRUE(again.at("verified").get<bool>());
+  EXPECT_EQ(starts_by_point(read_calls(log)), starts);
+}
+
 }  // namespace
 }  // namespace pantopt::test_support

@@ -6,6 +6,7 @@
 
 #include "pantopt/core/local_executor.hpp"
 #include "pantopt/core/results_store.hpp"
+#include "pantopt/core/run_lock.hpp"
 #include "pantopt/doe/campaign_runner.hpp"
 #include "pantopt/doe/campaign_setup.hpp"
 #include "pantopt/doe/evaluation_ledger.hpp"
@@ -22,6 +23,7 @@ CampaignRun run_campaign(const CampaignSpec& spec, CampaignObserver* observer,
                          const OptimumDocument& document, const OnSpeedResult& on_result) {
   const auto evaluator = make_evaluator(spec.evaluator);
   std::filesystem::create_directories(std::filesystem::path(spec.store_path).parent_path());
+  const RunLock lock = RunLock::acquire(spec.store_path);  // before the store is touched
   ResultsStore store(spec.store_path);
   CampaignRun run;
   run.resumed = store.campaign(spec.name).has_value();

@@ -7,7 +7,8 @@
 // re-evaluates only pending and missing points. When the run is over, the caller's `document`
 // turns each speed's result into the optimum document (JSON text) recorded in the store's optima
 // table; then `on_result` hears that result (for printing it), in the order of speed_kmh. Progress
-// goes to the observer, starting with on_campaign_started. Throws pantopt::Error for a store that
+// goes to the observer, starting with on_campaign_started. While it runs it holds the store's
+// RunLock (core/run_lock.hpp). Throws pantopt::Error when another run holds it, for a store that
 // cannot be opened or stored results of another evaluator or of speeds the file no longer lists.
 //
 // Example:

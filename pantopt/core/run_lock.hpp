@@ -1,0 +1,41 @@
+// RunLock: the one `pantopt run` working on a results store at a time. Two coordinators on one
+// store would evaluate every point twice, at once, in the same run directories, and stop on each
+// other's results; the second is refused instead.
+//
+// The lock is an exclusive flock(2) on a file beside the store, `<store>.lock`, which holds the
+// holder's pid and start time for the message. The kernel drops it when the process ends however
+// it ends (SIGKILL included), so a killed run never leaves a stale lock; the file itself stays. It
+// is not the store file: closing any descriptor of an SQLite file would drop SQLite's own POSIX
+// locks. Like SQLite's WAL, flock needs a local file system.
+//
+// Example:
+//   RunLock lock = RunLock::acquire("study.db");  // throws pantopt::Error when held
+//   // ... run the campaign; the lock is released when `lock` goes out of scope
+#pragma once
+
+#include <string>
+#include <utility>
+
+namespace pantopt {
+
+class RunLock {
+ public:
+  // Throws pantopt::Error naming the store and the holder's pid and start time when another
+  // process holds the lock, or naming the lock file when it cannot be created.
+  static RunLock acquire(const std::string& store_path);
+
+  RunLock(RunLock&& other) noexcept;
+  RunLock& operator=(RunLock&& other) noexcept;
+  RunLock(const RunLock&) = delete;
+  RunLock& operator=(const RunLock&) = delete;
+  ~RunLock();
+
+  const std::string& path() const { return path_; }  // the lock file
+
+ private:
+  RunLock(std::string path, int fd) : path_(std::move(path)), fd_(fd) {}
+  std::string path_;
+  int fd_ = -1;
+};
+
+}  // namespace pantopt

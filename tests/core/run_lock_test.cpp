@@ -1,0 +1,59 @@
+#include "pantopt/core/run_lock.hpp"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <string>
+
+#include "pantopt/core/error.hpp"
+#include "support/temp_dir.hpp"
+
+namespace pantopt {
+namespace {
+
+std::string error_of(const std::string& store) {
+  try {
+    RunLock::acquire(store);
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(RunLock, ASecondLockOnTheStoreIsRefusedNamingTheHolder) {
+  test_support::TempDir dir;
+  const std::string store = dir.file("study.db");
+  const RunLock held = RunLock::acquire(store);
+  EXPECT_EQ(held.path(), store + ".lock");
+  const std::string message = error_of(store);
+  EXPECT_NE(message.find("the store " + store + " is in use by another pantopt run (pid " +
+                         std::to_string(::getpid()) + ", started "),
+            std::string::npos)
+      << message;
+  // Another store is free.
+  EXPECT_EQ(error_of(dir.file("other.db")), "");
+}
+
+TEST(RunLock, ReleasedWhenTheHolderGoesAndWhenMoved) {
+  test_support::TempDir dir;
+  const std::string store = dir.file("study.db");
+  {
+    RunLock first = RunLock::acquire(store);
+    RunLock moved = std::move(first);  // still held, once
+    EXPECT_NE(error_of(store), "");
+  }
+  EXPECT_EQ(error_of(store), "");  // and the lock file stays, harmless
+  EXPECT_TRUE(std::filesystem::exists(store + ".lock"));
+}
+
+TEST(RunLock, AStoreInAMissingFolderNamesTheLockFile) {
+  test_support::TempDir dir;
+  const std::string store = dir.file("missing/study.db");
+  const std::string message = error_of(store);
+  EXPECT_NE(message.find("cannot create the run lock " + store + ".lock: "), std::string::npos)
+      << message;
+}
+
+}  // namespace
+}  // namespace pantopt
