@@ -1,6 +1,7 @@
 pantopt_layer(core
   SOURCES
     command_evaluator.cpp
+    command_limits.cpp
     contact_window.cpp
     design_point.cpp
     did_you_mean.cpp

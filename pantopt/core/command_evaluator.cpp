@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "pantopt/core/command_limits.hpp"
 #include "pantopt/core/did_you_mean.hpp"
 #include "pantopt/core/error.hpp"
 #include "pantopt/core/number_text.hpp"
@@ -154,11 +155,13 @@ CommandEvaluator::CommandEvaluator(CommandSettings settings) : settings_(std::mo
   if (settings_.argv.empty()) throw Error("command evaluator: argv is empty (name a program)");
   for (const std::string& name : settings_.direction_names)
     if (name.empty()) throw Error("command evaluator: a direction name is empty");
-  if (!(settings_.timeout_s > 0.0) || !std::isfinite(settings_.timeout_s))
-    throw Error("command evaluator: timeout_s must be a positive number of seconds, got " +
-                format_compact(settings_.timeout_s));
-  if (!(settings_.kill_grace_s >= 0.0) || !std::isfinite(settings_.kill_grace_s))
-    throw Error("command evaluator: kill_grace_s must be zero or a positive number of seconds");
+  try {
+    check_command_seconds("timeout_s", settings_.timeout_s, false);
+    check_command_seconds("kill_grace_s", settings_.kill_grace_s, true);
+    if (!settings_.result_file.empty()) check_result_file(settings_.result_file);
+  } catch (const Error& e) {
+    throw Error(std::string("command evaluator: ") + e.what());
+  }
   if (settings_.retries < 0)
     throw Error("command evaluator: retries must be zero or more, got " +
                 std::to_string(settings_.retries));

@@ -5,5 +5,6 @@ pantopt_test(test_core_store
   SOURCES crash_safety_test.cpp evaluation_csv_test.cpp results_store_test.cpp
   LIBS pantopt::core SQLite::SQLite3)
 pantopt_test(test_core_evaluation
-  SOURCES command_evaluator_test.cpp local_executor_test.cpp run_lock_test.cpp
+  SOURCES command_evaluator_test.cpp command_limits_test.cpp local_executor_test.cpp
+          run_lock_test.cpp
   LIBS pantopt::core)

@@ -2,7 +2,8 @@ pantopt_test(test_doe_design
   SOURCES contour_criterion_test.cpp design_test.cpp
   LIBS pantopt::doe)
 pantopt_test(test_doe_campaign_file
-  SOURCES campaign_spec_errors_test.cpp campaign_spec_surrogate_test.cpp campaign_spec_test.cpp
+  SOURCES campaign_spec_errors_test.cpp campaign_spec_limits_test.cpp campaign_spec_surrogate_test.cpp
+          campaign_spec_test.cpp
   LIBS pantopt::doe)
 target_compile_definitions(test_doe_campaign_file PRIVATE
   PANTOPT_CAMPAIGN_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}")

@@ -1,8 +1,8 @@
 #include "pantopt/doe/campaign/detail/campaign_tables.hpp"
 
 #include "pantopt/core/command_evaluator.hpp"
+#include "pantopt/core/command_limits.hpp"
 #include "pantopt/core/error.hpp"
-#include "pantopt/core/number_text.hpp"
 
 namespace pantopt::doe::campaign_file {
 namespace {
@@ -50,14 +50,20 @@ CommandSettings read_command(const TomlTable& t, const std::string& dir) {
     }
   }
 
+  // The rules of core/command_limits.hpp, with the key's line.
+  const auto checked = [&t](const char* key, const auto& check) {
+    try {
+      check();
+    } catch (const Error& e) {
+      t.fail_at(key, e.what());
+    }
+  };
   if (auto timeout = t.number("timeout_s")) {
-    if (!(*timeout > 0.0))
-      t.fail_at("timeout_s",
-                "timeout_s must be a positive number of seconds, got " + format_compact(*timeout));
+    checked("timeout_s", [&] { check_command_seconds("timeout_s", *timeout, false); });
     command.timeout_s = *timeout;
   }
   if (auto grace = t.number("kill_grace_s")) {
-    if (*grace < 0.0) t.fail_at("kill_grace_s", "kill_grace_s must not be negative");
+    checked("kill_grace_s", [&] { check_command_seconds("kill_grace_s", *grace, true); });
     command.kill_grace_s = *grace;
   }
   command.retries = t.count("retries", 0, command.retries);
@@ -76,7 +82,7 @@ CommandSettings read_command(const TomlTable& t, const std::string& dir) {
     }
   }
   if (auto file = t.string("result_file")) {
-    if (file->empty()) t.fail_at("result_file", "result_file must name a file");
+    checked("result_file", [&] { check_result_file(*file); });
     command.result_file = *file;
   }
 
