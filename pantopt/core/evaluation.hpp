@@ -46,6 +46,10 @@ struct Evaluation {
   bool ok() const { return status == EvaluationStatus::ok && uplift_N.has_value(); }
 };
 
+// The largest |uplift_N| a result may have by default before it is taken as a pipeline's garbage
+// (stored as failed; the campaign file's [evaluator] max_abs_uplift_N sets another).
+inline constexpr double kDefaultMaxAbsUpliftN = 1e6;
+
 // Current UTC time as "YYYY-MM-DDTHH:MM:SS.mmmZ".
 std::string utc_now_iso8601();
 

@@ -1,10 +1,12 @@
 #include "pantopt/doe/evaluation_ledger.hpp"
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <map>
 
 #include "pantopt/core/error.hpp"
+#include "pantopt/core/number_text.hpp"
 
 namespace pantopt::doe {
 namespace {
@@ -26,14 +28,31 @@ std::string point_id(const DesignPoint& point) {
 
 EvaluationLedger::EvaluationLedger(ResultsStore& store, std::int64_t campaign_id,
                                    const Evaluator& evaluator, Executor& executor,
-                                   std::string work_dir, CampaignObserver* observer)
+                                   std::string work_dir, CampaignObserver* observer,
+                                   double max_abs_uplift_N)
     : store_(store),
       campaign_id_(campaign_id),
       evaluator_(evaluator),
       executor_(executor),
       work_dir_(std::move(work_dir)),
       fingerprint_(evaluator.fingerprint()),
-      observer_(observer ? observer : &no_observer()) {}
+      observer_(observer ? observer : &no_observer()),
+      max_abs_uplift_N_(max_abs_uplift_N) {
+  if (!(max_abs_uplift_N_ > 0.0) || !std::isfinite(max_abs_uplift_N_))
+    throw Error("max_abs_uplift_N must be a positive number of newtons, got " +
+                format_compact(max_abs_uplift_N_));
+}
+
+Evaluation EvaluationLedger::plausible(Evaluation evaluation) const {
+  if (evaluation.ok() && !(std::abs(*evaluation.uplift_N) <= max_abs_uplift_N_)) {
+    evaluation.status = EvaluationStatus::failed;
+    evaluation.message =
+        "uplift_N = " + format_compact(*evaluation.uplift_N) +
+        " is beyond the plausible magnitude |uplift_N| <= " + format_compact(max_abs_uplift_N_) +
+        " N ([evaluator] max_abs_uplift_N)";
+  }
+  return evaluation;
+}
 
 std::vector<Evaluation> EvaluationLedger::evaluate(const std::vector<DesignPoint>& points) {
   std::vector<Evaluation> results(points.size());
@@ -81,7 +100,7 @@ std::vector<Evaluation> EvaluationLedger::evaluate(const std::vector<DesignPoint
     observer_->on_evaluation_started(jobs[job].point, job_id);
   };
   const auto finished = [&](std::size_t job, const Evaluation& evaluation) {
-    Evaluation row = evaluation;
+    Evaluation row = plausible(evaluation);
     row.point = jobs[job].point;  // stored under the requested point's key
     if (row.run_dir.empty()) row.run_dir = jobs[job].context.run_dir;
     if (row.source.empty()) row.source = fingerprint_;

@@ -11,7 +11,9 @@
 //    scheduler's job outlives the coordinator): not submitted again; its result is awaited and
 //    recorded the same way. A LocalExecutor cannot re-attach, so the point is evaluated again.
 // Run directories are <work_dir>/<point id> (e.g. a4.750000_downstream_v350), the same in every
-// run, so a rerun of a killed evaluation reuses its folder. Jobs go to any Executor
+// run, so a rerun of a killed evaluation reuses its folder. A result whose uplift is beyond a
+// plausible magnitude (|uplift_N| > max_abs_uplift_N, default 1e6 N; a pipeline that printed
+// 1e308) is stored as failed with that reason, so no fit ever sees it. Jobs go to any Executor
 // (core/executor.hpp) by submit/poll; only this (the polling) thread writes to the store. The
 // observer (may be null) hears of each job started and finished.
 //
@@ -42,9 +44,11 @@ namespace pantopt::doe {
 
 class EvaluationLedger {
  public:
-  // store, evaluator, executor and observer must outlive the ledger.
+  // store, evaluator, executor and observer must outlive the ledger. Throws pantopt::Error
+  // unless max_abs_uplift_N is positive and finite.
   EvaluationLedger(ResultsStore& store, std::int64_t campaign_id, const Evaluator& evaluator,
-                   Executor& executor, std::string work_dir, CampaignObserver* observer);
+                   Executor& executor, std::string work_dir, CampaignObserver* observer,
+                   double max_abs_uplift_N = kDefaultMaxAbsUpliftN);
 
   std::vector<Evaluation> evaluate(const std::vector<DesignPoint>& points);
 
@@ -56,6 +60,8 @@ class EvaluationLedger {
 
  private:
   std::vector<Evaluation> rows_at(double speed_kmh, bool want_pending) const;
+  // An ok result with an implausible uplift, turned into a failed one.
+  Evaluation plausible(Evaluation evaluation) const;
 
   ResultsStore& store_;
   std::int64_t campaign_id_;
@@ -64,6 +70,7 @@ class EvaluationLedger {
   std::string work_dir_;
   std::string fingerprint_;
   CampaignObserver* observer_;
+  double max_abs_uplift_N_;
   int evaluations_run_ = 0;
 };
 

@@ -9,6 +9,7 @@
 #include <map>
 #include <set>
 
+#include "pantopt/core/error.hpp"
 #include "pantopt/core/local_executor.hpp"
 #include "support/temp_dir.hpp"
 
@@ -178,6 +179,30 @@ TEST(EvaluationLedger, ALocalExecutorCannotReattachSoThePointIsEvaluatedAgain) {
   EXPECT_DOUBLE_EQ(*results[0].uplift_N, 5.0);
   EXPECT_EQ(f.row(5.0).status, EvaluationStatus::ok);
   EXPECT_EQ(f.row(5.0).job_id.rfind("local-", 0), 0u) << f.row(5.0).job_id;
+}
+
+TEST(EvaluationLedger, AnImplausibleUpliftIsStoredAsFailedWithTheReason) {
+  Fixture f;
+  FakeScheduler scheduler;
+  EvaluationLedger ledger(f.store, f.campaign, f.evaluator, scheduler, f.dir.file("work"), nullptr);
+  // AngleEvaluator: uplift = angle; the default limit is 1e6 N.
+  const auto results =
+      ledger.evaluate({{1e6, Direction::upstream, 350.0}, {2e6, Direction::upstream, 350.0}});
+  EXPECT_EQ(results[0].status, EvaluationStatus::ok);
+  EXPECT_EQ(results[1].status, EvaluationStatus::failed);
+  EXPECT_EQ(f.row(2e6).status, EvaluationStatus::failed);
+  EXPECT_EQ(f.row(2e6).message,
+            "uplift_N = 2e+06 is beyond the plausible magnitude |uplift_N| <= 1e+06 N "
+            "([evaluator] max_abs_uplift_N)");
+
+  EvaluationLedger strict(f.store, f.campaign, f.evaluator, scheduler, f.dir.file("work"), nullptr,
+                          4.0);
+  EXPECT_EQ(strict.evaluate({{-5.0, Direction::upstream, 350.0}})[0].status,
+            EvaluationStatus::failed);
+  EXPECT_EQ(strict.evaluate({{4.0, Direction::upstream, 350.0}})[0].status, EvaluationStatus::ok);
+  EXPECT_THROW(EvaluationLedger(f.store, f.campaign, f.evaluator, scheduler, f.dir.file("work"),
+                                nullptr, 0.0),
+               Error);
 }
 
 }  // namespace

@@ -52,6 +52,7 @@ struct EvaluatorSpec {
   std::string model_case = "paper";  // kind model: the built-in pantograph case
   std::string model_parameters;      // kind model: parameter file (absolute); empty = default set
   CommandSettings command;           // kind command (campaign_dir filled in)
+  double max_abs_uplift_N = kDefaultMaxAbsUpliftN;  // larger results are stored as failed
   // kind command: geometry for results carrying component loads (absolute; empty: the default
   // generic-1600 frame), through pantograph::ComponentStaticsEvaluator
   std::string geometry_path;

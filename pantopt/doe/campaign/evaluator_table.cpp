@@ -3,6 +3,7 @@
 #include "pantopt/core/command_evaluator.hpp"
 #include "pantopt/core/command_limits.hpp"
 #include "pantopt/core/error.hpp"
+#include "pantopt/core/number_text.hpp"
 
 namespace pantopt::doe::campaign_file {
 namespace {
@@ -16,7 +17,7 @@ const std::vector<std::string> kCommandKeys = {"argv",         "direction_names"
 
 const std::vector<std::string>& evaluator_table_keys() {
   static const std::vector<std::string> keys = [] {
-    std::vector<std::string> all = {"kind", "case", "parameters"};
+    std::vector<std::string> all = {"kind", "case", "parameters", "max_abs_uplift_N"};
     all.insert(all.end(), kCommandKeys.begin(), kCommandKeys.end());
     return all;
   }();
@@ -100,6 +101,12 @@ void read_evaluator_table(const TomlTable& t, const std::string& dir, EvaluatorS
   t.check_keys(evaluator_table_keys());
   t.require("kind", "\"model\" or \"command\"");
   const std::string kind = *t.choice("kind", {"model", "command", "slurm"});
+  if (auto limit = t.number("max_abs_uplift_N")) {
+    if (!(*limit > 0.0))
+      t.fail_at("max_abs_uplift_N", "max_abs_uplift_N must be a positive number of newtons, got " +
+                                        format_compact(*limit));
+    evaluator.max_abs_uplift_N = *limit;
+  }
   if (kind == "slurm")
     t.fail_at("kind",
               "kind \"slurm\" is recognised but not supported by this build of pantopt; use kind = "

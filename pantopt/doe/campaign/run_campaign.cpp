@@ -33,7 +33,8 @@ CampaignRun run_campaign(const CampaignSpec& spec, CampaignObserver* observer,
   if (observer) observer->on_campaign_started(spec.name, spec.store_path, run.resumed);
 
   const auto executor = make_executor(spec.executor);
-  EvaluationLedger ledger(store, run.campaign_id, *evaluator, *executor, spec.work_dir, observer);
+  EvaluationLedger ledger(store, run.campaign_id, *evaluator, *executor, spec.work_dir, observer,
+                          spec.evaluator.max_abs_uplift_N);
   const std::string model_name = surrogate::to_string(spec.surrogate.kind);
   const auto& speeds_kmh = spec.problem.speeds_kmh;
   std::vector<CampaignResult> results;
