@@ -17,9 +17,10 @@ nlohmann::json evaluated(const doe::CampaignResult& result, double offset_N) {
 
 nlohmann::json to_json(const doe::CampaignResult& result, const doe::CampaignSpec& spec,
                        double speed_kmh) {
-  const double static_N = spec.problem.static_uplift_N;
+  const double static_N = spec.problem.static_uplift.at(speed_kmh);
   nlohmann::json document =
       to_json(result.optimum, surrogate::to_string(spec.surrogate.kind), speed_kmh, static_N);
+  add_in_force(document, spec.problem.window, spec.problem.static_uplift, speed_kmh);
   nlohmann::json failed = nlohmann::json::array();
   for (const auto& e : result.failed)
     failed.push_back({{"angle_deg", e.point.angle_deg ? nlohmann::json(*e.point.angle_deg)
@@ -56,8 +57,9 @@ void print_campaign_result(std::ostream& out, const doe::CampaignResult& result,
                            const doe::CampaignSpec& spec, double speed_kmh) {
   out << "\ncampaign '" << spec.name << "': " << result.stop_reason << "\n";
   print_optimum(out, result.optimum, speed_kmh);
+  print_in_force(out, spec.problem.window, spec.problem.static_uplift, speed_kmh);
   if (result.evaluated_down_uplift_N && result.evaluated_up_uplift_N) {
-    const double s = spec.problem.static_uplift_N;
+    const double s = spec.problem.static_uplift.at(speed_kmh);
     out << std::fixed << std::setprecision(2) << "  evaluated there: downstream uplift "
         << *result.evaluated_down_uplift_N << " N (contact " << s + *result.evaluated_down_uplift_N
         << " N), upstream uplift " << *result.evaluated_up_uplift_N << " N (contact "

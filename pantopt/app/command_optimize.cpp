@@ -1,6 +1,9 @@
-// pantopt optimize --store FILE.db [--campaign NAME] [--speed 350] [--static-uplift 80]
-// [--window 110:180 | --window en50367-ac] [--model kriging] [--angles -17:17] [--json]: the baffle
-// angle that equalises the uplift in both directions, from surrogates of the stored evaluations.
+// pantopt optimize --store FILE.db [--campaign NAME] [--speed 350] [--static-uplift 80 |
+// 200=70,...]
+// [--window 110:180 | en50367-ac | 200=110:160,...] [--air-density 1.225] [--model kriging]
+// [--angles -17:17] [--json]: the baffle angle that equalises the uplift in both directions, from
+// surrogates of the stored evaluations; the window and static uplift in force at the speed are
+// printed with the answer.
 //
 // The problem's defaults are the campaign's (stored_study.hpp: study_problem()), else the paper's;
 // options given on the command line override them. The answer is speed_answer.hpp's
@@ -51,6 +54,7 @@ int run_optimize(const OptimizeOptions& options) {
     std::cout << document.dump(2) << "\n";
   } else {
     print_optimum(std::cout, answer.optimum, speed_kmh);
+    print_in_force(std::cout, answer.window, answer.static_uplift, speed_kmh);
     print_basis(std::cout, answer.basis);
   }
   return 0;  // an infeasible problem is an answer, reported as such, not an error

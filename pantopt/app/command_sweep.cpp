@@ -1,6 +1,7 @@
 // pantopt sweep --store FILE.db [--campaign NAME] --speeds MIN:MAX:STEP | V1,V2,... [--json |
 // --csv]
-// [--static-uplift 80] [--window 110:180 | --window en50367-ac] [--angles -17:17] [--model ...]:
+// [--static-uplift 80 | 200=70,...] [--window 110:180 | en50367-ac | 200=110:160,...]
+// [--air-density 1.225] [--angles -17:17] [--model ...]:
 // `pantopt optimize` at each speed of a list, plus the band of angles that keep both directions
 // inside the window at that speed.
 //
@@ -142,7 +143,8 @@ void print_text(std::ostream& out, const std::vector<SweepRow>& rows) {
       line << "INFEASIBLE, least-violating angle " << o.angle_deg << " deg";
     line << std::setprecision(2) << ", uplift " << o.down.uplift_N << " / " << o.up.uplift_N
          << " N, contact " << o.down.contact_N << " / " << o.up.contact_N << " N (down / up)"
-         << ", window " << o.window.min_N << "-" << o.window.max_N << " N" << std::setprecision(3);
+         << ", static " << row.answer.problem.static_uplift_N << " N, window " << o.window.min_N
+         << "-" << o.window.max_N << " N" << std::setprecision(3);
     if (row.band)
       line << ", band " << row.band->min_deg << ".." << row.band->max_deg << " deg"
            << (row.band_contiguous ? "" : " (with gaps)");
@@ -173,9 +175,10 @@ int run_sweep(const SweepOptions& options) {
 
   ResultsStore store = open_existing_store(given.store_path);
   const StudyProblem study = study_problem(store, given);
-  ResolvedProblem problem = resolve_problem(given_problem, options.problem, given, study,
-                                            {"--speeds", "--static-uplift", "--window", "--angles",
-                                             "--model", "--kernel", "--trend", "--nugget"});
+  ResolvedProblem problem =
+      resolve_problem(given_problem, options.problem, given, study,
+                      {"--speeds", "--static-uplift", "--window", "--angles", "--air-density",
+                       "--model", "--kernel", "--trend", "--nugget"});
   SpeedAnswers answers(load_study_evaluations(store, given), std::move(problem));
   const std::string model_name = answers.problem().model_name();
 

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <iomanip>
+#include <sstream>
 
 #include "pantopt/core/number_text.hpp"
 
@@ -51,7 +52,7 @@ void print_optimum(std::ostream& out, const optimize::Optimum& optimum, double s
         << optimum.angle_deg << " deg at " << std::setprecision(0) << speed_kmh << " km/h\n";
   out << std::setprecision(2);
   out << "  window " << optimum.window.min_N << " - " << optimum.window.max_N << " N"
-      << (optimum.window.extrapolated ? " (rule extrapolated beyond its published speeds)" : "")
+      << (optimum.window.extrapolated ? " (extrapolated beyond the speeds it is given for)" : "")
       << "\n";
   out << "  downstream uplift " << optimum.down.uplift_N << " +/- " << optimum.down.uplift_sd_N
       << " N, contact " << optimum.down.contact_N << " N\n";
@@ -62,6 +63,35 @@ void print_optimum(std::ostream& out, const optimize::Optimum& optimum, double s
   for (const auto& active : optimum.active_constraints) out << "  active: " << active << "\n";
   for (const auto& broken : optimum.broken_limits) out << "  broken: " << broken << "\n";
   out.unsetf(std::ios::floatfield);
+}
+
+void add_in_force(nlohmann::json& document, const ContactWindow& window,
+                  const StaticUplift& static_uplift, double speed_kmh) {
+  const WindowLimits limits = window.limits_at(speed_kmh);
+  document["window"] = {{"kind", to_string(window.kind())},
+                        {"describe", window.describe()},
+                        {"min_N", limits.min_N},
+                        {"max_N", limits.max_N},
+                        {"extrapolated", limits.extrapolated}};
+  document["static_uplift"] = {{"kind", static_uplift.is_constant() ? "constant" : "table"},
+                               {"describe", static_uplift.describe()},
+                               {"extrapolated", static_uplift.extrapolates(speed_kmh)}};
+}
+
+void print_in_force(std::ostream& out, const ContactWindow& window,
+                    const StaticUplift& static_uplift, double speed_kmh) {
+  std::ostringstream text;
+  text << std::fixed << std::setprecision(2) << "  static uplift " << static_uplift.at(speed_kmh)
+       << " N";
+  if (!static_uplift.is_constant())
+    text << " at " << format_compact(speed_kmh) << " km/h (" << static_uplift.describe()
+         << (static_uplift.extrapolates(speed_kmh) ? "; outside its speeds, the nearest row held"
+                                                   : "")
+         << ")";
+  text << "\n  window in force: " << window.describe();
+  if (window.kind() == ContactWindow::Kind::table && window.limits_at(speed_kmh).extrapolated)
+    text << " (outside its speeds, the nearest row held)";
+  out << text.str() << "\n";
 }
 
 void add_basis(nlohmann::json& document, const AnswerBasis& basis) {

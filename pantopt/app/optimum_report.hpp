@@ -3,6 +3,10 @@
 // JSON fields: angle_deg, uplift_N {downstream, upstream}, uplift_sd_N {...}, contact_N {...},
 // window_N [min, max], window_extrapolated, feasible, status, model, speed_kmh, static_uplift_N,
 // mismatch_N, mismatch_sd_N, root_sd_deg, active_constraints, broken_limits, violation_N.
+// Every answer of optimize, sweep and run adds what it was held to at its speed (add_in_force()):
+// window {kind ("fixed" | "en50367-ac" | "table"), describe, min_N, max_N, extrapolated} and
+// static_uplift {kind ("constant" | "table"), describe, extrapolated} beside static_uplift_N, the
+// static uplift at that speed; the text forms print them with print_in_force().
 //
 // `pantopt optimize` adds what the answer rests on (AnswerBasis, add_basis()), each key only when
 // it says something beyond today's per-speed answer to the paper's defaults:
@@ -25,7 +29,10 @@
 //   basis.problem_source = "campaign paper-350";
 //   add_basis(document, basis);
 //   std::cout << document.dump(2) << "\n";
+//   add_in_force(document, ContactWindow::parse("200=110:160,400=110:180"),
+//                StaticUplift::parse("200=70,350=80"), 350.0);
 //   print_optimum(std::cout, optimum, 350.0);
+//   print_in_force(std::cout, ContactWindow::paper_default(), StaticUplift::constant(80.0), 350.0);
 //   print_basis(std::cout, basis);
 //   add_band(document, AngleBand{-3.0, 12.5}, true);
 #pragma once
@@ -36,6 +43,8 @@
 #include <string>
 #include <vector>
 
+#include "pantopt/core/contact_window.hpp"
+#include "pantopt/core/static_uplift.hpp"
 #include "pantopt/optimize/equalisation.hpp"
 
 namespace pantopt::app {
@@ -43,6 +52,14 @@ namespace pantopt::app {
 nlohmann::json to_json(const optimize::Optimum& optimum, const std::string& model, double speed_kmh,
                        double static_uplift_N);
 void print_optimum(std::ostream& out, const optimize::Optimum& optimum, double speed_kmh);
+
+// The window and the static uplift in force at speed_kmh: JSON keys "window" and "static_uplift"
+// (see the top of this file); text lines "  static uplift 75.00 N at 300 km/h (table over ...)"
+// and "  window in force: table over ... (held outside its speeds)".
+void add_in_force(nlohmann::json& document, const ContactWindow& window,
+                  const StaticUplift& static_uplift, double speed_kmh);
+void print_in_force(std::ostream& out, const ContactWindow& window,
+                    const StaticUplift& static_uplift, double speed_kmh);
 
 // How the uplift at the requested speed was modelled, when not from evaluations there alone.
 struct SpeedModelBasis {

@@ -29,33 +29,64 @@ bool only_at_speed(const std::vector<double>& stored_speeds_kmh, double speed_km
          (stored_speeds_kmh.size() == 1 && same_speed(stored_speeds_kmh.front(), speed_kmh));
 }
 
-std::string problem_text(double static_uplift_N, const ContactWindow& window, double angle_min,
-                         double angle_max) {
-  return "static uplift " + format_compact(static_uplift_N) + " N, window " + window.describe() +
+std::string problem_text(const StaticUplift& static_uplift, const ContactWindow& window,
+                         double angle_min, double angle_max) {
+  return "static uplift " + static_uplift.describe() + ", window " + window.describe() +
          ", angles " + format_compact(angle_min) + ".." + format_compact(angle_max) + " deg";
+}
+
+// --static-uplift checked as it is parsed (a usage error), by StaticUplift's own rule.
+CLI::Validator static_uplift_text() {
+  return CLI::Validator(
+      [](std::string& text) {
+        try {
+          StaticUplift::parse(text);
+          return std::string();
+        } catch (const Error& e) {
+          return std::string(e.what());
+        }
+      },
+      "N or SPEED=N,...", "static uplift");
 }
 
 }  // namespace
 
 void add_problem_options(CLI::App& command, ProblemOptions& options) {
   command
-      .add_option("--static-uplift", options.static_uplift_N,
-                  "Static uplift in N (default: the campaign's, else the paper's)")
-      ->check(non_negative_number())
+      .add_option(
+          "--static-uplift", options.static_uplift,
+          "Static uplift: N (>= 0), or a table over speed SPEED=N,SPEED=N,... in km/h and N "
+          "(e.g. 200=70,350=80), interpolated, held outside (default: the campaign's, else "
+          "the paper's)")
+      ->check(static_uplift_text())
       ->capture_default_str();
   command
       .add_option("--window", options.window,
-                  "Contact-force window: MIN:MAX in N, or en50367-ac[:LOWER] (default: the "
-                  "campaign's, else the paper's)")
+                  "Contact-force window: MIN:MAX in N, en50367-ac[:LOWER], or a table over speed "
+                  "SPEED=MIN:MAX,SPEED=MIN:MAX,... (e.g. 200=110:160,400=110:180), interpolated, "
+                  "held outside (default: the campaign's, else the paper's)")
       ->capture_default_str();
   command
       .add_option("--angles", options.angles,
                   "Baffle angle bounds MIN:MAX in deg (default: the campaign's, else the paper's)")
       ->capture_default_str();
+  command
+      .add_option("--air-density", options.air_density_kg_m3,
+                  "Air density in kg/m^3 for the uplift-coefficient model over speed (default: the "
+                  "campaign's air_density_kg_m3, else 1.225)")
+      ->check(positive_number())
+      ->capture_default_str();
 }
 
 GivenProblem check_given_problem(const ProblemOptions& options, const StudyOptions& study) {
   GivenProblem given;
+  if (study.was_given("--static-uplift")) {
+    try {
+      given.static_uplift = StaticUplift::parse(options.static_uplift);
+    } catch (const Error& e) {
+      throw Error(std::string("--static-uplift: ") + e.what());
+    }
+  }
   if (study.was_given("--window")) given.window = ContactWindow::parse(options.window);
   if (study.was_given("--angles")) given.angles_deg = parse_angle_range(options.angles);
   return given;
@@ -65,9 +96,10 @@ ResolvedProblem resolve_problem(const GivenProblem& given, const ProblemOptions&
                                 const StudyOptions& study, const StudyProblem& stored,
                                 const std::vector<std::string>& override_names) {
   ResolvedProblem result;
-  result.static_uplift_N =
-      study.was_given("--static-uplift") ? options.static_uplift_N : stored.problem.static_uplift_N;
+  result.static_uplift = given.static_uplift.value_or(stored.problem.static_uplift);
   result.window = given.window.value_or(stored.problem.window);
+  result.air_density_kg_m3 = study.was_given("--air-density") ? options.air_density_kg_m3
+                                                              : stored.problem.air_density_kg_m3;
   const auto [angle_min, angle_max] = given.angles_deg.value_or(
       std::pair<double, double>{stored.problem.angle_min_deg, stored.problem.angle_max_deg});
   result.angle_min_deg = angle_min;
@@ -77,7 +109,7 @@ ResolvedProblem resolve_problem(const GivenProblem& given, const ProblemOptions&
   result.print_ipopt = options.verbose_ipopt;
   result.basis.problem_source = stored.source;
   result.basis.problem_text =
-      problem_text(result.static_uplift_N, result.window, angle_min, angle_max);
+      problem_text(result.static_uplift, result.window, angle_min, angle_max);
   if (stored.campaign)
     for (const auto& option : override_names)
       if (study.was_given(option)) result.basis.problem_overrides.push_back(option);
@@ -133,6 +165,7 @@ std::optional<AngleBand> SpeedAnswer::band(bool* contiguous) const {
 
 nlohmann::json SpeedAnswer::to_json(const std::string& model_name) const {
   auto document = app::to_json(optimum, model_name, speed_kmh, problem.static_uplift_N);
+  add_in_force(document, window, static_uplift, speed_kmh);
   add_basis(document, basis);
   return document;
 }
@@ -155,7 +188,7 @@ SpeedAnswer SpeedAnswers::at(double speed_kmh, std::ostream& warnings) {
       settings.surrogate = problem_.surrogate;
       // The (angle, speed) model's trend: linear unless --trend says otherwise.
       if (problem_.trend_given) settings.trend_with_speed = problem_.surrogate.trend;
-      settings.air_density_kg_m3 = pantograph::kAirDensity_kg_m3;  // campaign files name none
+      settings.air_density_kg_m3 = problem_.air_density_kg_m3;
       speed_models_ = doe::fit_speed_models(evaluations_, settings);
     }
     const auto& speed_models = *speed_models_;
@@ -180,8 +213,10 @@ SpeedAnswer SpeedAnswers::at(double speed_kmh, std::ostream& warnings) {
 
   answer.problem.angle_min_deg = problem_.angle_min_deg;
   answer.problem.angle_max_deg = problem_.angle_max_deg;
-  answer.problem.static_uplift_N = problem_.static_uplift_N;
+  answer.problem.static_uplift_N = problem_.static_uplift.at(speed_kmh);
   answer.problem.window = problem_.window.limits_at(speed_kmh);
+  answer.window = problem_.window;
+  answer.static_uplift = problem_.static_uplift;
   answer.problem.print_ipopt = problem_.print_ipopt;
   answer.optimum =
       optimize::EqualisationSolver(answer.problem, *answer.models[index(Direction::downstream)],

@@ -2,15 +2,18 @@
 // behind `pantopt optimize` (one speed) and `pantopt sweep` (each speed of a list).
 //
 // The problem: the campaign's (stored_study.hpp: study_problem()), else the paper's; each of
-// --static-uplift, --window, --angles and the surrogate options given replaces its part
-// (resolve_problem()). The model of the uplift at speed V (SpeedAnswers::at()):
+// --static-uplift, --window, --angles, --air-density and the surrogate options given replaces its
+// part (resolve_problem()). The model of the uplift at speed V (SpeedAnswers::at()):
 //  - the study's successful baffle evaluations are all at V: one surrogate per direction over the
 //    angle (doe::fit_direction_models);
 //  - otherwise: the uplift-coefficient model of doe/speed_model.hpp through its UpliftAtSpeed
 //    adapter (fitted once per SpeedAnswers and reused for every speed), with its assumptions and
 //    its extrapolated flag in the answer's SpeedModelBasis, and a warning on the given stream when
 //    V lies outside the stored speeds.
-// The window at V is ContactWindow::limits_at(V) (the EN 50367 AC rule changes with the speed).
+// The window at V is ContactWindow::limits_at(V) (the EN 50367 AC rule and a window table change
+// with the speed), the static uplift StaticUplift::at(V) (constant, or a table over speed); the
+// air density (rho in q = rho v^2 / 2) is the campaign's air_density_kg_m3 or --air-density, used
+// by the uplift-coefficient model (a per-speed fit needs none).
 //
 // Example:
 //   #include <CLI/CLI.hpp>
@@ -20,7 +23,7 @@
 //   StudyOptions study;
 //   ProblemOptions options;
 //   add_study_options(command, study);
-//   add_problem_options(command, options);  // --static-uplift, --window, --angles
+//   add_problem_options(command, options);  // --static-uplift, --window, --angles, ...
 //   const GivenProblem given = check_given_problem(options, study);
 //   ResultsStore store = open_existing_store(study.store_path);
 //   const StudyProblem stored = study_problem(store, study);
@@ -46,15 +49,19 @@
 #include "pantopt/core/evaluation.hpp"
 #include "pantopt/core/number_text.hpp"
 #include "pantopt/core/paper_case.hpp"
+#include "pantopt/core/static_uplift.hpp"
 #include "pantopt/doe/speed_model.hpp"
 #include "pantopt/optimize/equalisation.hpp"
+#include "pantopt/pantograph/baffle_aero.hpp"
 #include "pantopt/surrogate/surrogate.hpp"
 
 namespace pantopt::app {
 
-// --static-uplift, --window, --angles and --ipopt-output as the command line gives them.
+// --static-uplift, --window, --angles, --air-density and --ipopt-output as the command line
+// gives them.
 struct ProblemOptions {
-  double static_uplift_N = paper_case::kStaticUpliftN;
+  std::string static_uplift = format_compact(paper_case::kStaticUpliftN);  // N, or a table
+  double air_density_kg_m3 = pantograph::kAirDensity_kg_m3;
   std::string window =
       format_compact(paper_case::kWindowMinN) + ":" + format_compact(paper_case::kWindowMaxN);
   std::string angles =
@@ -62,23 +69,26 @@ struct ProblemOptions {
   bool verbose_ipopt = false;
 };
 
-// Registers --static-uplift, --window and --angles (each command registers its own flags, e.g.
-// --ipopt-output for verbose_ipopt).
+// Registers --static-uplift, --window, --angles and --air-density (each command registers its own
+// flags, e.g. --ipopt-output for verbose_ipopt).
 void add_problem_options(CLI::App& command, ProblemOptions& options);
 
-// The window and angle bounds given on the command line, read before the store is opened.
+// The static uplift, window and angle bounds given on the command line, read before the store is
+// opened.
 struct GivenProblem {
+  std::optional<StaticUplift> static_uplift;
   std::optional<ContactWindow> window;
   std::optional<std::pair<double, double>> angles_deg;
 };
 
-// Throws pantopt::Error naming the text of a bad --window or --angles.
+// Throws pantopt::Error naming the text of a bad --static-uplift, --window or --angles.
 GivenProblem check_given_problem(const ProblemOptions& options, const StudyOptions& study);
 
 // The problem after the campaign's defaults and the options given, at every speed.
 struct ResolvedProblem {
-  double static_uplift_N = paper_case::kStaticUpliftN;
+  StaticUplift static_uplift = StaticUplift::constant(paper_case::kStaticUpliftN);
   ContactWindow window = ContactWindow::paper_default();
+  double air_density_kg_m3 = pantograph::kAirDensity_kg_m3;
   double angle_min_deg = paper_case::kAngleMinDeg;
   double angle_max_deg = paper_case::kAngleMaxDeg;
   surrogate::SurrogateOptions surrogate = surrogate::user_defaults();
@@ -97,8 +107,8 @@ struct ResolvedProblem {
 ResolvedProblem resolve_problem(const GivenProblem& given, const ProblemOptions& options,
                                 const StudyOptions& study, const StudyProblem& stored,
                                 const std::vector<std::string>& override_names = {
-                                    "--speed", "--static-uplift", "--window", "--angles", "--model",
-                                    "--kernel", "--trend", "--nugget"});
+                                    "--speed", "--static-uplift", "--window", "--angles",
+                                    "--air-density", "--model", "--kernel", "--trend", "--nugget"});
 
 // The band's grid: this many equal intervals over the angle bounds; each edge is then refined by
 // bisection to kBandEdgeToleranceDeg.
@@ -111,7 +121,10 @@ struct SpeedAnswer {
   // The answer's basis: the problem's, plus the speed model when the uplift at this speed comes
   // from the uplift-coefficient model.
   AnswerBasis basis;
-  optimize::EqualisationProblem problem;  // as solved: the window at this speed
+  // As solved: the window's limits and the static uplift at this speed.
+  optimize::EqualisationProblem problem;
+  ContactWindow window = ContactWindow::paper_default();  // the window in force (its kind)
+  StaticUplift static_uplift = StaticUplift::constant(paper_case::kStaticUpliftN);
   // The uplift per direction over the angle at this speed (index(Direction)).
   std::array<std::shared_ptr<const surrogate::Surrogate>, 2> models;
 
@@ -123,7 +136,8 @@ struct SpeedAnswer {
   // is inside. `contiguous` (when given) is set false when a grid angle between the edges is
   // outside the window.
   std::optional<AngleBand> band(bool* contiguous = nullptr) const;
-  // to_json(optimum, ...) with add_basis(): `pantopt optimize --json`'s object.
+  // to_json(optimum, ...) with add_in_force() and add_basis(): `pantopt optimize --json`'s
+  // object.
   nlohmann::json to_json(const std::string& model_name) const;
 };
 

@@ -63,7 +63,7 @@ StudyProblem study_problem(const ResultsStore& store, const StudyOptions& option
   result.problem.angle_min_deg = paper_case::kAngleMinDeg;
   result.problem.angle_max_deg = paper_case::kAngleMaxDeg;
   result.problem.speeds_kmh = {paper_case::kSpeedKmh};
-  result.problem.static_uplift_N = paper_case::kStaticUpliftN;
+  result.problem.static_uplift = StaticUplift::constant(paper_case::kStaticUpliftN);
   result.problem.window = ContactWindow::paper_default();
 
   std::optional<CampaignRecord> record;

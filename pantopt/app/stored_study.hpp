@@ -69,7 +69,8 @@ void note_given_options(const CLI::App& command, StudyOptions& options);
 struct StudyProblem {
   std::string source = "defaults";  // or "campaign NAME"
   std::optional<std::string> campaign;
-  // Angle bounds, speeds, static uplift, window: the campaign's, or the paper's case (one speed).
+  // Angle bounds, speeds, static uplift, window, air density: the campaign's, or the paper's case
+  // (one speed).
   doe::ProblemSpec problem;
   surrogate::SurrogateOptions surrogate = surrogate::user_defaults();
 };

@@ -1,7 +1,8 @@
 #include "pantopt/core/contact_window.hpp"
 
 #include <cmath>
-#include <cstdio>
+#include <cstddef>
+#include <utility>
 
 #include "pantopt/core/error.hpp"
 #include "pantopt/core/number_text.hpp"
@@ -9,10 +10,59 @@
 namespace pantopt {
 namespace {
 
+const char* const kExpected =
+    "expected MIN:MAX in N (e.g. 110:180), en50367-ac[:LOWER] or a table over speed "
+    "SPEED=MIN:MAX,SPEED=MIN:MAX,... in km/h and N (e.g. 200=110:160,400=110:180)";
+
 double parse_number(const std::string& text, const std::string& whole) {
   const auto value = parse_finite_number(text);
   if (!value) throw Error("contact window '" + whole + "': '" + text + "' is not a number");
   return *value;
+}
+
+std::vector<std::string> split(const std::string& text, char separator) {
+  std::vector<std::string> parts;
+  std::size_t begin = 0;
+  for (;;) {
+    const auto end = text.find(separator, begin);
+    parts.push_back(text.substr(begin, end == std::string::npos ? end : end - begin));
+    if (end == std::string::npos) return parts;
+    begin = end + 1;
+  }
+}
+
+// The table rule, in messages named `what` ("contact window table" or the text parsed).
+void check_table(const std::vector<WindowTableRow>& rows, const std::string& what) {
+  if (rows.empty()) throw Error(what + ": it needs at least one row");
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const WindowTableRow& r = rows[i];
+    const std::string row = what + ": row " + std::to_string(i + 1) + " (" +
+                            format_compact(r.speed_kmh) + " km/h, " + format_compact(r.min_N) +
+                            ":" + format_compact(r.max_N) + " N): ";
+    if (!std::isfinite(r.speed_kmh) || r.speed_kmh < 0.0)
+      throw Error(row + "the speed must be a finite number >= 0");
+    if (i > 0 && !(r.speed_kmh > rows[i - 1].speed_kmh))
+      throw Error(row + "speeds must be strictly ascending (the row before is at " +
+                  format_compact(rows[i - 1].speed_kmh) + " km/h)");
+    if (!std::isfinite(r.min_N) || !std::isfinite(r.max_N) || !(r.min_N < r.max_N))
+      throw Error(row + "the minimum must be below the maximum");
+  }
+}
+
+ContactWindow parse_table(const std::string& text) {
+  std::vector<WindowTableRow> rows;
+  for (const std::string& row : split(text, ',')) {
+    const auto equals = row.find('=');
+    const auto colon = row.find(':', equals == std::string::npos ? 0 : equals + 1);
+    if (equals == std::string::npos || colon == std::string::npos)
+      throw Error("contact window '" + text + "': row '" + row + "' is not SPEED=MIN:MAX; " +
+                  kExpected);
+    rows.push_back({parse_number(row.substr(0, equals), text),
+                    parse_number(row.substr(equals + 1, colon - equals - 1), text),
+                    parse_number(row.substr(colon + 1), text)});
+  }
+  check_table(rows, "contact window '" + text + "'");
+  return ContactWindow::table(std::move(rows));
 }
 
 }  // namespace
@@ -31,6 +81,11 @@ ContactWindow ContactWindow::en50367_ac(double lower_N) {
   return ContactWindow(Kind::en50367_ac, lower_N, 0.0);
 }
 
+ContactWindow ContactWindow::table(std::vector<WindowTableRow> rows) {
+  check_table(rows, "contact window table");
+  return ContactWindow(Kind::table, 0.0, 0.0, std::move(rows));
+}
+
 ContactWindow ContactWindow::parse(const std::string& text) {
   const std::string rule = "en50367-ac";
   if (text.compare(0, rule.size(), rule) == 0) {
@@ -38,25 +93,67 @@ ContactWindow ContactWindow::parse(const std::string& text) {
     if (text[rule.size()] == ':')
       return en50367_ac(parse_number(text.substr(rule.size() + 1), text));
   }
+  if (text.find('=') != std::string::npos) return parse_table(text);
   const auto colon = text.find(':');
-  if (colon == std::string::npos)
-    throw Error("contact window '" + text +
-                "': expected MIN:MAX in N (e.g. 110:180) or en50367-ac[:LOWER]");
+  if (colon == std::string::npos) throw Error("contact window '" + text + "': " + kExpected);
   return fixed(parse_number(text.substr(0, colon), text),
                parse_number(text.substr(colon + 1), text));
 }
 
 WindowLimits ContactWindow::limits_at(double speed_kmh) const {
-  if (kind_ == Kind::fixed) return {min_N_, max_N_, false};
-  const double v2 = speed_kmh * speed_kmh;
-  const double upper = speed_kmh <= 200.0 ? 0.00047 * v2 + 90.0 : 0.00097 * v2 + 70.0;
-  return {min_N_, upper, speed_kmh > kRulePublishedUpToKmh};
+  switch (kind_) {
+    case Kind::fixed:
+      return {min_N_, max_N_, false};
+    case Kind::en50367_ac: {
+      const double v2 = speed_kmh * speed_kmh;
+      const double upper = speed_kmh <= 200.0 ? 0.00047 * v2 + 90.0 : 0.00097 * v2 + 70.0;
+      return {min_N_, upper, speed_kmh > kRulePublishedUpToKmh};
+    }
+    case Kind::table:
+      break;
+  }
+  const WindowTableRow& first = rows_.front();
+  const WindowTableRow& last = rows_.back();
+  if (speed_kmh <= first.speed_kmh) return {first.min_N, first.max_N, speed_kmh < first.speed_kmh};
+  if (speed_kmh >= last.speed_kmh) return {last.min_N, last.max_N, speed_kmh > last.speed_kmh};
+  std::size_t i = 1;
+  while (rows_[i].speed_kmh < speed_kmh) ++i;
+  const WindowTableRow& a = rows_[i - 1];
+  const WindowTableRow& b = rows_[i];
+  const double t = (speed_kmh - a.speed_kmh) / (b.speed_kmh - a.speed_kmh);
+  return {a.min_N + t * (b.min_N - a.min_N), a.max_N + t * (b.max_N - a.max_N), false};
 }
 
 std::string ContactWindow::describe() const {
-  if (kind_ == Kind::fixed)
-    return "fixed " + format_compact(min_N_) + "-" + format_compact(max_N_) + " N";
-  return "EN 50367 AC rule, lower " + format_compact(min_N_) + " N";
+  switch (kind_) {
+    case Kind::fixed:
+      return "fixed " + format_compact(min_N_) + "-" + format_compact(max_N_) + " N";
+    case Kind::en50367_ac:
+      return "EN 50367 AC rule, lower " + format_compact(min_N_) + " N";
+    case Kind::table:
+      break;
+  }
+  std::string text = "table ";
+  text += rows_.size() == 1 ? "at " + format_compact(rows_.front().speed_kmh)
+                            : "over " + format_compact(rows_.front().speed_kmh) + "-" +
+                                  format_compact(rows_.back().speed_kmh);
+  text += " km/h, " + std::to_string(rows_.size()) + (rows_.size() == 1 ? " row (" : " rows (");
+  for (std::size_t i = 0; i < rows_.size(); ++i)
+    text += (i ? ", " : "") + format_compact(rows_[i].speed_kmh) + "=" +
+            format_compact(rows_[i].min_N) + ":" + format_compact(rows_[i].max_N);
+  return text + " N)";
+}
+
+std::string to_string(ContactWindow::Kind kind) {
+  switch (kind) {
+    case ContactWindow::Kind::fixed:
+      return "fixed";
+    case ContactWindow::Kind::en50367_ac:
+      return "en50367-ac";
+    case ContactWindow::Kind::table:
+      break;
+  }
+  return "table";
 }
 
 }  // namespace pantopt

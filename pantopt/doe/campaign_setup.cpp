@@ -36,7 +36,7 @@ CampaignProblem campaign_problem(const CampaignSpec& spec, double speed_kmh) {
   problem.angle_min_deg = spec.problem.angle_min_deg;
   problem.angle_max_deg = spec.problem.angle_max_deg;
   problem.speed_kmh = speed_kmh;
-  problem.static_uplift_N = spec.problem.static_uplift_N;
+  problem.static_uplift_N = spec.problem.static_uplift.at(speed_kmh);
   problem.window = spec.problem.window.limits_at(speed_kmh);
   problem.air_density_kg_m3 = spec.problem.air_density_kg_m3;
   problem.initial_angles_deg =

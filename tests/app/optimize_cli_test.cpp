@@ -27,10 +27,10 @@ TEST(OptimizeCli, PaperTableGivesThePublishedAngleWithTheDocumentedKeys) {
   const json result = optimize_json(work, "study.db", {"--model", "kriging"});
 
   const std::set<std::string> documented{
-      "angle_deg",           "uplift_N",   "uplift_sd_N",   "contact_N",   "window_N",
-      "window_extrapolated", "feasible",   "status",        "model",       "speed_kmh",
-      "static_uplift_N",     "mismatch_N", "mismatch_sd_N", "root_sd_deg", "active_constraints",
-      "broken_limits",       "violation_N"};
+      "angle_deg",           "uplift_N",    "uplift_sd_N",   "contact_N",    "window_N",
+      "window_extrapolated", "feasible",    "status",        "model",        "speed_kmh",
+      "static_uplift_N",     "mismatch_N",  "mismatch_sd_N", "root_sd_deg",  "active_constraints",
+      "broken_limits",       "violation_N", "window",        "static_uplift"};
   std::set<std::string> keys;
   for (const auto& [key, value] : result.items()) keys.insert(key);
   EXPECT_EQ(keys, documented);
@@ -43,6 +43,14 @@ TEST(OptimizeCli, PaperTableGivesThePublishedAngleWithTheDocumentedKeys) {
   ASSERT_EQ(result.at("window_N").size(), 2u);
   EXPECT_DOUBLE_EQ(result["window_N"][0].get<double>(), 110.0);
   EXPECT_DOUBLE_EQ(result["window_N"][1].get<double>(), 180.0);
+  // The window and static uplift in force, with their kinds.
+  EXPECT_EQ(result.at("window"), (json{{"kind", "fixed"},
+                                       {"describe", "fixed 110-180 N"},
+                                       {"min_N", 110.0},
+                                       {"max_N", 180.0},
+                                       {"extrapolated", false}}));
+  EXPECT_EQ(result.at("static_uplift"),
+            (json{{"kind", "constant"}, {"describe", "80 N"}, {"extrapolated", false}}));
 
   const double angle = result.at("angle_deg").get<double>();
   EXPECT_GE(angle, 4.70);

@@ -225,6 +225,84 @@ TEST(SpeedCli, CampaignWindowAndStaticUpliftAreTheDefaultsAndOptionsOverrideThem
       << text.out;
 }
 
+// A campaign file with a window table, a static-uplift table and its own air density: `pantopt run`
+// at 350 km/h runs with the tables' values there and prints them; `optimize` on its store takes
+// all three by default (the speed model's basis names the campaign's rho), options override them.
+TEST(SpeedCli, CampaignTablesAndAirDensityAreTheDefaults) {
+  CliWorkspace work;
+  work.write("tables.toml", paper_campaign("tables", "speed_kmh = 350",
+                                           "window_table = [[300, 110, 170], [400, 110, 200]]\n"
+                                           "air_density_kg_m3 = 1.1",
+                                           "static_uplift_N = [[300, 70], [400, 100]]"));
+  const json run = run_json(work, "tables.toml");
+  ASSERT_FALSE(run.is_null());
+  const json& ran = run.is_array() ? run[0] : run;  // one speed: one object
+  EXPECT_DOUBLE_EQ(ran.at("static_uplift_N").get<double>(), 85.0);
+  EXPECT_DOUBLE_EQ(ran.at("window").at("max_N").get<double>(), 185.0);
+  EXPECT_EQ(ran.at("window").at("kind"), "table");
+  EXPECT_EQ(ran.at("static_uplift").at("describe"),
+            "table over 300-400 km/h, 2 rows (300=70, 400=100 N)");
+  for (const char* d : {"downstream", "upstream"})
+    EXPECT_NEAR(ran.at("contact_N").at(d).get<double>(),
+                85.0 + ran.at("uplift_N").at(d).get<double>(), 1e-9);
+  const CliResult text = work.run({"run", "tables.toml"});
+  ASSERT_EQ(text.exit_status, 0) << text.err;
+  EXPECT_NE(text.out.find("  static uplift 85.00 N at 350 km/h (table over 300-400 km/h"),
+            std::string::npos)
+      << text.out;
+  EXPECT_NE(text.out.find("  window in force: table over 300-400 km/h, 2 rows"), std::string::npos)
+      << text.out;
+
+  // optimize at the campaign's speed: the same values, from the stored campaign file.
+  const json own = optimize(work, {"--store", "tables.db"}).document;
+  ASSERT_TRUE(own.is_object());
+  EXPECT_EQ(own.at("problem_source"), "campaign tables");
+  EXPECT_TRUE(own.at("problem_overrides").empty());
+  EXPECT_DOUBLE_EQ(own.at("static_uplift_N").get<double>(), 85.0);
+  EXPECT_DOUBLE_EQ(own.at("window_N")[0].get<double>(), 110.0);
+  EXPECT_DOUBLE_EQ(own.at("window_N")[1].get<double>(), 185.0);
+  EXPECT_EQ(own.at("window"), ran.at("window"));
+  EXPECT_FALSE(own.contains("speed_model"));  // evaluations at 350 km/h alone
+  for (const char* d : {"downstream", "upstream"})
+    EXPECT_NEAR(own.at("contact_N").at(d).get<double>(),
+                85.0 + own.at("uplift_N").at(d).get<double>(), 1e-9);
+
+  // At 320 km/h: the tables there (76 N, 110-176 N) and the speed model with rho 1.1.
+  const Answer at_320 = optimize(work, {"--store", "tables.db", "--speed", "320"});
+  const json& b = at_320.document;
+  ASSERT_TRUE(b.is_object());
+  EXPECT_NEAR(b.at("static_uplift_N").get<double>(), 76.0, 1e-12);
+  EXPECT_NEAR(b.at("window_N")[1].get<double>(), 176.0, 1e-12);
+  EXPECT_EQ(b.at("speed_model"), "one-speed");
+  EXPECT_DOUBLE_EQ(b.at("air_density_kg_m3").get<double>(), 1.1);
+  for (const char* d : {"downstream", "upstream"})
+    EXPECT_NEAR(b.at("contact_N").at(d).get<double>(), 76.0 + b.at("uplift_N").at(d).get<double>(),
+                1e-9);
+  const CliResult text_320 = work.run({"optimize", "--store", "tables.db", "--speed", "320"});
+  ASSERT_EQ(text_320.exit_status, 0) << text_320.err;
+  EXPECT_NE(text_320.out.find("rho 1.1 kg/m^3"), std::string::npos) << text_320.out;
+
+  // --air-density, --static-uplift and --window replace the campaign's.
+  const json given = optimize(work, {"--store", "tables.db", "--speed", "320", "--air-density",
+                                     "1.3", "--static-uplift", "75", "--window", "100:190"})
+                         .document;
+  ASSERT_TRUE(given.is_object());
+  EXPECT_DOUBLE_EQ(given.at("air_density_kg_m3").get<double>(), 1.3);
+  EXPECT_DOUBLE_EQ(given.at("static_uplift_N").get<double>(), 75.0);
+  EXPECT_EQ(given.at("static_uplift").at("kind"), "constant");
+  EXPECT_EQ(given.at("window").at("kind"), "fixed");
+  EXPECT_DOUBLE_EQ(given.at("window_N")[1].get<double>(), 190.0);
+  EXPECT_EQ(given.at("problem_overrides"),
+            json::array({"--speed", "--static-uplift", "--window", "--air-density"}));
+  // U = q(V) C with C = U(350) / q(350): rho cancels from the one-speed model's uplift.
+  for (const char* d : {"downstream", "upstream"})
+    EXPECT_NEAR(given.at("uplift_N").at(d).get<double>(), b.at("uplift_N").at(d).get<double>(),
+                1e-9);
+  const CliResult bad = work.run({"optimize", "--store", "tables.db", "--air-density", "0"});
+  EXPECT_EQ(bad.exit_status, 2);
+  EXPECT_NE(bad.err.find("--air-density"), std::string::npos) << bad.err;
+}
+
 TEST(SpeedCli, ImportedTablesKeepTheDefaults) {
   CliWorkspace work;
   ASSERT_EQ(work.import_paper("study.db").exit_status, 0);

@@ -1,7 +1,8 @@
 // pantopt sweep, end to end on the built-in model's paper campaign (data/campaigns/paper-350.toml
 // run with `pantopt run`): one answer per speed, the same as `pantopt optimize --speed V`; the
 // EN 50367 AC window, whose upper limit grows with the speed, active at the lowest speed of the
-// sweep; CSV; bad --speeds refused before the store is opened.
+// sweep; a window table and a static-uplift table over speed, interpolated at each speed; CSV; bad
+// --speeds refused before the store is opened.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -182,6 +183,92 @@ TEST(SweepCli, AcUpperLimitActiveAtTheLowestSpeedOfTheSweep) {
   ASSERT_FALSE(broken.at("broken_limits").empty());
   EXPECT_NE(broken.at("broken_limits")[0].get<std::string>().find("> 157.3 N"), std::string::npos);
   EXPECT_TRUE(over.at("answers")[1].at("feasible").get<bool>());
+}
+
+// Tables over speed given on the command line: at each speed of the sweep the window's limits and
+// the static uplift are the tables' interpolated values, the answer is solved with them (contact =
+// static + uplift; the 400 km/h row's upper limit is broken), and both are printed with it.
+TEST(SweepCli, WindowAndStaticUpliftTablesGiveTheInterpolatedValuesAtEachSpeed) {
+  CliWorkspace work;
+  run_paper_campaign(work);
+
+  const std::vector<std::string> tables{"--window", "200=70:150,400=110:160", "--static-uplift",
+                                        "200=60,400=100"};
+  std::vector<std::string> args{"sweep", "--store", "paper-350.db", "--speeds", "200:400:100"};
+  args.insert(args.end(), tables.begin(), tables.end());
+  const json result = run_for_json(work, args);
+  ASSERT_TRUE(result.is_object());
+  EXPECT_EQ(result.at("problem_overrides"),
+            json::array({"--speeds", "--static-uplift", "--window"}));
+  EXPECT_NE(result.at("problem").get<std::string>().find(
+                "static uplift table over 200-400 km/h, 2 rows (200=60, 400=100 N), window table "
+                "over 200-400 km/h, 2 rows (200=70:150, 400=110:160 N)"),
+            std::string::npos)
+      << result.at("problem");
+  const json& answers = result.at("answers");
+  ASSERT_EQ(answers.size(), 3u);
+  struct Expected {
+    double speed_kmh, static_N, min_N, max_N;
+  };
+  const Expected expected[] = {{200, 60, 70, 150}, {300, 80, 90, 155}, {400, 100, 110, 160}};
+  for (std::size_t i = 0; i < 3; ++i) {
+    const json& a = answers[i];
+    const Expected& e = expected[i];
+    SCOPED_TRACE(e.speed_kmh);
+    EXPECT_DOUBLE_EQ(a.at("speed_kmh").get<double>(), e.speed_kmh);
+    EXPECT_NEAR(a.at("static_uplift_N").get<double>(), e.static_N, 1e-12);
+    EXPECT_NEAR(a.at("window_N")[0].get<double>(), e.min_N, 1e-12);
+    EXPECT_NEAR(a.at("window_N")[1].get<double>(), e.max_N, 1e-12);
+    EXPECT_FALSE(a.at("window_extrapolated").get<bool>());
+    const json& window = a.at("window");
+    EXPECT_EQ(window.at("kind"), "table");
+    EXPECT_EQ(window.at("describe"), "table over 200-400 km/h, 2 rows (200=70:150, 400=110:160 N)");
+    EXPECT_NEAR(window.at("min_N").get<double>(), e.min_N, 1e-12);
+    EXPECT_NEAR(window.at("max_N").get<double>(), e.max_N, 1e-12);
+    EXPECT_FALSE(window.at("extrapolated").get<bool>());
+    EXPECT_EQ(a.at("static_uplift").at("kind"), "table");
+    EXPECT_FALSE(a.at("static_uplift").at("extrapolated").get<bool>());
+    for (const char* d : {"downstream", "upstream"})
+      EXPECT_NEAR(a.at("contact_N").at(d).get<double>(),
+                  e.static_N + a.at("uplift_N").at(d).get<double>(), 1e-9)
+          << d;
+  }
+  // 200 and 300 km/h: contact about 76 and 116 N, inside; 400 km/h: about 163 N > 160 N.
+  EXPECT_TRUE(answers[0].at("feasible").get<bool>());
+  EXPECT_TRUE(answers[1].at("feasible").get<bool>());
+  EXPECT_TRUE(answers[0].at("active_constraints").empty());
+  EXPECT_TRUE(answers[1].at("active_constraints").empty());
+  EXPECT_FALSE(answers[2].at("feasible").get<bool>());
+  EXPECT_TRUE(answers[2].at("band_deg").is_null());
+  ASSERT_FALSE(answers[2].at("broken_limits").empty());
+  EXPECT_NE(answers[2].at("broken_limits")[0].get<std::string>().find("> 160 N"), std::string::npos)
+      << answers[2].at("broken_limits");
+  EXPECT_NEAR(upper_of_both(answers[1], "contact_N"), 80.0 + 35.5, 0.2);
+
+  // Outside both tables: the nearest rows held, said as extrapolated.
+  std::vector<std::string> outside{"sweep", "--store", "paper-350.db", "--speeds", "150,450"};
+  outside.insert(outside.end(), tables.begin(), tables.end());
+  const json held = run_for_json(work, outside);
+  ASSERT_TRUE(held.is_object());
+  const json& low = held.at("answers")[0];
+  const json& high = held.at("answers")[1];
+  EXPECT_DOUBLE_EQ(low.at("static_uplift_N").get<double>(), 60.0);
+  EXPECT_DOUBLE_EQ(low.at("window").at("max_N").get<double>(), 150.0);
+  EXPECT_TRUE(low.at("window").at("extrapolated").get<bool>());
+  EXPECT_TRUE(low.at("window_extrapolated").get<bool>());
+  EXPECT_TRUE(low.at("static_uplift").at("extrapolated").get<bool>());
+  EXPECT_DOUBLE_EQ(high.at("static_uplift_N").get<double>(), 100.0);
+  EXPECT_DOUBLE_EQ(high.at("window").at("min_N").get<double>(), 110.0);
+  EXPECT_DOUBLE_EQ(high.at("window").at("max_N").get<double>(), 160.0);
+  EXPECT_TRUE(high.at("window").at("extrapolated").get<bool>());
+
+  // Text: the static uplift at each speed on its line.
+  std::vector<std::string> text_args{"sweep", "--store", "paper-350.db", "--speeds", "300"};
+  text_args.insert(text_args.end(), tables.begin(), tables.end());
+  const CliResult text = work.run(text_args);
+  ASSERT_EQ(text.exit_status, 0) << text.err;
+  EXPECT_NE(text.out.find(", static 80.00 N, window 90.00-155.00 N"), std::string::npos)
+      << text.out;
 }
 
 TEST(SweepCli, BadSpeedsAreRefusedNamingTheText) {

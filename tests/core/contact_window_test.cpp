@@ -27,8 +27,88 @@ TEST(ContactWindow, En50367RuleFollowsBothBranchesAndFlagsExtrapolation) {
                    ContactWindow::kDefaultLowerN);
 }
 
+TEST(ContactWindow, TableInterpolatesBetweenRowsAndHoldsTheNearestRowOutside) {
+  const ContactWindow w = ContactWindow::parse("200=110:160,300=100:175,400=110:180");
+  EXPECT_EQ(w.kind(), ContactWindow::Kind::table);
+  EXPECT_EQ(to_string(w.kind()), "table");
+  ASSERT_EQ(w.rows().size(), 3u);
+  EXPECT_EQ(w.describe(),
+            "table over 200-400 km/h, 3 rows (200=110:160, 300=100:175, 400=110:180 N)");
+  // On the rows: their limits, not extrapolated.
+  for (const auto& row : w.rows()) {
+    const WindowLimits l = w.limits_at(row.speed_kmh);
+    EXPECT_DOUBLE_EQ(l.min_N, row.min_N);
+    EXPECT_DOUBLE_EQ(l.max_N, row.max_N);
+    EXPECT_FALSE(l.extrapolated);
+  }
+  // Linear between rows, both limits.
+  EXPECT_DOUBLE_EQ(w.limits_at(250.0).min_N, 105.0);
+  EXPECT_DOUBLE_EQ(w.limits_at(250.0).max_N, 167.5);
+  EXPECT_NEAR(w.limits_at(320.0).min_N, 102.0, 1e-12);
+  EXPECT_NEAR(w.limits_at(320.0).max_N, 176.0, 1e-12);
+  EXPECT_FALSE(w.limits_at(320.0).extrapolated);
+  // Outside: the nearest row held and flagged.
+  const WindowLimits below = w.limits_at(120.0);
+  EXPECT_DOUBLE_EQ(below.min_N, 110.0);
+  EXPECT_DOUBLE_EQ(below.max_N, 160.0);
+  EXPECT_TRUE(below.extrapolated);
+  const WindowLimits above = w.limits_at(450.0);
+  EXPECT_DOUBLE_EQ(above.min_N, 110.0);
+  EXPECT_DOUBLE_EQ(above.max_N, 180.0);
+  EXPECT_TRUE(above.extrapolated);
+
+  // One row: that window at every speed, flagged away from its speed.
+  const ContactWindow one = ContactWindow::table({{350.0, 110.0, 180.0}});
+  EXPECT_EQ(one.describe(), "table at 350 km/h, 1 row (350=110:180 N)");
+  EXPECT_DOUBLE_EQ(one.limits_at(300.0).max_N, 180.0);
+  EXPECT_TRUE(one.limits_at(300.0).extrapolated);
+  EXPECT_FALSE(one.limits_at(350.0).extrapolated);
+}
+
+TEST(ContactWindow, KindsHaveNames) {
+  EXPECT_EQ(to_string(ContactWindow::parse("110:180").kind()), "fixed");
+  EXPECT_EQ(to_string(ContactWindow::parse("en50367-ac").kind()), "en50367-ac");
+  EXPECT_EQ(ContactWindow::parse("110:180").describe(), "fixed 110-180 N");
+}
+
+std::string error_of(const std::string& text) {
+  try {
+    ContactWindow::parse(text);
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+TEST(ContactWindow, BadTablesAreRejectedNamingTheTextAndTheRow) {
+  EXPECT_EQ(error_of("300=110:160,200=110:170"),
+            "contact window '300=110:160,200=110:170': row 2 (200 km/h, 110:170 N): speeds must "
+            "be strictly ascending (the row before is at 300 km/h)");
+  EXPECT_NE(error_of("200=110:160,200=110:170").find("speeds must be strictly ascending"),
+            std::string::npos);
+  EXPECT_EQ(error_of("200=110:160,300=170:170"),
+            "contact window '200=110:160,300=170:170': row 2 (300 km/h, 170:170 N): the minimum "
+            "must be below the maximum");
+  EXPECT_EQ(error_of("-5=110:160"),
+            "contact window '-5=110:160': row 1 (-5 km/h, 110:160 N): the speed must be a finite "
+            "number >= 0");
+  const std::string expected =
+      "expected MIN:MAX in N (e.g. 110:180), en50367-ac[:LOWER] or a table over speed "
+      "SPEED=MIN:MAX,SPEED=MIN:MAX,... in km/h and N (e.g. 200=110:160,400=110:180)";
+  EXPECT_EQ(
+      error_of("200=110:160,400=110"),
+      "contact window '200=110:160,400=110': row '400=110' is not SPEED=MIN:MAX; " + expected);
+  EXPECT_EQ(error_of("200=110:160,"),
+            "contact window '200=110:160,': row '' is not SPEED=MIN:MAX; " + expected);
+  EXPECT_EQ(error_of("fast=110:160"), "contact window 'fast=110:160': 'fast' is not a number");
+  EXPECT_EQ(error_of("wide"), "contact window 'wide': " + expected);
+  EXPECT_EQ(error_of("200=110:160"), "(no error)");
+  EXPECT_THROW(ContactWindow::table({}), Error);
+}
+
 TEST(ContactWindow, BadTextIsRejectedWithTheText) {
-  for (const char* text : {"180:110", "abc", "110:", "110-180", "en50367-ac:x"}) {
+  for (const char* text : {"180:110", "abc", "110:", "110-180", "en50367-ac:x",
+                           "200=110:", "200=:180", "=110:180", "200=180:110"}) {
     try {
       ContactWindow::parse(text);
       FAIL() << text;

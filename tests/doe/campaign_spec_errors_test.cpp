@@ -78,7 +78,8 @@ TEST(CampaignSpecErrors, WrongTypesSayWhatWasExpectedAndWhatCame) {
             "paper-350.toml:5: [problem] angle_deg must be an array of two numbers [min, max], "
             "got 3 numbers");
   EXPECT_EQ(error_of(replaced(kGood, "static_uplift_N = 80", "static_uplift_N = \"80\"")),
-            "paper-350.toml:7: [problem] static_uplift_N must be a number, got a string");
+            "paper-350.toml:7: [problem] static_uplift_N must be a number or an array of rows "
+            "[speed_kmh, N], got a string");
   EXPECT_EQ(error_of(replaced(kGood, "max_evaluations = 30", "max_evaluations = 30.5")),
             "paper-350.toml:15: [refine] max_evaluations must be an integer, got a "
             "floating-point number");
@@ -101,6 +102,76 @@ TEST(CampaignSpecErrors, ImpossibleValuesAreRefused) {
             "paper-350.toml:18: [executor] max_parallel must be at least 1, got 0");
 }
 
+// The window and static uplift over speed, and the air density: each error names the line of the
+// row (or key) at fault.
+TEST(CampaignSpecErrors, SpeedTablesAndAirDensityNameTheirLine) {
+  const auto with_window = [&](const std::string& table) {
+    return error_of(replaced(kGood, "window_N = [110, 180]", table));
+  };
+  EXPECT_EQ(with_window("window_table = [[200, 110, 160],\n  [200, 110, 170]]"),
+            "paper-350.toml:9: [problem] window_table: contact window table: row 2 (200 km/h, "
+            "110:170 N): speeds must be strictly ascending (the row before is at 200 km/h)");
+  EXPECT_EQ(with_window("window_table = [[200, 110, 160], [300, 180, 170]]"),
+            "paper-350.toml:8: [problem] window_table: contact window table: row 2 (300 km/h, "
+            "180:170 N): the minimum must be below the maximum");
+  EXPECT_EQ(with_window("window_table = [[200, 110, 160], [300, 110]]"),
+            "paper-350.toml:8: [problem] window_table row 2 must be 3 numbers [speed_kmh, min_N, "
+            "max_N], got 2");
+  EXPECT_EQ(with_window("window_table = [200, 110, 160]"),
+            "paper-350.toml:8: [problem] window_table row 1 must be an array [speed_kmh, min_N, "
+            "max_N], got an integer");
+  EXPECT_EQ(with_window("window_table = [[200, 110, \"x\"]]"),
+            "paper-350.toml:8: [problem] window_table row 1 must be numbers, got an element that "
+            "is a string");
+  EXPECT_EQ(with_window("window_table = []"),
+            "paper-350.toml:8: [problem] window_table must not be an empty array");
+  EXPECT_EQ(with_window("window_table = [[200, 110, 160]]\nwindow_N = [110, 180]"),
+            "paper-350.toml:8: [problem] give one of window_N = [min, max], window = "
+            "\"en50367-ac\" and window_table = [[speed_kmh, min_N, max_N], ...], not several");
+  EXPECT_EQ(with_window("window = \"en50367-ac\"\nwindow_table = [[200, 110, 160]]"),
+            "paper-350.toml:9: [problem] give one of window_N = [min, max], window = "
+            "\"en50367-ac\" and window_table = [[speed_kmh, min_N, max_N], ...], not several");
+  EXPECT_EQ(with_window("window_table = [[200, 110, 160]]\nwindow_lower_N = 100"),
+            "paper-350.toml:9: [problem] window_lower_N goes with window = \"en50367-ac\"; "
+            "window_table already gives the lower limit");
+
+  const auto with_static = [&](const std::string& line) {
+    return error_of(replaced(kGood, "static_uplift_N = 80", line));
+  };
+  // The rule a campaign file and --static-uplift share: finite and >= 0 N.
+  EXPECT_EQ(with_static("static_uplift_N = -5"),
+            "paper-350.toml:7: [problem] static_uplift_N: static uplift -5 N must be a finite "
+            "number >= 0");
+  EXPECT_EQ(with_static("static_uplift_N = [[200, 70],\n  [350, -1]]"),
+            "paper-350.toml:8: [problem] static_uplift_N: static uplift table: row 2 (350 km/h, "
+            "-1 N): the static uplift must be a finite number >= 0");
+  EXPECT_EQ(with_static("static_uplift_N = [[350, 70], [200, 80]]"),
+            "paper-350.toml:7: [problem] static_uplift_N: static uplift table: row 2 (200 km/h, "
+            "80 N): speeds must be strictly ascending (the row before is at 350 km/h)");
+  EXPECT_EQ(with_static("static_uplift_N = [[200, 70, 1]]"),
+            "paper-350.toml:7: [problem] static_uplift_N row 1 must be 2 numbers [speed_kmh, N], "
+            "got 3");
+  EXPECT_EQ(with_static("static_uplift_N = [70, 80]"),
+            "paper-350.toml:7: [problem] static_uplift_N row 1 must be an array [speed_kmh, N], "
+            "got an integer");
+
+  const auto with_rho = [&](const std::string& value) {
+    return error_of(replaced(kGood, "window_N = [110, 180]\n",
+                             "window_N = [110, 180]\nair_density_kg_m3 = " + value + "\n"));
+  };
+  EXPECT_EQ(with_rho("0"),
+            "paper-350.toml:9: [problem] air_density_kg_m3 must be positive (kg/m^3), got 0");
+  EXPECT_EQ(with_rho("-1.2"),
+            "paper-350.toml:9: [problem] air_density_kg_m3 must be positive (kg/m^3), got -1.2");
+  EXPECT_EQ(with_rho("nan"),
+            "paper-350.toml:9: [problem] air_density_kg_m3 must be a finite number");
+  EXPECT_EQ(with_rho("\"1.2\""),
+            "paper-350.toml:9: [problem] air_density_kg_m3 must be a number, got a string");
+  EXPECT_EQ(error_of(replaced(kGood, "window_N", "air_density = 1.2\nwindow_N")),
+            "paper-350.toml:8: [problem] unknown key 'air_density' (did you mean "
+            "'air_density_kg_m3'?)");
+}
+
 TEST(CampaignSpecErrors, MisspeltValuesGetADidYouMean) {
   EXPECT_EQ(error_of(replaced(kGood, "kind = \"model\"", "kind = \"modle\"")),
             "paper-350.toml:11: [evaluator] kind \"modle\" is not known (did you mean 'model'?)");
@@ -120,7 +191,8 @@ TEST(CampaignSpecErrors, MissingRequiredKeysNameTheTable) {
             "contact force in N)");
   EXPECT_EQ(error_of(replaced(kGood, "window_N = [110, 180]\n", "")),
             "paper-350.toml:4: [problem] missing required key 'window_N' (the contact-force "
-            "window [min, max] in N) or 'window' (\"en50367-ac\")");
+            "window [min, max] in N), 'window' (\"en50367-ac\") or 'window_table' ([[speed_kmh, "
+            "min_N, max_N], ...])");
   EXPECT_EQ(error_of(replaced(kGood, "[evaluator]\nkind = \"model\"\n", "")),
             "paper-350.toml: missing table [evaluator] (it needs kind: \"model\" or \"command\")");
   EXPECT_EQ(error_of(replaced(kGood, "kind = \"model\"", "kind = \"command\"")),

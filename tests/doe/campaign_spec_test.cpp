@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include "pantopt/doe/campaign_setup.hpp"
 #include "pantopt/pantograph/model_evaluator.hpp"
 #include "support/scratch_dir.hpp"
 
@@ -34,7 +35,8 @@ TEST(CampaignSpec, TheIssueExampleParsesAsWritten) {
   EXPECT_EQ(spec.problem.directions,
             (std::vector<Direction>{Direction::downstream, Direction::upstream}));
   EXPECT_EQ(spec.problem.speeds_kmh, std::vector<double>{350.0});
-  EXPECT_EQ(spec.problem.static_uplift_N, 80.0);
+  EXPECT_EQ(spec.problem.static_uplift.at(350.0), 80.0);
+  EXPECT_TRUE(spec.problem.static_uplift.is_constant());
   EXPECT_EQ(spec.problem.window.describe(), "fixed 110-180 N");
   ASSERT_EQ(spec.evaluator.kind, EvaluatorKind::command);
   const CommandSettings& command = spec.evaluator.command;
@@ -69,7 +71,8 @@ TEST(CampaignSpec, ThePaperCampaignFileParses) {
   EXPECT_EQ(make_evaluator(spec.evaluator)->fingerprint().rfind("model:", 0), 0u);
   EXPECT_EQ(spec.design.angles_deg, (std::vector<double>{-17.0, 0.0, 17.0}));
   EXPECT_EQ(spec.problem.speeds_kmh, std::vector<double>{350.0});
-  EXPECT_EQ(spec.problem.static_uplift_N, 80.0);
+  EXPECT_EQ(spec.problem.static_uplift.at(350.0), 80.0);
+  EXPECT_TRUE(spec.problem.static_uplift.is_constant());
   const WindowLimits limits = spec.problem.window.limits_at(350.0);
   EXPECT_EQ(limits.min_N, 110.0);
   EXPECT_EQ(limits.max_N, 180.0);
@@ -112,6 +115,7 @@ speed_kmh = [250, 300.5, 350]
 static_uplift_N = 75.5
 window = "en50367-ac"
 window_lower_N = 95
+air_density_kg_m3 = 1.18
 
 [evaluator]
 kind = "command"
@@ -152,9 +156,11 @@ nugget = 1e-6
   EXPECT_EQ(spec.problem.angle_max_deg, 12.0);
   EXPECT_EQ(spec.problem.directions, std::vector<Direction>{Direction::upstream});
   EXPECT_EQ(spec.problem.speeds_kmh, (std::vector<double>{250.0, 300.5, 350.0}));
-  EXPECT_EQ(spec.problem.static_uplift_N, 75.5);
+  EXPECT_EQ(spec.problem.static_uplift.at(350.0), 75.5);
+  EXPECT_TRUE(spec.problem.static_uplift.is_constant());
   EXPECT_EQ(spec.problem.window.kind(), ContactWindow::Kind::en50367_ac);
   EXPECT_EQ(spec.problem.window.limits_at(300.0).min_N, 95.0);
+  EXPECT_EQ(spec.problem.air_density_kg_m3, 1.18);
   const CommandSettings& c = spec.evaluator.command;
   EXPECT_EQ(c.argv[1], "--at={angle_deg}");
   EXPECT_EQ(c.direction_names[0], "downstream");
@@ -197,6 +203,46 @@ TEST(CampaignSpec, NamedWindowsAndOtherDesigns) {
   EXPECT_EQ(spec.problem.window.describe(), "EN 50367 AC rule, lower 110 N");
   EXPECT_EQ(spec.design.kind, DesignKind::sobol);
   EXPECT_EQ(spec.design.points, 8);
+}
+
+TEST(CampaignSpec, AirDensityDefaultsToTheStandardAtmosphere) {
+  const CampaignSpec spec = parse_campaign_spec(kMinimal, "mini.toml", "/x");
+  EXPECT_EQ(spec.problem.air_density_kg_m3, 1.225);
+  EXPECT_EQ(campaign_problem(spec, 300.0).air_density_kg_m3, 1.225);
+}
+
+// A window table and a static-uplift table over speed, interpolated by campaign_problem() at each
+// speed (the runner's problem there), the nearest row held outside the tables.
+TEST(CampaignSpec, WindowAndStaticUpliftTablesOverSpeed) {
+  std::string text = kMinimal;
+  text.replace(text.find("window_N = [100, 170]"), 21,
+               "window_table = [[200, 110, 160], [300, 110, 175],\n"
+               "                [400, 110, 180]]\n"
+               "air_density_kg_m3 = 1.1");
+  text.replace(text.find("static_uplift_N = 70"), 20, "static_uplift_N = [[200, 70], [350, 80]]");
+  text.replace(text.find("speed_kmh = 300"), 15, "speed_kmh = [250, 350, 420]");
+  const CampaignSpec spec = parse_campaign_spec(text, "mini.toml", "/x");
+  EXPECT_EQ(spec.problem.window.kind(), ContactWindow::Kind::table);
+  EXPECT_EQ(spec.problem.window.describe(),
+            "table over 200-400 km/h, 3 rows (200=110:160, 300=110:175, 400=110:180 N)");
+  EXPECT_FALSE(spec.problem.static_uplift.is_constant());
+  EXPECT_EQ(spec.problem.static_uplift.describe(),
+            "table over 200-350 km/h, 2 rows (200=70, 350=80 N)");
+  EXPECT_EQ(spec.problem.air_density_kg_m3, 1.1);
+
+  const CampaignProblem at_250 = campaign_problem(spec, 250.0);
+  EXPECT_DOUBLE_EQ(at_250.window.min_N, 110.0);
+  EXPECT_DOUBLE_EQ(at_250.window.max_N, 167.5);  // halfway between 160 and 175
+  EXPECT_FALSE(at_250.window.extrapolated);
+  EXPECT_NEAR(at_250.static_uplift_N, 70.0 + 10.0 * 50.0 / 150.0, 1e-12);
+  EXPECT_EQ(at_250.air_density_kg_m3, 1.1);
+  const CampaignProblem at_350 = campaign_problem(spec, 350.0);
+  EXPECT_DOUBLE_EQ(at_350.window.max_N, 177.5);
+  EXPECT_DOUBLE_EQ(at_350.static_uplift_N, 80.0);
+  const CampaignProblem at_420 = campaign_problem(spec, 420.0);  // beyond both tables: held
+  EXPECT_DOUBLE_EQ(at_420.window.max_N, 180.0);
+  EXPECT_TRUE(at_420.window.extrapolated);
+  EXPECT_DOUBLE_EQ(at_420.static_uplift_N, 80.0);
 }
 
 TEST(CampaignSpec, ModelParametersResolveAgainstTheFile) {

@@ -29,6 +29,7 @@
 #include "pantopt/core/command_evaluator.hpp"
 #include "pantopt/core/contact_window.hpp"
 #include "pantopt/core/direction.hpp"
+#include "pantopt/core/static_uplift.hpp"
 #include "pantopt/doe/campaign_problem.hpp"
 #include "pantopt/pantograph/baffle_aero.hpp"
 #include "pantopt/surrogate/surrogate_options.hpp"
@@ -40,7 +41,7 @@ struct ProblemSpec {
   double angle_max_deg = 0.0;
   std::vector<Direction> directions = {Direction::downstream, Direction::upstream};
   std::vector<double> speeds_kmh;
-  double static_uplift_N = 0.0;
+  StaticUplift static_uplift = StaticUplift::constant(0.0);  // N, constant or over speed
   ContactWindow window = ContactWindow::paper_default();
   double air_density_kg_m3 = pantograph::kAirDensity_kg_m3;  // q = rho v^2 / 2 over speeds
 };

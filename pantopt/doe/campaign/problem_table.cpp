@@ -1,6 +1,8 @@
 #include "pantopt/doe/campaign/detail/campaign_tables.hpp"
 
 #include <algorithm>
+#include <cstddef>
+#include <utility>
 
 #include "pantopt/core/error.hpp"
 #include "pantopt/core/number_text.hpp"
@@ -8,27 +10,82 @@
 namespace pantopt::doe::campaign_file {
 
 const std::vector<std::string>& problem_table_keys() {
-  static const std::vector<std::string> keys = {"angle_deg",       "directions", "speed_kmh",
-                                                "static_uplift_N", "window",     "window_N",
-                                                "window_lower_N"};
+  static const std::vector<std::string> keys = {
+      "air_density_kg_m3", "angle_deg",       "directions",
+      "speed_kmh",         "static_uplift_N", "window",
+      "window_N",          "window_lower_N",  "window_table"};
   return keys;
 }
 
 namespace {
 
+// A table over speed: an array of rows, each an array of `width` numbers; each row's node is kept
+// for the line of its errors.
+struct TableRow {
+  std::vector<double> values;
+  const toml::node* node;
+};
+
+std::vector<TableRow> table_rows(const TomlTable& t, const std::string& key, std::size_t width,
+                                 const std::string& expected) {
+  const std::string shape = expected.substr(expected.find('['));  // "[speed_kmh, ...]"
+  std::vector<TableRow> rows;
+  for (const toml::node& element : t.array(key, expected)) {
+    const std::string which = key + " row " + std::to_string(rows.size() + 1);
+    const auto* row = element.as_array();
+    if (!row)
+      t.fail(element.source(),
+             which + " must be an array " + shape + ", got " + type_name(element));
+    TableRow read{{}, &element};
+    for (const toml::node& value : *row) {
+      if (!value.is_number())
+        t.fail(value.source(),
+               which + " must be numbers, got an element that is " + type_name(value));
+      read.values.push_back(t.as_number(value, which));
+    }
+    if (read.values.size() != width)
+      t.fail(element.source(), which + " must be " + std::to_string(width) + " numbers " + shape +
+                                   ", got " + std::to_string(read.values.size()));
+    rows.push_back(std::move(read));
+  }
+  if (rows.empty()) t.fail_at(key, key + " must not be an empty array");
+  return rows;
+}
+
+// Builds the core type from the first 1, 2, ... rows, so that the row breaking its rule (the one
+// place the rule is written) names its own line.
+template <class Row, class Build>
+auto checked_table(const TomlTable& t, const std::string& key, const std::vector<TableRow>& rows,
+                   const std::vector<Row>& values, const Build& build) {
+  std::vector<Row> head;
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    head.push_back(values[i]);
+    try {
+      if (i + 1 == values.size()) return build(head);
+      build(head);
+    } catch (const Error& e) {
+      t.fail(rows[i].node->source(), key + ": " + e.what());
+    }
+  }
+  return build(head);  // not reached: rows is not empty
+}
+
 void read_window(const TomlTable& t, ProblemSpec& problem) {
   const bool fixed = t.has("window_N");
   const bool named = t.has("window");
-  if (fixed && named)
-    t.fail_at("window", "give either window_N = [min, max] or window = \"en50367-ac\", not both");
-  if (!fixed && !named)
+  const bool table = t.has("window_table");
+  if (fixed + named + table > 1)
+    t.fail_at(table ? "window_table" : "window",
+              "give one of window_N = [min, max], window = \"en50367-ac\" and window_table = "
+              "[[speed_kmh, min_N, max_N], ...], not several");
+  if (!fixed && !named && !table)
     t.fail(t.where(),
-           "missing required key 'window_N' (the contact-force window [min, max] in N) or "
-           "'window' (\"en50367-ac\")");
-  if (t.has("window_lower_N") && fixed)
-    t.fail_at("window_lower_N",
-              "window_lower_N goes with window = \"en50367-ac\"; window_N "
-              "already gives the lower limit");
+           "missing required key 'window_N' (the contact-force window [min, max] in N), "
+           "'window' (\"en50367-ac\") or 'window_table' ([[speed_kmh, min_N, max_N], ...])");
+  if (t.has("window_lower_N") && !named)
+    t.fail_at("window_lower_N", std::string("window_lower_N goes with window = \"en50367-ac\"; ") +
+                                    (fixed ? "window_N" : "window_table") +
+                                    " already gives the lower limit");
   // Only ContactWindow's own errors get the key and line here; the table reads report theirs.
   const auto make = [&](const char* key, const auto& build) {
     try {
@@ -46,6 +103,15 @@ void read_window(const TomlTable& t, ProblemSpec& problem) {
     make("window_N", [&] { return ContactWindow::fixed(limits[0], limits[1]); });
     return;
   }
+  if (table) {
+    const auto rows =
+        table_rows(t, "window_table", 3, "an array of rows [speed_kmh, min_N, max_N]");
+    std::vector<WindowTableRow> values;
+    for (const auto& row : rows) values.push_back({row.values[0], row.values[1], row.values[2]});
+    problem.window = checked_table(t, "window_table", rows, values,
+                                   [](const auto& head) { return ContactWindow::table(head); });
+    return;
+  }
   const std::string rule = *t.string("window");
   if (t.has("window_lower_N")) {
     if (rule != "en50367-ac")
@@ -54,6 +120,30 @@ void read_window(const TomlTable& t, ProblemSpec& problem) {
     make("window_lower_N", [&] { return ContactWindow::en50367_ac(lower_N); });
   } else {
     make("window", [&] { return ContactWindow::parse(rule); });
+  }
+}
+
+// static_uplift_N = 80 or [[speed_kmh, N], ...]; the values' rule is StaticUplift's.
+void read_static_uplift(const TomlTable& t, ProblemSpec& problem) {
+  const std::string key = "static_uplift_N";
+  t.require(key, "the static contact force in N");
+  const toml::node& node = *t.node(key);
+  if (node.is_array()) {
+    const auto rows = table_rows(t, key, 2, "a number or an array of rows [speed_kmh, N]");
+    std::vector<StaticUpliftRow> values;
+    for (const auto& row : rows) values.push_back({row.values[0], row.values[1]});
+    problem.static_uplift = checked_table(
+        t, key, rows, values, [](const auto& head) { return StaticUplift::table(head); });
+    return;
+  }
+  if (!node.is_number())
+    t.fail_at(key,
+              key + " must be a number or an array of rows [speed_kmh, N], got " + type_name(node));
+  const double uplift_N = t.as_number(node, key);
+  try {
+    problem.static_uplift = StaticUplift::constant(uplift_N);
+  } catch (const Error& e) {
+    t.fail_at(key, key + ": " + e.what());
   }
 }
 
@@ -115,9 +205,16 @@ void read_problem_table(const TomlTable& t, ProblemSpec& problem) {
                   "speed_kmh: " + format_compact(problem.speeds_kmh[i]) + " is given twice");
   }
 
-  t.require("static_uplift_N", "the static contact force in N");
-  problem.static_uplift_N = *t.number("static_uplift_N");
+  read_static_uplift(t, problem);
   read_window(t, problem);
+
+  if (t.has("air_density_kg_m3")) {
+    const double rho = *t.number("air_density_kg_m3");
+    if (!(rho > 0.0))
+      t.fail_at("air_density_kg_m3",
+                "air_density_kg_m3 must be positive (kg/m^3), got " + format_compact(rho));
+    problem.air_density_kg_m3 = rho;
+  }
 }
 
 }  // namespace pantopt::doe::campaign_file

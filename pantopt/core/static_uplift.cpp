@@ -1,0 +1,114 @@
+#include "pantopt/core/static_uplift.hpp"
+
+#include <cmath>
+#include <cstddef>
+
+#include "pantopt/core/error.hpp"
+#include "pantopt/core/number_text.hpp"
+
+namespace pantopt {
+namespace {
+
+const char* const kExpected =
+    "expected a number of N >= 0 (e.g. 80) or a table over speed SPEED=N,SPEED=N,... in km/h "
+    "and N (e.g. 200=70,350=80)";
+
+// The one rule for a static uplift value; `row` (when given) names the table row.
+void check_value(double uplift_N, const std::string& row = "") {
+  if (std::isfinite(uplift_N) && uplift_N >= 0.0) return;
+  if (row.empty())
+    throw Error("static uplift " + format_compact(uplift_N) + " N must be a finite number >= 0");
+  throw Error(row + "the static uplift must be a finite number >= 0");
+}
+
+void check_table(const std::vector<StaticUpliftRow>& rows, const std::string& what) {
+  if (rows.empty()) throw Error(what + ": it needs at least one row");
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const StaticUpliftRow& r = rows[i];
+    const std::string row = what + ": row " + std::to_string(i + 1) + " (" +
+                            format_compact(r.speed_kmh) + " km/h, " + format_compact(r.uplift_N) +
+                            " N): ";
+    if (!std::isfinite(r.speed_kmh) || r.speed_kmh < 0.0)
+      throw Error(row + "the speed must be a finite number >= 0");
+    if (i > 0 && !(r.speed_kmh > rows[i - 1].speed_kmh))
+      throw Error(row + "speeds must be strictly ascending (the row before is at " +
+                  format_compact(rows[i - 1].speed_kmh) + " km/h)");
+    check_value(r.uplift_N, row);
+  }
+}
+
+std::vector<std::string> split(const std::string& text, char separator) {
+  std::vector<std::string> parts;
+  std::size_t begin = 0;
+  for (;;) {
+    const auto end = text.find(separator, begin);
+    parts.push_back(text.substr(begin, end == std::string::npos ? end : end - begin));
+    if (end == std::string::npos) return parts;
+    begin = end + 1;
+  }
+}
+
+}  // namespace
+
+StaticUplift StaticUplift::constant(double uplift_N) {
+  check_value(uplift_N);
+  return StaticUplift(uplift_N, {});
+}
+
+StaticUplift StaticUplift::table(std::vector<StaticUpliftRow> rows) {
+  check_table(rows, "static uplift table");
+  return StaticUplift(0.0, std::move(rows));
+}
+
+StaticUplift StaticUplift::parse(const std::string& text) {
+  const std::string what = "static uplift '" + text + "'";
+  const auto number = [&](const std::string& part) {
+    const auto value = parse_finite_number(part);
+    if (!value) throw Error(what + ": '" + part + "' is not a number; " + kExpected);
+    return *value;
+  };
+  if (text.find('=') == std::string::npos) {
+    return constant(number(text));
+  }
+  std::vector<StaticUpliftRow> rows;
+  for (const std::string& row : split(text, ',')) {
+    const auto equals = row.find('=');
+    if (equals == std::string::npos)
+      throw Error(what + ": row '" + row + "' is not SPEED=N; " + kExpected);
+    rows.push_back({number(row.substr(0, equals)), number(row.substr(equals + 1))});
+  }
+  check_table(rows, what);
+  return table(std::move(rows));
+}
+
+double StaticUplift::at(double speed_kmh) const {
+  if (rows_.empty()) return uplift_N_;
+  if (speed_kmh <= rows_.front().speed_kmh) return rows_.front().uplift_N;
+  if (speed_kmh >= rows_.back().speed_kmh) return rows_.back().uplift_N;
+  std::size_t i = 1;
+  while (rows_[i].speed_kmh < speed_kmh) ++i;
+  const StaticUpliftRow& a = rows_[i - 1];
+  const StaticUpliftRow& b = rows_[i];
+  const double t = (speed_kmh - a.speed_kmh) / (b.speed_kmh - a.speed_kmh);
+  return a.uplift_N + t * (b.uplift_N - a.uplift_N);
+}
+
+bool StaticUplift::extrapolates(double speed_kmh) const {
+  return !rows_.empty() &&
+         (speed_kmh < rows_.front().speed_kmh || speed_kmh > rows_.back().speed_kmh);
+}
+
+std::string StaticUplift::describe() const {
+  if (rows_.empty()) return format_compact(uplift_N_) + " N";
+  std::string text = "table ";
+  text += rows_.size() == 1 ? "at " + format_compact(rows_.front().speed_kmh)
+                            : "over " + format_compact(rows_.front().speed_kmh) + "-" +
+                                  format_compact(rows_.back().speed_kmh);
+  text += " km/h, " + std::to_string(rows_.size()) + (rows_.size() == 1 ? " row (" : " rows (");
+  for (std::size_t i = 0; i < rows_.size(); ++i)
+    text += (i ? ", " : "") + format_compact(rows_[i].speed_kmh) + "=" +
+            format_compact(rows_[i].uplift_N);
+  return text + " N)";
+}
+
+}  // namespace pantopt
