@@ -46,7 +46,7 @@ CLI::Validator static_uplift_text() {
           return std::string(e.what());
         }
       },
-      "N or SPEED=N,...", "static uplift");
+      "", "static uplift");
 }
 
 }  // namespace
