@@ -15,6 +15,7 @@ pantopt_layer(core
     process/run_process.cpp
     results_store.cpp
     run_lock.cpp
+    static_uplift.cpp
     store/schema.cpp
     store/sqlite.cpp
     text_hash.cpp
