@@ -38,9 +38,9 @@ an "answers" array: both are accepted. Campaign files, stores and pantopt's outp
 """
 import argparse
 import json
-import math
 import os
 import re
+import shutil
 import subprocess
 import sys
 import tempfile
@@ -200,7 +200,6 @@ def fresh(out, name):
             os.remove(p)
     work = os.path.join(out, name + ".work")
     if os.path.isdir(work):
-        import shutil
         shutil.rmtree(work)
 
 
