@@ -1,6 +1,7 @@
 #include "pantopt/app/campaign_report.hpp"
 
 #include <iomanip>
+#include <utility>
 
 #include "pantopt/app/optimum_report.hpp"
 
@@ -49,6 +50,17 @@ nlohmann::json to_json(const doe::CampaignResult& result, const doe::CampaignSpe
   document["noise_floor_deg"] = result.noise_floor_deg;
   document["campaign"] = spec.name;
   document["store"] = spec.store_path;
+  return document;
+}
+
+nlohmann::json campaign_json(const doe::CampaignSpec& spec, nlohmann::json::array_t answers) {
+  nlohmann::json document;
+  document["answers"] = std::move(answers);
+  document["campaign"] = spec.name;
+  document["store"] = spec.store_path;
+  document["speeds_kmh"] = spec.problem.speeds_kmh;
+  document["model"] = surrogate::to_string(spec.surrogate.kind);
+  document["problem_source"] = "campaign " + spec.name;
   return document;
 }
 

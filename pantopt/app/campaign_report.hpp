@@ -7,6 +7,11 @@
 // ([{angle_deg, sd_deg, evaluations}]), evaluated_uplift_N / evaluated_contact_N {downstream,
 // upstream} (null when not verified), predicted_root_deg, verification_error_deg, campaign, store.
 //
+// `pantopt run --json` prints that object for a campaign of one speed; for several speeds one
+// object (campaign_json()) with the keys `pantopt sweep --json` shares where they apply:
+// answers (the per-speed objects, in the campaign's speed order), campaign, store, speeds_kmh,
+// model and problem_source ("campaign NAME").
+//
 // Example:
 //   #include <iostream>
 //   #include "pantopt/doe/campaign/run_campaign.hpp"
@@ -15,6 +20,7 @@
 //     print_campaign_result(std::cout, result, spec, speed_kmh);
 //     return to_json(result, spec, speed_kmh).dump();
 //   });
+//   nlohmann::json several = campaign_json(spec, {});   // {"answers": [], "campaign": ...}
 #pragma once
 
 #include <nlohmann/json.hpp>
@@ -27,6 +33,8 @@ namespace pantopt::app {
 
 nlohmann::json to_json(const doe::CampaignResult& result, const doe::CampaignSpec& spec,
                        double speed_kmh);
+// The multi-speed document of `pantopt run --json`: `answers` as given (to_json() per speed).
+nlohmann::json campaign_json(const doe::CampaignSpec& spec, nlohmann::json::array_t answers);
 void print_campaign_result(std::ostream& out, const doe::CampaignResult& result,
                            const doe::CampaignSpec& spec, double speed_kmh);
 

@@ -1,9 +1,11 @@
 // pantopt run CAMPAIGN.toml [--json] [--log-format plain|json]: a DOE campaign from its initial
 // design to a verified optimum, resumable: every finished evaluation in the store is reused
-// (doe::run_campaign).
+// (doe::run_campaign). --json: one object; for several speeds {"answers": [...], "campaign", ...}
+// (campaign_report.hpp).
 #include <CLI/CLI.hpp>
 #include <iostream>
 #include <memory>
+#include <utility>
 
 #include "pantopt/app/campaign_progress.hpp"
 #include "pantopt/app/campaign_report.hpp"
@@ -31,7 +33,7 @@ int run_campaign(const RunOptions& options) {
   const bool progress_on_stderr = options.json || options.log_format == "json";
   const auto progress =
       make_progress(options.log_format, progress_on_stderr ? std::cerr : std::cout);
-  nlohmann::json results = nlohmann::json::array();
+  nlohmann::json::array_t results;
   const auto document = [&](const doe::CampaignResult& result, double speed_kmh) {
     return to_json(result, spec, speed_kmh).dump();
   };
@@ -41,7 +43,13 @@ int run_campaign(const RunOptions& options) {
     else
       print_campaign_result(std::cout, done.result, spec, done.speed_kmh);
   });
-  if (options.json) std::cout << (results.size() == 1 ? results[0] : results).dump(2) << "\n";
+  // One speed: its object; several: one object with the per-speed objects in "answers".
+  if (options.json) {
+    const nlohmann::json document = spec.problem.speeds_kmh.size() == 1 && results.size() == 1
+                                        ? std::move(results.front())
+                                        : campaign_json(spec, std::move(results));
+    std::cout << document.dump(2) << "\n";
+  }
   return 0;
 }
 

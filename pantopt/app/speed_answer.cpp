@@ -52,6 +52,12 @@ void add_problem_options(CLI::App& command, ProblemOptions& options) {
       .add_option("--angles", options.angles,
                   "Baffle angle bounds MIN:MAX in deg (default: the campaign's, else the paper's)")
       ->capture_default_str();
+  command
+      .add_option("--robust", options.robust_k,
+                  "Hold mean contact +/- K predictive sd inside the window in each direction, "
+                  "K >= 0 (default 0: the mean)")
+      ->check(non_negative_number())
+      ->capture_default_str();
 }
 
 GivenProblem check_given_problem(const ProblemOptions& options, const StudyOptions& study) {
@@ -75,9 +81,14 @@ ResolvedProblem resolve_problem(const GivenProblem& given, const ProblemOptions&
   result.surrogate = surrogate_options(study, stored);
   result.trend_given = study.was_given("--trend");
   result.print_ipopt = options.verbose_ipopt;
+  result.robust_k = options.robust_k;
   result.basis.problem_source = stored.source;
   result.basis.problem_text =
       problem_text(result.static_uplift_N, result.window, angle_min, angle_max);
+  if (result.robust_k > 0.0)
+    result.basis.problem_text += ", robust K=" + format_compact(result.robust_k) +
+                                 ": contact +/- " + format_compact(result.robust_k) +
+                                 " sd in the window";
   if (stored.campaign)
     for (const auto& option : override_names)
       if (study.was_given(option)) result.basis.problem_overrides.push_back(option);
@@ -134,6 +145,7 @@ std::optional<AngleBand> SpeedAnswer::band(bool* contiguous) const {
 nlohmann::json SpeedAnswer::to_json(const std::string& model_name) const {
   auto document = app::to_json(optimum, model_name, speed_kmh, problem.static_uplift_N);
   add_basis(document, basis);
+  if (problem.robust_k > 0.0) document["robust_k"] = problem.robust_k;  // K = 0: today's keys
   return document;
 }
 
@@ -183,6 +195,7 @@ SpeedAnswer SpeedAnswers::at(double speed_kmh, std::ostream& warnings) {
   answer.problem.static_uplift_N = problem_.static_uplift_N;
   answer.problem.window = problem_.window.limits_at(speed_kmh);
   answer.problem.print_ipopt = problem_.print_ipopt;
+  answer.problem.robust_k = problem_.robust_k;
   answer.optimum =
       optimize::EqualisationSolver(answer.problem, *answer.models[index(Direction::downstream)],
                                    *answer.models[index(Direction::upstream)])

@@ -20,7 +20,7 @@
 //   StudyOptions study;
 //   ProblemOptions options;
 //   add_study_options(command, study);
-//   add_problem_options(command, options);  // --static-uplift, --window, --angles
+//   add_problem_options(command, options);  // --static-uplift, --window, --angles, --robust
 //   const GivenProblem given = check_given_problem(options, study);
 //   ResultsStore store = open_existing_store(study.store_path);
 //   const StudyProblem stored = study_problem(store, study);
@@ -52,7 +52,7 @@
 
 namespace pantopt::app {
 
-// --static-uplift, --window, --angles and --ipopt-output as the command line gives them.
+// --static-uplift, --window, --angles, --robust and --ipopt-output as the command line gives them.
 struct ProblemOptions {
   double static_uplift_N = paper_case::kStaticUpliftN;
   std::string window =
@@ -60,9 +60,12 @@ struct ProblemOptions {
   std::string angles =
       format_compact(paper_case::kAngleMinDeg) + ":" + format_compact(paper_case::kAngleMaxDeg);
   bool verbose_ipopt = false;
+  // --robust K: the window holds mean contact +/- K predictive sd (optimize::EqualisationProblem).
+  double robust_k = 0.0;
 };
 
-// Registers --static-uplift, --window and --angles (each command registers its own flags, e.g.
+// Registers --static-uplift, --window, --angles and --robust (each command registers its own flags,
+// e.g.
 // --ipopt-output for verbose_ipopt).
 void add_problem_options(CLI::App& command, ProblemOptions& options);
 
@@ -84,6 +87,7 @@ struct ResolvedProblem {
   surrogate::SurrogateOptions surrogate = surrogate::user_defaults();
   bool trend_given = false;  // --trend was given: it is the (angle, speed) model's trend too
   bool print_ipopt = false;
+  double robust_k = 0.0;  // --robust: copied into each answer's EqualisationProblem
   // problem_source, problem_overrides (the options given among `override_names`) and
   // problem_text; no speed model.
   AnswerBasis basis;
@@ -123,7 +127,8 @@ struct SpeedAnswer {
   // is inside. `contiguous` (when given) is set false when a grid angle between the edges is
   // outside the window.
   std::optional<AngleBand> band(bool* contiguous = nullptr) const;
-  // to_json(optimum, ...) with add_basis(): `pantopt optimize --json`'s object.
+  // to_json(optimum, ...) with add_basis(), and robust_k when --robust K > 0 was given:
+  // `pantopt optimize --json`'s object.
   nlohmann::json to_json(const std::string& model_name) const;
 };
 

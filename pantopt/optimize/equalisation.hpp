@@ -2,15 +2,24 @@
 // running directions, with the contact force inside its window in both.
 //
 //   minimise_x   (m_down(x) - m_up(x))^2
-//   subject to   window.min_N <= static_uplift_N + m_d(x) <= window.max_N,  d = down, up
+//   subject to   window.min_N <= static_uplift_N + m_d(x) - K s_d(x),
+//                static_uplift_N + m_d(x) + K s_d(x) <= window.max_N,      d = down, up
 //                angle_min_deg <= x <= angle_max_deg
+//
+// with s_d the surrogate's predictive standard deviation and K = robust_k (default 0: the mean
+// contact force inside the window; K = 2 holds mean +/- 2 sd inside it). K enters every window
+// check: the constraints (with d s/dx = (d s^2/dx) / (2 s), 0 where s < 1e-9 N), the grid scan,
+// the least-violation problem, the feasibility at the reported angle and the limit texts
+// ("upstream contact + 2 sd <= 180 N (robust K=2)"). With K = 0 every number is the same as
+// without the option. The objective and root_sd_deg do not depend on K.
 //
 // solved with Ipopt (exact gradients from the surrogates, limited-memory Hessian, several starts
 // spread over the bounds, plus a 1001-point grid scan as a safeguard against starts that all miss
 // the window or the global minimum). When no angle satisfies the window in both directions, the
 // result says so (feasible = false) and gives the least-violating angle (min t subject to
-// min - t <= contact_d <= max + t), with the limits it breaks; it never reports that angle as
-// optimal. `feasible` is always decided by checking the window at the reported angle (1e-6 N).
+// min - t <= contact_d - K s_d, contact_d + K s_d <= max + t), with the limits it breaks; it never
+// reports that angle as optimal. `feasible` is always decided by checking the window at the
+// reported angle (1e-6 N).
 //
 // Example:
 //   #include "pantopt/surrogate/factory.hpp"
@@ -48,12 +57,14 @@ struct EqualisationProblem {
   std::vector<double> extra_inputs;
   int starts = 5;
   bool print_ipopt = false;
+  // K >= 0: the window holds mean contact +/- K predictive sd in each direction (0: the mean).
+  double robust_k = 0.0;
 };
 
 struct DirectionResult {
   double uplift_N = 0.0;
   double uplift_sd_N = 0.0;
-  double contact_N = 0.0;  // static + uplift
+  double contact_N = 0.0;  // static + uplift (the mean; the robust window adds -/+ K uplift_sd_N)
 };
 
 struct Optimum {
@@ -73,11 +84,13 @@ struct Optimum {
   // The same as a code: solved, no_start_converged, least_violation_reached_window, infeasible or
   // evaluated_at_angle.
   SolveStatus solve_status = SolveStatus::solved;
-  // Within 1e-5 N / 1e-6 deg of a limit: "downstream contact >= 110 N", "angle <= 17 deg".
+  // Within 1e-5 N / 1e-6 deg of a limit: "downstream contact >= 110 N", "angle <= 17 deg"; with
+  // robust_k = 2: "downstream contact - 2 sd >= 110 N (robust K=2)".
   std::vector<std::string> active_constraints;
-  // When infeasible: "upstream contact 183.1 N > 180 N by 3.1 N".
+  // When infeasible: "upstream contact 183.1 N > 180 N by 3.1 N"; with robust_k = 2:
+  // "upstream contact + 2 sd 183.1 N > 180 N by 3.1 N (robust K=2)".
   std::vector<std::string> broken_limits;
-  double violation_N = 0.0;  // largest window violation at angle_deg
+  double violation_N = 0.0;  // largest window violation at angle_deg (of mean -/+ K sd)
 
   // The angle can stand as the equalisation angle: inside the window, from a converged solve or
   // evaluated there (not a grid fallback, not the least-violating angle).

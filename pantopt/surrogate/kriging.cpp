@@ -238,6 +238,30 @@ Prediction Kriging::predict(const std::vector<double>& x) const {
   return p;
 }
 
+std::vector<double> Kriging::posterior_covariance(
+    const std::vector<std::vector<double>>& points) const {
+  const Impl& m = *impl_;
+  m.require_fitted();
+  const Eigen::Index count = static_cast<Eigen::Index>(points.size());
+  const Eigen::Index dim = m.box.lo.size();
+  Eigen::MatrixXd u(dim, count);
+  for (Eigen::Index j = 0; j < count; ++j) {
+    const auto& x = points[static_cast<std::size_t>(j)];
+    if (static_cast<Eigen::Index>(x.size()) != dim)
+      throw Error("kriging posterior_covariance: point " + std::to_string(j + 1) + " has " +
+                  std::to_string(x.size()) + " inputs, the model has " + std::to_string(dim));
+    u.col(j) = m.box.scale(x);
+  }
+  std::vector<double> result(static_cast<std::size_t>(count * count), 0.0);
+  if (m.constant || count == 0) return result;
+  const Eigen::MatrixXd c =
+      kriging::posterior_covariance_standardised(m.problem, m.factorisation, u);
+  for (Eigen::Index i = 0; i < count; ++i)
+    for (Eigen::Index j = 0; j < count; ++j)
+      result[static_cast<std::size_t>(i * count + j)] = m.y_sd * m.y_sd * c(i, j);
+  return result;
+}
+
 FitSummary Kriging::summary() const {
   impl_->require_fitted();
   return impl_->summary;

@@ -13,6 +13,7 @@
 //   model.fit(data);                          // throws pantopt::Error on unusable data
 //   Prediction p = model.predict({4.75});     // mean, universal-kriging variance, gradients in x
 //   FitSummary s = model.summary();           // length_scale[x1] (raw units), sigma2, LOO, Q2
+//   std::vector<double> c = model.posterior_covariance({{4.0}, {5.0}});  // 2 x 2, row-major
 //
 // Duplicate inputs switch the nugget from none to estimated (with a warning); constant outputs
 // give a model predicting that constant with zero variance (with a warning). The nugget tau is
@@ -20,6 +21,7 @@
 #pragma once
 
 #include <memory>
+#include <vector>
 
 #include "pantopt/surrogate/surrogate.hpp"
 #include "pantopt/surrogate/surrogate_options.hpp"
@@ -38,6 +40,13 @@ class Kriging : public Surrogate {
   FitSummary summary() const override;
   std::unique_ptr<Surrogate> clone() const override;
   double noise_variance() const override;
+  // The joint posterior covariance of the model's latent function at the points (raw inputs, each
+  // of the data's dimension), in output units squared: n x n, row-major (element (i, j) at
+  // i * n + j). Its diagonal is predict().variance (up to rounding; predict() clamps a negative
+  // rounding residue to 0); symmetric and positive semi-definite up to rounding; all zero for a
+  // constant model. For sampling joint posterior paths. Throws pantopt::Error before fit() or for
+  // a point of the wrong dimension.
+  std::vector<double> posterior_covariance(const std::vector<std::vector<double>>& points) const;
 
  private:
   void fit_selected(const SampleSet& data);

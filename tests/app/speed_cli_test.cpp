@@ -136,8 +136,19 @@ TEST(SpeedCli, TwoStoredSpeedsGiveOneModelOverAngleAndSpeed) {
   CliWorkspace work;
   work.write("two.toml", paper_campaign("two", "speed_kmh = [300, 380]"));
   const json run = run_json(work, "two.toml");
-  ASSERT_TRUE(run.is_array());
-  ASSERT_EQ(run.size(), 2u);
+  // Several speeds: one object, the per-speed answers under "answers" (as `pantopt sweep --json`).
+  ASSERT_TRUE(run.is_object()) << run.dump();
+  EXPECT_EQ(run.at("campaign"), "two");
+  EXPECT_EQ(run.at("problem_source"), "campaign two");
+  EXPECT_EQ(run.at("model"), "kriging");
+  EXPECT_EQ(run.at("speeds_kmh"), json::array({300.0, 380.0}));
+  ASSERT_TRUE(run.at("answers").is_array());
+  ASSERT_EQ(run.at("answers").size(), 2u);
+  for (std::size_t i = 0; i < 2; ++i) {
+    EXPECT_DOUBLE_EQ(run.at("answers")[i].at("speed_kmh").get<double>(), i == 0 ? 300.0 : 380.0);
+    EXPECT_EQ(run.at("answers")[i].at("campaign"), "two");
+    EXPECT_TRUE(run.at("answers")[i].at("verified").get<bool>()) << i;
+  }
 
   // Inside the stored speeds: no v^2 assumption, not extrapolated, no warning.
   const Answer at_340 = optimize(work, {"--store", "two.db", "--speed", "340"});

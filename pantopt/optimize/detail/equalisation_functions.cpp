@@ -39,6 +39,9 @@ EqualisationFunctions::EqualisationFunctions(const EqualisationProblem& problem,
               problem.window.min_N <= problem.window.max_N,
           "contact window " + number(problem.window.min_N) + ":" + number(problem.window.max_N) +
               " N must be finite with min <= max");
+  require(std::isfinite(problem.robust_k) && problem.robust_k >= 0.0,
+          "robust_k (the number of sd held inside the window) must be finite and >= 0 (got " +
+              number(problem.robust_k) + ")");
   require(problem.starts >= 1, "starts must be at least 1 (got " + number(problem.starts) + ")");
   for (double extra : problem.extra_inputs) {
     require(std::isfinite(extra), "extra input " + number(extra) + " is not finite");
@@ -61,7 +64,15 @@ DirectionState EqualisationFunctions::predict(const surrogate::Surrogate& model,
     throw Error(where() + " returned a non-finite prediction (mean " + number(p.mean) +
                 ", variance " + number(p.variance) + ")");
   }
-  return {p.mean, std::max(0.0, p.variance), p.mean_gradient[0]};
+  DirectionState state{p.mean, std::max(0.0, p.variance), p.mean_gradient[0], 0.0};
+  // The variance's gradient enters only the robust window (robust_k > 0).
+  if (robust() && p.variance > 0.0) {
+    if (p.variance_gradient.empty()) throw Error(where() + " returned no variance gradient");
+    if (!std::isfinite(p.variance_gradient[0]))
+      throw Error(where() + " returned a non-finite variance gradient");
+    state.uplift_variance_gradient_N2_per_deg = p.variance_gradient[0];
+  }
+  return state;
 }
 
 AngleState EqualisationFunctions::at(double angle_deg) const {
@@ -76,9 +87,35 @@ double EqualisationFunctions::contact_N(const AngleState& state, int direction) 
   return problem_.static_uplift_N + state.direction[direction].uplift_N;
 }
 
-double EqualisationFunctions::direction_violation_N(const AngleState& state, int direction) const {
+double EqualisationFunctions::lower_contact_N(const AngleState& state, int direction) const {
   const double contact = contact_N(state, direction);
-  return std::max({0.0, problem_.window.min_N - contact, contact - problem_.window.max_N});
+  if (!robust()) return contact;
+  return contact - problem_.robust_k * state.direction[direction].uplift_sd_N();
+}
+
+double EqualisationFunctions::upper_contact_N(const AngleState& state, int direction) const {
+  const double contact = contact_N(state, direction);
+  if (!robust()) return contact;
+  return contact + problem_.robust_k * state.direction[direction].uplift_sd_N();
+}
+
+double EqualisationFunctions::lower_contact_gradient_N_per_deg(const AngleState& state,
+                                                               int direction) const {
+  const DirectionState& d = state.direction[direction];
+  if (!robust()) return d.uplift_gradient_N_per_deg;
+  return d.uplift_gradient_N_per_deg - problem_.robust_k * d.uplift_sd_gradient_N_per_deg();
+}
+
+double EqualisationFunctions::upper_contact_gradient_N_per_deg(const AngleState& state,
+                                                               int direction) const {
+  const DirectionState& d = state.direction[direction];
+  if (!robust()) return d.uplift_gradient_N_per_deg;
+  return d.uplift_gradient_N_per_deg + problem_.robust_k * d.uplift_sd_gradient_N_per_deg();
+}
+
+double EqualisationFunctions::direction_violation_N(const AngleState& state, int direction) const {
+  return std::max({0.0, problem_.window.min_N - lower_contact_N(state, direction),
+                   upper_contact_N(state, direction) - problem_.window.max_N});
 }
 
 double EqualisationFunctions::violation_N(const AngleState& state) const {

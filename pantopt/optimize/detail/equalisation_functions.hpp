@@ -6,9 +6,11 @@
 //   AngleState s = f.at(4.75);          // one predict() per direction
 //   double D = s.mismatch_N();          // m_down - m_up
 //   double v = f.violation_N(s);        // largest window violation, 0 when inside
+//   double lo = f.lower_contact_N(s, kDown);   // contact - K sd (problem.robust_k = K)
 #pragma once
 
 #include <array>
+#include <cmath>
 
 #include "pantopt/optimize/equalisation.hpp"
 
@@ -21,10 +23,20 @@ inline constexpr int kUp = 1;
 // A contact force counts as inside the window up to this much outside it.
 inline constexpr double kFeasibilityToleranceN = 1e-6;
 
+// Below this predictive sd (N) the derivative of the sd is taken as 0 (d s/dx = (d s^2/dx) / 2s).
+inline constexpr double kSdFloorN = 1e-9;
+
 struct DirectionState {
   double uplift_N = 0.0;
   double uplift_variance_N2 = 0.0;
   double uplift_gradient_N_per_deg = 0.0;
+  double uplift_variance_gradient_N2_per_deg = 0.0;  // 0 where the variance is clamped at 0
+
+  double uplift_sd_N() const { return std::sqrt(uplift_variance_N2); }
+  double uplift_sd_gradient_N_per_deg() const {
+    const double sd = uplift_sd_N();
+    return sd < kSdFloorN ? 0.0 : uplift_variance_gradient_N2_per_deg / (2.0 * sd);
+  }
 };
 
 struct AngleState {
@@ -54,7 +66,15 @@ class EqualisationFunctions {
 
   // static uplift + m_d(x); its derivative in the angle is the uplift gradient.
   double contact_N(const AngleState& state, int direction) const;
-  // Largest amount by which a direction's contact force leaves the window (0 when inside).
+  // The window's constraint functions: contact_N -/+ K s_d(x) (K = problem.robust_k), and their
+  // derivatives in the angle. With K = 0 exactly contact_N and the uplift gradient.
+  double lower_contact_N(const AngleState& state, int direction) const;
+  double upper_contact_N(const AngleState& state, int direction) const;
+  double lower_contact_gradient_N_per_deg(const AngleState& state, int direction) const;
+  double upper_contact_gradient_N_per_deg(const AngleState& state, int direction) const;
+  bool robust() const { return problem_.robust_k > 0.0; }
+  // Largest amount by which a direction's window functions leave the window: max(0,
+  // min - lower_contact_N, upper_contact_N - max).
   double violation_N(const AngleState& state) const;
   double direction_violation_N(const AngleState& state, int direction) const;
 

@@ -109,7 +109,8 @@ class AngleNlp : public Ipopt::TNLP {
   std::optional<double> solution_deg_;
 };
 
-// x = {angle}; f = (m_down - m_up)^2; g_d = static + m_d in [window.min, window.max].
+// x = {angle}; f = (m_down - m_up)^2; g_d = static + m_d in [window.min, window.max]. Robust
+// (K > 0): rows 2d: contact_d - K s_d >= min, rows 2d+1: contact_d + K s_d <= max.
 class EqualisationNlp : public AngleNlp {
  public:
   using AngleNlp::AngleNlp;
@@ -117,17 +118,25 @@ class EqualisationNlp : public AngleNlp {
   bool get_nlp_info(Index& n, Index& m, Index& nnz_jac_g, Index& nnz_h_lag,
                     IndexStyleEnum& index_style) override {
     n = 1;
-    m = 2;
-    nnz_jac_g = 2;
+    m = row_count();
+    nnz_jac_g = row_count();
     nnz_h_lag = 0;
     index_style = C_STYLE;
     return true;
   }
   bool get_bounds_info(Index, Number* x_l, Number* x_u, Index, Number* g_l, Number* g_u) override {
     angle_bounds(x_l, x_u);
+    const WindowLimits& window = functions().problem().window;
     for (int d : {kDown, kUp}) {
-      g_l[d] = functions().problem().window.min_N;
-      g_u[d] = functions().problem().window.max_N;
+      if (functions().robust()) {
+        g_l[2 * d] = window.min_N;
+        g_u[2 * d] = kInfinity;
+        g_l[2 * d + 1] = -kInfinity;
+        g_u[2 * d + 1] = window.max_N;
+      } else {
+        g_l[d] = window.min_N;
+        g_u[d] = window.max_N;
+      }
     }
     return true;
   }
@@ -145,25 +154,44 @@ class EqualisationNlp : public AngleNlp {
   }
   bool eval_g(Index, const Number* x, bool new_x, Index, Number* g) override {
     return evaluate(x, new_x, [&](const AngleState& s) {
-      for (int d : {kDown, kUp}) g[d] = functions().contact_N(s, d);
+      for (int d : {kDown, kUp}) {
+        if (functions().robust()) {
+          g[2 * d] = functions().lower_contact_N(s, d);
+          g[2 * d + 1] = functions().upper_contact_N(s, d);
+        } else {
+          g[d] = functions().contact_N(s, d);
+        }
+      }
     });
   }
   bool eval_jac_g(Index, const Number* x, bool new_x, Index, Index, Index* rows, Index* cols,
                   Number* values) override {
     if (values == nullptr) {
-      for (int d : {kDown, kUp}) {
-        rows[d] = d;
-        cols[d] = 0;
+      for (Index k = 0; k < row_count(); ++k) {
+        rows[k] = k;
+        cols[k] = 0;
       }
       return true;
     }
     return evaluate(x, new_x, [&](const AngleState& s) {
-      for (int d : {kDown, kUp}) values[d] = s.direction[d].uplift_gradient_N_per_deg;
+      for (int d : {kDown, kUp}) {
+        if (functions().robust()) {
+          values[2 * d] = functions().lower_contact_gradient_N_per_deg(s, d);
+          values[2 * d + 1] = functions().upper_contact_gradient_N_per_deg(s, d);
+        } else {
+          values[d] = s.direction[d].uplift_gradient_N_per_deg;
+        }
+      }
     });
   }
+
+ private:
+  // One row per direction (the mean contact in the window), or two when robust.
+  Index row_count() const { return functions().robust() ? 4 : 2; }
 };
 
-// x = {angle, t}; f = t; rows 2d: contact_d + t >= min, rows 2d+1: contact_d - t <= max.
+// x = {angle, t}; f = t; rows 2d: contact_d - K s_d + t >= min, rows 2d+1: contact_d + K s_d - t
+// <= max (K = robust_k; 0: the mean contact).
 class LeastViolationNlp : public AngleNlp {
  public:
   LeastViolationNlp(const EqualisationFunctions& functions, double start_deg, double start_t_N)
@@ -208,8 +236,8 @@ class LeastViolationNlp : public AngleNlp {
   bool eval_g(Index, const Number* x, bool new_x, Index, Number* g) override {
     return evaluate(x, new_x, [&](const AngleState& s) {
       for (int d : {kDown, kUp}) {
-        g[2 * d] = functions().contact_N(s, d) + x[1];
-        g[2 * d + 1] = functions().contact_N(s, d) - x[1];
+        g[2 * d] = functions().lower_contact_N(s, d) + x[1];
+        g[2 * d + 1] = functions().upper_contact_N(s, d) - x[1];
       }
     });
   }
@@ -224,11 +252,10 @@ class LeastViolationNlp : public AngleNlp {
     }
     return evaluate(x, new_x, [&](const AngleState& s) {
       for (int d : {kDown, kUp}) {
-        const double slope = s.direction[d].uplift_gradient_N_per_deg;
-        values[4 * d + 0] = slope;  // row 2d, angle
-        values[4 * d + 1] = 1.0;    // row 2d, t
-        values[4 * d + 2] = slope;  // row 2d+1, angle
-        values[4 * d + 3] = -1.0;   // row 2d+1, t
+        values[4 * d + 0] = functions().lower_contact_gradient_N_per_deg(s, d);  // row 2d, angle
+        values[4 * d + 1] = 1.0;                                                 // row 2d, t
+        values[4 * d + 2] = functions().upper_contact_gradient_N_per_deg(s, d);  // row 2d+1, angle
+        values[4 * d + 3] = -1.0;                                                // row 2d+1, t
       }
     });
   }

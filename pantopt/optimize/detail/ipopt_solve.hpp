@@ -26,12 +26,13 @@ struct SolveOutcome {
 };
 
 // minimise (m_down - m_up)^2 over the angle bounds subject to the contact window in both
-// directions.
+// directions (of contact -/+ K sd when robust_k = K > 0).
 SolveOutcome solve_equalisation(const EqualisationFunctions& functions, double start_deg,
                                 const IpoptSettings& settings);
 
-// minimise t over (angle, t >= 0) subject to min - t <= contact_d <= max + t in both directions:
-// the angle whose largest window violation is smallest.
+// minimise t over (angle, t >= 0) subject to min - t <= contact_d - K s_d and
+// contact_d + K s_d <= max + t in both directions (K = robust_k): the angle whose largest window
+// violation is smallest.
 SolveOutcome solve_least_violation(const EqualisationFunctions& functions, double start_deg,
                                    const IpoptSettings& settings);
 

@@ -17,20 +17,36 @@ std::string format(const char* spec, double value) {
 
 std::string direction_name(int direction) { return to_string(static_cast<Direction>(direction)); }
 
+// "downstream contact", or with robust_k = 2 "downstream contact - 2 sd" (sign "-" for the lower
+// limit, "+" for the upper).
+std::string window_function_name(const EqualisationFunctions& functions, int direction,
+                                 const char* sign) {
+  const std::string name = direction_name(direction) + " contact";
+  if (!functions.robust()) return name;
+  return name + " " + sign + " " + format("%g", functions.problem().robust_k) + " sd";
+}
+
+// "" or " (robust K=2)".
+std::string robust_note(const EqualisationFunctions& functions) {
+  if (!functions.robust()) return "";
+  return " (robust K=" + format("%g", functions.problem().robust_k) + ")";
+}
+
 }  // namespace
 
 std::vector<std::string> active_constraints(const EqualisationFunctions& functions,
                                             const AngleState& state) {
   const EqualisationProblem& problem = functions.problem();
+  const std::string note = robust_note(functions);
   std::vector<std::string> active;
   for (int d : {kDown, kUp}) {
-    const double contact = functions.contact_N(state, d);
-    const std::string name = direction_name(d) + " contact";
-    if (std::abs(contact - problem.window.min_N) <= kActiveToleranceN) {
-      active.push_back(name + " >= " + format("%g", problem.window.min_N) + " N");
+    if (std::abs(functions.lower_contact_N(state, d) - problem.window.min_N) <= kActiveToleranceN) {
+      active.push_back(window_function_name(functions, d, "-") +
+                       " >= " + format("%g", problem.window.min_N) + " N" + note);
     }
-    if (std::abs(contact - problem.window.max_N) <= kActiveToleranceN) {
-      active.push_back(name + " <= " + format("%g", problem.window.max_N) + " N");
+    if (std::abs(functions.upper_contact_N(state, d) - problem.window.max_N) <= kActiveToleranceN) {
+      active.push_back(window_function_name(functions, d, "+") +
+                       " <= " + format("%g", problem.window.max_N) + " N" + note);
     }
   }
   if (std::abs(state.angle_deg - problem.angle_min_deg) <= kActiveToleranceDeg) {
@@ -45,17 +61,20 @@ std::vector<std::string> active_constraints(const EqualisationFunctions& functio
 std::vector<std::string> broken_limits(const EqualisationFunctions& functions,
                                        const AngleState& state) {
   const WindowLimits& window = functions.problem().window;
+  const std::string note = robust_note(functions);
   std::vector<std::string> broken;
   for (int d : {kDown, kUp}) {
-    const double contact = functions.contact_N(state, d);
-    const std::string head = direction_name(d) + " contact " + format("%.1f", contact) + " N ";
-    if (window.min_N - contact > kFeasibilityToleranceN) {
-      broken.push_back(head + "< " + format("%g", window.min_N) + " N by " +
-                       format("%.3g", window.min_N - contact) + " N");
+    const double lower = functions.lower_contact_N(state, d);
+    const double upper = functions.upper_contact_N(state, d);
+    if (window.min_N - lower > kFeasibilityToleranceN) {
+      broken.push_back(window_function_name(functions, d, "-") + " " + format("%.1f", lower) +
+                       " N < " + format("%g", window.min_N) + " N by " +
+                       format("%.3g", window.min_N - lower) + " N" + note);
     }
-    if (contact - window.max_N > kFeasibilityToleranceN) {
-      broken.push_back(head + "> " + format("%g", window.max_N) + " N by " +
-                       format("%.3g", contact - window.max_N) + " N");
+    if (upper - window.max_N > kFeasibilityToleranceN) {
+      broken.push_back(window_function_name(functions, d, "+") + " " + format("%.1f", upper) +
+                       " N > " + format("%g", window.max_N) + " N by " +
+                       format("%.3g", upper - window.max_N) + " N" + note);
     }
   }
   return broken;

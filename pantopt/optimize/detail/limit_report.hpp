@@ -3,6 +3,9 @@
 //
 //   active_constraints(f, s)  -> {"downstream contact >= 110 N", "angle <= 17 deg"}
 //   broken_limits(f, s)       -> {"upstream contact 192.3 N > 180 N by 12.3 N"}
+// With problem.robust_k = 2 the window functions are contact -/+ 2 sd:
+//   {"downstream contact - 2 sd >= 110 N (robust K=2)"},
+//   {"upstream contact + 2 sd 192.3 N > 180 N by 12.3 N (robust K=2)"}
 #pragma once
 
 #include <string>

@@ -47,6 +47,30 @@ StandardPrediction predict_standardised(const Problem& problem, const Factorisat
   return p;
 }
 
+Eigen::MatrixXd posterior_covariance_standardised(const Problem& problem, const Factorisation& f,
+                                                  const Eigen::MatrixXd& points) {
+  const Eigen::Index n = problem.size();
+  const Eigen::Index m = points.cols();
+  const Eigen::MatrixXd scaled = f.inv_length_scales.asDiagonal() * points;
+  Eigen::MatrixXd r(n, m);      // correlations with the samples
+  Eigen::MatrixXd prior(m, m);  // correlations between the points
+  Eigen::MatrixXd basis(f.beta.size(), m);
+  for (Eigen::Index j = 0; j < m; ++j) {
+    for (Eigen::Index i = 0; i < n; ++i)
+      r(i, j) =
+          correlation(problem.kernel, (scaled.col(j) - f.scaled_points.col(i)).squaredNorm()).value;
+    for (Eigen::Index i = 0; i < m; ++i)
+      prior(i, j) =
+          correlation(problem.kernel, (scaled.col(j) - scaled.col(i)).squaredNorm()).value;
+    basis.col(j) = detail::polynomial_basis(points.col(j), problem.trend_degree);
+  }
+  const Eigen::MatrixXd v = f.inverse_lower.triangularView<Eigen::Lower>() * r;  // L^-1 r
+  const Eigen::MatrixXd w = basis - f.trend_whitened.transpose() * v;            // f - F'R^-1 r
+  const Eigen::MatrixXd covariance =
+      f.sigma2 * (prior - v.transpose() * v + w.transpose() * f.gram.solve(w));
+  return 0.5 * (covariance + covariance.transpose());
+}
+
 LeaveOneOut closed_form_loo(const Factorisation& f) {
   const Eigen::MatrixXd projected = f.gram.solve(f.trend_solved.transpose());  // p x n
   const Eigen::VectorXd p_diagonal =

@@ -4,6 +4,7 @@
 //
 //   Factorisation f = factorise(problem, log_params);
 //   StandardPrediction p = predict_standardised(problem, f, u);   // p.mean, p.variance, ...
+//   Eigen::MatrixXd c = posterior_covariance_standardised(problem, f, us);  // us: d x m
 //   LeaveOneOut loo = closed_form_loo(f);                 // z_i - z_hat(-i), variances
 #pragma once
 
@@ -22,6 +23,13 @@ struct StandardPrediction {
 
 StandardPrediction predict_standardised(const Problem& problem, const Factorisation& f,
                                         const Eigen::VectorXd& u);
+
+// The posterior covariance between the points (unit box, one per column of `points`, d x m):
+// sigma2 (k(u_i, u_j) - r_i'R^-1 r_j + w_i'(F'R^-1F)^-1 w_j), the off-diagonal extension of
+// StandardPrediction::variance (of the latent process: no nugget on the diagonal); symmetric,
+// not clamped.
+Eigen::MatrixXd posterior_covariance_standardised(const Problem& problem, const Factorisation& f,
+                                                  const Eigen::MatrixXd& points);
 
 struct LeaveOneOut {
   Eigen::VectorXd error;     // z_i - prediction at x_i from the other points (beta refitted)
