@@ -23,7 +23,7 @@
 //   StudyOptions study;
 //   ProblemOptions options;
 //   add_study_options(command, study);
-//   add_problem_options(command, options);  // --static-uplift, --window, --angles, ...
+//   add_problem_options(command, options);  // --static-uplift, --window, --angles, --robust, ...
 //   const GivenProblem given = check_given_problem(options, study);
 //   ResultsStore store = open_existing_store(study.store_path);
 //   const StudyProblem stored = study_problem(store, study);
@@ -57,8 +57,8 @@
 
 namespace pantopt::app {
 
-// --static-uplift, --window, --angles, --air-density and --ipopt-output as the command line
-// gives them.
+// --static-uplift, --window, --angles, --air-density, --robust and --ipopt-output as the command
+// line gives them.
 struct ProblemOptions {
   std::string static_uplift = format_compact(paper_case::kStaticUpliftN);  // N, or a table
   double air_density_kg_m3 = pantograph::kAirDensity_kg_m3;
@@ -67,10 +67,12 @@ struct ProblemOptions {
   std::string angles =
       format_compact(paper_case::kAngleMinDeg) + ":" + format_compact(paper_case::kAngleMaxDeg);
   bool verbose_ipopt = false;
+  // --robust K: the window holds mean contact +/- K predictive sd (optimize::EqualisationProblem).
+  double robust_k = 0.0;
 };
 
-// Registers --static-uplift, --window, --angles and --air-density (each command registers its own
-// flags, e.g. --ipopt-output for verbose_ipopt).
+// Registers --static-uplift, --window, --angles, --air-density and --robust (each command
+// registers its own flags, e.g. --ipopt-output for verbose_ipopt).
 void add_problem_options(CLI::App& command, ProblemOptions& options);
 
 // The static uplift, window and angle bounds given on the command line, read before the store is
@@ -94,6 +96,7 @@ struct ResolvedProblem {
   surrogate::SurrogateOptions surrogate = surrogate::user_defaults();
   bool trend_given = false;  // --trend was given: it is the (angle, speed) model's trend too
   bool print_ipopt = false;
+  double robust_k = 0.0;  // --robust: copied into each answer's EqualisationProblem
   // problem_source, problem_overrides (the options given among `override_names`) and
   // problem_text; no speed model.
   AnswerBasis basis;
@@ -136,8 +139,8 @@ struct SpeedAnswer {
   // is inside. `contiguous` (when given) is set false when a grid angle between the edges is
   // outside the window.
   std::optional<AngleBand> band(bool* contiguous = nullptr) const;
-  // to_json(optimum, ...) with add_in_force() and add_basis(): `pantopt optimize --json`'s
-  // object.
+  // to_json(optimum, ...) with add_in_force() and add_basis(), and robust_k when --robust K > 0
+  // was given: `pantopt optimize --json`'s object.
   nlohmann::json to_json(const std::string& model_name) const;
 };
 
