@@ -62,6 +62,9 @@ nlohmann::json campaign_json(const doe::CampaignSpec& spec, nlohmann::json::arra
   document["speeds_kmh"] = spec.problem.speeds_kmh;
   document["model"] = surrogate::to_string(spec.surrogate.kind);
   document["problem_source"] = "campaign " + spec.name;
+  int evaluations = 0;  // each answer counts those at its speed
+  for (const auto& answer : document["answers"]) evaluations += answer.at("evaluations").get<int>();
+  document["evaluations"] = evaluations;
   return document;
 }
 

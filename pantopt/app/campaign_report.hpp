@@ -10,7 +10,8 @@
 // `pantopt run --json` prints that object for a campaign of one speed; for several speeds one
 // object (campaign_json()) with the keys `pantopt sweep --json` shares where they apply:
 // answers (the per-speed objects, in the campaign's speed order), campaign, store, speeds_kmh,
-// model and problem_source ("campaign NAME").
+// model, problem_source ("campaign NAME") and evaluations (the campaign's: the sum of the
+// answers', each counting those at its speed).
 //
 // Example:
 //   #include <iostream>

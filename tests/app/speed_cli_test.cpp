@@ -11,24 +11,12 @@
 
 #include "support/campaign_workspace.hpp"
 #include "support/model_truth.hpp"
+#include "support/paper_campaign.hpp"
 
 namespace pantopt::test_support {
 namespace {
 
 using nlohmann::json;
-
-// data/campaigns/paper-350.toml renamed, with other [problem] lines.
-std::string paper_campaign(const std::string& name, const std::string& speed_line,
-                           const std::string& window_line = "window_N = [110, 180]",
-                           const std::string& static_line = "static_uplift_N = 80") {
-  std::string text = read_text(std::string(PANTOPT_DATA_DIR) + "/campaigns/paper-350.toml");
-  text = std::regex_replace(text, std::regex("name = \"paper-350\""), "name = \"" + name + "\"");
-  text = std::regex_replace(text, std::regex("paper-350\\.db"), name + ".db");
-  text = std::regex_replace(text, std::regex("speed_kmh = 350"), speed_line);
-  text = std::regex_replace(text, std::regex("window_N = \\[110, 180\\]"), window_line);
-  text = std::regex_replace(text, std::regex("static_uplift_N = 80"), static_line);
-  return text;
-}
 
 struct Answer {
   CliResult result;
