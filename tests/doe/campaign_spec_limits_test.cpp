@@ -61,5 +61,45 @@ TEST(CampaignSpecLimits, TimesBeyondWhatTheClockHoldsAreRefused) {
   EXPECT_EQ(error_of(command_campaign("timeout_s = 1e7")), "(no error)");
 }
 
+// The model campaign with one more table at the end: line 10 is its first key.
+std::string model_campaign(const std::string& table) {
+  return "[campaign]\n"             // 1
+         "name = \"limits\"\n"      // 2
+         "[problem]\n"              // 3
+         "angle_deg = [-17, 17]\n"  // 4
+         "speed_kmh = 350\n"        // 5
+         "static_uplift_N = 80\n"   // 6
+         "window_N = [110, 180]\n"  // 7
+         "[evaluator]\n"            // 8
+         "kind = \"model\"\n" +     // 9
+         table;                     // 10...
+}
+
+TEST(CampaignSpecLimits, IntegersOutsideTheirRangeNameTheRange) {
+  EXPECT_EQ(error_of(model_campaign("[executor]\nmax_parallel = 4294967297\n")),
+            "limits.toml:11: [executor] max_parallel must be between 1 and 2147483647, got "
+            "4294967297");
+  EXPECT_EQ(error_of(model_campaign("[design]\nkind = \"grid\"\npoints = 2000000\n")),
+            "limits.toml:12: [design] points must be between 2 and 10000, got 2000000");
+  EXPECT_EQ(error_of(model_campaign("[refine]\nmax_evaluations = 1000000\n")),
+            "limits.toml:11: [refine] max_evaluations must be between 0 and 100000, got 1000000");
+  EXPECT_EQ(error_of(model_campaign("[refine]\nbatch = 0\n")),
+            "limits.toml:11: [refine] batch must be between 1 and 1024, got 0");
+  EXPECT_EQ(error_of(model_campaign("[design]\nkind = \"sobol\"\npoints = 10000\n")), "(no error)");
+}
+
+TEST(CampaignSpecLimits, ACampaignNameWithControlCharactersIsRefused) {
+  std::string text = model_campaign("");
+  const std::string escape = "name = \"limits\\u001b[31m\"";
+  text.replace(text.find("name = \"limits\""), std::string("name = \"limits\"").size(), escape);
+  EXPECT_EQ(error_of(text),
+            "limits.toml:2: [campaign] name must not hold control characters (newlines, tabs, "
+            "escapes)");
+  text = model_campaign("");
+  text.replace(text.find("name = \"limits\""), std::string("name = \"limits\"").size(),
+               "name = \"two\\nlines\"");
+  EXPECT_NE(error_of(text).find("control characters"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace pantopt::doe

@@ -14,6 +14,11 @@ void read_campaign_table(const TomlTable& t, const std::string& dir, CampaignSpe
   t.require("name", "the campaign's name in the results store");
   spec.name = *t.string("name");
   if (spec.name.empty()) t.fail_at("name", "name must not be empty");
+  // Names are printed to terminals and logs: a control character (newline, escape) would
+  // forge lines or colours there.
+  for (unsigned char c : spec.name)
+    if (c < 0x20 || c == 0x7f)
+      t.fail_at("name", "name must not hold control characters (newlines, tabs, escapes)");
   const std::string store = t.string("store").value_or(spec.name + ".db");
   if (store.empty()) t.fail_at("store", "store must name a file");
   spec.store_path = absolute_path(dir, store);

@@ -43,7 +43,7 @@ void read_design_table(const TomlTable& t, const ProblemSpec& problem, DesignSpe
   design.kind = kind == "grid"  ? DesignKind::grid
                 : kind == "lhs" ? DesignKind::lhs
                                 : DesignKind::sobol;
-  design.points = t.count("points", kind == "grid" ? 2 : 1, design.points);
+  design.points = t.count("points", kind == "grid" ? 2 : 1, kMaxDesignPoints, design.points);
   if (t.has("seed") && kind != "lhs")
     t.fail_at("seed", "seed applies to kind = \"lhs\" only (\"" + kind + "\" is deterministic)");
   design.seed =

@@ -67,7 +67,7 @@ CommandSettings read_command(const TomlTable& t, const std::string& dir) {
     checked("kill_grace_s", [&] { check_command_seconds("kill_grace_s", *grace, true); });
     command.kill_grace_s = *grace;
   }
-  command.retries = t.count("retries", 0, command.retries);
+  command.retries = t.count("retries", 0, kMaxRetries, command.retries);
 
   const TomlTable env = t.sub_table("env");
   if (env.present()) {

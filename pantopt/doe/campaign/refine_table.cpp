@@ -21,8 +21,8 @@ void read_refine_table(const TomlTable& t, const ExecutorSpec& executor,
                 "tolerance_deg must be positive, got " + format_compact(*tolerance));
     refine.tolerance_deg = *tolerance;
   }
-  refine.max_evaluations = t.count("max_evaluations", 0, refine.max_evaluations);
-  refine.batch = t.count("batch", 1, executor.max_parallel);
+  refine.max_evaluations = t.count("max_evaluations", 0, kMaxEvaluations, refine.max_evaluations);
+  refine.batch = t.count("batch", 1, kMaxBatch, executor.max_parallel);
 }
 
 }  // namespace pantopt::doe::campaign_file

@@ -17,6 +17,13 @@
 
 namespace pantopt::doe::campaign_file {
 
+// The ranges of the integer settings, so that a typo such as 4294967297 or 2000000 design points
+// gets a message instead of an overflow or a run that never ends (docs/campaign-file.md).
+inline constexpr int kMaxDesignPoints = 10000;
+inline constexpr int kMaxEvaluations = 100000;
+inline constexpr int kMaxBatch = 1024;
+inline constexpr int kMaxRetries = 100;
+
 // Every table of a campaign file and its keys.
 const std::map<std::string, std::vector<std::string>>& table_keys();
 

@@ -104,7 +104,7 @@ std::optional<std::int64_t> TomlTable::integer(const std::string& key, std::int6
   const std::int64_t value = i->get();
   if (value < min || value > max)
     fail(n->source(), key + " must be " +
-                          (max == std::numeric_limits<int>::max()
+                          (value < min && max == std::numeric_limits<int>::max()
                                ? "at least " + std::to_string(min)
                                : "between " + std::to_string(min) + " and " + std::to_string(max)) +
                           ", got " + std::to_string(value));
@@ -112,7 +112,11 @@ std::optional<std::int64_t> TomlTable::integer(const std::string& key, std::int6
 }
 
 int TomlTable::count(const std::string& key, int min, int fallback) const {
-  return static_cast<int>(integer(key, min, std::numeric_limits<int>::max()).value_or(fallback));
+  return count(key, min, std::numeric_limits<int>::max(), fallback);
+}
+
+int TomlTable::count(const std::string& key, int min, int max, int fallback) const {
+  return static_cast<int>(integer(key, min, max).value_or(fallback));
 }
 
 std::optional<std::string> TomlTable::string(const std::string& key) const {

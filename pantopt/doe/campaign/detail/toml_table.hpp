@@ -42,7 +42,10 @@ class TomlTable {
   double as_number(const toml::node& n, const std::string& what) const;
   std::optional<std::int64_t> integer(const std::string& key, std::int64_t min,
                                       std::int64_t max) const;
+  // An integer in [min, max] (max defaults to the largest int): the value, or fallback when the
+  // key is absent; out of range, "KEY must be between MIN and MAX, got V".
   int count(const std::string& key, int min, int fallback) const;
+  int count(const std::string& key, int min, int max, int fallback) const;
   std::optional<std::string> string(const std::string& key) const;
   // A string that must be one of `names` (else an error with a did-you-mean).
   std::optional<std::string> choice(const std::string& key,
