@@ -1,4 +1,6 @@
-// pantopt import --store FILE.db CSV...: evaluations from earlier studies into the store.
+// pantopt import --store FILE.db CSV...: evaluations from earlier studies into the store. A row
+// whose uplift is beyond the plausible magnitude (core/evaluation.hpp: 1e6 N) is stored as failed
+// with the reason, as a campaign stores such a result, so that no fit ever sees it.
 #include <CLI/CLI.hpp>
 #include <filesystem>
 #include <iostream>
@@ -6,6 +8,7 @@
 
 #include "pantopt/app/commands.hpp"
 #include "pantopt/core/evaluation_csv.hpp"
+#include "pantopt/core/number_text.hpp"
 #include "pantopt/core/results_store.hpp"
 
 namespace pantopt::app {
@@ -34,10 +37,18 @@ void run_import(const ImportOptions& options) {
                                  ? "import:" + std::filesystem::path(path).stem().string()
                                  : options.campaign;
     const auto campaign_id = store.ensure_campaign(name, "imported from " + path, "");
-    for (const auto& evaluation : evaluations)
-      store.record_evaluation(campaign_id, kImportFingerprint, evaluation);
+    int implausible = 0;
+    for (const auto& evaluation : evaluations) {
+      const Evaluation row = with_plausible_uplift(evaluation, kDefaultMaxAbsUpliftN);
+      implausible += row.status != evaluation.status;
+      store.record_evaluation(campaign_id, kImportFingerprint, row);
+    }
     std::cout << "imported " << evaluations.size() << " evaluations from " << path
-              << " into campaign '" << name << "' of " << options.store_path << "\n";
+              << " into campaign '" << name << "' of " << options.store_path;
+    if (implausible > 0)
+      std::cout << " (" << implausible << " stored as failed: |uplift_N| beyond "
+                << format_compact(kDefaultMaxAbsUpliftN) << " N)";
+    std::cout << "\n";
   }
 }
 

@@ -1,10 +1,12 @@
 #include "pantopt/core/evaluation.hpp"
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <ctime>
 
 #include "pantopt/core/error.hpp"
+#include "pantopt/core/number_text.hpp"
 
 namespace pantopt {
 
@@ -25,6 +27,17 @@ EvaluationStatus parse_evaluation_status(const std::string& text) {
   if (text == "ok") return EvaluationStatus::ok;
   if (text == "failed") return EvaluationStatus::failed;
   throw Error("unknown evaluation status '" + text + "' (expected pending, ok or failed)");
+}
+
+Evaluation with_plausible_uplift(Evaluation evaluation, double max_abs_uplift_N) {
+  if (evaluation.ok() && !(std::abs(*evaluation.uplift_N) <= max_abs_uplift_N)) {
+    evaluation.status = EvaluationStatus::failed;
+    evaluation.message =
+        "uplift_N = " + format_compact(*evaluation.uplift_N) +
+        " is beyond the plausible magnitude |uplift_N| <= " + format_compact(max_abs_uplift_N) +
+        " N ([evaluator] max_abs_uplift_N)";
+  }
+  return evaluation;
 }
 
 std::string utc_now_iso8601() {

@@ -43,17 +43,6 @@ EvaluationLedger::EvaluationLedger(ResultsStore& store, std::int64_t campaign_id
                 format_compact(max_abs_uplift_N_));
 }
 
-Evaluation EvaluationLedger::plausible(Evaluation evaluation) const {
-  if (evaluation.ok() && !(std::abs(*evaluation.uplift_N) <= max_abs_uplift_N_)) {
-    evaluation.status = EvaluationStatus::failed;
-    evaluation.message =
-        "uplift_N = " + format_compact(*evaluation.uplift_N) +
-        " is beyond the plausible magnitude |uplift_N| <= " + format_compact(max_abs_uplift_N_) +
-        " N ([evaluator] max_abs_uplift_N)";
-  }
-  return evaluation;
-}
-
 std::vector<Evaluation> EvaluationLedger::evaluate(const std::vector<DesignPoint>& points) {
   std::vector<Evaluation> results(points.size());
   std::vector<EvaluationJob> jobs;
@@ -100,7 +89,7 @@ std::vector<Evaluation> EvaluationLedger::evaluate(const std::vector<DesignPoint
     observer_->on_evaluation_started(jobs[job].point, job_id);
   };
   const auto finished = [&](std::size_t job, const Evaluation& evaluation) {
-    Evaluation row = plausible(evaluation);
+    Evaluation row = with_plausible_uplift(evaluation, max_abs_uplift_N_);
     row.point = jobs[job].point;  // stored under the requested point's key
     if (row.run_dir.empty()) row.run_dir = jobs[job].context.run_dir;
     if (row.source.empty()) row.source = fingerprint_;

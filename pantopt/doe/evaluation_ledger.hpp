@@ -60,8 +60,6 @@ class EvaluationLedger {
 
  private:
   std::vector<Evaluation> rows_at(double speed_kmh, bool want_pending) const;
-  // An ok result with an implausible uplift, turned into a failed one.
-  Evaluation plausible(Evaluation evaluation) const;
 
   ResultsStore& store_;
   std::int64_t campaign_id_;

@@ -50,6 +50,25 @@ TEST(ImportCli, ImportingTheSameTableTwiceKeepsOneRowPerEvaluation) {
   EXPECT_EQ(stored_rows(work.file("study.db")), rows);
 }
 
+// A table with an uplift of 1e155 N used to crash `fit` (SIGSEGV: no Kriging candidate had a
+// finite likelihood); the row is now stored as failed with the reason and the fit uses the rest.
+TEST(ImportCli, AnImplausibleUpliftIsStoredAsFailedAndTheFitSkipsIt) {
+  CliWorkspace work;
+  std::string table = read_text(paper_table());
+  const std::string row = "downstream,17,350,132.50";
+  ASSERT_NE(table.find(row), std::string::npos) << table;
+  table.replace(table.find(row), row.size(), "downstream,17,350,1e155");
+  work.write("huge.csv", table);
+  const CliResult imported = work.run({"import", "--store", "study.db", "huge.csv"});
+  ASSERT_EQ(imported.exit_status, 0) << imported.err;
+  EXPECT_NE(imported.out.find("(1 stored as failed: |uplift_N| beyond 1e+06 N)"), std::string::npos)
+      << imported.out;
+  const json status = json::parse(work.run({"status", "--store", "study.db", "--json"}).out);
+  EXPECT_EQ(status["campaigns"][0].at("failed").get<int>(), 1);
+  const CliResult fit = work.run({"fit", "--store", "study.db", "--json"});
+  EXPECT_EQ(fit.exit_status, 0) << fit.err;
+}
+
 TEST(StatusCli, ListsEachEvaluationWithPointStatusUpliftAndFingerprint) {
   CliWorkspace work;
   ASSERT_EQ(work.import_paper("study.db").exit_status, 0);
