@@ -46,7 +46,11 @@ nlohmann::json to_json(const doe::CampaignResult& result, const doe::CampaignSpe
   document["iterations"] = iterations;
   document["evaluated_uplift_N"] = evaluated(result, 0.0);
   document["evaluated_contact_N"] = evaluated(result, static_N);
-  document["predicted_root_deg"] = result.iterations.back().angle_deg;
+  // A campaign stopped before its first fit (too many failures) has no estimate.
+  document["predicted_root_deg"] = result.iterations.empty()
+                                       ? nlohmann::json()
+                                       : nlohmann::json(result.iterations.back().angle_deg);
+  if (result.iterations.empty()) document["angle_deg"] = nullptr;
   document["verification_error_deg"] = result.verification_error_deg;
   document["noise_floor_deg"] = result.noise_floor_deg;
   document["campaign"] = spec.name;
@@ -68,9 +72,25 @@ nlohmann::json campaign_json(const doe::CampaignSpec& spec, nlohmann::json::arra
   return document;
 }
 
+namespace {
+
+void print_evaluation_totals(std::ostream& out, const doe::CampaignResult& result,
+                             const doe::CampaignSpec& spec) {
+  out << "  " << result.evaluations << " evaluations (" << result.failed.size() << " failed) at "
+      << result.angles_evaluated.size() << " angles; store " << spec.store_path << "\n";
+  for (const auto& e : result.failed)
+    out << "  failed: " << e.point.describe() << ": " << e.message << "\n";
+}
+
+}  // namespace
+
 void print_campaign_result(std::ostream& out, const doe::CampaignResult& result,
                            const doe::CampaignSpec& spec, double speed_kmh) {
   out << "\ncampaign '" << spec.name << "': " << result.stop_reason << "\n";
+  if (result.iterations.empty()) {  // stopped before its first fit: no estimate to print
+    print_evaluation_totals(out, result, spec);
+    return;
+  }
   print_optimum(out, result.optimum, speed_kmh);
   print_in_force(out, spec.problem.window, spec.problem.static_uplift, speed_kmh);
   if (result.evaluated_down_uplift_N && result.evaluated_up_uplift_N) {
@@ -87,10 +107,7 @@ void print_campaign_result(std::ostream& out, const doe::CampaignResult& result,
   if (result.noise_floor_deg > 0.0)
     out << "; noise floor " << result.noise_floor_deg << " deg (tolerance widened by it)";
   out << "\n" << std::defaultfloat;
-  out << "  " << result.evaluations << " evaluations (" << result.failed.size() << " failed) at "
-      << result.angles_evaluated.size() << " angles; store " << spec.store_path << "\n";
-  for (const auto& e : result.failed)
-    out << "  failed: " << e.point.describe() << ": " << e.message << "\n";
+  print_evaluation_totals(out, result, spec);
 }
 
 }  // namespace pantopt::app

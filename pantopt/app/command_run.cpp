@@ -1,7 +1,8 @@
-// pantopt run CAMPAIGN.toml [--json] [--log-format plain|json]: a DOE campaign from its initial
-// design to a verified optimum, resumable: every finished evaluation in the store is reused
-// (doe::run_campaign). --json: one object; for several speeds {"answers": [...], "campaign", ...}
-// (campaign_report.hpp).
+// pantopt run CAMPAIGN.toml [--json] [--log-format plain|json] [--retry-failed]: a DOE campaign
+// from its initial design to a verified optimum, resumable: every finished evaluation in the store
+// is reused (doe::run_campaign), failed ones too unless --retry-failed. Exit status 1 when the
+// campaign stopped because too many evaluations failed ([evaluator] max_failure_fraction).
+// --json: one object; for several speeds {"answers": [...], "campaign", ...} (campaign_report.hpp).
 #include <CLI/CLI.hpp>
 #include <iostream>
 #include <memory>
@@ -19,6 +20,7 @@ struct RunOptions {
   std::string campaign_path;
   bool json = false;
   std::string log_format = "plain";
+  bool retry_failed = false;
 };
 
 std::unique_ptr<doe::CampaignObserver> make_progress(const std::string& format, std::ostream& out) {
@@ -37,12 +39,17 @@ int run_campaign(const RunOptions& options) {
   const auto document = [&](const doe::CampaignResult& result, double speed_kmh) {
     return to_json(result, spec, speed_kmh).dump();
   };
-  doe::run_campaign(spec, progress.get(), document, [&](const doe::SpeedResult& done) {
-    if (options.json)
-      results.push_back(to_json(done.result, spec, done.speed_kmh));
-    else
-      print_campaign_result(std::cout, done.result, spec, done.speed_kmh);
-  });
+  doe::CampaignRunOptions run_options;
+  run_options.retry_failed = options.retry_failed;
+  const doe::CampaignRun run = doe::run_campaign(
+      spec, progress.get(), document,
+      [&](const doe::SpeedResult& done) {
+        if (options.json)
+          results.push_back(to_json(done.result, spec, done.speed_kmh));
+        else
+          print_campaign_result(std::cout, done.result, spec, done.speed_kmh);
+      },
+      run_options);
   // One speed: its object; several: one object with the per-speed objects in "answers".
   if (options.json) {
     const nlohmann::json document = spec.problem.speeds_kmh.size() == 1 && results.size() == 1
@@ -50,6 +57,9 @@ int run_campaign(const RunOptions& options) {
                                         : campaign_json(spec, std::move(results));
     std::cout << document.dump(2) << "\n";
   }
+  // An unverified answer is still an answer (exit 0); a pipeline that keeps failing is not.
+  for (const auto& speed : run.speeds)
+    if (speed.result.stop == doe::StopReason::too_many_failures) return 1;
   return 0;
 }
 
@@ -69,6 +79,9 @@ void add_run_command(CLI::App& app, int& exit_status) {
                    "Progress as plain text lines (default) or one JSON object per event on "
                    "stderr (json)")
       ->check(CLI::IsMember({"plain", "json"}));
+  command->add_flag("--retry-failed", options->retry_failed,
+                    "Evaluate the campaign's failed points again (once each), e.g. after the "
+                    "pipeline was fixed");
   command->callback([options, &exit_status] { exit_status = run_campaign(*options); });
 }
 

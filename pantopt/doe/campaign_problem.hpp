@@ -24,7 +24,13 @@ struct RefinementSettings {
   double tolerance_deg = 0.05;
   int max_evaluations = 30;  // every finished evaluation of the campaign counts, failed ones too
   int batch = 1;             // angles proposed per iteration
+  // Stop (StopReason::too_many_failures) when more than this fraction of the latest
+  // kFailureWindow finished evaluations failed; 1 never stops.
+  double max_failure_fraction = 0.5;
 };
+
+// How many of the latest finished evaluations the failure limit looks at.
+inline constexpr int kFailureWindow = 8;
 
 struct CampaignProblem {
   double angle_min_deg = paper_case::kAngleMinDeg;

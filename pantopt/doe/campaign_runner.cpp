@@ -38,8 +38,14 @@ CampaignResult CampaignRunner::run() {
   CampaignResult result;
   result.speed_kmh = problem_.speed_kmh;
   std::vector<Evaluation> evals;  // finished at this speed; every stop happens after a fresh read
+  std::string failing;            // the failure stop's sentence, when it stopped on failures
   for (;;) {
     evals = ledger_.finished(problem_.speed_kmh);
+    failing = detail::failure_stop(evals, refine);
+    if (!failing.empty()) {
+      result.stop = StopReason::too_many_failures;
+      break;
+    }
     const int spent = static_cast<int>(evals.size());
     const auto models = fit_direction_models(evals, problem_.speed_kmh, problem_.surrogate);
     const auto& down = models.model(Direction::downstream);
@@ -79,7 +85,9 @@ CampaignResult CampaignRunner::run() {
       break;
     }
   }
-  result.stop_reason = stop_message(result.stop, result.optimum.angle_deg, refine.max_evaluations);
+  result.stop_reason =
+      failing.empty() ? stop_message(result.stop, result.optimum.angle_deg, refine.max_evaluations)
+                      : failing;
   detail::summarise(result, std::move(evals));
   observer_->on_campaign_finished(result);
   return result;

@@ -42,6 +42,7 @@ CampaignProblem campaign_problem(const CampaignSpec& spec, double speed_kmh) {
   problem.initial_angles_deg =
       initial_angles_deg(spec.design, problem.angle_min_deg, problem.angle_max_deg);
   problem.refine = spec.refine;
+  problem.refine.max_failure_fraction = spec.evaluator.max_failure_fraction;
   problem.surrogate = spec.surrogate;
   return problem;
 }

@@ -29,7 +29,7 @@ std::string point_id(const DesignPoint& point) {
 EvaluationLedger::EvaluationLedger(ResultsStore& store, std::int64_t campaign_id,
                                    const Evaluator& evaluator, Executor& executor,
                                    std::string work_dir, CampaignObserver* observer,
-                                   double max_abs_uplift_N)
+                                   LedgerSettings settings)
     : store_(store),
       campaign_id_(campaign_id),
       evaluator_(evaluator),
@@ -37,10 +37,10 @@ EvaluationLedger::EvaluationLedger(ResultsStore& store, std::int64_t campaign_id
       work_dir_(std::move(work_dir)),
       fingerprint_(evaluator.fingerprint()),
       observer_(observer ? observer : &no_observer()),
-      max_abs_uplift_N_(max_abs_uplift_N) {
-  if (!(max_abs_uplift_N_ > 0.0) || !std::isfinite(max_abs_uplift_N_))
+      settings_(settings) {
+  if (!(settings_.max_abs_uplift_N > 0.0) || !std::isfinite(settings_.max_abs_uplift_N))
     throw Error("max_abs_uplift_N must be a positive number of newtons, got " +
-                format_compact(max_abs_uplift_N_));
+                format_compact(settings_.max_abs_uplift_N));
 }
 
 std::vector<Evaluation> EvaluationLedger::evaluate(const std::vector<DesignPoint>& points) {
@@ -52,17 +52,20 @@ std::vector<Evaluation> EvaluationLedger::evaluate(const std::vector<DesignPoint
   std::map<std::string, std::size_t> first_slot_of_key;
   for (std::size_t i = 0; i < points.size(); ++i) {
     const auto stored = store_.find_evaluation(campaign_id_, fingerprint_, points[i]);
-    if (stored && stored->evaluation.status != EvaluationStatus::pending) {
+    const bool retry = stored && stored->evaluation.status == EvaluationStatus::failed &&
+                       settings_.retry_failed && !retried_.count(points[i].key());
+    if (stored && stored->evaluation.status != EvaluationStatus::pending && !retry) {
       results[i] = stored->evaluation;
       continue;
     }
+    if (retry) retried_.insert(points[i].key());
     if (first_slot_of_key.count(points[i].key())) continue;  // asked twice in one batch
     first_slot_of_key[points[i].key()] = i;
     const std::string id = point_id(points[i]);
     const std::string run_dir = (std::filesystem::path(work_dir_) / id).string();
     const EvaluationJob job{points[i], {run_dir, id}};
     // Pending with a job id: a previous process submitted it; follow that job if the executor can.
-    if (stored && !stored->evaluation.job_id.empty() &&
+    if (stored && !retry && !stored->evaluation.job_id.empty() &&
         executor_.reattach(stored->evaluation.job_id, job)) {
       pending_rows.push_back(stored->evaluation);
       attached_ids.push_back(stored->evaluation.job_id);
@@ -89,7 +92,7 @@ std::vector<Evaluation> EvaluationLedger::evaluate(const std::vector<DesignPoint
     observer_->on_evaluation_started(jobs[job].point, job_id);
   };
   const auto finished = [&](std::size_t job, const Evaluation& evaluation) {
-    Evaluation row = with_plausible_uplift(evaluation, max_abs_uplift_N_);
+    Evaluation row = with_plausible_uplift(evaluation, settings_.max_abs_uplift_N);
     row.point = jobs[job].point;  // stored under the requested point's key
     if (row.run_dir.empty()) row.run_dir = jobs[job].context.run_dir;
     if (row.source.empty()) row.source = fingerprint_;
@@ -125,6 +128,10 @@ std::vector<Evaluation> EvaluationLedger::finished(double speed_kmh) const {
 std::vector<DesignPoint> EvaluationLedger::pending(double speed_kmh) const {
   std::vector<DesignPoint> points;
   for (const auto& e : rows_at(speed_kmh, true)) points.push_back(e.point);
+  if (settings_.retry_failed)
+    for (const auto& e : rows_at(speed_kmh, false))
+      if (e.status == EvaluationStatus::failed && !retried_.count(e.point.key()))
+        points.push_back(e.point);
   return points;
 }
 

@@ -13,7 +13,8 @@
 // Run directories are <work_dir>/<point id> (e.g. a4.750000_downstream_v350), the same in every
 // run, so a rerun of a killed evaluation reuses its folder. A result whose uplift is beyond a
 // plausible magnitude (|uplift_N| > max_abs_uplift_N, default 1e6 N; a pipeline that printed
-// 1e308) is stored as failed with that reason, so no fit ever sees it. Jobs go to any Executor
+// 1e308) is stored as failed with that reason, so no fit ever sees it. With retry_failed, failed
+// rows are evaluated again, once each. Jobs go to any Executor
 // (core/executor.hpp) by submit/poll; only this (the polling) thread writes to the store. The
 // observer (may be null) hears of each job started and finished.
 //
@@ -32,6 +33,7 @@
 #pragma once
 
 #include <cstdint>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -42,19 +44,27 @@
 
 namespace pantopt::doe {
 
+struct LedgerSettings {
+  double max_abs_uplift_N = kDefaultMaxAbsUpliftN;  // larger results are stored as failed
+  // A failed row is evaluated again (once per ledger, attempt + 1) instead of being reused:
+  // `pantopt run --retry-failed`, after the pipeline was fixed.
+  bool retry_failed = false;
+};
+
 class EvaluationLedger {
  public:
   // store, evaluator, executor and observer must outlive the ledger. Throws pantopt::Error
-  // unless max_abs_uplift_N is positive and finite.
+  // unless settings.max_abs_uplift_N is positive and finite.
   EvaluationLedger(ResultsStore& store, std::int64_t campaign_id, const Evaluator& evaluator,
                    Executor& executor, std::string work_dir, CampaignObserver* observer,
-                   double max_abs_uplift_N = kDefaultMaxAbsUpliftN);
+                   LedgerSettings settings = {});
 
   std::vector<Evaluation> evaluate(const std::vector<DesignPoint>& points);
 
   // Finished evaluations of this campaign and evaluator at a speed, in the order they were stored.
   std::vector<Evaluation> finished(double speed_kmh) const;
-  // Points started but never finished (the coordinator was killed) at a speed.
+  // Points started but never finished (the coordinator was killed) at a speed; with
+  // retry_failed, the failed points there too (the runners evaluate these with the design).
   std::vector<DesignPoint> pending(double speed_kmh) const;
   int evaluations_run() const { return evaluations_run_; }  // by this ledger, this process
 
@@ -68,7 +78,8 @@ class EvaluationLedger {
   std::string work_dir_;
   std::string fingerprint_;
   CampaignObserver* observer_;
-  double max_abs_uplift_N_;
+  LedgerSettings settings_;
+  std::set<std::string> retried_;  // keys of failed rows evaluated again by this ledger
   int evaluations_run_ = 0;
 };
 

@@ -84,10 +84,13 @@ std::vector<CampaignResult> SpeedRangeRunner::run() {
   model_settings.surrogate = shared.surrogate;
   model_settings.air_density_kg_m3 = shared.air_density_kg_m3;
 
-  const auto finish = [&](SpeedState& state, StopReason stop, std::vector<Evaluation> evals) {
+  const auto finish = [&](SpeedState& state, StopReason stop, std::vector<Evaluation> evals,
+                          const std::string& sentence = "") {
     auto& result = state.result;
     result.stop = stop;
-    result.stop_reason = stop_message(stop, result.optimum.angle_deg, refine.max_evaluations);
+    result.stop_reason = sentence.empty()
+                             ? stop_message(stop, result.optimum.angle_deg, refine.max_evaluations)
+                             : sentence;
     detail::summarise(result, std::move(evals));
     state.finished = true;
     observer_->on_campaign_finished(result);
@@ -97,6 +100,14 @@ std::vector<CampaignResult> SpeedRangeRunner::run() {
     std::vector<Evaluation> evals;  // finished at the requested speeds
     for (const auto& problem : problems_)
       for (auto& e : ledger_.finished(problem.speed_kmh)) evals.push_back(std::move(e));
+    const std::string failing = detail::failure_stop(evals, refine);
+    if (!failing.empty()) {
+      for (auto& state : states)
+        if (!state.finished)
+          finish(state, StopReason::too_many_failures, at_speed(evals, state.problem->speed_kmh),
+                 failing);
+      break;
+    }
     const int spent = static_cast<int>(evals.size());
     const SpeedModels models = fit_speed_models(evals, model_settings);
 

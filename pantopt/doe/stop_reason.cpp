@@ -14,6 +14,8 @@ std::string to_string(StopReason reason) {
       return "nothing-left-to-evaluate";
     case StopReason::proposals_already_evaluated:
       return "proposals-already-evaluated";
+    case StopReason::too_many_failures:
+      return "too-many-failures";
   }
   return "unknown";
 }
@@ -33,6 +35,9 @@ std::string stop_message(StopReason reason, double verified_angle_deg, int max_e
              "but the estimate is not verified";
     case StopReason::proposals_already_evaluated:
       return "the proposed angles were all evaluated already";
+    case StopReason::too_many_failures:
+      return "stopped: too many evaluations failed; fix the pipeline, then run again with "
+             "--retry-failed";
   }
   return "unknown stop reason";
 }

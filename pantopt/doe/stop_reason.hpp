@@ -17,10 +17,11 @@ enum class StopReason {
   budget_spent,                 // max_evaluations reached before the estimate was verified
   nothing_left_to_evaluate,     // the criterion vanishes everywhere, the estimate is not verified
   proposals_already_evaluated,  // every proposed angle had been evaluated already
+  too_many_failures,            // the failed fraction of the latest evaluations passed the limit
 };
 
 // A short machine-readable name: "verified", "verified-least-violating", "budget-spent",
-// "nothing-left-to-evaluate", "proposals-already-evaluated".
+// "nothing-left-to-evaluate", "proposals-already-evaluated", "too-many-failures".
 std::string to_string(StopReason reason);
 
 // The sentence for people, e.g. "verified: evaluated at 4.730656 deg (least-violating angle)" or

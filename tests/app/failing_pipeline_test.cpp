@@ -2,6 +2,7 @@
 // goes on without them, verifies the truth's angle and lists every failure with its reason.
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <map>
 
 #include "support/campaign_workspace.hpp"
@@ -77,6 +78,51 @@ TEST(FailingPipeline, CampaignVerifiesAndReportsEachFailureWithItsReason) {
     const std::string line = text.out.substr(at, text.out.find('\n', at) - at);
     EXPECT_NE(line.find(reason), std::string::npos) << line;
   }
+}
+
+// Fails at every angle outside the design while a file "broken" sits beside the campaign.
+const char* const kBrokenAfterTheDesignHook =
+    "if os.path.exists(os.path.join(os.path.dirname(log_path), 'broken')) and \\\n"
+    "        angle not in (-17.0, 0.0, 17.0):\n"
+    "    sys.stderr.write('mesh failed\\n')\n"
+    "    sys.exit(1)\n";
+
+TEST(FailingPipeline, APipelineThatKeepsFailingStopsTheCampaignAndRetryFailedResumesIt) {
+  CliWorkspace work;
+  work.write("truth.py", pipeline_script(kBrokenAfterTheDesignHook));
+  work.write("broken", "");
+  CampaignText campaign;
+  work.write("truth.toml", campaign.text());
+
+  // The design's 6 succeed, then every pair fails: after 3 failed pairs 6 of the latest 8
+  // evaluations failed, more than half: stop, exit 1, not the whole budget of 30.
+  const CliResult stopped = work.run({"run", "truth.toml", "--json"});
+  EXPECT_EQ(stopped.exit_status, 1) << stopped.err;
+  const json first = json::parse(stopped.out);
+  EXPECT_EQ(first.at("stop_code"), "too-many-failures");
+  EXPECT_NE(first.at("stop_reason")
+                .get<std::string>()
+                .find("(6 of the latest 8 failed, more than max_failure_fraction 0.5; the last at "
+                      "angle "),
+            std::string::npos)
+      << first.at("stop_reason");
+  EXPECT_EQ(first.at("evaluations").get<int>(), 12);
+  EXPECT_NE(first.at("stop_reason").get<std::string>().find("--retry-failed"), std::string::npos);
+
+  // Fixed, but run again as it was: the failed rows are reused and it stops at once.
+  std::filesystem::remove(work.file("broken"));
+  const auto starts_before = read_calls(work.file("calls.log")).size();
+  const CliResult again = work.run({"run", "truth.toml", "--json"});
+  EXPECT_EQ(again.exit_status, 1);
+  EXPECT_EQ(read_calls(work.file("calls.log")).size(), starts_before);
+
+  // --retry-failed evaluates the 6 failed points again and goes on to a verified answer.
+  const CliResult retried = work.run({"run", "truth.toml", "--json", "--retry-failed"});
+  ASSERT_EQ(retried.exit_status, 0) << retried.err;
+  const json answer = json::parse(retried.out);
+  EXPECT_TRUE(answer.at("verified").get<bool>()) << answer.dump(2);
+  EXPECT_NEAR(answer.at("angle_deg").get<double>(), truth_root_deg(), 0.05);
+  EXPECT_TRUE(answer.at("failed").empty()) << answer.at("failed").dump(2);
 }
 
 }  // namespace

@@ -196,12 +196,12 @@ TEST(EvaluationLedger, AnImplausibleUpliftIsStoredAsFailedWithTheReason) {
             "([evaluator] max_abs_uplift_N)");
 
   EvaluationLedger strict(f.store, f.campaign, f.evaluator, scheduler, f.dir.file("work"), nullptr,
-                          4.0);
+                          {4.0, false});
   EXPECT_EQ(strict.evaluate({{-5.0, Direction::upstream, 350.0}})[0].status,
             EvaluationStatus::failed);
   EXPECT_EQ(strict.evaluate({{4.0, Direction::upstream, 350.0}})[0].status, EvaluationStatus::ok);
   EXPECT_THROW(EvaluationLedger(f.store, f.campaign, f.evaluator, scheduler, f.dir.file("work"),
-                                nullptr, 0.0),
+                                nullptr, {0.0, false}),
                Error);
 }
 

@@ -17,7 +17,8 @@ const std::vector<std::string> kCommandKeys = {"argv",         "direction_names"
 
 const std::vector<std::string>& evaluator_table_keys() {
   static const std::vector<std::string> keys = [] {
-    std::vector<std::string> all = {"kind", "case", "parameters", "max_abs_uplift_N"};
+    std::vector<std::string> all = {"kind", "case", "parameters", "max_abs_uplift_N",
+                                    "max_failure_fraction"};
     all.insert(all.end(), kCommandKeys.begin(), kCommandKeys.end());
     return all;
   }();
@@ -106,6 +107,12 @@ void read_evaluator_table(const TomlTable& t, const std::string& dir, EvaluatorS
       t.fail_at("max_abs_uplift_N", "max_abs_uplift_N must be a positive number of newtons, got " +
                                         format_compact(*limit));
     evaluator.max_abs_uplift_N = *limit;
+  }
+  if (auto fraction = t.number("max_failure_fraction")) {
+    if (!(*fraction >= 0.0 && *fraction <= 1.0))
+      t.fail_at("max_failure_fraction",
+                "max_failure_fraction must be between 0 and 1, got " + format_compact(*fraction));
+    evaluator.max_failure_fraction = *fraction;
   }
   if (kind == "slurm")
     t.fail_at("kind",

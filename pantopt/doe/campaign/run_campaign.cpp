@@ -20,7 +20,8 @@ std::unique_ptr<Executor> make_executor(const ExecutorSpec& spec) {
 }
 
 CampaignRun run_campaign(const CampaignSpec& spec, CampaignObserver* observer,
-                         const OptimumDocument& document, const OnSpeedResult& on_result) {
+                         const OptimumDocument& document, const OnSpeedResult& on_result,
+                         const CampaignRunOptions& options) {
   const auto evaluator = make_evaluator(spec.evaluator);
   std::filesystem::create_directories(std::filesystem::path(spec.store_path).parent_path());
   const RunLock lock = RunLock::acquire(spec.store_path);  // before the store is touched
@@ -34,7 +35,7 @@ CampaignRun run_campaign(const CampaignSpec& spec, CampaignObserver* observer,
 
   const auto executor = make_executor(spec.executor);
   EvaluationLedger ledger(store, run.campaign_id, *evaluator, *executor, spec.work_dir, observer,
-                          spec.evaluator.max_abs_uplift_N);
+                          {spec.evaluator.max_abs_uplift_N, options.retry_failed});
   const std::string model_name = surrogate::to_string(spec.surrogate.kind);
   const auto& speeds_kmh = spec.problem.speeds_kmh;
   std::vector<CampaignResult> results;

@@ -54,7 +54,13 @@ using OnSpeedResult = std::function<void(const SpeedResult& speed)>;
 std::unique_ptr<Executor> make_executor(const ExecutorSpec& spec);
 
 // observer and on_result may be null.
+// What the command line adds to the campaign file.
+struct CampaignRunOptions {
+  bool retry_failed = false;  // evaluate failed rows again (EvaluationLedger, LedgerSettings)
+};
+
 CampaignRun run_campaign(const CampaignSpec& spec, CampaignObserver* observer,
-                         const OptimumDocument& document, const OnSpeedResult& on_result = nullptr);
+                         const OptimumDocument& document, const OnSpeedResult& on_result = nullptr,
+                         const CampaignRunOptions& options = {});
 
 }  // namespace pantopt::doe

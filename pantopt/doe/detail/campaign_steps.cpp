@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "pantopt/core/error.hpp"
+#include "pantopt/core/number_text.hpp"
 
 namespace pantopt::doe::detail {
 
@@ -55,6 +56,29 @@ void report_verified(CampaignResult& result, const optimize::Optimum& estimate,
   result.evaluated_down_uplift_N = verification.uplifts_N[0];
   result.evaluated_up_uplift_N = verification.uplifts_N[1];
   result.stop = estimate.feasible ? StopReason::verified : StopReason::verified_least_violating;
+}
+
+std::string failure_stop(const std::vector<Evaluation>& evaluations,
+                         const RefinementSettings& refine) {
+  if (static_cast<int>(evaluations.size()) < kFailureWindow) return "";
+  std::vector<const Evaluation*> latest;
+  for (const auto& e : evaluations) latest.push_back(&e);
+  std::stable_sort(latest.begin(), latest.end(), [](const Evaluation* a, const Evaluation* b) {
+    return a->finished_at < b->finished_at;  // ISO 8601 UTC text sorts by time
+  });
+  latest.erase(latest.begin(), latest.end() - kFailureWindow);
+  int failed = 0;
+  const Evaluation* last_failed = nullptr;
+  for (const Evaluation* e : latest)
+    if (e->status == EvaluationStatus::failed) {
+      ++failed;
+      last_failed = e;
+    }
+  if (failed <= refine.max_failure_fraction * kFailureWindow) return "";
+  return stop_message(StopReason::too_many_failures, 0.0, refine.max_evaluations) + " (" +
+         std::to_string(failed) + " of the latest " + std::to_string(kFailureWindow) +
+         " failed, more than max_failure_fraction " + format_compact(refine.max_failure_fraction) +
+         "; the last at " + last_failed->point.describe() + ": " + last_failed->message + ")";
 }
 
 void summarise(CampaignResult& result, std::vector<Evaluation> evaluations) {

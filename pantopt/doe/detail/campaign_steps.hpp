@@ -3,6 +3,7 @@
 // campaign problem, the report of a verified angle and the totals of a result. Internal to doe.
 #pragma once
 
+#include <string>
 #include <vector>
 
 #include "pantopt/core/design_point.hpp"
@@ -32,6 +33,11 @@ std::vector<double> angles_of(const std::vector<Evaluation>& evaluations);
 // answer: sqrt(sd^2 + (angle - root)^2)).
 void report_verified(CampaignResult& result, const optimize::Optimum& estimate,
                      const Verification& verification, const optimize::EqualisationSolver& solver);
+
+// When more than refine.max_failure_fraction of the latest kFailureWindow finished evaluations
+// (by finish time) failed: the stop sentence with the count and the last reason; else empty.
+std::string failure_stop(const std::vector<Evaluation>& evaluations,
+                         const RefinementSettings& refine);
 
 // Totals over the finished evaluations: count, distinct angles in order, failures.
 void summarise(CampaignResult& result, std::vector<Evaluation> evaluations);
