@@ -11,6 +11,7 @@ packages=(
   build-essential cmake pkg-config git python3
   libeigen3-dev libceres-dev coinor-libipopt-dev libsqlite3-dev sqlite3
   libtomlplusplus-dev nlohmann-json3-dev libcli11-dev libboost-dev libgtest-dev
+  slurmctld slurmd slurm-client munge  # the `slurm` tests start a one-node cluster of their own
 )
 missing=()
 for p in "${packages[@]}"; do

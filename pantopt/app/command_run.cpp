@@ -1,13 +1,16 @@
-// pantopt run CAMPAIGN.toml [--json] [--log-format plain|json]: a DOE campaign from its initial
-// design to a verified optimum, resumable: every finished evaluation in the store is reused
-// (doe::run_campaign).
+// pantopt run CAMPAIGN.toml [--json] [--log-format plain|json] [--cancel-on-exit]: a DOE campaign
+// from its initial design to a verified optimum, resumable: every finished evaluation in the store
+// is reused (doe::run_campaign). With a Slurm executor, SIGINT/SIGTERM stop it (exit status 130)
+// leaving the jobs running for the next run to re-attach, or cancelling them (--cancel-on-exit).
 #include <CLI/CLI.hpp>
+#include <csignal>
 #include <iostream>
 #include <memory>
 
 #include "pantopt/app/campaign_progress.hpp"
 #include "pantopt/app/campaign_report.hpp"
 #include "pantopt/app/commands.hpp"
+#include "pantopt/core/slurm_executor.hpp"
 #include "pantopt/doe/campaign/run_campaign.hpp"
 
 namespace pantopt::app {
@@ -17,7 +20,19 @@ struct RunOptions {
   std::string campaign_path;
   bool json = false;
   std::string log_format = "plain";
+  bool cancel_on_exit = false;  // slurm: scancel this run's jobs on SIGINT/SIGTERM
 };
+
+extern "C" void stop_on_signal(int /*signal*/) { request_batch_stop(); }
+
+// With a Slurm executor, SIGINT and SIGTERM stop the run at its next poll (the jobs are left
+// running, or cancelled with --cancel-on-exit); with the local one they end pantopt as before.
+void catch_stop_signals() {
+  struct sigaction action {};
+  action.sa_handler = stop_on_signal;
+  sigemptyset(&action.sa_mask);
+  for (int sig : {SIGINT, SIGTERM}) sigaction(sig, &action, nullptr);
+}
 
 std::unique_ptr<doe::CampaignObserver> make_progress(const std::string& format, std::ostream& out) {
   if (format == "json") return std::make_unique<JsonLinesProgress>(out);
@@ -25,7 +40,10 @@ std::unique_ptr<doe::CampaignObserver> make_progress(const std::string& format, 
 }
 
 int run_campaign(const RunOptions& options) {
-  const doe::CampaignSpec spec = doe::load_campaign_spec(options.campaign_path);
+  doe::CampaignSpec spec = doe::load_campaign_spec(options.campaign_path);
+  const bool slurm = spec.executor.kind == doe::ExecutorKind::slurm;
+  spec.executor.slurm.cancel_on_stop = options.cancel_on_exit;
+  if (slurm) catch_stop_signals();
   // Plain progress shares stdout with the text result; JSON progress lines, and any progress with
   // --json, go to stderr, so that stdout holds one format.
   const bool progress_on_stderr = options.json || options.log_format == "json";
@@ -35,12 +53,21 @@ int run_campaign(const RunOptions& options) {
   const auto document = [&](const doe::CampaignResult& result, double speed_kmh) {
     return to_json(result, spec, speed_kmh).dump();
   };
-  doe::run_campaign(spec, progress.get(), document, [&](const doe::SpeedResult& done) {
-    if (options.json)
-      results.push_back(to_json(done.result, spec, done.speed_kmh));
-    else
-      print_campaign_result(std::cout, done.result, spec, done.speed_kmh);
-  });
+  try {
+    doe::run_campaign(spec, progress.get(), document, [&](const doe::SpeedResult& done) {
+      if (options.json)
+        results.push_back(to_json(done.result, spec, done.speed_kmh));
+      else
+        print_campaign_result(std::cout, done.result, spec, done.speed_kmh);
+    });
+  } catch (const BatchInterrupted&) {
+    std::cerr << (options.cancel_on_exit
+                      ? "pantopt run: interrupted; cancelled (scancel) the Slurm jobs this run "
+                        "was following\n"
+                      : "pantopt run: interrupted; the Slurm jobs keep running and the next "
+                        "`pantopt run` of this file re-attaches to them\n");
+    return 130;
+  }
   if (options.json) std::cout << (results.size() == 1 ? results[0] : results).dump(2) << "\n";
   return 0;
 }
@@ -61,6 +88,9 @@ void add_run_command(CLI::App& app, int& exit_status) {
                    "Progress as plain text lines (default) or one JSON object per event on "
                    "stderr (json)")
       ->check(CLI::IsMember({"plain", "json"}));
+  command->add_flag("--cancel-on-exit", options->cancel_on_exit,
+                    "With [executor] kind = \"slurm\": on SIGINT/SIGTERM, scancel the jobs this "
+                    "run follows (default: leave them running for the next run to re-attach)");
   command->callback([options, &exit_status] { exit_status = run_campaign(*options); });
 }
 

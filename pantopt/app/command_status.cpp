@@ -1,7 +1,9 @@
 // pantopt status --store FILE.db [--json]: the store's evaluations by campaign, with their status
-// (ok / failed / pending), uplift or failure message and evaluator fingerprint.
+// (ok / failed / pending), uplift or failure message and evaluator fingerprint; for a pending
+// evaluation its job id and, when its campaign file runs on Slurm, squeue's state of that job.
 #include <CLI/CLI.hpp>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <map>
 #include <memory>
@@ -9,7 +11,10 @@
 
 #include "pantopt/app/commands.hpp"
 #include "pantopt/app/stored_study.hpp"
+#include "pantopt/core/error.hpp"
 #include "pantopt/core/results_store.hpp"
+#include "pantopt/core/slurm_executor.hpp"
+#include "pantopt/doe/campaign/campaign_spec.hpp"
 
 namespace pantopt::app {
 namespace {
@@ -30,14 +35,43 @@ struct CampaignStatus {
   CampaignRecord record;
   std::vector<StoredEvaluation> evaluations;
   std::map<EvaluationStatus, std::size_t> counts;
+  bool slurm = false;  // its stored campaign file has [executor] kind = "slurm"
 };
+
+bool runs_on_slurm(const ResultsStore& store, const CampaignRecord& record) {
+  if (record.spec_hash.empty() || record.spec_text.empty()) return false;  // imported
+  try {
+    const auto dir = std::filesystem::absolute(store.path()).parent_path().string();
+    return doe::parse_campaign_spec(record.spec_text, record.name, dir).executor.kind ==
+           doe::ExecutorKind::slurm;
+  } catch (const Error&) {
+    return false;
+  }
+}
+
+// squeue's state of every pending job of a Slurm campaign, by job id ("" when squeue knows none).
+std::map<std::string, std::string> queue_states(const std::vector<CampaignStatus>& campaigns) {
+  std::vector<std::string> ids;
+  for (const auto& campaign : campaigns)
+    if (campaign.slurm)
+      for (const auto& stored : campaign.evaluations)
+        if (stored.evaluation.status == EvaluationStatus::pending &&
+            !stored.evaluation.job_id.empty())
+          ids.push_back(stored.evaluation.job_id);
+  try {
+    return slurm_queue_states(ids);
+  } catch (const Error&) {
+    return {};
+  }
+}
 
 std::vector<CampaignStatus> collect(const ResultsStore& store) {
   std::vector<CampaignStatus> campaigns;
   std::map<std::int64_t, std::size_t> index_of_id;
   for (auto& record : store.campaigns()) {
     index_of_id[record.id] = campaigns.size();
-    campaigns.push_back({std::move(record), {}, {}});
+    const bool slurm = runs_on_slurm(store, record);
+    campaigns.push_back({std::move(record), {}, {}, slurm});
   }
   for (auto& stored : store.evaluations({})) {
     auto& campaign = campaigns.at(index_of_id.at(stored.campaign_id));
@@ -52,8 +86,23 @@ std::size_t count(const CampaignStatus& campaign, EvaluationStatus status) {
   return found == campaign.counts.end() ? 0 : found->second;
 }
 
-nlohmann::json to_json(const StoredEvaluation& stored) {
+// "job 42 RUNNING" for a pending evaluation of a Slurm campaign, else empty.
+std::string job_text(const StoredEvaluation& stored, bool slurm,
+                     const std::map<std::string, std::string>& states) {
   const Evaluation& e = stored.evaluation;
+  if (!slurm || e.status != EvaluationStatus::pending || e.job_id.empty()) return {};
+  const auto state = states.find(e.job_id);
+  return "job " + e.job_id + " " + (state == states.end() ? "not in squeue" : state->second);
+}
+
+nlohmann::json to_json(const StoredEvaluation& stored, bool slurm,
+                       const std::map<std::string, std::string>& states) {
+  const Evaluation& e = stored.evaluation;
+  nlohmann::json scheduler_state;
+  if (slurm && e.status == EvaluationStatus::pending && !e.job_id.empty()) {
+    const auto state = states.find(e.job_id);
+    scheduler_state = state == states.end() ? "not in squeue" : state->second;
+  }
   return {{"id", stored.id},
           {"point", e.point.describe()},
           {"angle_deg", e.point.angle_deg ? nlohmann::json(*e.point.angle_deg) : nlohmann::json()},
@@ -62,14 +111,18 @@ nlohmann::json to_json(const StoredEvaluation& stored) {
           {"status", to_string(e.status)},
           {"uplift_N", e.uplift_N ? nlohmann::json(*e.uplift_N) : nlohmann::json()},
           {"message", e.message},
+          {"job_id", e.job_id.empty() ? nlohmann::json() : nlohmann::json(e.job_id)},
+          {"scheduler_state", scheduler_state},
           {"fingerprint", short_fingerprint(stored.fingerprint)}};
 }
 
 void print_json(const ResultsStore& store, const std::vector<CampaignStatus>& campaigns) {
+  const auto states = queue_states(campaigns);
   nlohmann::json list = nlohmann::json::array();
   for (const auto& campaign : campaigns) {
     nlohmann::json rows = nlohmann::json::array();
-    for (const auto& stored : campaign.evaluations) rows.push_back(to_json(stored));
+    for (const auto& stored : campaign.evaluations)
+      rows.push_back(to_json(stored, campaign.slurm, states));
     list.push_back({{"name", campaign.record.name},
                     {"ok", count(campaign, EvaluationStatus::ok)},
                     {"failed", count(campaign, EvaluationStatus::failed)},
@@ -89,6 +142,7 @@ std::string outcome(const Evaluation& e) {
 }
 
 void print_text(const ResultsStore& store, const std::vector<CampaignStatus>& campaigns) {
+  const auto states = queue_states(campaigns);
   if (campaigns.empty()) std::cout << store.path() << ": no campaigns\n";
   for (const auto& campaign : campaigns) {
     std::cout << "campaign '" << campaign.record.name << "': " << campaign.evaluations.size()
@@ -100,8 +154,9 @@ void print_text(const ResultsStore& store, const std::vector<CampaignStatus>& ca
       char head[160];
       std::snprintf(head, sizeof head, "  #%-5lld %-36s %-8s", static_cast<long long>(stored.id),
                     e.point.describe().c_str(), to_string(e.status).c_str());
-      std::cout << head << " " << outcome(e) << "  [" << short_fingerprint(stored.fingerprint)
-                << "]\n";
+      const std::string job = job_text(stored, campaign.slurm, states);
+      std::cout << head << " " << (job.empty() ? outcome(e) : job) << "  ["
+                << short_fingerprint(stored.fingerprint) << "]\n";
     }
   }
 }

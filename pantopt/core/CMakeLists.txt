@@ -13,6 +13,7 @@ pantopt_layer(core
     process/json_result.cpp
     process/run_process.cpp
     results_store.cpp
+    slurm_executor.cpp
     store/schema.cpp
     store/sqlite.cpp
     text_hash.cpp

@@ -70,36 +70,6 @@ std::map<std::string, std::string> expand_env(const CommandSettings& settings,
   return env;
 }
 
-// The text of the last `max_bytes` of a file (from a line start when cut), empty if unreadable.
-std::string read_tail(const fs::path& path, std::size_t max_bytes) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return {};
-  in.seekg(0, std::ios::end);
-  const std::streamoff size = in.tellg();
-  const std::streamoff start = size > static_cast<std::streamoff>(max_bytes)
-                                   ? size - static_cast<std::streamoff>(max_bytes)
-                                   : 0;
-  in.seekg(start);
-  std::string text(static_cast<std::size_t>(size - start), '\0');
-  in.read(text.data(), static_cast<std::streamsize>(text.size()));
-  if (start > 0) {
-    const std::size_t newline = text.find('\n');
-    text.erase(0, newline == std::string::npos ? text.size() : newline + 1);
-  }
-  return text;
-}
-
-std::string last_line_of(const fs::path& path) {
-  const std::string text = read_tail(path, 64 * 1024);
-  std::size_t end = text.find_last_not_of(" \t\r\n");
-  if (end == std::string::npos) return {};
-  const std::size_t newline = text.rfind('\n', end);
-  const std::size_t begin = newline == std::string::npos ? 0 : newline + 1;
-  std::string line = text.substr(begin, end + 1 - begin);
-  if (line.size() > 300) line = line.substr(0, 300) + "...";
-  return line;
-}
-
 std::string signal_name(int sig) {
   const char* description = strsignal(sig);
   return "signal " + std::to_string(sig) +
@@ -113,13 +83,7 @@ std::string shell_quoted(const std::vector<std::string>& argv) {
     const bool plain = !arg.empty() && arg.find_first_not_of(
                                            "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
                                            "0123456789_-+=/.,:@%") == std::string::npos;
-    if (plain) {
-      line += arg;
-      continue;
-    }
-    line += '\'';
-    for (char c : arg) line += c == '\'' ? std::string("'\\''") : std::string(1, c);
-    line += '\'';
+    line += plain ? arg : shell_single_quoted(arg);
   }
   return line;
 }
@@ -179,8 +143,8 @@ std::vector<std::string> CommandEvaluator::expand_argv(const DesignPoint& point,
   return argv;
 }
 
-Evaluation CommandEvaluator::evaluate(const DesignPoint& point,
-                                      const EvaluationContext& context) const {
+PreparedCommand CommandEvaluator::prepare(const DesignPoint& point,
+                                          const EvaluationContext& context, int attempt) const {
   if (context.run_dir.empty())
     throw Error("command evaluator: no run directory given for " + point.describe());
   const fs::path run_dir = context.run_dir;
@@ -189,80 +153,104 @@ Evaluation CommandEvaluator::evaluate(const DesignPoint& point,
   if (error)
     throw Error("command evaluator: cannot create run directory '" + context.run_dir +
                 "': " + error.message());
+  PreparedCommand command;
+  command.argv = expand_argv(point, context);
+  command.env = expand_env(settings_, placeholder_values(settings_, point, context));
+  command.working_dir = context.run_dir;
+  command.stdout_path = (run_dir / "stdout.txt").string();
+  command.stderr_path = (run_dir / "stderr.txt").string();
+  std::error_code ignored;
+  if (attempt > 1) {
+    keep_attempt_output(run_dir, attempt - 1);
+  } else {
+    fs::remove(command.stdout_path, ignored);
+    fs::remove(command.stderr_path, ignored);
+  }
+  // The run directory outlives attempts and reruns: a result file left by an earlier one must not
+  // pass for this one's.
+  if (!settings_.result_file.empty()) fs::remove(run_dir / settings_.result_file, ignored);
+  std::ofstream(run_dir / "command.txt") << shell_quoted(command.argv) << "\n";
+  return command;
+}
 
-  const Values values = placeholder_values(settings_, point, context);
-  ProcessRequest request;
-  request.argv = expand_argv(point, context);
-  request.working_dir = context.run_dir;
-  request.stdout_path = (run_dir / "stdout.txt").string();
-  request.stderr_path = (run_dir / "stderr.txt").string();
-  request.extra_env = expand_env(settings_, values);
-  request.timeout_s = settings_.timeout_s;
-  request.kill_grace_s = settings_.kill_grace_s;
-  std::ofstream(run_dir / "command.txt") << shell_quoted(request.argv) << "\n";
-
-  Evaluation result;
-  result.started_at = utc_now_iso8601();
-  const int attempts = settings_.retries + 1;
-  for (int attempt = 1; attempt <= attempts; ++attempt) {
-    if (attempt > 1) keep_attempt_output(run_dir, attempt - 1);
-    Evaluation e;
-    e.point = point;
-    e.source = "command";
-    e.run_dir = context.run_dir;
-    e.attempt = attempt;
-    e.started_at = result.started_at;
-
-    // The run directory outlives attempts and reruns: a result file left by an earlier one must not
-    // pass for this one's.
-    if (!settings_.result_file.empty()) {
-      std::error_code ignored;
-      fs::remove(run_dir / settings_.result_file, ignored);
+Evaluation CommandEvaluator::finish(const DesignPoint& point, const EvaluationContext& context,
+                                    const FinishedRun& run) const {
+  const fs::path run_dir = context.run_dir;
+  Evaluation e;
+  e.point = point;
+  e.source = "command";
+  e.run_dir = context.run_dir;
+  e.attempt = run.attempt;
+  e.started_at = run.started_at.empty() ? utc_now_iso8601() : run.started_at;
+  std::string reason = run.failure;
+  if (reason.empty()) {
+    if (settings_.result_file.empty()) {
+      reason = read_stdout_result(read_file_tail((run_dir / "stdout.txt").string(), 4 << 20), e);
+    } else {
+      std::ifstream in(run_dir / settings_.result_file, std::ios::binary);
+      if (!in) {
+        reason = "result file '" + settings_.result_file + "' was not written";
+      } else {
+        std::stringstream text;
+        text << in.rdbuf();
+        reason = read_file_result(text.str(), settings_.result_file, e);
+      }
     }
+  }
+  e.finished_at = utc_now_iso8601();
+  if (reason.empty()) {
+    e.status = EvaluationStatus::ok;
+    return e;
+  }
+  e.status = EvaluationStatus::failed;
+  e.uplift_N.reset();
+  e.message = reason + (run.attempts > 1 ? " (attempt " + std::to_string(run.attempt) + " of " +
+                                               std::to_string(run.attempts) + ")"
+                                         : "");
+  return e;
+}
+
+Evaluation CommandEvaluator::evaluate(const DesignPoint& point,
+                                      const EvaluationContext& context) const {
+  const int attempts = settings_.retries + 1;
+  const std::string started_at = utc_now_iso8601();
+  Evaluation result;
+  for (int attempt = 1; attempt <= attempts; ++attempt) {
+    const PreparedCommand command = prepare(point, context, attempt);
+    ProcessRequest request;
+    request.argv = command.argv;
+    request.working_dir = command.working_dir;
+    request.stdout_path = command.stdout_path;
+    request.stderr_path = command.stderr_path;
+    request.extra_env = command.env;
+    request.timeout_s = settings_.timeout_s;
+    request.kill_grace_s = settings_.kill_grace_s;
     const ProcessOutcome outcome = run_process(request);
-    std::string reason;
+    FinishedRun run;
+    run.attempt = attempt;
+    run.attempts = attempts;
+    run.started_at = started_at;
     switch (outcome.end) {
       case ProcessEnd::not_started:
-        reason = "could not start the command: " + outcome.error;
+        run.failure = "could not start the command: " + outcome.error;
         break;
       case ProcessEnd::timed_out:
-        reason = "timed out after " + format_compact(settings_.timeout_s) +
-                 " s (process group terminated)";
+        run.failure = "timed out after " + format_compact(settings_.timeout_s) +
+                      " s (process group terminated)";
         break;
       case ProcessEnd::signalled:
-        reason = "killed by " + signal_name(outcome.signal);
+        run.failure = "killed by " + signal_name(outcome.signal);
         break;
       case ProcessEnd::exited:
         if (outcome.exit_code != 0) {
-          const std::string last = last_line_of(request.stderr_path);
-          reason = "exit code " + std::to_string(outcome.exit_code) +
-                   (last.empty() ? " (stderr is empty)" : ": " + last);
-        } else if (settings_.result_file.empty()) {
-          reason = read_stdout_result(read_tail(request.stdout_path, 4 << 20), e);
-        } else {
-          const fs::path file = run_dir / settings_.result_file;
-          std::ifstream in(file, std::ios::binary);
-          if (!in) {
-            reason = "result file '" + settings_.result_file + "' was not written";
-          } else {
-            std::stringstream text;
-            text << in.rdbuf();
-            reason = read_file_result(text.str(), settings_.result_file, e);
-          }
+          const std::string last = last_line_of_file(request.stderr_path);
+          run.failure = "exit code " + std::to_string(outcome.exit_code) +
+                        (last.empty() ? " (stderr is empty)" : ": " + last);
         }
         break;
     }
-    e.finished_at = utc_now_iso8601();
-    if (reason.empty()) {
-      e.status = EvaluationStatus::ok;
-      return e;
-    }
-    e.status = EvaluationStatus::failed;
-    e.uplift_N.reset();
-    e.message = reason + (attempts > 1 ? " (attempt " + std::to_string(attempt) + " of " +
-                                             std::to_string(attempts) + ")"
-                                       : "");
-    result = std::move(e);
+    result = finish(point, context, run);
+    if (result.status == EvaluationStatus::ok) return result;
   }
   return result;
 }

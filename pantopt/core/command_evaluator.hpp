@@ -27,6 +27,11 @@
 // retried up to `retries` times and the Evaluation is then failed with the last reason. evaluate()
 // may run on several threads.
 //
+// It is its own BatchCommand (evaluator.hpp): prepare() is the command line above for a point (with
+// command.txt written and stale outputs removed), finish() reads a finished run's outputs exactly
+// as evaluate() does, so a SlurmExecutor (slurm_executor.hpp) runs the same program as a batch job
+// and stores the same results. timeout_s, kill_grace_s and retries belong to evaluate() only.
+//
 // Example:
 //   CommandSettings s;
 //   s.argv = {"/usr/bin/python3", "{campaign_dir}/truth.py", "--angle", "{angle_deg}"};
@@ -63,7 +68,7 @@ std::string command_fingerprint(const CommandSettings& settings);
 // Every placeholder CommandEvaluator knows, without braces.
 const std::vector<std::string>& command_placeholders();
 
-class CommandEvaluator : public Evaluator {
+class CommandEvaluator : public Evaluator, public BatchCommand {
  public:
   // Throws pantopt::Error for an empty argv, an unknown placeholder, an empty direction name, a
   // non-positive timeout or negative retries.
@@ -72,6 +77,13 @@ class CommandEvaluator : public Evaluator {
   std::string fingerprint() const override;
   // Throws pantopt::Error when context.run_dir is empty or cannot be created.
   Evaluation evaluate(const DesignPoint& point, const EvaluationContext& context) const override;
+  const BatchCommand* batch_command() const override { return this; }
+
+  // Throws pantopt::Error when context.run_dir is empty or cannot be created.
+  PreparedCommand prepare(const DesignPoint& point, const EvaluationContext& context,
+                          int attempt = 1) const override;
+  Evaluation finish(const DesignPoint& point, const EvaluationContext& context,
+                    const FinishedRun& run) const override;
 
   // The command line evaluate() runs for that point.
   std::vector<std::string> expand_argv(const DesignPoint& point,

@@ -23,7 +23,10 @@ std::string ComponentStaticsEvaluator::fingerprint() const {
 
 Evaluation ComponentStaticsEvaluator::evaluate(const DesignPoint& point,
                                                const EvaluationContext& context) const {
-  Evaluation e = inner_->evaluate(point, context);
+  return with_statics(inner_->evaluate(point, context));
+}
+
+Evaluation ComponentStaticsEvaluator::with_statics(Evaluation e) const {
   if (e.status != EvaluationStatus::ok) return e;
   const std::string reason = apply_statics(e);
   if (!reason.empty()) {
@@ -32,6 +35,30 @@ Evaluation ComponentStaticsEvaluator::evaluate(const DesignPoint& point,
     e.message = reason;
   }
   return e;
+}
+
+const BatchCommand* ComponentStaticsEvaluator::batch_command() const {
+  return inner_->batch_command() ? this : nullptr;
+}
+
+const BatchCommand& ComponentStaticsEvaluator::inner_batch() const {
+  const BatchCommand* batch = inner_->batch_command();
+  if (!batch)
+    throw Error("component statics: the inner evaluator (" + inner_->fingerprint() +
+                ") runs in this process and has no batch command");
+  return *batch;
+}
+
+PreparedCommand ComponentStaticsEvaluator::prepare(const DesignPoint& point,
+                                                   const EvaluationContext& context,
+                                                   int attempt) const {
+  return inner_batch().prepare(point, context, attempt);
+}
+
+Evaluation ComponentStaticsEvaluator::finish(const DesignPoint& point,
+                                             const EvaluationContext& context,
+                                             const FinishedRun& run) const {
+  return with_statics(inner_batch().finish(point, context, run));
 }
 
 std::string ComponentStaticsEvaluator::apply_statics(Evaluation& evaluation) const {

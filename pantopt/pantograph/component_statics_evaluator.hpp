@@ -13,6 +13,10 @@
 // Failed results and results without components pass through unchanged. The geometry is read on
 // the first result that needs it; evaluate() may run on several threads if the inner one may.
 //
+// batch_command() is the inner evaluator's, decorated: prepare() is the inner one's, finish()
+// applies the statics to the inner one's result as evaluate() does (so a Slurm job's loads become
+// an uplift too); null when the inner evaluator has none.
+//
 // fingerprint() is the inner one's, plus ";geometry=<path>" when a geometry path was given, so a
 // store written before this decorator existed resumes unchanged.
 //
@@ -35,7 +39,7 @@ namespace pantopt::pantograph {
 
 class Kinematics;
 
-class ComponentStaticsEvaluator : public Evaluator {
+class ComponentStaticsEvaluator : public Evaluator, public BatchCommand {
  public:
   // geometry_path: a pantograph geometry file (absolute); empty: default_geometry_path().
   ComponentStaticsEvaluator(std::unique_ptr<Evaluator> inner, std::string geometry_path);
@@ -43,12 +47,22 @@ class ComponentStaticsEvaluator : public Evaluator {
 
   std::string fingerprint() const override;
   Evaluation evaluate(const DesignPoint& point, const EvaluationContext& context) const override;
+  const BatchCommand* batch_command() const override;
+
+  // Only when inner().batch_command() is not null (else pantopt::Error).
+  PreparedCommand prepare(const DesignPoint& point, const EvaluationContext& context,
+                          int attempt = 1) const override;
+  Evaluation finish(const DesignPoint& point, const EvaluationContext& context,
+                    const FinishedRun& run) const override;
 
   const Evaluator& inner() const { return *inner_; }
 
  private:
   // Empty when the result is good; otherwise why the components could not be used.
   std::string apply_statics(Evaluation& evaluation) const;
+  // An ok result with its statics applied (failed, saying why, when they cannot be).
+  Evaluation with_statics(Evaluation e) const;
+  const BatchCommand& inner_batch() const;
 
   std::unique_ptr<Evaluator> inner_;
   std::string geometry_path_;

@@ -5,5 +5,5 @@ pantopt_test(test_core_store
   SOURCES crash_safety_test.cpp evaluation_csv_test.cpp results_store_test.cpp
   LIBS pantopt::core SQLite::SQLite3)
 pantopt_test(test_core_evaluation
-  SOURCES command_evaluator_test.cpp local_executor_test.cpp
+  SOURCES batch_command_test.cpp command_evaluator_test.cpp local_executor_test.cpp
   LIBS pantopt::core)

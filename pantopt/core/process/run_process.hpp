@@ -16,6 +16,7 @@
 //   ProcessOutcome outcome = run_process(request);   // outcome.end == ProcessEnd::exited
 #pragma once
 
+#include <cstddef>
 #include <map>
 #include <string>
 #include <vector>
@@ -45,5 +46,13 @@ struct ProcessOutcome {
 // Throws pantopt::Error only when the output files cannot be created; a program that cannot be
 // started is reported as ProcessEnd::not_started.
 ProcessOutcome run_process(const ProcessRequest& request);
+
+// The last `max_bytes` of a file (from a line start when cut); empty when it cannot be read.
+std::string read_file_tail(const std::string& path, std::size_t max_bytes);
+// The last non-blank line of a file (at most 300 characters, then "..."), empty if none.
+std::string last_line_of_file(const std::string& path);
+
+// `arg` quoted for a POSIX shell: in single quotes, each ' written as '\''.
+std::string shell_single_quoted(const std::string& arg);
 
 }  // namespace pantopt

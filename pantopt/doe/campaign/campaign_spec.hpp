@@ -29,6 +29,7 @@
 #include "pantopt/core/command_evaluator.hpp"
 #include "pantopt/core/contact_window.hpp"
 #include "pantopt/core/direction.hpp"
+#include "pantopt/core/slurm_executor.hpp"
 #include "pantopt/doe/campaign_problem.hpp"
 #include "pantopt/pantograph/baffle_aero.hpp"
 #include "pantopt/surrogate/surrogate_options.hpp"
@@ -57,8 +58,12 @@ struct EvaluatorSpec {
   std::string geometry_path;
 };
 
-struct ExecutorSpec {  // kind "local": evaluations on this machine
-  int max_parallel = 1;
+enum class ExecutorKind { local, slurm };
+
+struct ExecutorSpec {  // kind "local": evaluations on this machine; "slurm": one batch job each
+  ExecutorKind kind = ExecutorKind::local;
+  int max_parallel = 1;  // evaluations at once (slurm: jobs in flight)
+  SlurmSettings slurm;   // kind "slurm" (its max_parallel is the one above)
 };
 
 enum class DesignKind { explicit_angles, grid, lhs, sobol };

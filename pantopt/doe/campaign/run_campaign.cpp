@@ -4,6 +4,7 @@
 #include <utility>
 #include <vector>
 
+#include "pantopt/core/error.hpp"
 #include "pantopt/core/local_executor.hpp"
 #include "pantopt/core/results_store.hpp"
 #include "pantopt/doe/campaign_runner.hpp"
@@ -14,8 +15,19 @@
 
 namespace pantopt::doe {
 
-std::unique_ptr<Executor> make_executor(const ExecutorSpec& spec) {
-  return std::make_unique<LocalExecutor>(spec.max_parallel);
+std::unique_ptr<Executor> make_executor(const ExecutorSpec& spec, const Evaluator& evaluator) {
+  if (spec.kind == ExecutorKind::local) return std::make_unique<LocalExecutor>(spec.max_parallel);
+  const BatchCommand* command = evaluator.batch_command();
+  if (!command)
+    throw Error(
+        "[executor] kind = \"slurm\" runs a command per point as a batch job, but the "
+        "evaluator (" +
+        evaluator.fingerprint().substr(0, 40) +
+        ") computes in this process: use [evaluator] kind = \"command\", or [executor] "
+        "kind = \"local\"");
+  SlurmSettings settings = spec.slurm;
+  settings.max_parallel = spec.max_parallel;
+  return std::make_unique<SlurmExecutor>(settings, *command);
 }
 
 CampaignRun run_campaign(const CampaignSpec& spec, CampaignObserver* observer,
@@ -30,7 +42,7 @@ CampaignRun run_campaign(const CampaignSpec& spec, CampaignObserver* observer,
   store.update_campaign_spec(run.campaign_id, spec.text, spec.text_hash);
   if (observer) observer->on_campaign_started(spec.name, spec.store_path, run.resumed);
 
-  const auto executor = make_executor(spec.executor);
+  const auto executor = make_executor(spec.executor, *evaluator);
   EvaluationLedger ledger(store, run.campaign_id, *evaluator, *executor, spec.work_dir, observer);
   const std::string model_name = surrogate::to_string(spec.surrogate.kind);
   const auto& speeds_kmh = spec.problem.speeds_kmh;

@@ -49,8 +49,10 @@ using OptimumDocument = std::function<std::string(const CampaignResult& result, 
 // A speed's result, once its optimum document is in the store.
 using OnSpeedResult = std::function<void(const SpeedResult& speed)>;
 
-// The executor a campaign file's [executor] table names (kind "local": LocalExecutor).
-std::unique_ptr<Executor> make_executor(const ExecutorSpec& spec);
+// The executor a campaign file's [executor] table names (kind "local": LocalExecutor; "slurm":
+// SlurmExecutor with the evaluator's batch command). Throws pantopt::Error for kind "slurm" with an
+// evaluator that has no batch command (the built-in model). `evaluator` must outlive the executor.
+std::unique_ptr<Executor> make_executor(const ExecutorSpec& spec, const Evaluator& evaluator);
 
 // observer and on_result may be null.
 CampaignRun run_campaign(const CampaignSpec& spec, CampaignObserver* observer,

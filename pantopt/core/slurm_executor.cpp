@@ -1,0 +1,328 @@
+#include "pantopt/core/slurm_executor.hpp"
+
+#include <sys/stat.h>
+
+#include <algorithm>
+#include <cmath>
+#include <csignal>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <thread>
+
+#include "pantopt/core/process/run_process.hpp"
+
+namespace pantopt {
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+volatile std::sig_atomic_t stop_requested = 0;
+
+// States after which Slurm runs the job no more.
+bool is_final_state(const std::string& state) {
+  static const std::set<std::string> final_states = {
+      "COMPLETED", "FAILED",    "CANCELLED", "TIMEOUT", "OUT_OF_MEMORY", "NODE_FAIL",
+      "PREEMPTED", "BOOT_FAIL", "DEADLINE",  "REVOKED", "SPECIAL_EXIT"};
+  return final_states.count(state) > 0;
+}
+
+std::string trimmed(const std::string& text) {
+  const std::size_t begin = text.find_first_not_of(" \t\r\n");
+  if (begin == std::string::npos) return {};
+  return text.substr(begin, text.find_last_not_of(" \t\r\n") + 1 - begin);
+}
+
+// The first line of a tool's stderr (or stdout), for messages.
+std::string first_line(const std::string& text) {
+  const std::string t = trimmed(text);
+  return t.substr(0, t.find('\n'));
+}
+
+// KEY=VALUE of `scontrol show job ID -o` (values end at the next space).
+std::string field(const std::string& line, const std::string& key) {
+  const std::string wanted = key + "=";
+  std::size_t at = 0;
+  while ((at = line.find(wanted, at)) != std::string::npos) {
+    if (at == 0 || line[at - 1] == ' ') {
+      const std::size_t begin = at + wanted.size();
+      const std::size_t end = line.find_first_of(" \n", begin);
+      return line.substr(begin, end == std::string::npos ? std::string::npos : end - begin);
+    }
+    at += wanted.size();
+  }
+  return {};
+}
+
+std::string join(const std::vector<std::string>& parts, const std::string& separator) {
+  std::string out;
+  for (const std::string& part : parts) out += (out.empty() ? "" : separator) + part;
+  return out;
+}
+
+}  // namespace
+
+// A temporary folder of its own, removed with it.
+class ScratchFolder {
+ public:
+  ScratchFolder() {
+    const char* tmp = std::getenv("TMPDIR");
+    std::string pattern = std::string(tmp && *tmp ? tmp : "/tmp") + "/pantopt-slurm-XXXXXX";
+    if (!::mkdtemp(pattern.data()))
+      throw Error("slurm: cannot create a temporary folder (" + pattern + ")");
+    path_ = pattern;
+  }
+  ~ScratchFolder() {
+    std::error_code ignored;
+    fs::remove_all(path_, ignored);
+  }
+  ScratchFolder(const ScratchFolder&) = delete;
+  ScratchFolder& operator=(const ScratchFolder&) = delete;
+  const std::string& path() const { return path_; }
+
+ private:
+  std::string path_;
+};
+
+SlurmTool run_slurm_tool(const std::vector<std::string>& argv, const std::string& scratch_dir) {
+  ProcessRequest request;
+  request.argv = argv;
+  request.working_dir = scratch_dir;
+  request.stdout_path = scratch_dir + "/out.txt";
+  request.stderr_path = scratch_dir + "/err.txt";
+  request.timeout_s = 120.0;
+  request.kill_grace_s = 5.0;
+  const ProcessOutcome outcome = run_process(request);
+  SlurmTool tool;
+  tool.out = read_file_tail(request.stdout_path, 1 << 20);
+  tool.err = read_file_tail(request.stderr_path, 64 * 1024);
+  if (outcome.end == ProcessEnd::exited) {
+    tool.ran = true;
+    tool.exit_code = outcome.exit_code;
+  } else if (outcome.end == ProcessEnd::not_started) {
+    tool.err = outcome.error;
+  } else {
+    tool.err = argv.front() + " did not finish in 120 s (or was killed)";
+  }
+  return tool;
+}
+
+std::map<std::string, std::string> slurm_queue_states(const std::vector<std::string>& job_ids) {
+  std::map<std::string, std::string> states;
+  if (job_ids.empty()) return states;
+  const ScratchFolder scratch;
+  const SlurmTool queue =
+      run_slurm_tool({"squeue", "-h", "-j", join(job_ids, ","), "-o", "%i %T"}, scratch.path());
+  std::istringstream lines(queue.out);
+  std::string id;
+  std::string state;
+  while (lines >> id >> state) states[id] = state;
+  return states;
+}
+
+void request_batch_stop() { stop_requested = 1; }
+bool batch_stop_requested() { return stop_requested != 0; }
+void clear_batch_stop() { stop_requested = 0; }
+
+std::string slurm_job_script(const PreparedCommand& command, const std::string& title) {
+  std::string comment = title;
+  std::replace(comment.begin(), comment.end(), '\n', ' ');
+  std::string script = "#!/bin/sh\n# pantopt: " + comment +
+                       "\n# Every word below is single-quoted: the arguments reach the program "
+                       "as they are.\n";
+  script += "cd " + shell_single_quoted(command.working_dir) + " || exit 1\n";
+  script += "exec";
+  if (!command.env.empty()) {
+    script += " /usr/bin/env --";
+    for (const auto& [name, value] : command.env)
+      script += " " + shell_single_quoted(name + "=" + value);
+  }
+  for (const std::string& arg : command.argv) script += " " + shell_single_quoted(arg);
+  return script + "\n";
+}
+
+SlurmExecutor::SlurmExecutor(SlurmSettings settings, const BatchCommand& command)
+    : settings_(std::move(settings)), command_(command) {
+  if (settings_.max_parallel < 1)
+    throw Error("slurm executor: max_parallel must be 1 or more, got " +
+                std::to_string(settings_.max_parallel));
+  if (settings_.cpus_per_job < 1)
+    throw Error("slurm executor: cpus_per_job must be 1 or more, got " +
+                std::to_string(settings_.cpus_per_job));
+  if (!(settings_.poll_interval_s > 0.0) || !std::isfinite(settings_.poll_interval_s))
+    throw Error("slurm executor: poll_interval_s must be a positive number of seconds");
+  scratch_ = std::make_unique<ScratchFolder>();
+}
+
+SlurmExecutor::~SlurmExecutor() = default;
+
+SlurmTool SlurmExecutor::run_tool(const std::vector<std::string>& argv) const {
+  return run_slurm_tool(argv, scratch_->path());
+}
+
+void SlurmExecutor::check_stop() const {
+  if (batch_stop_requested())
+    throw BatchInterrupted("interrupted: stopped following the Slurm jobs");
+}
+
+std::string SlurmExecutor::submit(const Evaluator& /*evaluator*/, const EvaluationJob& job) {
+  check_stop();
+  const PreparedCommand command = command_.prepare(job.point, job.context);
+  const std::string script_path = (fs::path(command.working_dir) / "job.sh").string();
+  {
+    std::ofstream script(script_path, std::ios::binary | std::ios::trunc);
+    script << slurm_job_script(command, job.point.describe() + " (" + job.context.point_id + ")");
+    if (!script) throw Error("slurm executor: cannot write the job script '" + script_path + "'");
+  }
+  ::chmod(script_path.c_str(), 0755);
+  const bool hold = in_flight() >= settings_.max_parallel;
+  std::vector<std::string> argv = {
+      "sbatch",
+      "--parsable",
+      "--chdir=" + command.working_dir,
+      "--output=" + command.stdout_path,
+      "--error=" + command.stderr_path,
+      "--job-name=" + settings_.job_name_prefix + "-" + job.context.point_id,
+      "--cpus-per-task=" + std::to_string(settings_.cpus_per_job)};
+  if (!settings_.partition.empty()) argv.push_back("--partition=" + settings_.partition);
+  if (!settings_.time_limit.empty()) argv.push_back("--time=" + settings_.time_limit);
+  if (!settings_.memory.empty()) argv.push_back("--mem=" + settings_.memory);
+  argv.insert(argv.end(), settings_.sbatch_options.begin(), settings_.sbatch_options.end());
+  if (hold) argv.push_back("--hold");
+  argv.push_back(script_path);
+  const SlurmTool tool = run_tool(argv);
+  const std::string id = trimmed(tool.out.substr(0, tool.out.find(';')));
+  const bool numeric = !id.empty() && id.find_first_not_of("0123456789_") == std::string::npos;
+  if (!tool.ran || tool.exit_code != 0 || !numeric)
+    throw Error("slurm executor: sbatch failed for " + job.point.describe() + ": " +
+                (first_line(tool.err).empty() ? "exit code " + std::to_string(tool.exit_code) +
+                                                    ", output '" + first_line(tool.out) + "'"
+                                              : first_line(tool.err)) +
+                " (command: " + join(argv, " ") + ")");
+  jobs_[id] = {job, utc_now_iso8601()};
+  if (hold) held_.push_back(id);
+  return id;
+}
+
+void SlurmExecutor::release_held() {
+  while (!held_.empty() && in_flight() < settings_.max_parallel) {
+    const std::string id = held_.front();
+    held_.pop_front();
+    // A failure here (the job was cancelled meanwhile) shows in the next query.
+    run_tool({"scontrol", "release", id});
+  }
+}
+
+std::vector<FinishedJob> SlurmExecutor::query() {
+  std::vector<std::string> ids;
+  for (const auto& entry : jobs_) ids.push_back(entry.first);
+  std::map<std::string, std::string> queue_state;
+  const SlurmTool queue = run_tool({"squeue", "-h", "-j", join(ids, ","), "-o", "%i %T"});
+  if (queue.ran && queue.exit_code == 0) {
+    std::istringstream lines(queue.out);
+    std::string id;
+    std::string state;
+    while (lines >> id >> state) queue_state[id] = state;
+  }
+  std::vector<FinishedJob> finished;
+  for (const std::string& id : ids) {
+    const auto in_queue = queue_state.find(id);
+    if (in_queue != queue_state.end() && !is_final_state(in_queue->second)) continue;
+    const Tracked& tracked = jobs_.at(id);
+    FinishedRun run;
+    run.started_at = tracked.started_at;
+    const SlurmTool show = run_tool({"scontrol", "show", "job", id, "-o"});
+    if (show.ran && show.exit_code == 0) {
+      const std::string state = field(show.out, "JobState");
+      if (!is_final_state(state)) continue;  // squeue had not seen it yet, or it is completing
+      if (state != "COMPLETED") {
+        const std::string last =
+            last_line_of_file((fs::path(tracked.job.context.run_dir) / "stderr.txt").string());
+        run.failure = "Slurm job " + id + " ended " + state + " (reason " +
+                      field(show.out, "Reason") + ", exit code " + field(show.out, "ExitCode") +
+                      ")" + (last.empty() ? "" : ": " + last);
+      }
+    } else if (show.err.find("Invalid job id") != std::string::npos) {
+      // Purged (older than MinJobAge) or never there: read what it left, if anything.
+      if (!fs::exists(fs::path(tracked.job.context.run_dir) / "stdout.txt"))
+        run.failure = "Slurm job " + id +
+                      " lost: neither squeue nor scontrol knows it, and it wrote no stdout.txt";
+    } else {
+      continue;  // the controller did not answer: ask again at the next poll
+    }
+    Evaluation evaluation = command_.finish(tracked.job.point, tracked.job.context, run);
+    if (evaluation.run_dir.empty()) evaluation.run_dir = tracked.job.context.run_dir;
+    finished.push_back({id, std::move(evaluation)});
+    jobs_.erase(id);
+    held_.erase(std::remove(held_.begin(), held_.end(), id), held_.end());
+  }
+  return finished;
+}
+
+std::vector<FinishedJob> SlurmExecutor::poll(std::chrono::milliseconds wait) {
+  const auto deadline = Clock::now() + wait;
+  const auto interval = std::chrono::duration_cast<Clock::duration>(
+      std::chrono::duration<double>(settings_.poll_interval_s));
+  for (;;) {
+    check_stop();
+    if (jobs_.empty()) return {};
+    const auto now = Clock::now();
+    if (now >= next_query_) {
+      next_query_ = now + interval;
+      std::vector<FinishedJob> finished = query();
+      release_held();
+      if (!finished.empty()) return finished;
+    }
+    if (Clock::now() >= deadline) return {};
+    // Sleep in short slices, so that a stop request is seen at once.
+    const auto until = std::min(next_query_, deadline);
+    while (Clock::now() < until && !batch_stop_requested())
+      std::this_thread::sleep_for(
+          std::min<Clock::duration>(std::chrono::milliseconds(50), until - Clock::now()));
+  }
+}
+
+bool SlurmExecutor::cancel(const std::string& job_id) {
+  if (jobs_.count(job_id) == 0) return false;
+  const bool leave_running = batch_stop_requested() && !settings_.cancel_on_stop;
+  if (!leave_running) {
+    const SlurmTool tool = run_tool({"scancel", job_id});
+    if (!tool.ran || tool.exit_code != 0) return false;
+  }
+  jobs_.erase(job_id);
+  held_.erase(std::remove(held_.begin(), held_.end(), job_id), held_.end());
+  return true;
+}
+
+bool SlurmExecutor::reattach(const std::string& job_id, const EvaluationJob& job) {
+  if (job_id.empty() || job_id.find_first_not_of("0123456789_") != std::string::npos)
+    return false;  // not a Slurm job id (e.g. "local-3" of a LocalExecutor)
+  bool known = false;
+  bool held = false;
+  const SlurmTool queue = run_tool({"squeue", "-h", "-j", job_id, "-o", "%i %T %r"});
+  if (queue.ran && queue.exit_code == 0) {
+    std::istringstream lines(queue.out);
+    std::string id;
+    std::string state;
+    std::string reason;
+    while (lines >> id >> state >> reason)
+      if (id == job_id) {
+        known = true;
+        held = state == "PENDING" && reason.find("Held") != std::string::npos;
+      }
+  }
+  if (!known) {
+    const SlurmTool show = run_tool({"scontrol", "show", "job", job_id, "-o"});
+    known = show.ran && show.exit_code == 0 && !field(show.out, "JobState").empty();
+  }
+  if (!known) known = fs::exists(fs::path(job.context.run_dir) / "stdout.txt");
+  if (!known) return false;
+  jobs_[job_id] = {job, utc_now_iso8601()};
+  if (held) held_.push_back(job_id);
+  return true;
+}
+
+}  // namespace pantopt

@@ -1,0 +1,234 @@
+// The Slurm executor against a real one-node Slurm cluster (the CTest fixture `slurm`,
+// start_slurm.sh, gives SLURM_CONF): `pantopt run` to a verified optimum with jobs running at
+// once; SIGKILL of pantopt while jobs run and a restart that re-attaches (no job submitted twice);
+// a failing, a cancelled and a timed-out job stored failed with Slurm's state and the reason.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <future>
+#include <map>
+#include <set>
+
+#include "pantopt/core/command_evaluator.hpp"
+#include "pantopt/core/results_store.hpp"
+#include "pantopt/core/slurm_executor.hpp"
+#include "pantopt/doe/evaluation_ledger.hpp"
+#include "support/campaign_workspace.hpp"
+
+namespace pantopt::test_support {
+namespace {
+
+using nlohmann::json;
+
+// stdout of a shell command line (the Slurm clients), fails the test on a non-zero exit.
+std::string shell_output(const std::string& command) {
+  std::string out;
+  FILE* pipe = ::popen(command.c_str(), "r");
+  if (!pipe) {
+    ADD_FAILURE() << "popen failed: " << command;
+    return out;
+  }
+  char buffer[4096];
+  for (std::size_t n; (n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0;) out.append(buffer, n);
+  const int status = ::pclose(pipe);
+  EXPECT_EQ(status, 0) << command << "\n" << out;
+  return out;
+}
+
+// Names of every job Slurm still knows (any state; the fixture keeps them 600 s) with a prefix.
+std::map<std::string, int> jobs_named(const std::string& prefix) {
+  std::map<std::string, int> names;
+  for (const auto& name : split_lines(shell_output("squeue -h -t all -o %j")))
+    if (name.rfind(prefix + "-", 0) == 0) ++names[name];
+  return names;
+}
+
+class SlurmCluster : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const char* conf = std::getenv("SLURM_CONF");
+    ASSERT_TRUE(conf && *conf) << "SLURM_CONF is not set: run through ctest (fixture `slurm`)";
+    ASSERT_TRUE(std::filesystem::exists(conf)) << conf << " is missing: the fixture failed";
+    clear_batch_stop();
+  }
+};
+
+// The truth campaign (support/campaign_workspace.hpp) on the cluster: `prefix` names its jobs.
+std::string slurm_campaign(const CampaignText& campaign, const std::string& prefix) {
+  std::string text = campaign.text();
+  const std::string local = "kind = \"local\"\n";
+  text.replace(text.find(local), local.size(),
+               "kind = \"slurm\"\npoll_interval_s = 0.2\ncpus_per_job = 1\njob_name_prefix = \"" +
+                   prefix + "\"\n");
+  return text;
+}
+
+// A pipeline hook that appends "START END" (epoch seconds) of its sleep to LOG.times.
+const char* const kTimedSleep =
+    "t0 = time.time()\n"
+    "time.sleep(1.0)\n"
+    "with open(log_path + '.times', 'a') as f:\n"
+    "    f.write('%f %f\\n' % (t0, time.time()))\n";
+
+TEST_F(SlurmCluster, CampaignReachesAVerifiedOptimumWithJobsAtOnce) {
+  CliWorkspace work;
+  work.write("truth.py", pipeline_script(kTimedSleep));
+  CampaignText campaign;
+  campaign.max_parallel = 2;
+  work.write("truth.toml", slurm_campaign(campaign, "verified"));
+
+  const json result = run_json(work, "truth.toml");
+  ASSERT_TRUE(result.is_object());
+  EXPECT_TRUE(result.at("verified").get<bool>()) << result.dump(2);
+  EXPECT_NEAR(result.at("angle_deg").get<double>(), truth_root_deg(), 0.05);
+
+  // Every evaluation was one job (by name), each point once.
+  const json rows = status_rows(work, campaign.store(), campaign.name);
+  const auto jobs = jobs_named("verified");
+  EXPECT_EQ(jobs.size(), rows.size());
+  for (const auto& [name, n] : jobs) EXPECT_EQ(n, 1) << name << " submitted " << n << " times";
+  for (const auto& row : rows) EXPECT_EQ(row.at("status"), "ok") << row.dump();
+
+  // At least two pipelines' sleeps overlapped.
+  std::vector<std::pair<double, double>> spans;
+  for (const auto& line : split_lines(read_text(work.file("calls.log.times")))) {
+    double start = 0.0, end = 0.0;
+    if (std::sscanf(line.c_str(), "%lf %lf", &start, &end) == 2) spans.emplace_back(start, end);
+  }
+  ASSERT_EQ(spans.size(), rows.size());
+  int overlapping_pairs = 0;
+  for (std::size_t i = 0; i < spans.size(); ++i)
+    for (std::size_t j = i + 1; j < spans.size(); ++j)
+      overlapping_pairs += spans[i].first < spans[j].second && spans[j].first < spans[i].second;
+  EXPECT_GE(overlapping_pairs, 1) << "no two jobs ran at once";
+  RecordProperty("evaluations", static_cast<int>(rows.size()));
+  RecordProperty("overlapping_pairs", overlapping_pairs);
+
+  // The job's script and outputs stay in its run directory.
+  const std::string run_dir = work.file("truth.work/a-17.000000_downstream_v350");
+  for (const char* name : {"job.sh", "stdout.txt", "stderr.txt", "command.txt"})
+    EXPECT_TRUE(std::filesystem::exists(run_dir + "/" + name)) << run_dir << "/" << name;
+}
+
+TEST_F(SlurmCluster, KilledCoordinatorReattachesWithoutSubmittingTwice) {
+  CliWorkspace work;
+  work.write("truth.py", pipeline_script("time.sleep(1.5)"));
+  CampaignText campaign;
+  campaign.max_parallel = 2;
+  work.write("truth.toml", slurm_campaign(campaign, "reattach"));
+  const std::string log = work.file("calls.log");
+  const auto starts = [&] {
+    int n = 0;
+    for (const auto& call : read_calls(log)) n += call.event == "start";
+    return n;
+  };
+  {
+    BackgroundPantopt run(work.file("."), {"run", "truth.toml", "--json"});
+    // Two jobs have run, two more are running, the rest of the design is held in Slurm's queue.
+    ASSERT_TRUE(
+        wait_until([&] { return starts() >= 3 || !run.running(); }, std::chrono::seconds(60)));
+    ASSERT_TRUE(run.running()) << "the campaign ended before it could be killed";
+    run.kill_group_and_wait();
+  }
+  const json rows_at_kill = status_rows(work, campaign.store(), campaign.name);
+  int pending_at_kill = 0;
+  for (const auto& row : rows_at_kill) pending_at_kill += row.at("status") == "pending";
+  EXPECT_GE(pending_at_kill, 2) << rows_at_kill.dump(2);
+  const auto jobs_at_kill = jobs_named("reattach");
+  EXPECT_EQ(jobs_at_kill.size(), 6u) << "the whole initial design is submitted at once";
+
+  const json result = run_json(work, "truth.toml");
+  ASSERT_TRUE(result.is_object());
+  EXPECT_TRUE(result.at("verified").get<bool>()) << result.dump(2);
+  EXPECT_NEAR(result.at("angle_deg").get<double>(), truth_root_deg(), 0.05);
+
+  const json rows = status_rows(work, campaign.store(), campaign.name);
+  for (const auto& row : rows) EXPECT_EQ(row.at("status"), "ok") << row.dump();
+  const auto jobs = jobs_named("reattach");
+  EXPECT_EQ(jobs.size(), rows.size());
+  for (const auto& [name, n] : jobs) EXPECT_EQ(n, 1) << name << " submitted " << n << " times";
+  for (const auto& [point, n] : starts_by_point(read_calls(log)))
+    EXPECT_EQ(n, 1) << point.first << " deg " << point.second << " ran " << n << " times";
+  RecordProperty("pending_at_kill", pending_at_kill);
+  RecordProperty("evaluations", static_cast<int>(rows.size()));
+}
+
+// One point through an EvaluationLedger on a SlurmExecutor; `meanwhile` runs on this thread while
+// the ledger waits for the job. Returns the stored row.
+struct OneJob {
+  CliWorkspace work;
+  std::string prefix;
+  SlurmSettings settings;
+  std::string hook = "pass";
+
+  Evaluation run(const std::function<void(const std::string& log)>& meanwhile) {
+    work.write("truth.py", pipeline_script(hook));
+    CommandSettings command;
+    command.argv = {"/usr/bin/python3", work.file("truth.py"), "{angle_deg}", "{direction}",
+                    work.file("calls.log")};
+    command.direction_names = {"down", "up"};
+    const CommandEvaluator evaluator(command);
+    settings.poll_interval_s = 0.2;
+    settings.job_name_prefix = prefix;
+    SlurmExecutor executor(settings, *evaluator.batch_command());
+    ResultsStore store(work.file("one.db"));
+    const std::int64_t campaign_id = store.ensure_campaign("one", "", "");
+    doe::EvaluationLedger ledger(store, campaign_id, evaluator, executor, work.file("runs"),
+                                 nullptr);
+    const DesignPoint point{0.0, Direction::downstream, 350.0};
+    auto result = std::async(std::launch::async, [&] { return ledger.evaluate({point}); });
+    if (meanwhile) meanwhile(work.file("calls.log"));
+    const auto results = result.get();
+    const auto stored = store.find_evaluation(campaign_id, evaluator.fingerprint(), point);
+    EXPECT_TRUE(stored.has_value());
+    EXPECT_EQ(results.at(0).message, stored ? stored->evaluation.message : "");
+    return stored ? stored->evaluation : Evaluation{};
+  }
+};
+
+TEST_F(SlurmCluster, FailingJobIsStoredFailedWithTheReason) {
+  OneJob job;
+  job.prefix = "failing";
+  job.hook = "sys.stderr.write('mesh generation failed\\n')\nsys.exit(1)";
+  const Evaluation e = job.run(nullptr);
+  EXPECT_EQ(e.status, EvaluationStatus::failed);
+  EXPECT_NE(e.message.find("FAILED"), std::string::npos) << e.message;
+  EXPECT_NE(e.message.find("exit code 1:0"), std::string::npos) << e.message;
+  EXPECT_NE(e.message.find("mesh generation failed"), std::string::npos) << e.message;
+  EXPECT_FALSE(e.job_id.empty());
+}
+
+TEST_F(SlurmCluster, CancelledJobIsStoredFailedAsCancelled) {
+  OneJob job;
+  job.prefix = "cancelled";
+  job.hook = "time.sleep(120)";
+  const Evaluation e = job.run([&](const std::string& log) {
+    ASSERT_TRUE(wait_until([&] { return !read_calls(log).empty(); }, std::chrono::seconds(60)))
+        << "the job did not start";
+    shell_output("scancel --name=cancelled-a0.000000_downstream_v350");
+  });
+  EXPECT_EQ(e.status, EvaluationStatus::failed);
+  EXPECT_NE(e.message.find("CANCELLED"), std::string::npos) << e.message;
+}
+
+// Slurm's time limits have minute granularity and are enforced by a sweep about every 30 s: this
+// one takes 60 to 100 s.
+TEST_F(SlurmCluster, JobPastItsTimeLimitIsStoredFailedAsTimeout) {
+  OneJob job;
+  job.prefix = "timeout";
+  job.settings.time_limit = "1";
+  job.hook = "time.sleep(300)";
+  const auto start = std::chrono::steady_clock::now();
+  const Evaluation e = job.run(nullptr);
+  const double elapsed_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  EXPECT_EQ(e.status, EvaluationStatus::failed);
+  EXPECT_NE(e.message.find("TIMEOUT"), std::string::npos) << e.message;
+  EXPECT_NE(e.message.find("TimeLimit"), std::string::npos) << e.message;
+  EXPECT_GE(elapsed_s, 55.0);
+  RecordProperty("elapsed_s", static_cast<int>(elapsed_s));
+}
+
+}  // namespace
+}  // namespace pantopt::test_support
