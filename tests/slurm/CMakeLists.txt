@@ -20,3 +20,6 @@ gtest_discover_tests(test_slurm DISCOVERY_TIMEOUT 60
                      PROPERTIES TIMEOUT 300 LABELS slurm FIXTURES_REQUIRED slurm
                                 RESOURCE_LOCK slurm_cluster
                                 ENVIRONMENT SLURM_CONF=${PANTOPT_SLURM_DIR}/slurm.conf)
+
+# The campaign file's slurm keys and the refusals that need no cluster: in every test run.
+pantopt_test(test_slurm_config SOURCES slurm_config_test.cpp LIBS pantopt::doe)

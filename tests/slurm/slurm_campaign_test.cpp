@@ -1,8 +1,14 @@
 // The Slurm executor against a real one-node Slurm cluster (the CTest fixture `slurm`,
 // start_slurm.sh, gives SLURM_CONF): `pantopt run` to a verified optimum with jobs running at
 // once; SIGKILL of pantopt while jobs run and a restart that re-attaches (no job submitted twice);
-// a failing, a cancelled and a timed-out job stored failed with Slurm's state and the reason.
+// SIGINT leaving the jobs running or, with --cancel-on-exit, cancelling them; a failing, a
+// cancelled and a timed-out job stored failed with Slurm's state and the reason.
 #include <gtest/gtest.h>
+
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <cstdio>
 #include <cstdlib>
@@ -133,8 +139,16 @@ TEST_F(SlurmCluster, KilledCoordinatorReattachesWithoutSubmittingTwice) {
   }
   const json rows_at_kill = status_rows(work, campaign.store(), campaign.name);
   int pending_at_kill = 0;
-  for (const auto& row : rows_at_kill) pending_at_kill += row.at("status") == "pending";
+  int queued_at_kill = 0;  // pending rows whose job squeue shows running or waiting
+  for (const auto& row : rows_at_kill) {
+    if (row.at("status") != "pending") continue;
+    ++pending_at_kill;
+    EXPECT_TRUE(row.at("job_id").is_string()) << row.dump();
+    const std::string state = row.at("scheduler_state").get<std::string>();
+    queued_at_kill += state == "RUNNING" || state == "PENDING";
+  }
   EXPECT_GE(pending_at_kill, 2) << rows_at_kill.dump(2);
+  EXPECT_GE(queued_at_kill, 2) << rows_at_kill.dump(2);
   const auto jobs_at_kill = jobs_named("reattach");
   EXPECT_EQ(jobs_at_kill.size(), 6u) << "the whole initial design is submitted at once";
 
@@ -152,6 +166,91 @@ TEST_F(SlurmCluster, KilledCoordinatorReattachesWithoutSubmittingTwice) {
     EXPECT_EQ(n, 1) << point.first << " deg " << point.second << " ran " << n << " times";
   RecordProperty("pending_at_kill", pending_at_kill);
   RecordProperty("evaluations", static_cast<int>(rows.size()));
+}
+
+// pantopt ARGS... in `dir` (its own process group), stderr to dir/.interrupted.stderr; SIGINT once
+// `ready` holds; returns the exit status.
+int interrupted_run(const std::string& dir, std::vector<std::string> args,
+                    const std::function<bool()>& ready) {
+  args.insert(args.begin(), PANTOPT_EXE);
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  const std::string err_file = dir + "/.interrupted.stderr";
+  const pid_t pid = ::fork();
+  if (pid < 0) throw std::runtime_error("fork failed");
+  if (pid == 0) {
+    ::setpgid(0, 0);
+    const int out = ::open("/dev/null", O_WRONLY);
+    const int err = ::open(err_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    if (out < 0 || err < 0 || ::chdir(dir.c_str()) != 0 || ::dup2(out, 1) < 0 || ::dup2(err, 2) < 0)
+      ::_exit(127);
+    ::execv(argv[0], argv.data());
+    ::_exit(127);
+  }
+  const bool was_ready = wait_until(ready, std::chrono::seconds(60));
+  EXPECT_TRUE(was_ready) << "the campaign did not get far enough to be interrupted";
+  ::kill(pid, SIGINT);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+// Jobs named <prefix>-... by squeue state.
+std::map<std::string, int> job_states(const std::string& prefix) {
+  std::map<std::string, int> states;
+  for (const auto& line : split_lines(shell_output("squeue -h -t all -o '%j %T'"))) {
+    std::istringstream in(line);
+    std::string name, state;
+    if (in >> name >> state && name.rfind(prefix + "-", 0) == 0) ++states[state];
+  }
+  return states;
+}
+
+TEST_F(SlurmCluster, InterruptedRunLeavesTheJobsRunningForTheNextRun) {
+  CliWorkspace work;
+  work.write("truth.py", pipeline_script("time.sleep(1.5)"));
+  CampaignText campaign;
+  campaign.max_parallel = 2;
+  work.write("truth.toml", slurm_campaign(campaign, "sigint"));
+  const std::string log = work.file("calls.log");
+  const int status = interrupted_run(work.file("."), {"run", "truth.toml"},
+                                     [&] { return !read_calls(log).empty(); });
+  EXPECT_EQ(status, 130);
+  const std::string err = read_text(work.file(".interrupted.stderr"));
+  EXPECT_NE(err.find("the Slurm jobs keep running"), std::string::npos) << err;
+  const auto states = job_states("sigint");
+  EXPECT_EQ(states.count("CANCELLED"), 0u);
+  EXPECT_GE(states.count("RUNNING") + states.count("PENDING") + states.count("COMPLETED"), 1u);
+
+  const json result = run_json(work, "truth.toml");
+  ASSERT_TRUE(result.is_object());
+  EXPECT_TRUE(result.at("verified").get<bool>()) << result.dump(2);
+  for (const auto& [name, n] : jobs_named("sigint"))
+    EXPECT_EQ(n, 1) << name << " submitted " << n << " times";
+}
+
+TEST_F(SlurmCluster, InterruptedRunWithCancelOnExitCancelsItsJobs) {
+  CliWorkspace work;
+  work.write("truth.py", pipeline_script("time.sleep(30)"));
+  CampaignText campaign;
+  campaign.max_parallel = 2;
+  work.write("truth.toml", slurm_campaign(campaign, "cancelexit"));
+  const std::string log = work.file("calls.log");
+  const int status = interrupted_run(work.file("."), {"run", "truth.toml", "--cancel-on-exit"},
+                                     [&] { return read_calls(log).size() >= 2; });
+  EXPECT_EQ(status, 130);
+  const std::string err = read_text(work.file(".interrupted.stderr"));
+  EXPECT_NE(err.find("cancelled (scancel)"), std::string::npos) << err;
+  // Cancelling takes Slurm a moment: every job of the campaign ends CANCELLED.
+  const bool all_cancelled = wait_until(
+      [&] {
+        const auto states = job_states("cancelexit");
+        return states.size() == 1 && states.count("CANCELLED") == 1;
+      },
+      std::chrono::seconds(20));
+  EXPECT_TRUE(all_cancelled) << shell_output("squeue -h -t all -o '%j %T'");
+  EXPECT_EQ(jobs_named("cancelexit").size(), 6u);
 }
 
 // One point through an EvaluationLedger on a SlurmExecutor; `meanwhile` runs on this thread while

@@ -83,16 +83,18 @@ const std::vector<std::string>& executor_table_keys() {
 }
 
 void read_executor_table(const TomlTable& t, ExecutorSpec& executor) {
-  t.check_keys(executor_table_keys());
   const std::string kind = t.choice("kind", {"local", "slurm"}).value_or("local");
-  executor.max_parallel = t.count("max_parallel", 1, executor.max_parallel);
   if (kind == "local") {
-    executor.kind = ExecutorKind::local;
     for (const std::string& key : kSlurmKeys)
       if (t.has(key)) t.fail_at(key, key + " applies to kind = \"slurm\" only");
+    t.check_keys({"kind", "max_parallel"});  // what a local executor takes, in messages
+    executor.kind = ExecutorKind::local;
+    executor.max_parallel = t.count("max_parallel", 1, executor.max_parallel);
     return;
   }
+  t.check_keys(executor_table_keys());
   executor.kind = ExecutorKind::slurm;
+  executor.max_parallel = t.count("max_parallel", 1, executor.max_parallel);
   read_slurm(t, executor.slurm);
   executor.slurm.max_parallel = executor.max_parallel;
 }
