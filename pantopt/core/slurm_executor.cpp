@@ -70,7 +70,7 @@ class ScratchFolder {
  public:
   ScratchFolder() {
     const char* tmp = std::getenv("TMPDIR");
-    std::string pattern = std::string(tmp && *tmp ? tmp : "/tmp") + "/pantopt-slurm-XXXXXX";
+    std::string pattern = std::string(tmp && *tmp ? tmp : "/tmp") + "/pantopt-sbatch-XXXXXX";
     if (!::mkdtemp(pattern.data()))
       throw Error("slurm: cannot create a temporary folder (" + pattern + ")");
     path_ = pattern;

@@ -1,10 +1,12 @@
 #!/usr/bin/env bash
 # start_slurm.sh DIR: starts a one-node Slurm cluster on localhost for the `slurm` tests (the CTest
-# fixture `slurm`): munged with a key of its own, slurmctld and slurmd, everything (config, state,
-# sockets, logs, pid files) under DIR, which is made anew. No systemd and no accounting; free TCP
-# ports are picked, so that it does not meet another cluster on this machine. Writes DIR/slurm.conf
-# (the tests get SLURM_CONF=DIR/slurm.conf) and waits until the node is idle. Any failure is loud:
-# the logs are printed and the exit status is non-zero (stop_slurm.sh DIR ends what was started).
+# fixture `slurm`): munged with a key of its own, slurmctld and slurmd; config, state, logs and pid
+# files under DIR, which is made anew, and the sockets (munge's, slurmd's spool) in a short
+# temporary folder (/tmp/pantopt-slurm-XXXXXX, named in DIR/runtime_dir: socket paths are limited
+# to 107 bytes). No systemd and no accounting; free TCP ports are picked, so that it does not meet
+# another cluster on this machine. Writes DIR/slurm.conf (the tests get SLURM_CONF=DIR/slurm.conf)
+# and waits until the node is idle. Any failure is loud: the logs are printed and the exit status
+# is non-zero (stop_slurm.sh DIR ends what was started).
 set -euo pipefail
 dir=${1:?usage: start_slurm.sh DIR}
 here=$(cd "$(dirname "$0")" && pwd)
@@ -27,14 +29,17 @@ done
 
 [ -d "$dir" ] && "$here/stop_slurm.sh" "$dir" || true
 rm -rf "$dir"
-mkdir -p "$dir/munge" "$dir/state" "$dir/spool" "$dir/log"
-chmod 0755 "$dir" "$dir/munge"  # munged wants its socket's folder 0755
-dd if=/dev/urandom of="$dir/munge/munge.key" bs=1024 count=1 status=none
-chmod 0400 "$dir/munge/munge.key"
+mkdir -p "$dir/state" "$dir/log"
+runtime=$(mktemp -d /tmp/pantopt-slurm-XXXXXX)
+echo "$runtime" > "$dir/runtime_dir"
+mkdir -p "$runtime/munge" "$runtime/spool"
+chmod 0755 "$runtime" "$runtime/munge"  # munged wants its socket's folder 0755
+dd if=/dev/urandom of="$runtime/munge/munge.key" bs=1024 count=1 status=none
+chmod 0400 "$runtime/munge/munge.key"
 
-munged --force --key-file="$dir/munge/munge.key" --socket="$dir/munge/munge.socket" \
-  --pid-file="$dir/munge/munged.pid" --log-file="$dir/log/munged.log" \
-  --seed-file="$dir/munge/munged.seed" || fail "munged did not start"
+munged --force --key-file="$runtime/munge/munge.key" --socket="$runtime/munge/munge.socket" \
+  --pid-file="$dir/munged.pid" --log-file="$dir/log/munged.log" \
+  --seed-file="$runtime/munge/munged.seed" || fail "munged did not start"
 
 read -r ctld_port slurmd_port < <(python3 - <<'PY'
 import socket
@@ -61,10 +66,10 @@ SlurmdPort=$slurmd_port
 SlurmUser=root
 SlurmdUser=root
 AuthType=auth/munge
-AuthInfo=socket=$dir/munge/munge.socket
+AuthInfo=socket=$runtime/munge/munge.socket
 CredType=cred/munge
 StateSaveLocation=$dir/state
-SlurmdSpoolDir=$dir/spool
+SlurmdSpoolDir=$runtime/spool
 SlurmctldPidFile=$dir/slurmctld.pid
 SlurmdPidFile=$dir/slurmd.pid
 SlurmctldLogFile=$dir/log/slurmctld.log

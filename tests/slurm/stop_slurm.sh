@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # stop_slurm.sh DIR: stops the cluster start_slurm.sh DIR started: cancels its jobs, then ends
-# slurmd, slurmctld and munged by the process ids in their pid files (only those processes).
+# slurmd, slurmctld and munged by the process ids in their pid files (only those processes), and
+# removes the temporary folder of their sockets.
 set -uo pipefail
 dir=${1:?usage: stop_slurm.sh DIR}
 export SLURM_CONF="$dir/slurm.conf"
@@ -27,5 +28,10 @@ stop() {
 
 stop slurmd "$dir/slurmd.pid"
 stop slurmctld "$dir/slurmctld.pid"
-stop munged "$dir/munge/munged.pid"
+stop munged "$dir/munged.pid"
+if [ -f "$dir/runtime_dir" ]; then
+  runtime=$(cat "$dir/runtime_dir")
+  case "$runtime" in /tmp/pantopt-slurm-*) rm -rf "$runtime" ;; esac
+  rm -f "$dir/runtime_dir"
+fi
 exit 0
