@@ -210,9 +210,11 @@ std::string SlurmExecutor::submit(const Evaluator& /*evaluator*/, const Evaluati
 void SlurmExecutor::release_held() {
   while (!held_.empty() && in_flight() < settings_.max_parallel) {
     const std::string id = held_.front();
+    const SlurmTool tool = run_tool({"scontrol", "release", id});
+    // Not released (the controller did not answer, or the job ended meanwhile, which the next
+    // query sees): kept held, tried again at the next poll.
+    if (!tool.ran || tool.exit_code != 0) break;
     held_.pop_front();
-    // A failure here (the job was cancelled meanwhile) shows in the next query.
-    run_tool({"scontrol", "release", id});
   }
 }
 

@@ -1,10 +1,13 @@
-// The [executor] kind = "slurm" keys of a campaign file, their errors (file:line, table, key), and
-// `pantopt run` refusing the built-in model on Slurm before anything is submitted. No cluster
-// needed (not labelled `slurm`).
+// The batch command of a ComponentStaticsEvaluator (what a Slurm job runs and how its outputs are
+// read), the [executor] kind = "slurm" keys of a campaign file, their errors (file:line, table,
+// key), and `pantopt run` refusing the built-in model on Slurm before anything is submitted. No
+// cluster needed (not labelled `slurm`).
 #include <gtest/gtest.h>
 
 #include "pantopt/core/error.hpp"
 #include "pantopt/doe/campaign/campaign_spec.hpp"
+#include "pantopt/pantograph/component_statics_evaluator.hpp"
+#include "pantopt/pantograph/model_evaluator.hpp"
 #include "support/campaign_workspace.hpp"
 
 namespace pantopt::test_support {
@@ -98,6 +101,42 @@ TEST(SlurmCampaignFile, RunRefusesTheBuiltInModelOnSlurm) {
             std::string::npos)
       << r.err;
   EXPECT_NE(r.err.find("use [evaluator] kind = \"command\""), std::string::npos) << r.err;
+}
+
+// A Slurm job's outputs read through the decorator give what evaluate() gives: loads -> uplift.
+TEST(ComponentStaticsBatchCommand, FinishAppliesTheStaticsLikeEvaluate) {
+  TempDir dir;
+  const std::string json = R"({"components": {"panhead": {"Fz_N": 10}, "baffles": {"Fz_N": 2.5}}})";
+  CommandSettings s;
+  s.argv = {"/bin/cat", dir.write("result.json", json + "\n")};
+  const pantograph::ComponentStaticsEvaluator evaluator(std::make_unique<CommandEvaluator>(s), "");
+  const BatchCommand* batch = evaluator.batch_command();
+  ASSERT_NE(batch, nullptr);
+  const DesignPoint point{4.75, Direction::upstream, 350.0};
+  const EvaluationContext context{dir.file("runs/p1"), "p1"};
+  const PreparedCommand command = batch->prepare(point, context);
+  EXPECT_EQ(command.argv, s.argv);
+  std::ofstream(command.stdout_path) << "solver log\n" << json << "\n";
+  const Evaluation from_job = batch->finish(point, context, FinishedRun{});
+  ASSERT_TRUE(from_job.ok()) << from_job.message;
+  EXPECT_NEAR(*from_job.uplift_N, 12.5, 1e-9);
+  const Evaluation local = evaluator.evaluate(point, {dir.file("runs/p2"), "p2"});
+  ASSERT_TRUE(local.ok()) << local.message;
+  EXPECT_EQ(*local.uplift_N, *from_job.uplift_N);
+
+  // Unusable loads fail the job's evaluation the same way.
+  std::ofstream(command.stdout_path) << R"({"components": {"roof": {"Fz_N": 1}}})"
+                                     << "\n";
+  const Evaluation bad = batch->finish(point, context, FinishedRun{});
+  EXPECT_EQ(bad.status, EvaluationStatus::failed);
+  EXPECT_NE(bad.message.find("roof"), std::string::npos) << bad.message;
+}
+
+TEST(ComponentStaticsBatchCommand, AnInProcessEvaluatorHasNone) {
+  const auto model = pantograph::make_model_evaluator("");
+  EXPECT_EQ(model->batch_command(), nullptr);
+  const pantograph::ComponentStaticsEvaluator wrapped(pantograph::make_model_evaluator(""), "");
+  EXPECT_EQ(wrapped.batch_command(), nullptr);
 }
 
 }  // namespace
