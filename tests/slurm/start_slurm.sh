@@ -25,7 +25,8 @@ for program in munged slurmctld slurmd sbatch squeue scontrol scancel sinfo; do
     { echo "start_slurm.sh: $program is not installed (scripts/setup.sh installs slurmctld" \
         "slurmd slurm-client munge)" >&2; exit 1; }
 done
-[ "$(id -u)" = 0 ] || { echo "start_slurm.sh: must run as root (the daemons run as root)" >&2; exit 1; }
+[ "$(id -u)" = 0 ] ||
+  { echo "start_slurm.sh: must run as root (the daemons run as root)" >&2; exit 1; }
 
 [ -d "$dir" ] && "$here/stop_slurm.sh" "$dir" || true
 rm -rf "$dir"
