@@ -130,7 +130,11 @@ TEST_F(SlurmCluster, KilledCoordinatorReattachesWithoutSubmittingTwice) {
     return n;
   };
   {
+    // The killed pantopt cannot remove its temporary folder: it goes into the workspace.
+    const std::string tmpdir = std::getenv("TMPDIR") ? std::getenv("TMPDIR") : "";
+    ::setenv("TMPDIR", work.file(".").c_str(), 1);
     BackgroundPantopt run(work.file("."), {"run", "truth.toml", "--json"});
+    tmpdir.empty() ? ::unsetenv("TMPDIR") : ::setenv("TMPDIR", tmpdir.c_str(), 1);
     // Two jobs have run, two more are running, the rest of the design is held in Slurm's queue.
     ASSERT_TRUE(
         wait_until([&] { return starts() >= 3 || !run.running(); }, std::chrono::seconds(60)));
