@@ -3,8 +3,8 @@
 //
 // submit() writes <run_dir>/job.sh, a /bin/sh script that execs the command's argv with every
 // argument single-quoted (no shell expansion: the same argv a CommandEvaluator runs), and submits
-// it with `sbatch --parsable --chdir=<run_dir> --output=stdout.txt --error=stderr.txt
-// --job-name=<prefix>-<point id>` plus partition, time limit, CPUs, memory and the extra options;
+// it with `sbatch --parsable --chdir=<run_dir> --output=<run_dir>/stdout.txt --error=<run_dir>/
+// stderr.txt --job-name=<prefix>-<point id>` plus partition, time, CPUs, memory, extra options;
 // the id is Slurm's job id. At most max_parallel jobs are in flight: the ones beyond are submitted
 // with --hold (so they have their id, and the store keeps it, at once) and released with `scontrol
 // release` as others finish. poll() asks `squeue -h -j IDS -o "%i %T"` at most every
