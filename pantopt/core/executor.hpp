@@ -1,7 +1,8 @@
 // Executor: where evaluations run, shaped for a batch scheduler: submit a job and get an id the
 // store can keep, poll for finished jobs, cancel one, re-attach to jobs of a previous process.
-// LocalExecutor (local_executor.hpp) runs them on worker threads of this process; a Slurm
-// executor would submit them with sbatch and poll squeue/sacct, without touching the campaign.
+// LocalExecutor (local_executor.hpp) runs them on worker threads of this process; SlurmExecutor
+// (slurm_executor.hpp) submits them with sbatch and polls squeue/scontrol, without touching the
+// campaign.
 //
 // Contract: every method is called from one thread, the coordinator's; results come back from
 // poll() on that thread, so only the coordinator writes to the store. Each submitted or

@@ -208,13 +208,11 @@ TEST(CampaignSpecErrors, KeysOfAnotherKindAreRefused) {
             "deterministic)");
 }
 
-TEST(CampaignSpecErrors, SlurmIsRecognisedButNotSupportedHere) {
-  const std::string message = error_of(replaced(kGood, "kind = \"model\"", "kind = \"slurm\""));
-  EXPECT_EQ(message.rfind("paper-350.toml:11: [evaluator] kind \"slurm\" is recognised but not "
-                          "supported by this build",
-                          0),
-            0u)
-      << message;
+TEST(CampaignSpecErrors, SlurmAsAnEvaluatorKindPointsToTheExecutor) {
+  EXPECT_EQ(error_of(replaced(kGood, "kind = \"model\"", "kind = \"slurm\"")),
+            "paper-350.toml:11: [evaluator] kind \"slurm\" is an executor, not an evaluator: use "
+            "kind = \"command\" here and [executor] kind = \"slurm\" to run its points as Slurm "
+            "jobs");
 }
 
 TEST(CampaignSpecErrors, UnknownPlaceholderInArgvIsCaughtWhenReading) {

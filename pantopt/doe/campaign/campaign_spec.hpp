@@ -29,6 +29,7 @@
 #include "pantopt/core/command_evaluator.hpp"
 #include "pantopt/core/contact_window.hpp"
 #include "pantopt/core/direction.hpp"
+#include "pantopt/core/slurm_executor.hpp"
 #include "pantopt/core/static_uplift.hpp"
 #include "pantopt/doe/campaign_problem.hpp"
 #include "pantopt/pantograph/baffle_aero.hpp"
@@ -54,14 +55,18 @@ struct EvaluatorSpec {
   std::string model_parameters;      // kind model: parameter file (absolute); empty = default set
   CommandSettings command;           // kind command (campaign_dir filled in)
   double max_abs_uplift_N = kDefaultMaxAbsUpliftN;  // larger results are stored as failed
-  double max_failure_fraction = 0.5;  // RefinementSettings::max_failure_fraction
+  double max_failure_fraction = 0.5;                // RefinementSettings::max_failure_fraction
   // kind command: geometry for results carrying component loads (absolute; empty: the default
   // generic-1600 frame), through pantograph::ComponentStaticsEvaluator
   std::string geometry_path;
 };
 
-struct ExecutorSpec {  // kind "local": evaluations on this machine
-  int max_parallel = 1;
+enum class ExecutorKind { local, slurm };
+
+struct ExecutorSpec {  // kind "local": evaluations on this machine; "slurm": one batch job each
+  ExecutorKind kind = ExecutorKind::local;
+  int max_parallel = 1;  // evaluations at once (slurm: jobs in flight)
+  SlurmSettings slurm;   // kind "slurm" (its max_parallel is the one above)
 };
 
 enum class DesignKind { explicit_angles, grid, lhs, sobol };

@@ -116,8 +116,8 @@ void read_evaluator_table(const TomlTable& t, const std::string& dir, EvaluatorS
   }
   if (kind == "slurm")
     t.fail_at("kind",
-              "kind \"slurm\" is recognised but not supported by this build of pantopt; use kind = "
-              "\"command\" (with [executor] kind = \"local\") or \"model\"");
+              "kind \"slurm\" is an executor, not an evaluator: use kind = \"command\" here and "
+              "[executor] kind = \"slurm\" to run its points as Slurm jobs");
   if (kind == "model") {
     evaluator.kind = EvaluatorKind::model;
     for (const std::string& key : kCommandKeys)
