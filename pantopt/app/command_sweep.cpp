@@ -31,6 +31,7 @@
 #include "pantopt/core/evaluation_csv.hpp"
 #include "pantopt/core/number_text.hpp"
 #include "pantopt/core/results_store.hpp"
+#include "pantopt/core/speed_table.hpp"
 
 namespace pantopt::app {
 namespace {
@@ -45,17 +46,6 @@ struct SweepOptions {
   bool csv = false;
 };
 
-std::vector<std::string> split(const std::string& text, char separator) {
-  std::vector<std::string> parts;
-  std::size_t begin = 0;
-  for (;;) {
-    const auto end = text.find(separator, begin);
-    parts.push_back(text.substr(begin, end == std::string::npos ? end : end - begin));
-    if (end == std::string::npos) return parts;
-    begin = end + 1;
-  }
-}
-
 // "MIN:MAX:STEP" (MAX included when the steps reach it within 1e-9 of a step) or "V1,V2,...".
 std::vector<double> parse_speeds(const std::string& text) {
   const auto bad = [&](const std::string& why) {
@@ -65,7 +55,7 @@ std::vector<double> parse_speeds(const std::string& text) {
   };
   std::vector<double> speeds;
   if (text.find(':') != std::string::npos) {
-    const auto parts = split(text, ':');
+    const auto parts = split_list(text, ':');
     if (parts.size() != 3) throw bad("not three numbers");
     std::array<double, 3> v{};
     for (std::size_t i = 0; i < 3; ++i) {
@@ -84,7 +74,7 @@ std::vector<double> parse_speeds(const std::string& text) {
     for (int i = 0; i < n; ++i) speeds.push_back(lo + step * i);
     if (std::abs(speeds.back() - hi) <= 1e-9 * step) speeds.back() = hi;
   } else {
-    const auto parts = split(text, ',');
+    const auto parts = split_list(text, ',');
     if (parts.size() > kMaxSpeeds) throw bad("more than " + std::to_string(kMaxSpeeds) + " speeds");
     for (const auto& part : parts) {
       const auto number = parse_finite_number(part);

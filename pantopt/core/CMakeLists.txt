@@ -16,6 +16,7 @@ pantopt_layer(core
     results_store.cpp
     run_lock.cpp
     slurm_executor.cpp
+    speed_table.cpp
     static_uplift.cpp
     store/schema.cpp
     store/sqlite.cpp

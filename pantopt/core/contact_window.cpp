@@ -6,6 +6,7 @@
 
 #include "pantopt/core/error.hpp"
 #include "pantopt/core/number_text.hpp"
+#include "pantopt/core/speed_table.hpp"
 
 namespace pantopt {
 namespace {
@@ -18,17 +19,6 @@ double parse_number(const std::string& text, const std::string& whole) {
   const auto value = parse_finite_number(text);
   if (!value) throw Error("contact window '" + whole + "': '" + text + "' is not a number");
   return *value;
-}
-
-std::vector<std::string> split(const std::string& text, char separator) {
-  std::vector<std::string> parts;
-  std::size_t begin = 0;
-  for (;;) {
-    const auto end = text.find(separator, begin);
-    parts.push_back(text.substr(begin, end == std::string::npos ? end : end - begin));
-    if (end == std::string::npos) return parts;
-    begin = end + 1;
-  }
 }
 
 // The table rule, in messages named `what` ("contact window table" or the text parsed).
@@ -51,7 +41,7 @@ void check_table(const std::vector<WindowTableRow>& rows, const std::string& wha
 
 ContactWindow parse_table(const std::string& text) {
   std::vector<WindowTableRow> rows;
-  for (const std::string& row : split(text, ',')) {
+  for (const std::string& row : split_list(text, ',')) {
     const auto equals = row.find('=');
     const auto colon = row.find(':', equals == std::string::npos ? 0 : equals + 1);
     if (equals == std::string::npos || colon == std::string::npos)
@@ -112,16 +102,10 @@ WindowLimits ContactWindow::limits_at(double speed_kmh) const {
     case Kind::table:
       break;
   }
-  const WindowTableRow& first = rows_.front();
-  const WindowTableRow& last = rows_.back();
-  if (speed_kmh <= first.speed_kmh) return {first.min_N, first.max_N, speed_kmh < first.speed_kmh};
-  if (speed_kmh >= last.speed_kmh) return {last.min_N, last.max_N, speed_kmh > last.speed_kmh};
-  std::size_t i = 1;
-  while (rows_[i].speed_kmh < speed_kmh) ++i;
-  const WindowTableRow& a = rows_[i - 1];
-  const WindowTableRow& b = rows_[i];
-  const double t = (speed_kmh - a.speed_kmh) / (b.speed_kmh - a.speed_kmh);
-  return {a.min_N + t * (b.min_N - a.min_N), a.max_N + t * (b.max_N - a.max_N), false};
+  const SpeedBracket at = bracket_speed(rows_, speed_kmh);
+  const WindowTableRow& a = rows_[at.lower];
+  const WindowTableRow& b = rows_[at.upper];
+  return {a.min_N + at.t * (b.min_N - a.min_N), a.max_N + at.t * (b.max_N - a.max_N), at.outside};
 }
 
 std::string ContactWindow::describe() const {

@@ -5,6 +5,7 @@
 
 #include "pantopt/core/error.hpp"
 #include "pantopt/core/number_text.hpp"
+#include "pantopt/core/speed_table.hpp"
 
 namespace pantopt {
 namespace {
@@ -37,17 +38,6 @@ void check_table(const std::vector<StaticUpliftRow>& rows, const std::string& wh
   }
 }
 
-std::vector<std::string> split(const std::string& text, char separator) {
-  std::vector<std::string> parts;
-  std::size_t begin = 0;
-  for (;;) {
-    const auto end = text.find(separator, begin);
-    parts.push_back(text.substr(begin, end == std::string::npos ? end : end - begin));
-    if (end == std::string::npos) return parts;
-    begin = end + 1;
-  }
-}
-
 }  // namespace
 
 StaticUplift StaticUplift::constant(double uplift_N) {
@@ -71,7 +61,7 @@ StaticUplift StaticUplift::parse(const std::string& text) {
     return constant(number(text));
   }
   std::vector<StaticUpliftRow> rows;
-  for (const std::string& row : split(text, ',')) {
+  for (const std::string& row : split_list(text, ',')) {
     const auto equals = row.find('=');
     if (equals == std::string::npos)
       throw Error(what + ": row '" + row + "' is not SPEED=N; " + kExpected);
@@ -83,19 +73,14 @@ StaticUplift StaticUplift::parse(const std::string& text) {
 
 double StaticUplift::at(double speed_kmh) const {
   if (rows_.empty()) return uplift_N_;
-  if (speed_kmh <= rows_.front().speed_kmh) return rows_.front().uplift_N;
-  if (speed_kmh >= rows_.back().speed_kmh) return rows_.back().uplift_N;
-  std::size_t i = 1;
-  while (rows_[i].speed_kmh < speed_kmh) ++i;
-  const StaticUpliftRow& a = rows_[i - 1];
-  const StaticUpliftRow& b = rows_[i];
-  const double t = (speed_kmh - a.speed_kmh) / (b.speed_kmh - a.speed_kmh);
-  return a.uplift_N + t * (b.uplift_N - a.uplift_N);
+  const SpeedBracket at = bracket_speed(rows_, speed_kmh);
+  const StaticUpliftRow& a = rows_[at.lower];
+  const StaticUpliftRow& b = rows_[at.upper];
+  return a.uplift_N + at.t * (b.uplift_N - a.uplift_N);
 }
 
 bool StaticUplift::extrapolates(double speed_kmh) const {
-  return !rows_.empty() &&
-         (speed_kmh < rows_.front().speed_kmh || speed_kmh > rows_.back().speed_kmh);
+  return !rows_.empty() && bracket_speed(rows_, speed_kmh).outside;
 }
 
 std::string StaticUplift::describe() const {
