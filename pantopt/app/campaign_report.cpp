@@ -50,7 +50,10 @@ nlohmann::json to_json(const doe::CampaignResult& result, const doe::CampaignSpe
   document["predicted_root_deg"] = result.iterations.empty()
                                        ? nlohmann::json()
                                        : nlohmann::json(result.iterations.back().angle_deg);
-  if (result.iterations.empty()) document["angle_deg"] = nullptr;
+  if (result.iterations.empty())  // the default Optimum's numbers would read as an answer
+    for (const char* key : {"angle_deg", "root_sd_deg", "uplift_N", "uplift_sd_N", "contact_N",
+                            "mismatch_N", "mismatch_sd_N", "feasible"})
+      if (document.contains(key)) document[key] = nullptr;
   document["verification_error_deg"] = result.verification_error_deg;
   document["noise_floor_deg"] = result.noise_floor_deg;
   document["campaign"] = spec.name;

@@ -39,7 +39,8 @@ void run_import(const ImportOptions& options) {
     const auto campaign_id = store.ensure_campaign(name, "imported from " + path, "");
     int implausible = 0;
     for (const auto& evaluation : evaluations) {
-      const Evaluation row = with_plausible_uplift(evaluation, kDefaultMaxAbsUpliftN);
+      const Evaluation row =
+          with_plausible_uplift(evaluation, kDefaultMaxAbsUpliftN, "the limit of pantopt import");
       implausible += row.status != evaluation.status;
       store.record_evaluation(campaign_id, kImportFingerprint, row);
     }

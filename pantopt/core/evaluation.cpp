@@ -29,13 +29,14 @@ EvaluationStatus parse_evaluation_status(const std::string& text) {
   throw Error("unknown evaluation status '" + text + "' (expected pending, ok or failed)");
 }
 
-Evaluation with_plausible_uplift(Evaluation evaluation, double max_abs_uplift_N) {
+Evaluation with_plausible_uplift(Evaluation evaluation, double max_abs_uplift_N,
+                                 const std::string& setting) {
   if (evaluation.ok() && !(std::abs(*evaluation.uplift_N) <= max_abs_uplift_N)) {
     evaluation.status = EvaluationStatus::failed;
     evaluation.message =
         "uplift_N = " + format_compact(*evaluation.uplift_N) +
         " is beyond the plausible magnitude |uplift_N| <= " + format_compact(max_abs_uplift_N) +
-        " N ([evaluator] max_abs_uplift_N)";
+        " N (" + setting + ")";
   }
   return evaluation;
 }

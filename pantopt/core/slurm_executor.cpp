@@ -1,4 +1,5 @@
 #include "pantopt/core/slurm_executor.hpp"
+#include "pantopt/core/command_limits.hpp"
 
 #include <sys/stat.h>
 
@@ -152,8 +153,11 @@ SlurmExecutor::SlurmExecutor(SlurmSettings settings, const BatchCommand& command
   if (settings_.cpus_per_job < 1)
     throw Error("slurm executor: cpus_per_job must be 1 or more, got " +
                 std::to_string(settings_.cpus_per_job));
-  if (!(settings_.poll_interval_s > 0.0) || !std::isfinite(settings_.poll_interval_s))
-    throw Error("slurm executor: poll_interval_s must be a positive number of seconds");
+  try {
+    check_command_seconds("poll_interval_s", settings_.poll_interval_s, false);
+  } catch (const Error& e) {
+    throw Error(std::string("slurm executor: ") + e.what());
+  }
   scratch_ = std::make_unique<ScratchFolder>();
 }
 

@@ -10,6 +10,7 @@
 //   std::vector<std::string> parts = split_list("200=70,350=80", ',');  // {"200=70", "350=80"}
 #pragma once
 
+#include <cmath>
 #include <cstddef>
 #include <string>
 #include <vector>
@@ -29,6 +30,7 @@ struct SpeedBracket {
 template <class Row>
 SpeedBracket bracket_speed(const std::vector<Row>& rows, double speed_kmh) {
   const std::size_t last = rows.size() - 1;
+  if (std::isnan(speed_kmh)) return {0, 0, 0.0, true};
   if (speed_kmh <= rows.front().speed_kmh) return {0, 0, 0.0, speed_kmh < rows.front().speed_kmh};
   if (speed_kmh >= rows.back().speed_kmh)
     return {last, last, 0.0, speed_kmh > rows.back().speed_kmh};

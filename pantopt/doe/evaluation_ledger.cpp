@@ -51,15 +51,15 @@ std::vector<Evaluation> EvaluationLedger::evaluate(const std::vector<DesignPoint
   std::vector<std::string> attached_ids;  // job index -> id of a previous process's job, or empty
   std::map<std::string, std::size_t> first_slot_of_key;
   for (std::size_t i = 0; i < points.size(); ++i) {
+    if (first_slot_of_key.count(points[i].key())) continue;  // asked twice in one batch
     const auto stored = store_.find_evaluation(campaign_id_, fingerprint_, points[i]);
     const bool retry = stored && stored->evaluation.status == EvaluationStatus::failed &&
                        settings_.retry_failed && !retried_.count(points[i].key());
     if (stored && stored->evaluation.status != EvaluationStatus::pending && !retry) {
-      results[i] = stored->evaluation;
+      results[i] = with_plausible_uplift(stored->evaluation, settings_.max_abs_uplift_N);
       continue;
     }
     if (retry) retried_.insert(points[i].key());
-    if (first_slot_of_key.count(points[i].key())) continue;  // asked twice in one batch
     first_slot_of_key[points[i].key()] = i;
     const std::string id = point_id(points[i]);
     const std::string run_dir = (std::filesystem::path(work_dir_) / id).string();
@@ -115,9 +115,11 @@ std::vector<Evaluation> EvaluationLedger::rows_at(double speed_kmh, bool want_pe
   filter.fingerprint = fingerprint_;
   filter.speed_kmh = speed_kmh;
   std::vector<Evaluation> result;
+  // Rows stored before the plausibility rule (or under a looser limit) are held to it too.
   for (auto& stored : store_.evaluations(filter))
     if ((stored.evaluation.status == EvaluationStatus::pending) == want_pending)
-      result.push_back(std::move(stored.evaluation));
+      result.push_back(
+          with_plausible_uplift(std::move(stored.evaluation), settings_.max_abs_uplift_N));
   return result;
 }
 

@@ -46,7 +46,7 @@ namespace pantopt::doe {
 
 struct LedgerSettings {
   double max_abs_uplift_N = kDefaultMaxAbsUpliftN;  // larger results are stored as failed
-  // A failed row is evaluated again (once per ledger, attempt + 1) instead of being reused:
+  // A failed row is evaluated again (once per ledger) instead of being reused:
   // `pantopt run --retry-failed`, after the pipeline was fixed.
   bool retry_failed = false;
 };

@@ -178,10 +178,11 @@ std::vector<CampaignResult> SpeedRangeRunner::run() {
     const int before = ledger_.evaluations_run();
     ledger_.evaluate(next_points);
     if (ledger_.evaluations_run() == before) {
-      for (auto& o : open)
-        if (!o.state->finished)
-          finish(*o.state, StopReason::proposals_already_evaluated, std::move(o.evaluations));
-      break;
+      // Only the speeds that proposed learnt nothing; the others are asked in the next round.
+      for (std::size_t k = 0; k < take; ++k)
+        if (!open[k].state->finished)
+          finish(*open[k].state, StopReason::proposals_already_evaluated,
+                 std::move(open[k].evaluations));
     }
   }
 

@@ -200,6 +200,18 @@ TEST(EvaluationLedger, AnImplausibleUpliftIsStoredAsFailedWithTheReason) {
   EXPECT_EQ(strict.evaluate({{-5.0, Direction::upstream, 350.0}})[0].status,
             EvaluationStatus::failed);
   EXPECT_EQ(strict.evaluate({{4.0, Direction::upstream, 350.0}})[0].status, EvaluationStatus::ok);
+  // A row stored before the rule (or by another writer) is held to it when read back.
+  Evaluation old;
+  old.point = {3e6, Direction::upstream, 350.0};
+  old.status = EvaluationStatus::ok;
+  old.uplift_N = 3e6;
+  f.store.record_evaluation(f.campaign, "test:angle", old);
+  for (const auto& e : ledger.finished(350.0)) {
+    if (*e.point.angle_deg == 3e6) {
+      EXPECT_EQ(e.status, EvaluationStatus::failed);
+    }
+  }
+  EXPECT_EQ(ledger.evaluate({old.point})[0].status, EvaluationStatus::failed);
   EXPECT_THROW(EvaluationLedger(f.store, f.campaign, f.evaluator, scheduler, f.dir.file("work"),
                                 nullptr, {0.0, false}),
                Error);

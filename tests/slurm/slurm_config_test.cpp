@@ -78,7 +78,9 @@ TEST(SlurmCampaignFile, ErrorsNameTheLineTableAndKey) {
   EXPECT_EQ(error_of(with_executor("kind = \"slurm\"\nmemory = \"lots\"\n")),
             at + "memory 'lots' is not a Slurm size: write a number with K, M, G or T (\"2G\")");
   EXPECT_EQ(error_of(with_executor("kind = \"slurm\"\npoll_interval_s = 0\n")),
-            at + "poll_interval_s must be a positive number of seconds, got 0");
+            at + "poll_interval_s must be a number of seconds in (0, 1e+07], got 0");
+  EXPECT_EQ(error_of(with_executor("kind = \"slurm\"\npoll_interval_s = 1e300\n")),
+            at + "poll_interval_s must be a number of seconds in (0, 1e+07], got 1e+300");
   EXPECT_NE(error_of(with_executor("kind = \"slurm\"\nsbatch_options = [\"-A\", 3]\n"))
                 .find(at + "sbatch_options must be an array of strings"),
             std::string::npos);

@@ -3,6 +3,9 @@
 #include "pantopt/core/number_text.hpp"
 #include "pantopt/doe/campaign/detail/campaign_tables.hpp"
 
+#include "pantopt/core/command_limits.hpp"
+#include "pantopt/core/error.hpp"
+
 namespace pantopt::doe::campaign_file {
 namespace {
 
@@ -61,9 +64,11 @@ void read_slurm(const TomlTable& t, SlurmSettings& slurm) {
     }
   }
   if (auto interval = t.number("poll_interval_s")) {
-    if (!(*interval > 0.0))
-      t.fail_at("poll_interval_s", "poll_interval_s must be a positive number of seconds, got " +
-                                       format_compact(*interval));
+    try {
+      check_command_seconds("poll_interval_s", *interval, false);
+    } catch (const Error& e) {
+      t.fail_at("poll_interval_s", e.what());
+    }
     slurm.poll_interval_s = *interval;
   }
   slurm.job_name_prefix =
