@@ -2,13 +2,13 @@
 """Equalisation angles at speeds between (and beside) those a multi-speed campaign evaluated.
 
     bench/speed_bench.py [--pantopt build/app/pantopt] [--truth PATH/truth.py] [--cases PATH/cases.json]
-                         [--part drift|model|both] [--case NAME ...] [--window 0:1000] [--budget 30]
+                         [--part drift|model|both] [--case NAME ...] [--window 0:1000] [--budget N]
                          [--tolerance 0.05] [--static-uplift 80] [--model-window 110:180] [--out DIR]
 
 Part A (drift): for each case of the cases file a campaign file is written that runs
 `truth.py eval` through pantopt's `command` evaluator (direction names down/up, initial design
 -17, 0, 17 deg, speed_kmh = [200, 300, 400], 80 N, window --window, tolerance 0.05 deg, budget
---budget); `pantopt run F --json` runs it; then `pantopt optimize --store S --speed 250 --json` and
+--budget, default pantopt's own: 30 per speed); `pantopt run F --json` runs it; then `pantopt optimize --store S --speed 250 --json` and
 `--speed 350` give the angles at speeds the campaign never evaluated. They are compared with the
 case's theta_star_by_speed["250"] / ["350"]; a speed with no entry (the public cases have none
 for 350) is taken from truth.py itself: the root of U_down - U_up of `truth.py eval --no-noise`
@@ -79,8 +79,7 @@ angles_deg = [-17, 0, 17]
 
 [refine]
 tolerance_deg = {tol}
-max_evaluations = {budget}
-"""
+{budget}"""
 
 DRIFT_SPEEDS = [200, 300, 400]
 DRIFT_ASKED = [250, 350]
@@ -352,7 +351,7 @@ def part_drift(a, pantopt, out):
                                      static=a.static_uplift, window=window_toml(a.window))
                 + "\n" + COMMAND_EVALUATOR.format(python=a.python, truth=a.truth, case=name,
                                                   cases=a.cases)
-                + CAMPAIGN_TAIL.format(tol=a.tolerance, budget=a.budget))
+                + CAMPAIGN_TAIL.format(tol=a.tolerance, budget=budget_line(a.budget)))
         res = run_campaign(pantopt, out, name, text)
         row = {"part": "drift", "case": name, "noise_sd": noise, "limit_deg": limit,
                "run_limit_deg": a.tolerance + 0.1 * noise,
@@ -475,12 +474,17 @@ def drift_table(rows):
         log("  note: " + n)
 
 
+def budget_line(budget):
+    """The [refine] max_evaluations line, or none (pantopt's default) when no budget was given."""
+    return "" if budget is None else f"max_evaluations = {budget}\n"
+
+
 # ---------------------------------------------------------------- part B
 
 def part_model(a, pantopt, out):
     speeds = MODEL_SPEEDS
     head = dict(static=a.static_uplift, window=window_toml(a.model_window))
-    tail = CAMPAIGN_TAIL.format(tol=a.tolerance, budget=a.budget)
+    tail = CAMPAIGN_TAIL.format(tol=a.tolerance, budget=budget_line(a.budget))
     log(f"[model] one campaign over {speeds} km/h ...")
     multi = run_campaign(pantopt, out, "model-speeds",
                          CAMPAIGN_HEAD.format(name="model-speeds", speeds=", ".join(map(str, speeds)),
@@ -591,7 +595,9 @@ def main():
     ap.add_argument("--model-window", default="110:180", help="part B contact window")
     ap.add_argument("--static-uplift", type=float, default=80.0)
     ap.add_argument("--tolerance", type=float, default=0.05)
-    ap.add_argument("--budget", type=int, default=30, help="[refine] max_evaluations")
+    ap.add_argument("--budget", type=int, default=None,
+                    help="[refine] max_evaluations (default: none written, so pantopt's own "
+                         "default applies: 30 per speed of the campaign)")
     ap.add_argument("--timeout", type=float, default=3600, help="seconds per pantopt call")
     ap.add_argument("--out")
     a = ap.parse_args()

@@ -101,6 +101,15 @@ TEST(CampaignSpec, DefaultsFillWhatTheFileLeavesOut) {
   EXPECT_EQ(spec.surrogate.nugget, surrogate::NuggetMode::automatic);
 }
 
+TEST(CampaignSpec, TheDefaultBudgetIsThirtyPerSpeed) {
+  std::string text = kMinimal;
+  text.replace(text.find("speed_kmh = 300"), std::string("speed_kmh = 300").size(),
+               "speed_kmh = [200, 300, 400]");
+  EXPECT_EQ(parse_campaign_spec(text, "mini.toml", "/studies/a").refine.max_evaluations, 90);
+  text += "[refine]\nmax_evaluations = 40\n";  // a budget given is the campaign's, all speeds
+  EXPECT_EQ(parse_campaign_spec(text, "mini.toml", "/studies/a").refine.max_evaluations, 40);
+}
+
 TEST(CampaignSpec, ReadsEveryKey) {
   const char* text = R"(
 [campaign]

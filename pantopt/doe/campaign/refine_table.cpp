@@ -1,5 +1,7 @@
 #include "pantopt/doe/campaign/detail/campaign_tables.hpp"
 
+#include <algorithm>
+
 #include "pantopt/core/number_text.hpp"
 
 namespace pantopt::doe::campaign_file {
@@ -10,7 +12,7 @@ const std::vector<std::string>& refine_table_keys() {
   return keys;
 }
 
-void read_refine_table(const TomlTable& t, const ExecutorSpec& executor,
+void read_refine_table(const TomlTable& t, const ExecutorSpec& executor, std::size_t speeds,
                        RefinementSettings& refine) {
   t.check_keys(refine_table_keys());
   if (const auto criterion = t.choice("criterion", refine_criterion_names()))
@@ -21,7 +23,11 @@ void read_refine_table(const TomlTable& t, const ExecutorSpec& executor,
                 "tolerance_deg must be positive, got " + format_compact(*tolerance));
     refine.tolerance_deg = *tolerance;
   }
-  refine.max_evaluations = t.count("max_evaluations", 0, kMaxEvaluations, refine.max_evaluations);
+  // Default: RefinementSettings' budget for each speed of the campaign (one campaign over several
+  // speeds needs the pairs that verify each of them).
+  const int default_budget =
+      std::min<int>(kMaxEvaluations, refine.max_evaluations * static_cast<int>(speeds));
+  refine.max_evaluations = t.count("max_evaluations", 0, kMaxEvaluations, default_budget);
   refine.batch = t.count("batch", 1, kMaxBatch, executor.max_parallel);
 }
 

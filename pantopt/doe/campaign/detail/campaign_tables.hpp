@@ -4,7 +4,7 @@
 // reader, its field into CampaignSpec (or the type the table reads into) and its row into
 // docs/campaign-file.md.
 //
-//   read_refine_table(TomlTable(file, root["refine"].as_table(), "refine"), executor, refine);
+//   read_refine_table(TomlTable(file, root["refine"].as_table(), "refine"), executor, 1, refine);
 #pragma once
 
 #include <filesystem>
@@ -41,8 +41,8 @@ void read_problem_table(const TomlTable& t, ProblemSpec& problem);
 void read_evaluator_table(const TomlTable& t, const std::string& dir, EvaluatorSpec& evaluator);
 void read_executor_table(const TomlTable& t, ExecutorSpec& executor);
 void read_design_table(const TomlTable& t, const ProblemSpec& problem, DesignSpec& design);
-// batch defaults to executor.max_parallel
-void read_refine_table(const TomlTable& t, const ExecutorSpec& executor,
+// batch defaults to executor.max_parallel, max_evaluations to refine's for each of `speeds`
+void read_refine_table(const TomlTable& t, const ExecutorSpec& executor, std::size_t speeds,
                        RefinementSettings& refine);
 void read_surrogate_table(const TomlTable& t, surrogate::SurrogateOptions& surrogate);
 
