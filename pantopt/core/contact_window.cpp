@@ -29,11 +29,7 @@ void check_table(const std::vector<WindowTableRow>& rows, const std::string& wha
     const std::string row = what + ": row " + std::to_string(i + 1) + " (" +
                             format_compact(r.speed_kmh) + " km/h, " + format_compact(r.min_N) +
                             ":" + format_compact(r.max_N) + " N): ";
-    if (!std::isfinite(r.speed_kmh) || r.speed_kmh < 0.0)
-      throw Error(row + "the speed must be a finite number >= 0");
-    if (i > 0 && !(r.speed_kmh > rows[i - 1].speed_kmh))
-      throw Error(row + "speeds must be strictly ascending (the row before is at " +
-                  format_compact(rows[i - 1].speed_kmh) + " km/h)");
+    check_row_speed(rows, i, row);
     if (!std::isfinite(r.min_N) || !std::isfinite(r.max_N) || !(r.min_N < r.max_N))
       throw Error(row + "the minimum must be below the maximum");
   }
@@ -117,15 +113,12 @@ std::string ContactWindow::describe() const {
     case Kind::table:
       break;
   }
-  std::string text = "table ";
-  text += rows_.size() == 1 ? "at " + format_compact(rows_.front().speed_kmh)
-                            : "over " + format_compact(rows_.front().speed_kmh) + "-" +
-                                  format_compact(rows_.back().speed_kmh);
-  text += " km/h, " + std::to_string(rows_.size()) + (rows_.size() == 1 ? " row (" : " rows (");
-  for (std::size_t i = 0; i < rows_.size(); ++i)
-    text += (i ? ", " : "") + format_compact(rows_[i].speed_kmh) + "=" +
-            format_compact(rows_[i].min_N) + ":" + format_compact(rows_[i].max_N);
-  return text + " N)";
+  return describe_speed_table(
+      rows_,
+      [](const WindowTableRow& r) {
+        return format_compact(r.min_N) + ":" + format_compact(r.max_N);
+      },
+      "N");
 }
 
 std::string to_string(ContactWindow::Kind kind) {

@@ -1,6 +1,7 @@
-// Speed tables: what the contact window's and the static uplift's tables over speed share (rows
-// ascending in speed_kmh, linear interpolation between rows, the nearest row held outside), and
-// the splitting of the list texts the command line gives them ("200=110:160,400=110:180").
+// Speed tables: what the contact window's and the static uplift's tables over speed share: the
+// rule for the rows' speeds (finite, >= 0, strictly ascending), linear interpolation between rows
+// with the nearest row held outside, their description, and the splitting of the list texts the
+// command line gives them ("200=110:160,400=110:180").
 //
 // Example:
 //   struct Row { double speed_kmh; double value; };
@@ -14,6 +15,9 @@
 #include <cstddef>
 #include <string>
 #include <vector>
+
+#include "pantopt/core/error.hpp"
+#include "pantopt/core/number_text.hpp"
 
 namespace pantopt {
 
@@ -39,6 +43,33 @@ SpeedBracket bracket_speed(const std::vector<Row>& rows, double speed_kmh) {
   const double t =
       (speed_kmh - rows[i - 1].speed_kmh) / (rows[i].speed_kmh - rows[i - 1].speed_kmh);
   return {i - 1, i, t, false};
+}
+
+// The speed rule of row i (finite, >= 0, above the row before): throws pantopt::Error
+// `row_text` + the broken rule.
+template <class Row>
+void check_row_speed(const std::vector<Row>& rows, std::size_t i, const std::string& row_text) {
+  const double v = rows[i].speed_kmh;
+  if (!std::isfinite(v) || v < 0.0)
+    throw Error(row_text + "the speed must be a finite number >= 0");
+  if (i > 0 && !(v > rows[i - 1].speed_kmh))
+    throw Error(row_text + "speeds must be strictly ascending (the row before is at " +
+                format_compact(rows[i - 1].speed_kmh) + " km/h)");
+}
+
+// "table over 200-400 km/h, 3 rows (200=<value 0>, ...)", value_text(row) giving each row's
+// value, `unit` appended ("table at 300 km/h, 1 row (...)" for one row).
+template <class Row, class ValueText>
+std::string describe_speed_table(const std::vector<Row>& rows, const ValueText& value_text,
+                                 const std::string& unit) {
+  std::string text = "table ";
+  text += rows.size() == 1 ? "at " + format_compact(rows.front().speed_kmh)
+                           : "over " + format_compact(rows.front().speed_kmh) + "-" +
+                                 format_compact(rows.back().speed_kmh);
+  text += " km/h, " + std::to_string(rows.size()) + (rows.size() == 1 ? " row (" : " rows (");
+  for (std::size_t i = 0; i < rows.size(); ++i)
+    text += (i ? ", " : "") + format_compact(rows[i].speed_kmh) + "=" + value_text(rows[i]);
+  return text + " " + unit + ")";
 }
 
 // The parts of `text` between separators, empty parts kept ("a,,b" -> "a", "", "b").

@@ -29,11 +29,7 @@ void check_table(const std::vector<StaticUpliftRow>& rows, const std::string& wh
     const std::string row = what + ": row " + std::to_string(i + 1) + " (" +
                             format_compact(r.speed_kmh) + " km/h, " + format_compact(r.uplift_N) +
                             " N): ";
-    if (!std::isfinite(r.speed_kmh) || r.speed_kmh < 0.0)
-      throw Error(row + "the speed must be a finite number >= 0");
-    if (i > 0 && !(r.speed_kmh > rows[i - 1].speed_kmh))
-      throw Error(row + "speeds must be strictly ascending (the row before is at " +
-                  format_compact(rows[i - 1].speed_kmh) + " km/h)");
+    check_row_speed(rows, i, row);
     check_value(r.uplift_N, row);
   }
 }
@@ -85,15 +81,8 @@ bool StaticUplift::extrapolates(double speed_kmh) const {
 
 std::string StaticUplift::describe() const {
   if (rows_.empty()) return format_compact(uplift_N_) + " N";
-  std::string text = "table ";
-  text += rows_.size() == 1 ? "at " + format_compact(rows_.front().speed_kmh)
-                            : "over " + format_compact(rows_.front().speed_kmh) + "-" +
-                                  format_compact(rows_.back().speed_kmh);
-  text += " km/h, " + std::to_string(rows_.size()) + (rows_.size() == 1 ? " row (" : " rows (");
-  for (std::size_t i = 0; i < rows_.size(); ++i)
-    text += (i ? ", " : "") + format_compact(rows_[i].speed_kmh) + "=" +
-            format_compact(rows_[i].uplift_N);
-  return text + " N)";
+  return describe_speed_table(
+      rows_, [](const StaticUpliftRow& r) { return format_compact(r.uplift_N); }, "N");
 }
 
 }  // namespace pantopt
