@@ -4,6 +4,7 @@
 // at a speed that was never evaluated (330 km/h) against the model's own equalisation angle there.
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <string>
 
 #include "support/campaign_workspace.hpp"
@@ -17,10 +18,12 @@ using nlohmann::json;
 
 TEST(SpeedCampaignCli, OneCampaignOverFourSpeedsAnswersAtAnUntestedSpeed) {
   CliWorkspace work;
-  work.write("speeds.toml", paper_campaign("speeds", "speed_kmh = [250, 300, 350, 400]"));
+  // The example campaign file (data/campaigns/paper-speeds.toml), as a user runs it.
+  std::filesystem::copy_file(std::string(PANTOPT_DATA_DIR) + "/campaigns/paper-speeds.toml",
+                             work.file("speeds.toml"));
   const json run = run_json(work, "speeds.toml");
   ASSERT_TRUE(run.is_object());
-  EXPECT_EQ(run.at("campaign"), "speeds");
+  EXPECT_EQ(run.at("campaign"), "paper-speeds");
   const json& answers = run.at("answers");
   ASSERT_EQ(answers.size(), 4u);
   int evaluations = 0;
@@ -32,7 +35,8 @@ TEST(SpeedCampaignCli, OneCampaignOverFourSpeedsAnswersAtAnUntestedSpeed) {
     evaluations += answer.at("evaluations").get<int>();
   }
   EXPECT_EQ(run.at("evaluations").get<int>(), evaluations);
-  EXPECT_EQ(static_cast<int>(status_rows(work, "speeds.db", "speeds").size()), evaluations);
+  EXPECT_EQ(static_cast<int>(status_rows(work, "paper-speeds.db", "paper-speeds").size()),
+            evaluations);
 
   // The same four speeds as four campaigns: 10 evaluations each (measured), 22 over speeds.
   int separate = 0;
@@ -44,7 +48,7 @@ TEST(SpeedCampaignCli, OneCampaignOverFourSpeedsAnswersAtAnUntestedSpeed) {
 
   // 330 km/h was never evaluated: the model over (angle, speed) there, measured 0.001 deg off.
   const CliResult at_330 =
-      work.run({"optimize", "--store", "speeds.db", "--speed", "330", "--json"});
+      work.run({"optimize", "--store", "paper-speeds.db", "--speed", "330", "--json"});
   ASSERT_EQ(at_330.exit_status, 0) << at_330.err;
   const json answer = json::parse(at_330.out);
   EXPECT_EQ(answer.at("speed_model"), "angle-and-speed");
