@@ -29,6 +29,12 @@ EvaluationStatus parse_evaluation_status(const std::string& text) {
   throw Error("unknown evaluation status '" + text + "' (expected pending, ok or failed)");
 }
 
+void check_max_abs_uplift(double max_abs_uplift_N) {
+  if (!(max_abs_uplift_N > 0.0) || !std::isfinite(max_abs_uplift_N))
+    throw Error("max_abs_uplift_N must be a positive number of newtons, got " +
+                format_compact(max_abs_uplift_N));
+}
+
 Evaluation with_plausible_uplift(Evaluation evaluation, double max_abs_uplift_N,
                                  const std::string& setting) {
   if (evaluation.ok() && !(std::abs(*evaluation.uplift_N) <= max_abs_uplift_N)) {

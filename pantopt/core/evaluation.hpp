@@ -53,6 +53,10 @@ inline constexpr double kDefaultMaxAbsUpliftN = 1e6;
 // The evaluation as it is, or, when it is ok with |uplift_N| > max_abs_uplift_N (or not finite),
 // failed with the reason "uplift_N = V is beyond the plausible magnitude ...". Used by the
 // campaign ledger for every result and by `pantopt import` for every row.
+// Throws pantopt::Error unless max_abs_uplift_N is positive and finite (the one rule for the
+// campaign file's key and the ledger).
+void check_max_abs_uplift(double max_abs_uplift_N);
+
 // `setting` names where the limit comes from, for the message.
 Evaluation with_plausible_uplift(Evaluation evaluation, double max_abs_uplift_N,
                                  const std::string& setting = "[evaluator] max_abs_uplift_N");

@@ -1,12 +1,10 @@
 #include "pantopt/doe/evaluation_ledger.hpp"
 
-#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <map>
 
 #include "pantopt/core/error.hpp"
-#include "pantopt/core/number_text.hpp"
 
 namespace pantopt::doe {
 namespace {
@@ -38,9 +36,7 @@ EvaluationLedger::EvaluationLedger(ResultsStore& store, std::int64_t campaign_id
       fingerprint_(evaluator.fingerprint()),
       observer_(observer ? observer : &no_observer()),
       settings_(settings) {
-  if (!(settings_.max_abs_uplift_N > 0.0) || !std::isfinite(settings_.max_abs_uplift_N))
-    throw Error("max_abs_uplift_N must be a positive number of newtons, got " +
-                format_compact(settings_.max_abs_uplift_N));
+  check_max_abs_uplift(settings_.max_abs_uplift_N);
 }
 
 std::vector<Evaluation> EvaluationLedger::evaluate(const std::vector<DesignPoint>& points) {

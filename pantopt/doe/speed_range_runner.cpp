@@ -32,13 +32,6 @@ struct OpenSpeed {
   std::vector<Evaluation> evaluations;  // finished at its speed
 };
 
-std::vector<Evaluation> at_speed(const std::vector<Evaluation>& evaluations, double speed_kmh) {
-  std::vector<Evaluation> selected;
-  for (const auto& e : evaluations)
-    if (same_speed(e.point.speed_kmh, speed_kmh)) selected.push_back(e);
-  return selected;
-}
-
 }  // namespace
 
 SpeedRangeRunner::SpeedRangeRunner(std::vector<CampaignProblem> problems, EvaluationLedger& ledger,
@@ -97,28 +90,32 @@ std::vector<CampaignResult> SpeedRangeRunner::run() {
   };
 
   for (;;) {
-    std::vector<Evaluation> evals;  // finished at the requested speeds
-    for (const auto& problem : problems_)
-      for (auto& e : ledger_.finished(problem.speed_kmh)) evals.push_back(std::move(e));
+    // Finished evaluations, per requested speed (states[i] is problems_[i]) and all together.
+    std::vector<std::vector<Evaluation>> at_speed;
+    std::vector<Evaluation> evals;
+    for (const auto& problem : problems_) {
+      at_speed.push_back(ledger_.finished(problem.speed_kmh));
+      evals.insert(evals.end(), at_speed.back().begin(), at_speed.back().end());
+    }
     const std::string failing = detail::failure_stop(evals, refine);
     if (!failing.empty()) {
-      for (auto& state : states)
-        if (!state.finished)
-          finish(state, StopReason::too_many_failures, at_speed(evals, state.problem->speed_kmh),
-                 failing);
+      for (std::size_t i = 0; i < states.size(); ++i)
+        if (!states[i].finished)
+          finish(states[i], StopReason::too_many_failures, std::move(at_speed[i]), failing);
       break;
     }
     const int spent = static_cast<int>(evals.size());
     const SpeedModels models = fit_speed_models(evals, model_settings);
 
     std::vector<OpenSpeed> open;
-    for (auto& state : states) {
+    for (std::size_t i = 0; i < states.size(); ++i) {
+      auto& state = states[i];
       if (state.finished) continue;
       const double speed_kmh = state.problem->speed_kmh;
       auto& result = state.result;
       OpenSpeed candidate;
       candidate.state = &state;
-      candidate.evaluations = at_speed(evals, speed_kmh);
+      candidate.evaluations = std::move(at_speed[i]);
       for (Direction d : kDirections)
         candidate.models.models[index(d)] = models.at_speed(d, speed_kmh);
       const auto& down = candidate.models.model(Direction::downstream);

@@ -103,9 +103,11 @@ void read_evaluator_table(const TomlTable& t, const std::string& dir, EvaluatorS
   t.require("kind", "\"model\" or \"command\"");
   const std::string kind = *t.choice("kind", {"model", "command", "slurm"});
   if (auto limit = t.number("max_abs_uplift_N")) {
-    if (!(*limit > 0.0))
-      t.fail_at("max_abs_uplift_N", "max_abs_uplift_N must be a positive number of newtons, got " +
-                                        format_compact(*limit));
+    try {
+      check_max_abs_uplift(*limit);  // the ledger's rule (core/evaluation.hpp)
+    } catch (const Error& e) {
+      t.fail_at("max_abs_uplift_N", e.what());
+    }
     evaluator.max_abs_uplift_N = *limit;
   }
   if (auto fraction = t.number("max_failure_fraction")) {
