@@ -12,6 +12,10 @@ packages=(
   libeigen3-dev libceres-dev coinor-libipopt-dev libsqlite3-dev sqlite3
   libtomlplusplus-dev nlohmann-json3-dev libcli11-dev libboost-dev libgtest-dev
   slurmctld slurmd slurm-client munge  # the `slurm` tests start a one-node cluster of their own
+  openfoam                             # the OpenFOAM pipeline and its `openfoam` test
+  gnuplot-nox chromium                 # `pantopt report` plots; the report test's headless browser
+  libbenchmark-dev                     # bench/ micro-benchmarks (Google Benchmark)
+  clang libclang-rt-14-dev             # libFuzzer targets and the sanitizer build
 )
 missing=()
 for p in "${packages[@]}"; do
