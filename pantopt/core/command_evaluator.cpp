@@ -215,7 +215,7 @@ Evaluation CommandEvaluator::finish(const DesignPoint& point, const EvaluationCo
 
 Evaluation CommandEvaluator::evaluate(const DesignPoint& point,
                                       const EvaluationContext& context) const {
-  const int attempts = settings_.retries + 1;
+  const int attempts = this->attempts();
   const std::string started_at = utc_now_iso8601();
   Evaluation result;
   for (int attempt = 1; attempt <= attempts; ++attempt) {

@@ -30,7 +30,8 @@
 // It is its own BatchCommand (evaluator.hpp): prepare() is the command line above for a point (with
 // command.txt written and stale outputs removed), finish() reads a finished run's outputs exactly
 // as evaluate() does, so a SlurmExecutor (slurm_executor.hpp) runs the same program as a batch job
-// and stores the same results. timeout_s, kill_grace_s and retries belong to evaluate() only.
+// and stores the same results, retrying a failed job up to `retries` times too (attempts()).
+// timeout_s and kill_grace_s belong to evaluate() only (a batch job has the scheduler's limit).
 //
 // Example:
 //   CommandSettings s;
@@ -84,6 +85,7 @@ class CommandEvaluator : public Evaluator, public BatchCommand {
                           int attempt = 1) const override;
   Evaluation finish(const DesignPoint& point, const EvaluationContext& context,
                     const FinishedRun& run) const override;
+  int attempts() const override { return settings_.retries + 1; }
 
   // The command line evaluate() runs for that point.
   std::vector<std::string> expand_argv(const DesignPoint& point,

@@ -76,6 +76,9 @@ class BatchCommand {
   // directory (ok, or failed saying why); else failed with run.failure as the reason.
   virtual Evaluation finish(const DesignPoint& point, const EvaluationContext& context,
                             const FinishedRun& run) const = 0;
+  // How many runs a point gets at most before it is stored as failed (the retry policy: 1 + the
+  // evaluator's retries). A batch executor starts a failed run again until they are spent.
+  virtual int attempts() const { return 1; }
 };
 
 class Evaluator {

@@ -58,6 +58,29 @@ std::string field(const std::string& line, const std::string& key) {
   return {};
 }
 
+// <run_dir>/slurm-jobs.txt: one "attempt job-id" line per submission of the point.
+fs::path job_list_path(const EvaluationJob& job) {
+  return fs::path(job.context.run_dir) / "slurm-jobs.txt";
+}
+
+// The latest attempt listed for the point whose first job is `first_id`: {1, first_id} when the
+// list is missing or belongs to another submission of the point (an earlier run's); attempt 0
+// when pantopt cancelled the point's job itself (the line "0 job-id" that cancel() adds).
+std::pair<int, std::string> latest_attempt(const EvaluationJob& job, const std::string& first_id) {
+  std::ifstream in(job_list_path(job));
+  int attempt = 0;
+  std::string id;
+  std::pair<int, std::string> latest{1, first_id};
+  bool first = true;
+  while (in >> attempt >> id) {
+    if (first && (attempt != 1 || id != first_id)) break;
+    first = false;
+    latest = {attempt, id};
+    if (attempt == 0) break;
+  }
+  return latest;
+}
+
 std::string join(const std::vector<std::string>& parts, const std::string& separator) {
   std::string out;
   for (const std::string& part : parts) out += (out.empty() ? "" : separator) + part;
@@ -174,7 +197,12 @@ void SlurmExecutor::check_stop() const {
 
 std::string SlurmExecutor::submit(const Evaluator& /*evaluator*/, const EvaluationJob& job) {
   check_stop();
-  const PreparedCommand command = command_.prepare(job.point, job.context);
+  return submit_attempt(job, 1, "", utc_now_iso8601());
+}
+
+std::string SlurmExecutor::submit_attempt(const EvaluationJob& job, int attempt,
+                                          std::string point_job_id, std::string started_at) {
+  const PreparedCommand command = command_.prepare(job.point, job.context, attempt);
   const std::string script_path = (fs::path(command.working_dir) / "job.sh").string();
   {
     std::ofstream script(script_path, std::ios::binary | std::ios::trunc);
@@ -206,9 +234,20 @@ std::string SlurmExecutor::submit(const Evaluator& /*evaluator*/, const Evaluati
                                                     ", output '" + first_line(tool.out) + "'"
                                               : first_line(tool.err)) +
                 " (command: " + join(argv, " ") + ")");
-  jobs_[id] = {job, utc_now_iso8601()};
+  if (point_job_id.empty()) point_job_id = id;
+  jobs_[id] = {job, std::move(started_at), attempt, point_job_id};
   if (hold) held_.push_back(id);
+  {
+    std::ofstream list(job_list_path(job), attempt == 1 ? std::ios::trunc : std::ios::app);
+    list << attempt << ' ' << id << '\n';
+  }
   return id;
+}
+
+std::map<std::string, SlurmExecutor::Tracked>::iterator SlurmExecutor::find_point(
+    const std::string& point_job_id) {
+  return std::find_if(jobs_.begin(), jobs_.end(),
+                      [&](const auto& entry) { return entry.second.point_job_id == point_job_id; });
 }
 
 void SlurmExecutor::release_held() {
@@ -237,9 +276,11 @@ std::vector<FinishedJob> SlurmExecutor::query() {
   for (const std::string& id : ids) {
     const auto in_queue = queue_state.find(id);
     if (in_queue != queue_state.end() && !is_final_state(in_queue->second)) continue;
-    const Tracked& tracked = jobs_.at(id);
+    const Tracked tracked = jobs_.at(id);
     FinishedRun run;
     run.started_at = tracked.started_at;
+    run.attempt = tracked.attempt;
+    run.attempts = command_.attempts();
     const SlurmTool show = run_tool({"scontrol", "show", "job", id, "-o"});
     if (show.ran && show.exit_code == 0) {
       const std::string state = field(show.out, "JobState");
@@ -261,9 +302,18 @@ std::vector<FinishedJob> SlurmExecutor::query() {
     }
     Evaluation evaluation = command_.finish(tracked.job.point, tracked.job.context, run);
     if (evaluation.run_dir.empty()) evaluation.run_dir = tracked.job.context.run_dir;
-    finished.push_back({id, std::move(evaluation)});
     jobs_.erase(id);
     held_.erase(std::remove(held_.begin(), held_.end(), id), held_.end());
+    if (evaluation.status != EvaluationStatus::ok && run.attempt < run.attempts &&
+        !batch_stop_requested()) {
+      try {
+        submit_attempt(tracked.job, run.attempt + 1, tracked.point_job_id, tracked.started_at);
+        continue;  // reported when the next attempt ends
+      } catch (const Error& e) {
+        evaluation.message += "; not retried: " + std::string(e.what());
+      }
+    }
+    finished.push_back({tracked.point_job_id, std::move(evaluation)});
   }
   return finished;
 }
@@ -292,20 +342,25 @@ std::vector<FinishedJob> SlurmExecutor::poll(std::chrono::milliseconds wait) {
 }
 
 bool SlurmExecutor::cancel(const std::string& job_id) {
-  if (jobs_.count(job_id) == 0) return false;
+  const auto tracked = find_point(job_id);
+  if (tracked == jobs_.end()) return false;
+  const std::string slurm_id = tracked->first;
   const bool leave_running = batch_stop_requested() && !settings_.cancel_on_stop;
   if (!leave_running) {
-    const SlurmTool tool = run_tool({"scancel", job_id});
+    const SlurmTool tool = run_tool({"scancel", slurm_id});
     if (!tool.ran || tool.exit_code != 0) return false;
+    std::ofstream(job_list_path(tracked->second.job), std::ios::app) << "0 " << slurm_id << '\n';
   }
-  jobs_.erase(job_id);
-  held_.erase(std::remove(held_.begin(), held_.end(), job_id), held_.end());
+  jobs_.erase(slurm_id);
+  held_.erase(std::remove(held_.begin(), held_.end(), slurm_id), held_.end());
   return true;
 }
 
-bool SlurmExecutor::reattach(const std::string& job_id, const EvaluationJob& job) {
-  if (job_id.empty() || job_id.find_first_not_of("0123456789_") != std::string::npos)
+bool SlurmExecutor::reattach(const std::string& point_job_id, const EvaluationJob& job) {
+  if (point_job_id.empty() || point_job_id.find_first_not_of("0123456789_") != std::string::npos)
     return false;  // not a Slurm job id (e.g. "local-3" of a LocalExecutor)
+  const auto [attempt, job_id] = latest_attempt(job, point_job_id);
+  if (attempt == 0) return false;  // cancelled by pantopt (--cancel-on-exit): the point runs again
   bool known = false;
   bool held = false;
   const SlurmTool queue = run_tool({"squeue", "-h", "-j", job_id, "-o", "%i %T %r"});
@@ -326,7 +381,7 @@ bool SlurmExecutor::reattach(const std::string& job_id, const EvaluationJob& job
   }
   if (!known) known = fs::exists(fs::path(job.context.run_dir) / "stdout.txt");
   if (!known) return false;
-  jobs_[job_id] = {job, utc_now_iso8601()};
+  jobs_[job_id] = {job, utc_now_iso8601(), attempt, point_job_id};
   if (held) held_.push_back(job_id);
   return true;
 }

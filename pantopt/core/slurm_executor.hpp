@@ -13,10 +13,15 @@
 // reads it); FAILED, CANCELLED, TIMEOUT, OUT_OF_MEMORY, NODE_FAIL, PREEMPTED, BOOT_FAIL, DEADLINE
 // -> a failed Evaluation "Slurm job 42 ended TIMEOUT (reason TimeLimit, exit code 0:15)" with the
 // last line of stderr; a job neither knows (purged) -> failed "job lost", or its outputs read when
-// it wrote any. A failed job is not resubmitted (the command's retries apply to local runs only).
-// reattach() is true when squeue or scontrol still knows the job, or its stdout.txt exists;
-// cancel() runs scancel. The daemons are reached through the sbatch/squeue/scontrol/scancel found
-// on PATH, with pantopt's environment (SLURM_CONF, ...), which the jobs inherit too.
+// it wrote any. A failed run (a failed job, or a result that does not read) is submitted again as
+// a new job while the command's attempts() last (its `retries`), keeping the earlier attempt's
+// outputs as stdout.attemptN.txt; poll() reports the point under the id submit() returned, once,
+// with the last attempt's result. <run_dir>/slurm-jobs.txt lists "attempt job-id" per submission,
+// so that reattach() follows the latest attempt of a point. reattach() is true when squeue or
+// scontrol still knows the job, or its stdout.txt exists, and false for a job pantopt scancelled
+// itself (cancel(), --cancel-on-exit: the point is submitted again); cancel() runs scancel. The
+// daemons are reached through the sbatch/squeue/scontrol/scancel found on PATH, with pantopt's
+// environment (SLURM_CONF, ...), which the jobs inherit too.
 //
 // Stopping (SIGINT/SIGTERM in `pantopt run`): request_batch_stop() is async-signal-safe; after it
 // submit() and poll() throw BatchInterrupted, and cancel() leaves the job running (true: no longer
@@ -114,8 +119,16 @@ class SlurmExecutor final : public Executor {
   struct Tracked {
     EvaluationJob job;
     std::string started_at;
+    int attempt = 1;
+    std::string point_job_id;  // the id submit() returned for the point (its first attempt's)
   };
   SlurmTool run_tool(const std::vector<std::string>& argv) const;
+  // Prepares attempt `attempt` of the job, submits it (held beyond max_parallel), tracks it and
+  // records it in <run_dir>/slurm-jobs.txt; returns Slurm's job id.
+  std::string submit_attempt(const EvaluationJob& job, int attempt, std::string point_job_id,
+                             std::string started_at);
+  // The tracked Slurm job id of a point, by the id submit() returned; end() when not tracked.
+  std::map<std::string, Tracked>::iterator find_point(const std::string& point_job_id);
   std::vector<FinishedJob> query();
   void release_held();
   void check_stop() const;
@@ -124,8 +137,8 @@ class SlurmExecutor final : public Executor {
   SlurmSettings settings_;
   const BatchCommand& command_;
   std::unique_ptr<ScratchFolder> scratch_;  // for the Slurm clients' outputs
-  std::map<std::string, Tracked> jobs_;     // by Slurm job id: submitted or re-attached, unreported
-  std::deque<std::string> held_;            // submitted with --hold, in order, not yet released
+  std::map<std::string, Tracked> jobs_;  // by Slurm job id (latest attempt): in flight, unreported
+  std::deque<std::string> held_;         // submitted with --hold, in order, not yet released
   std::chrono::steady_clock::time_point next_query_{};
 };
 

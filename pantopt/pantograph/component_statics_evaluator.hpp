@@ -54,6 +54,7 @@ class ComponentStaticsEvaluator : public Evaluator, public BatchCommand {
                           int attempt = 1) const override;
   Evaluation finish(const DesignPoint& point, const EvaluationContext& context,
                     const FinishedRun& run) const override;
+  int attempts() const override { return inner_batch().attempts(); }
 
   const Evaluator& inner() const { return *inner_; }
 

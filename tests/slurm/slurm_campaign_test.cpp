@@ -1,8 +1,9 @@
 // The Slurm executor against a real one-node Slurm cluster (the CTest fixture `slurm`,
 // start_slurm.sh, gives SLURM_CONF): `pantopt run` to a verified optimum with jobs running at
 // once; SIGKILL of pantopt while jobs run and a restart that re-attaches (no job submitted twice);
-// SIGINT leaving the jobs running or, with --cancel-on-exit, cancelling them; a failing, a
-// cancelled and a timed-out job stored failed with Slurm's state and the reason.
+// SIGINT leaving the jobs running or, with --cancel-on-exit, cancelling them (and the next run
+// submitting those points again); a failing, a cancelled and a timed-out job stored failed with
+// Slurm's state and the reason; a failed job submitted again while the command's retries last.
 #include <gtest/gtest.h>
 
 #include <fcntl.h>
@@ -10,6 +11,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <future>
@@ -255,6 +257,22 @@ TEST_F(SlurmCluster, InterruptedRunWithCancelOnExitCancelsItsJobs) {
       std::chrono::seconds(20));
   EXPECT_TRUE(all_cancelled) << shell_output("squeue -h -t all -o '%j %T'");
   EXPECT_EQ(jobs_named("cancelexit").size(), 6u);
+
+  // The next run submits the cancelled points again instead of storing them failed as CANCELLED.
+  work.write("truth.py", pipeline_script("pass"));
+  const json result = run_json(work, "truth.toml");
+  ASSERT_TRUE(result.is_object());
+  EXPECT_TRUE(result.at("verified").get<bool>()) << result.dump(2);
+  const ResultsStore store(work.file(campaign.store()));
+  EvaluationFilter all;
+  all.campaign_id = store.campaign(campaign.name)->id;
+  for (const StoredEvaluation& row : store.evaluations(all))
+    EXPECT_EQ(row.evaluation.status, EvaluationStatus::ok)
+        << row.evaluation.point.describe() << ": " << row.evaluation.message;
+  const auto names = jobs_named("cancelexit");
+  const std::size_t resubmitted = std::count_if(
+      names.begin(), names.end(), [](const auto& entry) { return entry.second == 2; });
+  EXPECT_GE(resubmitted, 2u) << "the cancelled points were not submitted again";
 }
 
 // One point through an EvaluationLedger on a SlurmExecutor; `meanwhile` runs on this thread while
@@ -264,6 +282,7 @@ struct OneJob {
   std::string prefix;
   SlurmSettings settings;
   std::string hook = "pass";
+  int retries = 0;
 
   Evaluation run(const std::function<void(const std::string& log)>& meanwhile) {
     work.write("truth.py", pipeline_script(hook));
@@ -271,6 +290,7 @@ struct OneJob {
     command.argv = {"/usr/bin/python3", work.file("truth.py"), "{angle_deg}", "{direction}",
                     work.file("calls.log")};
     command.direction_names = {"down", "up"};
+    command.retries = retries;
     const CommandEvaluator evaluator(command);
     settings.poll_interval_s = 0.2;
     settings.job_name_prefix = prefix;
@@ -300,6 +320,44 @@ TEST_F(SlurmCluster, FailingJobIsStoredFailedWithTheReason) {
   EXPECT_NE(e.message.find("exit code 1:0"), std::string::npos) << e.message;
   EXPECT_NE(e.message.find("mesh generation failed"), std::string::npos) << e.message;
   EXPECT_FALSE(e.job_id.empty());
+}
+
+// A pipeline that fails on its first run only (a busy licence server, a node lost...).
+const char* const kFailsOnce =
+    "marker = log_path + '.failed-once'\n"
+    "if not os.path.exists(marker):\n"
+    "    open(marker, 'w').close()\n"
+    "    sys.stderr.write('licence server busy\\n')\n"
+    "    sys.exit(3)";
+
+TEST_F(SlurmCluster, FailedJobIsSubmittedAgainWhileRetriesLast) {
+  OneJob job;
+  job.prefix = "retried";
+  job.retries = 2;
+  job.hook = kFailsOnce;
+  const Evaluation e = job.run(nullptr);
+  EXPECT_EQ(e.status, EvaluationStatus::ok) << e.message;
+  EXPECT_NEAR(e.uplift_N.value_or(0.0), truth_down_uplift_N(0.0), 1e-9);
+  EXPECT_EQ(jobs_named("retried").begin()->second, 2) << "one resubmission expected";
+  // The first attempt's output is kept beside the second's; the store keeps the first job's id.
+  const std::filesystem::path run_dir = e.run_dir;
+  EXPECT_NE(read_text((run_dir / "stderr.attempt1.txt").string()).find("licence server busy"),
+            std::string::npos);
+  const auto jobs = split_lines(read_text((run_dir / "slurm-jobs.txt").string()));
+  ASSERT_EQ(jobs.size(), 2u);
+  EXPECT_EQ(jobs[0], "1 " + e.job_id);
+  EXPECT_EQ(jobs[1].rfind("2 ", 0), 0u) << jobs[1];
+}
+
+TEST_F(SlurmCluster, FailingJobIsStoredFailedOnceItsAttemptsAreSpent) {
+  OneJob job;
+  job.prefix = "spent";
+  job.retries = 1;
+  job.hook = "sys.stderr.write('diverged\\n')\nsys.exit(2)";
+  const Evaluation e = job.run(nullptr);
+  EXPECT_EQ(e.status, EvaluationStatus::failed);
+  EXPECT_NE(e.message.find("diverged (attempt 2 of 2)"), std::string::npos) << e.message;
+  EXPECT_EQ(jobs_named("spent").begin()->second, 2);
 }
 
 TEST_F(SlurmCluster, CancelledJobIsStoredFailedAsCancelled) {
