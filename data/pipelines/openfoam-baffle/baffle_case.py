@@ -36,6 +36,7 @@ import json
 import math
 import os
 import shutil
+import signal
 import subprocess
 import sys
 import time
@@ -56,6 +57,43 @@ MESH_LEVELS = {
                "edge_cell_m": 0.6e-3, "wall_cell_m": 2e-4},
 }
 DOMAIN_CHORDS = 10.0  # far field this many chords from the plate on every side
+
+# SIMPLE settings: "simplec" (consistent, U 0.9) converges fastest; "simple" (p 0.3, U 0.7, k and
+# omega 0.7) is more damped.
+RELAXATION = {
+    "simplec": """SIMPLE
+{
+    nNonOrthogonalCorrectors 0;
+    consistent      yes;
+}
+relaxationFactors
+{
+    equations
+    {
+        U               0.9;
+        ".*"            0.7;
+    }
+}
+""",
+    "simple": """SIMPLE
+{
+    nNonOrthogonalCorrectors 0;
+    consistent      no;
+}
+relaxationFactors
+{
+    fields
+    {
+        p               0.3;
+    }
+    equations
+    {
+        U               0.7;
+        ".*"            0.7;
+    }
+}
+""",
+}
 
 DIRECTIONS = {
     "downstream": +1, "knuckle-downstream": +1, "down": +1,
@@ -308,7 +346,7 @@ def turbulence_inflow(speed_m_s, chord):
 
 
 def write_case(case, angle_deg, sign, speed_kmh, level, section, max_iterations, cores,
-               domain_chords=DOMAIN_CHORDS):
+               domain_chords=DOMAIN_CHORDS, relaxation="simplec"):
     chord, thickness = section["chord_m"], section["thickness_m"]
     u = speed_kmh / 3.6
     ux = sign * u
@@ -471,20 +509,7 @@ solvers
         relTol          0.1;
     }}
 }}
-SIMPLE
-{{
-    nNonOrthogonalCorrectors 0;
-    consistent      yes;
-}}
-relaxationFactors
-{{
-    equations
-    {{
-        U               0.9;
-        ".*"            0.7;
-    }}
-}}
-""")
+{RELAXATION[relaxation]}""")
     put("system/decomposeParDict", f"""{header("dictionary", "decomposeParDict")}
 numberOfSubdomains {cores};
 method          simple;
@@ -547,12 +572,17 @@ def settle_state(rows, window, rel_tol, abs_tol, min_iterations):
 
 
 def final_residuals(log_path):
-    """The last initial residual of each solved field in a simpleFoam log."""
+    """The last initial residual of each solved field in a simpleFoam log, and its CPU time."""
     res = {}
     if not os.path.exists(log_path):
         return res
     with open(log_path) as f:
         for line in f:
+            if line.startswith("ExecutionTime ="):
+                try:
+                    res["solver_cpu_s"] = float(line.split("=")[1].split()[0])
+                except (IndexError, ValueError):
+                    pass
             if "Solving for" in line and "Initial residual" in line:
                 try:
                     field = line.split("Solving for")[1].split(",")[0].strip()
@@ -630,7 +660,7 @@ def result(args, section, sign, rows, residuals, settled, cl, cl_swing, cd, cd_s
     if no_baffle is not None:
         out["no_baffle_uplift_N"] = no_baffle
     for field, value in sorted(residuals.items()):
-        out[f"residual_{field}"] = value
+        out[field if field == "solver_cpu_s" else f"residual_{field}"] = value
     out["span_source"] = section["span_source"]
     return out
 
@@ -683,8 +713,9 @@ def solve(args, case, env):
     log_path = os.path.join(case, "log.simpleFoam")
     stop_sent = None
     with open(log_path, "w") as log:
-        proc = subprocess.Popen(argv, cwd=case, env=env, stdout=log, stderr=subprocess.STDOUT,
-                                start_new_session=True)
+        # In this process group: a timeout's SIGTERM/SIGKILL of the group (pantopt's local runs)
+        # and Slurm's end of the job reach the solver too.
+        proc = subprocess.Popen(argv, cwd=case, env=env, stdout=log, stderr=subprocess.STDOUT)
         try:
             while proc.poll() is None:
                 time.sleep(args.poll_s)
@@ -699,9 +730,9 @@ def solve(args, case, env):
                                    check=False)
                     stop_sent = (time.monotonic(), int(rows[-1]["Time"]))
                 if stop_sent and time.monotonic() - stop_sent[0] > args.stop_grace_s:
-                    os.killpg(proc.pid, 15)  # the solver did not pick up writeNow: end it
+                    proc.terminate()  # the solver did not pick up writeNow: end it
         except BaseException:
-            os.killpg(proc.pid, 9)
+            proc.kill()
             proc.wait()
             raise
     rc = proc.wait()
@@ -750,6 +781,8 @@ def parse_args(argv):
     p.add_argument("--unsettled", choices=["fail", "noise"], default="fail",
                    help="not settled at --max-iterations: fail (exit 1), or report the tail "
                         "mean and its swing as noise")
+    p.add_argument("--noise-window", type=int, default=400,
+                   help="with --unsettled noise: iterations of the tail mean and swing reported")
     p.add_argument("--case", default="openfoam-case", help="case folder (default ./openfoam-case)")
     p.add_argument("--keep", action="store_true", help="keep mesh and fields")
     p.add_argument("--section", default=os.path.join(HERE, "section.toml"))
@@ -760,12 +793,14 @@ def parse_args(argv):
                         "PATH, the source tree's build/app/pantopt)")
     p.add_argument("--no-model", action="store_true",
                    help="section forces only: no uplift_N, no components")
+    p.add_argument("--relaxation", choices=sorted(RELAXATION), default="simplec",
+                   help="SIMPLE variant and relaxation factors (default simplec)")
     p.add_argument("--domain-chords", type=float, default=DOMAIN_CHORDS, help=argparse.SUPPRESS)
     p.add_argument("--poll-s", type=float, default=1.0, help=argparse.SUPPRESS)
     p.add_argument("--stop-grace-s", type=float, default=30.0, help=argparse.SUPPRESS)
     args = p.parse_args(argv)
-    if args.cores < 1 or args.max_iterations < 1 or args.window < 2:
-        p.error("--cores, --max-iterations must be >= 1 and --window >= 2")
+    if args.cores < 1 or args.max_iterations < 1 or args.window < 2 or args.noise_window < 2:
+        p.error("--cores, --max-iterations must be >= 1, --window and --noise-window >= 2")
     if args.speed <= 0 or not math.isfinite(args.speed) or not math.isfinite(args.angle):
         p.error("--speed must be positive and --angle finite")
     if abs(args.angle) >= 45.0:
@@ -784,7 +819,7 @@ def main(argv):
         if os.path.isdir(case):
             shutil.rmtree(case)  # a rerun of a killed evaluation starts afresh
         cells = write_case(case, args.angle, sign, args.speed, args.mesh, section,
-                           args.max_iterations, args.cores, args.domain_chords)
+                           args.max_iterations, args.cores, args.domain_chords, args.relaxation)
         if args.mode == "generate":
             print(json.dumps({"case": case, "cells": cells}))
             return 0
@@ -801,6 +836,10 @@ def main(argv):
         raise PipelineError(f"no forces in {case}/postProcessing/forceCoeffs")
     settled, cl, cl_swing, cd, cd_swing = settle_state(rows, args.window, args.rel_tol,
                                                        args.abs_tol, args.min_iterations)
+    if not settled and args.unsettled == "noise":
+        # an oscillating run: mean and swing over a longer tail, several of its cycles
+        _, cl, cl_swing, cd, cd_swing = settle_state(rows, args.noise_window, args.rel_tol,
+                                                     args.abs_tol, args.min_iterations)
     residuals = final_residuals(os.path.join(case, "log.simpleFoam"))
     model = None if args.no_model else no_baffle_model(find_pantopt(args.pantopt), canonical,
                                                        args.speed)
@@ -810,8 +849,9 @@ def main(argv):
         tidy(case, args.cores)
     print(json.dumps(out))
     if not settled:
+        tail = args.noise_window if args.unsettled == "noise" else args.window
         msg = (f"lift not settled after {out['iterations']} iterations: Cl swing {cl_swing:.3g} "
-               f"over the last {args.window} (tail mean {cl:.4g}, rel {out['cl_swing_rel']:.2g} "
+               f"over the last {tail} (tail mean {cl:.4g}, rel {out['cl_swing_rel']:.2g} "
                f"> {args.rel_tol:g})")
         if args.unsettled == "fail":
             print(f"baffle_case: {msg}", file=sys.stderr)
@@ -820,7 +860,13 @@ def main(argv):
     return 0
 
 
+def on_sigterm(signum, frame):
+    del frame
+    raise SystemExit(128 + signum)  # through solve()'s clean-up: the solver is ended too
+
+
 if __name__ == "__main__":
+    signal.signal(signal.SIGTERM, on_sigterm)
     try:
         sys.exit(main(sys.argv[1:]))
     except PipelineError as e:
