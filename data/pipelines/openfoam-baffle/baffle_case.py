@@ -19,9 +19,9 @@ lift); knuckle-upstream reverses the inflow over the same mesh, so the section s
 angle. Lift is +y (up) in both directions.
 
 Result: installed baffle lift = (section lift per unit span x span x 3-D factor + the support's
-lift) x installation factor (both from Table 4; section.toml says how); uplift_N = the built-in model's uplift without a baffle
-(`pantopt eval --angle none --json`) + that lift (the paper: the baffle's lift reaches the
-contact whole, section 4.2).
+lift) x installation factor (both from Table 4; section.toml says how); uplift_N = the built-in
+model's uplift without a baffle (`pantopt eval --angle none --json`) + that lift (the paper: the
+baffle's lift reaches the contact whole).
 
 Exit status: 0 with the JSON; 1 (reason on stderr) when OpenFOAM fails or the lift did not settle
 within --max-iterations (unless --unsettled noise: then the tail mean is reported with its swing);
@@ -236,11 +236,8 @@ def block_mesh_dict(angle_deg, chord, thickness, level, domain_chords=DOMAIN_CHO
     # Chord: cells fine at both edges (edge_cell_m), coarser mid-chord.
     half = chord / 2
     e_half = expansion_for(half, m["n_chord"] // 2, m["edge_cell_m"])
-    chord_mid = m["edge_cell_m"] * e_half  # size of the mid-chord cell
     ex_far = expansion_for(far, m["n_far_x"], m["edge_cell_m"])
-    thick_cell = thickness / m["n_thick"]
     ey_far = expansion_for(far - thickness / 2, m["n_far_y"], m["wall_cell_m"])
-    del chord_mid, thick_cell
     nx = [m["n_far_x"], m["n_chord"], m["n_far_x"]]
     ny = [m["n_far_y"], m["n_thick"], m["n_far_y"]]
     gx = [f"{1 / ex_far:.8g}", f"((0.5 0.5 {e_half:.8g}) (0.5 0.5 {1 / e_half:.8g}))",
@@ -336,12 +333,11 @@ def header(cls, obj, location=None):
 }}"""
 
 
-def turbulence_inflow(speed_m_s, chord):
+def turbulence_inflow(speed_m_s):
     intensity = 0.001  # 0.1 %: a clean free stream
     k = 1.5 * (intensity * speed_m_s) ** 2
     nut_ratio = 1.0
     omega = k / (NU * nut_ratio)
-    del chord
     return k, omega
 
 
@@ -350,7 +346,7 @@ def write_case(case, angle_deg, sign, speed_kmh, level, section, max_iterations,
     chord, thickness = section["chord_m"], section["thickness_m"]
     u = speed_kmh / 3.6
     ux = sign * u
-    k0, omega0 = turbulence_inflow(u, chord)
+    k0, omega0 = turbulence_inflow(u)
     for sub in ("0", "constant", "system"):
         os.makedirs(os.path.join(case, sub), exist_ok=True)
 
@@ -747,7 +743,7 @@ def solve(args, case, env):
     return rows
 
 
-def tidy(case, cores):
+def tidy(case):
     """Without --keep: drop the mesh, fields and processor folders; keep system/, logs, forces."""
     for name in os.listdir(case):
         p = os.path.join(case, name)
@@ -756,7 +752,6 @@ def tidy(case, cores):
                                             and os.path.isdir(p)):
             shutil.rmtree(p, ignore_errors=True)
     shutil.rmtree(os.path.join(case, "constant", "polyMesh"), ignore_errors=True)
-    del cores
 
 
 def parse_args(argv):
@@ -846,7 +841,7 @@ def main(argv):
     out = result(args, section, sign, rows, residuals, settled, cl, cl_swing, cd, cd_swing,
                  cells, wall_s, model)
     if args.mode == "run" and not args.keep:
-        tidy(case, args.cores)
+        tidy(case)
     print(json.dumps(out))
     if not settled:
         tail = args.noise_window if args.unsettled == "noise" else args.window
