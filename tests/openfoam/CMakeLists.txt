@@ -11,4 +11,5 @@ set_tests_properties(baffle_pipeline_unit PROPERTIES TIMEOUT 60)
 add_test(NAME openfoam_coarse_case
          COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/coarse_case_test.py ${PANTOPT_PIPELINE_DIR}
                  $<TARGET_FILE:pantopt> ${CMAKE_CURRENT_BINARY_DIR}/coarse_case)
-set_tests_properties(openfoam_coarse_case PROPERTIES LABELS openfoam TIMEOUT 300)
+# About 45 s (10 s of CPU) on an idle machine; the timeout leaves room for a loaded one.
+set_tests_properties(openfoam_coarse_case PROPERTIES LABELS openfoam TIMEOUT 900)
