@@ -170,6 +170,7 @@ def main():
     folder = os.path.abspath(sys.argv.pop(1))
     SCRIPT = os.path.join(folder, "baffle_case.py")
     sys.path.insert(0, folder)
+    sys.dont_write_bytecode = True  # no __pycache__ in the source tree (it would be installed)
     import baffle_case  # noqa: E402
     PIPELINE = baffle_case
     unittest.main(verbosity=2)
