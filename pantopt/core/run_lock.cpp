@@ -2,11 +2,13 @@
 
 #include <fcntl.h>
 #include <sys/file.h>
+#include <sys/vfs.h>
 #include <unistd.h>
 
 #include <cerrno>
 #include <cstring>
 #include <ctime>
+#include <filesystem>
 #include <utility>
 
 #include "pantopt/core/error.hpp"
@@ -33,9 +35,55 @@ std::string utc_now() {
   return text;
 }
 
+std::string host_name() {
+  char name[256] = {};
+  return ::gethostname(name, sizeof name - 1) == 0 ? name : "unknown host";
+}
+
 }  // namespace
 
+std::string network_file_system_kind(long magic) {
+  switch (static_cast<unsigned long>(magic) & 0xFFFFFFFFUL) {
+    case 0x6969UL:
+      return "nfs";
+    case 0x517BUL:
+      return "smb";
+    case 0xFF534D42UL:
+      return "cifs";
+    case 0xFE534D42UL:
+      return "smb2";
+    case 0x0BD00BD0UL:
+      return "lustre";
+    case 0x47504653UL:
+      return "gpfs";
+    case 0x00C36400UL:
+      return "ceph";
+    case 0x5346414FUL:
+      return "afs";
+    case 0x01021997UL:
+      return "9p";
+    default:
+      return {};
+  }
+}
+
+std::string network_file_system_of(const std::string& path) {
+  std::filesystem::path folder = std::filesystem::absolute(path);
+  struct statfs info {};
+  while (::statfs(folder.c_str(), &info) != 0) {
+    if (folder == folder.root_path() || folder.empty()) return {};
+    folder = folder.parent_path();  // not created yet: its nearest existing folder
+  }
+  return network_file_system_kind(static_cast<long>(info.f_type));
+}
+
 RunLock RunLock::acquire(const std::string& store_path) {
+  const std::string network = network_file_system_of(store_path);
+  if (!network.empty())
+    throw Error("the store " + store_path + " is on a network file system (" + network +
+                "), where SQLite's WAL journal and file locks are unsafe: put the store on a "
+                "local disk of the host running pantopt (e.g. /var/tmp/$USER/study.db); the run "
+                "directories ([campaign] work_dir) may stay on the shared file system");
   std::string path = store_path + ".lock";
   const int fd = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC | O_NOFOLLOW, 0644);
   if (fd < 0) throw Error("cannot create the run lock " + path + ": " + std::strerror(errno));
@@ -49,7 +97,8 @@ RunLock RunLock::acquire(const std::string& store_path) {
                   "); wait for it to finish or stop it, then run again");
     throw Error("cannot lock " + path + ": " + std::strerror(error));
   }
-  const std::string holder = "pid " + std::to_string(::getpid()) + ", started " + utc_now() + "\n";
+  const std::string holder =
+      "pid " + std::to_string(::getpid()) + " on " + host_name() + ", started " + utc_now() + "\n";
   if (::ftruncate(fd, 0) != 0 || ::write(fd, holder.data(), holder.size()) < 0) {
     // The lock holds without the note; only the message of a refused run is poorer.
   }

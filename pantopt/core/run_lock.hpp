@@ -6,7 +6,8 @@
 // holder's pid and start time for the message. The kernel drops it when the process ends however
 // it ends (SIGKILL included), so a killed run never leaves a stale lock; the file itself stays. It
 // is not the store file: closing any descriptor of an SQLite file would drop SQLite's own POSIX
-// locks. Like SQLite's WAL, flock needs a local file system.
+// locks. Like SQLite's WAL, flock needs a local file system: a store on a network file system
+// (NFS, SMB/CIFS, Lustre, GPFS, Ceph, AFS, 9p) is refused before anything is written to it.
 //
 // Example:
 //   RunLock lock = RunLock::acquire("study.db");  // throws pantopt::Error when held
@@ -20,8 +21,9 @@ namespace pantopt {
 
 class RunLock {
  public:
-  // Throws pantopt::Error naming the store and the holder's pid and start time when another
-  // process holds the lock, or naming the lock file when it cannot be created.
+  // Throws pantopt::Error naming the store and the holder's pid, host and start time when another
+  // process holds the lock, naming the file system when the store's folder is on a network file
+  // system, or naming the lock file when it cannot be created.
   static RunLock acquire(const std::string& store_path);
 
   RunLock(RunLock&& other) noexcept;
@@ -37,5 +39,10 @@ class RunLock {
   std::string path_;
   int fd_ = -1;
 };
+
+// The kind of network file system with statfs(2) magic number `magic` ("nfs", "cifs", "lustre",
+// ...), empty for any other; and of the file system holding `path` (empty when it cannot be told).
+std::string network_file_system_kind(long magic);
+std::string network_file_system_of(const std::string& path);
 
 }  // namespace pantopt

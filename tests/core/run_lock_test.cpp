@@ -28,11 +28,23 @@ TEST(RunLock, ASecondLockOnTheStoreIsRefusedNamingTheHolder) {
   EXPECT_EQ(held.path(), store + ".lock");
   const std::string message = error_of(store);
   EXPECT_NE(message.find("the store " + store + " is in use by another pantopt run (pid " +
-                         std::to_string(::getpid()) + ", started "),
+                         std::to_string(::getpid()) + " on "),
             std::string::npos)
       << message;
+  EXPECT_NE(message.find(", started "), std::string::npos) << message;
   // Another store is free.
   EXPECT_EQ(error_of(dir.file("other.db")), "");
+}
+
+TEST(RunLock, NetworkFileSystemsAreToldFromLocalOnes) {
+  EXPECT_EQ(network_file_system_kind(0x6969), "nfs");        // NFS_SUPER_MAGIC
+  EXPECT_EQ(network_file_system_kind(0xFF534D42L), "cifs");  // CIFS_MAGIC_NUMBER
+  EXPECT_EQ(network_file_system_kind(0x0BD00BD0), "lustre");
+  EXPECT_EQ(network_file_system_kind(0xEF53), "");      // ext4
+  EXPECT_EQ(network_file_system_kind(0x01021994), "");  // tmpfs
+  EXPECT_EQ(network_file_system_kind(0x794C7630), "");  // overlayfs (containers)
+  test_support::TempDir dir;
+  EXPECT_EQ(network_file_system_of(dir.file("not/yet/created/study.db")), "");
 }
 
 TEST(RunLock, ReleasedWhenTheHolderGoesAndWhenMoved) {
