@@ -13,6 +13,7 @@ pantopt_layer(app
     command_status.cpp
     command_sweep.cpp
     fit_summary_json.cpp
+    json_format.cpp
     number_checks.cpp
     optimum_report.cpp
     speed_answer.cpp

@@ -5,6 +5,8 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "pantopt/app/json_format.hpp"
+
 namespace pantopt::app {
 namespace {
 
@@ -23,7 +25,7 @@ nlohmann::json angle_json(const DesignPoint& point) {
 }
 
 void write_line(std::ostream& out, const nlohmann::json& event) {
-  out << event.dump() << std::endl;
+  out << versioned(event).dump() << std::endl;
 }
 
 }  // namespace

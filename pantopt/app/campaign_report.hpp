@@ -3,7 +3,7 @@
 // JSON: the fields of `optimize --json` (optimum_report.hpp) at the reported angle, plus verified,
 // stop_reason, stop_code (doe::StopReason as text: "verified", "budget-spent", ...), evaluations
 // (finished evaluations spent, failed included), failed (list of {angle_deg, direction, speed_kmh,
-// message}), failed_count, angles_evaluated, iterations
+// message, run_dir}), failed_count, angles_evaluated, iterations
 // ([{angle_deg, sd_deg, evaluations}]), evaluated_uplift_N / evaluated_contact_N {downstream,
 // upstream} (null when not verified), predicted_root_deg, verification_error_deg, campaign, store.
 //
@@ -12,6 +12,7 @@
 // answers (the per-speed objects, in the campaign's speed order), campaign, store, speeds_kmh,
 // model, problem_source ("campaign NAME") and evaluations (the campaign's: the sum of the
 // answers', each counting those at its speed).
+// docs/json.md describes every field; command_run.cpp adds format_version (json_format.hpp).
 //
 // Example:
 //   #include <iostream>

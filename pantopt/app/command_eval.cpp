@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "pantopt/app/commands.hpp"
+#include "pantopt/app/json_format.hpp"
 #include "pantopt/app/number_checks.hpp"
 #include "pantopt/core/direction.hpp"
 #include "pantopt/core/error.hpp"
@@ -49,7 +50,7 @@ int run_eval(const EvalOptions& options) {
     if (e.baffle_lift_N) document["baffle_lift_N"] = *e.baffle_lift_N;
     for (const auto& [name, value] : e.outputs) document[name] = value;
     if (!e.ok()) document["message"] = e.message;
-    std::cout << document.dump(2) << "\n";
+    std::cout << versioned(document).dump(2) << "\n";
   } else if (e.ok()) {
     std::cout << point.describe() << ": uplift " << std::setprecision(6) << *e.uplift_N << " N";
     if (e.baffle_lift_N) std::cout << " (baffle lift " << *e.baffle_lift_N << " N)";

@@ -10,6 +10,7 @@
 
 #include "pantopt/app/commands.hpp"
 #include "pantopt/app/fit_summary_json.hpp"
+#include "pantopt/app/json_format.hpp"
 #include "pantopt/app/stored_study.hpp"
 #include "pantopt/core/number_text.hpp"
 #include "pantopt/core/results_store.hpp"
@@ -41,7 +42,7 @@ void run_fit(const FitOptions& options) {
     if (!options.json) print_fit_summary(std::cout, to_string(d), summary);
   }
   if (options.json)
-    std::cout << document.dump(2) << "\n";
+    std::cout << versioned(document).dump(2) << "\n";
   else
     std::cout << "speed " << format_compact(speed_kmh) << " km/h, problem: " << study.source
               << "\n";

@@ -6,6 +6,7 @@
 #include <optional>
 
 #include "pantopt/app/commands.hpp"
+#include "pantopt/app/json_format.hpp"
 #include "pantopt/app/number_checks.hpp"
 #include "pantopt/pantograph/geometry.hpp"
 #include "pantopt/pantograph/statics_report.hpp"
@@ -44,9 +45,12 @@ void add_mbs_command(CLI::App& app, int& exit_status) {
     const auto result = pantograph::uplift_from_files(
         geometry, options->loads_path,
         height->count() ? std::optional<double>(options->height_m) : std::nullopt);
-    std::cout << (options->json ? pantograph::statics_report_json(result)
-                                : pantograph::statics_report_text(result));
-    if (options->json) std::cout << "\n";
+    if (options->json)
+      std::cout << versioned(nlohmann::ordered_json::parse(pantograph::statics_report_json(result)))
+                       .dump(2)
+                << "\n";
+    else
+      std::cout << pantograph::statics_report_text(result);
     exit_status = 0;
   });
 }

@@ -22,6 +22,7 @@
 #include <utility>
 
 #include "pantopt/app/commands.hpp"
+#include "pantopt/app/json_format.hpp"
 #include "pantopt/app/optimum_report.hpp"
 #include "pantopt/app/speed_answer.hpp"
 #include "pantopt/app/stored_study.hpp"
@@ -51,7 +52,7 @@ int run_optimize(const OptimizeOptions& options) {
   const auto document = answer.to_json(model_name);
   store.record_optimum(std::nullopt, model_name, speed_kmh, document.dump());
   if (options.json) {
-    std::cout << document.dump(2) << "\n";
+    std::cout << versioned(document).dump(2) << "\n";
   } else {
     print_optimum(std::cout, answer.optimum, speed_kmh);
     print_in_force(std::cout, answer.window, answer.static_uplift, speed_kmh);

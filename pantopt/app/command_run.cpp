@@ -14,6 +14,7 @@
 #include "pantopt/app/campaign_progress.hpp"
 #include "pantopt/app/campaign_report.hpp"
 #include "pantopt/app/commands.hpp"
+#include "pantopt/app/json_format.hpp"
 #include "pantopt/core/slurm_executor.hpp"
 #include "pantopt/doe/campaign/run_campaign.hpp"
 
@@ -84,7 +85,7 @@ int run_campaign(const RunOptions& options) {
     const nlohmann::json document = spec.problem.speeds_kmh.size() == 1 && results.size() == 1
                                         ? std::move(results.front())
                                         : campaign_json(spec, std::move(results));
-    std::cout << document.dump(2) << "\n";
+    std::cout << versioned(document).dump(2) << "\n";
   }
   // An unverified answer is still an answer (exit 0); a pipeline that keeps failing is not.
   for (const auto& speed : run.speeds)

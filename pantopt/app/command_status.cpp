@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "pantopt/app/commands.hpp"
+#include "pantopt/app/json_format.hpp"
 #include "pantopt/app/stored_study.hpp"
 #include "pantopt/core/error.hpp"
 #include "pantopt/core/results_store.hpp"
@@ -129,7 +130,8 @@ void print_json(const ResultsStore& store, const std::vector<CampaignStatus>& ca
                     {"pending", count(campaign, EvaluationStatus::pending)},
                     {"evaluations", rows}});
   }
-  std::cout << nlohmann::json{{"store", store.path()}, {"campaigns", list}}.dump(2) << "\n";
+  std::cout << versioned(nlohmann::json{{"store", store.path()}, {"campaigns", list}}).dump(2)
+            << "\n";
 }
 
 std::string outcome(const Evaluation& e) {

@@ -24,6 +24,7 @@
 #include <vector>
 
 #include "pantopt/app/commands.hpp"
+#include "pantopt/app/json_format.hpp"
 #include "pantopt/app/optimum_report.hpp"
 #include "pantopt/app/speed_answer.hpp"
 #include "pantopt/app/stored_study.hpp"
@@ -141,7 +142,11 @@ void print_text(std::ostream& out, const std::vector<SweepRow>& rows) {
     else
       line << ", no band";
     if (!o.active_constraints.empty()) line << "; active: " << joined(o.active_constraints, ", ");
-    if (!o.broken_limits.empty()) line << "; broken: " << joined(o.broken_limits, ", ");
+    if (!o.broken_limits.empty()) {
+      std::vector<std::string> broken;
+      for (const auto& b : o.broken_limits) broken.push_back(b.message);
+      line << "; broken: " << joined(broken, ", ");
+    }
     if (row.extrapolated()) line << " (extrapolated)";
     out << line.str() << "\n";
   }
@@ -207,7 +212,7 @@ int run_sweep(const SweepOptions& options) {
     document["problem"] = basis.problem_text;
     document["model"] = model_name;
     document["assumptions"] = assumptions;
-    std::cout << document.dump(2) << "\n";
+    std::cout << versioned(document).dump(2) << "\n";
   } else if (options.csv) {
     print_csv(std::cout, rows);
   } else {

@@ -18,6 +18,18 @@ nlohmann::json finite_or_null(double value) {
   return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(nullptr);
 }
 
+nlohmann::json broken_limits_json(const std::vector<optimize::BrokenLimit>& broken) {
+  nlohmann::json list = nlohmann::json::array();
+  for (const auto& b : broken)
+    list.push_back({{"direction", to_string(b.direction)},
+                    {"limit", optimize::to_string(b.limit)},
+                    {"contact_N", b.contact_N},
+                    {"limit_N", b.limit_N},
+                    {"by_N", b.by_N},
+                    {"message", b.message}});
+  return list;
+}
+
 }  // namespace
 
 nlohmann::json to_json(const optimize::Optimum& optimum, const std::string& model, double speed_kmh,
@@ -37,7 +49,7 @@ nlohmann::json to_json(const optimize::Optimum& optimum, const std::string& mode
           {"mismatch_sd_N", optimum.mismatch_sd_N},
           {"root_sd_deg", finite_or_null(optimum.root_sd_deg)},
           {"active_constraints", optimum.active_constraints},
-          {"broken_limits", optimum.broken_limits},
+          {"broken_limits", broken_limits_json(optimum.broken_limits)},
           {"violation_N", optimum.violation_N}};
 }
 
@@ -61,7 +73,7 @@ void print_optimum(std::ostream& out, const optimize::Optimum& optimum, double s
   out << "  mismatch " << optimum.mismatch_N << " +/- " << optimum.mismatch_sd_N << " N; Ipopt "
       << optimum.status << "\n";
   for (const auto& active : optimum.active_constraints) out << "  active: " << active << "\n";
-  for (const auto& broken : optimum.broken_limits) out << "  broken: " << broken << "\n";
+  for (const auto& broken : optimum.broken_limits) out << "  broken: " << broken.message << "\n";
   out.unsetf(std::ios::floatfield);
 }
 

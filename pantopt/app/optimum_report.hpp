@@ -2,7 +2,8 @@
 //
 // JSON fields: angle_deg, uplift_N {downstream, upstream}, uplift_sd_N {...}, contact_N {...},
 // window_N [min, max], window_extrapolated, feasible, status, model, speed_kmh, static_uplift_N,
-// mismatch_N, mismatch_sd_N, root_sd_deg, active_constraints, broken_limits, violation_N.
+// mismatch_N, mismatch_sd_N, root_sd_deg, active_constraints, broken_limits ([{direction, limit
+// ("min" | "max"), contact_N, limit_N, by_N, message}]), violation_N; docs/json.md has them all.
 // Every answer of optimize, sweep and run adds what it was held to at its speed (add_in_force()):
 // window {kind ("fixed" | "en50367-ac" | "table"), describe, min_N, max_N, extrapolated} and
 // static_uplift {kind ("constant" | "table"), describe, extrapolated} beside static_uplift_N, the

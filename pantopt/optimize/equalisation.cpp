@@ -128,6 +128,8 @@ Optimum report(const EqualisationFunctions& f, const AngleState& s, SolveStatus 
 
 }  // namespace
 
+std::string to_string(WindowSide side) { return side == WindowSide::min ? "min" : "max"; }
+
 EqualisationSolver::EqualisationSolver(EqualisationProblem problem,
                                        const surrogate::Surrogate& down,
                                        const surrogate::Surrogate& up)

@@ -41,6 +41,7 @@
 #include <vector>
 
 #include "pantopt/core/contact_window.hpp"
+#include "pantopt/core/direction.hpp"
 #include "pantopt/core/paper_case.hpp"
 #include "pantopt/optimize/solve_status.hpp"
 #include "pantopt/surrogate/surrogate.hpp"
@@ -67,6 +68,24 @@ struct DirectionResult {
   double contact_N = 0.0;  // static + uplift (the mean; the robust window adds -/+ K uplift_sd_N)
 };
 
+// Which limit of the window a contact force breaks.
+enum class WindowSide { min, max };
+std::string to_string(WindowSide side);  // "min" | "max"
+
+// A window limit broken at an angle, as numbers, with the sentence the text output prints.
+struct BrokenLimit {
+  Direction direction = Direction::downstream;
+  WindowSide limit = WindowSide::max;
+  // The value held to the limit: the mean contact force, or with robust_k = K the mean - K sd
+  // (against min) or + K sd (against max).
+  double contact_N = 0.0;
+  double limit_N = 0.0;  // the window's min_N or max_N
+  double by_N = 0.0;     // how far beyond the limit, > 0
+  // "upstream contact 183.1 N > 180 N by 3.1 N"; with robust_k = 2:
+  // "upstream contact + 2 sd 183.1 N > 180 N by 3.1 N (robust K=2)".
+  std::string message;
+};
+
 struct Optimum {
   double angle_deg = 0.0;
   DirectionResult down;
@@ -87,9 +106,8 @@ struct Optimum {
   // Within 1e-5 N / 1e-6 deg of a limit: "downstream contact >= 110 N", "angle <= 17 deg"; with
   // robust_k = 2: "downstream contact - 2 sd >= 110 N (robust K=2)".
   std::vector<std::string> active_constraints;
-  // When infeasible: "upstream contact 183.1 N > 180 N by 3.1 N"; with robust_k = 2:
-  // "upstream contact + 2 sd 183.1 N > 180 N by 3.1 N (robust K=2)".
-  std::vector<std::string> broken_limits;
+  // When infeasible: each window limit broken by more than 1e-6 N (down then up, min then max).
+  std::vector<BrokenLimit> broken_limits;
   double violation_N = 0.0;  // largest window violation at angle_deg (of mean -/+ K sd)
 
   // The angle can stand as the equalisation angle: inside the window, from a converged solve or

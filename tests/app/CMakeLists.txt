@@ -12,3 +12,8 @@ pantopt_test(test_app_campaign
           resume_check_test.cpp speed_campaign_cli_test.cpp
   LIBS pantopt::core nlohmann_json::nlohmann_json)
 add_dependencies(test_app_campaign pantopt)
+# docs/json.md against the outputs: every documented JSON field present, no undocumented one.
+pantopt_test(test_app_json_contract
+  SOURCES json_contract_test.cpp
+  LIBS pantopt::core nlohmann_json::nlohmann_json)
+add_dependencies(test_app_json_contract pantopt)

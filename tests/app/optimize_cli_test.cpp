@@ -27,10 +27,10 @@ TEST(OptimizeCli, PaperTableGivesThePublishedAngleWithTheDocumentedKeys) {
   const json result = optimize_json(work, "study.db", {"--model", "kriging"});
 
   const std::set<std::string> documented{
-      "angle_deg",           "uplift_N",    "uplift_sd_N",   "contact_N",    "window_N",
-      "window_extrapolated", "feasible",    "status",        "model",        "speed_kmh",
-      "static_uplift_N",     "mismatch_N",  "mismatch_sd_N", "root_sd_deg",  "active_constraints",
-      "broken_limits",       "violation_N", "window",        "static_uplift"};
+      "angle_deg",           "uplift_N",    "uplift_sd_N",   "contact_N",     "window_N",
+      "window_extrapolated", "feasible",    "status",        "model",         "speed_kmh",
+      "static_uplift_N",     "mismatch_N",  "mismatch_sd_N", "root_sd_deg",   "active_constraints",
+      "broken_limits",       "violation_N", "window",        "static_uplift", "format_version"};
   std::set<std::string> keys;
   for (const auto& [key, value] : result.items()) keys.insert(key);
   EXPECT_EQ(keys, documented);
@@ -104,8 +104,20 @@ TEST(OptimizeCli, NarrowWindowIsReportedInfeasibleWithExitStatusZero) {
   ASSERT_FALSE(lines.empty());
   EXPECT_NE(lines.front().find("INFEASIBLE"), std::string::npos) << text.out;
   EXPECT_EQ(text.out.find("optimal"), std::string::npos) << text.out;
-  for (const auto& broken : result.at("broken_limits"))
-    EXPECT_NE(text.out.find(broken.get<std::string>()), std::string::npos) << text.out;
+  // Each broken limit as numbers, its sentence in the text output.
+  for (const auto& broken : result.at("broken_limits")) {
+    EXPECT_EQ(broken.at("limit"), "max") << broken;  // both contacts are above 120 N
+    EXPECT_DOUBLE_EQ(broken.at("limit_N").get<double>(), 120.0) << broken;
+    EXPECT_NEAR(broken.at("by_N").get<double>(),
+                broken.at("contact_N").get<double>() - broken.at("limit_N").get<double>(), 1e-9);
+    const std::string d = broken.at("direction").get<std::string>();
+    EXPECT_NEAR(broken.at("contact_N").get<double>(), result.at("contact_N").at(d).get<double>(),
+                1e-9)
+        << broken;
+    EXPECT_NE(text.out.find("broken: " + broken.at("message").get<std::string>()),
+              std::string::npos)
+        << text.out;
+  }
 }
 
 }  // namespace

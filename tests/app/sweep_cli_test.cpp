@@ -82,7 +82,7 @@ TEST(SweepCli, OneAnswerPerSpeedAsOptimizeGivesIt) {
     ASSERT_TRUE(alone.is_object());
     EXPECT_NEAR(a.at("angle_deg").get<double>(), alone.at("angle_deg").get<double>(), 1e-9);
     for (const auto& [key, value] : alone.items())
-      if (key != "problem_overrides") {
+      if (key != "problem_overrides" && key != "format_version") {
         EXPECT_EQ(a.at(key), value) << speeds[i] << " " << key;
       }
   }
@@ -181,7 +181,11 @@ TEST(SweepCli, AcUpperLimitActiveAtTheLowestSpeedOfTheSweep) {
   EXPECT_FALSE(broken.at("feasible").get<bool>());
   EXPECT_TRUE(broken.at("band_deg").is_null());
   ASSERT_FALSE(broken.at("broken_limits").empty());
-  EXPECT_NE(broken.at("broken_limits")[0].get<std::string>().find("> 157.3 N"), std::string::npos);
+  const json& first = broken.at("broken_limits")[0];
+  EXPECT_NE(first.at("message").get<std::string>().find("> 157.3 N"), std::string::npos) << first;
+  EXPECT_EQ(first.at("limit"), "max");
+  EXPECT_NEAR(first.at("limit_N").get<double>(), 157.3, 0.05) << first;
+  EXPECT_GT(first.at("by_N").get<double>(), 0.0) << first;
   EXPECT_TRUE(over.at("answers")[1].at("feasible").get<bool>());
 }
 
@@ -241,8 +245,13 @@ TEST(SweepCli, WindowAndStaticUpliftTablesGiveTheInterpolatedValuesAtEachSpeed) 
   EXPECT_FALSE(answers[2].at("feasible").get<bool>());
   EXPECT_TRUE(answers[2].at("band_deg").is_null());
   ASSERT_FALSE(answers[2].at("broken_limits").empty());
-  EXPECT_NE(answers[2].at("broken_limits")[0].get<std::string>().find("> 160 N"), std::string::npos)
-      << answers[2].at("broken_limits");
+  const json& over_160 = answers[2].at("broken_limits")[0];
+  EXPECT_NE(over_160.at("message").get<std::string>().find("> 160 N"), std::string::npos)
+      << over_160;
+  EXPECT_EQ(over_160.at("limit"), "max");
+  EXPECT_DOUBLE_EQ(over_160.at("limit_N").get<double>(), 160.0);
+  EXPECT_NEAR(over_160.at("contact_N").get<double>() - over_160.at("by_N").get<double>(), 160.0,
+              1e-9);
   EXPECT_NEAR(upper_of_both(answers[1], "contact_N"), 80.0 + 35.5, 0.2);
 
   // Outside both tables: the nearest rows held, said as extrapolated.

@@ -6,6 +6,8 @@
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <string>
+#include <vector>
 
 #include "pantopt/core/error.hpp"
 #include "support/analytic_surrogate.hpp"
@@ -14,6 +16,24 @@ namespace pantopt::optimize {
 namespace {
 
 using pantopt::test_support::AnalyticSurrogate;
+
+std::vector<std::string> messages(const std::vector<BrokenLimit>& broken) {
+  std::vector<std::string> texts;
+  for (const auto& b : broken) texts.push_back(b.message);
+  return texts;
+}
+
+// One broken limit's numbers: direction, side, the contact held to the limit, the limit, by how
+// much.
+void expect_broken(const BrokenLimit& b, Direction direction, WindowSide side, double contact_N,
+                   double limit_N) {
+  EXPECT_EQ(b.direction, direction) << b.message;
+  EXPECT_EQ(b.limit, side) << b.message;
+  EXPECT_NEAR(b.contact_N, contact_N, 1e-6) << b.message;
+  EXPECT_DOUBLE_EQ(b.limit_N, limit_N) << b.message;
+  EXPECT_NEAR(b.by_N, side == WindowSide::max ? contact_N - limit_N : limit_N - contact_N, 1e-6)
+      << b.message;
+}
 
 // The paper's uplift at 350 km/h, -17, 0, 17 deg, least-squares lines.
 AnalyticSurrogate paper_down() {
@@ -140,9 +160,13 @@ TEST(Equalisation, CrossingAboveTheWindowIsInfeasible) {
   EXPECT_FALSE(o.feasible);
   EXPECT_NEAR(o.angle_deg, 8.0, 1e-6);
   EXPECT_NEAR(o.violation_N, 10.0, 1e-6);
-  EXPECT_EQ(o.broken_limits,
+  EXPECT_EQ(messages(o.broken_limits),
             (std::vector<std::string>{"downstream contact 160.0 N > 150 N by 10 N",
                                       "upstream contact 160.0 N > 150 N by 10 N"}));
+  ASSERT_EQ(o.broken_limits.size(), 2u);
+  expect_broken(o.broken_limits[0], Direction::downstream, WindowSide::max, 160.0, 150.0);
+  expect_broken(o.broken_limits[1], Direction::upstream, WindowSide::max, 160.0, 150.0);
+  EXPECT_EQ(to_string(o.broken_limits[0].limit), "max");
 }
 
 TEST(Equalisation, StopsAtTheAngleBoundWhenTheRootIsBeyondIt) {
@@ -180,8 +204,9 @@ TEST(Equalisation, ReportsTheLeastViolatingAngleOfThePaperLinesInA110To120Window
   EXPECT_NEAR(o.violation_N, largest_violation(down, up, problem.window, expected), 1e-6);
   EXPECT_NEAR(o.violation_N, 28.1502, 1e-4);  // both contacts at 148.1502 N
   ASSERT_EQ(o.broken_limits.size(), 2u);
-  EXPECT_EQ(o.broken_limits[0], "downstream contact 148.2 N > 120 N by 28.2 N");
-  EXPECT_EQ(o.broken_limits[1], "upstream contact 148.2 N > 120 N by 28.2 N");
+  EXPECT_EQ(o.broken_limits[0].message, "downstream contact 148.2 N > 120 N by 28.2 N");
+  EXPECT_EQ(o.broken_limits[1].message, "upstream contact 148.2 N > 120 N by 28.2 N");
+  EXPECT_NEAR(o.broken_limits[0].by_N, o.violation_N, 1e-9);
 }
 
 // Contacts 100 + 10x and 100 + x in a 104-106 N window: downstream fits at 0.4-0.6 deg,
@@ -198,9 +223,15 @@ TEST(Equalisation, LeastViolatingAngleBalancesOppositeLimits) {
   EXPECT_FALSE(o.feasible);
   EXPECT_NEAR(o.angle_deg, expected, 1e-6);
   EXPECT_NEAR(o.violation_N, 34.0 / 11.0, 1e-6);
-  EXPECT_EQ(o.broken_limits,
+  EXPECT_EQ(messages(o.broken_limits),
             (std::vector<std::string>{"downstream contact 109.1 N > 106 N by 3.09 N",
                                       "upstream contact 100.9 N < 104 N by 3.09 N"}));
+  ASSERT_EQ(o.broken_limits.size(), 2u);
+  expect_broken(o.broken_limits[0], Direction::downstream, WindowSide::max, 106.0 + 34.0 / 11.0,
+                106.0);
+  expect_broken(o.broken_limits[1], Direction::upstream, WindowSide::min, 104.0 - 34.0 / 11.0,
+                104.0);
+  EXPECT_EQ(to_string(o.broken_limits[1].limit), "min");
 }
 
 // A downstream model whose gradient has the wrong sign: Ipopt uses the surrogate's gradient (no

@@ -86,10 +86,20 @@ TEST(RobustWindow, KTwoCanMakeAFeasibleRootInfeasible) {
   EXPECT_EQ(robust.solve_status, SolveStatus::infeasible) << robust.status;
   EXPECT_NEAR(robust.angle_deg, 8.0, 1e-6);
   EXPECT_NEAR(robust.violation_N, 1.0, 1e-6);
-  EXPECT_EQ(
-      robust.broken_limits,
-      (std::vector<std::string>{"downstream contact + 2 sd 166.0 N > 165 N by 1 N (robust K=2)",
-                                "upstream contact + 2 sd 166.0 N > 165 N by 1 N (robust K=2)"}));
+  ASSERT_EQ(robust.broken_limits.size(), 2u);
+  EXPECT_EQ(robust.broken_limits[0].message,
+            "downstream contact + 2 sd 166.0 N > 165 N by 1 N (robust K=2)");
+  EXPECT_EQ(robust.broken_limits[1].message,
+            "upstream contact + 2 sd 166.0 N > 165 N by 1 N (robust K=2)");
+  // The numbers are those of the robust window: mean 160 N + 2 sd = 166 N against 165 N.
+  for (const BrokenLimit& b : robust.broken_limits) {
+    EXPECT_EQ(b.limit, WindowSide::max) << b.message;
+    EXPECT_NEAR(b.contact_N, 166.0, 1e-6) << b.message;
+    EXPECT_DOUBLE_EQ(b.limit_N, 165.0) << b.message;
+    EXPECT_NEAR(b.by_N, 1.0, 1e-6) << b.message;
+  }
+  EXPECT_EQ(robust.broken_limits[0].direction, Direction::downstream);
+  EXPECT_EQ(robust.broken_limits[1].direction, Direction::upstream);
   // The check at a given angle uses the same robust window.
   EqualisationProblem mean_window = problem;
   mean_window.robust_k = 0.0;

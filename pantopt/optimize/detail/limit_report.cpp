@@ -58,23 +58,28 @@ std::vector<std::string> active_constraints(const EqualisationFunctions& functio
   return active;
 }
 
-std::vector<std::string> broken_limits(const EqualisationFunctions& functions,
+std::vector<BrokenLimit> broken_limits(const EqualisationFunctions& functions,
                                        const AngleState& state) {
   const WindowLimits& window = functions.problem().window;
   const std::string note = robust_note(functions);
-  std::vector<std::string> broken;
+  std::vector<BrokenLimit> broken;
   for (int d : {kDown, kUp}) {
     const double lower = functions.lower_contact_N(state, d);
     const double upper = functions.upper_contact_N(state, d);
+    const Direction direction = static_cast<Direction>(d);
     if (window.min_N - lower > kFeasibilityToleranceN) {
-      broken.push_back(window_function_name(functions, d, "-") + " " + format("%.1f", lower) +
-                       " N < " + format("%g", window.min_N) + " N by " +
-                       format("%.3g", window.min_N - lower) + " N" + note);
+      const double by_N = window.min_N - lower;
+      broken.push_back({direction, WindowSide::min, lower, window.min_N, by_N,
+                        window_function_name(functions, d, "-") + " " + format("%.1f", lower) +
+                            " N < " + format("%g", window.min_N) + " N by " + format("%.3g", by_N) +
+                            " N" + note});
     }
     if (upper - window.max_N > kFeasibilityToleranceN) {
-      broken.push_back(window_function_name(functions, d, "+") + " " + format("%.1f", upper) +
-                       " N > " + format("%g", window.max_N) + " N by " +
-                       format("%.3g", upper - window.max_N) + " N" + note);
+      const double by_N = upper - window.max_N;
+      broken.push_back({direction, WindowSide::max, upper, window.max_N, by_N,
+                        window_function_name(functions, d, "+") + " " + format("%.1f", upper) +
+                            " N > " + format("%g", window.max_N) + " N by " + format("%.3g", by_N) +
+                            " N" + note});
     }
   }
   return broken;
