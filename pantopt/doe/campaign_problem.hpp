@@ -29,8 +29,11 @@ struct RefinementSettings {
   double max_failure_fraction = 0.5;
 };
 
-// How many of the latest finished evaluations the failure limit looks at.
+// How many of the latest finished evaluations the failure limit looks at: kFailureWindow, or all
+// of them while there are fewer (a design of 2 or 3 angles that failed must stop on failures, not
+// on the fit they leave impossible), from kMinFailureWindow on.
 inline constexpr int kFailureWindow = 8;
+inline constexpr int kMinFailureWindow = 4;
 
 struct CampaignProblem {
   double angle_min_deg = paper_case::kAngleMinDeg;

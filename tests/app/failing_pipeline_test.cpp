@@ -125,5 +125,21 @@ TEST(FailingPipeline, APipelineThatKeepsFailingStopsTheCampaignAndRetryFailedRes
   EXPECT_TRUE(answer.at("failed").empty()) << answer.at("failed").dump(2);
 }
 
+TEST(FailingPipeline, ADesignThatFailsEverywhereStopsOnFailuresNotOnTheFit) {
+  CliWorkspace work;
+  work.write("truth.py", pipeline_script("sys.stderr.write('no licence\\n')\nsys.exit(1)"));
+  CampaignText campaign;  // 3 design angles: 6 evaluations, fewer than the window of 8
+  work.write("truth.toml", campaign.text());
+  const CliResult stopped = work.run({"run", "truth.toml", "--json"});
+  EXPECT_EQ(stopped.exit_status, 1) << stopped.err;
+  const json result = json::parse(stopped.out);
+  EXPECT_EQ(result.at("stop_code"), "too-many-failures") << result.dump(2);
+  EXPECT_NE(result.at("stop_reason").get<std::string>().find("(6 of the latest 6 failed"),
+            std::string::npos)
+      << result.at("stop_reason");
+  EXPECT_NE(result.at("stop_reason").get<std::string>().find("no licence"), std::string::npos);
+  EXPECT_EQ(result.at("evaluations").get<int>(), 6);
+}
+
 }  // namespace
 }  // namespace pantopt::test_support

@@ -60,13 +60,14 @@ void report_verified(CampaignResult& result, const optimize::Optimum& estimate,
 
 std::string failure_stop(const std::vector<Evaluation>& evaluations,
                          const RefinementSettings& refine) {
-  if (static_cast<int>(evaluations.size()) < kFailureWindow) return "";
+  const int window = std::min(kFailureWindow, static_cast<int>(evaluations.size()));
+  if (window < kMinFailureWindow) return "";
   std::vector<const Evaluation*> latest;
   for (const auto& e : evaluations) latest.push_back(&e);
   std::stable_sort(latest.begin(), latest.end(), [](const Evaluation* a, const Evaluation* b) {
     return a->finished_at < b->finished_at;  // ISO 8601 UTC text sorts by time
   });
-  latest.erase(latest.begin(), latest.end() - kFailureWindow);
+  latest.erase(latest.begin(), latest.end() - window);
   int failed = 0;
   const Evaluation* last_failed = nullptr;
   for (const Evaluation* e : latest)
@@ -74,9 +75,9 @@ std::string failure_stop(const std::vector<Evaluation>& evaluations,
       ++failed;
       last_failed = e;
     }
-  if (failed <= refine.max_failure_fraction * kFailureWindow) return "";
+  if (failed <= refine.max_failure_fraction * window) return "";
   return stop_message(StopReason::too_many_failures, 0.0, refine.max_evaluations) + " (" +
-         std::to_string(failed) + " of the latest " + std::to_string(kFailureWindow) +
+         std::to_string(failed) + " of the latest " + std::to_string(window) +
          " failed, more than max_failure_fraction " + format_compact(refine.max_failure_fraction) +
          "; the last at " + last_failed->point.describe() + ": " + last_failed->message + ")";
 }
