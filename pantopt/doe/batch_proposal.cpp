@@ -2,16 +2,21 @@
 
 #include <array>
 #include <cmath>
+#include <cstdlib>
+#include <cstring>
 #include <limits>
 #include <memory>
 #include <optional>
 
+#include "pantopt/core/error.hpp"
 #include "pantopt/doe/mismatch_model.hpp"
+#include "pantopt/surrogate/kriging.hpp"
 
 namespace pantopt::doe {
 namespace {
 
 constexpr int kCriterionGridPoints = 2001;
+constexpr double kFlatSlopeNPerDeg = 1e-9;  // as the solver's root sd: infinite below it
 
 double distance_to_nearest(double angle, const std::vector<double>& angles) {
   double best = std::numeric_limits<double>::infinity();
@@ -19,18 +24,30 @@ double distance_to_nearest(double angle, const std::vector<double>& angles) {
   return best;
 }
 
-// The angle of the grid, at least spacing_deg away from `excluded`, where the criterion on D is
-// largest; none when it vanishes everywhere.
+// Angles a pick must keep away from: `evaluated` by evaluated_spacing, `proposed` by
+// proposed_spacing; and the part of the grid it may come from, [lo, hi].
+struct Exclusion {
+  const std::vector<double>& evaluated;
+  const std::vector<double>& proposed;
+  double evaluated_spacing_deg;
+  double proposed_spacing_deg;
+  double lo_deg = -std::numeric_limits<double>::infinity();
+  double hi_deg = std::numeric_limits<double>::infinity();
+};
+
+// The angle of the grid, outside the exclusion, where the criterion on D is largest; none when it
+// vanishes everywhere there.
 std::optional<double> best_contour_angle(const MismatchModel& mismatch,
-                                         const ProposalSettings& settings,
-                                         const std::vector<double>& excluded, double spacing_deg) {
+                                         const ProposalSettings& settings, const Exclusion& ex) {
   std::optional<double> best_angle;
   double best_score = 0.0;
   for (int i = 0; i < kCriterionGridPoints; ++i) {
     const double angle =
         settings.angle_min_deg +
         (settings.angle_max_deg - settings.angle_min_deg) * i / (kCriterionGridPoints - 1);
-    if (distance_to_nearest(angle, excluded) < spacing_deg) continue;
+    if (angle < ex.lo_deg || angle > ex.hi_deg) continue;
+    if (distance_to_nearest(angle, ex.evaluated) < ex.evaluated_spacing_deg) continue;
+    if (distance_to_nearest(angle, ex.proposed) < ex.proposed_spacing_deg) continue;
     const auto m = mismatch.predict(angle);
     const double score = contour_score(settings.criterion, m.mean_N, m.sd_N);
     if (score > best_score) {
@@ -41,7 +58,39 @@ std::optional<double> best_contour_angle(const MismatchModel& mismatch,
   return best_angle;
 }
 
+// The model conditioned on one more sample at its own mean (kriging believer): a Kriging model
+// with its hyperparameters held, any other surrogate refitted.
+std::unique_ptr<surrogate::Surrogate> believed(const surrogate::Surrogate& model,
+                                               const surrogate::SampleSet& samples,
+                                               const std::vector<double>& x,
+                                               BelieverUpdate update) {
+  surrogate::SampleSet extra(x.size());
+  extra.add(x, model.predict(x).mean);
+  const auto* kriging = dynamic_cast<const surrogate::Kriging*>(&model);
+  if (kriging && update != BelieverUpdate::refit)
+    return std::make_unique<surrogate::Kriging>(
+        kriging->conditioned_on(extra, update == BelieverUpdate::refactorise));
+  surrogate::SampleSet all = samples;
+  all.add(x, extra.outputs[0]);
+  auto refitted = model.clone();
+  refitted->fit(all);
+  return refitted;
+}
+
 }  // namespace
+
+RootPosterior root_posterior(const MismatchModel& mismatch, double estimate_deg) {
+  const auto p = mismatch.predict(estimate_deg);
+  const double slope = std::abs(p.slope_N_per_deg);
+  RootPosterior r;
+  if (slope < kFlatSlopeNPerDeg) {
+    r.sd_deg = r.noise_floor_deg = std::numeric_limits<double>::infinity();
+    return r;
+  }
+  r.sd_deg = p.sd_N / slope;
+  r.noise_floor_deg = mismatch.noise_sd_N() / slope;
+  return r;
+}
 
 std::vector<double> propose_angles(const DirectionModels& models, double estimate_deg,
                                    const std::vector<double>& evaluated_deg,
@@ -55,30 +104,59 @@ std::vector<double> propose_angles(const DirectionModels& models, double estimat
   std::vector<double> next;
   if (distance_to_nearest(estimate_deg, evaluated_deg) >= min_spacing_deg)
     next.push_back(estimate_deg);
+  const std::vector<double> none;
+  const Exclusion anywhere{evaluated_deg, none, min_spacing_deg, 0.0};
+  if (settings.batch <= 1) {  // one at a time: the estimate, else the criterion's best angle
+    if (next.empty())
+      if (const auto best = best_contour_angle(fitted, settings, anywhere)) next.push_back(*best);
+    return next;
+  }
 
-  auto believer = models.samples;
-  std::array<std::unique_ptr<surrogate::Surrogate>, 2> believed;
+  // A batch: near the root only, by its posterior sd s: within kRootWindowSd s (at least
+  // kRootWindowSd tolerances) of the estimate.
+  const RootPosterior root = root_posterior(fitted, estimate_deg);
+  const double half_width = kRootWindowSd * std::max(root.sd_deg, tol);
+  Exclusion near_root{evaluated_deg,
+                      next,
+                      min_spacing_deg,
+                      tol,
+                      estimate_deg - half_width,
+                      estimate_deg + half_width};
+  // Pinned (the verification rule would accept its sd): the estimate alone, or when it was
+  // evaluated already, the one best angle near it (anywhere, when nothing near it is left).
+  if (root.sd_deg <= std::max(tol, root.noise_floor_deg / 2.0)) {
+    if (next.empty()) {
+      auto best = best_contour_angle(fitted, settings, near_root);
+      if (!best) best = best_contour_angle(fitted, settings, anywhere);
+      if (best) next.push_back(*best);
+    }
+    return next;
+  }
+
+  std::array<std::unique_ptr<surrogate::Surrogate>, 2> believer;
+  std::array<surrogate::SampleSet, 2> believer_samples = models.samples;
   while (static_cast<int>(next.size()) < settings.batch) {
     std::optional<MismatchModel> believed_mismatch;
     if (!next.empty()) {
-      for (Direction d : kDirections) {
-        const auto& model = models.model(d);
-        const auto x = fitted.input(next.back());
-        believer[index(d)].add(x, model.predict(x).mean);
-        believed[index(d)] = model.clone();
-        believed[index(d)]->fit(believer[index(d)]);
+      try {
+        for (Direction d : kDirections) {
+          const auto& model = believer[index(d)] ? *believer[index(d)] : models.model(d);
+          const auto x = fitted.input(next.back());
+          auto updated = believed(model, believer_samples[index(d)], x, settings.believer);
+          believer_samples[index(d)].add(x, model.predict(x).mean);
+          believer[index(d)] = std::move(updated);
+        }
+        believed_mismatch.emplace(*believer[0], *believer[1], settings.extra_inputs);
+      } catch (const Error&) {
+        break;  // a believed point the model cannot take: the batch is what it has
       }
-      believed_mismatch.emplace(*believed[0], *believed[1], settings.extra_inputs);
     }
-    std::vector<double> excluded = evaluated_deg;
-    excluded.insert(excluded.end(), next.begin(), next.end());
-    auto best = best_contour_angle(believed_mismatch ? *believed_mismatch : fitted, settings,
-                                   excluded, min_spacing_deg);
-    // A believer refit can be so sure of itself (a Gaussian kernel) that the criterion vanishes
-    // everywhere; the batch is then filled from the fitted models, a tolerance away from what is
-    // proposed.
-    if (!best && believed_mismatch) best = best_contour_angle(fitted, settings, excluded, tol);
-    if (!best) break;  // nothing left to learn about the zero on this grid
+    auto best =
+        best_contour_angle(believed_mismatch ? *believed_mismatch : fitted, settings, near_root);
+    // A believer model can be so sure of itself that the criterion vanishes near the root; the
+    // batch is then filled from the fitted models.
+    if (!best && believed_mismatch) best = best_contour_angle(fitted, settings, near_root);
+    if (!best) break;  // nothing left to learn about the zero near it
     next.push_back(*best);
   }
   return next;

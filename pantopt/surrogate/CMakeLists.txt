@@ -5,6 +5,7 @@ pantopt_layer(surrogate
     detail/unit_box.cpp
     factory.cpp
     kriging.cpp
+    kriging/conditioning.cpp
     kriging/hyperparameter_search.cpp
     kriging/likelihood.cpp
     kriging/prediction.cpp

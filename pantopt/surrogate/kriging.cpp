@@ -10,6 +10,7 @@
 #include "pantopt/surrogate/detail/loo_statistics.hpp"
 #include "pantopt/surrogate/detail/polynomial_basis.hpp"
 #include "pantopt/surrogate/detail/unit_box.hpp"
+#include "pantopt/surrogate/kriging/conditioning.hpp"
 #include "pantopt/surrogate/kriging/hyperparameter_search.hpp"
 #include "pantopt/surrogate/kriging/likelihood.hpp"
 #include "pantopt/surrogate/kriging/prediction.hpp"
@@ -270,6 +271,45 @@ FitSummary Kriging::summary() const {
 double Kriging::noise_variance() const {
   impl_->require_fitted();
   return impl_->noise_variance;
+}
+
+Kriging Kriging::conditioned_on(const SampleSet& extra, bool refactorise) const {
+  const Impl& m = *impl_;
+  m.require_fitted();
+  const Eigen::Index dim = m.box.lo.size();
+  if (static_cast<Eigen::Index>(extra.dim) != dim)
+    throw Error("kriging conditioned_on: samples of " + std::to_string(extra.dim) +
+                " inputs, the model has " + std::to_string(dim));
+  Kriging result(*this);
+  if (extra.size() == 0) return result;
+  if (m.constant) {
+    for (double y : extra.outputs)
+      if (y != m.y_mean)
+        throw Error("kriging conditioned_on: a constant model cannot be conditioned on " +
+                    format(y) + " (it predicts " + format(m.y_mean) + "); fit the data again");
+    return result;
+  }
+  const Eigen::Index count = static_cast<Eigen::Index>(extra.size());
+  Eigen::MatrixXd u(count, dim);
+  Eigen::VectorXd z(count);
+  for (Eigen::Index i = 0; i < count; ++i) {
+    u.row(i) = m.box.scale(extra.row(static_cast<std::size_t>(i))).transpose();
+    z[i] = (extra.outputs[static_cast<std::size_t>(i)] - m.y_mean) / m.y_sd;
+  }
+  kriging::Conditioned c = kriging::condition(m.problem, m.factorisation, u, z, refactorise);
+  Impl& r = *result.impl_;
+  r.problem = std::move(c.problem);
+  r.factorisation = std::move(c.factorisation);
+  FitSummary& s = r.summary;
+  s.samples = static_cast<std::size_t>(r.problem.size());
+  const kriging::LeaveOneOut loo = kriging::closed_form_loo(r.factorisation);
+  const Eigen::VectorXd y = (m.y_mean + m.y_sd * r.problem.z.array()).matrix();
+  detail::set_loo_statistics(y, m.y_sd * loo.error, m.y_sd * m.y_sd * loo.variance, s);
+  s.log_likelihood =
+      r.factorisation.log_likelihood - static_cast<double>(r.problem.size()) * std::log(m.y_sd);
+  s.warnings.push_back("kriging: conditioned on " + std::to_string(count) +
+                       " more samples with the hyperparameters held");
+  return result;
 }
 
 }  // namespace pantopt::surrogate

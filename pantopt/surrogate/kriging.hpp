@@ -47,6 +47,14 @@ class Kriging : public Surrogate {
   // constant model. For sampling joint posterior paths. Throws pantopt::Error before fit() or for
   // a point of the wrong dimension.
   std::vector<double> posterior_covariance(const std::vector<std::vector<double>>& points) const;
+  // A copy conditioned on more samples with every hyperparameter of this fit held (length-scales,
+  // nugget, process variance, input box and output scaling), as in a kriging-believer step: the
+  // trend coefficients and weights are those of the enlarged data, by an incremental Cholesky
+  // update (O(n^2 m)); refactorise = true builds the same model from a new factorisation. Its
+  // summary keeps this fit's hyperparameters, with the samples and LOO of the enlarged data.
+  // Throws pantopt::Error before fit(), for a sample of the wrong dimension, for a constant model
+  // given other values, or when a new point repeats one without a nugget.
+  Kriging conditioned_on(const SampleSet& extra, bool refactorise = false) const;
 
  private:
   void fit_selected(const SampleSet& data);

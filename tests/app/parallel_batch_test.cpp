@@ -1,5 +1,6 @@
-// max_parallel = 2: evaluations overlap in time, each refinement step proposes a batch of two
-// angles (four evaluations), and the campaign still verifies.
+// max_parallel = 2: evaluations overlap in time, each refinement step fills one wave (batch
+// defaults to max_parallel / 2: one angle, its two directions at once), and the campaign still
+// verifies.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -11,7 +12,7 @@ namespace {
 
 using nlohmann::json;
 
-TEST(ParallelCampaign, BatchesOfTwoAnglesRunTwoAtATimeAndVerify) {
+TEST(ParallelCampaign, StepsOfOneWaveRunTwoAtATimeAndVerify) {
   CliWorkspace work;
   work.write("truth.py", pipeline_script("time.sleep(0.3)"));
   CampaignText campaign;
@@ -26,7 +27,7 @@ TEST(ParallelCampaign, BatchesOfTwoAnglesRunTwoAtATimeAndVerify) {
   ASSERT_GE(iterations.size(), 2u) << result.dump(2);
   EXPECT_EQ(iterations[0].at("evaluations").get<int>(), 6);
   EXPECT_EQ(iterations[1].at("evaluations").get<int>() - iterations[0].at("evaluations").get<int>(),
-            4);
+            2);
 
   // Two pipelines ran at once: some evaluation started before the one before it was done.
   const auto calls = read_calls(work.file(campaign.log));

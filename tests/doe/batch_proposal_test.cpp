@@ -1,5 +1,6 @@
 // propose_angles() on straight-line surrogates (D = -30 + 6x, root 5 deg, constant sd) where the
-// criterion's maximum is the grid angle nearest the root, and on Kriging models for a batch.
+// criterion's maximum is the grid angle nearest the root, and on Kriging models for a batch;
+// Kriging::conditioned_on, the believer step of a batch.
 #include "pantopt/doe/batch_proposal.hpp"
 
 #include <gtest/gtest.h>
@@ -7,6 +8,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "pantopt/core/error.hpp"
+#include "pantopt/surrogate/kriging.hpp"
 #include "support/analytic_surrogate.hpp"
 
 namespace pantopt::doe {
@@ -49,9 +52,10 @@ TEST(BatchProposal, NothingIsProposedWhereTheSurrogatesAreCertain) {
   EXPECT_TRUE(propose_angles(models, 5.0, {5.0}, settings).empty());
 }
 
-TEST(BatchProposal, ABatchOfKrigingModelsHoldsDistinctSpacedAngles) {
+// Evaluations of a smooth pair whose mismatch has its zero near 3.55 deg.
+std::vector<Evaluation> smooth_pair(const std::vector<double>& angles) {
   std::vector<Evaluation> evaluations;
-  for (double a : {-17.0, -5.0, 5.0, 17.0})
+  for (double a : angles)
     for (Direction d : kDirections) {
       Evaluation e;
       e.point = {a, d, 350.0};
@@ -60,22 +64,128 @@ TEST(BatchProposal, ABatchOfKrigingModelsHoldsDistinctSpacedAngles) {
                                               : 80.0 - 60.0 * std::tanh(a / 12.0);
       evaluations.push_back(e);
     }
-  const auto models = fit_direction_models(evaluations, 350.0, {});
+  return evaluations;
+}
+
+// Every angle of the batch near the root (kRootWindowSd root sd, at least as many tolerances),
+// a tolerance from the others, 0.2 tolerance from the evaluated ones.
+void expect_a_spaced_batch_near_the_root(const std::vector<double>& next,
+                                         const std::vector<double>& evaluated, double estimate,
+                                         double root_sd, double tol) {
+  const double half_width = kRootWindowSd * std::max(root_sd, tol);
+  for (std::size_t i = 0; i < next.size(); ++i) {
+    EXPECT_LE(std::abs(next[i] - estimate), half_width + 1e-12) << next[i];
+    for (double b : evaluated) EXPECT_GE(std::abs(next[i] - b), 0.2 * tol) << next[i] << " " << b;
+    for (std::size_t j = 0; j < i; ++j)
+      EXPECT_GE(std::abs(next[i] - next[j]), tol) << next[i] << " " << next[j];
+  }
+}
+
+TEST(BatchProposal, ABatchOfKrigingModelsHoldsSpacedAnglesNearTheRoot) {
+  const std::vector<double> evaluated{-17.0, -5.0, 5.0, 17.0};
+  const auto models = fit_direction_models(smooth_pair(evaluated), 350.0, {});
+  const MismatchModel mismatch(models.model(Direction::downstream),
+                               models.model(Direction::upstream), {});
+  const RootPosterior root = root_posterior(mismatch, 4.0);
+  ASSERT_GT(root.sd_deg, 0.05);  // not pinned: a full batch
   ProposalSettings settings;
   settings.batch = 3;
-  const std::vector<double> evaluated{-17.0, -5.0, 5.0, 17.0};
   const auto next = propose_angles(models, 4.0, evaluated, settings);
   ASSERT_EQ(next.size(), 3u);
   EXPECT_DOUBLE_EQ(next[0], 4.0);  // the estimate first
-  std::vector<double> all = evaluated;
-  for (double a : next) {
-    EXPECT_GE(a, -17.0);
-    EXPECT_LE(a, 17.0);
-    for (double b : all) EXPECT_GE(std::abs(a - b), 0.2 * settings.tolerance_deg) << a << " " << b;
-    all.push_back(a);
-  }
+  expect_a_spaced_batch_near_the_root(next, evaluated, 4.0, root.sd_deg, settings.tolerance_deg);
   // Deterministic: asked again, the same angles.
   EXPECT_EQ(propose_angles(models, 4.0, evaluated, settings), next);
+}
+
+TEST(BatchProposal, ABatchOfModelsThatCannotBeConditionedIsTheEstimateAlone) {
+  // Root sd sqrt(2 * 4) / 6 = 0.47 deg: not pinned, but lines cannot take a believed point.
+  const auto models = lines(4.0);
+  ProposalSettings settings;
+  settings.batch = 4;
+  EXPECT_EQ(propose_angles(models, 5.0, {-17.0, 0.0, 17.0}, settings), (std::vector<double>{5.0}));
+}
+
+TEST(BatchProposal, APinnedRootGivesTheEstimateAloneOrOneAngleNearIt) {
+  // sd(D) = sqrt(2 * 0.01) N over |D'| = 6 N/deg: root sd 0.024 deg, within the tolerance.
+  const auto models = lines(0.01);
+  ProposalSettings settings;
+  settings.batch = 4;
+  EXPECT_EQ(propose_angles(models, 5.0, {-17.0, 0.0, 17.0}, settings), (std::vector<double>{5.0}));
+  // The estimate evaluated already: one angle, near it (not the far-off maximum of a wide band).
+  const auto next = propose_angles(models, 5.001, {-17.0, 0.0, 5.0, 17.0}, settings);
+  ASSERT_EQ(next.size(), 1u);
+  EXPECT_LE(std::abs(next[0] - 5.001), kRootWindowSd * settings.tolerance_deg);
+  EXPECT_GE(std::abs(next[0] - 5.0), 0.2 * settings.tolerance_deg);
+}
+
+TEST(BatchProposal, APinnedKrigingRootProposesNothingFarOff) {
+  // Evaluated close around the root: the Kriging root sd is far below the tolerance.
+  const std::vector<double> evaluated{-17.0, 0.0, 3.0, 3.4, 3.7, 4.0, 17.0};
+  const auto models = fit_direction_models(smooth_pair(evaluated), 350.0, {});
+  const MismatchModel mismatch(models.model(Direction::downstream),
+                               models.model(Direction::upstream), {});
+  const double estimate = 3.55;
+  ASSERT_LT(root_posterior(mismatch, estimate).sd_deg, 0.05);
+  ProposalSettings settings;
+  settings.batch = 4;
+  EXPECT_EQ(propose_angles(models, estimate, evaluated, settings), (std::vector<double>{estimate}));
+}
+
+// Kriging on n samples of a 1-d function, with the given options.
+surrogate::Kriging kriging_of(const std::vector<double>& x, surrogate::SurrogateOptions options) {
+  surrogate::SampleSet data(1);
+  for (double a : x) data.add({a}, 20.0 + 5.0 * a + 8.0 * std::sin(a / 3.0));
+  surrogate::Kriging model(options);
+  model.fit(data);
+  return model;
+}
+
+TEST(KrigingConditioning, TheIncrementalUpdateEqualsAFullFactorisationWithHeldHyperparameters) {
+  surrogate::SurrogateOptions options = surrogate::user_defaults();  // auto kernel and nugget
+  options.trend = surrogate::TrendKind::linear;
+  const auto model = kriging_of({-17.0, -9.0, 0.0, 6.0, 17.0}, options);
+  surrogate::SampleSet extra(1);
+  extra.add({3.0}, 41.0);  // not the believed means: the trend coefficients move too
+  extra.add({-4.0}, 5.0);
+  extra.add({12.5}, 70.0);
+  const auto incremental = model.conditioned_on(extra);
+  const auto refactorised = model.conditioned_on(extra, true);
+  EXPECT_EQ(incremental.summary().samples, 8u);
+  for (double a = -17.0; a <= 17.0; a += 0.7) {
+    const auto p = incremental.predict({a});
+    const auto q = refactorised.predict({a});
+    EXPECT_NEAR(p.mean, q.mean, 1e-10) << a;
+    EXPECT_NEAR(p.variance, q.variance, 1e-10) << a;
+    EXPECT_NEAR(p.mean_gradient[0], q.mean_gradient[0], 1e-10) << a;
+  }
+  // Interpolating (the default data are noise-free): the new samples are matched.
+  EXPECT_NEAR(incremental.predict({3.0}).mean, 41.0, 1e-6);
+  EXPECT_NEAR(incremental.summary().log_likelihood, refactorised.summary().log_likelihood, 1e-8);
+}
+
+TEST(KrigingConditioning, BelievingItsOwnMeanKeepsTheMeanAndRemovesTheVarianceThere) {
+  const auto model = kriging_of({-17.0, -9.0, 0.0, 6.0, 17.0}, {});  // Matern-5/2, no nugget
+  surrogate::SampleSet extra(1);
+  extra.add({3.0}, model.predict({3.0}).mean);
+  const auto believed = model.conditioned_on(extra);
+  EXPECT_LT(believed.predict({3.0}).variance, 1e-10 * model.predict({3.0}).variance);
+  for (double a = -17.0; a <= 17.0; a += 0.5) {
+    EXPECT_NEAR(believed.predict({a}).mean, model.predict({a}).mean, 1e-9) << a;
+    EXPECT_LE(believed.predict({a}).variance, model.predict({a}).variance + 1e-12) << a;
+  }
+  // The hyperparameters are held: the same length-scale and process variance.
+  EXPECT_EQ(believed.summary().hyperparameters, model.summary().hyperparameters);
+}
+
+TEST(KrigingConditioning, ARepeatedPointWithoutANuggetIsAnError) {
+  const auto model = kriging_of({-17.0, -9.0, 0.0, 6.0, 17.0}, {});
+  surrogate::SampleSet extra(1);
+  extra.add({6.0}, 10.0);
+  EXPECT_THROW(model.conditioned_on(extra), Error);
+  surrogate::SampleSet wrong(2);
+  wrong.add({1.0, 2.0}, 3.0);
+  EXPECT_THROW(model.conditioned_on(wrong), Error);
 }
 
 }  // namespace

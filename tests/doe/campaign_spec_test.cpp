@@ -196,11 +196,11 @@ nugget = 1e-6
   EXPECT_EQ(spec.surrogate.nugget_value, 1e-6);
 }
 
-TEST(CampaignSpec, BatchDefaultsToMaxParallelAndStoreToTheName) {
+TEST(CampaignSpec, BatchDefaultsToOneWaveOfMaxParallelAndStoreToTheName) {
   std::string text = kMinimal;
   text += "[executor]\nmax_parallel = 4\n[surrogate]\nnugget = \"estimated\"\n";
   const CampaignSpec spec = parse_campaign_spec(text, "mini.toml", "/x");
-  EXPECT_EQ(spec.refine.batch, 4);
+  EXPECT_EQ(spec.refine.batch, 2);  // two angles, each in both directions: 4 evaluations
   EXPECT_EQ(spec.surrogate.nugget, surrogate::NuggetMode::estimated);
 }
 

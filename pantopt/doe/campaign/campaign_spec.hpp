@@ -88,7 +88,7 @@ struct CampaignSpec {
   EvaluatorSpec evaluator;
   ExecutorSpec executor;
   DesignSpec design;
-  RefinementSettings refine;  // batch defaults to executor.max_parallel
+  RefinementSettings refine;  // batch defaults to max(1, executor.max_parallel / 2)
   surrogate::SurrogateOptions surrogate = surrogate::user_defaults();
   std::string text;       // the file as read
   std::string text_hash;  // 16 hex digits (FNV-1a, 64 bit) of text
