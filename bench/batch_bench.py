@@ -3,7 +3,7 @@
 
     bench/batch_bench.py --pantopt build/app/pantopt --truth PATH/truth.py --cases PATH/cases.json
                          [--window 0:1000] [--parallel 1,2,4] [--case NAME ...] [--tolerance 0.05]
-                         [--cache DIR] [--jobs N] [--out DIR] [--believer held|refit]
+                         [--cache DIR] [--jobs N] [--out DIR]
 
 Each case runs the campaign of bench/campaign_bench.py (`command` evaluator on `truth.py eval`,
 design -17, 0, 17 deg, 350 km/h, 80 N, tolerance 0.05 deg, budget 30, default surrogate) with
@@ -29,6 +29,7 @@ import statistics
 import subprocess
 import sys
 import tempfile
+import time
 
 CAMPAIGN = """[campaign]
 name = "{name}"
@@ -81,11 +82,10 @@ def run_case(a, out, program, case, parallel):
     for suffix in (".db", ".db-wal", ".db-shm"):
         if os.path.exists(os.path.join(out, name + suffix)):
             os.remove(os.path.join(out, name + suffix))
-    env = dict(os.environ)
-    if a.believer:
-        env["PANTOPT_BELIEVER"] = a.believer
+    started = time.monotonic()
     run = subprocess.run([a.pantopt, "run", path, "--json", "--log-format", "json"],
-                         capture_output=True, text=True, env=env)
+                         capture_output=True, text=True)
+    seconds = time.monotonic() - started
     if run.returncode != 0:
         return {"case": case["name"], "parallel": parallel, "error": run.stderr.strip()[-2000:]}
     r = json.loads(run.stdout)
@@ -109,7 +109,7 @@ def run_case(a, out, program, case, parallel):
             "batches": proposals, "min_batch_spacing_deg": spacing, "far_when_pinned_deg": far,
             "verified": r["verified"], "feasible": r["feasible"], "angle_deg": r["angle_deg"],
             "theta_star": case["theta_star"], "error_deg": error,
-            "limit_deg": a.tolerance + 0.1 * noise}
+            "limit_deg": a.tolerance + 0.1 * noise, "seconds": seconds}
 
 
 def main():
@@ -125,8 +125,6 @@ def main():
     ap.add_argument("--budget", type=int, default=30)
     ap.add_argument("--cache")
     ap.add_argument("--jobs", type=int, default=1, help="campaigns run at once")
-    ap.add_argument("--believer", choices=["held", "refit"],
-                    help="passed as PANTOPT_BELIEVER (a measuring build only)")
     ap.add_argument("--out")
     a = ap.parse_args()
     cases = json.load(open(a.cases))["cases"]

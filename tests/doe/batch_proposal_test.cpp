@@ -96,6 +96,15 @@ TEST(BatchProposal, ABatchOfKrigingModelsHoldsSpacedAnglesNearTheRoot) {
   expect_a_spaced_batch_near_the_root(next, evaluated, 4.0, root.sd_deg, settings.tolerance_deg);
   // Deterministic: asked again, the same angles.
   EXPECT_EQ(propose_angles(models, 4.0, evaluated, settings), next);
+  // The believer models from a new factorisation are the same models: the same angles.
+  settings.believer = BelieverUpdate::refactorise;
+  EXPECT_EQ(propose_angles(models, 4.0, evaluated, settings), next);
+  // With the hyperparameters searched again, other angles, but as spaced and as near.
+  settings.believer = BelieverUpdate::refit;
+  const auto refitted = propose_angles(models, 4.0, evaluated, settings);
+  ASSERT_EQ(refitted.size(), 3u);
+  expect_a_spaced_batch_near_the_root(refitted, evaluated, 4.0, root.sd_deg,
+                                      settings.tolerance_deg);
 }
 
 TEST(BatchProposal, ABatchOfModelsThatCannotBeConditionedIsTheEstimateAlone) {

@@ -56,8 +56,9 @@ TEST(SlurmCampaignFile, ReadsEveryKey) {
   EXPECT_EQ(s.sbatch_options, (std::vector<std::string>{"--account=aero", "--qos=long"}));
   EXPECT_EQ(s.poll_interval_s, 0.5);
   EXPECT_EQ(s.job_name_prefix, "baffle");
-  // The refinement batch follows max_parallel, as with a local executor.
-  EXPECT_EQ(spec.refine.batch, 4);
+  // The refinement batch follows max_parallel, as with a local executor: one wave of jobs
+  // (max_parallel / 2 angles, each in both directions).
+  EXPECT_EQ(spec.refine.batch, 2);
 
   const doe::CampaignSpec defaults = parsed(with_executor("kind = \"slurm\"\n"));
   EXPECT_EQ(defaults.executor.slurm.time_limit, "");
