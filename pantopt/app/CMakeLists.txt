@@ -5,13 +5,16 @@ pantopt_layer(app
     cli.cpp
     command_calibrate.cpp
     command_eval.cpp
+    command_export.cpp
     command_fit.cpp
     command_import.cpp
     command_mbs.cpp
     command_optimize.cpp
+    command_predict.cpp
     command_run.cpp
     command_status.cpp
     command_sweep.cpp
+    evaluation_json.cpp
     fit_summary_json.cpp
     number_checks.cpp
     optimum_report.cpp

@@ -1,9 +1,13 @@
 #include "pantopt/app/cli.hpp"
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <iostream>
+#include <string>
+#include <vector>
 
 #include "pantopt/app/commands.hpp"
+#include "pantopt/core/did_you_mean.hpp"
 #include "pantopt/core/error.hpp"
 #include "pantopt/core/version.hpp"
 
@@ -12,6 +16,47 @@ namespace {
 
 // CLI11 ends its messages with "Run with --help for more information."; a user gets one line.
 std::string first_line(const std::string& text) { return text.substr(0, text.find('\n')); }
+
+// "; did you mean 'x'?" when `word` is close to one of `names`, else " (expected one of: ...)".
+std::string suggestion(const std::string& word, const std::vector<std::string>& names) {
+  if (const auto closest = closest_name(word, names)) return "; did you mean '" + *closest + "'?";
+  return name_hint(word, names);
+}
+
+std::vector<std::string> long_option_names(const CLI::App& command) {
+  std::vector<std::string> names;
+  for (const CLI::Option* option : command.get_options())
+    for (const std::string& name : option->get_lnames()) names.push_back("--" + name);
+  return names;
+}
+
+// The one-line message of a parse error with a did-you-mean, for a mistyped subcommand (the
+// first word that is no option) or a mistyped long option (one the subcommand given, or pantopt
+// itself, does not have); empty when neither is the case.
+std::string mistyped_name_message(CLI::App& app, int argc, char** argv) {
+  std::vector<std::string> subcommands;
+  for (const CLI::App* command : app.get_subcommands([](CLI::App*) { return true; }))
+    subcommands.push_back(command->get_name());
+  CLI::App* command = nullptr;
+  for (int i = 1; i < argc; ++i) {
+    std::string word = argv[i];
+    if (word == "--") break;
+    if (word.rfind("--", 0) == 0) {
+      word = word.substr(0, word.find('='));
+      const auto names = long_option_names(command ? *command : app);
+      if (std::find(names.begin(), names.end(), word) == names.end())
+        return "unknown option '" + word + "'" +
+               (command ? " of pantopt " + command->get_name() : std::string()) +
+               suggestion(word, names);
+      continue;
+    }
+    if (command || word.empty() || word[0] == '-') continue;
+    for (CLI::App* candidate : app.get_subcommands([](CLI::App*) { return true; }))
+      if (candidate->check_name(word)) command = candidate;
+    if (!command) return "unknown subcommand '" + word + "'" + suggestion(word, subcommands);
+  }
+  return {};
+}
 
 }  // namespace
 
@@ -30,6 +75,8 @@ int run_cli(int argc, char** argv) {
   add_run_command(app, exit_status);
   add_status_command(app, exit_status);
   add_calibrate_command(app, exit_status);
+  add_export_command(app, exit_status);
+  add_predict_command(app, exit_status);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp&) {
@@ -42,7 +89,9 @@ int run_cli(int argc, char** argv) {
     std::cout << "pantopt " << kVersion << "\n";
     return 0;
   } catch (const CLI::ParseError& e) {
-    std::cerr << "pantopt: " << first_line(e.what()) << " (see pantopt --help)\n";
+    const std::string mistyped = mistyped_name_message(app, argc, argv);
+    std::cerr << "pantopt: " << (mistyped.empty() ? first_line(e.what()) : mistyped)
+              << " (see pantopt --help)\n";
     return 2;
   } catch (const Error& e) {
     std::cerr << "pantopt: error: " << e.what() << "\n";

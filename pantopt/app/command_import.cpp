@@ -1,12 +1,23 @@
-// pantopt import --store FILE.db CSV...: evaluations from earlier studies into the store. A row
+// pantopt import --store FILE.db TABLE...: evaluations from earlier studies into the store. A row
 // whose uplift is beyond the plausible magnitude (core/evaluation.hpp: 1e6 N) is stored as failed
 // with the reason, as a campaign stores such a result, so that no fit ever sees it.
+// A table is CSV (core/evaluation_csv.hpp) or the JSON of `pantopt export --format json` (a file
+// whose first non-blank character is '{'). Rows that name their campaign and fingerprint (an
+// export) are filed under them, unless --campaign is given.
 #include <CLI/CLI.hpp>
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <memory>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
 
 #include "pantopt/app/commands.hpp"
+#include "pantopt/app/evaluation_json.hpp"
+#include "pantopt/core/error.hpp"
 #include "pantopt/core/evaluation_csv.hpp"
 #include "pantopt/core/number_text.hpp"
 #include "pantopt/core/results_store.hpp"
@@ -24,28 +35,71 @@ struct ImportOptions {
 // "import", so importing the same table twice updates rows instead of adding them.
 constexpr const char* kImportFingerprint = "import";
 
+// The rows of an export's JSON document {"evaluations": [...]}.
+std::vector<StoredEvaluation> read_json_table(const std::string& path, const std::string& text) {
+  const nlohmann::json document = nlohmann::json::parse(text, nullptr, false);
+  if (document.is_discarded()) throw Error(path + ": not valid JSON");
+  const auto list = document.find("evaluations");
+  if (!document.is_object() || list == document.end() || !list->is_array())
+    throw Error(path +
+                ": expected an object with an array \"evaluations\" (pantopt export "
+                "--format json)");
+  std::vector<StoredEvaluation> rows;
+  for (std::size_t i = 0; i < list->size(); ++i)
+    rows.push_back(
+        evaluation_from_json((*list)[i], path + ": evaluation " + std::to_string(i + 1)));
+  return rows;
+}
+
+std::vector<StoredEvaluation> read_table(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw Error(path + ": cannot open evaluations table: " + std::strerror(errno));
+  std::ostringstream text;
+  text << in.rdbuf();
+  const std::string content = text.str();
+  const auto first = content.find_first_not_of(" \t\r\n");
+  if (first != std::string::npos && content[first] == '{') return read_json_table(path, content);
+  std::istringstream csv(content);
+  return read_stored_evaluations_csv(csv, path);
+}
+
 void run_import(const ImportOptions& options) {
   // Every table is read before the store is opened: a bad file leaves the store as it was (and
   // creates none), instead of half an import.
-  std::vector<std::vector<Evaluation>> tables;
-  for (const auto& path : options.csv_paths) tables.push_back(read_evaluations_csv(path));
+  std::vector<std::vector<StoredEvaluation>> tables;
+  for (const auto& path : options.csv_paths) tables.push_back(read_table(path));
   ResultsStore store(options.store_path);
   for (std::size_t i = 0; i < tables.size(); ++i) {
     const auto& path = options.csv_paths[i];
-    const auto& evaluations = tables[i];
-    const std::string name = options.campaign.empty()
-                                 ? "import:" + std::filesystem::path(path).stem().string()
-                                 : options.campaign;
-    const auto campaign_id = store.ensure_campaign(name, "imported from " + path, "");
+    const auto& rows = tables[i];
+    const std::string file_campaign = options.campaign.empty()
+                                          ? "import:" + std::filesystem::path(path).stem().string()
+                                          : options.campaign;
+    std::set<std::string> names;
     int implausible = 0;
-    for (const auto& evaluation : evaluations) {
-      const Evaluation row =
-          with_plausible_uplift(evaluation, kDefaultMaxAbsUpliftN, "the limit of pantopt import");
-      implausible += row.status != evaluation.status;
-      store.record_evaluation(campaign_id, kImportFingerprint, row);
+    for (const auto& stored : rows) {
+      const std::string name =
+          options.campaign.empty() && !stored.campaign.empty() ? stored.campaign : file_campaign;
+      const auto campaign_id = store.ensure_campaign(name, "imported from " + path, "");
+      names.insert(name);
+      const Evaluation row = with_plausible_uplift(stored.evaluation, kDefaultMaxAbsUpliftN,
+                                                   "the limit of pantopt import");
+      implausible += row.status != stored.evaluation.status;
+      store.record_evaluation(
+          campaign_id, stored.fingerprint.empty() ? kImportFingerprint : stored.fingerprint, row);
     }
-    std::cout << "imported " << evaluations.size() << " evaluations from " << path
-              << " into campaign '" << name << "' of " << options.store_path;
+    if (names.empty()) {  // an empty table still makes its campaign, as before exports existed
+      store.ensure_campaign(file_campaign, "imported from " + path, "");
+      names.insert(file_campaign);
+    }
+    std::cout << "imported " << rows.size() << " evaluations from " << path << " into campaign"
+              << (names.size() > 1 ? "s " : " ");
+    std::string separator;
+    for (const auto& name : names) {
+      std::cout << separator << "'" << name << "'";
+      separator = ", ";
+    }
+    std::cout << " of " << options.store_path;
     if (implausible > 0)
       std::cout << " (" << implausible << " stored as failed: |uplift_N| beyond "
                 << format_compact(kDefaultMaxAbsUpliftN) << " N)";
@@ -58,13 +112,17 @@ void run_import(const ImportOptions& options) {
 void add_import_command(CLI::App& app, int& exit_status) {
   auto options = std::make_shared<ImportOptions>();
   auto* command = app.add_subcommand(
-      "import", "Import evaluations from CSV tables (e.g. data/paper/uplift_350kmh.csv)");
+      "import",
+      "Import evaluations from CSV tables (e.g. data/paper/uplift_350kmh.csv) or exports");
   command->add_option("--store", options->store_path, "Results store (SQLite file)")->required();
-  command->add_option("csv", options->csv_paths, "CSV files of evaluations")
+  command
+      ->add_option("csv", options->csv_paths,
+                   "CSV files of evaluations, or JSON files of pantopt export")
       ->required()
       ->check(CLI::ExistingFile);
   command->add_option("--campaign", options->campaign,
-                      "Campaign to file the rows under (default: import:<file stem>)");
+                      "Campaign to file the rows under (default: an export's campaign column, "
+                      "else import:<file stem>)");
   command->callback([options, &exit_status] {
     run_import(*options);
     exit_status = 0;

@@ -1,12 +1,20 @@
-// pantopt run CAMPAIGN.toml [--json] [--log-format plain|json] [--retry-failed] [--cancel-on-exit]:
+// pantopt run CAMPAIGN.toml [--json] [--log-format plain|json] [--quiet] [--retry-failed]
+// [--cancel-on-exit]:
 // a DOE campaign from its initial design to a verified optimum, resumable: every finished
 // evaluation in the store is reused (doe::run_campaign), failed ones too unless --retry-failed.
 // Exit status 1 when the campaign stopped because too many evaluations failed ([evaluator]
 // max_failure_fraction). With a Slurm executor, SIGINT/SIGTERM stop it (exit status 130) leaving
 // the jobs running for the next run to re-attach, or cancelling them (--cancel-on-exit).
 // --json: one object; for several speeds {"answers": [...], "campaign", ...} (campaign_report.hpp).
+// Progress (app/campaign_progress.hpp): plain lines with time stamps, or on a terminal (and TERM
+// not "dumb") one live status line; --log-format json: JSON lines; --quiet: none (only the answer
+// and errors).
+#include <unistd.h>
 #include <CLI/CLI.hpp>
+
 #include <csignal>
+#include <cstdlib>
+#include <cstring>
 #include <iostream>
 #include <memory>
 #include <utility>
@@ -24,6 +32,7 @@ struct RunOptions {
   std::string campaign_path;
   bool json = false;
   std::string log_format = "plain";
+  bool quiet = false;
   bool retry_failed = false;
   bool cancel_on_exit = false;  // slurm: scancel this run's jobs on SIGINT/SIGTERM
 };
@@ -39,8 +48,18 @@ void catch_stop_signals() {
   for (int sig : {SIGINT, SIGTERM}) sigaction(sig, &action, nullptr);
 }
 
-std::unique_ptr<doe::CampaignObserver> make_progress(const std::string& format, std::ostream& out) {
-  if (format == "json") return std::make_unique<JsonLinesProgress>(out);
+bool is_terminal(const std::ostream& out) {
+  const int fd = &out == &std::cout ? STDOUT_FILENO : STDERR_FILENO;
+  const char* term = std::getenv("TERM");
+  return ::isatty(fd) == 1 && !(term && std::strcmp(term, "dumb") == 0);
+}
+
+std::unique_ptr<doe::CampaignObserver> make_progress(const RunOptions& options,
+                                                     const doe::CampaignSpec& spec,
+                                                     std::ostream& out) {
+  if (options.quiet) return nullptr;
+  if (options.log_format == "json") return std::make_unique<JsonLinesProgress>(out);
+  if (is_terminal(out)) return std::make_unique<LiveProgress>(out, spec.executor.max_parallel);
   return std::make_unique<TextProgress>(out);
 }
 
@@ -52,8 +71,7 @@ int run_campaign(const RunOptions& options) {
   // Plain progress shares stdout with the text result; JSON progress lines, and any progress with
   // --json, go to stderr, so that stdout holds one format.
   const bool progress_on_stderr = options.json || options.log_format == "json";
-  const auto progress =
-      make_progress(options.log_format, progress_on_stderr ? std::cerr : std::cout);
+  const auto progress = make_progress(options, spec, progress_on_stderr ? std::cerr : std::cout);
   nlohmann::json::array_t results;
   const auto document = [&](const doe::CampaignResult& result, double speed_kmh) {
     return to_json(result, spec, speed_kmh).dump();
@@ -105,9 +123,11 @@ void add_run_command(CLI::App& app, int& exit_status) {
                     "Print one final JSON object on stdout (progress goes to stderr)");
   command
       ->add_option("--log-format", options->log_format,
-                   "Progress as plain text lines (default) or one JSON object per event on "
-                   "stderr (json)")
+                   "Progress as plain text lines (default; time-stamped off a terminal, one live "
+                   "status line on it) or one JSON object per event on stderr (json)")
       ->check(CLI::IsMember({"plain", "json"}));
+  command->add_flag("--quiet", options->quiet,
+                    "No progress: print only the final answer (and errors)");
   command->add_flag("--retry-failed", options->retry_failed,
                     "Evaluate the campaign's failed points again (once each), e.g. after the "
                     "pipeline was fixed");

@@ -1,6 +1,7 @@
 // pantopt status --store FILE.db [--json]: the store's evaluations by campaign, with their status
 // (ok / failed / pending), uplift or failure message and evaluator fingerprint; for a pending
 // evaluation its job id and, when its campaign file runs on Slurm, squeue's state of that job.
+// The text shortens fingerprints; --json lists every field of each row (app/evaluation_json.hpp).
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <filesystem>
@@ -10,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "pantopt/app/commands.hpp"
+#include "pantopt/app/evaluation_json.hpp"
 #include "pantopt/app/stored_study.hpp"
 #include "pantopt/core/error.hpp"
 #include "pantopt/core/results_store.hpp"
@@ -103,17 +105,13 @@ nlohmann::json to_json(const StoredEvaluation& stored, bool slurm,
     const auto state = states.find(e.job_id);
     scheduler_state = state == states.end() ? "not in squeue" : state->second;
   }
-  return {{"id", stored.id},
-          {"point", e.point.describe()},
-          {"angle_deg", e.point.angle_deg ? nlohmann::json(*e.point.angle_deg) : nlohmann::json()},
-          {"direction", to_string(e.point.direction)},
-          {"speed_kmh", e.point.speed_kmh},
-          {"status", to_string(e.status)},
-          {"uplift_N", e.uplift_N ? nlohmann::json(*e.uplift_N) : nlohmann::json()},
-          {"message", e.message},
-          {"job_id", e.job_id.empty() ? nlohmann::json() : nlohmann::json(e.job_id)},
-          {"scheduler_state", scheduler_state},
-          {"fingerprint", short_fingerprint(stored.fingerprint)}};
+  // Every field of the row (app/evaluation_json.hpp), the fingerprint in full, plus the row's id,
+  // its point as text and the scheduler's view of a pending job.
+  nlohmann::json row = evaluation_json(stored);
+  row["id"] = stored.id;
+  row["point"] = e.point.describe();
+  row["scheduler_state"] = scheduler_state;
+  return row;
 }
 
 void print_json(const ResultsStore& store, const std::vector<CampaignStatus>& campaigns) {

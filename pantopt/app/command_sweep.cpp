@@ -46,7 +46,7 @@ struct SweepOptions {
   bool csv = false;
 };
 
-// "MIN:MAX:STEP" (MAX included when the steps reach it within 1e-9 of a step) or "V1,V2,...".
+// core/speed_table's parse_number_list(), every speed > 0.
 std::vector<double> parse_speeds(const std::string& text) {
   const auto bad = [&](const std::string& why) {
     return Error("--speeds '" + text + "': " + why +
@@ -54,35 +54,14 @@ std::vector<double> parse_speeds(const std::string& text) {
                  "> 0, e.g. 300:400:50 or 300,320,350");
   };
   std::vector<double> speeds;
-  if (text.find(':') != std::string::npos) {
-    const auto parts = split_list(text, ':');
-    if (parts.size() != 3) throw bad("not three numbers");
-    std::array<double, 3> v{};
-    for (std::size_t i = 0; i < 3; ++i) {
-      const auto number = parse_finite_number(parts[i]);
-      if (!number) throw bad("'" + parts[i] + "' is not a number");
-      v[i] = *number;
-    }
-    const auto [lo, hi, step] = v;
-    if (!(lo > 0.0)) throw bad("MIN must be > 0");
-    if (!(hi >= lo)) throw bad("MAX must be >= MIN");
-    if (!(step > 0.0)) throw bad("STEP must be > 0");
-    const double steps = std::floor((hi - lo) / step + 1e-9);
-    if (steps + 1.0 > static_cast<double>(kMaxSpeeds))
-      throw bad("more than " + std::to_string(kMaxSpeeds) + " speeds");
-    const int n = static_cast<int>(steps) + 1;
-    for (int i = 0; i < n; ++i) speeds.push_back(lo + step * i);
-    if (std::abs(speeds.back() - hi) <= 1e-9 * step) speeds.back() = hi;
-  } else {
-    const auto parts = split_list(text, ',');
-    if (parts.size() > kMaxSpeeds) throw bad("more than " + std::to_string(kMaxSpeeds) + " speeds");
-    for (const auto& part : parts) {
-      const auto number = parse_finite_number(part);
-      if (!number) throw bad("'" + part + "' is not a number");
-      if (!(*number > 0.0)) throw bad("'" + part + "' is not > 0");
-      speeds.push_back(*number);
-    }
+  try {
+    speeds = parse_number_list(text, kMaxSpeeds, "speeds");
+  } catch (const Error& e) {
+    throw bad(e.what());
   }
+  const bool range = text.find(':') != std::string::npos;
+  for (double v : speeds)
+    if (!(v > 0.0)) throw bad(range ? "MIN must be > 0" : "'" + format_compact(v) + "' is not > 0");
   return speeds;
 }
 

@@ -19,8 +19,12 @@
 namespace pantopt {
 namespace {
 
-const std::array<const char*, 6> kFixedColumns = {"direction", "angle_deg",     "speed_kmh",
-                                                  "uplift_N",  "baffle_lift_N", "source"};
+// The columns of a table; the ones after "source" are those of an export (the full rows of a
+// store), optional on reading.
+const std::array<const char*, 16> kFixedColumns = {
+    "direction", "angle_deg",   "speed_kmh", "uplift_N",       "baffle_lift_N", "source",
+    "campaign",  "fingerprint", "status",    "message",        "started_at",    "finished_at",
+    "run_dir",   "job_id",      "attempt",   "components_json"};
 const std::array<const char*, 4> kRequiredColumns = {"direction", "angle_deg", "speed_kmh",
                                                      "uplift_N"};
 
@@ -133,12 +137,20 @@ class RowParser {
     names_ = header.fields;
   }
 
-  Evaluation parse(const Record& row) const {
+  StoredEvaluation parse(const Record& row) const {
     if (row.fields.size() != names_.size())
       throw Error(at(row.line) + std::to_string(row.fields.size()) +
                   " fields, but the header has " + std::to_string(names_.size()) + " columns");
-    Evaluation e;
+    StoredEvaluation stored;
+    Evaluation& e = stored.evaluation;
     e.status = EvaluationStatus::ok;
+    if (has("status")) {
+      try {
+        e.status = parse_evaluation_status(cell(row, "status"));
+      } catch (const Error& error) {
+        throw Error(at(row.line) + "column 'status': " + error.what());
+      }
+    }
     const std::string& direction = cell(row, "direction");
     if (direction.empty()) throw Error(at(row.line) + "column 'direction' is empty");
     try {
@@ -148,16 +160,34 @@ class RowParser {
     }
     e.point.angle_deg = optional_number(row, "angle_deg");
     e.point.speed_kmh = required_number(row, "speed_kmh");
-    e.uplift_N = required_number(row, "uplift_N");
-    if (columns_.count("baffle_lift_N")) e.baffle_lift_N = optional_number(row, "baffle_lift_N");
-    e.source = columns_.count("source") ? cell(row, "source") : "";
-    if (e.source.empty()) e.source = default_source_;
+    // Only an ok row must have an uplift; a failed or pending one may have none.
+    e.uplift_N = e.status == EvaluationStatus::ok ? required_number(row, "uplift_N")
+                                                  : optional_number(row, "uplift_N");
+    if (has("baffle_lift_N")) e.baffle_lift_N = optional_number(row, "baffle_lift_N");
+    e.source = has("source") ? cell(row, "source") : "";
+    // An exported table (it has the fingerprint column) is taken as it is.
+    if (e.source.empty() && !has("fingerprint")) e.source = default_source_;
+    if (has("campaign")) stored.campaign = cell(row, "campaign");
+    if (has("fingerprint")) stored.fingerprint = cell(row, "fingerprint");
+    if (has("message")) e.message = cell(row, "message");
+    if (has("started_at")) e.started_at = cell(row, "started_at");
+    if (has("finished_at")) e.finished_at = cell(row, "finished_at");
+    if (has("run_dir")) e.run_dir = cell(row, "run_dir");
+    if (has("job_id")) e.job_id = cell(row, "job_id");
+    if (has("components_json")) e.components_json = cell(row, "components_json");
+    if (has("attempt")) {
+      const std::optional<double> attempt = optional_number(row, "attempt");
+      if (attempt && !(*attempt >= 1.0 && *attempt <= 1e9 && std::floor(*attempt) == *attempt))
+        throw Error(at(row.line) + "column 'attempt': '" + cell(row, "attempt") +
+                    "' is not a whole number >= 1");
+      if (attempt) e.attempt = static_cast<int>(*attempt);
+    }
     for (const std::string& column : names_) {
       if (is_fixed(column)) continue;
       if (const std::optional<double> value = optional_number(row, column))
         e.outputs[column] = *value;
     }
-    return e;
+    return stored;
   }
 
  private:
@@ -166,6 +196,8 @@ class RowParser {
       if (column == fixed) return true;
     return false;
   }
+
+  bool has(const char* column) const { return columns_.count(column) > 0; }
 
   std::string at(int line) const { return name_ + ":" + std::to_string(line) + ": "; }
 
@@ -202,7 +234,8 @@ class RowParser {
 
 }  // namespace
 
-std::vector<Evaluation> read_evaluations_csv(std::istream& in, const std::string& name) {
+std::vector<StoredEvaluation> read_stored_evaluations_csv(std::istream& in,
+                                                          const std::string& name) {
   std::ostringstream text;
   text << in.rdbuf();
   if (in.bad()) throw Error(name + ": cannot read evaluations");
@@ -210,31 +243,80 @@ std::vector<Evaluation> read_evaluations_csv(std::istream& in, const std::string
   const std::optional<Record> header = reader.next();
   if (!header) throw Error(name + ": no header line (expected direction,angle_deg,speed_kmh,...)");
   const RowParser parser(*header, name, std::filesystem::path(name).filename().string());
+  std::vector<StoredEvaluation> rows;
+  while (const std::optional<Record> row = reader.next()) rows.push_back(parser.parse(*row));
+  return rows;
+}
+
+std::vector<StoredEvaluation> read_stored_evaluations_csv(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw Error(path + ": cannot open evaluations table: " + std::strerror(errno));
+  return read_stored_evaluations_csv(in, path);
+}
+
+std::vector<Evaluation> read_evaluations_csv(std::istream& in, const std::string& name) {
   std::vector<Evaluation> evaluations;
-  while (const std::optional<Record> row = reader.next()) evaluations.push_back(parser.parse(*row));
+  for (auto& row : read_stored_evaluations_csv(in, name))
+    evaluations.push_back(std::move(row.evaluation));
   return evaluations;
 }
 
 std::vector<Evaluation> read_evaluations_csv(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error(path + ": cannot open evaluations table: " + std::strerror(errno));
-  return read_evaluations_csv(in, path);
+  std::vector<Evaluation> evaluations;
+  for (auto& row : read_stored_evaluations_csv(path))
+    evaluations.push_back(std::move(row.evaluation));
+  return evaluations;
 }
 
-void write_evaluations_csv(std::ostream& out, const std::vector<Evaluation>& evaluations) {
+namespace {
+
+// The output columns of the rows (sorted); throws for an output named like a fixed column.
+std::set<std::string> output_columns(const std::vector<const Evaluation*>& evaluations) {
   std::set<std::string> outputs;
+  for (const Evaluation* e : evaluations) {
+    for (const auto& entry : e->outputs) {
+      for (const char* fixed : kFixedColumns)
+        if (entry.first == fixed)
+          throw Error("cannot write " + e->point.describe() + " as CSV: its output '" +
+                      entry.first + "' has the name of a fixed column");
+      outputs.insert(entry.first);
+    }
+  }
+  return outputs;
+}
+
+// csv_field(), and quoted when it starts with '#', which would make the line a comment.
+std::string first_field(const std::string& text) {
+  if (text.empty() || text.front() != '#') return csv_field(text);
+  std::string quoted = "\"";
+  for (const char c : text) quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return quoted + "\"";
+}
+
+std::string optional_cell(const std::optional<double>& value) {
+  return value ? format_round_trip(*value) : "";
+}
+
+std::string output_cells(const Evaluation& e, const std::set<std::string>& outputs) {
+  std::string text;
+  for (const std::string& name : outputs) {
+    const auto found = e.outputs.find(name);
+    text += ',' + (found != e.outputs.end() ? format_round_trip(found->second) : std::string());
+  }
+  return text;
+}
+
+}  // namespace
+
+void write_evaluations_csv(std::ostream& out, const std::vector<Evaluation>& evaluations) {
+  std::vector<const Evaluation*> rows;
   for (const Evaluation& e : evaluations) {
     if (!e.ok())
       throw Error("cannot write " + e.point.describe() + " as CSV: its status is " +
                   to_string(e.status) + "; tables hold ok evaluations only");
-    for (const auto& entry : e.outputs) {
-      for (const char* fixed : kFixedColumns)
-        if (entry.first == fixed)
-          throw Error("cannot write " + e.point.describe() + " as CSV: its output '" + entry.first +
-                      "' has the name of a fixed column");
-      outputs.insert(entry.first);
-    }
+    rows.push_back(&e);
   }
+  const std::set<std::string> outputs = output_columns(rows);
   out << "# Evaluations exported by pantopt. angle_deg empty = no baffle fitted; an empty output "
          "cell = not measured.\n";
   out << "direction,angle_deg,speed_kmh,uplift_N,baffle_lift_N";
@@ -244,12 +326,31 @@ void write_evaluations_csv(std::ostream& out, const std::vector<Evaluation>& eva
     out << to_string(e.point.direction) << ','
         << (e.point.angle_deg ? format_round_trip(*e.point.angle_deg) : "") << ','
         << format_round_trip(e.point.speed_kmh) << ',' << format_round_trip(*e.uplift_N) << ','
-        << (e.baffle_lift_N ? format_round_trip(*e.baffle_lift_N) : "");
-    for (const std::string& name : outputs) {
-      const auto found = e.outputs.find(name);
-      out << ',' << (found != e.outputs.end() ? format_round_trip(found->second) : "");
-    }
-    out << ',' << csv_field(e.source) << '\n';
+        << optional_cell(e.baffle_lift_N) << output_cells(e, outputs) << ',' << csv_field(e.source)
+        << '\n';
+  }
+  if (!out) throw Error("writing evaluations as CSV failed");
+}
+
+void write_stored_evaluations_csv(std::ostream& out, const std::vector<StoredEvaluation>& rows) {
+  std::vector<const Evaluation*> evaluations;
+  for (const StoredEvaluation& row : rows) evaluations.push_back(&row.evaluation);
+  const std::set<std::string> outputs = output_columns(evaluations);
+  out << "# Evaluations exported by pantopt (every row of the store, for pantopt import). "
+         "angle_deg empty = no baffle fitted; an empty output cell = not measured.\n";
+  out << "campaign,fingerprint,direction,angle_deg,speed_kmh,status,uplift_N,baffle_lift_N";
+  for (const std::string& name : outputs) out << ',' << csv_field(name);
+  out << ",source,message,started_at,finished_at,run_dir,job_id,attempt,components_json\n";
+  for (const StoredEvaluation& row : rows) {
+    const Evaluation& e = row.evaluation;
+    out << first_field(row.campaign) << ',' << csv_field(row.fingerprint) << ','
+        << to_string(e.point.direction) << ',' << optional_cell(e.point.angle_deg) << ','
+        << format_round_trip(e.point.speed_kmh) << ',' << to_string(e.status) << ','
+        << optional_cell(e.uplift_N) << ',' << optional_cell(e.baffle_lift_N)
+        << output_cells(e, outputs) << ',' << csv_field(e.source) << ',' << csv_field(e.message)
+        << ',' << csv_field(e.started_at) << ',' << csv_field(e.finished_at) << ','
+        << csv_field(e.run_dir) << ',' << csv_field(e.job_id) << ',' << e.attempt << ','
+        << csv_field(e.components_json) << '\n';
   }
   if (!out) throw Error("writing evaluations as CSV failed");
 }

@@ -1,5 +1,7 @@
 #include "pantopt/core/speed_table.hpp"
 
+#include <array>
+
 namespace pantopt {
 
 std::vector<std::string> split_list(const std::string& text, char separator) {
@@ -11,6 +13,41 @@ std::vector<std::string> split_list(const std::string& text, char separator) {
     if (end == std::string::npos) return parts;
     begin = end + 1;
   }
+}
+
+std::vector<double> parse_number_list(const std::string& text, std::size_t max_count,
+                                      const std::string& what) {
+  const auto too_many = [&] {
+    return Error("more than " + std::to_string(max_count) + " " + what);
+  };
+  std::vector<double> values;
+  if (text.find(':') != std::string::npos) {
+    const auto parts = split_list(text, ':');
+    if (parts.size() != 3) throw Error("not three numbers");
+    std::array<double, 3> v{};
+    for (std::size_t i = 0; i < 3; ++i) {
+      const auto number = parse_finite_number(parts[i]);
+      if (!number) throw Error("'" + parts[i] + "' is not a number");
+      v[i] = *number;
+    }
+    const auto [lo, hi, step] = v;
+    if (!(hi >= lo)) throw Error("MAX must be >= MIN");
+    if (!(step > 0.0)) throw Error("STEP must be > 0");
+    const double steps = std::floor((hi - lo) / step + 1e-9);
+    if (steps + 1.0 > static_cast<double>(max_count)) throw too_many();
+    const int n = static_cast<int>(steps) + 1;
+    for (int i = 0; i < n; ++i) values.push_back(lo + step * i);
+    if (std::abs(values.back() - hi) <= 1e-9 * step) values.back() = hi;
+    return values;
+  }
+  const auto parts = split_list(text, ',');
+  if (parts.size() > max_count) throw too_many();
+  for (const auto& part : parts) {
+    const auto number = parse_finite_number(part);
+    if (!number) throw Error("'" + part + "' is not a number");
+    values.push_back(*number);
+  }
+  return values;
 }
 
 }  // namespace pantopt

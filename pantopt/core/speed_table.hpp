@@ -1,7 +1,8 @@
 // Speed tables: what the contact window's and the static uplift's tables over speed share: the
 // rule for the rows' speeds (finite, >= 0, strictly ascending), linear interpolation between rows
 // with the nearest row held outside, their description, and the splitting of the list texts the
-// command line gives them ("200=110:160,400=110:180").
+// command line gives them ("200=110:160,400=110:180"), and the grids of values it gives as
+// MIN:MAX:STEP or a list (sweep's --speeds, predict's --angles: parse_number_list()).
 //
 // Example:
 //   struct Row { double speed_kmh; double value; };
@@ -9,6 +10,7 @@
 //   SpeedBracket b = bracket_speed(rows, 250.0);  // lower 0, upper 1, t 0.5
 //   double value = rows[b.lower].value + b.t * (rows[b.upper].value - rows[b.lower].value);
 //   std::vector<std::string> parts = split_list("200=70,350=80", ',');  // {"200=70", "350=80"}
+//   std::vector<double> grid = parse_number_list("-1:1:0.5", 1000, "angles");  // -1 .. 1, 5 values
 #pragma once
 
 #include <cmath>
@@ -74,5 +76,12 @@ std::string describe_speed_table(const std::vector<Row>& rows, const ValueText& 
 
 // The parts of `text` between separators, empty parts kept ("a,,b" -> "a", "", "b").
 std::vector<std::string> split_list(const std::string& text, char separator);
+
+// The values of "MIN:MAX:STEP" (MIN, MIN + STEP, ..., MAX included when the steps reach it within
+// 1e-9 of a step) or of a list "V1,V2,...", at most max_count of them. Throws pantopt::Error with
+// the reason alone ("not three numbers", "'x' is not a number", "MAX must be >= MIN", "STEP must
+// be > 0", "more than 1000 <what>"), for the caller to prefix with its option and text.
+std::vector<double> parse_number_list(const std::string& text, std::size_t max_count,
+                                      const std::string& what);
 
 }  // namespace pantopt

@@ -1,7 +1,8 @@
 # End-to-end tests: they run the pantopt executable itself (PANTOPT_EXE) in a fresh folder.
 pantopt_test(test_app_cli
   SOURCES arguments_cli_test.cpp fit_cli_test.cpp import_status_cli_test.cpp optimize_cli_test.cpp
-          robust_cli_test.cpp speed_cli_test.cpp sweep_cli_test.cpp
+          robust_cli_test.cpp speed_cli_test.cpp sweep_cli_test.cpp did_you_mean_cli_test.cpp
+          export_cli_test.cpp
   LIBS pantopt::core nlohmann_json::nlohmann_json)
 add_dependencies(test_app_cli pantopt)
 # `pantopt run`: campaigns with the built-in model and with Python pipelines written by the tests,
@@ -9,6 +10,10 @@ add_dependencies(test_app_cli pantopt)
 pantopt_test(test_app_campaign
   SOURCES campaign_file_errors_test.cpp failing_pipeline_test.cpp kill_resume_test.cpp
           paper_campaign_test.cpp parallel_batch_test.cpp progress_log_test.cpp
-          resume_check_test.cpp speed_campaign_cli_test.cpp
+          resume_check_test.cpp speed_campaign_cli_test.cpp predict_cli_test.cpp
   LIBS pantopt::core nlohmann_json::nlohmann_json)
 add_dependencies(test_app_campaign pantopt)
+# The progress printers themselves (app/campaign_progress.hpp): the live status line.
+pantopt_test(test_app_progress
+  SOURCES live_progress_test.cpp
+  LIBS pantopt::app)

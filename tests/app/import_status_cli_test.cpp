@@ -97,7 +97,7 @@ TEST(StatusCli, ListsEachEvaluationWithPointStatusUpliftAndFingerprint) {
 
 TEST(StatusCli, CountsFailedAndPendingAndShowsTheFailureMessage) {
   CliWorkspace work;
-  const std::string fingerprint(64, 'f');  // a hash-like fingerprint, shown shortened
+  const std::string fingerprint(64, 'f');  // a hash-like fingerprint, shortened in the text only
   {
     ResultsStore store(work.file("study.db"));
     const auto campaign = store.ensure_campaign("paper-350", "spec", "hash");
@@ -105,6 +105,11 @@ TEST(StatusCli, CountsFailedAndPendingAndShowsTheFailureMessage) {
     ok.point.angle_deg = 0.0;
     ok.status = EvaluationStatus::ok;
     ok.uplift_N = 10.56;
+    ok.baffle_lift_N = 1.5;
+    ok.outputs["drag_N"] = 80.25;
+    ok.started_at = "2026-12-16T10:00:00.000Z";
+    ok.finished_at = "2026-12-16T10:00:02.500Z";
+    ok.run_dir = "runs/p0";
     Evaluation failed;
     failed.point.angle_deg = 17.0;
     failed.status = EvaluationStatus::failed;
@@ -124,9 +129,16 @@ TEST(StatusCli, CountsFailedAndPendingAndShowsTheFailureMessage) {
   EXPECT_EQ(failed_row.at("status"), "failed");
   EXPECT_TRUE(failed_row.at("uplift_N").is_null());
   EXPECT_EQ(failed_row.at("message"), "command exited with code 3");
-  const std::string shown = failed_row.at("fingerprint").get<std::string>();
-  EXPECT_LT(shown.size(), fingerprint.size());
-  EXPECT_EQ(fingerprint.rfind(shown, 0), 0u) << shown;
+  EXPECT_EQ(failed_row.at("fingerprint"), fingerprint);
+  // Every stored field, not only the uplift (issue 11).
+  const json& ok_row = campaign["evaluations"][0];
+  EXPECT_EQ(ok_row.at("baffle_lift_N").get<double>(), 1.5);
+  EXPECT_EQ(ok_row.at("outputs").at("drag_N").get<double>(), 80.25);
+  EXPECT_EQ(ok_row.at("started_at"), "2026-12-16T10:00:00.000Z");
+  EXPECT_EQ(ok_row.at("finished_at"), "2026-12-16T10:00:02.500Z");
+  EXPECT_EQ(ok_row.at("run_dir"), "runs/p0");
+  EXPECT_EQ(ok_row.at("attempt").get<int>(), 1);
+  EXPECT_EQ(ok_row.at("campaign"), "paper-350");
 
   const CliResult text = work.run({"status", "--store", "study.db"});
   ASSERT_EQ(text.exit_status, 0) << text.err;
@@ -136,6 +148,8 @@ TEST(StatusCli, CountsFailedAndPendingAndShowsTheFailureMessage) {
   EXPECT_NE(lines[2].find("failed"), std::string::npos) << lines[2];
   EXPECT_NE(lines[2].find("command exited with code 3"), std::string::npos) << lines[2];
   EXPECT_NE(lines[3].find("pending"), std::string::npos) << lines[3];
+  EXPECT_EQ(text.out.find(fingerprint), std::string::npos) << "the text shortens fingerprints";
+  EXPECT_NE(text.out.find(fingerprint.substr(0, 12)), std::string::npos) << text.out;
 }
 
 TEST(StatusCli, MissingStoreIsAnErrorNamingThePath) {

@@ -169,5 +169,57 @@ TEST(EvaluationCsv, RefusesToWriteWhatATableCannotHold) {
   EXPECT_THROW(write_evaluations_csv(out, rows), Error);
 }
 
+TEST(EvaluationCsv, StoredRowsOfEveryStatusRoundTripToTheSameText) {
+  StoredEvaluation ok;
+  ok.campaign = "#c, 1";  // a leading '#' and a comma: quoted
+  ok.fingerprint = "command:abc;geometry=x.toml";
+  ok.evaluation.point = {0.1, Direction::upstream, 350.0};
+  ok.evaluation.status = EvaluationStatus::ok;
+  ok.evaluation.uplift_N = 0.30000000000000004;
+  ok.evaluation.outputs = {{"drag_N", 1.0}};
+  ok.evaluation.components_json = R"({"panhead":{"Fz_N":1}})";
+  ok.evaluation.attempt = 3;
+  StoredEvaluation failed;
+  failed.campaign = "c";
+  failed.fingerprint = "f";
+  failed.evaluation.point = {std::nullopt, Direction::downstream, 300.0};
+  failed.evaluation.status = EvaluationStatus::failed;
+  failed.evaluation.message = " two\nlines, \"quoted\" ";
+  failed.evaluation.run_dir = "/runs/p 1";
+  StoredEvaluation pending = failed;
+  pending.evaluation.status = EvaluationStatus::pending;
+  pending.evaluation.job_id = "77";
+  pending.evaluation.message.clear();
+
+  std::ostringstream first;
+  write_stored_evaluations_csv(first, {ok, failed, pending});
+  std::istringstream in(first.str());
+  const std::vector<StoredEvaluation> back = read_stored_evaluations_csv(in, "export.csv");
+  ASSERT_EQ(back.size(), 3u);
+  EXPECT_EQ(back[0].campaign, "#c, 1");
+  EXPECT_EQ(back[0].fingerprint, ok.fingerprint);
+  EXPECT_EQ(*back[0].evaluation.uplift_N, 0.30000000000000004);
+  EXPECT_EQ(back[0].evaluation.components_json, ok.evaluation.components_json);
+  EXPECT_EQ(back[0].evaluation.attempt, 3);
+  EXPECT_EQ(back[1].evaluation.status, EvaluationStatus::failed);
+  EXPECT_FALSE(back[1].evaluation.uplift_N);
+  EXPECT_FALSE(back[1].evaluation.point.angle_deg);
+  EXPECT_EQ(back[1].evaluation.message, failed.evaluation.message);
+  EXPECT_EQ(back[1].evaluation.source, "") << "an export's empty source stays empty";
+  EXPECT_EQ(back[1].evaluation.outputs.size(), 0u) << "an empty output cell is not measured";
+  EXPECT_EQ(back[2].evaluation.status, EvaluationStatus::pending);
+  EXPECT_EQ(back[2].evaluation.job_id, "77");
+  std::ostringstream second;
+  write_stored_evaluations_csv(second, back);
+  EXPECT_EQ(second.str(), first.str());
+}
+
+TEST(EvaluationCsv, AnExportsAttemptMustBeAWholeNumber) {
+  EXPECT_NE(error_of("direction,angle_deg,speed_kmh,uplift_N,attempt\n"
+                     "downstream,1,350,2,1.5\n")
+                .find("uplift.csv:2: column 'attempt': '1.5' is not a whole number >= 1"),
+            std::string::npos);
+}
+
 }  // namespace
 }  // namespace pantopt
