@@ -112,8 +112,9 @@ TEST(ProgressLog, PlainLinesOffATerminalAreTimeStampedAndFlushedAsTheyHappen) {
   // The 7th pipeline start is the first refinement point: its "next" line was written before.
   ASSERT_TRUE(wait_until([&] { return count_calls(log, "start") >= 7 || !run.running(); },
                          std::chrono::seconds(30)));
-  if (count_calls(log, "start") >= 7)
+  if (count_calls(log, "start") >= 7) {
     EXPECT_NE(read_text(out).find("next at 350 km/h:"), std::string::npos) << read_text(out);
+  }
   ASSERT_TRUE(wait_until([&] { return !run.running(); }, std::chrono::seconds(120)));
 
   // Every progress line: "<UTC ISO 8601 with ms>Z +<elapsed>s <text>", times not decreasing.
@@ -189,7 +190,7 @@ TEST(ProgressLog, OnATerminalOneStatusLineIsRedrawnInPlace) {
   // Redrawn with carriage return + erase to the end of the line, never a new line per job.
   EXPECT_NE(output.find("\r\033[Kbatch 0/6 done, 2 running, 4 queued, 0 failed"), std::string::npos)
       << output;
-  EXPECT_TRUE(std::regex_search(output, std::regex(R"(\r\033\[Kbatch [1-5]/6 done, \d running, )"
+  EXPECT_TRUE(std::regex_search(output, std::regex(R"(\r\x1b\[Kbatch [1-5]/6 done, \d running, )"
                                                    R"((\d queued, )?0 failed \| \d+:\d\d )"
                                                    R"(elapsed, ETA \d+:\d\d)")))
       << output;
