@@ -348,6 +348,13 @@ void produce_outputs(const CliWorkspace& work, Outputs& outputs) {
   outputs.run("status --json", {"status", "--store", "p1.db", "--json"});
   outputs.run("status --json", {"status", "--store", "paper.db", "--json"});
 
+  // Every row as the store keeps it (failed rows with reasons; the model's rows with outputs).
+  outputs.run("export --format json", {"export", "--store", "failing.db", "--format", "json"});
+  outputs.run("export --format json", {"export", "--store", "p1.db", "--format", "json"});
+  // The surrogates on a grid, at the stored speed and at another (the speed model).
+  outputs.run("predict --json", {"predict", "--store", "p1.db", "--angles", "-17:17:1", "--json"});
+  outputs.run("predict --json", {"predict", "--store", "p1.db", "--speed", "420", "--json"});
+
   outputs.run("fit --json", {"fit", "--store", "p1.db", "--json"});
   outputs.run("fit --json", {"fit", "--store", "paper.db", "--model", "linear", "--json"});
 
