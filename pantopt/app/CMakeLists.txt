@@ -9,12 +9,16 @@ pantopt_layer(app
     command_import.cpp
     command_mbs.cpp
     command_optimize.cpp
+    command_report.cpp
     command_run.cpp
     command_status.cpp
     command_sweep.cpp
     fit_summary_json.cpp
     number_checks.cpp
     optimum_report.cpp
+    report_content.cpp
+    report_gnuplot.cpp
+    report_html.cpp
     speed_answer.cpp
     stored_study.cpp
   # app's printers and validators expose nlohmann::json and CLI11 in their headers.

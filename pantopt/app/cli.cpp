@@ -30,6 +30,7 @@ int run_cli(int argc, char** argv) {
   add_run_command(app, exit_status);
   add_status_command(app, exit_status);
   add_calibrate_command(app, exit_status);
+  add_report_command(app, exit_status);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp&) {

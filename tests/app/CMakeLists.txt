@@ -12,3 +12,11 @@ pantopt_test(test_app_campaign
           resume_check_test.cpp speed_campaign_cli_test.cpp
   LIBS pantopt::core nlohmann_json::nlohmann_json)
 add_dependencies(test_app_campaign pantopt)
+# `pantopt report` (label `report`): the HTML report rendered by headless Chromium (Debian's
+# chromium and gnuplot-nox, installed by scripts/setup.sh).
+add_executable(test_app_report report_test.cpp)
+target_link_libraries(test_app_report PRIVATE pantopt::core nlohmann_json::nlohmann_json
+                                              pantopt_test_support GTest::gtest_main
+                                              pantopt_warnings)
+gtest_discover_tests(test_app_report DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 LABELS report)
+add_dependencies(test_app_report pantopt)
