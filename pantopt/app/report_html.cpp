@@ -341,7 +341,8 @@ std::string convergence_plot(const ReportContent& content, Gnuplot& gnuplot) {
       if (!same_speed(s.speed_kmh, part.speed_kmh)) continue;
       const double bar = std::isfinite(s.root_sd_deg) ? kZ95 * s.root_sd_deg : 0.0;
       estimate += std::to_string(s.evaluations) + " " + dat(s.angle_deg) + " " +
-                  dat(s.angle_deg - bar) + " " + dat(s.angle_deg + bar) + "\n";
+                  dat(std::max(s.angle_deg - bar, content.problem.angle_min_deg)) + " " +
+                  dat(std::min(s.angle_deg + bar, content.problem.angle_max_deg)) + "\n";
       if (std::isfinite(s.root_sd_deg) && s.root_sd_deg > 0.0)
         sd += std::to_string(s.evaluations) + " " + dat(s.root_sd_deg) + "\n";
     }
@@ -415,16 +416,18 @@ std::string loo_plot(const SpeedPart& part, Gnuplot& gnuplot) {
 std::string speed_plots(const ReportContent& content, Gnuplot& gnuplot) {
   std::string html;
   std::string estimate, band, campaign, infeasible, window, contacts;
+  const double amin = content.problem.angle_min_deg, amax = content.problem.angle_max_deg;
   Range x, y;
   for (const auto& s : content.sweep) {
     const auto& o = s.optimum;
     x.add(s.speed_kmh);
     const double bar = std::isfinite(o.root_sd_deg) ? kZ95 * o.root_sd_deg : 0.0;
-    if (o.feasible) {
-      estimate += dat(s.speed_kmh) + " " + dat(o.angle_deg) + " " + dat(o.angle_deg - bar) + " " +
-                  dat(o.angle_deg + bar) + "\n";
-      y.add(o.angle_deg - bar);
-      y.add(o.angle_deg + bar);
+    if (o.feasible) {  // the band clipped to the angle bounds: a flat D gives a huge sd
+      estimate += dat(s.speed_kmh) + " " + dat(o.angle_deg) + " " +
+                  dat(std::max(o.angle_deg - bar, amin)) + " " +
+                  dat(std::min(o.angle_deg + bar, amax)) + "\n";
+      y.add(std::max(o.angle_deg - bar, amin));
+      y.add(std::min(o.angle_deg + bar, amax));
       if (s.campaign_speed) campaign += dat(s.speed_kmh) + " " + dat(o.angle_deg) + "\n";
     } else {
       infeasible += dat(s.speed_kmh) + " " + dat(o.angle_deg) + "\n";
@@ -454,7 +457,7 @@ std::string speed_plots(const ReportContent& content, Gnuplot& gnuplot) {
               "title 'feasible angles (both contacts inside the window)'"});
     plot.add({"estimate.dat", estimate,
               "using 1:3:4 with filledcurves fc rgb '#1f77b4' fs transparent solid 0.3 noborder "
-              "title 'x* +/- 1.96 sd'"});
+              "title 'x* +/- 1.96 sd (within the angle bounds)'"});
     plot.add({"estimate.dat", "", "using 1:2 with lines lw 2 lc rgb '#1f77b4' title 'x*'"});
     plot.add({"campaign.dat", campaign,
               "using 1:2 with points pt 7 ps 1.3 lc rgb 'black' title 'campaign speeds'"});
