@@ -11,6 +11,7 @@ pantopt_layer(app
     command_mbs.cpp
     command_optimize.cpp
     command_predict.cpp
+    command_report.cpp
     command_run.cpp
     command_status.cpp
     command_sweep.cpp
@@ -19,6 +20,9 @@ pantopt_layer(app
     json_format.cpp
     number_checks.cpp
     optimum_report.cpp
+    report_content.cpp
+    report_gnuplot.cpp
+    report_html.cpp
     speed_answer.cpp
     stored_study.cpp
   # app's printers and validators expose nlohmann::json and CLI11 in their headers.

@@ -77,6 +77,7 @@ int run_cli(int argc, char** argv) {
   add_calibrate_command(app, exit_status);
   add_export_command(app, exit_status);
   add_predict_command(app, exit_status);
+  add_report_command(app, exit_status);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp&) {

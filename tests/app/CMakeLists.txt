@@ -22,3 +22,11 @@ add_dependencies(test_app_json_contract pantopt)
 pantopt_test(test_app_progress
   SOURCES live_progress_test.cpp
   LIBS pantopt::app)
+# `pantopt report` (label `report`): the HTML report rendered by headless Chromium (Debian's
+# chromium and gnuplot-nox, installed by scripts/setup.sh).
+add_executable(test_app_report report_test.cpp)
+target_link_libraries(test_app_report PRIVATE pantopt::core nlohmann_json::nlohmann_json
+                                              pantopt_test_support GTest::gtest_main
+                                              pantopt_warnings)
+gtest_discover_tests(test_app_report DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 LABELS report)
+add_dependencies(test_app_report pantopt)
