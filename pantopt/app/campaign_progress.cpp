@@ -1,5 +1,7 @@
 #include "pantopt/app/campaign_progress.hpp"
 
+#include "pantopt/core/terminal_text.hpp"
+
 #include <cmath>
 #include <iomanip>
 #include <nlohmann/json.hpp>
@@ -36,8 +38,8 @@ std::string TextProgress::number(double value) const {
 
 void TextProgress::on_campaign_started(const std::string& name, const std::string& store_path,
                                        bool resumed) {
-  out_ << (resumed ? "resuming" : "starting") << " campaign '" << name << "' (" << store_path
-       << ")\n";
+  out_ << (resumed ? "resuming" : "starting") << " campaign '" << terminal_text(name) << "' ("
+       << store_path << ")\n";
 }
 
 void TextProgress::on_design(const doe::CampaignProblem& problem) {
@@ -65,7 +67,7 @@ void TextProgress::on_evaluation_finished(int done, int total, const Evaluation&
   if (e.ok())
     out_ << "uplift " << number(*e.uplift_N) << " N";
   else
-    out_ << "FAILED: " << e.message;
+    out_ << "FAILED: " << terminal_text(e.message);
   out_ << std::endl;
 }
 

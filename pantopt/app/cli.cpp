@@ -1,4 +1,5 @@
 #include "pantopt/app/cli.hpp"
+#include "pantopt/core/terminal_text.hpp"
 
 #include <CLI/CLI.hpp>
 #include <iostream>
@@ -45,7 +46,7 @@ int run_cli(int argc, char** argv) {
     std::cerr << "pantopt: " << first_line(e.what()) << " (see pantopt --help)\n";
     return 2;
   } catch (const Error& e) {
-    std::cerr << "pantopt: error: " << e.what() << "\n";
+    std::cerr << "pantopt: error: " << terminal_text(e.what(), true) << "\n";
     return 1;
   } catch (const std::exception& e) {
     std::cerr << "pantopt: internal error: " << e.what() << "\n";

@@ -33,10 +33,11 @@ void run_fit(const FitOptions& options) {
   const auto models = doe::fit_direction_models(evaluations, speed_kmh, surrogate);
   nlohmann::json document = {
       {"speed_kmh", speed_kmh}, {"model", model_name}, {"problem_source", study.source}};
+  const bool record = can_record(store, "the fits are", std::cerr);
   for (Direction d : kDirections) {
     const auto summary = models.model(d).summary();
     const auto summary_json = to_json(summary);
-    store.record_fit(std::nullopt, to_string(d), model_name, summary_json.dump());
+    if (record) store.record_fit(std::nullopt, to_string(d), model_name, summary_json.dump());
     document[to_string(d)] = summary_json;
     if (!options.json) print_fit_summary(std::cout, to_string(d), summary);
   }

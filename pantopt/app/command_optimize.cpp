@@ -49,7 +49,8 @@ int run_optimize(const OptimizeOptions& options) {
   const std::string model_name = answers.problem().model_name();
   const SpeedAnswer answer = answers.at(speed_kmh, std::cerr);
   const auto document = answer.to_json(model_name);
-  store.record_optimum(std::nullopt, model_name, speed_kmh, document.dump());
+  if (can_record(store, "the optimum is", std::cerr))
+    store.record_optimum(std::nullopt, model_name, speed_kmh, document.dump());
   if (options.json) {
     std::cout << document.dump(2) << "\n";
   } else {

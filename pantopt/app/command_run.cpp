@@ -2,8 +2,10 @@
 // a DOE campaign from its initial design to a verified optimum, resumable: every finished
 // evaluation in the store is reused (doe::run_campaign), failed ones too unless --retry-failed.
 // Exit status 1 when the campaign stopped because too many evaluations failed ([evaluator]
-// max_failure_fraction). With a Slurm executor, SIGINT/SIGTERM stop it (exit status 130) leaving
-// the jobs running for the next run to re-attach, or cancelling them (--cancel-on-exit).
+// max_failure_fraction). SIGINT, SIGTERM and SIGHUP stop it with one line on stderr and exit status
+// 128 + signal (130, 143, 129): the local executor ends its running pipelines' process groups
+// (SIGTERM, kill_grace_s, SIGKILL) and leaves their rows pending; a Slurm executor leaves its jobs
+// running for the next run to re-attach, or cancels them (--cancel-on-exit).
 // --json: one object; for several speeds {"answers": [...], "campaign", ...} (campaign_report.hpp).
 #include <CLI/CLI.hpp>
 #include <csignal>
@@ -14,7 +16,7 @@
 #include "pantopt/app/campaign_progress.hpp"
 #include "pantopt/app/campaign_report.hpp"
 #include "pantopt/app/commands.hpp"
-#include "pantopt/core/slurm_executor.hpp"
+#include "pantopt/core/executor.hpp"
 #include "pantopt/doe/campaign/run_campaign.hpp"
 
 namespace pantopt::app {
@@ -28,15 +30,29 @@ struct RunOptions {
   bool cancel_on_exit = false;  // slurm: scancel this run's jobs on SIGINT/SIGTERM
 };
 
-extern "C" void stop_on_signal(int /*signal*/) { request_batch_stop(); }
+extern "C" void stop_on_signal(int signal) { request_batch_stop(signal); }
 
-// With a Slurm executor, SIGINT and SIGTERM stop the run at its next poll (the jobs are left
-// running, or cancelled with --cancel-on-exit); with the local one they end pantopt as before.
+// SIGINT, SIGTERM and SIGHUP stop the run at the executor's next poll (executor.hpp): local
+// pipelines are ended, Slurm jobs left running (or cancelled with --cancel-on-exit).
 void catch_stop_signals() {
   struct sigaction action {};
   action.sa_handler = stop_on_signal;
+  action.sa_flags = SA_RESTART;
   sigemptyset(&action.sa_mask);
-  for (int sig : {SIGINT, SIGTERM}) sigaction(sig, &action, nullptr);
+  for (int sig : {SIGINT, SIGTERM, SIGHUP}) sigaction(sig, &action, nullptr);
+}
+
+std::string signal_label(int signal) {
+  switch (signal) {
+    case SIGINT:
+      return "SIGINT";
+    case SIGTERM:
+      return "SIGTERM";
+    case SIGHUP:
+      return "SIGHUP";
+    default:
+      return "a signal";
+  }
 }
 
 std::unique_ptr<doe::CampaignObserver> make_progress(const std::string& format, std::ostream& out) {
@@ -48,7 +64,7 @@ int run_campaign(const RunOptions& options) {
   doe::CampaignSpec spec = doe::load_campaign_spec(options.campaign_path);
   const bool slurm = spec.executor.kind == doe::ExecutorKind::slurm;
   spec.executor.slurm.cancel_on_stop = options.cancel_on_exit;
-  if (slurm) catch_stop_signals();
+  catch_stop_signals();
   // Plain progress shares stdout with the text result; JSON progress lines, and any progress with
   // --json, go to stderr, so that stdout holds one format.
   const bool progress_on_stderr = options.json || options.log_format == "json";
@@ -72,12 +88,19 @@ int run_campaign(const RunOptions& options) {
         },
         run_options);
   } catch (const BatchInterrupted&) {
-    std::cerr << (options.cancel_on_exit
-                      ? "pantopt run: interrupted; cancelled (scancel) the Slurm jobs this run "
-                        "was following\n"
-                      : "pantopt run: interrupted; the Slurm jobs keep running and the next "
-                        "`pantopt run` of this file re-attaches to them\n");
-    return 130;
+    const int signal = batch_stop_signal() > 0 ? batch_stop_signal() : SIGINT;
+    const std::string what = "pantopt run: interrupted by " + signal_label(signal) + "; ";
+    if (!slurm)
+      std::cerr << what
+                << "ended the running pipelines (their points stay pending; the next `pantopt "
+                   "run` of this file evaluates them)\n";
+    else
+      std::cerr << what
+                << (options.cancel_on_exit
+                        ? "cancelled (scancel) the Slurm jobs this run was following\n"
+                        : "the Slurm jobs keep running and the next `pantopt run` of this file "
+                          "re-attaches to them\n");
+    return 128 + signal;
   }
   // One speed: its object; several: one object with the per-speed objects in "answers".
   if (options.json) {

@@ -14,6 +14,7 @@
 #include "pantopt/core/error.hpp"
 #include "pantopt/core/results_store.hpp"
 #include "pantopt/core/slurm_executor.hpp"
+#include "pantopt/core/terminal_text.hpp"
 #include "pantopt/doe/campaign/campaign_spec.hpp"
 
 namespace pantopt::app {
@@ -145,8 +146,9 @@ void print_text(const ResultsStore& store, const std::vector<CampaignStatus>& ca
   const auto states = queue_states(campaigns);
   if (campaigns.empty()) std::cout << store.path() << ": no campaigns\n";
   for (const auto& campaign : campaigns) {
-    std::cout << "campaign '" << campaign.record.name << "': " << campaign.evaluations.size()
-              << " evaluations, " << count(campaign, EvaluationStatus::ok) << " ok, "
+    std::cout << "campaign '" << terminal_text(campaign.record.name)
+              << "': " << campaign.evaluations.size() << " evaluations, "
+              << count(campaign, EvaluationStatus::ok) << " ok, "
               << count(campaign, EvaluationStatus::failed) << " failed, "
               << count(campaign, EvaluationStatus::pending) << " pending\n";
     for (const auto& stored : campaign.evaluations) {
@@ -155,7 +157,7 @@ void print_text(const ResultsStore& store, const std::vector<CampaignStatus>& ca
       std::snprintf(head, sizeof head, "  #%-5lld %-36s %-8s", static_cast<long long>(stored.id),
                     e.point.describe().c_str(), to_string(e.status).c_str());
       const std::string job = job_text(stored, campaign.slurm, states);
-      std::cout << head << " " << (job.empty() ? outcome(e) : job) << "  ["
+      std::cout << head << " " << terminal_text(job.empty() ? outcome(e) : job) << "  ["
                 << short_fingerprint(stored.fingerprint) << "]\n";
     }
   }

@@ -172,6 +172,7 @@ int run_sweep(const SweepOptions& options) {
   SpeedAnswers answers(load_study_evaluations(store, given), std::move(problem));
   const std::string model_name = answers.problem().model_name();
 
+  const bool record = can_record(store, "the optima are", std::cerr);
   std::vector<SweepRow> rows;
   std::vector<std::string> extrapolated_kmh;
   std::string stored_text;
@@ -188,7 +189,7 @@ int run_sweep(const SweepOptions& options) {
     row.band = row.answer.band(&row.band_contiguous);
     row.document = row.answer.to_json(model_name);
     add_band(row.document, row.band, row.band_contiguous);
-    store.record_optimum(std::nullopt, model_name, speed_kmh, row.document.dump());
+    if (record) store.record_optimum(std::nullopt, model_name, speed_kmh, row.document.dump());
     rows.push_back(std::move(row));
   }
   if (!extrapolated_kmh.empty())

@@ -1,6 +1,8 @@
 #include "pantopt/app/stored_study.hpp"
 
+#include <unistd.h>
 #include <CLI/CLI.hpp>
+
 #include <filesystem>
 #include <sstream>
 
@@ -108,7 +110,19 @@ ResultsStore open_existing_store(const std::string& path) {
   if (!std::filesystem::exists(path))
     throw Error("results store '" + path +
                 "' does not exist (create it with `pantopt import` or `pantopt run`)");
+  // SQLite writes beside the file (-wal, -shm): both the file and its folder must be writable.
+  std::string folder = std::filesystem::path(path).parent_path().string();
+  if (folder.empty()) folder = ".";
+  if (::access(path.c_str(), W_OK) != 0 || ::access(folder.c_str(), W_OK) != 0)
+    return ResultsStore::open_read_only(path);
   return ResultsStore(path);
+}
+
+bool can_record(const ResultsStore& store, const std::string& what, std::ostream& notes) {
+  if (!store.read_only()) return true;
+  notes << "pantopt: note: " << store.path() << " is read-only here: " << what
+        << " not recorded in the store\n";
+  return false;
 }
 
 std::vector<Evaluation> load_study_evaluations(const ResultsStore& store,

@@ -24,6 +24,7 @@
 #pragma once
 
 #include <optional>
+#include <ostream>
 #include <set>
 #include <string>
 #include <vector>
@@ -84,8 +85,12 @@ StudyProblem study_problem(const ResultsStore& store, const StudyOptions& option
 // Throws pantopt::Error when the campaign has several speeds and --speed was not given.
 double study_speed_kmh(const StudyProblem& problem, const StudyOptions& options);
 
-// Opens an existing store; throws pantopt::Error when the file does not exist.
+// Opens an existing store; throws pantopt::Error when the file does not exist. When the file or its
+// folder may not be written by this user, opens it read-only (ResultsStore::open_read_only).
 ResultsStore open_existing_store(const std::string& path);
+// False (with a note on `notes`) when `store` is read-only, so that `what` (the fit, the optimum)
+// is not recorded; true when it can be.
+bool can_record(const ResultsStore& store, const std::string& what, std::ostream& notes);
 
 // Successful evaluations of the chosen campaign(s); throws pantopt::Error when the campaign does
 // not exist.

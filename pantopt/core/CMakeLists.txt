@@ -20,6 +20,7 @@ pantopt_layer(core
     static_uplift.cpp
     store/schema.cpp
     store/sqlite.cpp
+    terminal_text.cpp
     text_hash.cpp
   PRIVATE_DEPS SQLite::SQLite3 nlohmann_json::nlohmann_json Threads::Threads
 )

@@ -1,5 +1,6 @@
 #include "pantopt/core/command_evaluator.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -103,6 +104,8 @@ void keep_attempt_output(const fs::path& run_dir, int attempt) {
 
 }  // namespace
 
+const char* const kProcessFileName = "pantopt-process.txt";
+
 const std::vector<std::string>& command_placeholders() {
   static const std::vector<std::string> names = {"angle_deg", "direction", "speed_kmh",
                                                  "run_dir",   "point_id",  "campaign_dir"};
@@ -136,6 +139,35 @@ CommandEvaluator::CommandEvaluator(CommandSettings settings) : settings_(std::mo
 }
 
 std::string CommandEvaluator::fingerprint() const { return command_fingerprint(settings_); }
+
+std::string CommandEvaluator::program_problem() const {
+  // Only what is the same for every point can be checked before any point runs.
+  const auto per_point = [](const std::string& arg) {
+    for (const char* name :
+         {"{angle_deg}", "{direction}", "{speed_kmh}", "{run_dir}", "{point_id}"})
+      if (arg.find(name) != std::string::npos) return true;
+    return false;
+  };
+  const DesignPoint example{0.0, Direction::downstream, 350.0};
+  const std::vector<std::string> argv = expand_argv(example, {"run", "p"});
+  const auto env = expand_env(settings_, placeholder_values(settings_, example, {"run", "p"}));
+  const std::string& name = argv.front();
+  if (per_point(settings_.argv.front()) || (name.find('/') != std::string::npos && name[0] != '/'))
+    return {};
+  std::string error;
+  const std::string program = find_program(name, env, error);
+  if (program.empty()) return "argv[0]: " + error;
+  static const std::vector<std::string> interpreters = {
+      "sh", "bash", "dash", "zsh", "perl", "ruby", "Rscript", "julia", "node", "tclsh"};
+  const std::string base = fs::path(program).filename().string();
+  const bool interpreter =
+      base.rfind("python", 0) == 0 ||
+      std::find(interpreters.begin(), interpreters.end(), base) != interpreters.end();
+  if (interpreter && argv.size() > 1 && !per_point(settings_.argv[1]) && !argv[1].empty() &&
+      argv[1][0] == '/' && !fs::exists(argv[1]))
+    return "argv[1]: the script '" + argv[1] + "' that " + base + " should run does not exist";
+  return {};
+}
 
 std::vector<std::string> CommandEvaluator::expand_argv(const DesignPoint& point,
                                                        const EvaluationContext& context) const {
@@ -172,7 +204,7 @@ PreparedCommand CommandEvaluator::prepare(const DesignPoint& point,
   // The run directory outlives attempts and reruns: a result file left by an earlier one must not
   // pass for this one's.
   if (!settings_.result_file.empty()) fs::remove(run_dir / settings_.result_file, ignored);
-  std::ofstream(run_dir / "command.txt") << shell_quoted(command.argv) << "\n";
+  write_own_file((run_dir / "command.txt").string(), shell_quoted(command.argv) + "\n");
   return command;
 }
 
@@ -228,6 +260,8 @@ Evaluation CommandEvaluator::evaluate(const DesignPoint& point,
     request.extra_env = command.env;
     request.timeout_s = settings_.timeout_s;
     request.kill_grace_s = settings_.kill_grace_s;
+    request.stop_on_interrupt = true;
+    request.process_file = (fs::path(context.run_dir) / kProcessFileName).string();
     const ProcessOutcome outcome = run_process(request);
     FinishedRun run;
     run.attempt = attempt;
@@ -244,6 +278,9 @@ Evaluation CommandEvaluator::evaluate(const DesignPoint& point,
       case ProcessEnd::signalled:
         run.failure = "killed by " + signal_name(outcome.signal);
         break;
+      case ProcessEnd::interrupted:  // pantopt is stopping: no retry; the row stays pending
+        run.failure = "interrupted (pantopt was asked to stop; process group terminated)";
+        return finish(point, context, run);
       case ProcessEnd::exited:
         if (outcome.exit_code != 0) {
           const std::string last = last_line_of_file(request.stderr_path);

@@ -10,8 +10,13 @@
 //
 // The program runs in the run directory (created if missing) with stdout and stderr kept there as
 // stdout.txt and stderr.txt (an earlier attempt's as stdout.attempt1.txt, ...) and the expanded
-// command line in command.txt. Its result is the last line of stdout that is a JSON object, or the
-// JSON object in result_file (relative to the run directory) when that is set. The object must
+// command line in command.txt, all created without following symlinks (a symlink at such a name is
+// replaced). While it runs, its process group is recorded in pantopt-process.txt
+// (kProcessFileName), so that a rerun after pantopt was killed ends the old group before starting
+// the point again (run_process.hpp); leftovers of a finished program's group are ended too.
+// request_batch_stop() (executor.hpp) ends a running program's group and fails the attempt as
+// "interrupted" without retrying. Its result is the last line of stdout that is a JSON object, or
+// the JSON object in result_file (relative to the run directory) when that is set. The object must
 // hold a finite number "uplift_N" or a "components" object (below); "baffle_lift_N" fills
 // Evaluation::baffle_lift_N, other numeric top-level members go to Evaluation::outputs and a
 // "components" object is kept as JSON text. NaN/Infinity (as Python's json writes them) are
@@ -65,6 +70,9 @@ struct CommandSettings {
 // results (timeouts, retries, env and the campaign folder do not).
 std::string command_fingerprint(const CommandSettings& settings);
 
+// The file in a run directory that records the running program's process group.
+extern const char* const kProcessFileName;
+
 // Every placeholder CommandEvaluator knows, without braces.
 const std::vector<std::string>& command_placeholders();
 
@@ -84,6 +92,12 @@ class CommandEvaluator : public Evaluator, public BatchCommand {
                           int attempt = 1) const override;
   Evaluation finish(const DesignPoint& point, const EvaluationContext& context,
                     const FinishedRun& run) const override;
+
+  // Pre-flight: "" when the program can be started, else why not: argv[0] looked up as
+  // run_process() does (PATH, or an executable file), and for an interpreter (python*, sh, bash,
+  // perl, Rscript, ...) its script argv[1] must exist. Arguments with per-point placeholders
+  // ({run_dir}, {angle_deg}, ...) and relative paths (to the run directory) are not checked.
+  std::string program_problem() const;
 
   // The command line evaluate() runs for that point.
   std::vector<std::string> expand_argv(const DesignPoint& point,

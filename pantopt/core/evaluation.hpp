@@ -42,6 +42,9 @@ struct Evaluation {
   std::string run_dir;
   std::string job_id;  // the executor's job id (core/executor.hpp); empty: none (NULL in the store)
   int attempt = 1;
+  // Repeated runs of one point (imported replicates: noise) are distinct rows 0, 1, 2, ...; a
+  // campaign's own rows are replicate 0.
+  int replicate = 0;
 
   bool ok() const { return status == EvaluationStatus::ok && uplift_N.has_value(); }
 };

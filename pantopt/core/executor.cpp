@@ -2,6 +2,7 @@
 
 #include "pantopt/core/error.hpp"
 
+#include <csignal>
 #include <exception>
 #include <iterator>
 #include <map>
@@ -9,6 +10,9 @@
 
 namespace pantopt {
 namespace {
+
+volatile std::sig_atomic_t stop_requested = 0;
+volatile std::sig_atomic_t stop_signal = 0;
 
 constexpr std::chrono::milliseconds kPollWait{1000};
 
@@ -21,6 +25,17 @@ void abandon(Executor& executor, std::map<std::string, std::size_t>& outstanding
 }
 
 }  // namespace
+
+void request_batch_stop(int signal) {
+  stop_signal = signal;
+  stop_requested = 1;
+}
+bool batch_stop_requested() { return stop_requested != 0; }
+int batch_stop_signal() { return stop_signal; }
+void clear_batch_stop() {
+  stop_requested = 0;
+  stop_signal = 0;
+}
 
 void run_jobs(Executor& executor, const Evaluator& evaluator,
               const std::vector<EvaluationJob>& jobs, const OnJobSubmitted& on_submitted,

@@ -26,6 +26,12 @@
 //     store.record_evaluation(campaign_id, evaluator.fingerprint(), job.evaluation);
 //
 // run_jobs() drives a whole batch through any executor (submit all, poll until all reported).
+//
+// Stopping (SIGINT/SIGTERM/SIGHUP in `pantopt run`): request_batch_stop(signal) is
+// async-signal-safe and asks every executor of this process to stop: after it submit() and poll()
+// throw BatchInterrupted. A LocalExecutor's running commands end their process groups (SIGTERM,
+// kill_grace_s, SIGKILL: run_process) and cancel() drops them; a SlurmExecutor leaves its jobs
+// running (or scancels them). Either way the points stay pending in the store.
 #pragma once
 
 #include <chrono>
@@ -34,9 +40,23 @@
 #include <string>
 #include <vector>
 
+#include "pantopt/core/error.hpp"
 #include "pantopt/core/evaluator.hpp"
 
 namespace pantopt {
+
+// Thrown by an executor's submit() and poll() once request_batch_stop() was called.
+class BatchInterrupted : public Error {
+ public:
+  using Error::Error;
+};
+
+// Async-signal-safe: asks every executor of this process to stop at its next submit or poll, and
+// running commands to end (`signal` is kept for the exit status: 128 + signal).
+void request_batch_stop(int signal = 0);
+bool batch_stop_requested();
+int batch_stop_signal();  // the signal given to request_batch_stop(), 0 if none
+void clear_batch_stop();  // for tests
 
 struct EvaluationJob {
   DesignPoint point;

@@ -1,9 +1,11 @@
 #include "pantopt/core/local_executor.hpp"
 
+#include <algorithm>
 #include <condition_variable>
 #include <deque>
 #include <exception>
 #include <mutex>
+#include <set>
 #include <thread>
 #include <utility>
 
@@ -49,6 +51,8 @@ struct LocalExecutor::Pool {
   std::condition_variable finished_cv;  // a job finished
   std::deque<QueuedJob> queued;
   std::deque<FinishedJob> finished;
+  std::set<std::string> running_ids;
+  std::set<std::string> dropped;  // running when cancelled after a stop: never reported
   int running = 0;
   int idle_workers = 0;
   bool stopping = false;
@@ -65,11 +69,14 @@ struct LocalExecutor::Pool {
       QueuedJob item = std::move(queued.front());
       queued.pop_front();
       ++running;
+      running_ids.insert(item.id);
       lock.unlock();
       Evaluation evaluation = evaluate_safely(*item.evaluator, item.job);
       lock.lock();
       --running;
-      finished.push_back({std::move(item.id), std::move(evaluation)});
+      running_ids.erase(item.id);
+      if (dropped.erase(item.id) == 0)
+        finished.push_back({std::move(item.id), std::move(evaluation)});
       finished_cv.notify_all();
     }
   }
@@ -92,7 +99,15 @@ LocalExecutor::~LocalExecutor() {
   for (std::thread& worker : pool_->workers) worker.join();
 }
 
+namespace {
+void check_stop() {
+  if (batch_stop_requested())
+    throw BatchInterrupted("interrupted: stopped the running evaluations");
+}
+}  // namespace
+
 std::string LocalExecutor::submit(const Evaluator& evaluator, const EvaluationJob& job) {
+  check_stop();
   std::unique_lock<std::mutex> lock(pool_->mutex);
   const std::string id = "local-" + std::to_string(pool_->next_id++);
   pool_->queued.push_back({id, &evaluator, job});
@@ -117,10 +132,21 @@ std::string LocalExecutor::submit(const Evaluator& evaluator, const EvaluationJo
 }
 
 std::vector<FinishedJob> LocalExecutor::poll(std::chrono::milliseconds wait) {
+  check_stop();
   std::unique_lock<std::mutex> lock(pool_->mutex);
-  pool_->finished_cv.wait_for(lock, wait, [&] {
+  // In short slices, so that a stop request (a signal handler's flag) is seen within 50 ms.
+  const auto until = std::chrono::steady_clock::now() + wait;
+  const auto ready = [&] {
     return !pool_->finished.empty() || (pool_->queued.empty() && pool_->running == 0);
-  });
+  };
+  while (!ready() && !batch_stop_requested() && std::chrono::steady_clock::now() < until)
+    pool_->finished_cv.wait_for(
+        lock, std::min<std::chrono::steady_clock::duration>(
+                  std::chrono::milliseconds(50), until - std::chrono::steady_clock::now()));
+  if (batch_stop_requested()) {
+    lock.unlock();
+    check_stop();
+  }
   std::vector<FinishedJob> result(std::make_move_iterator(pool_->finished.begin()),
                                   std::make_move_iterator(pool_->finished.end()));
   pool_->finished.clear();
@@ -134,6 +160,19 @@ bool LocalExecutor::cancel(const std::string& job_id) {
       pool_->queued.erase(it);
       return true;
     }
+  // After a stop request a running command is ending its process group (run_process): its result
+  // is dropped, and the destructor waits for it.
+  if (batch_stop_requested()) {
+    if (pool_->running_ids.count(job_id)) {
+      pool_->dropped.insert(job_id);
+      return true;
+    }
+    for (auto it = pool_->finished.begin(); it != pool_->finished.end(); ++it)
+      if (it->job_id == job_id) {
+        pool_->finished.erase(it);
+        return true;
+      }
+  }
   return false;
 }
 

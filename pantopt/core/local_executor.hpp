@@ -5,9 +5,13 @@
 // calls, as CommandEvaluator does); jobs start in the order they were submitted. Results wait
 // for poll(), which hands them to the coordinator's thread in the order the jobs finished. An
 // exception from evaluate() becomes a failed Evaluation whose message says so. cancel() removes a
-// job that has not started; a running one cannot be stopped. reattach() always returns false: a
-// job of a previous process died with it, so the point is evaluated again. The destructor drops
-// the jobs not started and waits for the running ones.
+// job that has not started; a running one cannot be stopped, except after request_batch_stop()
+// (executor.hpp; SIGINT/SIGTERM/SIGHUP in `pantopt run`): then submit() and poll() throw
+// BatchInterrupted, a CommandEvaluator's running programs end their process groups (SIGTERM,
+// kill_grace_s, SIGKILL) and cancel() drops a running job's result, so its row stays pending.
+// reattach() always returns false: the point is evaluated again (a program an earlier, killed
+// pantopt left running is ended first: run_process.hpp). The destructor drops the jobs not
+// started and waits for the running ones.
 //
 // Example:
 //   #include "pantopt/core/command_evaluator.hpp"

@@ -19,7 +19,7 @@ constexpr int kBusyTimeout_ms = 10000;
 const char* const kSelectEvaluation = R"sql(
 SELECT e.id, e.campaign_id, c.name, e.fingerprint, e.angle_deg, e.direction, e.speed_kmh, e.status,
        e.uplift_N, e.baffle_lift_N, e.outputs_json, e.components_json, e.source, e.message,
-       e.started_at, e.finished_at, e.attempt, e.run_dir, e.job_id
+       e.started_at, e.finished_at, e.attempt, e.run_dir, e.job_id, e.replicate
 FROM evaluations e JOIN campaigns c ON c.id = e.campaign_id
 )sql";
 
@@ -76,6 +76,7 @@ StoredEvaluation read_evaluation(const store::Statement& row, const std::string&
   e.attempt = static_cast<int>(row.integer(16));
   e.run_dir = row.text(17);
   if (!row.is_null(18)) e.job_id = row.text(18);
+  e.replicate = static_cast<int>(row.integer(19));
   return stored;
 }
 
@@ -94,11 +95,21 @@ struct ResultsStore::Impl {
   explicit Impl(const std::string& path) : db(path, kBusyTimeout_ms) {
     schema_version = store::open_store(db);
   }
+  Impl(const std::string& path, store::Database::ReadOnly read_only)
+      : db(path, kBusyTimeout_ms, read_only) {
+    schema_version = store::open_store_read_only(db);
+  }
+
+  void require_writable(const std::string& what) const {
+    if (db.read_only())
+      throw Error(db.path() + ": " + what + ": the store is open read-only (no write permission)");
+  }
 
   // Runs a statement that inserts one row and returns its id, in its own transaction. A foreign
   // key failure is reported as the missing campaign.
   std::int64_t insert(store::Statement& statement, const std::string& what,
                       std::optional<std::int64_t> campaign_id) {
+    require_writable(what);
     store::Transaction transaction(db);
     try {
       if (!statement.step(what)) db.fail(what + ": no id returned");
@@ -125,6 +136,13 @@ struct ResultsStore::Impl {
 };
 
 ResultsStore::ResultsStore(const std::string& path) : impl_(std::make_unique<Impl>(path)) {}
+ResultsStore::ResultsStore(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+
+ResultsStore ResultsStore::open_read_only(const std::string& path) {
+  return ResultsStore(std::make_unique<Impl>(path, store::Database::ReadOnly{}));
+}
+
+bool ResultsStore::read_only() const { return impl_->db.read_only(); }
 ResultsStore::~ResultsStore() = default;
 ResultsStore::ResultsStore(ResultsStore&&) noexcept = default;
 ResultsStore& ResultsStore::operator=(ResultsStore&&) noexcept = default;
@@ -136,6 +154,7 @@ int ResultsStore::schema_version() const { return impl_->schema_version; }
 std::int64_t ResultsStore::ensure_campaign(const std::string& name, const std::string& spec_text,
                                            const std::string& spec_hash) {
   const std::string what = "adding campaign '" + name + "'";
+  impl_->require_writable(what);
   store::Transaction transaction(impl_->db);
   store::Statement insert(impl_->db, R"sql(
 INSERT INTO campaigns (name, spec_text, spec_hash, created_at)
@@ -158,6 +177,7 @@ ON CONFLICT (name) DO NOTHING)sql");
 void ResultsStore::update_campaign_spec(std::int64_t campaign_id, const std::string& spec_text,
                                         const std::string& spec_hash) {
   const std::string what = "updating the spec of campaign " + std::to_string(campaign_id);
+  impl_->require_writable(what);
   store::Transaction transaction(impl_->db);
   store::Statement update(
       impl_->db,
@@ -189,6 +209,13 @@ std::vector<CampaignRecord> ResultsStore::campaigns() const {
   return result;
 }
 
+void ResultsStore::in_one_transaction(const std::function<void()>& writes) {
+  impl_->require_writable("writing");
+  store::Transaction transaction(impl_->db);
+  writes();
+  transaction.commit();
+}
+
 std::int64_t ResultsStore::record_evaluation(std::int64_t campaign_id,
                                              const std::string& fingerprint,
                                              const Evaluation& evaluation) {
@@ -202,11 +229,11 @@ std::int64_t ResultsStore::record_evaluation(std::int64_t campaign_id,
   store::Statement upsert(impl_->db, R"sql(
 INSERT INTO evaluations (campaign_id, point_key, angle_deg, direction, speed_kmh, fingerprint,
                          status, uplift_N, baffle_lift_N, outputs_json, components_json, source,
-                         message, started_at, finished_at, attempt, run_dir, job_id)
+                         message, started_at, finished_at, attempt, run_dir, job_id, replicate)
 VALUES (:campaign_id, :point_key, :angle_deg, :direction, :speed_kmh, :fingerprint, :status,
         :uplift_N, :baffle_lift_N, :outputs_json, :components_json, :source, :message,
-        :started_at, :finished_at, :attempt, :run_dir, NULLIF(:job_id, ''))
-ON CONFLICT (campaign_id, point_key, fingerprint) DO UPDATE SET
+        :started_at, :finished_at, :attempt, :run_dir, NULLIF(:job_id, ''), :replicate)
+ON CONFLICT (campaign_id, point_key, fingerprint, replicate) DO UPDATE SET
   angle_deg = excluded.angle_deg, direction = excluded.direction, speed_kmh = excluded.speed_kmh,
   status = excluded.status, uplift_N = excluded.uplift_N, baffle_lift_N = excluded.baffle_lift_N,
   outputs_json = excluded.outputs_json, components_json = excluded.components_json,
@@ -231,7 +258,11 @@ RETURNING id)sql");
       .bind(":finished_at", evaluation.finished_at)
       .bind(":attempt", static_cast<std::int64_t>(evaluation.attempt))
       .bind(":run_dir", evaluation.run_dir)
-      .bind(":job_id", evaluation.job_id);
+      .bind(":job_id", evaluation.job_id)
+      .bind(":replicate", static_cast<std::int64_t>(evaluation.replicate));
+  if (evaluation.replicate < 0)
+    throw Error(where + ": refusing to record " + evaluation.point.describe() +
+                ": replicate index " + std::to_string(evaluation.replicate) + " is negative");
   return impl_->insert(upsert, "recording evaluation (" + evaluation.point.describe() + ")",
                        campaign_id);
 }
@@ -241,7 +272,7 @@ std::optional<StoredEvaluation> ResultsStore::find_evaluation(std::int64_t campa
                                                               const DesignPoint& point) const {
   store::Statement select(impl_->db, std::string(kSelectEvaluation) + R"sql(
 WHERE e.campaign_id = :campaign_id AND e.point_key = :point_key
-  AND e.fingerprint = :fingerprint)sql");
+  AND e.fingerprint = :fingerprint AND e.replicate = 0)sql");
   select.bind(":campaign_id", campaign_id)
       .bind(":point_key", point.key())
       .bind(":fingerprint", fingerprint);

@@ -18,9 +18,11 @@
 //   evaluation.uplift_N = 49.15;
 //   store.record_evaluation(c, "import", evaluation);
 //   std::vector<StoredEvaluation> rows = store.evaluations({});  // all campaigns
+//   const ResultsStore shared = ResultsStore::open_read_only("study.db");  // reads only
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -55,7 +57,7 @@ struct EvaluationFilter {
 
 class ResultsStore {
  public:
-  static constexpr int kSchemaVersion = 2;  // 2: evaluations.job_id
+  static constexpr int kSchemaVersion = 3;  // 2: evaluations.job_id; 3: evaluations.replicate
 
   // Opens (creating if needed) and migrates. Throws pantopt::Error naming the path when the file
   // is not a pantopt store, is newer than this build, or cannot be opened.
@@ -64,8 +66,15 @@ class ResultsStore {
   ResultsStore(ResultsStore&&) noexcept;
   ResultsStore& operator=(ResultsStore&&) noexcept;
 
+  // Opens an existing store without writing to it (a file or folder without write permission:
+  // SQLite's read-only mode, immutable when its -shm file cannot be made). Reads work as usual;
+  // every write method throws pantopt::Error saying the store is read-only. Throws pantopt::Error
+  // when the file is not a pantopt store or has another schema version (no migration here).
+  static ResultsStore open_read_only(const std::string& path);
+
   const std::string& path() const;
   int schema_version() const;
+  bool read_only() const;
 
   // Returns the campaign's id, creating it when the name is new. When it exists with another
   // spec_hash, the stored spec is left as it is; compare campaign(name)->spec_hash to detect that.
@@ -76,10 +85,15 @@ class ResultsStore {
   std::optional<CampaignRecord> campaign(const std::string& name) const;
   std::vector<CampaignRecord> campaigns() const;
 
-  // Inserts, or updates the row with the same (campaign, point key, fingerprint). Returns its id.
+  // Runs `writes` (calls of this store's write methods) as one transaction: all of them are
+  // stored, or, when `writes` throws (or the process dies), none. Rethrows.
+  void in_one_transaction(const std::function<void()>& writes);
+
+  // Inserts, or updates the row with the same (campaign, point key, fingerprint, replicate).
+  // Returns its id.
   std::int64_t record_evaluation(std::int64_t campaign_id, const std::string& fingerprint,
                                  const Evaluation& evaluation);
-  // The row for that point and fingerprint, if any.
+  // The row for that point and fingerprint (replicate 0), if any.
   std::optional<StoredEvaluation> find_evaluation(std::int64_t campaign_id,
                                                   const std::string& fingerprint,
                                                   const DesignPoint& point) const;
@@ -98,6 +112,7 @@ class ResultsStore {
 
  private:
   struct Impl;
+  explicit ResultsStore(std::unique_ptr<Impl> impl);
   std::unique_ptr<Impl> impl_;
 };
 

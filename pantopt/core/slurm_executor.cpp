@@ -21,8 +21,6 @@ namespace {
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
-volatile std::sig_atomic_t stop_requested = 0;
-
 // States after which Slurm runs the job no more.
 bool is_final_state(const std::string& state) {
   static const std::set<std::string> final_states = {
@@ -124,10 +122,6 @@ std::map<std::string, std::string> slurm_queue_states(const std::vector<std::str
   return states;
 }
 
-void request_batch_stop() { stop_requested = 1; }
-bool batch_stop_requested() { return stop_requested != 0; }
-void clear_batch_stop() { stop_requested = 0; }
-
 std::string slurm_job_script(const PreparedCommand& command, const std::string& title) {
   std::string comment = title;
   std::replace(comment.begin(), comment.end(), '\n', ' ');
@@ -176,10 +170,11 @@ std::string SlurmExecutor::submit(const Evaluator& /*evaluator*/, const Evaluati
   check_stop();
   const PreparedCommand command = command_.prepare(job.point, job.context);
   const std::string script_path = (fs::path(command.working_dir) / "job.sh").string();
-  {
-    std::ofstream script(script_path, std::ios::binary | std::ios::trunc);
-    script << slurm_job_script(command, job.point.describe() + " (" + job.context.point_id + ")");
-    if (!script) throw Error("slurm executor: cannot write the job script '" + script_path + "'");
+  try {  // never through a symlink at job.sh
+    write_own_file(script_path, slurm_job_script(command, job.point.describe() + " (" +
+                                                              job.context.point_id + ")"));
+  } catch (const Error& e) {
+    throw Error(std::string("slurm executor: cannot write the job script: ") + e.what());
   }
   ::chmod(script_path.c_str(), 0755);
   const bool hold = in_flight() >= settings_.max_parallel;

@@ -18,7 +18,7 @@
 // cancel() runs scancel. The daemons are reached through the sbatch/squeue/scontrol/scancel found
 // on PATH, with pantopt's environment (SLURM_CONF, ...), which the jobs inherit too.
 //
-// Stopping (SIGINT/SIGTERM in `pantopt run`): request_batch_stop() is async-signal-safe; after it
+// Stopping (SIGINT/SIGTERM/SIGHUP in `pantopt run`): request_batch_stop() (executor.hpp); after it
 // submit() and poll() throw BatchInterrupted, and cancel() leaves the job running (true: no longer
 // followed; a later process re-attaches from the store) or, with cancel_on_stop, scancels it.
 //
@@ -60,17 +60,6 @@ struct SlurmSettings {
   std::string job_name_prefix = "pantopt";  // -J <prefix>-<point id>
   bool cancel_on_stop = false;              // after request_batch_stop(): scancel, not leave
 };
-
-// Thrown by submit() and poll() once request_batch_stop() was called.
-class BatchInterrupted : public Error {
- public:
-  using Error::Error;
-};
-
-// Async-signal-safe: asks every SlurmExecutor of this process to stop at its next submit or poll.
-void request_batch_stop();
-bool batch_stop_requested();
-void clear_batch_stop();  // for tests
 
 // A Slurm client's run (sbatch, squeue, ...): found on PATH, no shell, outputs captured through
 // files in `scratch_dir`, at most 120 s.

@@ -92,6 +92,29 @@ void Kriging::Impl::fit_constant(const SampleSet& data, FitSummary& s) {
   s.standardized_loo_residuals.assign(data.size(), 0.0);
 }
 
+// "N outputs from LO to HI", for errors about the data.
+std::string output_range(const SampleSet& data) {
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  for (double y : data.outputs) {
+    lo = std::min(lo, y);
+    hi = std::max(hi, y);
+  }
+  return std::to_string(data.size()) + " outputs from " + format(lo) + " to " + format(hi);
+}
+
+// Throws unless every number of a fit is finite: values beyond what double arithmetic can square
+// (|y| of about 1e154 and more) give an infinite or NaN variance or likelihood.
+void require_finite_fit(const FitSummary& s, double y_mean, double y_sd, const SampleSet& data) {
+  bool finite = std::isfinite(y_mean) && std::isfinite(y_sd) && std::isfinite(s.log_likelihood) &&
+                std::isfinite(s.loo_rmse) && std::isfinite(s.q2);
+  for (const auto& [name, value] : s.hyperparameters) finite = finite && std::isfinite(value);
+  for (double r : s.standardized_loo_residuals) finite = finite && std::isfinite(r);
+  if (!finite)
+    throw Error("kriging: the fit on " + output_range(data) +
+                " has non-finite statistics (variance or likelihood overflow); check the stored "
+                "values or rescale the output");
+}
+
 // Model selection by likelihood over the kernels and nugget modes asked to be chosen; an estimated
 // nugget must earn its extra parameter by kNoiseEvidenceLogLik.
 void Kriging::fit_selected(const SampleSet& data) {
@@ -124,6 +147,9 @@ void Kriging::fit_selected(const SampleSet& data) {
         best = std::move(candidate.impl_);
       }
     }
+  if (!best)  // every candidate's likelihood was NaN or -inf: nothing to choose
+    throw Error("kriging: no candidate model has a finite likelihood (" + tried + ") on " +
+                output_range(data) + "; check the stored values or rescale the output");
   impl_ = std::move(best);
   impl_->options = requested;
   impl_->summary.warnings.push_back("kriging: chose " + impl_->summary.model +
@@ -161,6 +187,10 @@ void Kriging::fit(const SampleSet& data) {
   m.noise_variance = 0.0;
   m.y_mean = y.mean();
   m.y_sd = std::sqrt((y.array() - m.y_mean).square().mean());
+  if (!std::isfinite(m.y_mean) || !std::isfinite(m.y_sd))
+    throw Error("kriging: the mean or spread of " + output_range(data) +
+                " is not finite in double arithmetic; check the stored values or rescale the "
+                "output");
   NuggetMode nugget = o.nugget;
   if (!(y.maxCoeff() > y.minCoeff())) {
     s.model = model_name(o, nugget);
@@ -212,6 +242,7 @@ void Kriging::fit(const SampleSet& data) {
     s.hyperparameters.emplace_back("noise_variance", m.noise_variance);
   }
   s.log_likelihood = f.log_likelihood - static_cast<double>(n) * std::log(m.y_sd);
+  require_finite_fit(s, m.y_mean, m.y_sd, data);
   m.summary = std::move(s);
   m.fitted = true;
 }

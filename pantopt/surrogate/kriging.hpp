@@ -35,6 +35,9 @@ class Kriging : public Surrogate {
   Kriging& operator=(const Kriging& other);
   ~Kriging() override;
 
+  // Either succeeds with finite statistics (likelihood, hyperparameters, LOO) or throws
+  // pantopt::Error naming the data's range: outputs whose spread overflows double arithmetic
+  // (about 1e154 and more), or no candidate of the model selection with a finite likelihood.
   void fit(const SampleSet& data) override;
   Prediction predict(const std::vector<double>& x) const override;
   FitSummary summary() const override;

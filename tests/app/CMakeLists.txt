@@ -9,6 +9,6 @@ add_dependencies(test_app_cli pantopt)
 pantopt_test(test_app_campaign
   SOURCES campaign_file_errors_test.cpp failing_pipeline_test.cpp kill_resume_test.cpp
           paper_campaign_test.cpp parallel_batch_test.cpp progress_log_test.cpp
-          resume_check_test.cpp speed_campaign_cli_test.cpp
+          resume_check_test.cpp speed_campaign_cli_test.cpp interrupt_test.cpp preflight_test.cpp
   LIBS pantopt::core nlohmann_json::nlohmann_json)
 add_dependencies(test_app_campaign pantopt)

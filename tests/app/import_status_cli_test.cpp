@@ -2,11 +2,17 @@
 // the store as it was, status lists every evaluation by campaign.
 #include <gtest/gtest.h>
 
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <vector>
 
 #include "pantopt/core/results_store.hpp"
-#include "support/pantopt_process.hpp"
+#include "support/campaign_workspace.hpp"
 
 namespace pantopt::test_support {
 namespace {
@@ -67,6 +73,116 @@ TEST(ImportCli, AnImplausibleUpliftIsStoredAsFailedAndTheFitSkipsIt) {
   EXPECT_EQ(status["campaigns"][0].at("failed").get<int>(), 1);
   const CliResult fit = work.run({"fit", "--store", "study.db", "--json"});
   EXPECT_EQ(fit.exit_status, 0) << fit.err;
+}
+
+// Replicate runs are data (noise): two rows at one point, and one less than 1e-6 deg away, are all
+// stored (import used to keep only the last of each point and still count them all) and fitted.
+TEST(ImportCli, ReplicatesAreStoredAsRowsOfTheirOwnAndFitted) {
+  CliWorkspace work;
+  std::string table = read_text(paper_table());
+  table += "downstream,4.75,350,49.89,,,,replicate\n";
+  table += "downstream,4.7500000004,350,50.89,,,,replicate\n";
+  work.write("replicates.csv", table);
+  const std::size_t rows = data_rows(table);
+  ASSERT_EQ(rows, 12u);
+  for (int pass = 0; pass < 2; ++pass) {  // importing again updates the same rows
+    const CliResult imported = work.run({"import", "--store", "study.db", "replicates.csv"});
+    ASSERT_EQ(imported.exit_status, 0) << imported.err;
+    EXPECT_NE(imported.out.find("imported 12 evaluations"), std::string::npos) << imported.out;
+    EXPECT_NE(imported.out.find("(10 points, 2 replicates of them kept as rows of their own)"),
+              std::string::npos)
+        << imported.out;
+  }
+  EXPECT_EQ(stored_rows(work.file("study.db")), rows);
+  std::vector<double> at_475;
+  for (const auto& stored : ResultsStore(work.file("study.db")).evaluations({}))
+    if (stored.evaluation.point.direction == Direction::downstream &&
+        std::abs(*stored.evaluation.point.angle_deg - 4.75) < 1e-6)
+      at_475.push_back(*stored.evaluation.uplift_N);
+  EXPECT_EQ(at_475, (std::vector<double>{48.89, 49.89, 50.89}));
+  const CliResult fit = work.run({"fit", "--store", "study.db", "--json"});
+  ASSERT_EQ(fit.exit_status, 0) << fit.err;
+  // The fit sees every replicate, averaged into one sample per angle (direction_models.hpp).
+  EXPECT_EQ(json::parse(fit.out).at("downstream").at("samples"), 4) << fit.out;
+}
+
+// One transaction per import: pantopt killed in the middle of a large import leaves no row of it
+// (each row used to be its own transaction, so a kill left part of the table).
+TEST(ImportCli, AKilledImportLeavesAllOrNothing) {
+  CliWorkspace work;
+  std::string table = "direction,angle_deg,speed_kmh,uplift_N\n";
+  constexpr int kRows = 40000;
+  for (int i = 0; i < kRows; ++i)
+    table += std::string(i % 2 ? "upstream," : "downstream,") +
+             std::to_string(-17.0 + 34.0 * i / kRows) + ",350," + std::to_string(10.0 + 0.001 * i) +
+             "\n";
+  work.write("big.csv", table);
+  const std::string wal = work.file("study.db-wal");
+  {
+    BackgroundPantopt import(work.file("."), {"import", "--store", "study.db", "big.csv"});
+    // Killed once the write-ahead log holds some rows' pages (each row's commit, before).
+    const auto wal_grew = [&] {
+      std::error_code ignored;
+      const auto size = std::filesystem::file_size(wal, ignored);
+      return (!ignored && size > 256 * 1024) || !import.running();
+    };
+    ASSERT_TRUE(wait_until(wal_grew, std::chrono::seconds(60)));
+    if (import.running()) import.kill_group_and_wait();
+  }
+  const std::size_t stored =
+      std::filesystem::exists(work.file("study.db")) ? stored_rows(work.file("study.db")) : 0;
+  EXPECT_TRUE(stored == 0 || stored == static_cast<std::size_t>(kRows))
+      << stored << " of " << kRows << " rows stored after the kill";
+  EXPECT_EQ(work.run({"import", "--store", "study.db", "big.csv"}).exit_status, 0);
+  EXPECT_EQ(stored_rows(work.file("study.db")), static_cast<std::size_t>(kRows));
+}
+
+// `pantopt ARGS` as the user nobody (setpriv), in `work`; a store there that root made is then
+// neither writable nor in a writable folder.
+CliResult run_as_nobody(const CliWorkspace& work, const std::string& args) {
+  const std::string command = "cd '" + work.path().string() +
+                              "' && /usr/bin/setpriv --reuid=65534 --regid=65534 --clear-groups " +
+                              PANTOPT_EXE + " " + args + " > .nobody.out 2> .nobody.err";
+  const int status = std::system(command.c_str());
+  CliResult result;
+  result.exit_status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  result.out = read_text(work.file(".nobody.out"));
+  result.err = read_text(work.file(".nobody.err"));
+  return result;
+}
+
+// status, fit and optimize read a store they may not write (a colleague's, a read-only mount):
+// they used to fail to open it at all.
+TEST(StatusCli, AReadOnlyStoreIsListedFittedAndOptimisedWithoutRecording) {
+  if (::geteuid() != 0 || !std::filesystem::exists("/usr/bin/setpriv"))
+    GTEST_SKIP() << "needs root and setpriv to run pantopt as another user";
+  CliWorkspace work;
+  ASSERT_EQ(work.import_paper("study.db").exit_status, 0);
+  const std::string store = work.file("study.db");
+  ASSERT_FALSE(std::filesystem::exists(store + "-wal"));
+  std::filesystem::permissions(work.path(), std::filesystem::perms(0755));
+  std::filesystem::permissions(store, std::filesystem::perms(0444));
+  const std::string before = read_text(store);
+
+  const CliResult status = run_as_nobody(work, "status --store study.db --json");
+  ASSERT_EQ(status.exit_status, 0) << status.err;
+  EXPECT_EQ(json::parse(status.out).at("campaigns")[0].at("evaluations").size(), 10u);
+  const CliResult fit = run_as_nobody(work, "fit --store study.db --json");
+  ASSERT_EQ(fit.exit_status, 0) << fit.err;
+  EXPECT_NE(fit.err.find("is read-only here: the fits are not recorded"), std::string::npos)
+      << fit.err;
+  EXPECT_EQ(json::parse(fit.out).at("downstream").at("samples"), 5);
+  const CliResult optimum = run_as_nobody(work, "optimize --store study.db --json");
+  ASSERT_EQ(optimum.exit_status, 0) << optimum.err;
+  EXPECT_NE(optimum.err.find("the optimum is not recorded"), std::string::npos) << optimum.err;
+  EXPECT_TRUE(json::parse(optimum.out).contains("angle_deg")) << optimum.out;
+  EXPECT_EQ(read_text(store), before);
+  // Its owner still records there.
+  std::filesystem::permissions(store, std::filesystem::perms(0644));
+  const CliResult owner_fit = work.run({"fit", "--store", "study.db"});
+  EXPECT_EQ(owner_fit.exit_status, 0) << owner_fit.err;
+  EXPECT_EQ(owner_fit.err.find("read-only"), std::string::npos) << owner_fit.err;
+  EXPECT_EQ(ResultsStore(store).count_fits(), 2u);
 }
 
 TEST(StatusCli, ListsEachEvaluationWithPointStatusUpliftAndFingerprint) {

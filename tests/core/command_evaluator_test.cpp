@@ -3,11 +3,18 @@
 #include <gtest/gtest.h>
 #include <signal.h>
 
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <chrono>
 #include <cstdlib>
+#include <filesystem>
+#include <sstream>
 #include <thread>
 
 #include "pantopt/core/error.hpp"
+#include "pantopt/core/executor.hpp"
+#include "pantopt/core/process/run_process.hpp"
 #include "support/scratch_dir.hpp"
 
 namespace pantopt {
@@ -299,6 +306,122 @@ TEST(CommandEvaluator, ComponentLoadsAloneGiveAnOkResultWithoutUplift) {
   ASSERT_EQ(e.status, EvaluationStatus::ok) << e.message;
   EXPECT_FALSE(e.uplift_N.has_value());
   EXPECT_EQ(e.components_json, R"({"panhead":{"Fz_N":10}})");
+}
+
+// Polls `ready` every 10 ms for up to 20 s; true when it held.
+template <class Predicate>
+bool wait_until_true(Predicate ready) {
+  const auto end = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+  while (!ready() && std::chrono::steady_clock::now() < end)
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  return ready();
+}
+
+// True while `pid` runs (a zombie has ended).
+bool process_alive(int pid) {
+  const std::string stat = read_text("/proc/" + std::to_string(pid) + "/stat");
+  return !stat.empty() && stat.find(") Z ") == std::string::npos;
+}
+
+TEST(CommandEvaluator, BackgroundChildrenOfAFinishedProgramAreEnded) {
+  ScratchDir dir;
+  const std::string script =
+      dir.script("eval.sh", "sleep 300 &\necho $! > child.pid\necho '{\"uplift_N\": 1.5}'\n");
+  CommandSettings s = settings_for(script, dir);
+  s.kill_grace_s = 2.0;
+  const auto start = std::chrono::steady_clock::now();
+  const Evaluation e = run(s, dir);
+  const double elapsed =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  ASSERT_EQ(e.status, EvaluationStatus::ok) << e.message;
+  const int child = std::atoi(read_text(dir.path() / "runs/p1/child.pid").c_str());
+  ASSERT_GT(child, 0);
+  EXPECT_FALSE(process_alive(child)) << "the background sleep outlived its pipeline";
+  EXPECT_LT(elapsed, 1.5) << "sleep dies of SIGTERM: no need to wait out the grace period";
+  EXPECT_FALSE(std::filesystem::exists(dir.path() / "runs/p1" / kProcessFileName));
+}
+
+TEST(CommandEvaluator, SymlinkedOutputFilesAreReplacedAndTheirTargetsUntouched) {
+  ScratchDir dir;
+  const std::string script = dir.script("eval.sh", "echo '{\"uplift_N\": 2.5}'\necho err >&2\n");
+  const std::string victim = dir.write("victim.txt", "precious\n");
+  std::filesystem::create_directories(dir.path() / "runs/p1");
+  for (const char* name : {"stdout.txt", "stderr.txt", "command.txt", "pantopt-process.txt"})
+    std::filesystem::create_symlink(victim, dir.path() / "runs/p1" / name);
+  const Evaluation e = run(settings_for(script, dir), dir);
+  ASSERT_EQ(e.status, EvaluationStatus::ok) << e.message;
+  EXPECT_EQ(*e.uplift_N, 2.5);
+  EXPECT_EQ(read_text(victim), "precious\n");
+  for (const char* name : {"stdout.txt", "stderr.txt", "command.txt"})
+    EXPECT_FALSE(std::filesystem::is_symlink(dir.path() / "runs/p1" / name)) << name;
+  EXPECT_EQ(read_text(dir.path() / "runs/p1/stderr.txt"), "err\n");
+}
+
+TEST(CommandEvaluator, AStopRequestEndsTheProcessGroupWithoutRetrying) {
+  ScratchDir dir;
+  const std::string script = dir.script(
+      "eval.sh", "echo start >> starts.txt\nsleep 300 &\necho $! > child.pid\nsleep 300\n");
+  CommandSettings s = settings_for(script, dir);
+  s.retries = 2;
+  s.kill_grace_s = 1.0;
+  std::thread stopper([&] {
+    wait_until_true([&] { return !read_text(dir.path() / "runs/p1/child.pid").empty(); });
+    request_batch_stop(SIGTERM);
+  });
+  const auto start = std::chrono::steady_clock::now();
+  const Evaluation e = run(s, dir);
+  stopper.join();
+  clear_batch_stop();
+  const double elapsed =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  EXPECT_EQ(e.status, EvaluationStatus::failed);
+  EXPECT_NE(e.message.find("interrupted"), std::string::npos) << e.message;
+  EXPECT_LT(elapsed, 10.0);
+  EXPECT_EQ(read_text(dir.path() / "runs/p1/starts.txt"), "start\n") << "retried after a stop";
+  const int child = std::atoi(read_text(dir.path() / "runs/p1/child.pid").c_str());
+  ASSERT_GT(child, 0);
+  EXPECT_FALSE(process_alive(child));
+}
+
+TEST(CommandEvaluator, ARecordedGroupStillRunningIsEndedOnlyWhenItIsThatPipeline) {
+  ScratchDir dir;
+  // A stand-in for a pipeline an earlier pantopt left running: its own process group.
+  const pid_t orphan = ::fork();
+  ASSERT_GE(orphan, 0);
+  if (orphan == 0) {
+    ::setpgid(0, 0);
+    ::execl("/bin/sleep", "sleep", "300", static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  ::setpgid(orphan, orphan);
+  std::string stat;
+  ASSERT_TRUE(wait_until_true([&] {
+    stat = read_text("/proc/" + std::to_string(orphan) + "/stat");
+    return stat.find("(sleep)") != std::string::npos;
+  }));
+  std::istringstream fields(stat.substr(stat.rfind(')') + 2));
+  std::string field;
+  for (int i = 3; i <= 22 && fields >> field; ++i) {
+  }
+  const std::string start_ticks = field;  // field 22
+  char host[256] = {};
+  ::gethostname(host, sizeof host - 1);
+  const std::string boot = read_text("/proc/sys/kernel/random/boot_id");
+  const auto record = [&](const std::string& ticks) {
+    return "pid=" + std::to_string(orphan) + "\npgid=" + std::to_string(orphan) +
+           "\nstart_ticks=" + ticks + "\nboot=" + boot.substr(0, boot.find('\n')) +
+           "\nhost=" + host + "\n";
+  };
+  const std::string file = dir.write("pantopt-process.txt", record("1"));  // another start time
+  EXPECT_EQ(end_recorded_process(file, 1.0), "");
+  EXPECT_TRUE(process_alive(orphan)) << "a reused pid must not be killed";
+  EXPECT_FALSE(std::filesystem::exists(file));
+  dir.write("pantopt-process.txt", record(start_ticks));
+  EXPECT_NE(end_recorded_process(file, 1.0).find("ended process group " + std::to_string(orphan)),
+            std::string::npos);
+  int status = 0;
+  ASSERT_EQ(::waitpid(orphan, &status, 0), orphan);
+  EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGTERM);
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 #include <sqlite3.h>
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <limits>
@@ -373,14 +374,8 @@ TEST(ResultsStore, NamesThePathWhenTheFileCannotBeCreated) {
   EXPECT_NE(message.find("cannot open"), std::string::npos) << message;
 }
 
-// A store written by a build of schema version 1 (no job_id column), made by hand here with that
-// version's tables: it opens, migrates to the current version and keeps its rows.
-TEST(ResultsStore, AVersion1StoreOpensAndGainsTheJobIdColumn) {
-  TempDir dir;
-  const std::string path = dir.file("v1.db");
-  {
-    RawDb raw(path);
-    raw.exec(R"sql(
+// The tables of schema version 1, as a version-1 build wrote them, with one campaign (id 1).
+const char* const kVersion1Schema = R"sql(
 CREATE TABLE campaigns (id INTEGER PRIMARY KEY, name TEXT NOT NULL UNIQUE,
   spec_text TEXT NOT NULL, spec_hash TEXT NOT NULL, created_at TEXT NOT NULL);
 CREATE TABLE evaluations (
@@ -408,7 +403,16 @@ CREATE TABLE optima (id INTEGER PRIMARY KEY,
 INSERT INTO campaigns VALUES (1, 'old', 'spec', 'hash', '2024-01-01T00:00:00.000Z');
 PRAGMA application_id = 1346457172;
 PRAGMA user_version = 1;
-)sql");
+)sql";
+
+// A store written by a build of schema version 1 (no job_id column), made by hand here with that
+// version's tables: it opens, migrates to the current version and keeps its rows.
+TEST(ResultsStore, AVersion1StoreOpensAndGainsTheJobIdColumn) {
+  TempDir dir;
+  const std::string path = dir.file("v1.db");
+  {
+    RawDb raw(path);
+    raw.exec(kVersion1Schema);
   }
   const Evaluation row = [] {
     Evaluation e = full_evaluation();
@@ -426,7 +430,7 @@ PRAGMA user_version = 1;
   }
   ResultsStore store(path);
   EXPECT_EQ(store.schema_version(), ResultsStore::kSchemaVersion);
-  EXPECT_EQ(RawDb(path).integer("PRAGMA user_version"), 2);
+  EXPECT_EQ(RawDb(path).integer("PRAGMA user_version"), ResultsStore::kSchemaVersion);
   const auto old = store.find_evaluation(1, "f", row.point);
   ASSERT_TRUE(old.has_value());
   EXPECT_EQ(old->evaluation.status, EvaluationStatus::pending);
@@ -452,6 +456,94 @@ TEST(ResultsStore, AnEmptyJobIdIsStoredAsNull) {
     store.record_evaluation(c, "f", e);
   }
   EXPECT_EQ(RawDb(path).integer("SELECT count(*) FROM evaluations WHERE job_id IS NULL"), 1);
+}
+
+// A version-2 store (job_id, no replicate index) opens, migrates to version 3 keeping every row and
+// id as replicate 0, and then takes replicates of a point as rows of their own.
+TEST(ResultsStore, AVersion2StoreMigratesToReplicateRows) {
+  TempDir dir;
+  const std::string path = dir.file("v2.db");
+  const DesignPoint point{4.75, Direction::upstream, 350.0};
+  {
+    RawDb raw(path);
+    raw.exec(kVersion1Schema);
+    raw.exec("ALTER TABLE evaluations ADD COLUMN job_id TEXT; PRAGMA user_version = 2;");
+    raw.exec(
+        "INSERT INTO evaluations (id, campaign_id, point_key, angle_deg, direction, speed_kmh, "
+        "fingerprint, status, uplift_N, job_id) VALUES (7, 1, '" +
+        point.key() + "', 4.75, 'upstream', 350.0, 'import', 'ok', 49.5, 'local-3')");
+  }
+  ResultsStore store(path);
+  EXPECT_EQ(store.schema_version(), 3);
+  EXPECT_EQ(RawDb(path).integer("PRAGMA user_version"), 3);
+  const auto old = store.find_evaluation(1, "import", point);
+  ASSERT_TRUE(old.has_value());
+  EXPECT_EQ(old->id, 7);
+  EXPECT_EQ(old->evaluation.replicate, 0);
+  EXPECT_EQ(*old->evaluation.uplift_N, 49.5);
+  EXPECT_EQ(old->evaluation.job_id, "local-3");
+  Evaluation again = old->evaluation;
+  again.replicate = 1;
+  again.uplift_N = 50.5;
+  store.record_evaluation(1, "import", again);
+  const auto rows = store.evaluations({});
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_EQ(*rows[0].evaluation.uplift_N, 49.5);
+  EXPECT_EQ(rows[1].evaluation.replicate, 1);
+  EXPECT_EQ(*rows[1].evaluation.uplift_N, 50.5);
+  EXPECT_EQ(*store.find_evaluation(1, "import", point)->evaluation.uplift_N, 49.5);
+  EXPECT_EQ(RawDb(path).integer("SELECT count(*) FROM sqlite_schema WHERE name = "
+                                "'evaluations_by_speed'"),
+            1);
+  EXPECT_EQ(store.integrity_check(), "ok");
+}
+
+TEST(ResultsStore, AReadOnlyStoreReadsAndRefusesEveryWrite) {
+  TempDir dir;
+  const std::string path = dir.file("study.db");
+  {
+    ResultsStore store(path);
+    store.record_evaluation(store.ensure_campaign("c", "", ""), "f", full_evaluation());
+  }
+  ASSERT_FALSE(std::filesystem::exists(path + "-wal"));
+  const std::string before = test_support::read_text(path);
+  const ResultsStore shared = ResultsStore::open_read_only(path);
+  EXPECT_TRUE(shared.read_only());
+  EXPECT_EQ(shared.evaluations({}).size(), 1u);
+  EXPECT_EQ(shared.campaigns().size(), 1u);
+  ResultsStore& store = const_cast<ResultsStore&>(shared);
+  const std::string message = error_of([&] { store.record_fit(std::nullopt, "up", "k", "{}"); });
+  EXPECT_NE(message.find("the store is open read-only"), std::string::npos) << message;
+  EXPECT_THROW(store.ensure_campaign("d", "", ""), Error);
+  EXPECT_THROW(store.record_evaluation(1, "f", full_evaluation()), Error);
+  EXPECT_EQ(test_support::read_text(path), before);
+  EXPECT_THROW(ResultsStore::open_read_only(dir.file("missing.db")), Error);
+}
+
+TEST(ResultsStore, OneTransactionStoresAllOrNothing) {
+  TempDir dir;
+  const std::string path = dir.file("study.db");
+  ResultsStore store(path);
+  const std::int64_t c = store.ensure_campaign("c", "", "");
+  EXPECT_THROW(store.in_one_transaction([&] {
+    for (int i = 0; i < 1000; ++i) {
+      if (i == 900) throw Error("row 900 is bad");
+      Evaluation e = full_evaluation();
+      e.point.angle_deg = 0.01 * i;
+      store.record_evaluation(c, "import", e);
+    }
+  }),
+               Error);
+  EXPECT_TRUE(store.evaluations({}).empty());
+  store.in_one_transaction([&] {
+    for (int i = 0; i < 3; ++i) {
+      Evaluation e = full_evaluation();
+      e.point.angle_deg = 0.01 * i;
+      store.record_evaluation(c, "import", e);
+    }
+  });
+  EXPECT_EQ(store.evaluations({}).size(), 3u);
+  EXPECT_EQ(store.integrity_check(), "ok");
 }
 
 }  // namespace

@@ -219,9 +219,13 @@ class BackgroundPantopt {
     if (pid_ <= 0) return false;
     int status = 0;
     if (::waitpid(pid_, &status, WNOHANG) == 0) return true;
+    exit_status_ = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
     pid_ = -1;  // ended and reaped
     return false;
   }
+  pid_t pid() const { return pid_; }
+  // The exit code once running() returned false; -1 when it was killed by a signal or still runs.
+  int exit_status() const { return exit_status_; }
 
   // SIGKILL to the whole process group, then reaps the leader.
   void kill_group_and_wait() {
@@ -233,6 +237,7 @@ class BackgroundPantopt {
 
  private:
   pid_t pid_ = -1;
+  int exit_status_ = -1;
 };
 
 // Polls `ready` every 10 ms for up to `limit`; true when it held.

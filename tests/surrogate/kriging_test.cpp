@@ -105,6 +105,48 @@ TEST(Kriging, SummaryReportsHyperparametersInRawUnits) {
   EXPECT_GT(s.q2, 0.9);
 }
 
+// Outputs beyond what double arithmetic can square: model selection used to crash (SIGSEGV: no
+// candidate had a finite likelihood) and an explicit kernel returned NaN statistics.
+TEST(Kriging, HugeOutputsGiveAClearErrorNamingTheDataRange) {
+  SampleSet data = test_support::sample_1d(6);
+  for (double& y : data.outputs) y *= 1e155;
+  for (const SurrogateOptions& options : {user_defaults(), SurrogateOptions()}) {
+    Kriging model(options);
+    try {
+      model.fit(data);
+      ADD_FAILURE() << "fitted " << model.summary().model << " with log-likelihood "
+                    << model.summary().log_likelihood;
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find("6 outputs from "), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("rescale the output"), std::string::npos) << e.what();
+    }
+  }
+}
+
+// Every fit either succeeds with finite numbers or throws pantopt::Error, at any magnitude.
+TEST(Kriging, EveryFitIsFiniteOrAnError) {
+  for (double scale : {1e-300, 1e100, 1e150, 1e152, 1e153, 1e154, 1e160, 1e300}) {
+    SampleSet data = test_support::sample_1d(7);
+    for (double& y : data.outputs) y *= scale;
+    for (const SurrogateOptions& options : {user_defaults(), SurrogateOptions()}) {
+      Kriging model(options);
+      try {
+        model.fit(data);
+      } catch (const Error&) {
+        continue;
+      }
+      const FitSummary s = model.summary();
+      EXPECT_TRUE(std::isfinite(s.log_likelihood)) << scale;
+      EXPECT_TRUE(std::isfinite(s.loo_rmse)) << scale;
+      EXPECT_TRUE(std::isfinite(s.q2)) << scale;
+      for (const auto& [name, value] : s.hyperparameters)
+        EXPECT_TRUE(std::isfinite(value)) << name << " at scale " << scale;
+      const Prediction p = model.predict({1.0});
+      EXPECT_TRUE(std::isfinite(p.mean) && std::isfinite(p.variance)) << scale;
+    }
+  }
+}
+
 TEST(Kriging, DuplicatePointsEstimateANugget) {
   SampleSet data = test_support::sample_1d(6);
   data.add(data.row(2), data.outputs[2] + 0.5);  // a repeated, noisy evaluation

@@ -13,9 +13,12 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
+#include <sstream>
 #include <thread>
 
 #include "pantopt/core/error.hpp"
+#include "pantopt/core/executor.hpp"
 
 extern char** environ;
 
@@ -41,10 +44,58 @@ class Fd {
   int fd_;
 };
 
-int open_output(const std::string& path) {
-  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (fd < 0) throw Error("cannot create '" + path + "': " + std::strerror(errno));
-  return fd;
+int open_output(const std::string& path) { return create_own_file(path); }
+
+// Fields of /proc/<pid>/stat that tell a process apart: its state, process group and start time.
+struct ProcStat {
+  bool found = false;
+  char state = '?';
+  long pgrp = 0;
+  unsigned long long start_ticks = 0;
+  bool alive() const { return found && state != 'Z' && state != 'X'; }
+};
+
+ProcStat read_proc_stat(long pid) {
+  ProcStat stat;
+  std::ifstream in("/proc/" + std::to_string(pid) + "/stat");
+  std::string text;
+  if (!std::getline(in, text)) return stat;
+  const std::size_t close = text.rfind(')');  // the command name may hold spaces and ')'
+  if (close == std::string::npos || close + 2 > text.size()) return stat;
+  std::istringstream rest(text.substr(close + 2));
+  std::string field;
+  rest >> stat.state;  // field 3
+  for (int i = 4; i <= 21 && rest >> field; ++i)
+    if (i == 5) stat.pgrp = std::atol(field.c_str());
+  stat.found = static_cast<bool>(rest >> stat.start_ticks);  // field 22
+  return stat;
+}
+
+// The processes of group `pgid` that have not ended (zombies count as ended), with their stats.
+std::vector<std::pair<long, ProcStat>> live_group_members(long pgid) {
+  std::vector<std::pair<long, ProcStat>> members;
+  std::error_code error;
+  for (const auto& entry : std::filesystem::directory_iterator("/proc", error)) {
+    const std::string name = entry.path().filename().string();
+    if (name.empty() || name.find_first_not_of("0123456789") != std::string::npos) continue;
+    const long pid = std::atol(name.c_str());
+    const ProcStat stat = read_proc_stat(pid);
+    if (stat.alive() && stat.pgrp == pgid) members.emplace_back(pid, stat);
+  }
+  return members;
+}
+
+std::string this_host() {
+  char name[256] = {};
+  if (::gethostname(name, sizeof name - 1) != 0) return "unknown";
+  return name;
+}
+
+std::string this_boot() {
+  std::ifstream in("/proc/sys/kernel/random/boot_id");
+  std::string id;
+  std::getline(in, id);
+  return id;
 }
 
 bool is_executable_file(const std::string& path) {
@@ -56,30 +107,8 @@ bool is_executable_file(const std::string& path) {
 // The file execve() should run, or an empty string with `error` set.
 std::string resolve_program(const ProcessRequest& request, std::string& error) {
   const std::string& name = request.argv.front();
-  if (name.empty()) {
-    error = "the program name (argv[0]) is empty";
-    return {};
-  }
   if (name.find('/') != std::string::npos) return name;  // relative paths: to working_dir
-  std::string path;
-  if (const auto it = request.extra_env.find("PATH"); it != request.extra_env.end())
-    path = it->second;
-  else if (const char* inherited = std::getenv("PATH"))
-    path = inherited;
-  else
-    path = "/usr/local/bin:/usr/bin:/bin";
-  std::size_t begin = 0;
-  while (begin <= path.size()) {
-    std::size_t end = path.find(':', begin);
-    if (end == std::string::npos) end = path.size();
-    const std::string folder = end > begin ? path.substr(begin, end - begin) : ".";
-    // Absolute: the program starts after chdir() into the run directory.
-    const std::string candidate = std::filesystem::absolute(folder + "/" + name).string();
-    if (is_executable_file(candidate)) return candidate;
-    begin = end + 1;
-  }
-  error = "'" + name + "' was not found on PATH (" + path + ")";
-  return {};
+  return find_program(name, request.extra_env, error);
 }
 
 std::vector<std::string> child_environment(const std::map<std::string, std::string>& extra) {
@@ -151,7 +180,130 @@ Clock::time_point after(Clock::time_point start, double seconds) {
          std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(seconds));
 }
 
+// Polls until no member of group `pgid` but `except` (an unreaped leader) is left, or the deadline.
+bool wait_group_gone(long pgid, long except, Clock::time_point deadline) {
+  auto pause = std::chrono::milliseconds(1);
+  for (;;) {
+    bool any = false;
+    for (const auto& member : live_group_members(pgid)) any = any || member.first != except;
+    if (!any) return true;
+    if (Clock::now() >= deadline) return false;
+    std::this_thread::sleep_for(pause);
+    pause = std::min(pause * 2, std::chrono::milliseconds(50));
+  }
+}
+
+// SIGTERM to the group, up to kill_grace_s for it to go, then SIGKILL.
+void terminate_group(long pgid, long except, double kill_grace_s) {
+  ::kill(static_cast<pid_t>(-pgid), SIGTERM);
+  if (!wait_group_gone(pgid, except, after(Clock::now(), kill_grace_s))) {
+    ::kill(static_cast<pid_t>(-pgid), SIGKILL);
+    wait_group_gone(pgid, except, after(Clock::now(), 5.0));
+  }
+}
+
+void record_process(const std::string& path, pid_t pid) {
+  const ProcStat stat = read_proc_stat(pid);
+  write_own_file(path, "pid=" + std::to_string(pid) + "\npgid=" + std::to_string(pid) +
+                           "\nstart_ticks=" + std::to_string(stat.start_ticks) +
+                           "\nboot=" + this_boot() + "\nhost=" + this_host() + "\n");
+}
+
+// True once request_batch_stop() was called, for a request that stops on it.
+bool stop_wanted(const ProcessRequest& request) {
+  return request.stop_on_interrupt && batch_stop_requested();
+}
+
 }  // namespace
+
+std::string find_program(const std::string& name,
+                         const std::map<std::string, std::string>& extra_env, std::string& error) {
+  if (name.empty()) {
+    error = "the program name (argv[0]) is empty";
+    return {};
+  }
+  if (name.find('/') != std::string::npos) {
+    if (is_executable_file(name)) return name;
+    error = "'" + name + "' " +
+            (std::filesystem::exists(name) ? "is not an executable file" : "does not exist");
+    return {};
+  }
+  std::string path;
+  if (const auto it = extra_env.find("PATH"); it != extra_env.end())
+    path = it->second;
+  else if (const char* inherited = std::getenv("PATH"))
+    path = inherited;
+  else
+    path = "/usr/local/bin:/usr/bin:/bin";
+  std::size_t begin = 0;
+  while (begin <= path.size()) {
+    std::size_t end = path.find(':', begin);
+    if (end == std::string::npos) end = path.size();
+    const std::string folder = end > begin ? path.substr(begin, end - begin) : ".";
+    // Absolute: the program starts after chdir() into the run directory.
+    const std::string candidate = std::filesystem::absolute(folder + "/" + name).string();
+    if (is_executable_file(candidate)) return candidate;
+    begin = end + 1;
+  }
+  error = "'" + name + "' was not found on PATH (" + path + ")";
+  return {};
+}
+
+int create_own_file(const std::string& path) {
+  constexpr int flags = O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC | O_NOFOLLOW;
+  int fd = ::open(path.c_str(), flags, 0644);
+  if (fd < 0 && (errno == ELOOP || errno == ENXIO || errno == EISDIR || errno == EACCES)) {
+    // A symlink (or fifo, socket...) at that name: replace the name, never touch what it names.
+    struct stat info {};
+    if (::lstat(path.c_str(), &info) == 0 && !S_ISREG(info.st_mode) && !S_ISDIR(info.st_mode) &&
+        ::unlink(path.c_str()) == 0)
+      fd = ::open(path.c_str(), flags | O_EXCL, 0644);
+  }
+  if (fd < 0) throw Error("cannot create '" + path + "': " + std::strerror(errno));
+  return fd;
+}
+
+void write_own_file(const std::string& path, const std::string& text) {
+  Fd fd(create_own_file(path));
+  std::size_t done = 0;
+  while (done < text.size()) {
+    const ssize_t n = ::write(fd.get(), text.data() + done, text.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) throw Error("cannot write '" + path + "': " + std::strerror(errno));
+    done += static_cast<std::size_t>(n);
+  }
+}
+
+std::string end_recorded_process(const std::string& process_file, double kill_grace_s) {
+  std::ifstream in(process_file);
+  if (!in) return {};
+  std::map<std::string, std::string> fields;
+  for (std::string line; std::getline(in, line);) {
+    const std::size_t eq = line.find('=');
+    if (eq != std::string::npos) fields[line.substr(0, eq)] = line.substr(eq + 1);
+  }
+  in.close();
+  std::error_code ignored;
+  if (fields["host"] != this_host()) return {};  // another machine's: cannot be checked here
+  const long pgid = std::atol(fields["pgid"].c_str());
+  const unsigned long long start = std::strtoull(fields["start_ticks"].c_str(), nullptr, 10);
+  if (pgid <= 1 || fields["boot"] != this_boot()) {  // rebooted since: nothing of it runs
+    std::filesystem::remove(process_file, ignored);
+    return {};
+  }
+  // Really that pipeline: its leader with the recorded start time, or (the leader gone) members
+  // that started after it; a pid reused since belongs to a process that started later.
+  const ProcStat leader = read_proc_stat(pgid);
+  const auto members = live_group_members(pgid);
+  bool ours = !members.empty();
+  if (leader.alive()) ours = ours && leader.start_ticks == start;
+  for (const auto& member : members) ours = ours && member.second.start_ticks >= start;
+  if (ours) terminate_group(pgid, 0, kill_grace_s);
+  std::filesystem::remove(process_file, ignored);
+  if (!ours) return {};
+  return "ended process group " + std::to_string(pgid) + " (" + std::to_string(members.size()) +
+         " process" + (members.size() == 1 ? "" : "es") + ") that an earlier pantopt left running";
+}
 
 ProcessOutcome run_process(const ProcessRequest& request) {
   ProcessOutcome outcome;
@@ -160,8 +312,18 @@ ProcessOutcome run_process(const ProcessRequest& request) {
     outcome.error = "no program given (empty argv)";
     return outcome;
   }
+  if (stop_wanted(request)) {
+    outcome.end = ProcessEnd::interrupted;
+    return outcome;
+  }
   const std::string program = resolve_program(request, outcome.error);
   if (program.empty()) return outcome;
+  if (!request.process_file.empty()) {
+    const std::string note = end_recorded_process(request.process_file, request.kill_grace_s);
+    if (!note.empty())
+      std::cerr << "pantopt: " + (request.working_dir.empty() ? "." : request.working_dir) + ": " +
+                       note + "\n";
+  }
 
   Fd out(open_output(request.stdout_path));
   Fd err(open_output(request.stderr_path));
@@ -184,6 +346,12 @@ ProcessOutcome run_process(const ProcessRequest& request) {
     exec_child(program.c_str(), argv.data(), envp.data(), working_dir.c_str(), in.get(), out.get(),
                err.get(), report_write.get());
   ::setpgid(pid, pid);  // also here, so that the group exists before any kill below
+  if (!request.process_file.empty()) {
+    try {
+      record_process(request.process_file, pid);
+    } catch (const Error&) {  // a run without a record is still a run
+    }
+  }
   report_write.reset();
   out.reset();
   err.reset();
@@ -196,23 +364,42 @@ ProcessOutcome run_process(const ProcessRequest& request) {
   } while (got < 0 && errno == EINTR);
 
   bool timed_out = false;
+  bool interrupted = false;
   if (got == static_cast<ssize_t>(sizeof exec_errno)) {
     outcome.error =
         "cannot run '" + program + "' in '" + working_dir + "': " + std::strerror(exec_errno);
-  } else if (!wait_until(pid, after(start, request.timeout_s))) {
-    timed_out = true;
-    ::kill(-pid, SIGTERM);
-    wait_until(pid, after(Clock::now(), request.kill_grace_s));
+  } else {
+    const auto deadline = after(start, request.timeout_s);
+    bool ended = false;
+    while (!ended && Clock::now() < deadline && !stop_wanted(request))
+      ended = wait_until(pid, std::min(deadline, after(Clock::now(), 0.05)));
+    if (!ended) {
+      (stop_wanted(request) ? interrupted : timed_out) = true;
+      ::kill(-pid, SIGTERM);
+      wait_until(pid, after(Clock::now(), request.kill_grace_s));
+    }
   }
-  // Whatever the group left behind after a timeout (children that ignore SIGTERM) goes now,
-  // while the unreaped leader still holds the group id.
-  if (timed_out) ::kill(-pid, SIGKILL);
+  // Whatever the group left behind after a timeout or stop (children that ignore SIGTERM) goes
+  // now, while the unreaped leader still holds the group id; after a normal end, background
+  // children get SIGTERM first.
+  if (timed_out || interrupted) {
+    ::kill(-pid, SIGKILL);
+    wait_group_gone(pid, pid, after(Clock::now(), 5.0));  // none left when this returns
+  } else
+    terminate_group(pid, pid, request.kill_grace_s);
   int status = 0;
   while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
   }
+  if (!request.process_file.empty()) {
+    std::error_code ignored;
+    std::filesystem::remove(request.process_file, ignored);
+  }
   outcome.elapsed_s = std::chrono::duration<double>(Clock::now() - start).count();
   if (!outcome.error.empty()) return outcome;
-  if (timed_out) {
+  if (interrupted) {
+    outcome.end = ProcessEnd::interrupted;
+    outcome.signal = WIFSIGNALED(status) ? WTERMSIG(status) : 0;
+  } else if (timed_out) {
     outcome.end = ProcessEnd::timed_out;
     outcome.signal = WIFSIGNALED(status) ? WTERMSIG(status) : 0;
   } else if (WIFEXITED(status)) {

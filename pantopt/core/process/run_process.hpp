@@ -5,7 +5,19 @@
 // `extra_env` added or overriding. argv[0] without a '/' is looked up on PATH (the PATH of
 // extra_env when it sets one). When the timeout passes, the whole process group gets SIGTERM, then
 // SIGKILL once the program has ended or `kill_grace_s` more seconds have passed, whichever comes
-// first, so that the children of a wrapper script go too.
+// first, so that the children of a wrapper script go too. When the program ends, whatever it left
+// running in its process group (background children) gets the same SIGTERM, grace, SIGKILL.
+// With stop_on_interrupt, request_batch_stop() (executor.hpp: SIGINT/SIGTERM/SIGHUP in `pantopt
+// run`) ends the group the same way and the outcome is ProcessEnd::interrupted.
+//
+// With a process_file, the running group is recorded there (pid = process group id, its start
+// time in clock ticks since boot, the boot id and the host name) and the file is removed once the
+// group has ended. A process_file left by a pantopt that was killed (SIGKILL) names a group that
+// may still run: before starting, run_process() ends that group (SIGTERM, kill_grace_s, SIGKILL),
+// but only when it is on this host and boot and really is that pipeline (the leader's start time
+// matches, or the leader is gone and every member started after it), and says so on stderr.
+// stdout_path, stderr_path and the process file are created without following a symlink at that
+// name (a symlink there is replaced by a fresh file; its target is never touched).
 // Safe to call from several threads at once.
 //
 //   ProcessRequest request;
@@ -31,9 +43,11 @@ struct ProcessRequest {
   std::map<std::string, std::string> extra_env;
   double timeout_s = 3600.0;
   double kill_grace_s = 10.0;
+  bool stop_on_interrupt = false;  // end the group on request_batch_stop()
+  std::string process_file;        // where the running group is recorded; empty: nowhere
 };
 
-enum class ProcessEnd { exited, signalled, timed_out, not_started };
+enum class ProcessEnd { exited, signalled, timed_out, not_started, interrupted };
 
 struct ProcessOutcome {
   ProcessEnd end = ProcessEnd::not_started;
@@ -46,6 +60,23 @@ struct ProcessOutcome {
 // Throws pantopt::Error only when the output files cannot be created; a program that cannot be
 // started is reported as ProcessEnd::not_started.
 ProcessOutcome run_process(const ProcessRequest& request);
+
+// The file execve() would run for argv[0] = `name` (the same PATH lookup as run_process(), with the
+// PATH of `extra_env` when it sets one), or "" with `error` saying why. A name with a '/' is
+// returned as it is when it is an executable file (relative names: to the current directory).
+std::string find_program(const std::string& name,
+                         const std::map<std::string, std::string>& extra_env, std::string& error);
+
+// Opens `path` for writing, created or truncated, without following a symlink there: a symlink
+// (or other non-regular file) at that name is removed and a fresh file created (O_NOFOLLOW,
+// O_EXCL). Returns the descriptor (close-on-exec); throws pantopt::Error when it cannot.
+int create_own_file(const std::string& path);
+// Writes `text` to `path` the same way (pantopt's own files in a run directory).
+void write_own_file(const std::string& path, const std::string& text);
+
+// Ends the process group recorded in `process_file` if it still runs (see above); returns what it
+// did ("" when nothing ran). Removes the file when its group is gone.
+std::string end_recorded_process(const std::string& process_file, double kill_grace_s);
 
 // The last `max_bytes` of a file (from a line start when cut); empty when it cannot be read.
 std::string read_file_tail(const std::string& path, std::size_t max_bytes);

@@ -70,6 +70,45 @@ CREATE TABLE optima (
     {2, R"sql(
 ALTER TABLE evaluations ADD COLUMN job_id TEXT;
 )sql"},
+    // Replicates: repeated runs of one point (noise) are distinct rows, numbered 0, 1, ... by
+    // import; the unique key gains the replicate index, which SQLite can only do by rebuilding
+    // the table. Every existing row becomes replicate 0 and keeps its id.
+    {3, R"sql(
+CREATE TABLE evaluations_v3 (
+  id INTEGER PRIMARY KEY,
+  campaign_id INTEGER NOT NULL REFERENCES campaigns(id) ON DELETE CASCADE,
+  point_key TEXT NOT NULL,
+  angle_deg REAL,
+  direction TEXT NOT NULL CHECK (direction IN ('downstream', 'upstream')),
+  speed_kmh REAL NOT NULL,
+  fingerprint TEXT NOT NULL,
+  status TEXT NOT NULL CHECK (status IN ('pending', 'ok', 'failed')),
+  uplift_N REAL,
+  baffle_lift_N REAL,
+  outputs_json TEXT NOT NULL DEFAULT '{}' CHECK (json_valid(outputs_json)),
+  components_json TEXT NOT NULL DEFAULT '',
+  source TEXT NOT NULL DEFAULT '',
+  message TEXT NOT NULL DEFAULT '',
+  started_at TEXT NOT NULL DEFAULT '',
+  finished_at TEXT NOT NULL DEFAULT '',
+  attempt INTEGER NOT NULL DEFAULT 1,
+  run_dir TEXT NOT NULL DEFAULT '',
+  job_id TEXT,
+  replicate INTEGER NOT NULL DEFAULT 0 CHECK (replicate >= 0),
+  UNIQUE (campaign_id, point_key, fingerprint, replicate)
+);
+INSERT INTO evaluations_v3 (id, campaign_id, point_key, angle_deg, direction, speed_kmh,
+                            fingerprint, status, uplift_N, baffle_lift_N, outputs_json,
+                            components_json, source, message, started_at, finished_at, attempt,
+                            run_dir, job_id)
+SELECT id, campaign_id, point_key, angle_deg, direction, speed_kmh, fingerprint, status, uplift_N,
+       baffle_lift_N, outputs_json, components_json, source, message, started_at, finished_at,
+       attempt, run_dir, job_id
+FROM evaluations;
+DROP TABLE evaluations;
+ALTER TABLE evaluations_v3 RENAME TO evaluations;
+CREATE INDEX evaluations_by_speed ON evaluations (speed_kmh);
+)sql"},
 };
 
 std::int64_t pragma_integer(Database& db, const std::string& pragma, const std::string& what) {
@@ -142,6 +181,20 @@ int open_store(Database& db) {
   configure(db);
   migrate(db);
   return static_cast<int>(pragma_integer(db, "user_version", "reading the schema version"));
+}
+
+int open_store_read_only(Database& db) {
+  check_identity(db);
+  const std::string what = "opening results store (read-only)";
+  const std::int64_t version = pragma_integer(db, "user_version", what);
+  if (version == 0)
+    throw Error(db.path() + ": not a pantopt results store (empty file), and read-only");
+  if (version != latest_schema_version())
+    throw Error(db.path() + ": results store has schema version " + std::to_string(version) +
+                " and this pantopt needs " + std::to_string(latest_schema_version()) +
+                "; it cannot migrate a read-only file: open it once where it may be written "
+                "(e.g. `pantopt status` as its owner)");
+  return static_cast<int>(version);
 }
 
 }  // namespace pantopt::store

@@ -21,5 +21,8 @@ int latest_schema_version();
 
 // Checks, configures and migrates the connection; returns the schema version now in the file.
 int open_store(Database& db);
+// Checks a read-only connection (no configuration, no migration): throws pantopt::Error when the
+// file is not a pantopt store, is new and empty, or has another schema version than this build's.
+int open_store_read_only(Database& db);
 
 }  // namespace pantopt::store

@@ -2,6 +2,8 @@
 
 #include <sqlite3.h>
 
+#include <cstdio>
+
 #include "pantopt/core/error.hpp"
 
 namespace pantopt::store {
@@ -19,6 +21,45 @@ Database::Database(const std::string& path, int busy_timeout_ms) : path_(path) {
   }
   sqlite3_extended_result_codes(raw, 1);
   sqlite3_busy_timeout(raw, busy_timeout_ms);
+}
+
+namespace {
+
+// "file:" URI of a path: '%', '?' and '#' escaped.
+std::string file_uri(const std::string& path, const std::string& query) {
+  std::string uri = "file:";
+  for (char c : path) {
+    if (c == '%' || c == '?' || c == '#') {
+      char escaped[4];
+      std::snprintf(escaped, sizeof escaped, "%%%02X", static_cast<unsigned char>(c));
+      uri += escaped;
+    } else {
+      uri += c;
+    }
+  }
+  return uri + "?" + query;
+}
+
+}  // namespace
+
+Database::Database(const std::string& path, int busy_timeout_ms, ReadOnly)
+    : path_(path), read_only_(true) {
+  constexpr int flags = SQLITE_OPEN_READONLY | SQLITE_OPEN_URI;
+  for (const char* query : {"mode=ro", "mode=ro&immutable=1"}) {
+    sqlite3* raw = nullptr;
+    const int rc = sqlite3_open_v2(file_uri(path, query).c_str(), &raw, flags, nullptr);
+    db_.reset(raw);
+    if (!db_) throw Error(path + ": cannot open results store: out of memory");
+    if (rc == SQLITE_OK) {
+      sqlite3_extended_result_codes(raw, 1);
+      sqlite3_busy_timeout(raw, busy_timeout_ms);
+      // The first read is where a WAL file without its -shm fails.
+      if (sqlite3_exec(raw, "SELECT count(*) FROM sqlite_schema", nullptr, nullptr, nullptr) ==
+          SQLITE_OK)
+        return;
+    }
+  }
+  fail("cannot open results store read-only");
 }
 
 void Database::exec(const std::string& sql, const std::string& what) {
@@ -120,16 +161,22 @@ std::string Statement::text(int column) const {
                      static_cast<std::size_t>(sqlite3_column_bytes(statement_.get(), column)));
 }
 
-Transaction::Transaction(Database& db) : db_(&db) {
-  db.exec("BEGIN IMMEDIATE", "starting a write transaction");
+Transaction::Transaction(Database& db)
+    : db_(&db), nested_(sqlite3_get_autocommit(db.handle()) == 0) {
+  db.exec(nested_ ? "SAVEPOINT pantopt_nested" : "BEGIN IMMEDIATE", "starting a write transaction");
 }
 
 Transaction::~Transaction() {
-  if (open_) sqlite3_exec(db_->handle(), "ROLLBACK", nullptr, nullptr, nullptr);
+  if (!open_) return;
+  if (nested_)
+    sqlite3_exec(db_->handle(), "ROLLBACK TO pantopt_nested; RELEASE pantopt_nested", nullptr,
+                 nullptr, nullptr);
+  else
+    sqlite3_exec(db_->handle(), "ROLLBACK", nullptr, nullptr, nullptr);
 }
 
 void Transaction::commit() {
-  db_->exec("COMMIT", "committing");
+  db_->exec(nested_ ? "RELEASE pantopt_nested" : "COMMIT", "committing");
   open_ = false;
 }
 

@@ -1,8 +1,10 @@
 // Internal to pantopt::core (the results store): thin RAII wrappers over the sqlite3 C API.
 //
 // Database owns a connection, Statement a prepared statement (bound by parameter name), Transaction
-// a BEGIN IMMEDIATE ... COMMIT that rolls back when left by an exception. Every failure throws
-// pantopt::Error as "<path>: <what>: <sqlite message>". <sqlite3.h> stays in sqlite.cpp.
+// a BEGIN IMMEDIATE ... COMMIT that rolls back when left by an exception (inside another
+// transaction: a SAVEPOINT, so that the outer one decides; ResultsStore::in_one_transaction). Every
+// failure throws pantopt::Error as "<path>: <what>: <sqlite message>". <sqlite3.h> stays in
+// sqlite.cpp.
 //
 //   store::Database db("study.db", 10000);
 //   store::Transaction tx(db);
@@ -26,6 +28,11 @@ class Database {
   // Opens read-write, creating the file when it does not exist. A statement that finds the file
   // locked by another connection retries for up to busy_timeout_ms before failing.
   Database(const std::string& path, int busy_timeout_ms);
+  // Opens an existing file read-only (SQLITE_OPEN_READONLY, URI mode=ro); when SQLite cannot
+  // read it so (a WAL file whose -shm cannot be created in a read-only folder), as immutable.
+  struct ReadOnly {};
+  Database(const std::string& path, int busy_timeout_ms, ReadOnly);
+  bool read_only() const { return read_only_; }
 
   const std::string& path() const { return path_; }
   sqlite3* handle() const { return db_.get(); }
@@ -46,6 +53,7 @@ class Database {
   std::string path_;
   std::unique_ptr<sqlite3, Close> db_;
   mutable int failure_code_ = 0;
+  bool read_only_ = false;
 };
 
 class Statement {
@@ -95,6 +103,7 @@ class Transaction {
  private:
   Database* db_;
   bool open_ = true;
+  bool nested_ = false;  // a SAVEPOINT inside an outer transaction
 };
 
 }  // namespace pantopt::store

@@ -56,6 +56,7 @@ struct EvaluatorSpec {
   CommandSettings command;           // kind command (campaign_dir filled in)
   double max_abs_uplift_N = kDefaultMaxAbsUpliftN;  // larger results are stored as failed
   double max_failure_fraction = 0.5;                // RefinementSettings::max_failure_fraction
+  bool smoke_test = false;  // evaluate one design point first; stop when it fails
   // kind command: geometry for results carrying component loads (absolute; empty: the default
   // generic-1600 frame), through pantograph::ComponentStaticsEvaluator
   std::string geometry_path;

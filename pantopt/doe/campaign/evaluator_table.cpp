@@ -17,8 +17,8 @@ const std::vector<std::string> kCommandKeys = {"argv",         "direction_names"
 
 const std::vector<std::string>& evaluator_table_keys() {
   static const std::vector<std::string> keys = [] {
-    std::vector<std::string> all = {"kind", "case", "parameters", "max_abs_uplift_N",
-                                    "max_failure_fraction"};
+    std::vector<std::string> all = {
+        "kind", "case", "parameters", "max_abs_uplift_N", "max_failure_fraction", "smoke_test"};
     all.insert(all.end(), kCommandKeys.begin(), kCommandKeys.end());
     return all;
   }();
@@ -116,6 +116,7 @@ void read_evaluator_table(const TomlTable& t, const std::string& dir, EvaluatorS
                 "max_failure_fraction must be between 0 and 1, got " + format_compact(*fraction));
     evaluator.max_failure_fraction = *fraction;
   }
+  evaluator.smoke_test = t.boolean("smoke_test").value_or(evaluator.smoke_test);
   if (kind == "slurm")
     t.fail_at("kind",
               "kind \"slurm\" is an executor, not an evaluator: use kind = \"command\" here and "

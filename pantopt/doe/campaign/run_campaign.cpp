@@ -1,11 +1,14 @@
 #include "pantopt/doe/campaign/run_campaign.hpp"
 
+#include <algorithm>
 #include <filesystem>
 #include <utility>
 #include <vector>
 
+#include "pantopt/core/command_evaluator.hpp"
 #include "pantopt/core/error.hpp"
 #include "pantopt/core/local_executor.hpp"
+#include "pantopt/core/number_text.hpp"
 #include "pantopt/core/results_store.hpp"
 #include "pantopt/core/run_lock.hpp"
 #include "pantopt/doe/campaign_runner.hpp"
@@ -31,10 +34,55 @@ std::unique_ptr<Executor> make_executor(const ExecutorSpec& spec, const Evaluato
   return std::make_unique<SlurmExecutor>(settings, *command);
 }
 
+namespace {
+
+// Before the design is spent (and before the store is touched).
+void preflight_checks(const CampaignSpec& spec) {
+  // 1. The program can be started (else every point of the design fails the same way).
+  if (spec.evaluator.kind == EvaluatorKind::command) {
+    const std::string problem = CommandEvaluator(spec.evaluator.command).program_problem();
+    if (!problem.empty())
+      throw Error(spec.file + ": [evaluator] " + problem +
+                  " (pre-flight check: nothing was evaluated)");
+  }
+  // 2. The window admits a contact force at every speed: min < max and max > 0 (contact =
+  //    static uplift + aerodynamic uplift, and the aerodynamic uplift may have either sign, so
+  //    any such window can be met by some uplift; an empty one by none).
+  for (double speed_kmh : spec.problem.speeds_kmh) {
+    const WindowLimits limits = spec.problem.window.limits_at(speed_kmh);
+    if (!(limits.min_N < limits.max_N) || !(limits.max_N > 0.0))
+      throw Error(spec.file + ": [problem] the contact-force window (" +
+                  spec.problem.window.describe() + ") is " + format_compact(limits.min_N) + " to " +
+                  format_compact(limits.max_N) + " N at " + format_compact(speed_kmh) +
+                  " km/h, which no contact force meets (it needs min < max and max > 0 N); "
+                  "change the window or the speeds (pre-flight check: nothing was evaluated)");
+  }
+}
+
+void smoke_test(const CampaignSpec& spec, EvaluationLedger& ledger) {
+  const auto& speeds = spec.problem.speeds_kmh;
+  const double speed_kmh = *std::min_element(speeds.begin(), speeds.end());
+  const CampaignProblem problem = campaign_problem(spec, speed_kmh);
+  const DesignPoint point{problem.initial_angles_deg.empty()
+                              ? 0.5 * (problem.angle_min_deg + problem.angle_max_deg)
+                              : problem.initial_angles_deg.front(),
+                          spec.problem.directions.front(), speed_kmh};
+  const Evaluation result = ledger.evaluate({point}).front();
+  if (result.status == EvaluationStatus::ok && result.uplift_N) return;
+  throw Error(spec.file + ": [evaluator] smoke_test: the first design point (" + point.describe() +
+              ") failed: " + (result.message.empty() ? "no uplift" : result.message) +
+              (result.run_dir.empty() ? "" : " (run directory " + result.run_dir + ")") +
+              "; nothing else was evaluated. Fix the evaluator, then `pantopt run --retry-failed " +
+              spec.file + "`");
+}
+
+}  // namespace
+
 CampaignRun run_campaign(const CampaignSpec& spec, CampaignObserver* observer,
                          const OptimumDocument& document, const OnSpeedResult& on_result,
                          const CampaignRunOptions& options) {
   const auto evaluator = make_evaluator(spec.evaluator);
+  preflight_checks(spec);
   std::filesystem::create_directories(std::filesystem::path(spec.store_path).parent_path());
   const RunLock lock = RunLock::acquire(spec.store_path);  // before the store is touched
   ResultsStore store(spec.store_path);
@@ -48,6 +96,7 @@ CampaignRun run_campaign(const CampaignSpec& spec, CampaignObserver* observer,
   const auto executor = make_executor(spec.executor, *evaluator);
   EvaluationLedger ledger(store, run.campaign_id, *evaluator, *executor, spec.work_dir, observer,
                           {spec.evaluator.max_abs_uplift_N, options.retry_failed});
+  if (spec.evaluator.smoke_test) smoke_test(spec, ledger);
   const std::string model_name = surrogate::to_string(spec.surrogate.kind);
   const auto& speeds_kmh = spec.problem.speeds_kmh;
   std::vector<CampaignResult> results;

@@ -127,6 +127,14 @@ std::optional<std::string> TomlTable::string(const std::string& key) const {
   return s->get();
 }
 
+std::optional<bool> TomlTable::boolean(const std::string& key) const {
+  const toml::node* n = node(key);
+  if (!n) return std::nullopt;
+  const auto* b = n->as_boolean();
+  if (!b) fail(n->source(), key + " must be true or false, got " + type_name(*n));
+  return b->get();
+}
+
 std::optional<std::string> TomlTable::choice(const std::string& key,
                                              const std::vector<std::string>& names) const {
   auto value = string(key);

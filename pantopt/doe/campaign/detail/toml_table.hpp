@@ -47,6 +47,7 @@ class TomlTable {
   int count(const std::string& key, int min, int fallback) const;
   int count(const std::string& key, int min, int max, int fallback) const;
   std::optional<std::string> string(const std::string& key) const;
+  std::optional<bool> boolean(const std::string& key) const;  // true or false
   // A string that must be one of `names` (else an error with a did-you-mean).
   std::optional<std::string> choice(const std::string& key,
                                     const std::vector<std::string>& names) const;

@@ -1,0 +1,120 @@
+// Pre-flight checks of `pantopt run` (before the design is spent and before the store is made):
+// a missing program or script, a window no contact force meets, and [evaluator] smoke_test; and
+// text from pipelines and stores printed to the terminal with control characters escaped.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "support/campaign_workspace.hpp"
+
+namespace pantopt::test_support {
+namespace {
+
+std::string replaced(std::string text, const std::string& from, const std::string& to) {
+  const std::size_t at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  if (at != std::string::npos) text.replace(at, from.size(), to);
+  return text;
+}
+
+int starts(const CliWorkspace& work) {
+  int n = 0;
+  for (const auto& call : read_calls(work.file("calls.log"))) n += call.event == "start";
+  return n;
+}
+
+TEST(Preflight, AMissingScriptIsRefusedBeforeAnyPointRuns) {
+  CliWorkspace work;
+  CampaignText campaign;
+  campaign.script = "missing.py";  // never written
+  work.write("truth.toml", campaign.text());
+  const CliResult r = work.run({"run", "truth.toml"});
+  EXPECT_EQ(r.exit_status, 1) << r.out;
+  EXPECT_NE(r.err.find("truth.toml: [evaluator] argv[1]: the script '"), std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find("missing.py' that python3 should run does not exist"), std::string::npos)
+      << r.err;
+  EXPECT_FALSE(std::filesystem::exists(work.file(campaign.store())))
+      << "the design was spent on a missing script";
+}
+
+TEST(Preflight, AProgramNotOnPathIsRefused) {
+  CliWorkspace work;
+  CampaignText campaign;
+  work.write("truth.toml",
+             replaced(campaign.text(), "\"/usr/bin/python3\"", "\"no-such-pantopt-pipeline\""));
+  const CliResult r = work.run({"run", "truth.toml"});
+  EXPECT_EQ(r.exit_status, 1);
+  EXPECT_NE(r.err.find("[evaluator] argv[0]: 'no-such-pantopt-pipeline' was not found on PATH"),
+            std::string::npos)
+      << r.err;
+  EXPECT_FALSE(std::filesystem::exists(work.file(campaign.store())));
+}
+
+TEST(Preflight, AWindowNoContactForceMeetsIsRefused) {
+  CliWorkspace work;
+  work.write("truth.py", pipeline_script(""));
+  CampaignText campaign;
+  // EN 50367 upper limit at 350 km/h: 0.00097 * 350^2 + 70 = 188.8 N, below the lower 200 N.
+  work.write("truth.toml", replaced(campaign.text(), "window_N = [110, 180]",
+                                    "window = \"en50367-ac\"\nwindow_lower_N = 200"));
+  const CliResult r = work.run({"run", "truth.toml"});
+  EXPECT_EQ(r.exit_status, 1);
+  EXPECT_NE(r.err.find("is 200 to 188.825 N at 350 km/h, which no contact force meets"),
+            std::string::npos)
+      << r.err;
+  EXPECT_EQ(starts(work), 0);
+  EXPECT_FALSE(std::filesystem::exists(work.file(campaign.store())));
+}
+
+TEST(Preflight, ASmokeTestStopsAfterOneFailedPoint) {
+  CliWorkspace work;
+  work.write("truth.py", pipeline_script("sys.exit('no licence for the solver')"));
+  CampaignText campaign;
+  work.write("truth.toml", replaced(campaign.text(), "kill_grace_s = 1\n",
+                                    "kill_grace_s = 1\nsmoke_test = true\n"));
+  const CliResult r = work.run({"run", "truth.toml"});
+  EXPECT_EQ(r.exit_status, 1);
+  EXPECT_NE(r.err.find("[evaluator] smoke_test: the first design point (angle -17 deg, downstream, "
+                       "350 km/h) failed: exit code 1: no licence for the solver"),
+            std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find("pantopt run --retry-failed truth.toml"), std::string::npos) << r.err;
+  EXPECT_EQ(starts(work), 1) << "the design went on after the smoke test failed";
+
+  // Fixed: the retry evaluates the smoke point again and the campaign goes on to verify.
+  work.write("truth.py", pipeline_script(""));
+  const CliResult fixed = work.run({"run", "truth.toml", "--retry-failed", "--json"});
+  ASSERT_EQ(fixed.exit_status, 0) << fixed.err;
+  EXPECT_TRUE(nlohmann::json::parse(fixed.out).at("verified").get<bool>());
+}
+
+TEST(TerminalText, ControlCharactersFromPipelinesAndStoresAreEscaped) {
+  CliWorkspace work;
+  // A reason with an escape sequence and a bell: printed raw, it recolours the terminal.
+  work.write("truth.py", pipeline_script("if angle == 0:\n"
+                                         "    sys.stderr.write('bad \\x1b[31mred\\x07 end\\n')\n"
+                                         "    sys.exit(3)\n"));
+  CampaignText campaign;
+  campaign.max_evaluations = 6;
+  work.write("truth.toml", campaign.text());
+  const CliResult r = work.run({"run", "truth.toml"});
+  EXPECT_EQ(r.out.find('\x1b'), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("FAILED: exit code 3: bad \\x1b[31mred\\x07 end"), std::string::npos)
+      << r.out;
+  const CliResult status = work.run({"status", "--store", campaign.store()});
+  EXPECT_EQ(status.out.find('\x1b'), std::string::npos) << status.out;
+  EXPECT_NE(status.out.find("bad \\x1b[31mred\\x07 end"), std::string::npos) << status.out;
+
+  // A campaign name from an import may hold a newline: it cannot forge a line of `status`.
+  ASSERT_EQ(work.run({"import", "--store", "other.db", "--campaign", "evil\ncampaign 'forged'",
+                      paper_table()})
+                .exit_status,
+            0);
+  const CliResult listed = work.run({"status", "--store", "other.db"});
+  EXPECT_NE(listed.out.find("campaign 'evil\\x0acampaign 'forged''"), std::string::npos)
+      << listed.out;
+}
+
+}  // namespace
+}  // namespace pantopt::test_support
