@@ -1,4 +1,5 @@
 #include "pantopt/app/campaign_report.hpp"
+#include "pantopt/core/terminal_text.hpp"
 
 #include <iomanip>
 #include <utility>
@@ -82,7 +83,7 @@ void print_evaluation_totals(std::ostream& out, const doe::CampaignResult& resul
   out << "  " << result.evaluations << " evaluations (" << result.failed.size() << " failed) at "
       << result.angles_evaluated.size() << " angles; store " << spec.store_path << "\n";
   for (const auto& e : result.failed)
-    out << "  failed: " << e.point.describe() << ": " << e.message << "\n";
+    out << "  failed: " << e.point.describe() << ": " << terminal_text(e.message) << "\n";
 }
 
 }  // namespace
