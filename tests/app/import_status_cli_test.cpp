@@ -171,7 +171,7 @@ TEST(StatusCli, AReadOnlyStoreIsListedFittedAndOptimisedWithoutRecording) {
   ASSERT_EQ(fit.exit_status, 0) << fit.err;
   EXPECT_NE(fit.err.find("is read-only here: the fits are not recorded"), std::string::npos)
       << fit.err;
-  EXPECT_EQ(json::parse(fit.out).at("downstream").at("samples"), 5);
+  EXPECT_EQ(json::parse(fit.out).at("downstream").at("samples"), 4);  // 4 angles
   const CliResult optimum = run_as_nobody(work, "optimize --store study.db --json");
   ASSERT_EQ(optimum.exit_status, 0) << optimum.err;
   EXPECT_NE(optimum.err.find("the optimum is not recorded"), std::string::npos) << optimum.err;
