@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "pantopt/app/json_format.hpp"
+#include "pantopt/core/terminal_text.hpp"
 
 namespace pantopt::app {
 namespace {
@@ -65,7 +66,8 @@ void TextProgress::write_line(const std::string& text, bool /*event*/) {
 
 void TextProgress::on_campaign_started(const std::string& name, const std::string& store_path,
                                        bool resumed) {
-  write_line(std::string(resumed ? "resuming" : "starting") + " campaign '" + name + "' (" +
+  write_line(std::string(resumed ? "resuming" : "starting") + " campaign '" + terminal_text(name) +
+                 "' (" +
                  store_path + ")",
              true);
 }
@@ -101,7 +103,7 @@ void TextProgress::on_evaluation_started(const DesignPoint& point, const std::st
 std::string TextProgress::finished_text(int done, int total, const Evaluation& e) {
   std::string text =
       "  [" + std::to_string(done) + "/" + std::to_string(total) + "] " + e.point.describe() + ": ";
-  text += e.ok() ? "uplift " + number(*e.uplift_N) + " N" : "FAILED: " + e.message;
+  text += e.ok() ? "uplift " + number(*e.uplift_N) + " N" : "FAILED: " + terminal_text(e.message);
   const auto started = started_at_.find(e.point.key());
   if (started != started_at_.end()) {
     text += " (" + one_decimal(seconds_since(started->second)) + " s)";

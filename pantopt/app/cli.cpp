@@ -1,4 +1,5 @@
 #include "pantopt/app/cli.hpp"
+#include "pantopt/core/terminal_text.hpp"
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
@@ -95,7 +96,7 @@ int run_cli(int argc, char** argv) {
               << " (see pantopt --help)\n";
     return 2;
   } catch (const Error& e) {
-    std::cerr << "pantopt: error: " << e.what() << "\n";
+    std::cerr << "pantopt: error: " << terminal_text(e.what(), true) << "\n";
     return 1;
   } catch (const std::exception& e) {
     std::cerr << "pantopt: internal error: " << e.what() << "\n";

@@ -3,17 +3,24 @@
 // with the reason, as a campaign stores such a result, so that no fit ever sees it.
 // A table is CSV (core/evaluation_csv.hpp) or the JSON of `pantopt export --format json` (a file
 // whose first non-blank character is '{'). Rows that name their campaign and fingerprint (an
-// export) are filed under them, unless --campaign is given.
+// export) are filed under them, unless --campaign is given. The whole
+// import is one transaction (all tables or nothing, also when pantopt is killed half-way).
+// Replicates (rows at the same point of one campaign and fingerprint: direction, speed and angle
+// to 1e-6 deg) are kept as rows of their own, numbered 0, 1, ... in the order they come (over all
+// tables), and the count printed says how many points and replicates were stored; fits use every
+// replicate.
 #include <CLI/CLI.hpp>
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
+#include <tuple>
 
 #include "pantopt/app/commands.hpp"
 #include "pantopt/app/evaluation_json.hpp"
@@ -69,42 +76,59 @@ void run_import(const ImportOptions& options) {
   std::vector<std::vector<StoredEvaluation>> tables;
   for (const auto& path : options.csv_paths) tables.push_back(read_table(path));
   ResultsStore store(options.store_path);
-  for (std::size_t i = 0; i < tables.size(); ++i) {
-    const auto& path = options.csv_paths[i];
-    const auto& rows = tables[i];
-    const std::string file_campaign = options.campaign.empty()
-                                          ? "import:" + std::filesystem::path(path).stem().string()
-                                          : options.campaign;
-    std::set<std::string> names;
-    int implausible = 0;
-    for (const auto& stored : rows) {
-      const std::string name =
-          options.campaign.empty() && !stored.campaign.empty() ? stored.campaign : file_campaign;
-      const auto campaign_id = store.ensure_campaign(name, "imported from " + path, "");
-      names.insert(name);
-      const Evaluation row = with_plausible_uplift(stored.evaluation, kDefaultMaxAbsUpliftN,
-                                                   "the limit of pantopt import");
-      implausible += row.status != stored.evaluation.status;
-      store.record_evaluation(
-          campaign_id, stored.fingerprint.empty() ? kImportFingerprint : stored.fingerprint, row);
+  std::vector<std::string> reports;
+  // (campaign, fingerprint, point key) -> replicates stored so far in this import
+  std::map<std::tuple<std::string, std::string, std::string>, int> replicates;
+  store.in_one_transaction([&] {
+    for (std::size_t i = 0; i < tables.size(); ++i) {
+      const auto& path = options.csv_paths[i];
+      const auto& rows = tables[i];
+      const std::string file_campaign =
+          options.campaign.empty() ? "import:" + std::filesystem::path(path).stem().string()
+                                   : options.campaign;
+      std::set<std::string> names;
+      int implausible = 0;
+      int repeats = 0;
+      for (const auto& stored : rows) {
+        const std::string name =
+            options.campaign.empty() && !stored.campaign.empty() ? stored.campaign : file_campaign;
+        const std::string fingerprint =
+            stored.fingerprint.empty() ? kImportFingerprint : stored.fingerprint;
+        const auto campaign_id = store.ensure_campaign(name, "imported from " + path, "");
+        names.insert(name);
+        Evaluation row = with_plausible_uplift(stored.evaluation, kDefaultMaxAbsUpliftN,
+                                               "the limit of pantopt import");
+        implausible += row.status != stored.evaluation.status;
+        row.replicate = replicates[{name, fingerprint, row.point.key()}]++;
+        repeats += row.replicate > 0;
+        store.record_evaluation(campaign_id, fingerprint, row);
+      }
+      if (names.empty()) {  // an empty table still makes its campaign, as before exports existed
+        store.ensure_campaign(file_campaign, "imported from " + path, "");
+        names.insert(file_campaign);
+      }
+      std::string report = "imported " + std::to_string(rows.size()) + " evaluations from " +
+                           path + " into campaign" + (names.size() > 1 ? "s " : " ");
+      std::string separator;
+      for (const auto& name : names) {
+        report += separator + "'" + name + "'";
+        separator = ", ";
+      }
+      report += " of " + options.store_path;
+      std::vector<std::string> notes;
+      if (repeats > 0)
+        notes.push_back(std::to_string(rows.size() - repeats) + " points, " +
+                        std::to_string(repeats) + " replicate" + (repeats == 1 ? "" : "s") +
+                        " of them kept as rows of their own");
+      if (implausible > 0)
+        notes.push_back(std::to_string(implausible) + " stored as failed: |uplift_N| beyond " +
+                        format_compact(kDefaultMaxAbsUpliftN) + " N");
+      for (std::size_t k = 0; k < notes.size(); ++k)
+        report += (k == 0 ? " (" : "; ") + notes[k] + (k + 1 == notes.size() ? ")" : "");
+      reports.push_back(report);
     }
-    if (names.empty()) {  // an empty table still makes its campaign, as before exports existed
-      store.ensure_campaign(file_campaign, "imported from " + path, "");
-      names.insert(file_campaign);
-    }
-    std::cout << "imported " << rows.size() << " evaluations from " << path << " into campaign"
-              << (names.size() > 1 ? "s " : " ");
-    std::string separator;
-    for (const auto& name : names) {
-      std::cout << separator << "'" << name << "'";
-      separator = ", ";
-    }
-    std::cout << " of " << options.store_path;
-    if (implausible > 0)
-      std::cout << " (" << implausible << " stored as failed: |uplift_N| beyond "
-                << format_compact(kDefaultMaxAbsUpliftN) << " N)";
-    std::cout << "\n";
-  }
+  });
+  for (const auto& report : reports) std::cout << report << "\n";
 }
 
 }  // namespace
