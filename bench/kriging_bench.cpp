@@ -1,10 +1,12 @@
 // bench_kriging: fits pantopt's Kriging (Matern-5/2, constant trend) on a training CSV, predicts
-// mean and variance at the rows of a test CSV, and prints one JSON object with the fit and
-// prediction times, the test RMSE and the log-likelihood reached. CSV files have a header line
+// the mean alone and then mean and variance at the rows of a test CSV (one predict_batch() call
+// each), and prints one JSON object with the fit and prediction times, the test RMSE and the
+// log-likelihood reached. CSV files have a header line
 // and the columns x1..xd,y.
 //
 //   bench_kriging --train d2_train_n1000.csv --test d2_test.csv --starts 1
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <fstream>
@@ -60,6 +62,8 @@ int main(int argc, char** argv) {
   app.add_option("--test", test_path, "test CSV (same columns)")->required();
   app.add_option("--starts", starts, "likelihood optimiser starts (the peers use 1)")
       ->check(CLI::PositiveNumber);
+  bool pointwise = false;
+  app.add_flag("--pointwise", pointwise, "also time predict() point by point (with gradients)");
   CLI11_PARSE(app, argc, argv);
   try {
     const SampleSet train = read_csv(train_path);
@@ -77,24 +81,41 @@ int main(int argc, char** argv) {
     model.fit(train);
     const double fit_s = seconds_since(start);
 
-    double squared_error = 0.0, variance_sum = 0.0;
+    // Mean alone, then mean and variance, each by one predict_batch() call over the test rows;
+    // the RMSE and mean variance come from the second.
+    using pantopt::surrogate::PredictOutputs;
     start = std::chrono::steady_clock::now();
-    for (std::size_t i = 0; i < test.size(); ++i) {
-      const pantopt::surrogate::Prediction p = model.predict(test.row(i));
-      squared_error += (p.mean - test.outputs[i]) * (p.mean - test.outputs[i]);
-      variance_sum += p.variance;
-    }
+    const auto means = model.predict_batch(test.inputs, test.dim, PredictOutputs::mean);
+    const double predict_mean_s = seconds_since(start);
+    start = std::chrono::steady_clock::now();
+    const auto both = model.predict_batch(test.inputs, test.dim, PredictOutputs::mean_variance);
     const double predict_s = seconds_since(start);
+    double pointwise_s = -1.0;
+    if (pointwise) {
+      start = std::chrono::steady_clock::now();
+      for (std::size_t i = 0; i < test.size(); ++i) (void)model.predict(test.row(i));
+      pointwise_s = seconds_since(start);
+    }
+    double squared_error = 0.0, variance_sum = 0.0, mean_difference = 0.0;
+    for (std::size_t i = 0; i < test.size(); ++i) {
+      squared_error += (both.mean[i] - test.outputs[i]) * (both.mean[i] - test.outputs[i]);
+      variance_sum += both.variance[i];
+      mean_difference = std::max(mean_difference, std::abs(both.mean[i] - means.mean[i]));
+    }
 
     const pantopt::surrogate::FitSummary summary = model.summary();
     nlohmann::json out = {{"fit_s", fit_s},
                           {"predict_s", predict_s},
+                          {"predict_mean_s", predict_mean_s},
+                          {"predict_pointwise_s", pointwise_s},
+                          {"mean_only_max_difference", mean_difference},
                           {"rmse", std::sqrt(squared_error / static_cast<double>(test.size()))},
                           {"mean_variance", variance_sum / static_cast<double>(test.size())},
                           {"log_likelihood", summary.log_likelihood},
                           {"n", train.size()},
                           {"d", train.dim},
                           {"starts", starts},
+                          {"linear_algebra", pantopt::surrogate::Kriging::linear_algebra()},
                           {"converged", summary.converged}};
     for (const auto& [name, value] : summary.hyperparameters) out["hyper"][name] = value;
     std::cout << out.dump() << "\n";

@@ -26,12 +26,16 @@ std::optional<double> best_contour_angle(const MismatchModel& mismatch,
                                          const std::vector<double>& excluded, double spacing_deg) {
   std::optional<double> best_angle;
   double best_score = 0.0;
-  for (int i = 0; i < kCriterionGridPoints; ++i) {
-    const double angle =
+  std::vector<double> angles(kCriterionGridPoints);
+  for (int i = 0; i < kCriterionGridPoints; ++i)
+    angles[static_cast<std::size_t>(i)] =
         settings.angle_min_deg +
         (settings.angle_max_deg - settings.angle_min_deg) * i / (kCriterionGridPoints - 1);
+  const std::vector<MismatchPrediction> predictions = mismatch.predict_all(angles);
+  for (std::size_t i = 0; i < angles.size(); ++i) {
+    const double angle = angles[i];
     if (distance_to_nearest(angle, excluded) < spacing_deg) continue;
-    const auto m = mismatch.predict(angle);
+    const MismatchPrediction& m = predictions[i];
     const double score = contour_score(settings.criterion, m.mean_N, m.sd_N);
     if (score > best_score) {
       best_score = score;

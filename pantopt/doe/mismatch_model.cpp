@@ -24,6 +24,25 @@ MismatchPrediction MismatchModel::predict(double angle_deg) const {
           pd.mean_gradient[0] - pu.mean_gradient[0]};
 }
 
+std::vector<MismatchPrediction> MismatchModel::predict_all(
+    const std::vector<double>& angles_deg) const {
+  const std::size_t dim = 1 + extra_inputs_.size();
+  std::vector<double> points;
+  points.reserve(angles_deg.size() * dim);
+  for (double angle : angles_deg) {
+    const auto x = input(angle);
+    points.insert(points.end(), x.begin(), x.end());
+  }
+  const auto outputs = surrogate::PredictOutputs::with_gradients;
+  const surrogate::BatchPrediction pd = down_.predict_batch(points, dim, outputs);
+  const surrogate::BatchPrediction pu = up_.predict_batch(points, dim, outputs);
+  std::vector<MismatchPrediction> result(angles_deg.size());
+  for (std::size_t i = 0; i < angles_deg.size(); ++i)
+    result[i] = {pd.mean[i] - pu.mean[i], std::sqrt(std::max(0.0, pd.variance[i] + pu.variance[i])),
+                 pd.mean_gradient[i * dim] - pu.mean_gradient[i * dim]};
+  return result;
+}
+
 double MismatchModel::noise_sd_N() const {
   return std::sqrt(down_.noise_variance() + up_.noise_variance());
 }

@@ -31,6 +31,8 @@ class MismatchModel {
                 std::vector<double> extra_inputs);
 
   MismatchPrediction predict(double angle_deg) const;
+  // predict() at every angle by one predict_batch() call per surrogate (for grid scans).
+  std::vector<MismatchPrediction> predict_all(const std::vector<double>& angles_deg) const;
   // A surrogate's input vector: the angle, then the extra inputs.
   std::vector<double> input(double angle_deg) const;
   // sqrt of the sum of both surrogates' noise variances (0 without a nugget).

@@ -5,6 +5,7 @@
 #include <optional>
 #include <set>
 #include <utility>
+#include <vector>
 
 #include "pantopt/core/error.hpp"
 #include "pantopt/optimize/detail/equalisation_functions.hpp"
@@ -39,10 +40,11 @@ GridScan scan(const EqualisationFunctions& f) {
   const EqualisationProblem& p = f.problem();
   GridScan grid;
   double slope_sum_sq = 0.0;
-  for (int i = 0; i < kGridPoints; ++i) {
-    const double angle =
+  std::vector<double> angles(kGridPoints);
+  for (int i = 0; i < kGridPoints; ++i)
+    angles[static_cast<std::size_t>(i)] =
         p.angle_min_deg + (p.angle_max_deg - p.angle_min_deg) * i / (kGridPoints - 1.0);
-    const AngleState s = f.at(angle);
+  for (const AngleState& s : f.at_all(angles)) {
     slope_sum_sq += s.mismatch_gradient_N_per_deg() * s.mismatch_gradient_N_per_deg();
     const double violation = f.violation_N(s);
     if (violation < grid.least_violation_N) {

@@ -10,7 +10,19 @@ pantopt_layer(surrogate
     kriging/prediction.cpp
     polynomial.cpp
     sample_set.cpp
+    surrogate.cpp
     surrogate_options.cpp
   PUBLIC_DEPS pantopt::core
   PRIVATE_DEPS Eigen3::Eigen Ceres::ceres
 )
+# OpenBLAS's multithreaded LAPACK for the Kriging's Cholesky factor and triangular inverses when
+# the library is found (Debian: libopenblas-dev); Eigen's own kernels otherwise.
+option(PANTOPT_OPENBLAS "Factorise large Kriging correlation matrices with OpenBLAS" ON)
+if(PANTOPT_OPENBLAS)
+  find_library(PANTOPT_OPENBLAS_LIBRARY NAMES openblas)
+  if(PANTOPT_OPENBLAS_LIBRARY)
+    target_link_libraries(pantopt_surrogate PRIVATE ${PANTOPT_OPENBLAS_LIBRARY})
+    set_property(SOURCE kriging/likelihood.cpp APPEND PROPERTY COMPILE_DEFINITIONS
+                 PANTOPT_WITH_OPENBLAS)
+  endif()
+endif()

@@ -43,6 +43,31 @@ std::string format(double value) {
   return out.str();
 }
 
+// Beyond this many samples fit() uses a designed subset of this size (see kriging.hpp).
+constexpr std::size_t kExactFitLimit = 2000;
+
+// A space-filling subset of `size` samples: greedy maximin in the unit box (start at the sample
+// nearest the box centre, then repeatedly the sample farthest from those taken; ties to the
+// lowest index), so the result depends on the data alone. O(n size d).
+SampleSet designed_subset(const SampleSet& data, std::size_t size) {
+  const detail::UnitBox box(data);
+  const Eigen::MatrixXd u = box.scale_all(data).transpose();  // d x n
+  Eigen::VectorXd nearest =
+      (u.colwise() - Eigen::VectorXd::Constant(u.rows(), 0.5)).colwise().squaredNorm().transpose();
+  Eigen::Index next = 0;
+  nearest.minCoeff(&next);
+  nearest.setConstant(std::numeric_limits<double>::infinity());
+  SampleSet subset(data.dim);
+  for (std::size_t taken = 0; taken < size; ++taken) {
+    subset.add(data.row(static_cast<std::size_t>(next)),
+               data.outputs[static_cast<std::size_t>(next)]);
+    nearest = nearest.cwiseMin((u.colwise() - u.col(next)).colwise().squaredNorm().transpose());
+    nearest.maxCoeff(&next);
+    if (!(nearest[next] > 0.0)) break;  // only repeats of taken points are left
+  }
+  return subset;
+}
+
 }  // namespace
 
 struct Kriging::Impl {
@@ -131,6 +156,19 @@ void Kriging::fit_selected(const SampleSet& data) {
 }
 
 void Kriging::fit(const SampleSet& data) {
+  if (data.size() > kExactFitLimit) {
+    const SampleSet subset = designed_subset(data, kExactFitLimit);
+    fit(subset);
+    FitSummary& s = impl_->summary;
+    const std::string what = "a designed subset of " + std::to_string(subset.size()) + " of " +
+                             std::to_string(data.size()) + " samples";
+    s.model += " on " + what;
+    s.warnings.push_back("kriging: " + std::to_string(data.size()) +
+                         " samples exceed the exact-fit limit of " +
+                         std::to_string(kExactFitLimit) + ": fitted to " + what +
+                         " (greedy maximin in the unit box); the LOO statistics are the subset's");
+    return;
+  }
   if (impl_->options.nugget == NuggetMode::automatic || impl_->options.choose_kernel)
     return fit_selected(data);
   Impl& m = *impl_;
@@ -238,6 +276,54 @@ Prediction Kriging::predict(const std::vector<double>& x) const {
   return p;
 }
 
+BatchPrediction Kriging::predict_batch(const std::vector<double>& points, std::size_t dim,
+                                       PredictOutputs outputs) const {
+  const Impl& m = *impl_;
+  m.require_fitted();
+  check_batch_shape(points, dim);
+  if (static_cast<Eigen::Index>(dim) != m.box.lo.size())
+    throw Error("kriging predict_batch: points have " + std::to_string(dim) +
+                " inputs, the model has " + std::to_string(m.box.lo.size()));
+  const Eigen::Index d = static_cast<Eigen::Index>(dim);
+  const Eigen::Index count = static_cast<Eigen::Index>(points.size() / dim);
+  const Eigen::Map<const Eigen::MatrixXd> raw(points.data(), d, count);
+  BatchPrediction b;
+  b.dim = dim;
+  const std::size_t size = static_cast<std::size_t>(count);
+  const bool variance = outputs != PredictOutputs::mean;
+  const bool gradients = outputs == PredictOutputs::with_gradients;
+  if (m.constant) {
+    b.mean.assign(size, m.y_mean);
+    if (variance) b.variance.assign(size, 0.0);
+    if (gradients) {
+      b.mean_gradient.assign(size * dim, 0.0);
+      b.variance_gradient.assign(size * dim, 0.0);
+    }
+    return b;
+  }
+  const Eigen::MatrixXd u =
+      (raw.colwise() - m.box.lo).array().colwise() / m.box.range.array();  // d x count
+  const kriging::StandardBatch s =
+      kriging::predict_batch_standardised(m.problem, m.factorisation, u, outputs, 2);
+  b.mean.resize(size);
+  Eigen::Map<Eigen::VectorXd>(b.mean.data(), count) = m.y_mean + m.y_sd * s.mean.array();
+  const double y_var = m.y_sd * m.y_sd;
+  if (variance) {
+    b.variance.resize(size);
+    Eigen::Map<Eigen::VectorXd>(b.variance.data(), count) = y_var * s.variance;
+  }
+  if (gradients) {
+    b.mean_gradient.resize(size * dim);
+    b.variance_gradient.resize(size * dim);
+    const Eigen::ArrayXd per_raw = m.box.range.array().inverse();
+    Eigen::Map<Eigen::MatrixXd>(b.mean_gradient.data(), d, count) =
+        (m.y_sd * s.mean_gradient).array().colwise() * per_raw;
+    Eigen::Map<Eigen::MatrixXd>(b.variance_gradient.data(), d, count) =
+        (y_var * s.variance_gradient).array().colwise() * per_raw;
+  }
+  return b;
+}
+
 std::vector<double> Kriging::posterior_covariance(
     const std::vector<std::vector<double>>& points) const {
   const Impl& m = *impl_;
@@ -261,6 +347,8 @@ std::vector<double> Kriging::posterior_covariance(
       result[static_cast<std::size_t>(i * count + j)] = m.y_sd * m.y_sd * c(i, j);
   return result;
 }
+
+std::string Kriging::linear_algebra() { return kriging::linear_algebra(); }
 
 FitSummary Kriging::summary() const {
   impl_->require_fitted();

@@ -12,15 +12,22 @@
 //   Kriging model(options);
 //   model.fit(data);                          // throws pantopt::Error on unusable data
 //   Prediction p = model.predict({4.75});     // mean, universal-kriging variance, gradients in x
+//   BatchPrediction b = model.predict_batch({-4.0, 0.0, 4.0}, 1, PredictOutputs::mean);
 //   FitSummary s = model.summary();           // length_scale[x1] (raw units), sigma2, LOO, Q2
 //   std::vector<double> c = model.posterior_covariance({{4.0}, {5.0}});  // 2 x 2, row-major
 //
 // Duplicate inputs switch the nugget from none to estimated (with a warning); constant outputs
 // give a model predicting that constant with zero variance (with a warning). The nugget tau is
 // relative to the process variance: the noise variance is tau * sigma2 ("noise_variance").
+//
+// Size: up to 2000 samples the fit is exact (memory about 3 n^2 doubles at the peak). Beyond 2000
+// it fits an exact Kriging to a designed subset of 2000 samples (greedy maximin in the unit box:
+// space-filling, repeats dropped) and says so in the model name ("... on a designed subset of
+// 2000 of 20000 samples") and in a warning; predictions then ignore the other samples.
 #pragma once
 
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "pantopt/surrogate/surrogate.hpp"
@@ -37,6 +44,10 @@ class Kriging : public Surrogate {
 
   void fit(const SampleSet& data) override;
   Prediction predict(const std::vector<double>& x) const override;
+  // Matrix products over blocks of points, on up to two threads when the work is large (see
+  // surrogate.hpp); agrees with predict() to rounding.
+  BatchPrediction predict_batch(const std::vector<double>& points, std::size_t dim,
+                                PredictOutputs outputs) const override;
   FitSummary summary() const override;
   std::unique_ptr<Surrogate> clone() const override;
   double noise_variance() const override;
@@ -47,6 +58,9 @@ class Kriging : public Surrogate {
   // constant model. For sampling joint posterior paths. Throws pantopt::Error before fit() or for
   // a point of the wrong dimension.
   std::vector<double> posterior_covariance(const std::vector<std::vector<double>>& points) const;
+  // The kernels that factorise the correlation matrix ("Eigen", or OpenBLAS's LAPACK for large
+  // n when built with it), for benchmark reports.
+  static std::string linear_algebra();
 
  private:
   void fit_selected(const SampleSet& data);

@@ -12,9 +12,13 @@
 //   model->fit(data);                                 // throws pantopt::Error on unusable data
 //   Prediction p = model->predict({4.75});            // mean, variance and their gradients in x
 //   FitSummary s = model->summary();                  // hyperparameters, LOO RMSE, Q2, warnings
+//   BatchPrediction b = model->predict_batch({-5.0, 0.0, 5.0}, 1, PredictOutputs::mean_variance);
 //
 // predict() is const and thread-compatible; the gradients are with respect to the raw (unscaled)
-// inputs, in output units per input unit.
+// inputs, in output units per input unit. predict_batch() predicts at many points in one call (a
+// row-major matrix, one point of the model's dimension per row) with only the outputs asked for;
+// Kriging does it with matrix products (one pass over the cross-correlations, one triangular
+// product for the variances), far faster than predict() point by point.
 #pragma once
 
 #include <memory>
@@ -33,6 +37,21 @@ struct Prediction {
   std::vector<double> variance_gradient;
 };
 
+// What predict_batch() computes: each level adds to the one before it.
+enum class PredictOutputs { mean, mean_variance, with_gradients };
+
+// Results at m points. mean: m values; variance: m values (>= 0) unless only the mean was asked
+// for; mean_gradient and variance_gradient: m x dim, row-major (point i's gradient in
+// [i * dim, (i + 1) * dim)), only with PredictOutputs::with_gradients.
+struct BatchPrediction {
+  std::size_t dim = 0;
+  std::vector<double> mean;
+  std::vector<double> variance;
+  std::vector<double> mean_gradient;
+  std::vector<double> variance_gradient;
+  std::size_t size() const { return mean.size(); }
+};
+
 struct FitSummary {
   std::string model;  // "kriging(matern52, constant trend)", "linear", ...
   std::vector<std::pair<std::string, double>> hyperparameters;
@@ -45,11 +64,18 @@ struct FitSummary {
   std::vector<std::string> warnings;  // jitter added, nugget estimated at its bound, ...
 };
 
+// Throws pantopt::Error unless points.size() is a whole multiple of dim (dim > 0).
+void check_batch_shape(const std::vector<double>& points, std::size_t dim);
+
 class Surrogate {
  public:
   virtual ~Surrogate() = default;
   virtual void fit(const SampleSet& data) = 0;
   virtual Prediction predict(const std::vector<double>& x) const = 0;
+  // points: row-major, points.size() a multiple of the model's input dimension `dim`. The default
+  // calls predict() per point; throws pantopt::Error when points.size() is not a multiple of dim.
+  virtual BatchPrediction predict_batch(const std::vector<double>& points, std::size_t dim,
+                                        PredictOutputs outputs) const;
   virtual FitSummary summary() const = 0;
   virtual std::unique_ptr<Surrogate> clone() const = 0;
   // Variance of the noise the fit attributes to the observations (output units squared): the

@@ -55,24 +55,59 @@ DirectionState EqualisationFunctions::predict(const surrogate::Surrogate& model,
   input.push_back(angle_deg);
   input.insert(input.end(), problem_.extra_inputs.begin(), problem_.extra_inputs.end());
   const surrogate::Prediction p = model.predict(input);
+  return state_of(angle_deg, name, p.mean, p.variance,
+                  p.mean_gradient.empty() ? nullptr : p.mean_gradient.data(),
+                  p.variance_gradient.empty() ? nullptr : p.variance_gradient.data());
+}
+
+DirectionState EqualisationFunctions::state_of(double angle_deg, const char* name, double mean,
+                                               double variance, const double* mean_gradient,
+                                               const double* variance_gradient) const {
   // Built only on failure: this runs for every grid point and every Ipopt evaluation.
   const auto where = [&] {
     return std::string(name) + " surrogate at angle " + number(angle_deg) + " deg";
   };
-  if (p.mean_gradient.empty()) throw Error(where() + " returned no mean gradient");
-  if (!std::isfinite(p.mean) || !std::isfinite(p.variance) || !std::isfinite(p.mean_gradient[0])) {
-    throw Error(where() + " returned a non-finite prediction (mean " + number(p.mean) +
-                ", variance " + number(p.variance) + ")");
+  if (mean_gradient == nullptr) throw Error(where() + " returned no mean gradient");
+  if (!std::isfinite(mean) || !std::isfinite(variance) || !std::isfinite(mean_gradient[0])) {
+    throw Error(where() + " returned a non-finite prediction (mean " + number(mean) +
+                ", variance " + number(variance) + ")");
   }
-  DirectionState state{p.mean, std::max(0.0, p.variance), p.mean_gradient[0], 0.0};
+  DirectionState state{mean, std::max(0.0, variance), mean_gradient[0], 0.0};
   // The variance's gradient enters only the robust window (robust_k > 0).
-  if (robust() && p.variance > 0.0) {
-    if (p.variance_gradient.empty()) throw Error(where() + " returned no variance gradient");
-    if (!std::isfinite(p.variance_gradient[0]))
+  if (robust() && variance > 0.0) {
+    if (variance_gradient == nullptr) throw Error(where() + " returned no variance gradient");
+    if (!std::isfinite(variance_gradient[0]))
       throw Error(where() + " returned a non-finite variance gradient");
-    state.uplift_variance_gradient_N2_per_deg = p.variance_gradient[0];
+    state.uplift_variance_gradient_N2_per_deg = variance_gradient[0];
   }
   return state;
+}
+
+std::vector<AngleState> EqualisationFunctions::at_all(const std::vector<double>& angles_deg) const {
+  const std::size_t dim = 1 + problem_.extra_inputs.size();
+  std::vector<double> points;
+  points.reserve(angles_deg.size() * dim);
+  for (double angle : angles_deg) {
+    points.push_back(angle);
+    points.insert(points.end(), problem_.extra_inputs.begin(), problem_.extra_inputs.end());
+  }
+  std::vector<AngleState> states(angles_deg.size());
+  const std::array<const surrogate::Surrogate*, 2> models{&down_, &up_};
+  const std::array<const char*, 2> names{"downstream", "upstream"};
+  for (int d : {kDown, kUp}) {
+    const surrogate::BatchPrediction b =
+        models[d]->predict_batch(points, dim, surrogate::PredictOutputs::with_gradients);
+    const bool gradients = b.mean_gradient.size() == angles_deg.size() * dim;
+    const bool variance_gradients = b.variance_gradient.size() == angles_deg.size() * dim;
+    for (std::size_t i = 0; i < angles_deg.size(); ++i) {
+      states[i].angle_deg = angles_deg[i];
+      states[i].direction[d] =
+          state_of(angles_deg[i], names[d], b.mean[i], b.variance[i],
+                   gradients ? &b.mean_gradient[i * dim] : nullptr,
+                   variance_gradients ? &b.variance_gradient[i * dim] : nullptr);
+    }
+  }
+  return states;
 }
 
 AngleState EqualisationFunctions::at(double angle_deg) const {

@@ -11,6 +11,7 @@
 
 #include <array>
 #include <cmath>
+#include <vector>
 
 #include "pantopt/optimize/equalisation.hpp"
 
@@ -63,6 +64,8 @@ class EqualisationFunctions {
   // Predicts both directions at the angle. Throws pantopt::Error when a surrogate returns a
   // non-finite value or no gradient.
   AngleState at(double angle_deg) const;
+  // at() at every angle, by one predict_batch() call per direction (the grid scans).
+  std::vector<AngleState> at_all(const std::vector<double>& angles_deg) const;
 
   // static uplift + m_d(x); its derivative in the angle is the uplift gradient.
   double contact_N(const AngleState& state, int direction) const;
@@ -83,6 +86,9 @@ class EqualisationFunctions {
  private:
   DirectionState predict(const surrogate::Surrogate& model, double angle_deg,
                          const char* name) const;
+  // Checks one prediction (mean, variance, first gradient components; null when absent).
+  DirectionState state_of(double angle_deg, const char* name, double mean, double variance,
+                          const double* mean_gradient, const double* variance_gradient) const;
 
   const EqualisationProblem& problem_;
   const surrogate::Surrogate& down_;

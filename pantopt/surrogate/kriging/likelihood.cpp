@@ -1,34 +1,95 @@
 #include "pantopt/surrogate/kriging/likelihood.hpp"
 
+#include <array>
 #include <cmath>
+#include <cstdlib>
+#include <exception>
 #include <string>
+#include <thread>
 
 #include "pantopt/core/error.hpp"
 #include "pantopt/surrogate/detail/polynomial_basis.hpp"
 #include "pantopt/surrogate/kriging/kernel.hpp"
 
+#ifdef PANTOPT_WITH_OPENBLAS
+extern "C" {
+void dpotrf_(const char* uplo, const int* n, double* a, const int* lda, int* info);
+void dtrtri_(const char* uplo, const char* diag, const int* n, double* a, const int* lda,
+             int* info);
+void dlauum_(const char* uplo, const int* n, double* a, const int* lda, int* info);
+void openblas_set_num_threads(int threads);
+}
+#endif
+
 namespace pantopt::surrogate::kriging {
 
 namespace {
+
+// From this size on the factorisations go to LAPACK when pantopt is built with OpenBLAS; below it
+// Eigen's own kernels (as fast there, and the small fits of a campaign stay as they were).
+[[maybe_unused]] constexpr Eigen::Index kLapackMin = 128;
 
 constexpr double kFirstJitter = 1e-10;
 constexpr double kLargestJitter = 1e-4;
 constexpr double kSmallestSigma2 = 1e-14;  // standardised units: an exact fit of the trend
 constexpr Eigen::Index kBlock = 64;
-// Lower triangle of R = C + diagonal I (the strict upper triangle is left as it is).
-void fill_correlation(const Problem& problem, const Eigen::MatrixXd& scaled, double diagonal,
+// Below this many samples the pair loops run on one thread (a thread start costs about as much
+// as 50,000 pairs).
+constexpr Eigen::Index kThreadedPairs = 300;
+
+// Calls body(begin, end) on column ranges of the strict lower triangle of an n x n matrix: on two
+// threads with about half of the pairs each when n is large, else once over all columns. The
+// caller reduces per-range results in range order, so results do not depend on the scheduling.
+template <class Body>
+void for_lower_columns(Eigen::Index n, const Body& body) {
+  if (n < kThreadedPairs) {
+    body(Eigen::Index{0}, n, 0);
+    return;
+  }
+  // Columns [0, split) hold n (n - 1) / 4 of the pairs: split = n (1 - 1/sqrt 2).
+  const Eigen::Index split = static_cast<Eigen::Index>(static_cast<double>(n) * 0.29289);
+  std::exception_ptr error;
+  std::thread other([&] {
+    try {
+      body(split, n, 1);
+    } catch (...) {
+      error = std::current_exception();
+    }
+  });
+  body(Eigen::Index{0}, split, 0);
+  other.join();
+  if (error) std::rethrow_exception(error);
+}
+
+// Squared scaled distances between sample j and samples j+1..n-1 (samples: n x d).
+void squared_distances_below(const Eigen::MatrixXd& samples, Eigen::Index j, Eigen::ArrayXd& s) {
+  const Eigen::Index n = samples.rows();
+  const Eigen::Index len = n - j - 1;
+  s = (samples.col(0).tail(len).array() - samples(j, 0)).square();
+  for (Eigen::Index k = 1; k < samples.cols(); ++k)
+    s += (samples.col(k).tail(len).array() - samples(j, k)).square();
+}
+
+// Lower triangle of R = C + diagonal I (the strict upper triangle is left as it is); samples:
+// n x d scaled points.
+void fill_correlation(const Problem& problem, const Eigen::MatrixXd& samples, double diagonal,
                       Eigen::MatrixXd& r) {
   const Eigen::Index n = problem.size();
-  for (Eigen::Index j = 0; j < n; ++j) {
-    r(j, j) = 1.0 + diagonal;
-    for (Eigen::Index i = j + 1; i < n; ++i)
-      r(i, j) = correlation(problem.kernel, (scaled.col(i) - scaled.col(j)).squaredNorm()).value;
-  }
+  for_lower_columns(n, [&](Eigen::Index begin, Eigen::Index end, int) {
+    Eigen::ArrayXd s;
+    for (Eigen::Index j = begin; j < end; ++j) {
+      r(j, j) = 1.0 + diagonal;
+      if (j + 1 == n) continue;
+      squared_distances_below(samples, j, s);
+      Eigen::Map<Eigen::ArrayXd> column(r.col(j).data() + j + 1, n - j - 1);
+      correlations(problem.kernel, s, column, nullptr);
+    }
+  });
 }
 
 // In place: lower triangle of l := l^-1 (l lower triangular; the strict upper triangle is neither
 // read nor written).
-void invert_lower(Eigen::Ref<Eigen::MatrixXd> l) {
+void invert_lower_eigen(Eigen::Ref<Eigen::MatrixXd> l) {
   const Eigen::Index n = l.rows();
   if (n <= kBlock) {
     Eigen::MatrixXd inverse = Eigen::MatrixXd::Identity(n, n);
@@ -40,16 +101,16 @@ void invert_lower(Eigen::Ref<Eigen::MatrixXd> l) {
   auto a = l.topLeftCorner(n1, n1);
   auto b = l.bottomLeftCorner(n2, n1);
   auto c = l.bottomRightCorner(n2, n2);
-  invert_lower(a);  // [A 0; B C]^-1 = [A^-1 0; -C^-1 B A^-1  C^-1]
+  invert_lower_eigen(a);  // [A 0; B C]^-1 = [A^-1 0; -C^-1 B A^-1  C^-1]
   Eigen::MatrixXd product = b * a.triangularView<Eigen::Lower>();
   c.triangularView<Eigen::Lower>().solveInPlace(product);
   b = -product;
-  invert_lower(c);
+  invert_lower_eigen(c);
 }
 
 // In place: lower triangle of w := w' w for w lower triangular (LAPACK's dlauum; the strict
 // upper triangle is neither read nor written). Each block is overwritten only after its last use.
-void lower_gram(Eigen::Ref<Eigen::MatrixXd> w) {
+void lower_gram_eigen(Eigen::Ref<Eigen::MatrixXd> w) {
   const Eigen::Index n = w.rows();
   if (n <= kBlock) {
     const Eigen::MatrixXd lower = w.triangularView<Eigen::Lower>();
@@ -60,10 +121,66 @@ void lower_gram(Eigen::Ref<Eigen::MatrixXd> w) {
   auto w11 = w.topLeftCorner(n1, n1);
   auto w21 = w.bottomLeftCorner(n2, n1);
   auto w22 = w.bottomRightCorner(n2, n2);
-  lower_gram(w11);  // [W11 0; W21 W22]' [W11 0; W21 W22] = [W11'W11 + W21'W21  .; W22'W21  W22'W22]
+  lower_gram_eigen(
+      w11);  // [W11 0; W21 W22]' [W11 0; W21 W22] = [W11'W11 + W21'W21  .; W22'W21  W22'W22]
   w11.selfadjointView<Eigen::Lower>().rankUpdate(w21.transpose());
   w21 = w22.triangularView<Eigen::Lower>().transpose() * w21;  // Eigen evaluates via a temporary
-  lower_gram(w22);
+  lower_gram_eigen(w22);
+}
+
+#ifdef PANTOPT_WITH_OPENBLAS
+// OpenBLAS's LAPACK (C implementations: no hidden Fortran string lengths), multithreaded.
+// OpenBLAS runs on one thread unless OPENBLAS_NUM_THREADS says otherwise: the likelihood starts
+// and the pair loops already use both cores, and OpenBLAS's spinning threads were 5x slower than
+// one thread on this shared 2-core machine under load (fit n = 1000, d = 3: 72 s against 13 s).
+bool use_lapack(Eigen::Index n) {
+  static const bool configured = [] {
+    if (std::getenv("OPENBLAS_NUM_THREADS") == nullptr) openblas_set_num_threads(1);
+    return true;
+  }();
+  (void)configured;
+  return n >= kLapackMin;
+}
+int lapack_size(Eigen::Index n) { return static_cast<int>(n); }
+#endif
+
+// Lower Cholesky factor in place; false when the matrix is not positive definite.
+bool cholesky_lower(Eigen::MatrixXd& a) {
+#ifdef PANTOPT_WITH_OPENBLAS
+  if (use_lapack(a.rows())) {
+    const int n = lapack_size(a.rows()), lda = lapack_size(a.outerStride());
+    int info = 0;
+    dpotrf_("L", &n, a.data(), &lda, &info);
+    return info == 0;
+  }
+#endif
+  Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>, Eigen::Lower> llt(a);
+  return llt.info() == Eigen::Success;
+}
+
+void invert_lower(Eigen::Ref<Eigen::MatrixXd> l) {
+#ifdef PANTOPT_WITH_OPENBLAS
+  if (use_lapack(l.rows())) {
+    const int n = lapack_size(l.rows()), lda = lapack_size(l.outerStride());
+    int info = 0;
+    dtrtri_("L", "N", &n, l.data(), &lda, &info);
+    if (info != 0) throw Error("kriging: the Cholesky factor is singular (LAPACK dtrtri)");
+    return;
+  }
+#endif
+  invert_lower_eigen(l);
+}
+
+void lower_gram(Eigen::Ref<Eigen::MatrixXd> w) {
+#ifdef PANTOPT_WITH_OPENBLAS
+  if (use_lapack(w.rows())) {
+    const int n = lapack_size(w.rows()), lda = lapack_size(w.outerStride());
+    int info = 0;
+    dlauum_("L", &n, w.data(), &lda, &info);
+    return;
+  }
+#endif
+  lower_gram_eigen(w);
 }
 
 Factorisation factorise_impl(const Problem& problem, const Eigen::VectorXd& log_params) {
@@ -77,17 +194,17 @@ Factorisation factorise_impl(const Problem& problem, const Eigen::VectorXd& log_
   f.nugget = problem.nugget_of(log_params);
   f.scaled_points = f.inv_length_scales.asDiagonal() * problem.points;
 
+  const Eigen::MatrixXd samples = f.scaled_points.transpose();
   f.lower.resize(n, n);
-  fill_correlation(problem, f.scaled_points, f.nugget, f.lower);
+  fill_correlation(problem, samples, f.nugget, f.lower);
   for (;;) {
-    Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>, Eigen::Lower> llt(f.lower);
-    if (llt.info() == Eigen::Success) break;
+    if (cholesky_lower(f.lower)) break;
     f.jitter = f.jitter == 0.0 ? kFirstJitter : 10.0 * f.jitter;
     if (f.jitter > kLargestJitter)
       throw Error(
           "kriging: the correlation matrix is not positive definite even with a jitter of " +
           std::to_string(kLargestJitter) + " (duplicate points? try a nugget)");
-    fill_correlation(problem, f.scaled_points, f.nugget + f.jitter, f.lower);
+    fill_correlation(problem, samples, f.nugget + f.jitter, f.lower);
   }
   const Eigen::MatrixXd& lower = f.lower;
   const auto l = lower.triangularView<Eigen::Lower>();
@@ -155,6 +272,17 @@ Problem without_sample(const Problem& problem, Eigen::Index i) {
   return p;
 }
 
+const char* linear_algebra() {
+#ifdef PANTOPT_WITH_OPENBLAS
+  return std::getenv("OPENBLAS_NUM_THREADS") == nullptr
+             ? "OpenBLAS LAPACK (dpotrf, dtrtri, dlauum; 1 thread) from n = 128, Eigen below"
+             : "OpenBLAS LAPACK (dpotrf, dtrtri, dlauum; OPENBLAS_NUM_THREADS) from n = 128, "
+               "Eigen below";
+#else
+  return "Eigen";
+#endif
+}
+
 Factorisation factorise(const Problem& problem, const Eigen::VectorXd& log_params) {
   Factorisation f = factorise_impl(problem, log_params);
   f.inverse_lower = inverse_of_lower(f.lower);
@@ -195,18 +323,24 @@ LikelihoodValue concentrated_log_likelihood(const Problem& problem,
   result.gradient = Eigen::VectorXd::Zero(problem.num_parameters());
   if (problem.nugget == NuggetMode::estimated)
     result.gradient[d] = 0.5 * f.nugget * (a.squaredNorm() - inverse.diagonal().sum());
-  Eigen::VectorXd theta_gradient = Eigen::VectorXd::Zero(d);
-  Eigen::VectorXd h(d), h2(d);
-  for (Eigen::Index j = 0; j < n; ++j) {
-    for (Eigen::Index i = j + 1; i < n; ++i) {
-      // The same distance as in fill_correlation: bit-identical dk/ds. Both triangles
-      // (factor 2) times 1/2, and d k / d log theta_k = dk/ds * (-2 h_k^2).
-      h = scaled.col(i) - scaled.col(j);
-      const double dk_ds = correlation(problem.kernel, h.squaredNorm()).ds;
-      h2 = h.cwiseAbs2();
-      theta_gradient += (-2.0 * (a[i] * a[j] - inverse(i, j)) * dk_ds) * h2;
+  // Both triangles (factor 2) times 1/2, and d k / d log theta_k = dk/ds * (-2 h_k^2); per
+  // column j: sum over i > j of weight_i h_ik^2, weight_i = -2 (a_i a_j - R^-1_ij) dk/ds.
+  const Eigen::MatrixXd samples = scaled.transpose();
+  std::array<Eigen::VectorXd, 2> partial{Eigen::VectorXd::Zero(d), Eigen::VectorXd::Zero(d)};
+  for_lower_columns(n, [&](Eigen::Index begin, Eigen::Index end, int part) {
+    Eigen::ArrayXd s, value, ds, weight;
+    Eigen::VectorXd& sum = partial[static_cast<std::size_t>(part)];
+    for (Eigen::Index j = begin; j < end && j + 1 < n; ++j) {
+      const Eigen::Index len = n - j - 1;
+      squared_distances_below(samples, j, s);
+      value.resize(len);
+      correlations(problem.kernel, s, value, &ds);
+      weight = -2.0 * (a[j] * a.tail(len).array() - inverse.col(j).tail(len).array()) * ds;
+      for (Eigen::Index k = 0; k < d; ++k)
+        sum[k] += (weight * (samples.col(k).tail(len).array() - samples(j, k)).square()).sum();
     }
-  }
+  });
+  const Eigen::VectorXd theta_gradient = partial[0] + partial[1];
   result.gradient.head(d) = theta_gradient;
   return result;
 }

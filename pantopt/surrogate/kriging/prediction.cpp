@@ -1,5 +1,9 @@
 #include "pantopt/surrogate/kriging/prediction.hpp"
 
+#include <algorithm>
+#include <exception>
+#include <thread>
+
 #include "pantopt/surrogate/detail/polynomial_basis.hpp"
 #include "pantopt/surrogate/kriging/kernel.hpp"
 
@@ -80,6 +84,114 @@ LeaveOneOut closed_form_loo(const Factorisation& f) {
   loo.error = f.alpha.cwiseQuotient(p_diagonal);
   loo.variance = f.sigma2 * p_diagonal.cwiseInverse();
   return loo;
+}
+
+}  // namespace pantopt::surrogate::kriging
+
+namespace pantopt::surrogate::kriging {
+
+namespace {
+
+constexpr Eigen::Index kBatchBlock = 128;
+// Below this many kernel evaluations (points x samples) one thread does it all: starting a
+// thread costs about as much as 50,000 evaluations.
+constexpr double kThreadedWork = 4e5;
+
+void predict_columns(const Problem& problem, const Factorisation& f, const Eigen::MatrixXd& points,
+                     const Eigen::MatrixXd& samples, PredictOutputs outputs, Eigen::Index begin,
+                     Eigen::Index end, StandardBatch& out) {
+  const Eigen::Index n = problem.size();
+  const Eigen::Index d = problem.dim();
+  const bool variance = outputs != PredictOutputs::mean;
+  const bool gradients = outputs == PredictOutputs::with_gradients;
+  const auto inverse_lower = f.inverse_lower.triangularView<Eigen::Lower>();
+  Eigen::ArrayXd s(n), ds(n), dr(n);
+  Eigen::MatrixXd r, dk, v, w, g, q;
+  for (Eigen::Index j0 = begin; j0 < end; j0 += kBatchBlock) {
+    const Eigen::Index b = std::min(kBatchBlock, end - j0);
+    r.resize(n, b);
+    if (gradients) dk.resize(n, b);
+    Eigen::MatrixXd basis(f.beta.size(), b);
+    for (Eigen::Index jj = 0; jj < b; ++jj) {
+      const Eigen::Index j = j0 + jj;
+      s = (samples.col(0).array() - f.inv_length_scales[0] * points(0, j)).square();
+      for (Eigen::Index k = 1; k < d; ++k)
+        s += (samples.col(k).array() - f.inv_length_scales[k] * points(k, j)).square();
+      Eigen::Map<Eigen::ArrayXd> column(r.col(jj).data(), n);
+      correlations(problem.kernel, s, column, gradients ? &ds : nullptr);
+      if (gradients) dk.col(jj) = ds.matrix();
+      basis.col(jj) = detail::polynomial_basis(points.col(j), problem.trend_degree);
+    }
+    out.mean.segment(j0, b) = basis.transpose() * f.beta + r.transpose() * f.alpha;
+    if (!variance) continue;
+    v.noalias() = inverse_lower * r;  // L^-1 r
+    w = basis;
+    w.noalias() -= f.trend_whitened.transpose() * v;  // f - F'R^-1 r
+    g = f.gram.solve(w);
+    for (Eigen::Index jj = 0; jj < b; ++jj)
+      out.variance[j0 + jj] = f.sigma2 * (1.0 - v.col(jj).squaredNorm() + w.col(jj).dot(g.col(jj)));
+    if (!gradients) continue;
+    q.noalias() = inverse_lower.transpose() * v;  // R^-1 r
+    for (Eigen::Index jj = 0; jj < b; ++jj) {
+      const Eigen::Index j = j0 + jj;
+      const Eigen::MatrixXd jacobian =
+          detail::polynomial_basis_jacobian(points.col(j), problem.trend_degree);
+      const bool positive = out.variance[j] > 0.0;
+      for (Eigen::Index k = 0; k < d; ++k) {
+        // d r_i / d u_k = 2 dk/ds h_ik / theta_k, h = scaled u - scaled x_i
+        const double scale = 2.0 * f.inv_length_scales[k];
+        dr = scale * dk.col(jj).array() *
+             (f.inv_length_scales[k] * points(k, j) - samples.col(k).array());
+        out.mean_gradient(k, j) = jacobian.col(k).dot(f.beta) + dr.matrix().dot(f.alpha);
+        if (positive) {
+          const Eigen::VectorXd w_gradient =
+              jacobian.col(k) - f.trend_solved.transpose() * dr.matrix();
+          out.variance_gradient(k, j) =
+              2.0 * f.sigma2 * (w_gradient.dot(g.col(jj)) - dr.matrix().dot(q.col(jj)));
+        } else {
+          out.variance_gradient(k, j) = 0.0;
+        }
+      }
+    }
+  }
+}
+
+}  // namespace
+
+StandardBatch predict_batch_standardised(const Problem& problem, const Factorisation& f,
+                                         const Eigen::MatrixXd& points, PredictOutputs outputs,
+                                         unsigned threads) {
+  const Eigen::Index m = points.cols();
+  const Eigen::Index d = problem.dim();
+  StandardBatch out;
+  out.mean.resize(m);
+  if (outputs != PredictOutputs::mean) out.variance.resize(m);
+  if (outputs == PredictOutputs::with_gradients) {
+    out.mean_gradient.resize(d, m);
+    out.variance_gradient.resize(d, m);
+  }
+  const Eigen::MatrixXd samples = f.scaled_points.transpose();  // n x d: columns vectorise
+  const double work = static_cast<double>(m) * static_cast<double>(problem.size());
+  const Eigen::Index blocks = (m + kBatchBlock - 1) / kBatchBlock;
+  if (threads < 2 || work < kThreadedWork || blocks < 2) {
+    predict_columns(problem, f, points, samples, outputs, 0, m, out);
+  } else {
+    // Two halves on whole blocks; each thread writes its own columns of `out`.
+    const Eigen::Index split = (blocks / 2) * kBatchBlock;
+    std::exception_ptr error;
+    std::thread other([&] {
+      try {
+        predict_columns(problem, f, points, samples, outputs, split, m, out);
+      } catch (...) {
+        error = std::current_exception();
+      }
+    });
+    predict_columns(problem, f, points, samples, outputs, 0, split, out);
+    other.join();
+    if (error) std::rethrow_exception(error);
+  }
+  if (outputs != PredictOutputs::mean) out.variance = out.variance.cwiseMax(0.0);
+  return out;
 }
 
 }  // namespace pantopt::surrogate::kriging

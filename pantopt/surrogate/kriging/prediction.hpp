@@ -6,6 +6,7 @@
 //   StandardPrediction p = predict_standardised(problem, f, u);   // p.mean, p.variance, ...
 //   Eigen::MatrixXd c = posterior_covariance_standardised(problem, f, us);  // us: d x m
 //   LeaveOneOut loo = closed_form_loo(f);                 // z_i - z_hat(-i), variances
+//   StandardBatch b = predict_batch_standardised(problem, f, us, PredictOutputs::mean, 2);
 #pragma once
 
 #include <Eigen/Dense>
@@ -23,6 +24,22 @@ struct StandardPrediction {
 
 StandardPrediction predict_standardised(const Problem& problem, const Factorisation& f,
                                         const Eigen::VectorXd& u);
+
+struct StandardBatch {
+  Eigen::VectorXd mean;               // m
+  Eigen::VectorXd variance;           // m (empty for PredictOutputs::mean)
+  Eigen::MatrixXd mean_gradient;      // d x m, d / d u (only with gradients)
+  Eigen::MatrixXd variance_gradient;  // d x m
+};
+
+// predict_standardised() at every column of `points` (unit box, d x m), computing only the outputs
+// asked for: the cross-correlations by vectorised kernel evaluations, in blocks of columns; the
+// variances by one triangular product L^-1 R_x per block (and R^-1 R_x for their gradients). Up
+// to `threads` threads share the blocks when the work is large enough. Agrees with
+// predict_standardised() to rounding (the vectorised exp differs from std::exp in the last bits).
+StandardBatch predict_batch_standardised(const Problem& problem, const Factorisation& f,
+                                         const Eigen::MatrixXd& points, PredictOutputs outputs,
+                                         unsigned threads);
 
 // The posterior covariance between the points (unit box, one per column of `points`, d x m):
 // sigma2 (k(u_i, u_j) - r_i'R^-1 r_j + w_i'(F'R^-1F)^-1 w_j), the off-diagonal extension of
