@@ -238,6 +238,8 @@ void Kriging::fit(const SampleSet& data) {
 
   const kriging::LeaveOneOut loo = kriging::closed_form_loo(f);
   detail::set_loo_statistics(y, m.y_sd * loo.error, m.y_sd * m.y_sd * loo.variance, s);
+  // Prediction, LOO and the posterior covariance use L^-1 only: the factor's n^2 doubles go.
+  m.factorisation.lower = Eigen::MatrixXd();
 
   for (Eigen::Index k = 0; k < u.cols(); ++k)
     s.hyperparameters.emplace_back("length_scale[x" + std::to_string(k + 1) + "]",
