@@ -67,7 +67,8 @@ void finish(const Problem& p, const Eigen::VectorXd& z_whitened, Factorisation& 
   f.alpha = inverse_lower.transpose() * residual_whitened;
   f.trend_solved = inverse_lower.transpose() * f.trend_whitened;
   const double nd = static_cast<double>(p.size());
-  const double log_det = 2.0 * f.lower.diagonal().array().log().sum();
+  // log det R from L^-1 alone (the fit keeps no L): diag(L^-1) = 1 / diag(L).
+  const double log_det = -2.0 * f.inverse_lower.diagonal().array().log().sum();
   f.log_likelihood = -0.5 * (nd * std::log(2.0 * M_PI * f.sigma2) +
                              residual_whitened.squaredNorm() / f.sigma2 + log_det);
 }
@@ -86,8 +87,8 @@ Conditioned condition(const Problem& problem, const Factorisation& f,
   if (refactorise) {
     Eigen::MatrixXd r = cross_correlation(p.kernel, g.scaled_points, g.scaled_points);
     r.diagonal().array() += diagonal;
-    g.lower = cholesky_or_throw(r, n);
-    g.inverse_lower = inverse_of_lower(g.lower);
+    g.inverse_lower = inverse_of_lower(cholesky_or_throw(r, n));
+    g.lower = Eigen::MatrixXd();  // as a fit leaves it: L^-1 only
     const Eigen::MatrixXd& inverse_factor = g.inverse_lower;
     const auto inverse_lower = inverse_factor.triangularView<Eigen::Lower>();
     g.trend_whitened = inverse_lower * p.trend;
@@ -104,10 +105,7 @@ Conditioned condition(const Problem& problem, const Factorisation& f,
   const Eigen::MatrixXd l22 = cholesky_or_throw(schur, 0);
   const Eigen::MatrixXd l22_inverse = inverse_of_lower(l22);
 
-  g.lower = Eigen::MatrixXd::Zero(total, total);
-  g.lower.topLeftCorner(n, n) = f.lower.triangularView<Eigen::Lower>();
-  g.lower.bottomLeftCorner(m, n) = v.transpose();
-  g.lower.bottomRightCorner(m, m) = l22;
+  g.lower = Eigen::MatrixXd();  // as a fit leaves it: L^-1 only
   g.inverse_lower = Eigen::MatrixXd::Zero(total, total);
   g.inverse_lower.topLeftCorner(n, n) = old_inverse;
   // [A 0; B C]^-1 = [A^-1 0; -C^-1 B A^-1  C^-1]

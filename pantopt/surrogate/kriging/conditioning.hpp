@@ -6,7 +6,8 @@
 //   StandardPrediction p = predict_standardised(c.problem, c.factorisation, u);
 //
 // The incremental update extends the Cholesky factor L of R by the new rows, [L 0; V' L22] with
-// V = L^-1 K and L22 L22' = C - V'V (O(n^2 m) for m new samples), and L^-1 by the block inverse;
+// V = L^-1 K and L22 L22' = C - V'V (O(n^2 m) for m new samples), held as L^-1 by the block
+// inverse (a fit keeps L^-1 only, so neither model holds L; log det R comes from diag(L^-1));
 // the trend coefficients and the weights are then those of the enlarged data (GLS). refactorise =
 // true computes the same model from a new factorisation of the enlarged R (O((n + m)^3)), for
 // checking the update and for measuring it.
