@@ -167,6 +167,42 @@ TEST(CommandEvaluator, TimeoutKillsTheWholeProcessGroup) {
   EXPECT_TRUE(stat.empty() || stat.find(") Z ") != std::string::npos) << stat;
 }
 
+TEST(CommandEvaluator, APipelineIgnoringSigtermIsKilledAfterTheGracePeriod) {
+  ScratchDir dir;
+  // The program itself ignores SIGTERM: only the SIGKILL after kill_grace_s (0.5 s, not the
+  // default 10 s) ends it.
+  const std::string script = dir.script("eval.sh", "trap '' TERM\nsleep 30 &\nwait\nwait\n");
+  CommandSettings s = settings_for(script, dir);
+  s.timeout_s = 0.5;
+  s.kill_grace_s = 0.5;
+  const auto start = std::chrono::steady_clock::now();
+  const Evaluation e = run(s, dir);
+  const double elapsed =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  EXPECT_EQ(e.status, EvaluationStatus::failed);
+  EXPECT_EQ(e.message, "timed out after 0.5 s (process group terminated)");
+  EXPECT_GE(elapsed, 1.0);  // the timeout and the whole grace period
+  EXPECT_LT(elapsed, 3.0);  // not the default grace of 10 s
+}
+
+TEST(CommandEvaluator, TheTimeoutSendsSigtermToTheWholeGroup) {
+  ScratchDir dir;
+  // A child of the pipeline notes the SIGTERM it gets; the program itself ignores it (set after
+  // starting the child, which would otherwise inherit the ignored signal), so only a SIGTERM to
+  // the group writes the note, during the grace period before SIGKILL ends them all.
+  const std::string script =
+      dir.script("eval.sh",
+                 "sh -c 'trap \"echo term > term.txt; exit 0\" TERM; sleep 30 & wait' &\n"
+                 "trap '' TERM\n"
+                 "sleep 30 &\nwait\nwait\n");
+  CommandSettings s = settings_for(script, dir);
+  s.timeout_s = 0.5;
+  s.kill_grace_s = 1.0;
+  const Evaluation e = run(s, dir);
+  EXPECT_EQ(e.status, EvaluationStatus::failed);
+  EXPECT_EQ(read_text(dir.path() / "runs/p1/term.txt"), "term\n");
+}
+
 TEST(CommandEvaluator, RetriesKeepEarlierOutputAndCountAttempts) {
   ScratchDir dir;
   // Fails on the first call, succeeds on the second (a counter beside the script).

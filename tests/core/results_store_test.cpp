@@ -168,10 +168,12 @@ TEST(ResultsStore, RecordingThePointAgainUpdatesItsRow) {
   TempDir dir;
   ResultsStore store(dir.file("study.db"));
   const std::int64_t c = store.ensure_campaign("c", "", "");
-  Evaluation pending = full_evaluation();
+  // A pending row as the ledger writes it: the point, no results yet.
+  Evaluation pending;
+  pending.point = full_evaluation().point;
   pending.status = EvaluationStatus::pending;
-  pending.uplift_N.reset();
   const std::int64_t first = store.record_evaluation(c, "f", pending);
+  ASSERT_TRUE(store.evaluations({})[0].evaluation.outputs.empty());
   const Evaluation done = full_evaluation();
   EXPECT_EQ(store.record_evaluation(c, "f", done), first);
 

@@ -167,6 +167,21 @@ TEST(CampaignRunner, FailedEvaluationsAreListedAndTheOthersStillVerify) {
   EXPECT_EQ(result.failed[0].message, "solver diverged");
 }
 
+TEST(CampaignRunner, ARangeThatMissesTheRootIsNotVerifiedAtItsEnd) {
+  // The angle range cut to [-17, 3] deg: the curves cross near 5 deg, outside it. At 3 deg the
+  // evaluated mismatch is about 34 N: the campaign must not report 3 deg as verified.
+  Fixture f;
+  FormulaEvaluator evaluator(down_uplift, up_uplift);
+  auto problem = open_window_problem();
+  problem.angle_max_deg = 3.0;
+  problem.initial_angles_deg = {-17.0, -7.0, 3.0};
+  problem.refine.max_evaluations = 16;
+  ASSERT_GT(true_root(), 3.5);
+  const auto result = run_campaign(f, evaluator, problem);
+  EXPECT_FALSE(result.verified) << result.optimum.angle_deg << " deg: " << result.stop_reason;
+  EXPECT_NE(result.stop, StopReason::verified) << result.stop_reason;
+}
+
 TEST(CampaignRunner, ASpentBudgetIsSaidAsSuch) {
   Fixture f;
   FormulaEvaluator evaluator(down_uplift, up_uplift);

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <set>
+#include <vector>
 
 #include "pantopt/core/error.hpp"
 
@@ -50,18 +51,35 @@ TEST(Design, LatinHypercubeHasOnePointPerStratumInEveryInput) {
   EXPECT_EQ(rows, latin_hypercube_design(kAngleSpeedBox, n, 7)) << "deterministic for a seed";
 }
 
+// The maximin criterion: the smallest distance between two rows, in the unit box.
+double min_unit_distance(const DesignRows& rows) {
+  double best = 1e300;
+  for (std::size_t a = 0; a < rows.size(); ++a)
+    for (std::size_t b = a + 1; b < rows.size(); ++b)
+      best = std::min(
+          best, std::hypot((rows[a][0] - rows[b][0]) / 34.0, (rows[a][1] - rows[b][1]) / 150.0));
+  return best;
+}
+
 TEST(Design, MaximinSpreadsPointsBetterThanOneRandomHypercube) {
-  auto min_distance = [](const DesignRows& rows) {
-    double best = 1e300;
-    for (std::size_t a = 0; a < rows.size(); ++a)
-      for (std::size_t b = a + 1; b < rows.size(); ++b)
-        best = std::min(
-            best, std::hypot((rows[a][0] - rows[b][0]) / 34.0, (rows[a][1] - rows[b][1]) / 150.0));
-    return best;
-  };
-  const double chosen = min_distance(latin_hypercube_design(kAngleSpeedBox, 10, 3, 200));
-  const double single = min_distance(latin_hypercube_design(kAngleSpeedBox, 10, 3, 1));
-  EXPECT_GE(chosen, single);
+  const double chosen = min_unit_distance(latin_hypercube_design(kAngleSpeedBox, 10, 3, 200));
+  const double single = min_unit_distance(latin_hypercube_design(kAngleSpeedBox, 10, 3, 1));
+  EXPECT_GT(chosen, single);
+}
+
+TEST(Design, MaximinOfManyCandidatesBeatsTheMedianPlainHypercube) {
+  // The criterion of 101 plain (single-candidate) hypercubes over seeds: the best of 200
+  // candidates beats their median for every seed, by far (measured: 1.6 to 2.1 times for seeds
+  // 1 to 5).
+  std::vector<double> plain;
+  for (unsigned seed = 1000; seed < 1101; ++seed)
+    plain.push_back(min_unit_distance(latin_hypercube_design(kAngleSpeedBox, 10, seed, 1)));
+  std::nth_element(plain.begin(), plain.begin() + 50, plain.end());
+  const double median = plain[50];
+  for (unsigned seed = 1; seed <= 5; ++seed) {
+    const double chosen = min_unit_distance(latin_hypercube_design(kAngleSpeedBox, 10, seed));
+    EXPECT_GT(chosen, 1.4 * median) << "seed " << seed;
+  }
 }
 
 TEST(Design, SobolPointsAreDistinctAndInside) {

@@ -85,6 +85,18 @@ TEST(Verification, AnEvaluatedMismatchOverTheSlopeAboveToleranceIsRejected) {
   EXPECT_NEAR(close.error_deg, 0.29 / 6.0, 1e-9);
 }
 
+TEST(Verification, AnEstimateAtTheRangeEndWithAMismatchThereIsRejected) {
+  // The angle range cut to [-17, 3] deg (root at 5 deg): the solver's estimate sits at 3 deg,
+  // evaluated there, |c - x*| = 0; the mismatch D(3) = -12 N over the slope (2 deg) decides:
+  // e = max(|c - x*|, |D(c)| / |D'(c)|), never the smaller of the two.
+  const Lines lines;
+  const MismatchModel mismatch(lines.down, lines.up, {});
+  const auto v = verify(estimate_at(3.0, 0.01), lines.pair_at(3.0), mismatch, open_window(), kTol);
+  EXPECT_EQ(v.verdict, VerificationVerdict::mismatch_too_large);
+  EXPECT_FALSE(v.verified());
+  EXPECT_FALSE(v.angle_deg.has_value());
+}
+
 TEST(Verification, ARootSdAboveToleranceIsRejected) {
   const Lines lines;
   const MismatchModel mismatch(lines.down, lines.up, {});

@@ -31,7 +31,7 @@ SampleSet read_csv(const std::string& path) {
   return data;
 }
 
-TEST(KrigingAccuracy, D2TestRmseWithinTenPercentOfScikitLearn) {
+TEST(KrigingAccuracy, D2TestRmseAsMeasuredAndBelowScikitLearn) {
   const SampleSet train = read_csv(std::string(PANTOPT_DATA_DIR) + "/bench/d2_train_n200.csv");
   const SampleSet test = read_csv(std::string(PANTOPT_DATA_DIR) + "/bench/d2_test.csv");
   ASSERT_EQ(train.size(), 200u);
@@ -50,7 +50,9 @@ TEST(KrigingAccuracy, D2TestRmseWithinTenPercentOfScikitLearn) {
             << ", LOO RMSE " << s.loo_rmse << ", fit " << fit_s << " s\n";
   for (const auto& [name, value] : s.hyperparameters)
     std::cout << "  " << name << " = " << value << "\n";
-  EXPECT_LE(rmse, 1.1 * 0.038);
+  // Measured 0.01382 (scikit-learn: 0.038); the bound leaves 9 % for other compilers and flags
+  // (the sanitizer build's -O1), not the factor of three a regression could hide in.
+  EXPECT_LE(rmse, 0.015);
   EXPECT_TRUE(s.converged);
 }
 

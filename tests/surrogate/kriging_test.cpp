@@ -116,7 +116,9 @@ TEST(Kriging, DuplicatePointsEstimateANugget) {
   EXPECT_EQ(s.model, "kriging(matern52, constant trend, estimated nugget)");
   const Prediction p = model.predict(data.row(2));
   EXPECT_TRUE(std::isfinite(p.mean));
-  EXPECT_NEAR(p.mean, data.outputs[2] + 0.25, 0.5);
+  // The mean of the two raw values there (measured 0.0024 off), not either of them (0.25 off).
+  EXPECT_NEAR(p.mean, data.outputs[2] + 0.25, 0.02);
+  EXPECT_NEAR(model.predict(data.row(4)).mean, data.outputs[4], 0.02);  // measured 0.0005 off
   EXPECT_GT(p.variance, 0.0);
 }
 
