@@ -27,6 +27,29 @@ option(PANTOPT_WERROR "Treat compiler warnings as errors" OFF)
 add_library(pantopt_warnings INTERFACE)
 target_compile_options(pantopt_warnings INTERFACE -Wall -Wextra $<$<BOOL:${PANTOPT_WERROR}>:-Werror>)
 
+# Sanitizers on every target this project builds (libraries, executable, tests, benchmarks), e.g.
+# -DPANTOPT_SANITIZE=address,undefined (scripts/test.sh's second build, build-asan). A finding
+# aborts the program, so the test that met it fails. Third-party libraries stay uninstrumented.
+set(PANTOPT_SANITIZE "" CACHE STRING "Sanitizers for all targets, e.g. address,undefined")
+if(PANTOPT_SANITIZE)
+  add_compile_options(-fsanitize=${PANTOPT_SANITIZE} -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=${PANTOPT_SANITIZE})
+endif()
+
+# libFuzzer targets in fuzz/ (scripts/fuzz.sh): clang only, in a build directory of their own
+# (-DPANTOPT_FUZZ=ON -DCMAKE_CXX_COMPILER=clang++). The layers are built with coverage
+# instrumentation, AddressSanitizer and UndefinedBehaviorSanitizer.
+option(PANTOPT_FUZZ "Build the libFuzzer targets in fuzz/ (needs clang)" OFF)
+if(PANTOPT_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "PANTOPT_FUZZ needs clang: -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 # The version, from project(VERSION), in one generated header: "pantopt/core/version.hpp".
 set(PANTOPT_GENERATED_INCLUDE_DIR ${PROJECT_BINARY_DIR}/generated)
 configure_file(cmake/version.hpp.in ${PANTOPT_GENERATED_INCLUDE_DIR}/pantopt/core/version.hpp @ONLY)
@@ -67,6 +90,10 @@ add_subdirectory(pantopt/app)
 set_target_properties(pantopt PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/app)
 
 include(cmake/install.cmake)
+
+if(PANTOPT_FUZZ)
+  add_subdirectory(fuzz)
+endif()
 
 option(PANTOPT_BUILD_BENCH "Build the benchmarks in bench/ (not run by CI)" ON)
 if(PANTOPT_BUILD_BENCH)

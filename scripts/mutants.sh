@@ -1,0 +1,121 @@
+#!/usr/bin/env bash
+# pantopt's own mutation check (on demand, not in CI): each one-line mutant of scripts/mutants.txt
+# is applied to a scratch copy of the working tree, the test targets it names are rebuilt and the
+# tests it names run (ctest -R); a mutant is killed when they fail. Prints one row per mutant and
+# exits non-zero when any survived (or its line is no longer found, or it did not build).
+#
+#   scripts/mutants.sh                 # every mutant
+#   scripts/mutants.sh 'doe-|core-'    # the mutants whose id matches an (extended) regex
+#   nice -n 10 scripts/mutants.sh      # as it is meant to run on a shared machine
+#
+# The scratch copy and its build directory stay in $PANTOPT_MUTANTS_DIR (default
+# ${TMPDIR:-/tmp}/pantopt-mutants: src/ and src/build/), so a second run rebuilds only what changed;
+# with ccache the first build reuses the objects of the repository's own build/ (same relative
+# paths under CCACHE_BASEDIR). PANTOPT_MUTANTS_JOBS sets the build and ctest parallelism (2).
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+list="$root/scripts/mutants.txt"
+select=${1:-.}
+work=${PANTOPT_MUTANTS_DIR:-${TMPDIR:-/tmp}/pantopt-mutants}
+jobs=${PANTOPT_MUTANTS_JOBS:-2}
+src="$work/src"
+build="$src/build"
+mkdir -p "$src"
+
+# The scratch copy: tracked and new (not ignored) files of the working tree; files whose content
+# did not change keep their time stamps, so make rebuilds only what differs.
+python3 - "$root" "$src" <<'EOF'
+import filecmp, os, shutil, subprocess, sys
+root, dest = sys.argv[1], sys.argv[2]
+files = subprocess.run(["git", "-C", root, "ls-files", "-z", "--cached", "--others",
+                        "--exclude-standard"], check=True, capture_output=True).stdout
+for name in filter(None, files.decode().split("\0")):
+    a, b = os.path.join(root, name), os.path.join(dest, name)
+    if not os.path.isfile(a) or os.path.islink(a):
+        continue
+    if os.path.isfile(b) and filecmp.cmp(a, b, shallow=False):
+        continue
+    os.makedirs(os.path.dirname(b), exist_ok=True)
+    shutil.copy2(a, b)
+EOF
+
+export CCACHE_BASEDIR="$src"
+launcher=()
+command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+cmake -S "$src" -B "$build" -DCMAKE_BUILD_TYPE=Release -DPANTOPT_WERROR=ON \
+  -DPANTOPT_BUILD_BENCH=OFF "${launcher[@]}" >"$work/configure.log" 2>&1 ||
+  { cat "$work/configure.log"; exit 1; }
+
+# The mutants: id @@ file @@ line text @@ replacement @@ targets @@ ctest regex.
+ids=() files=() froms=() tos=() targets=() regexes=()
+while IFS= read -r line; do
+  case "$line" in '#'* | '') continue ;; esac
+  mapfile -t f < <(python3 -c 'import sys; print("\n".join(sys.argv[1].split(" @@ ")))' "$line")
+  [ ${#f[@]} -eq 6 ] || { echo "mutants.txt: not 6 fields: $line" >&2; exit 2; }
+  [[ "${f[0]}" =~ $select ]] || continue
+  ids+=("${f[0]}") files+=("${f[1]}") froms+=("${f[2]}") tos+=("${f[3]}")
+  targets+=("${f[4]}") regexes+=("${f[5]}")
+done <"$list"
+[ ${#ids[@]} -gt 0 ] || { echo "no mutant id matches '$select'" >&2; exit 2; }
+
+# Rebuilds the given targets and runs the tests matching a regex; output to a log.
+build_and_test() {
+  local log=$1 regex=$2
+  shift 2
+  cmake --build "$build" -j"$jobs" --target "$@" >"$log" 2>&1 || return 2
+  (cd "$build" && ctest -R "$regex" -LE slurm --no-tests=error -j"$jobs" --timeout 300) \
+    >>"$log" 2>&1 || return 1
+  return 0
+}
+
+# Unmutated, every selected test must pass: otherwise a kill would mean nothing.
+all_targets=$(printf '%s\n' "${targets[@]}" | tr ' ' '\n' | sort -u | tr '\n' ' ')
+all_regex=$(printf '(%s)|' "${regexes[@]}")
+all_regex=${all_regex%|}
+echo "mutants: building the scratch copy in $build and running the tests unmutated"
+# shellcheck disable=SC2086
+if ! build_and_test "$work/baseline.log" "$all_regex" $all_targets; then
+  tail -n 40 "$work/baseline.log"
+  echo "mutants: the unmutated tests fail (log: $work/baseline.log)" >&2
+  exit 2
+fi
+
+apply() {  # file from to: replaces the one line holding `from`; fails unless found exactly once
+  python3 - "$@" <<'EOF'
+import sys
+path, old, new = sys.argv[1:4]
+text = open(path).read()
+if text.count(old) != 1:
+    sys.exit(1)
+open(path, "w").write(text.replace(old, new))
+EOF
+}
+
+printf '%-28s %-46s %-9s %s\n' "mutant" "file" "result" "seconds"
+bad=0 killed=0 survived=0
+for i in "${!ids[@]}"; do
+  id=${ids[$i]} file=${files[$i]}
+  log="$work/$id.log"
+  start=$SECONDS
+  cp "$src/$file" "$work/original"
+  if ! apply "$src/$file" "${froms[$i]}" "${tos[$i]}"; then
+    result="stale"  # the line is gone or not unique: update mutants.txt
+    bad=1
+  else
+    set +e
+    # shellcheck disable=SC2086
+    build_and_test "$log" "${regexes[$i]}" ${targets[$i]}
+    status=$?
+    set -e
+    case $status in
+      0) result="SURVIVED" survived=$((survived + 1)) bad=1 ;;
+      1) result="killed" killed=$((killed + 1)) ;;
+      *) result="no-build" bad=1 ;;
+    esac
+  fi
+  cp "$work/original" "$src/$file"  # a new time stamp: the next build recompiles it
+  touch "$src/$file"
+  printf '%-28s %-46s %-9s %d\n' "$id" "$file" "$result" $((SECONDS - start))
+done
+echo "mutants: ${#ids[@]} tried, $killed killed, $survived survived (logs in $work)"
+exit $bad
