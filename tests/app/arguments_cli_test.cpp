@@ -54,7 +54,9 @@ TEST(ArgumentsCli, BadArgumentsExitWithAOneLineReason) {
       {{"fit", "--store", "study.db", "--model", "foo"}, 2},              // not a model
       {{"optimize", "--store", "study.db", "--speed", "fast"}, 2},        // not a number
       {{"optimize", "--store", "study.db", "--static-uplift", "-5"}, 2},  // negative
-      {{"optimize", "--store", "study.db", "--window", "180:110"}, 1},    // checked after parsing
+      {{"fit", "--store", "study.db", "--speed", "0"}, 2},                // not positive
+      {{"optimize", "--store", "study.db", "--air-density", "0"}, 2},
+      {{"optimize", "--store", "study.db", "--window", "180:110"}, 1},  // checked after parsing
       {{"optimize", "--store", "study.db", "--window", "wide"}, 1},
       {{"optimize", "--store", "study.db", "--angles", "x"}, 1},
       {{"optimize", "--store", "study.db", "--angles", "17:-17"}, 1},

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 #include <set>
+#include <string>
+#include <vector>
 
 #include "support/pantopt_process.hpp"
 
@@ -24,6 +26,21 @@ std::size_t baffle_angles(const std::string& direction) {
   return angles.size();
 }
 
+// The uplifts of the baffle rows of one direction in the paper's table.
+std::vector<double> baffle_uplifts(const std::string& direction) {
+  std::vector<double> uplifts;
+  for (const auto& line : split_lines(read_text(paper_table()))) {
+    if (line.rfind(direction + ",", 0) != 0) continue;
+    std::vector<std::string> cells;
+    std::size_t begin = 0;
+    for (std::size_t comma; (comma = line.find(',', begin)) != std::string::npos; begin = comma + 1)
+      cells.push_back(line.substr(begin, comma - begin));
+    cells.push_back(line.substr(begin));
+    if (!cells[1].empty()) uplifts.push_back(std::stod(cells[3]));  // angle_deg, uplift_N
+  }
+  return uplifts;
+}
+
 TEST(FitCli, JsonHasLeaveOneOutStatisticsForBothDirections) {
   CliWorkspace work;
   ASSERT_EQ(work.import_paper("study.db").exit_status, 0);
@@ -41,7 +58,14 @@ TEST(FitCli, JsonHasLeaveOneOutStatisticsForBothDirections) {
       EXPECT_EQ(summary.at("samples").get<std::size_t>(), samples);
       const double rmse = summary.at("loo_rmse").get<double>();
       EXPECT_TRUE(std::isfinite(rmse) && rmse > 0.0) << rmse;
-      EXPECT_TRUE(summary.at("q2").is_number());
+      // Q2 = 1 - PRESS / sum (y - mean)^2, PRESS = n LOO RMSE^2.
+      const std::vector<double> y = baffle_uplifts(d);
+      ASSERT_EQ(y.size(), samples);
+      double mean = 0.0, total = 0.0;
+      for (double v : y) mean += v / static_cast<double>(y.size());
+      for (double v : y) total += (v - mean) * (v - mean);
+      EXPECT_NEAR(summary.at("q2").get<double>(),
+                  1.0 - static_cast<double>(samples) * rmse * rmse / total, 1e-9);
       const json& residuals = summary.at("standardized_loo_residuals");
       ASSERT_EQ(residuals.size(), samples);
       for (const auto& residual : residuals) EXPECT_TRUE(std::isfinite(residual.get<double>()));

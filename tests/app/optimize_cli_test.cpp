@@ -104,6 +104,7 @@ TEST(OptimizeCli, NarrowWindowIsReportedInfeasibleWithExitStatusZero) {
   ASSERT_FALSE(lines.empty());
   EXPECT_NE(lines.front().find("INFEASIBLE"), std::string::npos) << text.out;
   EXPECT_EQ(text.out.find("optimal"), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("  window 110.00 - 120.00 N\n"), std::string::npos) << text.out;
   for (const auto& broken : result.at("broken_limits"))
     EXPECT_NE(text.out.find(broken.get<std::string>()), std::string::npos) << text.out;
 }
