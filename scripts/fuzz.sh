@@ -19,7 +19,7 @@ jobs=$(nproc 2>/dev/null || echo 2)
 
 launcher=()
 command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
-cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release "-DCMAKE_CXX_FLAGS_RELEASE=-O1 -g" \
+cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release "-DCMAKE_CXX_FLAGS_RELEASE=-O1 -g1" \
   -DCMAKE_CXX_COMPILER=clang++ -DPANTOPT_FUZZ=ON -DBUILD_TESTING=OFF -DPANTOPT_BUILD_BENCH=OFF \
   "${launcher[@]}" >/dev/null
 cmake --build "$build" -j"$jobs" --target "${targets[@]}"

@@ -46,6 +46,20 @@ TEST(PolynomialLeastSquares, QuadraticIsExactOnAQuadratic) {
   EXPECT_NEAR(p.variance, 0.0, 1e-12);
 }
 
+TEST(PolynomialLeastSquares, ResidualVarianceIsOverTheDegreesOfFreedom) {
+  // y = 0, 1, 1, 3 at x = 0..3: the line -0.1 + 0.9 x leaves residuals 0.1, 0.2, -0.7, 0.4, their
+  // squares summing to 0.7 over n - p = 2 degrees of freedom.
+  SampleSet data(1);
+  const double y[] = {0.0, 1.0, 1.0, 3.0};
+  for (int i = 0; i < 4; ++i) data.add({1.0 * i}, y[i]);
+  PolynomialLeastSquares model(1);
+  model.fit(data);
+  double sigma2 = -1.0;
+  for (const auto& [name, value] : model.summary().hyperparameters)
+    if (name == "sigma2") sigma2 = value;
+  EXPECT_NEAR(sigma2, 0.35, 1e-12);
+}
+
 TEST(PolynomialLeastSquares, PaperLinesCrossAt679Degrees) {
   SampleSet down(1), up(1);
   down.add({-17.0}, -44.89);
