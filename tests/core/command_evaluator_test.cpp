@@ -187,19 +187,23 @@ TEST(CommandEvaluator, APipelineIgnoringSigtermIsKilledAfterTheGracePeriod) {
 
 TEST(CommandEvaluator, TheTimeoutSendsSigtermToTheWholeGroup) {
   ScratchDir dir;
-  // A child of the pipeline notes the SIGTERM it gets; the program itself ignores it (set after
-  // starting the child, which would otherwise inherit the ignored signal), so only a SIGTERM to
-  // the group writes the note, during the grace period before SIGKILL ends them all.
+  // A child of the pipeline notes the SIGTERM it gets; the program itself ignores it (set once
+  // the child has set its trap: the child would inherit the ignored signal), so only a SIGTERM
+  // to the group writes the note, during the grace period before SIGKILL ends them all. The
+  // timeout leaves a loaded machine time to start both shells.
   const std::string script =
       dir.script("eval.sh",
-                 "sh -c 'trap \"echo term > term.txt; exit 0\" TERM; sleep 30 & wait' &\n"
+                 "sh -c 'trap \"echo term > term.txt; exit 0\" TERM; touch ready; sleep 30 & "
+                 "wait' &\n"
+                 "while [ ! -e ready ]; do sleep 0.05; done\n"
                  "trap '' TERM\n"
                  "sleep 30 &\nwait\nwait\n");
   CommandSettings s = settings_for(script, dir);
-  s.timeout_s = 0.5;
+  s.timeout_s = 3.0;
   s.kill_grace_s = 1.0;
   const Evaluation e = run(s, dir);
   EXPECT_EQ(e.status, EvaluationStatus::failed);
+  EXPECT_EQ(e.message, "timed out after 3 s (process group terminated)");
   EXPECT_EQ(read_text(dir.path() / "runs/p1/term.txt"), "term\n");
 }
 
