@@ -1,10 +1,13 @@
 #!/usr/bin/env bash
 # Installs what the tests need, builds pantopt with warnings as errors and runs the whole test
 # suite with ctest (arguments go to ctest, e.g. -L layering, -LE install, -R Kriging). Then, unless
-# PANTOPT_SANITIZERS=0: the suite again in build-asan, built with AddressSanitizer and
-# UndefinedBehaviorSanitizer (without the slurm, openfoam and install tests, which test the
-# machine rather than pantopt's memory), and each libFuzzer target for PANTOPT_FUZZ_SECONDS
-# (default 30) from its seeds (scripts/fuzz.sh, clang, build-fuzz). docs/reliability.md.
+# PANTOPT_SANITIZERS=0: the library layers' test programs again (core, surrogate, optimize, doe,
+# pantograph; the app's end-to-end tests, which start the pantopt executable hundreds of times,
+# stay with the normal build) in build-asan, built with AddressSanitizer and
+# UndefinedBehaviorSanitizer, and the fuzz targets of the core parsers (CSV tables, pipeline
+# results) for PANTOPT_FUZZ_SECONDS each (default 30; scripts/fuzz.sh, clang, build-fuzz).
+# PANTOPT_SANITIZE_ALL=1 runs the whole suite under the sanitizers instead (slow: not in CI);
+# scripts/fuzz.sh alone also runs the campaign-file target. docs/reliability.md.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/setup.sh -DPANTOPT_WERROR=ON
@@ -15,9 +18,21 @@ jobs=$(nproc 2>/dev/null || echo 2)
 start=$SECONDS
 cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Release "-DCMAKE_CXX_FLAGS_RELEASE=-O1 -g1" \
   -DPANTOPT_SANITIZE=address,undefined -DPANTOPT_BUILD_BENCH=OFF -DPANTOPT_WERROR=ON >/dev/null
-cmake --build build-asan -j"$jobs"
-(cd build-asan && ctest --output-on-failure -j"$jobs" -LE 'slurm|openfoam|install' "$@")
+if [ "${PANTOPT_SANITIZE_ALL:-0}" = 1 ]; then
+  cmake --build build-asan -j"$jobs"
+  (cd build-asan && ctest --output-on-failure -j"$jobs" -LE 'slurm|openfoam|install|report' "$@")
+else
+  mapfile -t library_tests < <(grep -ho 'pantopt_test(test_[a-z_0-9]*' \
+    tests/{core,surrogate,optimize,doe,pantograph}/CMakeLists.txt | sed 's/pantopt_test(//')
+  cmake --build build-asan -j"$jobs" --target "${library_tests[@]}"
+  # Each program's tests, found by running it (the other targets are not built here).
+  for program in "${library_tests[@]}"; do
+    binary=$(find build-asan/tests -type f -name "$program" -perm -u+x | head -n 1)
+    echo "test: $program under ASan + UBSan"
+    (cd "$(dirname "$binary")" && "./$program" --gtest_brief=1)
+  done
+fi
 echo "test: sanitizer build and suite took $((SECONDS - start)) s"
 start=$SECONDS
-scripts/fuzz.sh "${PANTOPT_FUZZ_SECONDS:-30}"
+scripts/fuzz.sh "${PANTOPT_FUZZ_SECONDS:-30}" fuzz_evaluation_csv fuzz_json_result
 echo "test: fuzzing took $((SECONDS - start)) s"
