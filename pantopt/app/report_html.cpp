@@ -82,6 +82,13 @@ std::string verdict_text(doe::VerificationVerdict verdict) {
   return "?";
 }
 
+// The sentences of the broken limits ("upstream contact 183.1 N > 180 N by 3.1 N").
+std::vector<std::string> broken_limit_messages(const std::vector<optimize::BrokenLimit>& limits) {
+  std::vector<std::string> messages;
+  for (const auto& limit : limits) messages.push_back(limit.message);
+  return messages;
+}
+
 std::string joined(const std::vector<std::string>& items, const std::string& separator) {
   std::string text;
   for (const auto& item : items) text += (text.empty() ? "" : separator) + item;
@@ -666,7 +673,7 @@ std::string solver_table(const ReportContent& content) {
                                  (part.band_contiguous ? "" : " (gaps)")
                            : "none") +
         "<td>" + html_escaped(joined(o.active_constraints, "; ")) + "</td><td>" +
-        html_escaped(joined(o.broken_limits, "; ")) + "</td><td>" + html_escaped(verification) +
+        html_escaped(joined(broken_limit_messages(o.broken_limits), "; ")) + "</td><td>" + html_escaped(verification) +
         "</td></tr>\n";
   }
   return html + "</table>\n";
