@@ -67,8 +67,7 @@ void TextProgress::write_line(const std::string& text, bool /*event*/) {
 void TextProgress::on_campaign_started(const std::string& name, const std::string& store_path,
                                        bool resumed) {
   write_line(std::string(resumed ? "resuming" : "starting") + " campaign '" + terminal_text(name) +
-                 "' (" +
-                 store_path + ")",
+                 "' (" + store_path + ")",
              true);
 }
 

@@ -107,8 +107,8 @@ void run_import(const ImportOptions& options) {
         store.ensure_campaign(file_campaign, "imported from " + path, "");
         names.insert(file_campaign);
       }
-      std::string report = "imported " + std::to_string(rows.size()) + " evaluations from " +
-                           path + " into campaign" + (names.size() > 1 ? "s " : " ");
+      std::string report = "imported " + std::to_string(rows.size()) + " evaluations from " + path +
+                           " into campaign" + (names.size() > 1 ? "s " : " ");
       std::string separator;
       for (const auto& name : names) {
         report += separator + "'" + name + "'";

@@ -673,8 +673,8 @@ std::string solver_table(const ReportContent& content) {
                                  (part.band_contiguous ? "" : " (gaps)")
                            : "none") +
         "<td>" + html_escaped(joined(o.active_constraints, "; ")) + "</td><td>" +
-        html_escaped(joined(broken_limit_messages(o.broken_limits), "; ")) + "</td><td>" + html_escaped(verification) +
-        "</td></tr>\n";
+        html_escaped(joined(broken_limit_messages(o.broken_limits), "; ")) + "</td><td>" +
+        html_escaped(verification) + "</td></tr>\n";
   }
   return html + "</table>\n";
 }

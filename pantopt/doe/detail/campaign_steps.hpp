@@ -35,7 +35,8 @@ void report_verified(CampaignResult& result, const optimize::Optimum& estimate,
                      const Verification& verification, const optimize::EqualisationSolver& solver);
 
 // When more than refine.max_failure_fraction of the latest kFailureWindow finished evaluations
-// (by finish time; all of them while fewer, from kMinFailureWindow on) failed: the stop sentence with the count and the last reason; else empty.
+// (by finish time; all of them while fewer, from kMinFailureWindow on) failed: the stop sentence
+// with the count and the last reason; else empty.
 std::string failure_stop(const std::vector<Evaluation>& evaluations,
                          const RefinementSettings& refine);
 
