@@ -27,7 +27,7 @@ std::string components_json(const ComponentLoads& loads) {
   for (const auto& [name, load] : loads) {
     components[name] = {{"Fx_N", load.Fx_N}, {"Fz_N", load.Fz_N}, {"My_Nm", load.My_Nm}};
   }
-  return nlohmann::json{{"components", components}}.dump();
+  return components.dump();  // {name: {Fx_N, Fz_N, My_Nm}}, as a pipeline's "components"
 }
 
 }  // namespace

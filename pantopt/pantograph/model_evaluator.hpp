@@ -5,8 +5,8 @@
 // evaluate() returns status ok with uplift_N and baffle_lift_N (0 without a baffle), outputs q_Pa,
 // no_baffle_uplift_N, frame_uplift_N, drag_N, strip_lift_N, panhead_lift_N, strip_drag_N,
 // panhead_drag_N and alpha_eff_deg (with a baffle only), and components_json, the per-component
-// loads in the form parse_component_loads_json() reads ({"components": {name: {Fx_N, Fz_N,
-// My_Nm}}}). A point outside the model's range (angle beyond +-30 deg, speed not positive) is a
+// loads as a pipeline's "components" object ({name: {Fx_N, Fz_N, My_Nm}}, which
+// parse_component_loads_json() reads). A point outside the model's range (angle beyond +-30 deg, speed not positive) is a
 // failed evaluation saying why. fingerprint() names the model and hashes its parameter values and
 // its geometry file's text, so results of a recalibrated model are not mixed with older ones.
 //
