@@ -17,7 +17,8 @@ jobs=$(nproc 2>/dev/null || echo 2)
 
 start=$SECONDS
 cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Release "-DCMAKE_CXX_FLAGS_RELEASE=-O1 -g1" \
-  -DPANTOPT_SANITIZE=address,undefined -DPANTOPT_BUILD_BENCH=OFF -DPANTOPT_WERROR=ON >/dev/null
+  -DPANTOPT_SANITIZE=address,undefined -DPANTOPT_BUILD_BENCH=OFF -DPANTOPT_WERROR=ON \
+  -DCMAKE_GTEST_DISCOVER_TESTS_DISCOVERY_MODE=PRE_TEST >/dev/null
 if [ "${PANTOPT_SANITIZE_ALL:-0}" = 1 ]; then
   cmake --build build-asan -j"$jobs"
   (cd build-asan && ctest --output-on-failure -j"$jobs" -LE 'slurm|openfoam|install|report' "$@")
@@ -28,8 +29,9 @@ else
   # Each program's tests, found by running it (the other targets are not built here).
   for program in "${library_tests[@]}"; do
     binary=$(find build-asan/tests -type f -name "$program" -perm -u+x | head -n 1)
+    [ -n "$binary" ] || { echo "test: $program was not built in build-asan" >&2; exit 1; }
     echo "test: $program under ASan + UBSan"
-    (cd "$(dirname "$binary")" && "./$program" --gtest_brief=1)
+    (cd "$(dirname "$binary")" && timeout 1800 "./$program" --gtest_brief=1)
   done
 fi
 echo "test: sanitizer build and suite took $((SECONDS - start)) s"

@@ -293,7 +293,9 @@ void JsonLinesProgress::on_campaign_finished(const doe::CampaignResult& result) 
          {"verified", result.verified},
          {"stop_code", doe::to_string(result.stop)},
          {"stop_reason", result.stop_reason},
-         {"angle_deg", result.optimum.angle_deg},
+         // No fit yet (stopped in the design): no angle, as in run --json.
+         {"angle_deg", result.iterations.empty() ? nlohmann::json(nullptr)
+                                                 : nlohmann::json(result.optimum.angle_deg)},
          {"evaluations", result.evaluations}});
 }
 

@@ -88,7 +88,7 @@ int run_campaign(const RunOptions& options) {
   // Plain progress shares stdout with the text result; JSON progress lines, and any progress with
   // --json, go to stderr, so that stdout holds one format.
   const bool progress_on_stderr = options.json || options.log_format == "json";
-  const auto progress = make_progress(options, spec, progress_on_stderr ? std::cerr : std::cout);
+  auto progress = make_progress(options, spec, progress_on_stderr ? std::cerr : std::cout);
   nlohmann::json::array_t results;
   const auto document = [&](const doe::CampaignResult& result, double speed_kmh) {
     return to_json(result, spec, speed_kmh).dump();
@@ -107,6 +107,7 @@ int run_campaign(const RunOptions& options) {
         },
         run_options);
   } catch (const BatchInterrupted&) {
+    progress.reset();  // a live status line is cleared before the message
     const int signal = batch_stop_signal() > 0 ? batch_stop_signal() : SIGINT;
     const std::string what = "pantopt run: interrupted by " + signal_label(signal) + "; ";
     if (!slurm)

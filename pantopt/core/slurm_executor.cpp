@@ -79,6 +79,23 @@ std::pair<int, std::string> latest_attempt(const EvaluationJob& job, const std::
   return latest;
 }
 
+// Adds `line` to the point's slurm-jobs.txt (a new list for its first attempt), written without
+// following a symlink there. The list only helps a later run follow the point's latest job: a
+// failure to write it must not fail a job that Slurm already has.
+void record_job(const EvaluationJob& job, const std::string& line, bool new_list) {
+  std::string text;
+  if (!new_list) {
+    std::ifstream in(job_list_path(job));
+    std::stringstream old;
+    old << in.rdbuf();
+    text = old.str();
+  }
+  try {
+    write_own_file(job_list_path(job).string(), text + line + "\n");
+  } catch (const Error&) {
+  }
+}
+
 std::string join(const std::vector<std::string>& parts, const std::string& separator) {
   std::string out;
   for (const std::string& part : parts) out += (out.empty() ? "" : separator) + part;
@@ -232,10 +249,7 @@ std::string SlurmExecutor::submit_attempt(const EvaluationJob& job, int attempt,
   if (point_job_id.empty()) point_job_id = id;
   jobs_[id] = {job, std::move(started_at), attempt, point_job_id};
   if (hold) held_.push_back(id);
-  {
-    std::ofstream list(job_list_path(job), attempt == 1 ? std::ios::trunc : std::ios::app);
-    list << attempt << ' ' << id << '\n';
-  }
+  record_job(job, std::to_string(attempt) + " " + id, attempt == 1);
   return id;
 }
 
@@ -276,10 +290,12 @@ std::vector<FinishedJob> SlurmExecutor::query() {
     run.started_at = tracked.started_at;
     run.attempt = tracked.attempt;
     run.attempts = command_.attempts();
+    bool retryable = true;  // a job someone cancelled (scancel) was stopped on purpose: not retried
     const SlurmTool show = run_tool({"scontrol", "show", "job", id, "-o"});
     if (show.ran && show.exit_code == 0) {
       const std::string state = field(show.out, "JobState");
       if (!is_final_state(state)) continue;  // squeue had not seen it yet, or it is completing
+      retryable = state != "CANCELLED";
       if (state != "COMPLETED") {
         const std::string last =
             last_line_of_file((fs::path(tracked.job.context.run_dir) / "stderr.txt").string());
@@ -297,10 +313,14 @@ std::vector<FinishedJob> SlurmExecutor::query() {
     }
     Evaluation evaluation = command_.finish(tracked.job.point, tracked.job.context, run);
     if (evaluation.run_dir.empty()) evaluation.run_dir = tracked.job.context.run_dir;
+    const bool retry =
+        evaluation.status != EvaluationStatus::ok && retryable && run.attempt < run.attempts;
+    // Stopping: a point with attempts left stays tracked (and pending in the store); the next run
+    // re-attaches to this failed attempt and retries it.
+    if (retry && batch_stop_requested()) continue;
     jobs_.erase(id);
     held_.erase(std::remove(held_.begin(), held_.end(), id), held_.end());
-    if (evaluation.status != EvaluationStatus::ok && run.attempt < run.attempts &&
-        !batch_stop_requested()) {
+    if (retry) {
       try {
         submit_attempt(tracked.job, run.attempt + 1, tracked.point_job_id, tracked.started_at);
         continue;  // reported when the next attempt ends
@@ -338,13 +358,13 @@ std::vector<FinishedJob> SlurmExecutor::poll(std::chrono::milliseconds wait) {
 
 bool SlurmExecutor::cancel(const std::string& job_id) {
   const auto tracked = find_point(job_id);
-  if (tracked == jobs_.end()) return false;
+  if (tracked == jobs_.end()) return true;  // not followed (any more): poll() never reports it
   const std::string slurm_id = tracked->first;
   const bool leave_running = batch_stop_requested() && !settings_.cancel_on_stop;
   if (!leave_running) {
     const SlurmTool tool = run_tool({"scancel", slurm_id});
     if (!tool.ran || tool.exit_code != 0) return false;
-    std::ofstream(job_list_path(tracked->second.job), std::ios::app) << "0 " << slurm_id << '\n';
+    record_job(tracked->second.job, "0 " + slurm_id, false);
   }
   jobs_.erase(slurm_id);
   held_.erase(std::remove(held_.begin(), held_.end(), slurm_id), held_.end());

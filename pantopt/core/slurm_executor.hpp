@@ -13,7 +13,8 @@
 // reads it); FAILED, CANCELLED, TIMEOUT, OUT_OF_MEMORY, NODE_FAIL, PREEMPTED, BOOT_FAIL, DEADLINE
 // -> a failed Evaluation "Slurm job 42 ended TIMEOUT (reason TimeLimit, exit code 0:15)" with the
 // last line of stderr; a job neither knows (purged) -> failed "job lost", or its outputs read when
-// it wrote any. A failed run (a failed job, or a result that does not read) is submitted again as
+// it wrote any. A failed run (a failed job, or a result that does not read; not a job someone
+// cancelled, which stays failed) is submitted again as
 // a new job while the command's attempts() last (its `retries`), keeping the earlier attempt's
 // outputs as stdout.attemptN.txt; poll() reports the point under the id submit() returned, once,
 // with the last attempt's result. <run_dir>/slurm-jobs.txt lists "attempt job-id" per submission,
