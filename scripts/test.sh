@@ -31,7 +31,9 @@ else
     binary=$(find build-asan/tests -type f -name "$program" -perm -u+x | head -n 1)
     [ -n "$binary" ] || { echo "test: $program was not built in build-asan" >&2; exit 1; }
     echo "test: $program under ASan + UBSan"
-    (cd "$(dirname "$binary")" && timeout 1800 "./$program" --gtest_brief=1)
+    # ModelEvaluator.IsDeterministicAndFast times the model: meaningless at the sanitizers' 2-5x.
+    (cd "$(dirname "$binary")" &&
+      timeout 1800 "./$program" --gtest_brief=1 --gtest_filter=-ModelEvaluator.IsDeterministicAndFast)
   done
 fi
 echo "test: sanitizer build and suite took $((SECONDS - start)) s"
