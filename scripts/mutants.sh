@@ -58,23 +58,37 @@ while IFS= read -r line; do
 done <"$list"
 [ ${#ids[@]} -gt 0 ] || { echo "no mutant id matches '$select'" >&2; exit 2; }
 
-# Rebuilds the given targets and runs the tests matching a regex; output to a log.
+# Rebuilds the given targets and runs the tests selected by a ctest option and its value (-R
+# REGEX, or -I 0,0,0,N,... for test numbers); output to a log.
 build_and_test() {
-  local log=$1 regex=$2
-  shift 2
+  local log=$1 option=$2 value=$3
+  shift 3
   cmake --build "$build" -j"$jobs" --target "$@" >"$log" 2>&1 || return 2
-  (cd "$build" && ctest -R "$regex" -LE slurm --no-tests=error -j"$jobs" --timeout 300) \
+  (cd "$build" && ctest "$option" "$value" -LE slurm --no-tests=error -j"$jobs" --timeout 300) \
     >>"$log" 2>&1 || return 1
   return 0
 }
 
-# Unmutated, every selected test must pass: otherwise a kill would mean nothing.
+# Unmutated, every selected test must pass: otherwise a kill would mean nothing. The tests are
+# run by number (the union of each regex's tests): one regex joining them all would pass the
+# 10 parentheses that CMake's regular expressions allow.
 all_targets=$(printf '%s\n' "${targets[@]}" | tr ' ' '\n' | sort -u | tr '\n' ' ')
-all_regex=$(printf '(%s)|' "${regexes[@]}")
-all_regex=${all_regex%|}
 echo "mutants: building the scratch copy in $build and running the tests unmutated"
 # shellcheck disable=SC2086
-if ! build_and_test "$work/baseline.log" "$all_regex" $all_targets; then
+cmake --build "$build" -j"$jobs" --target $all_targets >"$work/baseline-build.log" 2>&1 ||
+  { tail -n 40 "$work/baseline-build.log"; echo "mutants: the unmutated build fails" >&2; exit 2; }
+test_numbers() {  # regex: the numbers of the (non-slurm) tests it selects, one a line
+  (cd "$build" && ctest -N -R "$1" -LE slurm) | sed -n 's/^ *Test *#\([0-9]*\):.*/\1/p'
+}
+numbers=""
+for i in "${!ids[@]}"; do  # a regex selecting nothing would count as a kill: refused
+  these=$(test_numbers "${regexes[$i]}")
+  [ -n "$these" ] || { echo "mutants.txt: ${ids[$i]}: no test matches '${regexes[$i]}'" >&2; exit 2; }
+  numbers+="$these"$'\n'
+done
+numbers=$(printf '%s' "$numbers" | sort -n -u | tr '\n' ',')
+# shellcheck disable=SC2086
+if ! build_and_test "$work/baseline.log" -I "0,0,0,${numbers%,}" $all_targets; then
   tail -n 40 "$work/baseline.log"
   echo "mutants: the unmutated tests fail (log: $work/baseline.log)" >&2
   exit 2
@@ -91,10 +105,11 @@ open(path, "w").write(text.replace(old, new))
 EOF
 }
 
-printf '%-28s %-46s %-9s %s\n' "mutant" "file" "result" "seconds"
+# One row per mutant; a killed one names (up to two of) the tests that failed.
+printf '%-28s %-46s %-9s %7s  %s\n' "mutant" "file" "result" "seconds" "killed by"
 bad=0 killed=0 survived=0
 for i in "${!ids[@]}"; do
-  id=${ids[$i]} file=${files[$i]}
+  id=${ids[$i]} file=${files[$i]} by=""
   log="$work/$id.log"
   start=$SECONDS
   cp "$src/$file" "$work/original"
@@ -104,18 +119,21 @@ for i in "${!ids[@]}"; do
   else
     set +e
     # shellcheck disable=SC2086
-    build_and_test "$log" "${regexes[$i]}" ${targets[$i]}
+    build_and_test "$log" -R "${regexes[$i]}" ${targets[$i]}
     status=$?
     set -e
     case $status in
       0) result="SURVIVED" survived=$((survived + 1)) bad=1 ;;
-      1) result="killed" killed=$((killed + 1)) ;;
+      1)
+        result="killed" killed=$((killed + 1))
+        by=$(sed -n 's/^[[:space:]]*[0-9]* - \(.*\) ([A-Za-z ]*)$/\1/p' "$log" | head -n 2 | paste -sd ' ')
+        ;;
       *) result="no-build" bad=1 ;;
     esac
   fi
   cp "$work/original" "$src/$file"  # a new time stamp: the next build recompiles it
   touch "$src/$file"
-  printf '%-28s %-46s %-9s %d\n' "$id" "$file" "$result" $((SECONDS - start))
+  printf '%-28s %-46s %-9s %7d  %s\n' "$id" "$file" "$result" $((SECONDS - start)) "$by"
 done
 echo "mutants: ${#ids[@]} tried, $killed killed, $survived survived (logs in $work)"
 exit $bad

@@ -6,5 +6,5 @@ pantopt_test(test_core_store
   LIBS pantopt::core SQLite::SQLite3)
 pantopt_test(test_core_evaluation
   SOURCES batch_command_test.cpp command_evaluator_test.cpp command_limits_test.cpp
-          local_executor_test.cpp run_lock_test.cpp
+          local_executor_test.cpp run_lock_test.cpp slurm_executor_fake_test.cpp
   LIBS pantopt::core)

@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <filesystem>
+#include <optional>
 #include <string>
 
 #include "pantopt/core/error.hpp"
@@ -57,6 +58,22 @@ TEST(RunLock, ReleasedWhenTheHolderGoesAndWhenMoved) {
   }
   EXPECT_EQ(error_of(store), "");  // and the lock file stays, harmless
   EXPECT_TRUE(std::filesystem::exists(store + ".lock"));
+}
+
+TEST(RunLock, AMovedLockOutlivesTheLockItWasMovedFrom) {
+  test_support::TempDir dir;
+  const std::string store = dir.file("study.db");
+  std::optional<RunLock> first(RunLock::acquire(store));
+  RunLock moved = std::move(*first);
+  first.reset();  // the moved-from lock goes: the lock stays with `moved`
+  EXPECT_NE(error_of(store), "");
+  std::optional<RunLock> assigned(RunLock::acquire(dir.file("other.db")));
+  *assigned = std::move(moved);  // gives up other.db's lock, takes study.db's
+  EXPECT_EQ(assigned->path(), store + ".lock");
+  EXPECT_EQ(error_of(dir.file("other.db")), "");
+  EXPECT_NE(error_of(store), "");
+  assigned.reset();
+  EXPECT_EQ(error_of(store), "");
 }
 
 TEST(RunLock, AStoreInAMissingFolderNamesTheLockFile) {

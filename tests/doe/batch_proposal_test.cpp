@@ -107,6 +107,25 @@ TEST(BatchProposal, ABatchOfKrigingModelsHoldsSpacedAnglesNearTheRoot) {
                                       settings.tolerance_deg);
 }
 
+// The window near the root is kRootWindowSd root sd wide when the root sd (0.0625 deg here) is
+// above the tolerance (0.05 deg): the second pick, 3.825 deg, lies 0.175 deg off the estimate,
+// beyond 3 tolerances (0.15 deg) but within 3 root sd (0.1875 deg). Measured angles.
+TEST(BatchProposal, TheWindowNearTheRootIsSetByTheRootSdWhenItExceedsTheTolerance) {
+  const std::vector<double> evaluated{-17.0, -5.0, 5.0, 17.0};
+  const auto models = fit_direction_models(smooth_pair(evaluated), 350.0, {});
+  const MismatchModel mismatch(models.model(Direction::downstream),
+                               models.model(Direction::upstream), {});
+  EXPECT_NEAR(root_posterior(mismatch, 4.0).sd_deg, 0.0625, 0.0005);
+  ProposalSettings settings;
+  settings.batch = 3;
+  const auto next = propose_angles(models, 4.0, evaluated, settings);
+  ASSERT_EQ(next.size(), 3u);
+  EXPECT_DOUBLE_EQ(next[0], 4.0);
+  EXPECT_NEAR(next[1], 3.825, 1e-9);  // grid angles: -17 + 0.017 i
+  EXPECT_NEAR(next[2], 3.876, 1e-9);
+  EXPECT_GT(std::abs(next[1] - 4.0), kRootWindowSd * settings.tolerance_deg);
+}
+
 TEST(BatchProposal, ABatchOfModelsThatCannotBeConditionedIsTheEstimateAlone) {
   // Root sd sqrt(2 * 4) / 6 = 0.47 deg: not pinned, but lines cannot take a believed point.
   const auto models = lines(4.0);

@@ -171,6 +171,33 @@ TEST(SpeedModel, TwoStoredSpeedsModelTheCoefficientOverAngleAndSpeed) {
   }
 }
 
+// Replicates (two evaluations at one angle and speed, e.g. imported repeats) are one sample of the
+// coefficient over (angle, speed): the mean of their U / q.
+TEST(SpeedModel, ReplicatesAtTwoSpeedsAreOneCoefficientSampleAtTheirMean) {
+  auto evaluations = evaluations_at({300.0, 380.0});
+  const double q_Pa = dynamic_pressure_Pa(380.0, 1.225);
+  const double stored_N = q_Pa * coefficient_m2(Direction::downstream, 8.0, 380.0);
+  Evaluation repeat;
+  repeat.point = {8.0, Direction::downstream, 380.0};
+  repeat.status = EvaluationStatus::ok;
+  repeat.uplift_N = stored_N + 2.0;  // the noise of a repeated run
+  evaluations.push_back(repeat);
+  SpeedModelSettings settings;
+  settings.surrogate = interpolating_kriging();
+  const SpeedModels models = fit_speed_models(evaluations, settings);
+  const surrogate::SampleSet& samples = models.coefficient_samples(Direction::downstream);
+  ASSERT_EQ(samples.size(), 16u);
+  int found = 0;
+  for (std::size_t i = 0; i < samples.size(); ++i)
+    if (std::abs(samples.input(i, 0) - 8.0) < 1e-9 &&
+        std::abs(samples.input(i, 1) - 380.0) < 1e-9) {
+      ++found;
+      EXPECT_NEAR(samples.outputs[i], (stored_N + 1.0) / q_Pa, 1e-12 * stored_N / q_Pa);
+    }
+  EXPECT_EQ(found, 1);
+  EXPECT_EQ(models.coefficient_samples(Direction::upstream).size(), 16u);
+}
+
 TEST(SpeedModel, ADirectionAtOneSpeedOnlyIsAnErrorNamingTheSpeeds) {
   auto evaluations = evaluations_at({300.0});
   for (auto e : evaluations_at({380.0}))
