@@ -106,7 +106,7 @@ EOF
 }
 
 # One row per mutant; a killed one names (up to two of) the tests that failed.
-printf '%-28s %-46s %-9s %7s  %s\n' "mutant" "file" "result" "seconds" "killed by"
+printf '%-28s %-50s %-9s %7s  %s\n' "mutant" "file" "result" "seconds" "killed by"
 bad=0 killed=0 survived=0
 for i in "${!ids[@]}"; do
   id=${ids[$i]} file=${files[$i]} by=""
@@ -133,7 +133,7 @@ for i in "${!ids[@]}"; do
   fi
   cp "$work/original" "$src/$file"  # a new time stamp: the next build recompiles it
   touch "$src/$file"
-  printf '%-28s %-46s %-9s %7d  %s\n' "$id" "$file" "$result" $((SECONDS - start)) "$by"
+  printf '%-28s %-50s %-9s %7d  %s\n' "$id" "$file" "$result" $((SECONDS - start)) "$by"
 done
 echo "mutants: ${#ids[@]} tried, $killed killed, $survived survived (logs in $work)"
 exit $bad

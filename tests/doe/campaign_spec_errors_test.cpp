@@ -91,6 +91,8 @@ TEST(CampaignSpecErrors, WrongTypesSayWhatWasExpectedAndWhatCame) {
 TEST(CampaignSpecErrors, ImpossibleValuesAreRefused) {
   EXPECT_EQ(error_of(replaced(kGood, "angle_deg = [-17, 17]", "angle_deg = [17, -17]")),
             "paper-350.toml:5: [problem] angle_deg [min, max]: min 17 must be below max -17");
+  EXPECT_EQ(error_of(replaced(kGood, "angle_deg = [-17, 17]", "angle_deg = [3, 3]")),
+            "paper-350.toml:5: [problem] angle_deg [min, max]: min 3 must be below max 3");
   EXPECT_EQ(error_of(replaced(kGood, "tolerance_deg = 0.05", "tolerance_deg = 0")),
             "paper-350.toml:14: [refine] tolerance_deg must be positive, got 0");
   EXPECT_EQ(error_of(replaced(kGood, "window_N = [110, 180]", "window_N = [180, 110]")),

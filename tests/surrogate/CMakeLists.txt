@@ -6,3 +6,7 @@ pantopt_test(test_surrogate
 pantopt_test(test_surrogate_accuracy
   SOURCES accuracy_test.cpp large_store_test.cpp
   LIBS pantopt::surrogate)
+# Kriging's model selection (kernel, nugget) by likelihood: the numbers that decide it.
+pantopt_test(test_surrogate_selection
+  SOURCES kriging_selection_test.cpp
+  LIBS pantopt::surrogate)
