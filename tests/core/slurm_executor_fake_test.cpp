@@ -58,7 +58,7 @@ class FakeSlurm : public ::testing::Test {
                                        "echo \"$n;cluster\"\n");
     dir_.script("fake/bin/squeue",
                 "echo \"squeue $*\" >>\"$FAKE_SLURM/log\"\n"
-                "ids=$4 format=$6\n"
+                "ids=$3 format=$5  # squeue -h -j IDS -o FORMAT\n"
                 "for id in $(echo \"$ids\" | tr , ' '); do\n"
                 "  f=\"$FAKE_SLURM/jobs/$id.state\"; [ -e \"$f\" ] || continue\n"
                 "  s=$(cat \"$f\")\n"
@@ -199,6 +199,24 @@ TEST_F(FakeSlurm, AJobPantoptCancelledIsNotReattachedButARunningOneIs) {
   ASSERT_EQ(finished.size(), 1u);
   EXPECT_EQ(finished[0].job_id, "101");
   EXPECT_EQ(*finished[0].evaluation.uplift_N, 3.0);
+}
+
+TEST_F(FakeSlurm, AHeldJobOfAnEarlierRunIsReattachedHeldAndReleasedOnce) {
+  const CommandEvaluator evaluator(command("echo '{\"uplift_N\": 3}'\n", 0));
+  const EvaluationJob p1 = job("p1", 1.0);
+  const EvaluationJob p2 = job("p2", 2.0);
+  {
+    SlurmExecutor executor(fast(1), *evaluator.batch_command());
+    executor.submit(evaluator, p1);  // runs
+    executor.submit(evaluator, p2);  // held; the run ends before releasing it
+  }
+  SlurmExecutor later(fast(1), *evaluator.batch_command());
+  ASSERT_TRUE(later.reattach("101", p1));
+  ASSERT_TRUE(later.reattach("102", p2));  // squeue: PENDING, reason JobHeldUser
+  const auto finished = poll_for(later, 2);
+  ASSERT_EQ(finished.size(), 2u);
+  EXPECT_EQ(calls("scontrol release"), (std::vector<std::string>{"scontrol release 102"}));
+  for (const auto& f : finished) EXPECT_EQ(*f.evaluation.uplift_N, 3.0) << f.job_id;
 }
 
 }  // namespace
