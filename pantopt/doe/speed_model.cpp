@@ -1,6 +1,7 @@
 #include "pantopt/doe/speed_model.hpp"
 
 #include <algorithm>
+#include <cstdlib>
 #include <cmath>
 #include <map>
 #include <sstream>
@@ -50,18 +51,52 @@ std::size_t distinct_speeds(const surrogate::SampleSet& samples) {
   return static_cast<std::size_t>(std::unique(keys.begin(), keys.end()) - keys.begin());
 }
 
+bool has_nugget(const surrogate::FitSummary& summary) {
+  for (const auto& [name, value] : summary.hyperparameters)
+    if (name == "nugget") return true;
+  return false;
+}
+
+// s_i = (q(v_max) / q(v_i))^2: the variance in C of a noise constant in N, relative to v_max.
+std::vector<double> constant_force_noise_scales(const surrogate::SampleSet& samples,
+                                                double air_density_kg_m3) {
+  double v_max = 0.0;
+  for (std::size_t i = 0; i < samples.size(); ++i) v_max = std::max(v_max, samples.input(i, 1));
+  const double q_max = dynamic_pressure_Pa(v_max, air_density_kg_m3);
+  std::vector<double> scales;
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    const double ratio = q_max / dynamic_pressure_Pa(samples.input(i, 1), air_density_kg_m3);
+    scales.push_back(ratio * ratio);
+  }
+  return scales;
+}
+
 }  // namespace
+
+std::string to_string(NoiseModel model) {
+  switch (model) {
+    case NoiseModel::none:
+      return "noise-free (no nugget)";
+    case NoiseModel::relative_to_q:
+      return "noise relative to q";
+    case NoiseModel::constant_in_N:
+      return "noise constant in N";
+  }
+  return "noise-free (no nugget)";
+}
 
 std::string to_string(SpeedModelKind kind) {
   return kind == SpeedModelKind::one_speed ? "one-speed" : "angle-and-speed";
 }
 
 UpliftAtSpeed::UpliftAtSpeed(std::shared_ptr<const surrogate::Surrogate> coefficient_model,
-                             bool speed_is_input, double speed_kmh, double scale)
+                             bool speed_is_input, double speed_kmh, double scale,
+                             std::vector<std::string> notes)
     : coefficient_(std::move(coefficient_model)),
       speed_is_input_(speed_is_input),
       speed_kmh_(speed_kmh),
-      scale_(scale) {
+      scale_(scale),
+      notes_(std::move(notes)) {
   if (!coefficient_) throw Error("UpliftAtSpeed needs a coefficient model");
   if (!std::isfinite(scale) || scale <= 0.0)
     throw Error(
@@ -98,6 +133,7 @@ surrogate::FitSummary UpliftAtSpeed::summary() const {
         << " x coefficient " << s.model;
   s.model = model.str();
   s.loo_rmse *= scale_;
+  s.warnings.insert(s.warnings.end(), notes_.begin(), notes_.end());
   return s;
 }
 
@@ -130,8 +166,12 @@ std::unique_ptr<surrogate::Surrogate> SpeedModels::at_speed(Direction d, double 
     const double ratio = speed_kmh / speeds_kmh_.front();
     return std::make_unique<UpliftAtSpeed>(model, false, speed_kmh, ratio * ratio);
   }
-  return std::make_unique<UpliftAtSpeed>(model, true, speed_kmh,
-                                         dynamic_pressure_Pa(speed_kmh, air_density_kg_m3_));
+  std::vector<std::string> notes;
+  if (noise_models_[index(d)] != NoiseModel::none)
+    notes.push_back("speed model: " + to_string(noise_models_[index(d)]) +
+                    " (chosen by log-likelihood over noise constant in N and relative to q)");
+  return std::make_unique<UpliftAtSpeed>(
+      model, true, speed_kmh, dynamic_pressure_Pa(speed_kmh, air_density_kg_m3_), std::move(notes));
 }
 
 std::vector<double> stored_speeds_kmh(const std::vector<Evaluation>& evaluations) {
@@ -166,6 +206,9 @@ SpeedModels fit_speed_models(const std::vector<Evaluation>& evaluations,
       auto& samples = result.samples_[index(d)];
       samples = per_speed.samples[index(d)];
       for (double& y : samples.outputs) y /= q_Pa;
+      // At one speed, noise constant in N and noise relative to q are the same.
+      if (has_nugget(result.models_[index(d)]->summary()))
+        result.noise_models_[index(d)] = NoiseModel::relative_to_q;
     }
     return result;
   }
@@ -186,14 +229,35 @@ SpeedModels fit_speed_models(const std::vector<Evaluation>& evaluations,
                  "--campaign)";
       throw Error(message.str());
     }
-    auto model = surrogate::make_surrogate(options);
-    try {
-      model->fit(samples);
-    } catch (const Error& e) {
-      throw Error("fitting the " + to_string(d) + " uplift coefficient over angle and speed (" +
-                  std::to_string(samples.size()) + " samples at " +
-                  speeds_text(result.speeds_kmh_) + "): " + e.what());
+    auto fit = [&](const surrogate::SampleSet& data) {
+      auto model = surrogate::make_surrogate(options);
+      try {
+        model->fit(data);
+      } catch (const Error& e) {
+        throw Error("fitting the " + to_string(d) + " uplift coefficient over angle and speed (" +
+                    std::to_string(data.size()) + " samples at " + speeds_text(result.speeds_kmh_) +
+                    "): " + e.what());
+      }
+      return model;
+    };
+    auto model = fit(samples);
+    NoiseModel noise = NoiseModel::none;
+    if (has_nugget(model->summary())) {
+      // Same options, noise constant in N. The plain fit (homoscedastic in C, today's model)
+      // stays unless the constant-force candidate is likelier by kNoiseEvidenceLogLik: the same
+      // number of parameters, but a difference below that is a coin flip on few noisy samples.
+      surrogate::SampleSet scaled = samples;
+      scaled.set_noise_scales(constant_force_noise_scales(samples, settings.air_density_kg_m3));
+      auto candidate = fit(scaled);
+      noise = NoiseModel::relative_to_q;
+      if (std::getenv("PANTOPT_EXP_NOISE_N") || candidate->summary().log_likelihood >
+          model->summary().log_likelihood + surrogate::kNoiseEvidenceLogLik) {
+        noise = NoiseModel::constant_in_N;
+        model = std::move(candidate);
+        samples = std::move(scaled);
+      }
     }
+    result.noise_models_[index(d)] = noise;
     result.models_[index(d)] = std::shared_ptr<const surrogate::Surrogate>(std::move(model));
     result.samples_[index(d)] = std::move(samples);
   }

@@ -12,6 +12,16 @@
 //    speed a surrogate input, with the settings' trend_with_speed (default linear: the trend then
 //    carries the speed dependence between the stored speeds). Each direction needs evaluations at
 //    two speeds or more. Repeated (angle, speed) points are averaged into one sample.
+//    Noise model: when the fitted model carries a nugget (estimated, or chosen by nugget "auto",
+//    or fixed) a second candidate is fitted with the noise scales s_i = (q(v_max) / q(v_i))^2
+//    (SampleSet::noise_scales, v_max the direction's highest stored speed): noise constant in N
+//    (a force measurement) is that much larger in C at low speed. It replaces the plain fit
+//    (NoiseModel::relative_to_q: homoscedastic in C, e.g. CFD force fluctuations ~ q) only when
+//    its log-likelihood is higher by surrogate::kNoiseEvidenceLogLik (2; smaller differences are
+//    noise on few samples): NoiseModel::constant_in_N. noise_model() says which, and the
+//    summary of at_speed() carries it as a warning line. Without a nugget: one fit,
+//    NoiseModel::none. The one-speed model is one fit as before: NoiseModel::relative_to_q with
+//    a nugget (at one speed the two noise models coincide), else none; no warning line added.
 //
 // A query outside [lowest, highest] stored speed is an extrapolation in speed (extrapolates());
 // with one stored speed, every other speed is. Only successful evaluations with a baffle count.
@@ -27,6 +37,7 @@
 //   double uplift_N = down->predict({4.75}).mean;    // q(300) C(4.75)
 //   bool outside = models.extrapolates(300.0);       // true: the data are at 350 only
 //   std::vector<std::string> notes = models.assumptions();
+//   std::string noise = to_string(models.noise_model(Direction::downstream));
 #pragma once
 
 #include <array>
@@ -47,6 +58,11 @@ using pantograph::dynamic_pressure_Pa;
 enum class SpeedModelKind { one_speed, angle_and_speed };
 std::string to_string(SpeedModelKind kind);  // "one-speed" | "angle-and-speed"
 
+// The noise a direction's coefficient model assumes (see the header comment).
+enum class NoiseModel { none, relative_to_q, constant_in_N };
+// "noise-free (no nugget)" | "noise relative to q" | "noise constant in N"
+std::string to_string(NoiseModel model);
+
 struct SpeedModelSettings {
   surrogate::SurrogateOptions surrogate = surrogate::user_defaults();
   // The trend of the (angle, speed) model; the one-speed model keeps surrogate.trend.
@@ -60,12 +76,14 @@ struct SpeedModelSettings {
 // at the fixed speed; its speed gradient is dropped. Not fittable: fit() throws pantopt::Error.
 class UpliftAtSpeed : public surrogate::Surrogate {
  public:
+  // notes are appended to summary().warnings.
   UpliftAtSpeed(std::shared_ptr<const surrogate::Surrogate> coefficient_model, bool speed_is_input,
-                double speed_kmh, double scale);
+                double speed_kmh, double scale, std::vector<std::string> notes = {});
 
   void fit(const surrogate::SampleSet& data) override;
   surrogate::Prediction predict(const std::vector<double>& x) const override;
-  // The coefficient model's summary in uplift units (LOO RMSE scaled), its model text prefixed.
+  // The coefficient model's summary in uplift units (LOO RMSE scaled), its model text prefixed,
+  // the notes appended to its warnings.
   surrogate::FitSummary summary() const override;
   std::unique_ptr<surrogate::Surrogate> clone() const override;
   double noise_variance() const override;  // the coefficient model's times scale^2
@@ -78,6 +96,7 @@ class UpliftAtSpeed : public surrogate::Surrogate {
   bool speed_is_input_;
   double speed_kmh_;
   double scale_;
+  std::vector<std::string> notes_;
 };
 
 class SpeedModels {
@@ -91,6 +110,8 @@ class SpeedModels {
   std::vector<std::string> assumptions() const;
   // The samples (angle_deg or angle_deg, speed_kmh -> C in m^2) a direction's model was fitted on.
   const surrogate::SampleSet& coefficient_samples(Direction d) const { return samples_[index(d)]; }
+  // The noise model direction d's coefficient model was fitted with.
+  NoiseModel noise_model(Direction d) const { return noise_models_[index(d)]; }
   // The uplift of direction d over the angle at speed_kmh (> 0).
   std::unique_ptr<surrogate::Surrogate> at_speed(Direction d, double speed_kmh) const;
 
@@ -103,6 +124,7 @@ class SpeedModels {
   // one_speed: the uplift model at speeds_kmh_[0] (C = U / q(V0)); angle_and_speed: C itself.
   std::array<std::shared_ptr<const surrogate::Surrogate>, 2> models_;
   std::array<surrogate::SampleSet, 2> samples_{surrogate::SampleSet(1), surrogate::SampleSet(1)};
+  std::array<NoiseModel, 2> noise_models_{NoiseModel::none, NoiseModel::none};
 };
 
 // Throws pantopt::Error when there are no successful evaluations with a baffle, when a direction

@@ -60,8 +60,11 @@ SampleSet designed_subset(const SampleSet& data, std::size_t size) {
   nearest.setConstant(std::numeric_limits<double>::infinity());
   SampleSet subset(data.dim);
   for (std::size_t taken = 0; taken < size; ++taken) {
-    subset.add(data.row(static_cast<std::size_t>(next)),
-               data.outputs[static_cast<std::size_t>(next)]);
+    const auto i = static_cast<std::size_t>(next);
+    if (data.noise_scales.empty())
+      subset.add(data.row(i), data.outputs[i]);
+    else
+      subset.add(data.row(i), data.outputs[i], data.noise_scales[i]);
     nearest = nearest.cwiseMin((u.colwise() - u.col(next)).colwise().squaredNorm().transpose());
     nearest.maxCoeff(&next);
     if (!(nearest[next] > 0.0)) break;  // only repeats of taken points are left
@@ -201,6 +204,7 @@ void Kriging::fit(const SampleSet& data) {
   Impl& m = *impl_;
   const SurrogateOptions& o = m.options;
   m.fitted = false;
+  data.check_noise_scales();
   m.constant = false;
   m.box = detail::UnitBox(data);
   const Eigen::MatrixXd u = m.box.scale_all(data);
@@ -248,6 +252,8 @@ void Kriging::fit(const SampleSet& data) {
 
   const Eigen::VectorXd z = (y.array() - m.y_mean) / m.y_sd;
   m.problem = kriging::make_problem(u, z, o.kernel, degree, nugget, o.nugget_value);
+  if (nugget != NuggetMode::none && !data.noise_scales.empty())
+    m.problem.noise_scales = Eigen::Map<const Eigen::VectorXd>(data.noise_scales.data(), n);
   const kriging::SearchResult search = kriging::maximise_likelihood(m.problem, o.starts, o.seed);
   m.factorisation = kriging::factorise(m.problem, search.log_params);
   const kriging::Factorisation& f = m.factorisation;

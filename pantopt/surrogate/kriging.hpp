@@ -24,6 +24,11 @@
 // it fits an exact Kriging to a designed subset of 2000 samples (greedy maximin in the unit box:
 // space-filling, repeats dropped) and says so in the model name ("... on a designed subset of
 // 2000 of 20000 samples") and in a warning; predictions then ignore the other samples.
+// With the data's noise scales s_i (SampleSet::noise_scales) a nugget (fixed or estimated) gives
+// sample i the noise variance tau * s_i * sigma2 (R + tau diag(s) in the likelihood, its gradient,
+// the fit and leave-one-out); noise_variance() stays tau * sigma2 (scale 1) and predictions and
+// posterior_covariance() stay those of the latent function. Without a nugget the scales are
+// ignored; empty scales take exactly the homoscedastic code path.
 #pragma once
 
 #include <memory>

@@ -6,6 +6,8 @@
 
 #include <cmath>
 #include <memory>
+#include <random>
+#include <string>
 
 #include "pantopt/core/error.hpp"
 #include "pantopt/doe/direction_models.hpp"
@@ -151,6 +153,11 @@ TEST(SpeedModel, TwoStoredSpeedsModelTheCoefficientOverAngleAndSpeed) {
     SCOPED_TRACE(to_string(d));
     EXPECT_EQ(models.coefficient_samples(d).dim, 2u);
     EXPECT_EQ(models.coefficient_samples(d).size(), 16u);
+    // No nugget: one fit, no noise model, no scales, no note.
+    EXPECT_EQ(models.noise_model(d), NoiseModel::none);
+    EXPECT_TRUE(models.coefficient_samples(d).noise_scales.empty());
+    for (const std::string& w : models.at_speed(d, 340.0)->summary().warnings)
+      EXPECT_EQ(w.find("speed model: noise"), std::string::npos) << w;
     // Interpolating at a stored point: U back to 1e-6 relative.
     const double stored_N = dynamic_pressure_Pa(380.0, 1.225) * coefficient_m2(d, 8.0, 380.0);
     EXPECT_NEAR(models.at_speed(d, 380.0)->predict({8.0}).mean, stored_N, 1e-6 * stored_N);
@@ -168,6 +175,72 @@ TEST(SpeedModel, TwoStoredSpeedsModelTheCoefficientOverAngleAndSpeed) {
           (at_340->predict({a + h}).variance - at_340->predict({a - h}).variance) / (2.0 * h);
       EXPECT_NEAR(p.variance_gradient[0], fd_var, 1e-4 * std::abs(fd_var) + 1e-9) << a;
     }
+  }
+}
+
+// Evaluations at 200, 300, 400 km/h with Gaussian noise: sd_N newtons (constant in N) plus
+// sd_C * q (relative to q).
+std::vector<Evaluation> noisy_evaluations(double sd_N, double sd_C, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> unit(0.0, 1.0);
+  std::vector<Evaluation> result;
+  for (double v : {200.0, 300.0, 400.0})
+    for (Direction d : kDirections)
+      for (int k = 0; k <= 12; ++k) {
+        const double a = -17.0 + 34.0 * k / 12.0;
+        const double q = dynamic_pressure_Pa(v, 1.225);
+        Evaluation e;
+        e.point = {a, d, v};
+        e.status = EvaluationStatus::ok;
+        e.uplift_N = q * coefficient_m2(d, a, v) + sd_N * unit(rng) + q * sd_C * unit(rng);
+        result.push_back(e);
+      }
+  return result;
+}
+
+bool any_warning_contains(const surrogate::FitSummary& s, const std::string& text) {
+  for (const std::string& w : s.warnings)
+    if (w.find(text) != std::string::npos) return true;
+  return false;
+}
+
+TEST(SpeedModel, NoiseConstantInNewtonsIsChosenByLikelihood) {
+  SpeedModelSettings settings;  // kernel auto
+  settings.surrogate.nugget = surrogate::NuggetMode::estimated;
+  const SpeedModels models = fit_speed_models(noisy_evaluations(0.3, 0.0, 3), settings);
+  ASSERT_EQ(models.kind(), SpeedModelKind::angle_and_speed);
+  for (Direction d : kDirections) {
+    SCOPED_TRACE(to_string(d));
+    EXPECT_EQ(models.noise_model(d), NoiseModel::constant_in_N);
+    const auto& samples = models.coefficient_samples(d);
+    ASSERT_EQ(samples.noise_scales.size(), samples.size());
+    for (std::size_t i = 0; i < samples.size(); ++i) {
+      const double ratio = 400.0 / samples.input(i, 1);
+      EXPECT_NEAR(samples.noise_scales[i], std::pow(ratio, 4), 1e-12 * std::pow(ratio, 4));
+    }
+    EXPECT_TRUE(any_warning_contains(models.at_speed(d, 250.0)->summary(),
+                                     "speed model: noise constant in N"));
+  }
+}
+
+TEST(SpeedModel, NoiseRelativeToTheDynamicPressureKeepsThePlainFit) {
+  const SpeedModelSettings settings;  // kernel auto, nugget auto (chooses a nugget here)
+  const auto evaluations = noisy_evaluations(0.0, 0.3 / dynamic_pressure_Pa(400.0, 1.225), 4);
+  const SpeedModels models = fit_speed_models(evaluations, settings);
+  for (Direction d : kDirections) {
+    SCOPED_TRACE(to_string(d));
+    EXPECT_EQ(models.noise_model(d), NoiseModel::relative_to_q);
+    EXPECT_TRUE(models.coefficient_samples(d).noise_scales.empty());
+    EXPECT_TRUE(any_warning_contains(models.at_speed(d, 250.0)->summary(),
+                                     "speed model: noise relative to q"));
+    // The plain fit: the same model as fitting the coefficient samples directly.
+    surrogate::SurrogateOptions options = settings.surrogate;
+    options.trend = settings.trend_with_speed;
+    auto plain = surrogate::make_surrogate(options);
+    plain->fit(models.coefficient_samples(d));
+    const double q = dynamic_pressure_Pa(250.0, 1.225);
+    EXPECT_EQ(models.at_speed(d, 250.0)->predict({4.75}).mean,
+              q * plain->predict({4.75, 250.0}).mean);
   }
 }
 

@@ -26,6 +26,11 @@ Problem enlarged(const Problem& problem, const Eigen::MatrixXd& extra_points,
       detail::polynomial_design_matrix(extra_points, problem.trend_degree);
   p.trend.conservativeResize(n + m, problem.trend.cols());
   p.trend.bottomRows(m) = extra_trend;
+  // The new points get the noise of scale 1 (the model's noise_variance()).
+  if (problem.noise_scales.size() > 0) {
+    p.noise_scales.conservativeResize(n + m);
+    p.noise_scales.tail(m).setOnes();
+  }
   return p;
 }
 
@@ -86,7 +91,10 @@ Conditioned condition(const Problem& problem, const Factorisation& f,
   const double diagonal = f.nugget + f.jitter;
   if (refactorise) {
     Eigen::MatrixXd r = cross_correlation(p.kernel, g.scaled_points, g.scaled_points);
-    r.diagonal().array() += diagonal;
+    if (p.noise_scales.size() > 0)
+      r.diagonal().array() += f.nugget * p.noise_scales.array() + f.jitter;
+    else
+      r.diagonal().array() += diagonal;
     g.inverse_lower = inverse_of_lower(cholesky_or_throw(r, n));
     g.lower = Eigen::MatrixXd();  // as a fit leaves it: L^-1 only
     const Eigen::MatrixXd& inverse_factor = g.inverse_lower;

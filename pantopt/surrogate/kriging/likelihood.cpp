@@ -70,15 +70,16 @@ void squared_distances_below(const Eigen::MatrixXd& samples, Eigen::Index j, Eig
     s += (samples.col(k).tail(len).array() - samples(j, k)).square();
 }
 
-// Lower triangle of R = C + diagonal I (the strict upper triangle is left as it is); samples:
-// n x d scaled points.
-void fill_correlation(const Problem& problem, const Eigen::MatrixXd& samples, double diagonal,
-                      Eigen::MatrixXd& r) {
+// Lower triangle of R = C + nugget diag(s) + jitter I, s the noise scales (all 1 when empty; the
+// strict upper triangle is left as it is); samples: n x d scaled points.
+void fill_correlation(const Problem& problem, const Eigen::MatrixXd& samples, double nugget,
+                      double jitter, Eigen::MatrixXd& r) {
   const Eigen::Index n = problem.size();
+  const bool scaled_noise = problem.noise_scales.size() > 0;
   for_lower_columns(n, [&](Eigen::Index begin, Eigen::Index end, int) {
     Eigen::ArrayXd s;
     for (Eigen::Index j = begin; j < end; ++j) {
-      r(j, j) = 1.0 + diagonal;
+      r(j, j) = 1.0 + (scaled_noise ? nugget * problem.noise_scales[j] : nugget) + jitter;
       if (j + 1 == n) continue;
       squared_distances_below(samples, j, s);
       Eigen::Map<Eigen::ArrayXd> column(r.col(j).data() + j + 1, n - j - 1);
@@ -186,6 +187,9 @@ void lower_gram(Eigen::Ref<Eigen::MatrixXd> w) {
 Factorisation factorise_impl(const Problem& problem, const Eigen::VectorXd& log_params) {
   const Eigen::Index n = problem.size();
   const Eigen::Index d = problem.dim();
+  if (problem.noise_scales.size() != 0 && problem.noise_scales.size() != n)
+    throw Error("kriging: " + std::to_string(problem.noise_scales.size()) + " noise scales for " +
+                std::to_string(n) + " samples");
   if (log_params.size() != problem.num_parameters())
     throw Error("kriging: " + std::to_string(log_params.size()) + " hyperparameters given, " +
                 std::to_string(problem.num_parameters()) + " expected");
@@ -196,7 +200,7 @@ Factorisation factorise_impl(const Problem& problem, const Eigen::VectorXd& log_
 
   const Eigen::MatrixXd samples = f.scaled_points.transpose();
   f.lower.resize(n, n);
-  fill_correlation(problem, samples, f.nugget, f.lower);
+  fill_correlation(problem, samples, f.nugget, 0.0, f.lower);
   for (;;) {
     if (cholesky_lower(f.lower)) break;
     f.jitter = f.jitter == 0.0 ? kFirstJitter : 10.0 * f.jitter;
@@ -204,7 +208,7 @@ Factorisation factorise_impl(const Problem& problem, const Eigen::VectorXd& log_
       throw Error(
           "kriging: the correlation matrix is not positive definite even with a jitter of " +
           std::to_string(kLargestJitter) + " (duplicate points? try a nugget)");
-    fill_correlation(problem, samples, f.nugget + f.jitter, f.lower);
+    fill_correlation(problem, samples, f.nugget, f.jitter, f.lower);
   }
   const Eigen::MatrixXd& lower = f.lower;
   const auto l = lower.triangularView<Eigen::Lower>();
@@ -262,11 +266,13 @@ Problem without_sample(const Problem& problem, Eigen::Index i) {
   p.points.resize(problem.dim(), n - 1);
   p.z.resize(n - 1);
   p.trend.resize(n - 1, problem.trend.cols());
+  if (problem.noise_scales.size() > 0) p.noise_scales.resize(n - 1);
   for (Eigen::Index j = 0, k = 0; j < n; ++j) {
     if (j == i) continue;
     p.points.col(k) = problem.points.col(j);
     p.z[k] = problem.z[j];
     p.trend.row(k) = problem.trend.row(j);
+    if (problem.noise_scales.size() > 0) p.noise_scales[k] = problem.noise_scales[j];
     ++k;
   }
   return p;
@@ -321,8 +327,15 @@ LikelihoodValue concentrated_log_likelihood(const Problem& problem,
   const Eigen::VectorXd a = f.alpha / std::sqrt(f.sigma2);
   const Eigen::MatrixXd& scaled = f.scaled_points;
   result.gradient = Eigen::VectorXd::Zero(problem.num_parameters());
-  if (problem.nugget == NuggetMode::estimated)
-    result.gradient[d] = 0.5 * f.nugget * (a.squaredNorm() - inverse.diagonal().sum());
+  // d R / d log tau = tau diag(s): 1/2 tau (sum_i s_i a_i^2 - sum_i s_i (R^-1)_ii).
+  if (problem.nugget == NuggetMode::estimated) {
+    if (problem.noise_scales.size() > 0)
+      result.gradient[d] =
+          0.5 * f.nugget *
+          (problem.noise_scales.dot(a.cwiseAbs2()) - problem.noise_scales.dot(inverse.diagonal()));
+    else
+      result.gradient[d] = 0.5 * f.nugget * (a.squaredNorm() - inverse.diagonal().sum());
+  }
   // Both triangles (factor 2) times 1/2, and d k / d log theta_k = dk/ds * (-2 h_k^2); per
   // column j: sum over i > j of weight_i h_ik^2, weight_i = -2 (a_i a_j - R^-1_ij) dk/ds.
   const Eigen::MatrixXd samples = scaled.transpose();

@@ -8,7 +8,9 @@
 //   Factorisation f = factorise(problem, log_params);   // beta, sigma2, alpha, ... for prediction
 //
 // Parameters: the log length-scales (unit-box units), then the log nugget when it is estimated.
-// The nugget tau is relative to the process variance: R = C(theta) + tau I.
+// The nugget tau is relative to the process variance: R = C(theta) + tau I, or with noise scales
+// s_i (Problem::noise_scales, set after make_problem) R = C(theta) + tau diag(s): sample i's noise
+// variance is tau s_i sigma2. Empty noise scales take exactly the tau I code path.
 #pragma once
 
 #include <Eigen/Dense>
@@ -24,7 +26,8 @@ struct Problem {
   int trend_degree = 0;
   KernelKind kernel = KernelKind::matern52;
   NuggetMode nugget = NuggetMode::none;
-  double fixed_nugget = 0.0;  // used when nugget == fixed
+  double fixed_nugget = 0.0;     // used when nugget == fixed
+  Eigen::VectorXd noise_scales;  // empty: all 1; else n values > 0 (used with a nugget only)
 
   Eigen::Index dim() const { return points.rows(); }
   Eigen::Index size() const { return points.cols(); }
@@ -40,7 +43,7 @@ Problem make_problem(const Eigen::MatrixXd& points, const Eigen::VectorXd& z, Ke
 Problem without_sample(const Problem& problem, Eigen::Index i);
 
 struct Factorisation {
-  Eigen::MatrixXd lower;             // L: R + jitter I = L L'
+  Eigen::MatrixXd lower;             // L: R + jitter I = L L' (R with the scaled nugget)
   Eigen::MatrixXd inverse_lower;     // L^-1 (lower triangle; set by factorise() only)
   Eigen::MatrixXd trend_whitened;    // L^-1 F
   Eigen::MatrixXd trend_solved;      // R^-1 F
