@@ -1,7 +1,6 @@
 #include "pantopt/doe/speed_model.hpp"
 
 #include <algorithm>
-#include <cstdlib>
 #include <cmath>
 #include <map>
 #include <sstream>
@@ -24,9 +23,11 @@ std::string speeds_text(const std::vector<double>& speeds_kmh) {
   return text + " km/h";
 }
 
-// (angle, speed) -> C = U / q(speed), one sample per distinct point (repeats averaged).
+// (angle, speed) -> C = U / q(speed), one sample per distinct point (repeats averaged), with the
+// noise scales of `noise` relative to one evaluation at reference_kmh (none when all are 1).
 surrogate::SampleSet coefficient_samples_2d(const std::vector<Evaluation>& evaluations, Direction d,
-                                            double air_density_kg_m3) {
+                                            double air_density_kg_m3, SpeedNoise noise,
+                                            double reference_kmh) {
   std::map<std::pair<long long, long long>, std::pair<double, int>> by_point;
   for (const auto& e : evaluations) {
     if (!usable(e) || e.point.direction != d) continue;
@@ -37,11 +38,25 @@ surrogate::SampleSet coefficient_samples_2d(const std::vector<Evaluation>& evalu
     slot.second += 1;
   }
   surrogate::SampleSet samples(2);
-  for (const auto& [key, sum_count] : by_point)
-    samples.add({static_cast<double>(key.first) * kAngleResolutionDeg,
-                 static_cast<double>(key.second) * kSpeedToleranceKmh},
+  std::vector<double> scales;
+  for (const auto& [key, sum_count] : by_point) {
+    const double speed_kmh = static_cast<double>(key.second) * kSpeedToleranceKmh;
+    samples.add({static_cast<double>(key.first) * kAngleResolutionDeg, speed_kmh},
                 sum_count.first / sum_count.second);
+    // Whatever rho, (q(reference) / q(v))^2 = (reference / v)^4.
+    const double ratio2 = std::pow(reference_kmh / speed_kmh, 2);
+    const double shape = noise == SpeedNoise::force ? ratio2 * ratio2 : 1.0;
+    scales.push_back(shape / sum_count.second);
+  }
+  if (std::any_of(scales.begin(), scales.end(), [](double s) { return s != 1.0; }))
+    samples.set_noise_scales(std::move(scales));
   return samples;
+}
+
+bool has_nugget(const surrogate::Surrogate& model) {
+  for (const auto& [name, value] : model.summary().hyperparameters)
+    if (name == "nugget") return value > 0.0;
+  return false;
 }
 
 std::size_t distinct_speeds(const surrogate::SampleSet& samples) {
@@ -51,38 +66,10 @@ std::size_t distinct_speeds(const surrogate::SampleSet& samples) {
   return static_cast<std::size_t>(std::unique(keys.begin(), keys.end()) - keys.begin());
 }
 
-bool has_nugget(const surrogate::FitSummary& summary) {
-  for (const auto& [name, value] : summary.hyperparameters)
-    if (name == "nugget") return true;
-  return false;
-}
-
-// s_i = (q(v_max) / q(v_i))^2: the variance in C of a noise constant in N, relative to v_max.
-std::vector<double> constant_force_noise_scales(const surrogate::SampleSet& samples,
-                                                double air_density_kg_m3) {
-  double v_max = 0.0;
-  for (std::size_t i = 0; i < samples.size(); ++i) v_max = std::max(v_max, samples.input(i, 1));
-  const double q_max = dynamic_pressure_Pa(v_max, air_density_kg_m3);
-  std::vector<double> scales;
-  for (std::size_t i = 0; i < samples.size(); ++i) {
-    const double ratio = q_max / dynamic_pressure_Pa(samples.input(i, 1), air_density_kg_m3);
-    scales.push_back(ratio * ratio);
-  }
-  return scales;
-}
-
 }  // namespace
 
-std::string to_string(NoiseModel model) {
-  switch (model) {
-    case NoiseModel::none:
-      return "noise-free (no nugget)";
-    case NoiseModel::relative_to_q:
-      return "noise relative to q";
-    case NoiseModel::constant_in_N:
-      return "noise constant in N";
-  }
-  return "noise-free (no nugget)";
+std::string to_string(SpeedNoise noise) {
+  return noise == SpeedNoise::force ? "force" : "coefficient";
 }
 
 std::string to_string(SpeedModelKind kind) {
@@ -91,12 +78,12 @@ std::string to_string(SpeedModelKind kind) {
 
 UpliftAtSpeed::UpliftAtSpeed(std::shared_ptr<const surrogate::Surrogate> coefficient_model,
                              bool speed_is_input, double speed_kmh, double scale,
-                             std::vector<std::string> notes)
+                             double noise_scale)
     : coefficient_(std::move(coefficient_model)),
       speed_is_input_(speed_is_input),
       speed_kmh_(speed_kmh),
       scale_(scale),
-      notes_(std::move(notes)) {
+      noise_scale_(noise_scale > 0.0 ? noise_scale : scale) {
   if (!coefficient_) throw Error("UpliftAtSpeed needs a coefficient model");
   if (!std::isfinite(scale) || scale <= 0.0)
     throw Error(
@@ -133,7 +120,6 @@ surrogate::FitSummary UpliftAtSpeed::summary() const {
         << " x coefficient " << s.model;
   s.model = model.str();
   s.loo_rmse *= scale_;
-  s.warnings.insert(s.warnings.end(), notes_.begin(), notes_.end());
   return s;
 }
 
@@ -142,7 +128,7 @@ std::unique_ptr<surrogate::Surrogate> UpliftAtSpeed::clone() const {
 }
 
 double UpliftAtSpeed::noise_variance() const {
-  return scale_ * scale_ * coefficient_->noise_variance();
+  return noise_scale_ * noise_scale_ * coefficient_->noise_variance();
 }
 
 bool SpeedModels::extrapolates(double speed_kmh) const {
@@ -152,7 +138,14 @@ bool SpeedModels::extrapolates(double speed_kmh) const {
 }
 
 std::vector<std::string> SpeedModels::assumptions() const {
-  if (kind_ != SpeedModelKind::one_speed) return {};
+  if (kind_ != SpeedModelKind::one_speed) {
+    if (!noisy_) return {};
+    return {noise_ == SpeedNoise::force
+                ? "evaluation noise constant in N at every speed (so in the uplift coefficient "
+                  "its variance grows as 1/q^2 towards low speeds)"
+                : "evaluation noise proportional to the dynamic pressure q (constant in the "
+                  "uplift coefficient)"};
+  }
   return {"uplift coefficient U/q independent of speed (data at one speed, " +
           speeds_text(speeds_kmh_) + "; U scaled by v^2)"};
 }
@@ -166,12 +159,12 @@ std::unique_ptr<surrogate::Surrogate> SpeedModels::at_speed(Direction d, double 
     const double ratio = speed_kmh / speeds_kmh_.front();
     return std::make_unique<UpliftAtSpeed>(model, false, speed_kmh, ratio * ratio);
   }
-  std::vector<std::string> notes;
-  if (noise_models_[index(d)] != NoiseModel::none)
-    notes.push_back("speed model: " + to_string(noise_models_[index(d)]) +
-                    " (chosen by log-likelihood over noise constant in N and relative to q)");
-  return std::make_unique<UpliftAtSpeed>(
-      model, true, speed_kmh, dynamic_pressure_Pa(speed_kmh, air_density_kg_m3_), std::move(notes));
+  const double q_Pa = dynamic_pressure_Pa(speed_kmh, air_density_kg_m3_);
+  // The coefficient model's noise is that of an evaluation at the highest stored speed (scale 1).
+  const double noise_q_Pa = noise_ == SpeedNoise::force
+                                ? dynamic_pressure_Pa(speeds_kmh_.back(), air_density_kg_m3_)
+                                : q_Pa;
+  return std::make_unique<UpliftAtSpeed>(model, true, speed_kmh, q_Pa, noise_q_Pa);
 }
 
 std::vector<double> stored_speeds_kmh(const std::vector<Evaluation>& evaluations) {
@@ -206,18 +199,17 @@ SpeedModels fit_speed_models(const std::vector<Evaluation>& evaluations,
       auto& samples = result.samples_[index(d)];
       samples = per_speed.samples[index(d)];
       for (double& y : samples.outputs) y /= q_Pa;
-      // At one speed, noise constant in N and noise relative to q are the same.
-      if (has_nugget(result.models_[index(d)]->summary()))
-        result.noise_models_[index(d)] = NoiseModel::relative_to_q;
     }
     return result;
   }
 
   result.kind_ = SpeedModelKind::angle_and_speed;
+  result.noise_ = settings.noise;
   surrogate::SurrogateOptions options = settings.surrogate;
   options.trend = settings.trend_with_speed;
   for (Direction d : kDirections) {
-    auto samples = coefficient_samples_2d(evaluations, d, settings.air_density_kg_m3);
+    auto samples = coefficient_samples_2d(evaluations, d, settings.air_density_kg_m3,
+                                          settings.noise, result.speeds_kmh_.back());
     if (distinct_speeds(samples) < 2) {
       std::ostringstream message;
       message << "the " << to_string(d) << " evaluations are at "
@@ -229,35 +221,15 @@ SpeedModels fit_speed_models(const std::vector<Evaluation>& evaluations,
                  "--campaign)";
       throw Error(message.str());
     }
-    auto fit = [&](const surrogate::SampleSet& data) {
-      auto model = surrogate::make_surrogate(options);
-      try {
-        model->fit(data);
-      } catch (const Error& e) {
-        throw Error("fitting the " + to_string(d) + " uplift coefficient over angle and speed (" +
-                    std::to_string(data.size()) + " samples at " + speeds_text(result.speeds_kmh_) +
-                    "): " + e.what());
-      }
-      return model;
-    };
-    auto model = fit(samples);
-    NoiseModel noise = NoiseModel::none;
-    if (has_nugget(model->summary())) {
-      // Same options, noise constant in N. The plain fit (homoscedastic in C, today's model)
-      // stays unless the constant-force candidate is likelier by kNoiseEvidenceLogLik: the same
-      // number of parameters, but a difference below that is a coin flip on few noisy samples.
-      surrogate::SampleSet scaled = samples;
-      scaled.set_noise_scales(constant_force_noise_scales(samples, settings.air_density_kg_m3));
-      auto candidate = fit(scaled);
-      noise = NoiseModel::relative_to_q;
-      if (std::getenv("PANTOPT_EXP_NOISE_N") || candidate->summary().log_likelihood >
-          model->summary().log_likelihood + surrogate::kNoiseEvidenceLogLik) {
-        noise = NoiseModel::constant_in_N;
-        model = std::move(candidate);
-        samples = std::move(scaled);
-      }
+    auto model = surrogate::make_surrogate(options);
+    try {
+      model->fit(samples);
+    } catch (const Error& e) {
+      throw Error("fitting the " + to_string(d) + " uplift coefficient over angle and speed (" +
+                  std::to_string(samples.size()) + " samples at " +
+                  speeds_text(result.speeds_kmh_) + "): " + e.what());
     }
-    result.noise_models_[index(d)] = noise;
+    result.noisy_ = result.noisy_ || has_nugget(*model);
     result.models_[index(d)] = std::shared_ptr<const surrogate::Surrogate>(std::move(model));
     result.samples_[index(d)] = std::move(samples);
   }

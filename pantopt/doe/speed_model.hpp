@@ -12,16 +12,15 @@
 //    speed a surrogate input, with the settings' trend_with_speed (default linear: the trend then
 //    carries the speed dependence between the stored speeds). Each direction needs evaluations at
 //    two speeds or more. Repeated (angle, speed) points are averaged into one sample.
-//    Noise model: when the fitted model carries a nugget (estimated, or chosen by nugget "auto",
-//    or fixed) a second candidate is fitted with the noise scales s_i = (q(v_max) / q(v_i))^2
-//    (SampleSet::noise_scales, v_max the direction's highest stored speed): noise constant in N
-//    (a force measurement) is that much larger in C at low speed. It replaces the plain fit
-//    (NoiseModel::relative_to_q: homoscedastic in C, e.g. CFD force fluctuations ~ q) only when
-//    its log-likelihood is higher by surrogate::kNoiseEvidenceLogLik (2; smaller differences are
-//    noise on few samples): NoiseModel::constant_in_N. noise_model() says which, and the
-//    summary of at_speed() carries it as a warning line. Without a nugget: one fit,
-//    NoiseModel::none. The one-speed model is one fit as before: NoiseModel::relative_to_q with
-//    a nugget (at one speed the two noise models coincide), else none; no warning line added.
+//    Noise (settings.noise, SpeedNoise): a nugget, when the surrogate settings fit one (estimated,
+//    fixed, or chosen by nugget "auto"), gives each sample a noise variance in C of known shape
+//    and fitted level (SampleSet::noise_scales): with SpeedNoise::force (the default) the noise
+//    of an evaluation is constant in N, so in C its variance grows as (q(v_max) / q(v))^2 at
+//    lower speeds (v_max the highest stored speed); with SpeedNoise::coefficient it
+//    is the same in C at every speed (force noise proportional to q). An average of k repeats
+//    has 1/k of the variance. A homoscedastic nugget in C would take the low speeds' evaluations
+//    as precise as the high speeds' and report a root sd there several times too small.
+//    assumptions() names the shape whenever a direction's model has a nugget.
 //
 // A query outside [lowest, highest] stored speed is an extrapolation in speed (extrapolates());
 // with one stored speed, every other speed is. Only successful evaluations with a baffle count.
@@ -37,7 +36,6 @@
 //   double uplift_N = down->predict({4.75}).mean;    // q(300) C(4.75)
 //   bool outside = models.extrapolates(300.0);       // true: the data are at 350 only
 //   std::vector<std::string> notes = models.assumptions();
-//   std::string noise = to_string(models.noise_model(Direction::downstream));
 #pragma once
 
 #include <array>
@@ -58,35 +56,37 @@ using pantograph::dynamic_pressure_Pa;
 enum class SpeedModelKind { one_speed, angle_and_speed };
 std::string to_string(SpeedModelKind kind);  // "one-speed" | "angle-and-speed"
 
-// The noise a direction's coefficient model assumes (see the header comment).
-enum class NoiseModel { none, relative_to_q, constant_in_N };
-// "noise-free (no nugget)" | "noise relative to q" | "noise constant in N"
-std::string to_string(NoiseModel model);
+// How the evaluations' noise varies with speed (the (angle, speed) model's nugget).
+enum class SpeedNoise {
+  force,        // constant in N at every speed (an absolute uncertainty of the uplift)
+  coefficient,  // constant in C = U / q: proportional to q in N (e.g. fluctuations of the flow)
+};
+std::string to_string(SpeedNoise noise);  // "force" | "coefficient"
 
 struct SpeedModelSettings {
   surrogate::SurrogateOptions surrogate = surrogate::user_defaults();
   // The trend of the (angle, speed) model; the one-speed model keeps surrogate.trend.
   surrogate::TrendKind trend_with_speed = surrogate::TrendKind::linear;
   double air_density_kg_m3 = pantograph::kAirDensity_kg_m3;
+  SpeedNoise noise = SpeedNoise::force;
 };
 
 // U in N over the angle at a fixed speed, from a model of C: mean, variance and the angle
 // gradients of the coefficient model scaled by scale, scale^2 and scale (scale = q(V) in Pa for a
-// model of C). With speed_is_input the coefficient model takes (angle_deg, speed_kmh) and is asked
-// at the fixed speed; its speed gradient is dropped. Not fittable: fit() throws pantopt::Error.
+// model of C); its noise variance by noise_scale^2 (0: scale; the noise shape of SpeedNoise). With
+// speed_is_input the coefficient model takes (angle_deg, speed_kmh) and is asked at the fixed
+// speed; its speed gradient is dropped. Not fittable: fit() throws pantopt::Error.
 class UpliftAtSpeed : public surrogate::Surrogate {
  public:
-  // notes are appended to summary().warnings.
   UpliftAtSpeed(std::shared_ptr<const surrogate::Surrogate> coefficient_model, bool speed_is_input,
-                double speed_kmh, double scale, std::vector<std::string> notes = {});
+                double speed_kmh, double scale, double noise_scale = 0.0);
 
   void fit(const surrogate::SampleSet& data) override;
   surrogate::Prediction predict(const std::vector<double>& x) const override;
-  // The coefficient model's summary in uplift units (LOO RMSE scaled), its model text prefixed,
-  // the notes appended to its warnings.
+  // The coefficient model's summary in uplift units (LOO RMSE scaled), its model text prefixed.
   surrogate::FitSummary summary() const override;
   std::unique_ptr<surrogate::Surrogate> clone() const override;
-  double noise_variance() const override;  // the coefficient model's times scale^2
+  double noise_variance() const override;  // the coefficient model's times noise_scale^2
 
   double speed_kmh() const { return speed_kmh_; }
   double scale() const { return scale_; }
@@ -96,7 +96,7 @@ class UpliftAtSpeed : public surrogate::Surrogate {
   bool speed_is_input_;
   double speed_kmh_;
   double scale_;
-  std::vector<std::string> notes_;
+  double noise_scale_;
 };
 
 class SpeedModels {
@@ -106,12 +106,11 @@ class SpeedModels {
   double air_density_kg_m3() const { return air_density_kg_m3_; }
   // True when speed_kmh lies outside [lowest, highest] stored speed (1e-6 km/h tolerance).
   bool extrapolates(double speed_kmh) const;
-  // What answers from these models rely on: the v^2 scaling for one stored speed; none otherwise.
+  // What answers from these models rely on: the v^2 scaling for one stored speed; over angle and
+  // speed, the noise's shape when a direction's model has a nugget; none otherwise.
   std::vector<std::string> assumptions() const;
   // The samples (angle_deg or angle_deg, speed_kmh -> C in m^2) a direction's model was fitted on.
   const surrogate::SampleSet& coefficient_samples(Direction d) const { return samples_[index(d)]; }
-  // The noise model direction d's coefficient model was fitted with.
-  NoiseModel noise_model(Direction d) const { return noise_models_[index(d)]; }
   // The uplift of direction d over the angle at speed_kmh (> 0).
   std::unique_ptr<surrogate::Surrogate> at_speed(Direction d, double speed_kmh) const;
 
@@ -124,7 +123,8 @@ class SpeedModels {
   // one_speed: the uplift model at speeds_kmh_[0] (C = U / q(V0)); angle_and_speed: C itself.
   std::array<std::shared_ptr<const surrogate::Surrogate>, 2> models_;
   std::array<surrogate::SampleSet, 2> samples_{surrogate::SampleSet(1), surrogate::SampleSet(1)};
-  std::array<NoiseModel, 2> noise_models_{NoiseModel::none, NoiseModel::none};
+  SpeedNoise noise_ = SpeedNoise::force;
+  bool noisy_ = false;  // a direction's (angle, speed) model has a nugget
 };
 
 // Throws pantopt::Error when there are no successful evaluations with a baffle, when a direction

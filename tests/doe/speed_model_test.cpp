@@ -4,7 +4,9 @@
 // speed) whose adapter gradient agrees with finite differences.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
+#include <cstdio>
 #include <memory>
 #include <random>
 #include <string>
@@ -153,11 +155,6 @@ TEST(SpeedModel, TwoStoredSpeedsModelTheCoefficientOverAngleAndSpeed) {
     SCOPED_TRACE(to_string(d));
     EXPECT_EQ(models.coefficient_samples(d).dim, 2u);
     EXPECT_EQ(models.coefficient_samples(d).size(), 16u);
-    // No nugget: one fit, no noise model, no scales, no note.
-    EXPECT_EQ(models.noise_model(d), NoiseModel::none);
-    EXPECT_TRUE(models.coefficient_samples(d).noise_scales.empty());
-    for (const std::string& w : models.at_speed(d, 340.0)->summary().warnings)
-      EXPECT_EQ(w.find("speed model: noise"), std::string::npos) << w;
     // Interpolating at a stored point: U back to 1e-6 relative.
     const double stored_N = dynamic_pressure_Pa(380.0, 1.225) * coefficient_m2(d, 8.0, 380.0);
     EXPECT_NEAR(models.at_speed(d, 380.0)->predict({8.0}).mean, stored_N, 1e-6 * stored_N);
@@ -178,70 +175,126 @@ TEST(SpeedModel, TwoStoredSpeedsModelTheCoefficientOverAngleAndSpeed) {
   }
 }
 
-// Evaluations at 200, 300, 400 km/h with Gaussian noise: sd_N newtons (constant in N) plus
-// sd_C * q (relative to q).
-std::vector<Evaluation> noisy_evaluations(double sd_N, double sd_C, unsigned seed) {
+// Evaluations at 200, 300 and 400 km/h, 9 angles each, with Gaussian noise of sd_N newtons at
+// every speed (noise constant in N), and one repeat of each direction's 0 deg point at 300 km/h.
+std::vector<Evaluation> force_noise_evaluations(double sd_N, unsigned seed) {
   std::mt19937 rng(seed);
-  std::normal_distribution<double> unit(0.0, 1.0);
+  std::normal_distribution<double> noise(0.0, sd_N);
   std::vector<Evaluation> result;
   for (double v : {200.0, 300.0, 400.0})
     for (Direction d : kDirections)
-      for (int k = 0; k <= 12; ++k) {
-        const double a = -17.0 + 34.0 * k / 12.0;
-        const double q = dynamic_pressure_Pa(v, 1.225);
+      for (int k = 0; k <= 8; ++k) {
         Evaluation e;
-        e.point = {a, d, v};
+        e.point = {-16.0 + 4.0 * k, d, v};
         e.status = EvaluationStatus::ok;
-        e.uplift_N = q * coefficient_m2(d, a, v) + sd_N * unit(rng) + q * sd_C * unit(rng);
+        e.uplift_N =
+            dynamic_pressure_Pa(v, 1.225) * coefficient_m2(d, *e.point.angle_deg, v) + noise(rng);
         result.push_back(e);
+        if (v == 300.0 && k == 4) {
+          e.uplift_N = dynamic_pressure_Pa(v, 1.225) * coefficient_m2(d, 0.0, v) + noise(rng);
+          result.push_back(e);
+        }
       }
   return result;
 }
 
-bool any_warning_contains(const surrogate::FitSummary& s, const std::string& text) {
-  for (const std::string& w : s.warnings)
-    if (w.find(text) != std::string::npos) return true;
-  return false;
+SpeedModelSettings noisy_settings(SpeedNoise noise) {
+  SpeedModelSettings settings;
+  settings.surrogate.nugget = surrogate::NuggetMode::estimated;
+  settings.noise = noise;
+  return settings;
 }
 
-TEST(SpeedModel, NoiseConstantInNewtonsIsChosenByLikelihood) {
-  SpeedModelSettings settings;  // kernel auto
-  settings.surrogate.nugget = surrogate::NuggetMode::estimated;
-  const SpeedModels models = fit_speed_models(noisy_evaluations(0.3, 0.0, 3), settings);
+TEST(SpeedModel, ForceNoiseWeighsEachSampleByItsDynamicPressure) {
+  const auto evaluations = force_noise_evaluations(0.3, 1);
+  const SpeedModels models = fit_speed_models(evaluations, noisy_settings(SpeedNoise::force));
   ASSERT_EQ(models.kind(), SpeedModelKind::angle_and_speed);
   for (Direction d : kDirections) {
     SCOPED_TRACE(to_string(d));
-    EXPECT_EQ(models.noise_model(d), NoiseModel::constant_in_N);
     const auto& samples = models.coefficient_samples(d);
+    ASSERT_EQ(samples.size(), 27u);  // the repeat is averaged into its point
     ASSERT_EQ(samples.noise_scales.size(), samples.size());
     for (std::size_t i = 0; i < samples.size(); ++i) {
-      const double ratio = 400.0 / samples.input(i, 1);
-      EXPECT_NEAR(samples.noise_scales[i], std::pow(ratio, 4), 1e-12 * std::pow(ratio, 4));
+      const double v = samples.input(i, 1);
+      const double repeats = v == 300.0 && samples.input(i, 0) == 0.0 ? 2.0 : 1.0;
+      EXPECT_NEAR(samples.noise_scales[i], std::pow(400.0 / v, 4) / repeats, 1e-12) << i;
     }
-    EXPECT_TRUE(any_warning_contains(models.at_speed(d, 250.0)->summary(),
-                                     "speed model: noise constant in N"));
+    // The noise in N is the same at every speed and near the 0.3 N put in.
+    const double at_200 = models.at_speed(d, 200.0)->noise_variance();
+    EXPECT_NEAR(models.at_speed(d, 400.0)->noise_variance(), at_200, 1e-9 * at_200);
+    EXPECT_GT(std::sqrt(at_200), 0.15);
+    EXPECT_LT(std::sqrt(at_200), 0.6);
   }
+  ASSERT_EQ(models.assumptions().size(), 1u);
+  EXPECT_NE(models.assumptions()[0].find("noise constant in N"), std::string::npos);
 }
 
-TEST(SpeedModel, NoiseRelativeToTheDynamicPressureKeepsThePlainFit) {
-  const SpeedModelSettings settings;  // kernel auto, nugget auto (chooses a nugget here)
-  const auto evaluations = noisy_evaluations(0.0, 0.3 / dynamic_pressure_Pa(400.0, 1.225), 4);
-  const SpeedModels models = fit_speed_models(evaluations, settings);
+TEST(SpeedModel, CoefficientNoiseIsTheSameInTheCoefficientAtEverySpeed) {
+  const auto evaluations = force_noise_evaluations(0.3, 2);
+  const SpeedModels models = fit_speed_models(evaluations, noisy_settings(SpeedNoise::coefficient));
   for (Direction d : kDirections) {
     SCOPED_TRACE(to_string(d));
-    EXPECT_EQ(models.noise_model(d), NoiseModel::relative_to_q);
-    EXPECT_TRUE(models.coefficient_samples(d).noise_scales.empty());
-    EXPECT_TRUE(any_warning_contains(models.at_speed(d, 250.0)->summary(),
-                                     "speed model: noise relative to q"));
-    // The plain fit: the same model as fitting the coefficient samples directly.
-    surrogate::SurrogateOptions options = settings.surrogate;
-    options.trend = settings.trend_with_speed;
-    auto plain = surrogate::make_surrogate(options);
-    plain->fit(models.coefficient_samples(d));
-    const double q = dynamic_pressure_Pa(250.0, 1.225);
-    EXPECT_EQ(models.at_speed(d, 250.0)->predict({4.75}).mean,
-              q * plain->predict({4.75, 250.0}).mean);
+    const auto& samples = models.coefficient_samples(d);
+    ASSERT_EQ(samples.noise_scales.size(), samples.size());  // the averaged repeat: 1/2
+    for (std::size_t i = 0; i < samples.size(); ++i)
+      EXPECT_EQ(samples.noise_scales[i],
+                samples.input(i, 1) == 300.0 && samples.input(i, 0) == 0.0 ? 0.5 : 1.0);
+    const double ratio =
+        models.at_speed(d, 200.0)->noise_variance() / models.at_speed(d, 400.0)->noise_variance();
+    EXPECT_NEAR(ratio, std::pow(200.0 / 400.0, 4), 1e-9);
   }
+  ASSERT_EQ(models.assumptions().size(), 1u);
+  EXPECT_NE(models.assumptions()[0].find("proportional to the dynamic pressure"),
+            std::string::npos);
+}
+
+// Standardised errors (mean - truth) / sd of U at speed_kmh, RMS over the angles and directions.
+double rms_standardised_error(const SpeedModels& models, double speed_kmh) {
+  double sum = 0.0;
+  int count = 0;
+  for (Direction d : kDirections)
+    for (double a : {-10.0, -2.0, 2.0, 6.0, 10.0}) {
+      const double truth_N =
+          dynamic_pressure_Pa(speed_kmh, 1.225) * coefficient_m2(d, a, speed_kmh);
+      const auto p = models.at_speed(d, speed_kmh)->predict({a});
+      sum += std::pow(p.mean - truth_N, 2) / p.variance;
+      ++count;
+    }
+  return std::sqrt(sum / count);
+}
+
+// Noise constant in N, over 12 data sets: the force model's sds of U cover its errors at 200 and
+// at 400 km/h alike (standardised errors of RMS near 1); the coefficient model, taking the
+// 200 km/h evaluations to be as precise in C as the 400 km/h ones, reports sds too small at 200
+// and too large at 400.
+TEST(SpeedModel, ForceNoiseGivesCalibratedSdsAtLowAndHighSpeed) {
+  std::array<std::array<double, 2>, 2> sum{};  // [force, coefficient][200, 400]
+  for (unsigned seed = 10; seed < 22; ++seed) {
+    const auto evaluations = force_noise_evaluations(0.5, seed);
+    for (SpeedNoise noise : {SpeedNoise::force, SpeedNoise::coefficient}) {
+      const SpeedModels models = fit_speed_models(evaluations, noisy_settings(noise));
+      const std::size_t k = noise == SpeedNoise::force ? 0 : 1;
+      sum[k][0] += std::pow(rms_standardised_error(models, 200.0), 2);
+      sum[k][1] += std::pow(rms_standardised_error(models, 400.0), 2);
+    }
+  }
+  const auto rms = [&](std::size_t k, std::size_t v) { return std::sqrt(sum[k][v] / 12.0); };
+  std::printf(
+      "RMS standardised error: force %.3f at 200, %.3f at 400 km/h; coefficient %.3f, %.3f\n",
+      rms(0, 0), rms(0, 1), rms(1, 0), rms(1, 1));
+  for (std::size_t v : {0u, 1u}) {
+    EXPECT_GT(rms(0, v), 0.6) << v;
+    EXPECT_LT(rms(0, v), 1.5) << v;
+  }
+  EXPECT_GT(rms(1, 0) / rms(1, 1), 1.5 * rms(0, 0) / rms(0, 1));
+}
+
+TEST(SpeedModel, NoiseFreeModelsMakeNoNoiseAssumption) {
+  const SpeedModels models = fit_speed_models(evaluations_at({300.0, 380.0}), {});
+  EXPECT_TRUE(models.assumptions().empty());
+  for (Direction d : kDirections)
+    EXPECT_TRUE(models.coefficient_samples(d).noise_scales.empty() ||
+                models.at_speed(d, 340.0)->noise_variance() == 0.0);
 }
 
 TEST(SpeedModel, ADirectionAtOneSpeedOnlyIsAnErrorNamingTheSpeeds) {

@@ -79,7 +79,8 @@ void fill_correlation(const Problem& problem, const Eigen::MatrixXd& samples, do
   for_lower_columns(n, [&](Eigen::Index begin, Eigen::Index end, int) {
     Eigen::ArrayXd s;
     for (Eigen::Index j = begin; j < end; ++j) {
-      r(j, j) = 1.0 + (scaled_noise ? nugget * problem.noise_scales[j] : nugget) + jitter;
+      // The noise terms summed first: empty scales give exactly 1 + (nugget + jitter).
+      r(j, j) = 1.0 + ((scaled_noise ? nugget * problem.noise_scales[j] : nugget) + jitter);
       if (j + 1 == n) continue;
       squared_distances_below(samples, j, s);
       Eigen::Map<Eigen::ArrayXd> column(r.col(j).data() + j + 1, n - j - 1);
