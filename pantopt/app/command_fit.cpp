@@ -2,8 +2,11 @@
 // running direction, fitted to the stored evaluations at a speed; prints their summaries and
 // records them in the store. The speed and the surrogate settings default to the campaign's
 // (stored_study.hpp: study_problem(); the speed when the campaign has one), else the paper's;
-// --speed, --model, --kernel, --trend and --nugget given override them. The fit is per speed,
-// over the angle, on the evaluations at that speed only.
+// --speed, --model, --kernel, --trend and --nugget given override them. The models at the speed
+// are those `pantopt optimize` answers with (app/speed_answer.hpp): over the angle from the
+// evaluations at that speed when every stored evaluation is there, else the uplift-coefficient
+// model over speed (doe/speed_model.hpp), whose basis (speed model, stored speeds, assumptions)
+// the output then names.
 #include <CLI/CLI.hpp>
 #include <iostream>
 #include <memory>
@@ -11,10 +14,11 @@
 #include "pantopt/app/commands.hpp"
 #include "pantopt/app/fit_summary_json.hpp"
 #include "pantopt/app/json_format.hpp"
+#include "pantopt/app/optimum_report.hpp"
+#include "pantopt/app/speed_answer.hpp"
 #include "pantopt/app/stored_study.hpp"
 #include "pantopt/core/number_text.hpp"
 #include "pantopt/core/results_store.hpp"
-#include "pantopt/doe/direction_models.hpp"
 
 namespace pantopt::app {
 namespace {
@@ -28,25 +32,30 @@ void run_fit(const FitOptions& options) {
   ResultsStore store = open_existing_store(options.study.store_path);
   const StudyProblem study = study_problem(store, options.study);
   const double speed_kmh = study_speed_kmh(study, options.study);
-  const auto surrogate = surrogate_options(options.study, study);
-  const std::string model_name = surrogate::to_string(surrogate.kind);
-  const auto evaluations = load_study_evaluations(store, options.study);
-  const auto models = doe::fit_direction_models(evaluations, speed_kmh, surrogate);
+  const ProblemOptions defaults;  // fit takes no window or static uplift of its own
+  SpeedAnswers answers(load_study_evaluations(store, options.study),
+                       resolve_problem(check_given_problem(defaults, options.study), defaults,
+                                       options.study, study));
+  const std::string model_name = answers.problem().model_name();
+  const SpeedAnswer answer = answers.at(speed_kmh, std::cerr);
   nlohmann::json document = {
       {"speed_kmh", speed_kmh}, {"model", model_name}, {"problem_source", study.source}};
+  if (answer.basis.speed_model) add_speed_model(document, *answer.basis.speed_model);
   const bool record = can_record(store, "the fits are", std::cerr);
   for (Direction d : kDirections) {
-    const auto summary = models.model(d).summary();
+    const auto summary = answer.models[index(d)]->summary();
     const auto summary_json = to_json(summary);
     if (record) store.record_fit(std::nullopt, to_string(d), model_name, summary_json.dump());
     document[to_string(d)] = summary_json;
     if (!options.json) print_fit_summary(std::cout, to_string(d), summary);
   }
-  if (options.json)
+  if (options.json) {
     std::cout << versioned(document).dump(2) << "\n";
-  else
+  } else {
     std::cout << "speed " << format_compact(speed_kmh) << " km/h, problem: " << study.source
               << "\n";
+    if (answer.basis.speed_model) print_speed_model(std::cout, *answer.basis.speed_model);
+  }
 }
 
 }  // namespace

@@ -111,14 +111,15 @@ void add_basis(nlohmann::json& document, const AnswerBasis& basis) {
     document["problem_source"] = basis.problem_source;
     document["problem_overrides"] = basis.problem_overrides;
   }
-  if (basis.speed_model) {
-    const auto& m = *basis.speed_model;
-    document["speed_model"] = m.kind;
-    document["stored_speeds_kmh"] = m.stored_speeds_kmh;
-    document["air_density_kg_m3"] = m.air_density_kg_m3;
-    document["extrapolated"] = m.extrapolated;
-    document["assumptions"] = m.assumptions;
-  }
+  if (basis.speed_model) add_speed_model(document, *basis.speed_model);
+}
+
+void add_speed_model(nlohmann::json& document, const SpeedModelBasis& m) {
+  document["speed_model"] = m.kind;
+  document["stored_speeds_kmh"] = m.stored_speeds_kmh;
+  document["air_density_kg_m3"] = m.air_density_kg_m3;
+  document["extrapolated"] = m.extrapolated;
+  document["assumptions"] = m.assumptions;
 }
 
 void add_band(nlohmann::json& document, const std::optional<AngleBand>& band, bool contiguous) {
@@ -135,8 +136,10 @@ void print_basis(std::ostream& out, const AnswerBasis& basis) {
     for (const auto& o : basis.problem_overrides) out << " " << o;
   }
   out << "\n";
-  if (!basis.speed_model) return;
-  const auto& m = *basis.speed_model;
+  if (basis.speed_model) print_speed_model(out, *basis.speed_model);
+}
+
+void print_speed_model(std::ostream& out, const SpeedModelBasis& m) {
   std::string speeds;
   for (double v : m.stored_speeds_kmh) speeds += (speeds.empty() ? "" : ", ") + format_compact(v);
   out << "  speed model: uplift coefficient U/q over "

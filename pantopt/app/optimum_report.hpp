@@ -80,6 +80,8 @@ struct AnswerBasis {
 };
 
 void add_basis(nlohmann::json& document, const AnswerBasis& basis);
+// speed_model, stored_speeds_kmh, air_density_kg_m3, extrapolated, assumptions.
+void add_speed_model(nlohmann::json& document, const SpeedModelBasis& model);
 
 // A closed range of baffle angles, in deg.
 struct AngleBand {
@@ -91,5 +93,7 @@ struct AngleBand {
 void add_band(nlohmann::json& document, const std::optional<AngleBand>& band, bool contiguous);
 // Lines "  problem: ...", "  speed model: ..." and one "  assumption: ..." per assumption.
 void print_basis(std::ostream& out, const AnswerBasis& basis);
+// The speed model line and its assumptions, as print_basis() ends.
+void print_speed_model(std::ostream& out, const SpeedModelBasis& model);
 
 }  // namespace pantopt::app

@@ -167,6 +167,25 @@ TEST(SpeedCli, TwoStoredSpeedsGiveOneModelOverAngleAndSpeed) {
     EXPECT_NEAR(m.at("uplift_N").at(d).get<double>(), model_uplift_N(work, angle, d, 340.0), 0.2)
         << d;
 
+  // fit at 340 km/h summarises the same models: the speed model's, LOO in N at 340 km/h.
+  const CliResult fit = work.run({"fit", "--store", "two.db", "--speed", "340", "--json"});
+  ASSERT_EQ(fit.exit_status, 0) << fit.err;
+  const json fitted = json::parse(fit.out);
+  EXPECT_EQ(fitted.at("speed_model"), "angle-and-speed");
+  EXPECT_EQ(fitted.at("stored_speeds_kmh"), json::array({300.0, 380.0}));
+  EXPECT_TRUE(fitted.at("assumptions").empty());
+  for (const char* d : {"downstream", "upstream"}) {
+    EXPECT_NE(fitted.at(d).at("model").get<std::string>().find("uplift at 340 km/h"),
+              std::string::npos)
+        << fitted.at(d).at("model");
+    EXPECT_GT(fitted.at(d).at("samples").get<int>(), 4) << d;
+  }
+  const CliResult fit_text = work.run({"fit", "--store", "two.db", "--speed", "340"});
+  ASSERT_EQ(fit_text.exit_status, 0) << fit_text.err;
+  EXPECT_NE(fit_text.out.find("speed model: uplift coefficient U/q over angle and speed"),
+            std::string::npos)
+      << fit_text.out;
+
   // Outside: extrapolated, with a warning, still no v^2 assumption.
   const Answer at_420 = optimize(work, {"--store", "two.db", "--speed", "420"});
   ASSERT_TRUE(at_420.document.is_object());

@@ -200,145 +200,145 @@ TEST(SpeedModel, ReplicatesAtTwoSpeedsAreOneCoefficientSampleAtTheirMean) {
     }
   EXPECT_EQ(found, 1);
   EXPECT_EQ(models.coefficient_samples(Direction::upstream).size(), 16u);
+}
 
-  // Evaluations at 200, 300 and 400 km/h, 9 angles each, with Gaussian noise of sd_N newtons at
-  // every speed (noise constant in N), and one repeat of each direction's 0 deg point at 300 km/h.
-  std::vector<Evaluation> force_noise_evaluations(double sd_N, unsigned seed) {
-    std::mt19937 rng(seed);
-    std::normal_distribution<double> noise(0.0, sd_N);
-    std::vector<Evaluation> result;
-    for (double v : {200.0, 300.0, 400.0})
-      for (Direction d : kDirections)
-        for (int k = 0; k <= 8; ++k) {
-          Evaluation e;
-          e.point = {-16.0 + 4.0 * k, d, v};
-          e.status = EvaluationStatus::ok;
-          e.uplift_N =
-              dynamic_pressure_Pa(v, 1.225) * coefficient_m2(d, *e.point.angle_deg, v) + noise(rng);
+// Evaluations at 200, 300 and 400 km/h, 9 angles each, with Gaussian noise of sd_N newtons at
+// every speed (noise constant in N), and one repeat of each direction's 0 deg point at 300 km/h.
+std::vector<Evaluation> force_noise_evaluations(double sd_N, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> noise(0.0, sd_N);
+  std::vector<Evaluation> result;
+  for (double v : {200.0, 300.0, 400.0})
+    for (Direction d : kDirections)
+      for (int k = 0; k <= 8; ++k) {
+        Evaluation e;
+        e.point = {-16.0 + 4.0 * k, d, v};
+        e.status = EvaluationStatus::ok;
+        e.uplift_N =
+            dynamic_pressure_Pa(v, 1.225) * coefficient_m2(d, *e.point.angle_deg, v) + noise(rng);
+        result.push_back(e);
+        if (v == 300.0 && k == 4) {
+          e.uplift_N = dynamic_pressure_Pa(v, 1.225) * coefficient_m2(d, 0.0, v) + noise(rng);
           result.push_back(e);
-          if (v == 300.0 && k == 4) {
-            e.uplift_N = dynamic_pressure_Pa(v, 1.225) * coefficient_m2(d, 0.0, v) + noise(rng);
-            result.push_back(e);
-          }
         }
-    return result;
-  }
-
-  SpeedModelSettings noisy_settings(SpeedNoise noise) {
-    SpeedModelSettings settings;
-    settings.surrogate.nugget = surrogate::NuggetMode::estimated;
-    settings.noise = noise;
-    return settings;
-  }
-
-  TEST(SpeedModel, ForceNoiseWeighsEachSampleByItsDynamicPressure) {
-    const auto evaluations = force_noise_evaluations(0.3, 1);
-    const SpeedModels models = fit_speed_models(evaluations, noisy_settings(SpeedNoise::force));
-    ASSERT_EQ(models.kind(), SpeedModelKind::angle_and_speed);
-    for (Direction d : kDirections) {
-      SCOPED_TRACE(to_string(d));
-      const auto& samples = models.coefficient_samples(d);
-      ASSERT_EQ(samples.size(), 27u);  // the repeat is averaged into its point
-      ASSERT_EQ(samples.noise_scales.size(), samples.size());
-      for (std::size_t i = 0; i < samples.size(); ++i) {
-        const double v = samples.input(i, 1);
-        const double repeats = v == 300.0 && samples.input(i, 0) == 0.0 ? 2.0 : 1.0;
-        EXPECT_NEAR(samples.noise_scales[i], std::pow(400.0 / v, 4) / repeats, 1e-12) << i;
       }
-      // The noise in N is the same at every speed and near the 0.3 N put in.
-      const double at_200 = models.at_speed(d, 200.0)->noise_variance();
-      EXPECT_NEAR(models.at_speed(d, 400.0)->noise_variance(), at_200, 1e-9 * at_200);
-      EXPECT_GT(std::sqrt(at_200), 0.15);
-      EXPECT_LT(std::sqrt(at_200), 0.6);
-    }
-    ASSERT_EQ(models.assumptions().size(), 1u);
-    EXPECT_NE(models.assumptions()[0].find("noise constant in N"), std::string::npos);
-  }
+  return result;
+}
 
-  TEST(SpeedModel, CoefficientNoiseIsTheSameInTheCoefficientAtEverySpeed) {
-    const auto evaluations = force_noise_evaluations(0.3, 2);
-    const SpeedModels models =
-        fit_speed_models(evaluations, noisy_settings(SpeedNoise::coefficient));
-    for (Direction d : kDirections) {
-      SCOPED_TRACE(to_string(d));
-      const auto& samples = models.coefficient_samples(d);
-      ASSERT_EQ(samples.noise_scales.size(), samples.size());  // the averaged repeat: 1/2
-      for (std::size_t i = 0; i < samples.size(); ++i)
-        EXPECT_EQ(samples.noise_scales[i],
-                  samples.input(i, 1) == 300.0 && samples.input(i, 0) == 0.0 ? 0.5 : 1.0);
-      const double ratio =
-          models.at_speed(d, 200.0)->noise_variance() / models.at_speed(d, 400.0)->noise_variance();
-      EXPECT_NEAR(ratio, std::pow(200.0 / 400.0, 4), 1e-9);
-    }
-    ASSERT_EQ(models.assumptions().size(), 1u);
-    EXPECT_NE(models.assumptions()[0].find("proportional to the dynamic pressure"),
-              std::string::npos);
-  }
+SpeedModelSettings noisy_settings(SpeedNoise noise) {
+  SpeedModelSettings settings;
+  settings.surrogate.nugget = surrogate::NuggetMode::estimated;
+  settings.noise = noise;
+  return settings;
+}
 
-  // Standardised errors (mean - truth) / sd of U at speed_kmh, RMS over the angles and directions.
-  double rms_standardised_error(const SpeedModels& models, double speed_kmh) {
-    double sum = 0.0;
-    int count = 0;
-    for (Direction d : kDirections)
-      for (double a : {-10.0, -2.0, 2.0, 6.0, 10.0}) {
-        const double truth_N =
-            dynamic_pressure_Pa(speed_kmh, 1.225) * coefficient_m2(d, a, speed_kmh);
-        const auto p = models.at_speed(d, speed_kmh)->predict({a});
-        sum += std::pow(p.mean - truth_N, 2) / p.variance;
-        ++count;
-      }
-    return std::sqrt(sum / count);
-  }
-
-  // Noise constant in N, over 12 data sets: the force model's sds of U cover its errors at 200 and
-  // at 400 km/h alike (standardised errors of RMS near 1); the coefficient model, taking the
-  // 200 km/h evaluations to be as precise in C as the 400 km/h ones, reports sds too small at 200
-  // and too large at 400.
-  TEST(SpeedModel, ForceNoiseGivesCalibratedSdsAtLowAndHighSpeed) {
-    std::array<std::array<double, 2>, 2> sum{};  // [force, coefficient][200, 400]
-    for (unsigned seed = 10; seed < 22; ++seed) {
-      const auto evaluations = force_noise_evaluations(0.5, seed);
-      for (SpeedNoise noise : {SpeedNoise::force, SpeedNoise::coefficient}) {
-        const SpeedModels models = fit_speed_models(evaluations, noisy_settings(noise));
-        const std::size_t k = noise == SpeedNoise::force ? 0 : 1;
-        sum[k][0] += std::pow(rms_standardised_error(models, 200.0), 2);
-        sum[k][1] += std::pow(rms_standardised_error(models, 400.0), 2);
-      }
+TEST(SpeedModel, ForceNoiseWeighsEachSampleByItsDynamicPressure) {
+  const auto evaluations = force_noise_evaluations(0.3, 1);
+  const SpeedModels models = fit_speed_models(evaluations, noisy_settings(SpeedNoise::force));
+  ASSERT_EQ(models.kind(), SpeedModelKind::angle_and_speed);
+  for (Direction d : kDirections) {
+    SCOPED_TRACE(to_string(d));
+    const auto& samples = models.coefficient_samples(d);
+    ASSERT_EQ(samples.size(), 27u);  // the repeat is averaged into its point
+    ASSERT_EQ(samples.noise_scales.size(), samples.size());
+    for (std::size_t i = 0; i < samples.size(); ++i) {
+      const double v = samples.input(i, 1);
+      const double repeats = v == 300.0 && samples.input(i, 0) == 0.0 ? 2.0 : 1.0;
+      EXPECT_NEAR(samples.noise_scales[i], std::pow(400.0 / v, 4) / repeats, 1e-12) << i;
     }
-    const auto rms = [&](std::size_t k, std::size_t v) { return std::sqrt(sum[k][v] / 12.0); };
-    std::printf(
-        "RMS standardised error: force %.3f at 200, %.3f at 400 km/h; coefficient %.3f, %.3f\n",
-        rms(0, 0), rms(0, 1), rms(1, 0), rms(1, 1));
-    for (std::size_t v : {0u, 1u}) {
-      EXPECT_GT(rms(0, v), 0.6) << v;
-      EXPECT_LT(rms(0, v), 1.5) << v;
-    }
-    EXPECT_GT(rms(1, 0) / rms(1, 1), 1.5 * rms(0, 0) / rms(0, 1));
+    // The noise in N is the same at every speed and near the 0.3 N put in.
+    const double at_200 = models.at_speed(d, 200.0)->noise_variance();
+    EXPECT_NEAR(models.at_speed(d, 400.0)->noise_variance(), at_200, 1e-9 * at_200);
+    EXPECT_GT(std::sqrt(at_200), 0.15);
+    EXPECT_LT(std::sqrt(at_200), 0.6);
   }
+  ASSERT_EQ(models.assumptions().size(), 1u);
+  EXPECT_NE(models.assumptions()[0].find("noise constant in N"), std::string::npos);
+}
 
-  TEST(SpeedModel, NoiseFreeModelsMakeNoNoiseAssumption) {
-    const SpeedModels models = fit_speed_models(evaluations_at({300.0, 380.0}), {});
-    EXPECT_TRUE(models.assumptions().empty());
-    for (Direction d : kDirections)
-      EXPECT_TRUE(models.coefficient_samples(d).noise_scales.empty() ||
-                  models.at_speed(d, 340.0)->noise_variance() == 0.0);
+TEST(SpeedModel, CoefficientNoiseIsTheSameInTheCoefficientAtEverySpeed) {
+  const auto evaluations = force_noise_evaluations(0.3, 2);
+  const SpeedModels models = fit_speed_models(evaluations, noisy_settings(SpeedNoise::coefficient));
+  for (Direction d : kDirections) {
+    SCOPED_TRACE(to_string(d));
+    const auto& samples = models.coefficient_samples(d);
+    ASSERT_EQ(samples.noise_scales.size(), samples.size());  // the averaged repeat: 1/2
+    for (std::size_t i = 0; i < samples.size(); ++i)
+      EXPECT_EQ(samples.noise_scales[i],
+                samples.input(i, 1) == 300.0 && samples.input(i, 0) == 0.0 ? 0.5 : 1.0);
+    const double ratio =
+        models.at_speed(d, 200.0)->noise_variance() / models.at_speed(d, 400.0)->noise_variance();
+    EXPECT_NEAR(ratio, std::pow(200.0 / 400.0, 4), 1e-9);
   }
+  ASSERT_EQ(models.assumptions().size(), 1u);
+  EXPECT_NE(models.assumptions()[0].find("proportional to the dynamic pressure"),
+            std::string::npos);
+}
 
-  TEST(SpeedModel, ADirectionAtOneSpeedOnlyIsAnErrorNamingTheSpeeds) {
-    auto evaluations = evaluations_at({300.0});
-    for (auto e : evaluations_at({380.0}))
-      if (e.point.direction == Direction::downstream) evaluations.push_back(e);
-    try {
-      fit_speed_models(evaluations, SpeedModelSettings{});
-      FAIL() << "expected an error";
-    } catch (const Error& e) {
-      const std::string message = e.what();
-      EXPECT_NE(message.find("upstream evaluations are at one speed only"), std::string::npos)
-          << message;
-      EXPECT_NE(message.find("300, 380 km/h"), std::string::npos) << message;
+// Standardised errors (mean - truth) / sd of U at speed_kmh, RMS over the angles and directions.
+double rms_standardised_error(const SpeedModels& models, double speed_kmh) {
+  double sum = 0.0;
+  int count = 0;
+  for (Direction d : kDirections)
+    for (double a : {-10.0, -2.0, 2.0, 6.0, 10.0}) {
+      const double truth_N =
+          dynamic_pressure_Pa(speed_kmh, 1.225) * coefficient_m2(d, a, speed_kmh);
+      const auto p = models.at_speed(d, speed_kmh)->predict({a});
+      sum += std::pow(p.mean - truth_N, 2) / p.variance;
+      ++count;
     }
-    EXPECT_THROW(fit_speed_models({}, SpeedModelSettings{}), Error);
+  return std::sqrt(sum / count);
+}
+
+// Noise constant in N, over 12 data sets: the force model's sds of U cover its errors at 200 and
+// at 400 km/h alike (standardised errors of RMS near 1); the coefficient model, taking the
+// 200 km/h evaluations to be as precise in C as the 400 km/h ones, reports sds too small at 200
+// and too large at 400.
+TEST(SpeedModel, ForceNoiseGivesCalibratedSdsAtLowAndHighSpeed) {
+  std::array<std::array<double, 2>, 2> sum{};  // [force, coefficient][200, 400]
+  for (unsigned seed = 10; seed < 22; ++seed) {
+    const auto evaluations = force_noise_evaluations(0.5, seed);
+    for (SpeedNoise noise : {SpeedNoise::force, SpeedNoise::coefficient}) {
+      const SpeedModels models = fit_speed_models(evaluations, noisy_settings(noise));
+      const std::size_t k = noise == SpeedNoise::force ? 0 : 1;
+      sum[k][0] += std::pow(rms_standardised_error(models, 200.0), 2);
+      sum[k][1] += std::pow(rms_standardised_error(models, 400.0), 2);
+    }
   }
+  const auto rms = [&](std::size_t k, std::size_t v) { return std::sqrt(sum[k][v] / 12.0); };
+  std::printf(
+      "RMS standardised error: force %.3f at 200, %.3f at 400 km/h; coefficient %.3f, %.3f\n",
+      rms(0, 0), rms(0, 1), rms(1, 0), rms(1, 1));
+  for (std::size_t v : {0u, 1u}) {
+    EXPECT_GT(rms(0, v), 0.6) << v;
+    EXPECT_LT(rms(0, v), 1.5) << v;
+  }
+  EXPECT_GT(rms(1, 0) / rms(1, 1), 1.5 * rms(0, 0) / rms(0, 1));
+}
+
+TEST(SpeedModel, NoiseFreeModelsMakeNoNoiseAssumption) {
+  const SpeedModels models = fit_speed_models(evaluations_at({300.0, 380.0}), {});
+  EXPECT_TRUE(models.assumptions().empty());
+  for (Direction d : kDirections)
+    EXPECT_TRUE(models.coefficient_samples(d).noise_scales.empty() ||
+                models.at_speed(d, 340.0)->noise_variance() == 0.0);
+}
+
+TEST(SpeedModel, ADirectionAtOneSpeedOnlyIsAnErrorNamingTheSpeeds) {
+  auto evaluations = evaluations_at({300.0});
+  for (auto e : evaluations_at({380.0}))
+    if (e.point.direction == Direction::downstream) evaluations.push_back(e);
+  try {
+    fit_speed_models(evaluations, SpeedModelSettings{});
+    FAIL() << "expected an error";
+  } catch (const Error& e) {
+    const std::string message = e.what();
+    EXPECT_NE(message.find("upstream evaluations are at one speed only"), std::string::npos)
+        << message;
+    EXPECT_NE(message.find("300, 380 km/h"), std::string::npos) << message;
+  }
+  EXPECT_THROW(fit_speed_models({}, SpeedModelSettings{}), Error);
+}
 
 }  // namespace
 }  // namespace pantopt::doe
