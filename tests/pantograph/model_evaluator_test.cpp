@@ -3,7 +3,6 @@
 
 #include <gtest/gtest.h>
 
-#include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -105,18 +104,19 @@ TEST(ModelEvaluator, PointsOutsideTheModelRangeAreFailedEvaluations) {
   }
 }
 
-TEST(ModelEvaluator, IsDeterministicAndFast) {
+// The timing (evaluations per second) is bench/model_gbench.cpp's: no timed assertion here.
+TEST(ModelEvaluator, IsDeterministic) {
   const ModelEvaluator model = committed_model();
   const DesignPoint point{5.8, Direction::downstream, 300.0};
-  const double first = *model.evaluate(point, {}).uplift_N;
-  const auto start = std::chrono::steady_clock::now();
-  constexpr int kEvaluations = 10000;
-  for (int i = 0; i < kEvaluations; ++i) ASSERT_EQ(*model.evaluate(point, {}).uplift_N, first);
-  const double seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  std::printf("%d model evaluations in %.4f s (%.2f us each)\n", kEvaluations, seconds,
-              1e6 * seconds / kEvaluations);
-  EXPECT_LT(seconds / kEvaluations, 200e-6);  // well under a millisecond
+  const Evaluation first = model.evaluate(point, {});
+  ASSERT_TRUE(first.ok()) << first.message;
+  for (int i = 0; i < 1000; ++i) {
+    const Evaluation again = model.evaluate(point, {});
+    ASSERT_EQ(*again.uplift_N, *first.uplift_N);
+    ASSERT_EQ(again.outputs, first.outputs);
+    ASSERT_EQ(again.components_json, first.components_json);
+  }
+  EXPECT_EQ(*committed_model().evaluate(point, {}).uplift_N, *first.uplift_N);
 }
 
 TEST(ModelEvaluator, FingerprintNamesTheModelAndHashesItsParameters) {
