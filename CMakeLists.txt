@@ -35,6 +35,12 @@ if(PANTOPT_SANITIZE)
   add_compile_options(-fsanitize=${PANTOPT_SANITIZE} -fno-sanitize-recover=all
                       -fno-omit-frame-pointer)
   add_link_options(-fsanitize=${PANTOPT_SANITIZE})
+  # GCC 12 under -fsanitize=address warns "may be used uninitialized" inside std::regex and
+  # std::function (libstdc++ headers; GCC documents such false positives of the sanitizers),
+  # which -Werror turns into a failed build of the tests that use <regex>.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    add_compile_options(-Wno-maybe-uninitialized)
+  endif()
 endif()
 
 # libFuzzer targets in fuzz/ (scripts/fuzz.sh): clang only, in a build directory of their own

@@ -6,8 +6,7 @@
 #   (LeakSanitizer too; -O1 -g0; the pantopt executable and every test program, no benchmarks or
 #   header examples), the app's end-to-end, report and Slurm tests included, each starting the
 #   sanitized pantopt. Left out there: `install` (cmake --install and a consumer build: no memory
-#   to check) and `layering` (a Python check of the include graph). Third-party suppressions:
-#   scripts/sanitizer-suppressions/.
+#   to check) and `layering` (a Python check of the include graph).
 # - the three libFuzzer targets (campaign file, CSV tables, pipeline results) for
 #   PANTOPT_FUZZ_SECONDS each (default 60; scripts/fuzz.sh, clang, build-fuzz).
 # Each stage prints its time. docs/reliability.md.
@@ -29,7 +28,6 @@ mapfile -t test_programs < <(grep -ho -E '(pantopt_test|add_executable)\(test_[a
 cmake --build build-asan -j"$jobs" --target pantopt "${test_programs[@]}"
 echo "test: sanitizer build took $((SECONDS - start)) s"
 start=$SECONDS
-export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=0}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1}
 (cd build-asan && ctest --output-on-failure -j"$jobs" -LE 'install|layering' "$@")
 echo "test: sanitizer suite took $((SECONDS - start)) s"
