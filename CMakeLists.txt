@@ -107,7 +107,16 @@ if(PANTOPT_BUILD_BENCH)
 endif()
 
 include(CTest)
+# PANTOPT_UNITY_TESTS (scripts/test.sh's build-asan): the app's end-to-end test programs, the
+# heaviest to compile, each built from a few unity translation units (about 0.45 times the
+# compiler time of one object per file, measured under ASan). Their test files must not define
+# helpers of the same name at namespace scope; the other programs' files do, so they stay one
+# object per file.
+option(PANTOPT_UNITY_TESTS "Unity-build the app's test programs (build-asan)" OFF)
 if(BUILD_TESTING)
   find_package(GTest REQUIRED)
   add_subdirectory(tests)
+  if(PANTOPT_UNITY_TESTS)
+    set_target_properties(test_app_cli test_app_campaign PROPERTIES UNITY_BUILD ON)
+  endif()
 endif()
