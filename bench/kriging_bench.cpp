@@ -4,7 +4,7 @@
 // log-likelihood reached. CSV files have a header line
 // and the columns x1..xd,y.
 //
-//   bench_kriging --train d2_train_n1000.csv --test d2_test.csv --starts 1
+//   bench_kriging --train d2_train_n1000.csv --test d2_test.csv --starts 1 [--repeat 5]
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <chrono>
@@ -62,6 +62,9 @@ int main(int argc, char** argv) {
   app.add_option("--test", test_path, "test CSV (same columns)")->required();
   app.add_option("--starts", starts, "likelihood optimiser starts (the peers use 1)")
       ->check(CLI::PositiveNumber);
+  int repeat = 1;
+  app.add_option("--repeat", repeat, "time each prediction this many times and report the fastest")
+      ->check(CLI::PositiveNumber);
   bool pointwise = false;
   app.add_flag("--pointwise", pointwise, "also time predict() point by point (with gradients)");
   CLI11_PARSE(app, argc, argv);
@@ -84,12 +87,18 @@ int main(int argc, char** argv) {
     // Mean alone, then mean and variance, each by one predict_batch() call over the test rows;
     // the RMSE and mean variance come from the second.
     using pantopt::surrogate::PredictOutputs;
-    start = std::chrono::steady_clock::now();
-    const auto means = model.predict_batch(test.inputs, test.dim, PredictOutputs::mean);
-    const double predict_mean_s = seconds_since(start);
-    start = std::chrono::steady_clock::now();
-    const auto both = model.predict_batch(test.inputs, test.dim, PredictOutputs::mean_variance);
-    const double predict_s = seconds_since(start);
+    pantopt::surrogate::BatchPrediction means, both;
+    double predict_mean_s = 0.0, predict_s = 0.0;
+    for (int r = 0; r < repeat; ++r) {
+      start = std::chrono::steady_clock::now();
+      means = model.predict_batch(test.inputs, test.dim, PredictOutputs::mean);
+      const double mean_s = seconds_since(start);
+      predict_mean_s = r == 0 ? mean_s : std::min(predict_mean_s, mean_s);
+      start = std::chrono::steady_clock::now();
+      both = model.predict_batch(test.inputs, test.dim, PredictOutputs::mean_variance);
+      const double both_s = seconds_since(start);
+      predict_s = r == 0 ? both_s : std::min(predict_s, both_s);
+    }
     double pointwise_s = -1.0;
     if (pointwise) {
       start = std::chrono::steady_clock::now();
@@ -115,6 +124,7 @@ int main(int argc, char** argv) {
                           {"n", train.size()},
                           {"d", train.dim},
                           {"starts", starts},
+                          {"repeat", repeat},
                           {"linear_algebra", pantopt::surrogate::Kriging::linear_algebra()},
                           {"converged", summary.converged}};
     for (const auto& [name, value] : summary.hyperparameters) out["hyper"][name] = value;

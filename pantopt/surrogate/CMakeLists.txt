@@ -5,10 +5,12 @@ pantopt_layer(surrogate
     detail/unit_box.cpp
     factory.cpp
     kriging.cpp
+    kriging/blas.cpp
     kriging/conditioning.cpp
     kriging/hyperparameter_search.cpp
     kriging/likelihood.cpp
     kriging/prediction.cpp
+    kriging/subset.cpp
     polynomial.cpp
     sample_set.cpp
     surrogate.cpp
@@ -23,7 +25,7 @@ if(PANTOPT_OPENBLAS)
   find_library(PANTOPT_OPENBLAS_LIBRARY NAMES openblas)
   if(PANTOPT_OPENBLAS_LIBRARY)
     target_link_libraries(pantopt_surrogate PRIVATE ${PANTOPT_OPENBLAS_LIBRARY})
-    set_property(SOURCE kriging/likelihood.cpp APPEND PROPERTY COMPILE_DEFINITIONS
+    set_property(SOURCE kriging/blas.cpp APPEND PROPERTY COMPILE_DEFINITIONS
                  PANTOPT_WITH_OPENBLAS)
   endif()
 endif()

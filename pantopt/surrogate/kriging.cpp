@@ -10,10 +10,12 @@
 #include "pantopt/surrogate/detail/loo_statistics.hpp"
 #include "pantopt/surrogate/detail/polynomial_basis.hpp"
 #include "pantopt/surrogate/detail/unit_box.hpp"
+#include "pantopt/surrogate/kriging/blas.hpp"
 #include "pantopt/surrogate/kriging/conditioning.hpp"
 #include "pantopt/surrogate/kriging/hyperparameter_search.hpp"
 #include "pantopt/surrogate/kriging/likelihood.hpp"
 #include "pantopt/surrogate/kriging/prediction.hpp"
+#include "pantopt/surrogate/kriging/subset.hpp"
 
 namespace pantopt::surrogate {
 
@@ -47,25 +49,13 @@ std::string format(double value) {
 // Beyond this many samples fit() uses a designed subset of this size (see kriging.hpp).
 constexpr std::size_t kExactFitLimit = 2000;
 
-// A space-filling subset of `size` samples: greedy maximin in the unit box (start at the sample
-// nearest the box centre, then repeatedly the sample farthest from those taken; ties to the
-// lowest index), so the result depends on the data alone. O(n size d).
+// A space-filling subset of `size` samples (kriging::maximin_subset in the unit box), so the
+// result depends on the data alone.
 SampleSet designed_subset(const SampleSet& data, std::size_t size) {
   const detail::UnitBox box(data);
-  const Eigen::MatrixXd u = box.scale_all(data).transpose();  // d x n
-  Eigen::VectorXd nearest =
-      (u.colwise() - Eigen::VectorXd::Constant(u.rows(), 0.5)).colwise().squaredNorm().transpose();
-  Eigen::Index next = 0;
-  nearest.minCoeff(&next);
-  nearest.setConstant(std::numeric_limits<double>::infinity());
   SampleSet subset(data.dim);
-  for (std::size_t taken = 0; taken < size; ++taken) {
-    subset.add(data.row(static_cast<std::size_t>(next)),
-               data.outputs[static_cast<std::size_t>(next)]);
-    nearest = nearest.cwiseMin((u.colwise() - u.col(next)).colwise().squaredNorm().transpose());
-    nearest.maxCoeff(&next);
-    if (!(nearest[next] > 0.0)) break;  // only repeats of taken points are left
-  }
+  for (Eigen::Index i : kriging::maximin_subset(box.scale_all(data).transpose(), size))
+    subset.add(data.row(static_cast<std::size_t>(i)), data.outputs[static_cast<std::size_t>(i)]);
   return subset;
 }
 

@@ -1,7 +1,8 @@
 // Kriging: universal kriging (Gaussian-process regression with a polynomial trend) with an
 // anisotropic Matern-5/2 or Gaussian correlation and an optional nugget. Inputs are scaled to the
 // unit box and outputs standardised internally; the length-scales (and nugget) maximise the
-// concentrated log-likelihood (L-BFGS, several starts, analytic gradients).
+// concentrated log-likelihood (L-BFGS, several starts, analytic gradients; above 400 samples the
+// starts run on a designed subset of 250 and one search at full size continues from the best).
 //
 // Example:
 //   #include "pantopt/surrogate/surrogate_options.hpp"

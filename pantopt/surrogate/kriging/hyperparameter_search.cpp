@@ -11,12 +11,16 @@
 #include <thread>
 
 #include "pantopt/core/error.hpp"
+#include "pantopt/surrogate/kriging/subset.hpp"
 
 namespace pantopt::surrogate::kriging {
 
 namespace {
 
 constexpr unsigned kMaxThreads = 2;
+// Above this many samples the starts run on a designed subset of kSubsetSize samples.
+constexpr Eigen::Index kSubsetFrom = 400;
+constexpr std::size_t kSubsetSize = 250;
 
 double sigmoid(double t) { return 1.0 / (1.0 + std::exp(-t)); }
 double logit(double p) { return std::log(p / (1.0 - p)); }
@@ -45,6 +49,7 @@ class NegativeLogLikelihood : public ceres::FirstOrderFunction {
   }
 
   bool Evaluate(const double* t, double* cost, double* gradient) const override {
+    ++evaluations_;
     try {
       const LikelihoodValue ll =
           concentrated_log_likelihood(problem_, log_params(t), gradient != nullptr);
@@ -64,8 +69,10 @@ class NegativeLogLikelihood : public ceres::FirstOrderFunction {
   }
 
   int NumParameters() const override { return static_cast<int>(problem_.num_parameters()); }
+  int evaluations() const { return evaluations_; }
 
  private:
+  mutable int evaluations_ = 0;  // Ceres evaluates one problem from one thread
   const Problem& problem_;
   std::vector<ParameterBounds> bounds_;
 };
@@ -90,6 +97,7 @@ struct StartOutcome {
   Eigen::VectorXd log_params;
   double log_likelihood = -std::numeric_limits<double>::infinity();
   bool converged = false;
+  int evaluations = 0;  // of the likelihood (with or without its gradient)
 };
 
 StartOutcome run_start(const Problem& problem, const std::vector<ParameterBounds>& bounds,
@@ -110,6 +118,7 @@ StartOutcome run_start(const Problem& problem, const std::vector<ParameterBounds
   StartOutcome outcome;
   outcome.log_params = function->log_params(t.data());
   outcome.converged = summary.termination_type == ceres::CONVERGENCE;
+  outcome.evaluations = function->evaluations() + 1;
   try {
     outcome.log_likelihood = concentrated_log_likelihood(problem, outcome.log_params, false).value;
   } catch (const Error&) {
@@ -117,24 +126,12 @@ StartOutcome run_start(const Problem& problem, const std::vector<ParameterBounds
   return outcome;
 }
 
-}  // namespace
-
-ParameterBounds length_scale_bounds() { return {std::log(0.01), std::log(10.0)}; }
-ParameterBounds nugget_bounds() { return {std::log(1e-10), std::log(10.0)}; }
-
-SearchResult maximise_likelihood(const Problem& problem, int starts, unsigned seed) {
-  const std::vector<ParameterBounds> bounds = bounds_of(problem);
-  ceres::GradientProblemSolver::Options options;
-  options.line_search_direction_type = ceres::LBFGS;
-  options.max_num_iterations = 200;
-  options.function_tolerance = 1e-9;
-  options.gradient_tolerance = 1e-7;
-  options.parameter_tolerance = 1e-8;
-  options.logging_type = ceres::SILENT;
-
-  // Starts run on up to two threads; the reduction below is in start order, so the result does
-  // not depend on the scheduling.
-  const std::vector<Eigen::VectorXd> starts_log = start_points(problem, starts, seed);
+// Each start from its own point; up to two threads, results in start order (so they do not
+// depend on the scheduling).
+std::vector<StartOutcome> run_starts(const Problem& problem,
+                                     const std::vector<ParameterBounds>& bounds,
+                                     const ceres::GradientProblemSolver::Options& options,
+                                     const std::vector<Eigen::VectorXd>& starts_log) {
   std::vector<StartOutcome> outcomes(starts_log.size());
   std::atomic<std::size_t> next{0};
   std::vector<std::exception_ptr> errors(starts_log.size());
@@ -154,10 +151,15 @@ SearchResult maximise_likelihood(const Problem& problem, int starts, unsigned se
   for (std::thread& t : pool) t.join();
   for (const std::exception_ptr& error : errors)
     if (error) std::rethrow_exception(error);
+  return outcomes;
+}
 
+// The best outcome by likelihood (the first of equals); throws when none is finite.
+SearchResult best_of(const std::vector<StartOutcome>& outcomes) {
   SearchResult best;
   best.log_likelihood = -std::numeric_limits<double>::infinity();
   for (const StartOutcome& outcome : outcomes) {
+    best.evaluations += outcome.evaluations;
     if (!std::isfinite(outcome.log_likelihood)) {
       ++best.starts_failed;
       continue;
@@ -170,8 +172,60 @@ SearchResult maximise_likelihood(const Problem& problem, int starts, unsigned se
   }
   if (best.log_params.size() == 0)
     throw Error("kriging: the likelihood could not be evaluated from any of the " +
-                std::to_string(std::max(starts, 1)) + " starts");
+                std::to_string(outcomes.size()) + " starts");
   best.converged = best.starts_converged > 0;
+  return best;
+}
+
+ceres::GradientProblemSolver::Options search_options() {
+  ceres::GradientProblemSolver::Options options;
+  options.line_search_direction_type = ceres::LBFGS;
+  options.max_num_iterations = 200;
+  options.function_tolerance = 1e-9;
+  options.gradient_tolerance = 1e-7;
+  options.parameter_tolerance = 1e-8;
+  options.logging_type = ceres::SILENT;
+  return options;
+}
+
+// Above kSubsetFrom samples: the starts on a designed subset of kSubsetSize samples, then one
+// local search at full size from the subset's best (see hyperparameter_search.hpp).
+SearchResult search_from_subset(const Problem& problem, int starts, unsigned seed) {
+  const std::vector<ParameterBounds> bounds = bounds_of(problem);
+  const Problem small = subset_of(problem, maximin_subset(problem.points, kSubsetSize));
+  const SearchResult coarse =
+      best_of(run_starts(small, bounds, search_options(), start_points(small, starts, seed)));
+  const StartOutcome polished = run_start(problem, bounds, search_options(), coarse.log_params);
+  if (!std::isfinite(polished.log_likelihood))
+    throw Error("kriging: the likelihood could not be evaluated at full size");
+  SearchResult best;
+  best.log_params = polished.log_params;
+  best.log_likelihood = polished.log_likelihood;
+  best.converged = polished.converged;
+  best.starts_converged = polished.converged ? 1 : 0;
+  best.starts_failed = coarse.starts_failed;
+  best.subset_evaluations = coarse.evaluations;
+  best.evaluations = polished.evaluations;
+  return best;
+}
+
+}  // namespace
+
+ParameterBounds length_scale_bounds() { return {std::log(0.01), std::log(10.0)}; }
+ParameterBounds nugget_bounds() { return {std::log(1e-10), std::log(10.0)}; }
+
+SearchResult maximise_likelihood(const Problem& problem, int starts, unsigned seed) {
+  SearchResult best;
+  bool done = false;
+  if (problem.size() > kSubsetFrom) try {
+      best = search_from_subset(problem, starts, seed);
+      done = true;
+    } catch (const Error&) {
+      // the subset's likelihood could not be evaluated: search at full size
+    }
+  if (!done)
+    best = best_of(run_starts(problem, bounds_of(problem), search_options(),
+                              start_points(problem, starts, seed)));
   constexpr double kNearBound = 1e-3;
   for (Eigen::Index k = 0; k < problem.dim(); ++k) {
     const ParameterBounds b = length_scale_bounds();

@@ -2,6 +2,9 @@
 // length-scales (and log nugget) with Ceres' L-BFGS from several starts. Bounds are imposed by a
 // smooth reparametrisation log theta = lo + (hi - lo) * sigmoid(t), so the problem stays
 // unconstrained: length-scales in [0.01, 10] (unit-box units), nugget in [1e-10, 10].
+// Above 400 samples the starts run on a designed subset of 250 samples (maximin_subset) and one
+// local search at full size continues from the subset's best: far fewer evaluations at full
+// size (each O(n^3)); up to 400 samples every start runs at full size.
 //
 //   SearchResult best = maximise_likelihood(problem, 5, 1);   // start 0: theta = 0.5, tau = 1e-3
 //   Factorisation f = factorise(problem, best.log_params);
@@ -26,7 +29,9 @@ struct SearchResult {
   double log_likelihood = 0.0;
   bool converged = false;  // at least one start reached Ceres' convergence criteria
   int starts_converged = 0;
-  int starts_failed = 0;  // starts where the likelihood could not be evaluated
+  int starts_failed = 0;       // starts where the likelihood could not be evaluated
+  int evaluations = 0;         // of the likelihood at full size
+  int subset_evaluations = 0;  // on the designed subset (0 when the search ran at full size)
   bool length_scale_at_bound = false;
   bool nugget_at_upper_bound = false;
 };

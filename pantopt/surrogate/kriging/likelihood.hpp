@@ -64,10 +64,6 @@ Eigen::MatrixXd inverse_of_lower(const Eigen::MatrixXd& lower);
 // Lower triangle of R^-1 from the Cholesky factor (blocked triangular inverse and product).
 Eigen::MatrixXd inverse_from_cholesky(const Eigen::MatrixXd& lower);
 
-// Which kernels factorise R: "Eigen", or OpenBLAS's LAPACK (from n = 128) when pantopt was built
-// with it (CMake option PANTOPT_OPENBLAS, on when the library is found).
-const char* linear_algebra();
-
 struct LikelihoodValue {
   double value = 0.0;        // concentrated log-likelihood (standardised outputs)
   Eigen::VectorXd gradient;  // d value / d log_params (when asked)

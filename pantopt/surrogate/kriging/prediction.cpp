@@ -5,6 +5,7 @@
 #include <thread>
 
 #include "pantopt/surrogate/detail/polynomial_basis.hpp"
+#include "pantopt/surrogate/kriging/blas.hpp"
 #include "pantopt/surrogate/kriging/kernel.hpp"
 
 namespace pantopt::surrogate::kriging {
@@ -106,7 +107,7 @@ void predict_columns(const Problem& problem, const Factorisation& f, const Eigen
   const bool gradients = outputs == PredictOutputs::with_gradients;
   const auto inverse_lower = f.inverse_lower.triangularView<Eigen::Lower>();
   Eigen::ArrayXd s(n), ds(n), dr(n);
-  Eigen::MatrixXd r, dk, v, w, g, q;
+  Eigen::MatrixXd r, dk, w, g, q;
   for (Eigen::Index j0 = begin; j0 < end; j0 += kBatchBlock) {
     const Eigen::Index b = std::min(kBatchBlock, end - j0);
     r.resize(n, b);
@@ -124,7 +125,8 @@ void predict_columns(const Problem& problem, const Factorisation& f, const Eigen
     }
     out.mean.segment(j0, b) = basis.transpose() * f.beta + r.transpose() * f.alpha;
     if (!variance) continue;
-    v.noalias() = inverse_lower * r;  // L^-1 r
+    multiply_lower(f.inverse_lower, r);  // L^-1 r, in place: r is not needed after the mean
+    const Eigen::MatrixXd& v = r;
     w = basis;
     w.noalias() -= f.trend_whitened.transpose() * v;  // f - F'R^-1 r
     g = f.gram.solve(w);
