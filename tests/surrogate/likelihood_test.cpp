@@ -58,6 +58,26 @@ TEST(KrigingLikelihood, BlockedInverseEqualsDirectSolve) {
   EXPECT_LT(difference.cwiseAbs().maxCoeff(), 1e-8 * direct.cwiseAbs().maxCoeff());
 }
 
+// Large n: the factor, L^-1 and R^-1 from OpenBLAS (when built with it) against Eigen's.
+TEST(KrigingLikelihood, LargeFactorAndInversesEqualEigens) {
+  const Eigen::Index n = 700;
+  const Problem problem = random_problem(n, 3, KernelKind::matern52, 0, NuggetMode::fixed, 5);
+  const Factorisation f = factorise(problem, Eigen::VectorXd::Constant(3, std::log(0.2)));
+  const Eigen::MatrixXd lower = f.lower.triangularView<Eigen::Lower>();
+  const Eigen::MatrixXd r = lower * lower.transpose();
+  const Eigen::MatrixXd eigen_lower = r.llt().matrixL();
+  EXPECT_LT((lower - eigen_lower).cwiseAbs().maxCoeff(), 1e-10);
+  const Eigen::MatrixXd identity = Eigen::MatrixXd::Identity(n, n);
+  EXPECT_LT((f.inverse_lower * lower - identity).cwiseAbs().maxCoeff(), 1e-8);
+  EXPECT_EQ(
+      f.inverse_lower.triangularView<Eigen::StrictlyUpper>().toDenseMatrix().cwiseAbs().maxCoeff(),
+      0.0);
+  const Eigen::MatrixXd direct = r.llt().solve(identity);
+  const Eigen::MatrixXd blocked = inverse_from_cholesky(f.lower);
+  const Eigen::MatrixXd difference = (blocked - direct).triangularView<Eigen::Lower>();
+  EXPECT_LT(difference.cwiseAbs().maxCoeff(), 1e-8 * direct.cwiseAbs().maxCoeff());
+}
+
 TEST(KrigingLikelihood, SingularMatrixGetsJitter) {
   Eigen::MatrixXd points(4, 1);
   points << 0.0, 0.5, 0.5, 1.0;

@@ -21,6 +21,7 @@ constexpr unsigned kMaxThreads = 2;
 // Above this many samples the starts run on a designed subset of kSubsetSize samples.
 constexpr Eigen::Index kSubsetFrom = 400;
 constexpr std::size_t kSubsetSize = 250;
+constexpr double kPolishFunctionTolerance = 1e-6;
 
 double sigmoid(double t) { return 1.0 / (1.0 + std::exp(-t)); }
 double logit(double p) { return std::log(p / (1.0 - p)); }
@@ -195,7 +196,11 @@ SearchResult search_from_subset(const Problem& problem, int starts, unsigned see
   const Problem small = subset_of(problem, maximin_subset(problem.points, kSubsetSize));
   const SearchResult coarse =
       best_of(run_starts(small, bounds, search_options(), start_points(small, starts, seed)));
-  const StartOutcome polished = run_start(problem, bounds, search_options(), coarse.log_params);
+  // At full size a looser function tolerance: the last L-BFGS iterations there changed the
+  // log-likelihood by less than 1e-3 (measured at n = 1000, d = 3 and 5) at O(n^3) each.
+  ceres::GradientProblemSolver::Options polish = search_options();
+  polish.function_tolerance = kPolishFunctionTolerance;
+  const StartOutcome polished = run_start(problem, bounds, polish, coarse.log_params);
   if (!std::isfinite(polished.log_likelihood))
     throw Error("kriging: the likelihood could not be evaluated at full size");
   SearchResult best;
