@@ -23,9 +23,11 @@ std::string speeds_text(const std::vector<double>& speeds_kmh) {
   return text + " km/h";
 }
 
-// (angle, speed) -> C = U / q(speed), one sample per distinct point (repeats averaged).
+// (angle, speed) -> C = U / q(speed), one sample per distinct point (repeats averaged), with the
+// noise scales of `noise` relative to one evaluation at reference_kmh (none when all are 1).
 surrogate::SampleSet coefficient_samples_2d(const std::vector<Evaluation>& evaluations, Direction d,
-                                            double air_density_kg_m3) {
+                                            double air_density_kg_m3, SpeedNoise noise,
+                                            double reference_kmh) {
   std::map<std::pair<long long, long long>, std::pair<double, int>> by_point;
   for (const auto& e : evaluations) {
     if (!usable(e) || e.point.direction != d) continue;
@@ -36,11 +38,25 @@ surrogate::SampleSet coefficient_samples_2d(const std::vector<Evaluation>& evalu
     slot.second += 1;
   }
   surrogate::SampleSet samples(2);
-  for (const auto& [key, sum_count] : by_point)
-    samples.add({static_cast<double>(key.first) * kAngleResolutionDeg,
-                 static_cast<double>(key.second) * kSpeedToleranceKmh},
+  std::vector<double> scales;
+  for (const auto& [key, sum_count] : by_point) {
+    const double speed_kmh = static_cast<double>(key.second) * kSpeedToleranceKmh;
+    samples.add({static_cast<double>(key.first) * kAngleResolutionDeg, speed_kmh},
                 sum_count.first / sum_count.second);
+    // Whatever rho, (q(reference) / q(v))^2 = (reference / v)^4.
+    const double ratio2 = std::pow(reference_kmh / speed_kmh, 2);
+    const double shape = noise == SpeedNoise::force ? ratio2 * ratio2 : 1.0;
+    scales.push_back(shape / sum_count.second);
+  }
+  if (std::any_of(scales.begin(), scales.end(), [](double s) { return s != 1.0; }))
+    samples.set_noise_scales(std::move(scales));
   return samples;
+}
+
+bool has_nugget(const surrogate::Surrogate& model) {
+  for (const auto& [name, value] : model.summary().hyperparameters)
+    if (name == "nugget") return value > 0.0;
+  return false;
 }
 
 std::size_t distinct_speeds(const surrogate::SampleSet& samples) {
@@ -52,16 +68,22 @@ std::size_t distinct_speeds(const surrogate::SampleSet& samples) {
 
 }  // namespace
 
+std::string to_string(SpeedNoise noise) {
+  return noise == SpeedNoise::force ? "force" : "coefficient";
+}
+
 std::string to_string(SpeedModelKind kind) {
   return kind == SpeedModelKind::one_speed ? "one-speed" : "angle-and-speed";
 }
 
 UpliftAtSpeed::UpliftAtSpeed(std::shared_ptr<const surrogate::Surrogate> coefficient_model,
-                             bool speed_is_input, double speed_kmh, double scale)
+                             bool speed_is_input, double speed_kmh, double scale,
+                             double noise_scale)
     : coefficient_(std::move(coefficient_model)),
       speed_is_input_(speed_is_input),
       speed_kmh_(speed_kmh),
-      scale_(scale) {
+      scale_(scale),
+      noise_scale_(noise_scale > 0.0 ? noise_scale : scale) {
   if (!coefficient_) throw Error("UpliftAtSpeed needs a coefficient model");
   if (!std::isfinite(scale) || scale <= 0.0)
     throw Error(
@@ -106,7 +128,7 @@ std::unique_ptr<surrogate::Surrogate> UpliftAtSpeed::clone() const {
 }
 
 double UpliftAtSpeed::noise_variance() const {
-  return scale_ * scale_ * coefficient_->noise_variance();
+  return noise_scale_ * noise_scale_ * coefficient_->noise_variance();
 }
 
 bool SpeedModels::extrapolates(double speed_kmh) const {
@@ -116,7 +138,14 @@ bool SpeedModels::extrapolates(double speed_kmh) const {
 }
 
 std::vector<std::string> SpeedModels::assumptions() const {
-  if (kind_ != SpeedModelKind::one_speed) return {};
+  if (kind_ != SpeedModelKind::one_speed) {
+    if (!noisy_) return {};
+    return {noise_ == SpeedNoise::force
+                ? "evaluation noise constant in N at every speed (so in the uplift coefficient "
+                  "its variance grows as 1/q^2 towards low speeds)"
+                : "evaluation noise proportional to the dynamic pressure q (constant in the "
+                  "uplift coefficient)"};
+  }
   return {"uplift coefficient U/q independent of speed (data at one speed, " +
           speeds_text(speeds_kmh_) + "; U scaled by v^2)"};
 }
@@ -130,8 +159,12 @@ std::unique_ptr<surrogate::Surrogate> SpeedModels::at_speed(Direction d, double 
     const double ratio = speed_kmh / speeds_kmh_.front();
     return std::make_unique<UpliftAtSpeed>(model, false, speed_kmh, ratio * ratio);
   }
-  return std::make_unique<UpliftAtSpeed>(model, true, speed_kmh,
-                                         dynamic_pressure_Pa(speed_kmh, air_density_kg_m3_));
+  const double q_Pa = dynamic_pressure_Pa(speed_kmh, air_density_kg_m3_);
+  // The coefficient model's noise is that of an evaluation at the highest stored speed (scale 1).
+  const double noise_q_Pa = noise_ == SpeedNoise::force
+                                ? dynamic_pressure_Pa(speeds_kmh_.back(), air_density_kg_m3_)
+                                : q_Pa;
+  return std::make_unique<UpliftAtSpeed>(model, true, speed_kmh, q_Pa, noise_q_Pa);
 }
 
 std::vector<double> stored_speeds_kmh(const std::vector<Evaluation>& evaluations) {
@@ -171,10 +204,12 @@ SpeedModels fit_speed_models(const std::vector<Evaluation>& evaluations,
   }
 
   result.kind_ = SpeedModelKind::angle_and_speed;
+  result.noise_ = settings.noise;
   surrogate::SurrogateOptions options = settings.surrogate;
   options.trend = settings.trend_with_speed;
   for (Direction d : kDirections) {
-    auto samples = coefficient_samples_2d(evaluations, d, settings.air_density_kg_m3);
+    auto samples = coefficient_samples_2d(evaluations, d, settings.air_density_kg_m3,
+                                          settings.noise, result.speeds_kmh_.back());
     if (distinct_speeds(samples) < 2) {
       std::ostringstream message;
       message << "the " << to_string(d) << " evaluations are at "
@@ -194,6 +229,7 @@ SpeedModels fit_speed_models(const std::vector<Evaluation>& evaluations,
                   std::to_string(samples.size()) + " samples at " +
                   speeds_text(result.speeds_kmh_) + "): " + e.what());
     }
+    result.noisy_ = result.noisy_ || has_nugget(*model);
     result.models_[index(d)] = std::shared_ptr<const surrogate::Surrogate>(std::move(model));
     result.samples_[index(d)] = std::move(samples);
   }

@@ -54,8 +54,13 @@ constexpr std::size_t kExactFitLimit = 2000;
 SampleSet designed_subset(const SampleSet& data, std::size_t size) {
   const detail::UnitBox box(data);
   SampleSet subset(data.dim);
-  for (Eigen::Index i : kriging::maximin_subset(box.scale_all(data).transpose(), size))
-    subset.add(data.row(static_cast<std::size_t>(i)), data.outputs[static_cast<std::size_t>(i)]);
+  for (Eigen::Index index : kriging::maximin_subset(box.scale_all(data).transpose(), size)) {
+    const auto i = static_cast<std::size_t>(index);
+    if (data.noise_scales.empty())
+      subset.add(data.row(i), data.outputs[i]);
+    else
+      subset.add(data.row(i), data.outputs[i], data.noise_scales[i]);
+  }
   return subset;
 }
 
@@ -191,6 +196,7 @@ void Kriging::fit(const SampleSet& data) {
   Impl& m = *impl_;
   const SurrogateOptions& o = m.options;
   m.fitted = false;
+  data.check_noise_scales();
   m.constant = false;
   m.box = detail::UnitBox(data);
   const Eigen::MatrixXd u = m.box.scale_all(data);
@@ -238,6 +244,8 @@ void Kriging::fit(const SampleSet& data) {
 
   const Eigen::VectorXd z = (y.array() - m.y_mean) / m.y_sd;
   m.problem = kriging::make_problem(u, z, o.kernel, degree, nugget, o.nugget_value);
+  if (nugget != NuggetMode::none && !data.noise_scales.empty())
+    m.problem.noise_scales = Eigen::Map<const Eigen::VectorXd>(data.noise_scales.data(), n);
   const kriging::SearchResult search = kriging::maximise_likelihood(m.problem, o.starts, o.seed);
   m.factorisation = kriging::factorise(m.problem, search.log_params);
   const kriging::Factorisation& f = m.factorisation;

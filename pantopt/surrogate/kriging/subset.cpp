@@ -30,11 +30,13 @@ Problem subset_of(const Problem& problem, const std::vector<Eigen::Index>& taken
   p.points.resize(problem.dim(), m);
   p.z.resize(m);
   p.trend.resize(m, problem.trend.cols());
+  if (problem.noise_scales.size() > 0) p.noise_scales.resize(m);
   for (Eigen::Index k = 0; k < m; ++k) {
     const Eigen::Index i = taken[static_cast<std::size_t>(k)];
     p.points.col(k) = problem.points.col(i);
     p.z[k] = problem.z[i];
     p.trend.row(k) = problem.trend.row(i);
+    if (problem.noise_scales.size() > 0) p.noise_scales[k] = problem.noise_scales[i];
   }
   return p;
 }
