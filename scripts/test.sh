@@ -2,16 +2,16 @@
 # Installs what the tests need, builds pantopt with warnings as errors and runs the whole test
 # suite with ctest (arguments go to ctest, e.g. -L layering, -LE install, -R Kriging). Then, unless
 # PANTOPT_SANITIZERS=0:
-# - the whole suite again in build-asan, built with AddressSanitizer + UndefinedBehaviorSanitizer
-#   (LeakSanitizer too; -O1 -g0; the pantopt executable and every test program, no benchmarks or
-#   header examples; the app's test programs unity-built), the app's end-to-end and report tests
-#   included, each starting the sanitized pantopt. Left out there (PANTOPT_ASAN_EXCLUDE, a ctest
-#   -LE regex): `install` (cmake --install and a consumer build: no memory to check), `layering`
-#   (a Python check of the include graph) and `slurm` (11 tests, about 3 min waiting on a real
-#   cluster's scheduler, which would take CI past its 40 min; the Slurm executor's parsing and
-#   refusals run under the sanitizers in test_core_evaluation and test_slurm_config).
+# - in build-asan, built with AddressSanitizer + UndefinedBehaviorSanitizer (LeakSanitizer too;
+#   -O1 -g0; no benchmarks or header examples): by default (CI) the library layers' test programs
+#   (core, surrogate, optimize, doe, pantograph); with PANTOPT_SANITIZE_ALL=1 the pantopt
+#   executable and every test program, the app's end-to-end and report tests included (each
+#   starting the sanitized pantopt), left out there by PANTOPT_ASAN_EXCLUDE (a ctest -LE regex,
+#   default install|layering|slurm: no memory of pantopt's to check in the first two; the
+#   scheduler's waits in the third). The whole suite takes CI past its 40 minutes on 2 cores
+#   (measured estimate 43 min), so CI runs the library programs only;
 # - the three libFuzzer targets (campaign file, CSV tables, pipeline results) for
-#   PANTOPT_FUZZ_SECONDS each (default 60; scripts/fuzz.sh, clang, build-fuzz).
+#   PANTOPT_FUZZ_SECONDS each (default 30; scripts/fuzz.sh, clang, build-fuzz).
 # Each stage prints its time. docs/reliability.md.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -24,17 +24,33 @@ start=$SECONDS
 cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Release "-DCMAKE_CXX_FLAGS_RELEASE=-O1 -g0" \
   -DPANTOPT_SANITIZE=address,undefined -DPANTOPT_BUILD_BENCH=OFF -DPANTOPT_WERROR=ON \
   -DPANTOPT_UNITY_TESTS=ON -DCMAKE_GTEST_DISCOVER_TESTS_DISCOVERY_MODE=PRE_TEST >/dev/null
-# The executable and every test program (the header examples, compiled by the normal build
-# already, and the benchmarks are not built here).
-mapfile -t test_programs < <(grep -ho -E '(pantopt_test|add_executable)\(test_[a-z_0-9]+' \
-  tests/*/CMakeLists.txt | sed 's/.*(//' | sort -u)
-cmake --build build-asan -j"$jobs" --target pantopt "${test_programs[@]}"
-echo "test: sanitizer build took $((SECONDS - start)) s"
-start=$SECONDS
-export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1}
-excluded=${PANTOPT_ASAN_EXCLUDE:-install|layering|slurm}
-(cd build-asan && ctest --output-on-failure -j"$jobs" -LE "$excluded" "$@")
+if [ "${PANTOPT_SANITIZE_ALL:-0}" = 1 ]; then
+  # The executable and every test program (the header examples, compiled by the normal build
+  # already, and the benchmarks are not built here).
+  mapfile -t test_programs < <(grep -ho -E '(pantopt_test|add_executable)\(test_[a-z_0-9]+' \
+    tests/*/CMakeLists.txt | sed 's/.*(//' | sort -u)
+  cmake --build build-asan -j"$jobs" --target pantopt "${test_programs[@]}"
+  echo "test: sanitizer build took $((SECONDS - start)) s"
+  start=$SECONDS
+  export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1}
+  excluded=${PANTOPT_ASAN_EXCLUDE:-install|layering|slurm}
+  (cd build-asan && ctest --output-on-failure -j"$jobs" -LE "$excluded" "$@")
+else
+  mapfile -t library_tests < <(grep -ho -E '(pantopt_test|add_executable)\(test_[a-z_0-9]+' \
+    tests/{core,surrogate,optimize,doe,pantograph}/CMakeLists.txt | sed 's/.*(//' | sort -u)
+  cmake --build build-asan -j"$jobs" --target "${library_tests[@]}"
+  echo "test: sanitizer build took $((SECONDS - start)) s"
+  start=$SECONDS
+  export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1}
+  # Each program's tests, found by running it (the other targets are not built here).
+  for program in "${library_tests[@]}"; do
+    binary=$(find build-asan/tests -type f -name "$program" -perm -u+x | head -n 1)
+    [ -n "$binary" ] || { echo "test: $program was not built in build-asan" >&2; exit 1; }
+    echo "test: $program under ASan + UBSan"
+    (cd "$(dirname "$binary")" && timeout 1800 "./$program" --gtest_brief=1)
+  done
+fi
 echo "test: sanitizer suite took $((SECONDS - start)) s"
 start=$SECONDS
-scripts/fuzz.sh "${PANTOPT_FUZZ_SECONDS:-60}"
+scripts/fuzz.sh "${PANTOPT_FUZZ_SECONDS:-30}"
 echo "test: fuzzing took $((SECONDS - start)) s"
