@@ -357,6 +357,8 @@ void produce_outputs(const CliWorkspace& work, Outputs& outputs) {
 
   outputs.run("fit --json", {"fit", "--store", "p1.db", "--json"});
   outputs.run("fit --json", {"fit", "--store", "paper.db", "--model", "linear", "--json"});
+  // At a speed not evaluated: the one-speed model's summary, with its v^2 assumption.
+  outputs.run("fit --json", {"fit", "--store", "p1.db", "--speed", "420", "--json"});
 
   outputs.run("optimize --json", {"optimize", "--store", "p1.db", "--json"});
   // Another speed than the stored one (the speed model, extrapolated), robust.
