@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs what the tests need, builds pantopt with warnings as errors and runs the whole test
-# suite with ctest (arguments go to ctest, e.g. -L layering, -LE install, -R Kriging). Then, unless
+# suite with ctest (arguments go to that ctest, e.g. -L layering, -LE install, -R Kriging; the
+# sanitizer stage's library programs run whole, its whole-suite ctest takes them too). Then, unless
 # PANTOPT_SANITIZERS=0:
 # - in build-asan, built with AddressSanitizer + UndefinedBehaviorSanitizer (LeakSanitizer too;
 #   -O1 -g0; no benchmarks or header examples): by default (CI) the library layers' test programs

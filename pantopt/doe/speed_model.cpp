@@ -119,7 +119,13 @@ surrogate::FitSummary UpliftAtSpeed::summary() const {
   model << "uplift at " << format_compact(speed_kmh_) << " km/h = " << format_compact(scale_)
         << " x coefficient " << s.model;
   s.model = model.str();
+  // In uplift units at this speed: the process variance by scale^2, the noise as
+  // noise_variance(); the LOO RMSE is the coefficient model's (over every stored speed) times q.
   s.loo_rmse *= scale_;
+  for (auto& [name, value] : s.hyperparameters) {
+    if (name == "sigma2") value *= scale_ * scale_;
+    if (name == "noise_variance") value = noise_variance();
+  }
   return s;
 }
 
@@ -138,16 +144,17 @@ bool SpeedModels::extrapolates(double speed_kmh) const {
 }
 
 std::vector<std::string> SpeedModels::assumptions() const {
-  if (kind_ != SpeedModelKind::one_speed) {
-    if (!noisy_) return {};
-    return {noise_ == SpeedNoise::force
-                ? "evaluation noise constant in N at every speed (so in the uplift coefficient "
-                  "its variance grows as 1/q^2 towards low speeds)"
-                : "evaluation noise proportional to the dynamic pressure q (constant in the "
-                  "uplift coefficient)"};
-  }
-  return {"uplift coefficient U/q independent of speed (data at one speed, " +
-          speeds_text(speeds_kmh_) + "; U scaled by v^2)"};
+  std::vector<std::string> result;
+  if (kind_ == SpeedModelKind::one_speed)
+    result.push_back("uplift coefficient U/q independent of speed (data at one speed, " +
+                     speeds_text(speeds_kmh_) + "; U scaled by v^2)");
+  if (noisy_)
+    result.push_back(noise_ == SpeedNoise::force
+                         ? "evaluation noise constant in N at every speed (so in the uplift "
+                           "coefficient its variance grows as 1/q^2 towards low speeds)"
+                         : "evaluation noise proportional to the dynamic pressure q (constant in "
+                           "the uplift coefficient)");
+  return result;
 }
 
 std::unique_ptr<surrogate::Surrogate> SpeedModels::at_speed(Direction d, double speed_kmh) const {
@@ -157,7 +164,9 @@ std::unique_ptr<surrogate::Surrogate> SpeedModels::at_speed(Direction d, double 
   if (kind_ == SpeedModelKind::one_speed) {
     // q(V) / q(V0) = (V / V0)^2 whatever rho: exactly 1 at V0.
     const double ratio = speed_kmh / speeds_kmh_.front();
-    return std::make_unique<UpliftAtSpeed>(model, false, speed_kmh, ratio * ratio);
+    // The model is of U at V0: its noise holds in N (force) or scales with q (coefficient).
+    const double noise_scale = noise_ == SpeedNoise::force ? 1.0 : ratio * ratio;
+    return std::make_unique<UpliftAtSpeed>(model, false, speed_kmh, ratio * ratio, noise_scale);
   }
   const double q_Pa = dynamic_pressure_Pa(speed_kmh, air_density_kg_m3_);
   // The coefficient model's noise is that of an evaluation at the highest stored speed (scale 1).
@@ -183,6 +192,7 @@ SpeedModels fit_speed_models(const std::vector<Evaluation>& evaluations,
                 format_compact(settings.air_density_kg_m3));
   SpeedModels result;
   result.air_density_kg_m3_ = settings.air_density_kg_m3;
+  result.noise_ = settings.noise;
   result.speeds_kmh_ = stored_speeds_kmh(evaluations);
   if (result.speeds_kmh_.empty())
     throw Error(
@@ -199,12 +209,12 @@ SpeedModels fit_speed_models(const std::vector<Evaluation>& evaluations,
       auto& samples = result.samples_[index(d)];
       samples = per_speed.samples[index(d)];
       for (double& y : samples.outputs) y /= q_Pa;
+      result.noisy_ = result.noisy_ || has_nugget(*result.models_[index(d)]);
     }
     return result;
   }
 
   result.kind_ = SpeedModelKind::angle_and_speed;
-  result.noise_ = settings.noise;
   surrogate::SurrogateOptions options = settings.surrogate;
   options.trend = settings.trend_with_speed;
   for (Direction d : kDirections) {

@@ -83,7 +83,10 @@ class UpliftAtSpeed : public surrogate::Surrogate {
 
   void fit(const surrogate::SampleSet& data) override;
   surrogate::Prediction predict(const std::vector<double>& x) const override;
-  // The coefficient model's summary in uplift units (LOO RMSE scaled), its model text prefixed.
+  // The coefficient model's summary in uplift units at this speed (sigma2 by scale^2,
+  // noise_variance as noise_variance(), the LOO RMSE by scale: the coefficient model's over every
+  // stored speed), its model text prefixed; the log-likelihood and length-scales stay its own
+  // (the speed's in km/h).
   surrogate::FitSummary summary() const override;
   std::unique_ptr<surrogate::Surrogate> clone() const override;
   double noise_variance() const override;  // the coefficient model's times noise_scale^2

@@ -178,6 +178,7 @@ void Kriging::fit_selected(const SampleSet& data) {
 }
 
 void Kriging::fit(const SampleSet& data) {
+  data.check_noise_scales();  // before a designed subset reads them
   if (data.size() > kExactFitLimit) {
     const SampleSet subset = designed_subset(data, kExactFitLimit);
     fit(subset);
@@ -196,7 +197,6 @@ void Kriging::fit(const SampleSet& data) {
   Impl& m = *impl_;
   const SurrogateOptions& o = m.options;
   m.fitted = false;
-  data.check_noise_scales();
   m.constant = false;
   m.box = detail::UnitBox(data);
   const Eigen::MatrixXd u = m.box.scale_all(data);
@@ -399,6 +399,9 @@ Kriging Kriging::conditioned_on(const SampleSet& extra, bool refactorise) const 
   if (static_cast<Eigen::Index>(extra.dim) != dim)
     throw Error("kriging conditioned_on: samples of " + std::to_string(extra.dim) +
                 " inputs, the model has " + std::to_string(dim));
+  // The points get the model's own noise (scale 1), the believer's use.
+  if (!extra.noise_scales.empty())
+    throw Error("kriging conditioned_on: points with noise scales are not supported");
   Kriging result(*this);
   if (extra.size() == 0) return result;
   if (m.constant) {

@@ -316,6 +316,44 @@ TEST(SpeedModel, ForceNoiseGivesCalibratedSdsAtLowAndHighSpeed) {
   EXPECT_GT(rms(1, 0) / rms(1, 1), 1.5 * rms(0, 0) / rms(0, 1));
 }
 
+double hyperparameter(const surrogate::FitSummary& s, const std::string& name) {
+  for (const auto& [key, value] : s.hyperparameters)
+    if (key == name) return value;
+  ADD_FAILURE() << "no " << name;
+  return 0.0;
+}
+
+// One stored speed with noise: the noise stays the same in N at other speeds (force) or grows
+// with q (coefficient); a summary's noise_variance is the adapter's, in N^2 at its speed.
+TEST(SpeedModel, OneSpeedNoiseFollowsTheNoiseShape) {
+  std::vector<Evaluation> at_300;
+  for (const auto& e : force_noise_evaluations(0.3, 3))
+    if (e.point.speed_kmh == 300.0) at_300.push_back(e);
+  for (SpeedNoise noise : {SpeedNoise::force, SpeedNoise::coefficient}) {
+    SCOPED_TRACE(to_string(noise));
+    const SpeedModels models = fit_speed_models(at_300, noisy_settings(noise));
+    ASSERT_EQ(models.kind(), SpeedModelKind::one_speed);
+    ASSERT_EQ(models.assumptions().size(), 2u);  // the v^2 scaling and the noise's shape
+    for (Direction d : kDirections) {
+      const auto own = models.at_speed(d, 300.0);
+      const auto twice = models.at_speed(d, 600.0);
+      ASSERT_GT(own->noise_variance(), 0.0);
+      EXPECT_NEAR(twice->noise_variance() / own->noise_variance(),
+                  noise == SpeedNoise::force ? 1.0 : 16.0, 1e-12);
+      EXPECT_DOUBLE_EQ(hyperparameter(twice->summary(), "noise_variance"), twice->noise_variance());
+    }
+  }
+  // Over angle and speed: sigma2 in N^2 at the speed asked (q^2 apart).
+  const SpeedModels two =
+      fit_speed_models(force_noise_evaluations(0.3, 3), noisy_settings(SpeedNoise::force));
+  const double ratio =
+      std::pow(dynamic_pressure_Pa(400.0, 1.225) / dynamic_pressure_Pa(200.0, 1.225), 2);
+  for (Direction d : kDirections)
+    EXPECT_NEAR(hyperparameter(two.at_speed(d, 400.0)->summary(), "sigma2") /
+                    hyperparameter(two.at_speed(d, 200.0)->summary(), "sigma2"),
+                ratio, 1e-9 * ratio);
+}
+
 TEST(SpeedModel, NoiseFreeModelsMakeNoNoiseAssumption) {
   const SpeedModels models = fit_speed_models(evaluations_at({300.0, 380.0}), {});
   EXPECT_TRUE(models.assumptions().empty());

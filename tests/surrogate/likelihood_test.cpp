@@ -23,28 +23,37 @@ Problem random_problem(int n, int d, KernelKind kernel, int degree, NuggetMode n
   return make_problem(points, z, kernel, degree, nugget, 1e-3);
 }
 
+// Also with per-sample noise scales s in [0.5, 8] (R = C + tau diag(s)) when there is a nugget.
 TEST(KrigingLikelihood, GradientMatchesFiniteDifferences) {
   for (KernelKind kernel : {KernelKind::matern52, KernelKind::gaussian})
     for (int degree : {0, 1, 2})
-      for (NuggetMode nugget : {NuggetMode::none, NuggetMode::fixed, NuggetMode::estimated}) {
-        const Problem problem = random_problem(25, 2, kernel, degree, nugget, 7);
-        Eigen::VectorXd p(problem.num_parameters());
-        p.head(2) << std::log(0.1), std::log(0.2);  // condition number below 1e4
-        if (nugget == NuggetMode::estimated) p[2] = std::log(1e-2);
-        const LikelihoodValue ll = concentrated_log_likelihood(problem, p, true);
-        ASSERT_EQ(ll.jitter, 0.0);
-        for (Eigen::Index k = 0; k < p.size(); ++k) {
-          const double h = 1e-4;
-          Eigen::VectorXd plus = p, minus = p;
-          plus[k] += h;
-          minus[k] -= h;
-          const double fd = (concentrated_log_likelihood(problem, plus, false).value -
-                             concentrated_log_likelihood(problem, minus, false).value) /
-                            (2 * h);
-          EXPECT_NEAR(ll.gradient[k], fd, 1e-6 * (std::abs(fd) + 1.0))
-              << to_string(kernel) << " degree " << degree << " parameter " << k;
+      for (NuggetMode nugget : {NuggetMode::none, NuggetMode::fixed, NuggetMode::estimated})
+        for (bool scaled : {false, true}) {
+          if (scaled && nugget == NuggetMode::none) continue;
+          Problem problem = random_problem(25, 2, kernel, degree, nugget, 7);
+          if (scaled)
+            problem.noise_scales =
+                (Eigen::VectorXd::LinSpaced(problem.size(), 0.5, 8.0).array() *
+                 (1.0 + 0.3 * Eigen::ArrayXd::LinSpaced(problem.size(), 0.0, 9.0).sin()))
+                    .matrix();
+          Eigen::VectorXd p(problem.num_parameters());
+          p.head(2) << std::log(0.1), std::log(0.2);  // condition number below 1e4
+          if (nugget == NuggetMode::estimated) p[2] = std::log(1e-2);
+          const LikelihoodValue ll = concentrated_log_likelihood(problem, p, true);
+          ASSERT_EQ(ll.jitter, 0.0);
+          for (Eigen::Index k = 0; k < p.size(); ++k) {
+            const double h = 1e-4;
+            Eigen::VectorXd plus = p, minus = p;
+            plus[k] += h;
+            minus[k] -= h;
+            const double fd = (concentrated_log_likelihood(problem, plus, false).value -
+                               concentrated_log_likelihood(problem, minus, false).value) /
+                              (2 * h);
+            EXPECT_NEAR(ll.gradient[k], fd, 1e-6 * (std::abs(fd) + 1.0))
+                << to_string(kernel) << " degree " << degree << " parameter " << k
+                << (scaled ? " with noise scales" : "");
+          }
         }
-      }
 }
 
 TEST(KrigingLikelihood, BlockedInverseEqualsDirectSolve) {

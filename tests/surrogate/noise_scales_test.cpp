@@ -1,5 +1,5 @@
-// Per-sample noise scales (SampleSet::noise_scales): R + tau diag(s) in the Kriging likelihood,
-// its gradient (finite differences), leave-one-out (refits) and the fit; scales all 1 give the
+// Per-sample noise scales (SampleSet::noise_scales): R + tau diag(s) in the Kriging likelihood
+// (its gradient: likelihood_test.cpp), leave-one-out (refits) and the fit; scales all 1 give the
 // numbers of empty scales; the right scales on heteroscedastic data beat none.
 #include <gtest/gtest.h>
 
@@ -33,25 +33,14 @@ kriging::Problem scaled_problem(NuggetMode nugget, unsigned seed) {
   return p;
 }
 
-TEST(NoiseScales, LikelihoodGradientMatchesFiniteDifferences) {
+// The gradient with scales: KrigingLikelihood.GradientMatchesFiniteDifferences.
+TEST(NoiseScales, TheScalesChangeTheLikelihood) {
   for (NuggetMode nugget : {NuggetMode::fixed, NuggetMode::estimated}) {
     const kriging::Problem problem = scaled_problem(nugget, 5);
     Eigen::VectorXd p(problem.num_parameters());
     p.head(2) << std::log(0.15), std::log(0.3);
     if (nugget == NuggetMode::estimated) p[2] = std::log(3e-2);
-    const kriging::LikelihoodValue ll = kriging::concentrated_log_likelihood(problem, p, true);
-    ASSERT_EQ(ll.jitter, 0.0);
-    for (Eigen::Index k = 0; k < p.size(); ++k) {
-      const double h = 1e-4;
-      Eigen::VectorXd plus = p, minus = p;
-      plus[k] += h;
-      minus[k] -= h;
-      const double fd = (kriging::concentrated_log_likelihood(problem, plus, false).value -
-                         kriging::concentrated_log_likelihood(problem, minus, false).value) /
-                        (2 * h);
-      EXPECT_NEAR(ll.gradient[k], fd, 1e-6 * (std::abs(fd) + 1.0))
-          << to_string(nugget) << " parameter " << k;
-    }
+    const kriging::LikelihoodValue ll = kriging::concentrated_log_likelihood(problem, p, false);
     // The scales matter: the value differs from the homoscedastic one.
     kriging::Problem plain = problem;
     plain.noise_scales.resize(0);

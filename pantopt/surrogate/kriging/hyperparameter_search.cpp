@@ -200,7 +200,16 @@ SearchResult search_from_subset(const Problem& problem, int starts, unsigned see
   // log-likelihood by less than 1e-3 (measured at n = 1000, d = 3 and 5) at O(n^3) each.
   ceres::GradientProblemSolver::Options polish = search_options();
   polish.function_tolerance = kPolishFunctionTolerance;
-  const StartOutcome polished = run_start(problem, bounds, polish, coarse.log_params);
+  // A coarse optimum on a bound (the transform's sigmoid saturated, or exactly 0 or 1: an
+  // infinite start) would leave the polish no gradient: start it at most sigmoid(-8) inside.
+  constexpr double kEdge = 3.35e-4;
+  Eigen::VectorXd start = coarse.log_params;
+  for (Eigen::Index k = 0; k < start.size(); ++k) {
+    const ParameterBounds& b = bounds[static_cast<std::size_t>(k)];
+    const double fraction = std::clamp((start[k] - b.lo) / (b.hi - b.lo), kEdge, 1.0 - kEdge);
+    start[k] = b.lo + (b.hi - b.lo) * fraction;
+  }
+  const StartOutcome polished = run_start(problem, bounds, polish, start);
   if (!std::isfinite(polished.log_likelihood))
     throw Error("kriging: the likelihood could not be evaluated at full size");
   SearchResult best;
