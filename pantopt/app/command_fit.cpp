@@ -37,7 +37,7 @@ void run_fit(const FitOptions& options) {
                        resolve_problem(check_given_problem(defaults, options.study), defaults,
                                        options.study, study));
   const std::string model_name = answers.problem().model_name();
-  const SpeedAnswer answer = answers.at(speed_kmh, std::cerr);
+  const SpeedAnswer answer = answers.models_at(speed_kmh, std::cerr);
   nlohmann::json document = {
       {"speed_kmh", speed_kmh}, {"model", model_name}, {"problem_source", study.source}};
   if (answer.basis.speed_model) add_speed_model(document, *answer.basis.speed_model);

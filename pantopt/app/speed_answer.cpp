@@ -187,7 +187,7 @@ SpeedAnswers::SpeedAnswers(std::vector<Evaluation> evaluations, ResolvedProblem 
       stored_speeds_kmh_(doe::stored_speeds_kmh(evaluations_)),
       problem_(std::move(problem)) {}
 
-SpeedAnswer SpeedAnswers::at(double speed_kmh, std::ostream& warnings) {
+SpeedAnswer SpeedAnswers::models_at(double speed_kmh, std::ostream& warnings) {
   SpeedAnswer answer;
   answer.speed_kmh = speed_kmh;
   answer.basis = problem_.basis;
@@ -223,6 +223,11 @@ SpeedAnswer SpeedAnswers::at(double speed_kmh, std::ostream& warnings) {
     answer.basis.speed_model = std::move(speed_basis);
   }
 
+  return answer;
+}
+
+SpeedAnswer SpeedAnswers::at(double speed_kmh, std::ostream& warnings) {
+  SpeedAnswer answer = models_at(speed_kmh, warnings);
   answer.problem.angle_min_deg = problem_.angle_min_deg;
   answer.problem.angle_max_deg = problem_.angle_max_deg;
   answer.problem.static_uplift_N = problem_.static_uplift.at(speed_kmh);

@@ -152,6 +152,8 @@ class SpeedAnswers {
   // The answer at speed_kmh (> 0); the warning of an extrapolation in speed goes to `warnings`.
   // Throws pantopt::Error when the models cannot be fitted.
   SpeedAnswer at(double speed_kmh, std::ostream& warnings);
+  // The answer's speed, basis and models only (no problem, no solve): what `pantopt fit` shows.
+  SpeedAnswer models_at(double speed_kmh, std::ostream& warnings);
 
  private:
   std::vector<Evaluation> evaluations_;
