@@ -95,6 +95,32 @@ void leave_one_out(DirectionPart& part, const surrogate::SampleSet& samples,
   }
 }
 
+// doe::verify() of the part's answer with the evaluation pairs at its speed; floor_deg as the
+// campaign runner gives it (none: the answer's own noise floor).
+void verify_part(SpeedPart& part, const std::vector<Evaluation>& ok_rows,
+                 std::optional<double> floor_deg) {
+  const SpeedAnswer& answer = *part.answer;
+  const doe::MismatchModel mismatch(*answer.models[index(Direction::downstream)],
+                                    *answer.models[index(Direction::upstream)], {});
+  std::vector<Evaluation> at_speed;
+  for (const auto& e : ok_rows)
+    if (same_speed(e.point.speed_kmh, part.speed_kmh)) at_speed.push_back(e);
+  part.verification = doe::verify(answer.optimum, doe::evaluated_pairs(at_speed), mismatch,
+                                  answer.problem, part.tolerance_deg, floor_deg);
+}
+
+// Over several campaign speeds, the runner's floor: the smallest noise floor of the speeds.
+void verify_over_speeds(std::vector<SpeedPart>& parts, const std::vector<Evaluation>& ok_rows) {
+  double smallest = 0.0;
+  for (const auto& part : parts)
+    if (part.verification && part.verification->noise_floor_deg > 0.0 &&
+        (smallest == 0.0 || part.verification->noise_floor_deg < smallest))
+      smallest = part.verification->noise_floor_deg;
+  if (smallest == 0.0) return;
+  for (auto& part : parts)
+    if (part.answer) verify_part(part, ok_rows, smallest);
+}
+
 SpeedPart speed_part(double speed_kmh, SpeedAnswers& answers,
                      const std::vector<Evaluation>& ok_rows, double tolerance_deg,
                      std::vector<std::string>& warnings) {
@@ -117,11 +143,7 @@ SpeedPart speed_part(double speed_kmh, SpeedAnswers& answers,
   const auto& down = *answer.models[index(Direction::downstream)];
   const auto& up = *answer.models[index(Direction::upstream)];
   const doe::MismatchModel mismatch(down, up, {});
-  std::vector<Evaluation> at_speed;
-  for (const auto& e : ok_rows)
-    if (same_speed(e.point.speed_kmh, speed_kmh)) at_speed.push_back(e);
-  part.verification = doe::verify(answer.optimum, doe::evaluated_pairs(at_speed), mismatch,
-                                  answer.problem, tolerance_deg);
+  verify_part(part, ok_rows, std::nullopt);
   const auto angles =
       grid(answer.problem.angle_min_deg, answer.problem.angle_max_deg, kReportGridPoints);
   for (Direction d : kDirections) {
@@ -256,6 +278,7 @@ ReportContent collect_report_content(const ReportRequest& request) {
   SpeedAnswers answers(ok_rows, content.problem);
   for (double v : speeds)
     content.speeds.push_back(speed_part(v, answers, ok_rows, tolerance_deg, content.warnings));
+  if (speeds.size() > 1) verify_over_speeds(content.speeds, ok_rows);
   replay_convergence(content);
   if (speeds.size() > 1) sweep_speeds(content, answers);
   return content;

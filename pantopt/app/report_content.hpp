@@ -5,7 +5,8 @@
 //   resolve_problem() with no option given (the campaign's own problem, or the paper's defaults
 //   for an imported table);
 // - per campaign speed: SpeedAnswers::at(V) (the per-speed fit when every evaluation is at V,
-//   else the uplift-coefficient model), its band, doe::verify() with the campaign's tolerance, the
+//   else the uplift-coefficient model), its band, doe::verify() with the campaign's tolerance
+//   (over several speeds with the smallest noise floor of the speeds, as the runner does), the
 //   surrogates' mean and sd on a grid of kReportGridPoints angles, the mismatch D = U_down - U_up,
 //   the fits' summaries, and leave-one-out predictions of the per-speed fit (each sample
 //   predicted by a fit to the others, hyperparameters estimated again);

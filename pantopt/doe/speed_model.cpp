@@ -9,6 +9,7 @@
 #include "pantopt/core/number_text.hpp"
 #include "pantopt/core/speed.hpp"
 #include "pantopt/doe/direction_models.hpp"
+#include "pantopt/surrogate/kriging.hpp"
 
 namespace pantopt::doe {
 namespace {
@@ -174,6 +175,30 @@ std::unique_ptr<surrogate::Surrogate> SpeedModels::at_speed(Direction d, double 
                                 ? dynamic_pressure_Pa(speeds_kmh_.back(), air_density_kg_m3_)
                                 : q_Pa;
   return std::make_unique<UpliftAtSpeed>(model, true, speed_kmh, q_Pa, noise_q_Pa);
+}
+
+std::optional<std::vector<double>> SpeedModels::uplift_covariance(
+    Direction d, const std::vector<std::array<double, 2>>& points) const {
+  std::vector<std::vector<double>> inputs;
+  std::vector<double> scales;  // U = scale x the model's output at each point
+  for (const auto& [angle_deg, speed_kmh] : points) {
+    if (!std::isfinite(speed_kmh) || speed_kmh <= 0.0)
+      throw Error("the speed must be a finite number > 0 km/h, got " + format_compact(speed_kmh));
+    if (kind_ == SpeedModelKind::one_speed) {
+      inputs.push_back({angle_deg});
+      scales.push_back(std::pow(speed_kmh / speeds_kmh_.front(), 2));
+    } else {
+      inputs.push_back({angle_deg, speed_kmh});
+      scales.push_back(dynamic_pressure_Pa(speed_kmh, air_density_kg_m3_));
+    }
+  }
+  const auto* kriging = dynamic_cast<const surrogate::Kriging*>(models_[index(d)].get());
+  if (!kriging) return std::nullopt;
+  std::vector<double> covariance = kriging->posterior_covariance(inputs);
+  const std::size_t n = points.size();
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = 0; j < n; ++j) covariance[i * n + j] *= scales[i] * scales[j];
+  return covariance;
 }
 
 std::vector<double> stored_speeds_kmh(const std::vector<Evaluation>& evaluations) {

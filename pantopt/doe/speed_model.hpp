@@ -40,6 +40,7 @@
 
 #include <array>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -116,6 +117,11 @@ class SpeedModels {
   const surrogate::SampleSet& coefficient_samples(Direction d) const { return samples_[index(d)]; }
   // The uplift of direction d over the angle at speed_kmh (> 0).
   std::unique_ptr<surrogate::Surrogate> at_speed(Direction d, double speed_kmh) const;
+  // The joint posterior covariance of direction d's uplift (the latent function, noise left out)
+  // at the points {angle_deg, speed_kmh}, in N^2: n x n, row-major. Empty when the model gives
+  // no joint covariance (least squares); throws pantopt::Error for a speed not finite and > 0.
+  std::optional<std::vector<double>> uplift_covariance(
+      Direction d, const std::vector<std::array<double, 2>>& points) const;
 
  private:
   friend SpeedModels fit_speed_models(const std::vector<Evaluation>& evaluations,

@@ -11,6 +11,7 @@
 #include "pantopt/doe/detail/campaign_steps.hpp"
 #include "pantopt/doe/mismatch_model.hpp"
 #include "pantopt/doe/speed_model.hpp"
+#include "pantopt/doe/speed_proposal.hpp"
 #include "pantopt/doe/verification.hpp"
 
 namespace pantopt::doe {
@@ -23,14 +24,108 @@ struct SpeedState {
   bool finished = false;
 };
 
-// A speed not verified by the latest fit: its estimate and its models there.
-struct OpenSpeed {
+// A requested speed in one round: the latest fit's estimate and models there. Every speed is
+// solved each round, the verified ones too, since a pair at any speed informs the others.
+struct SpeedRound {
   SpeedState* state = nullptr;
   optimize::Optimum estimate;
   // Samples unused: a proposal of one angle never refits the models (batch_proposal.hpp).
   DirectionModels models{{}, {surrogate::SampleSet(2), surrogate::SampleSet(2)}};
   std::vector<Evaluation> evaluations;  // finished at its speed
+  double noise_floor_deg = 0.0;         // of one pair at the estimate (0 without a nugget)
+  double accepted_sd_deg = 0.0;         // the root sd its verification accepts
+  std::vector<double> proposal;         // its next angle (empty: nothing left to learn there)
 };
+
+// The smallest positive noise floor over the speeds (0 when none has one).
+double smallest_floor_deg(const std::vector<SpeedRound>& rounds) {
+  double smallest = 0.0;
+  for (const auto& r : rounds)
+    if (r.noise_floor_deg > 0.0 && (smallest == 0.0 || r.noise_floor_deg < smallest))
+      smallest = r.noise_floor_deg;
+  return smallest;
+}
+
+// The mismatch's slope dD/d angle of the models at a speed (N/deg).
+double mismatch_slope(const surrogate::Surrogate& down, const surrogate::Surrogate& up,
+                      double angle_deg) {
+  return MismatchModel(down, up, {}).predict(angle_deg).slope_N_per_deg;
+}
+
+// The speeds whose proposals the next batch evaluates, at most `slots` (one or more):
+//  1. an open speed whose root is pinned (root sd within accepted_sd_deg) needs only an
+//     evaluation pair at its own speed near its estimate: those speeds' proposals first, the
+//     least certain first;
+//  2. then the proposals, at any requested speed, that most shrink the root variance of the open
+//     speeds not pinned and of the speeds midway between each of them and its neighbours
+//     (speed_proposal.hpp); without a joint covariance (least squares), the open speeds' own
+//     proposals, the least certain first.
+std::vector<const SpeedRound*> choose_speeds(const std::vector<SpeedRound>& rounds,
+                                             const std::vector<SpeedRound*>& open,
+                                             const SpeedModels& models, std::size_t slots) {
+  std::vector<const SpeedRound*> pinned;
+  std::vector<const SpeedRound*> loose;
+  for (const auto* o : open)
+    (o->estimate.root_sd_deg <= o->accepted_sd_deg ? pinned : loose).push_back(o);
+  const auto less_certain_first = [](const SpeedRound* a, const SpeedRound* b) {
+    return a->estimate.root_sd_deg > b->estimate.root_sd_deg;
+  };
+  std::stable_sort(pinned.begin(), pinned.end(), less_certain_first);
+  std::stable_sort(loose.begin(), loose.end(), less_certain_first);
+  std::vector<const SpeedRound*> chosen;
+  for (const auto* p : pinned)
+    if (chosen.size() < slots) chosen.push_back(p);
+  if (chosen.size() == slots || loose.empty()) return chosen;
+
+  const auto is_loose = [&](const SpeedRound& r) {
+    return std::find(loose.begin(), loose.end(), &r) != loose.end();
+  };
+  const auto speed_of = [](const SpeedRound& r) { return r.state->problem->speed_kmh; };
+  std::vector<RootTarget> targets;
+  for (const auto* r : loose)
+    targets.push_back(
+        {r->estimate.angle_deg, speed_of(*r),
+         mismatch_slope(r->models.model(Direction::downstream),
+                        r->models.model(Direction::upstream), r->estimate.angle_deg)});
+  std::vector<const SpeedRound*> by_speed;
+  for (const auto& r : rounds) by_speed.push_back(&r);
+  std::sort(by_speed.begin(), by_speed.end(),
+            [&](const SpeedRound* a, const SpeedRound* b) { return speed_of(*a) < speed_of(*b); });
+  for (std::size_t i = 0; i + 1 < by_speed.size(); ++i) {
+    const SpeedRound& a = *by_speed[i];
+    const SpeedRound& b = *by_speed[i + 1];
+    if (!is_loose(a) && !is_loose(b)) continue;
+    const double speed_kmh = 0.5 * (speed_of(a) + speed_of(b));
+    const double angle_deg = 0.5 * (a.estimate.angle_deg + b.estimate.angle_deg);
+    targets.push_back(
+        {angle_deg, speed_kmh,
+         mismatch_slope(*models.at_speed(Direction::downstream, speed_kmh),
+                        *models.at_speed(Direction::upstream, speed_kmh), angle_deg)});
+  }
+
+  std::vector<const SpeedRound*> proposers;
+  std::vector<AngleAtSpeed> candidates;
+  for (const auto& r : rounds)
+    if (!r.proposal.empty() && std::find(chosen.begin(), chosen.end(), &r) == chosen.end()) {
+      proposers.push_back(&r);
+      candidates.push_back({r.proposal.front(), speed_of(r)});
+    }
+  const auto gains = root_variance_reductions(models, targets, candidates);
+  std::vector<std::size_t> order(proposers.size());
+  for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
+  if (gains) {
+    std::stable_sort(order.begin(), order.end(),
+                     [&](std::size_t a, std::size_t b) { return (*gains)[a] > (*gains)[b]; });
+  }
+  if (!gains || order.empty() || !((*gains)[order.front()] > 0.0)) {
+    for (const auto* r : loose)
+      if (chosen.size() < slots) chosen.push_back(r);
+    return chosen;
+  }
+  for (std::size_t k : order)
+    if (chosen.size() < slots && (*gains)[k] > 0.0) chosen.push_back(proposers[k]);
+  return chosen;
+}
 
 }  // namespace
 
@@ -107,84 +202,104 @@ std::vector<CampaignResult> SpeedRangeRunner::run() {
     const int spent = static_cast<int>(evals.size());
     const SpeedModels models = fit_speed_models(evals, model_settings);
 
-    std::vector<OpenSpeed> open;
+    std::vector<SpeedRound> rounds(states.size());
     for (std::size_t i = 0; i < states.size(); ++i) {
-      auto& state = states[i];
-      if (state.finished) continue;
-      const double speed_kmh = state.problem->speed_kmh;
-      auto& result = state.result;
-      OpenSpeed candidate;
-      candidate.state = &state;
-      candidate.evaluations = std::move(at_speed[i]);
+      auto& r = rounds[i];
+      r.state = &states[i];
+      r.evaluations = std::move(at_speed[i]);
       for (Direction d : kDirections)
-        candidate.models.models[index(d)] = models.at_speed(d, speed_kmh);
-      const auto& down = candidate.models.model(Direction::downstream);
-      const auto& up = candidate.models.model(Direction::upstream);
-      const auto equalisation = detail::equalisation_of(*state.problem);
-      const optimize::EqualisationSolver solver(equalisation, down, up);
-      candidate.estimate = solver.run();
-      const auto& estimate = candidate.estimate;
-      result.iterations.push_back({estimate.angle_deg, estimate.root_sd_deg, spent});
-      observer_->on_iteration(static_cast<int>(result.iterations.size()), speed_kmh, estimate,
-                              spent);
+        r.models.models[index(d)] = models.at_speed(d, states[i].problem->speed_kmh);
+      const auto& down = r.models.model(Direction::downstream);
+      const auto& up = r.models.model(Direction::upstream);
+      const auto equalisation = detail::equalisation_of(*states[i].problem);
+      r.estimate = optimize::EqualisationSolver(equalisation, down, up).run();
+      r.noise_floor_deg =
+          noise_floor_deg(MismatchModel(down, up, equalisation.extra_inputs), r.estimate.angle_deg);
+    }
+    // One model averages the pairs of every speed, so the root sd at any speed may go down to
+    // half the smallest floor (that of the speed where a pair locates the zero best).
+    const double campaign_floor_deg = smallest_floor_deg(rounds);
 
+    std::vector<SpeedRound*> open;  // not verified by this fit
+    for (auto& r : rounds) {
+      auto& state = *r.state;
+      if (state.finished) continue;
+      auto& result = state.result;
+      const auto& estimate = r.estimate;
+      result.iterations.push_back({estimate.angle_deg, estimate.root_sd_deg, spent});
+      observer_->on_iteration(static_cast<int>(result.iterations.size()), state.problem->speed_kmh,
+                              estimate, spent);
+      const auto& down = r.models.model(Direction::downstream);
+      const auto& up = r.models.model(Direction::upstream);
+      const auto equalisation = detail::equalisation_of(*state.problem);
       const MismatchModel mismatch(down, up, equalisation.extra_inputs);
-      const auto verification = verify(estimate, evaluated_pairs(candidate.evaluations), mismatch,
-                                       equalisation, refine.tolerance_deg);
+      const auto verification = verify(
+          estimate, evaluated_pairs(r.evaluations), mismatch, equalisation, refine.tolerance_deg,
+          campaign_floor_deg < 0 ? std::nullopt : std::optional<double>(campaign_floor_deg));
       result.noise_floor_deg = verification.noise_floor_deg;
+      r.accepted_sd_deg = verification.accepted_sd_deg;
       if (verification.verified()) {
+        const optimize::EqualisationSolver solver(equalisation, down, up);
         detail::report_verified(result, estimate, verification, solver);
-        finish(state, result.stop, std::move(candidate.evaluations));
+        finish(state, result.stop, r.evaluations);
         continue;
       }
       result.optimum = estimate;
-      open.push_back(std::move(candidate));
+      open.push_back(&r);
     }
     if (open.empty()) break;
 
     const int angles_left = (refine.max_evaluations - spent) / static_cast<int>(kDirections.size());
     if (angles_left <= 0) {
-      for (auto& o : open) finish(*o.state, StopReason::budget_spent, std::move(o.evaluations));
+      for (auto* o : open) finish(*o->state, StopReason::budget_spent, std::move(o->evaluations));
       break;
     }
-    // The least certain speeds first (an undefined root sd is the least certain of all).
-    std::stable_sort(open.begin(), open.end(), [](const OpenSpeed& a, const OpenSpeed& b) {
-      return a.estimate.root_sd_deg > b.estimate.root_sd_deg;
-    });
-    const std::size_t take = std::min<std::size_t>(
-        open.size(), static_cast<std::size_t>(std::min(refine.batch, angles_left)));
-    std::vector<DesignPoint> next_points;
-    for (std::size_t k = 0; k < take; ++k) {
-      auto& o = open[k];
-      const CampaignProblem& problem = *o.state->problem;
+    for (auto& r : rounds) {
+      const CampaignProblem& problem = *r.state->problem;
       // One angle per speed: the models at a speed are not refitted with believed values, so
       // the proposal never needs their samples.
       const ProposalSettings settings{problem.angle_min_deg, problem.angle_max_deg, {},
                                       refine.criterion,      refine.tolerance_deg,  1};
-      const auto next = propose_angles(o.models, o.estimate.angle_deg,
-                                       detail::angles_of(o.evaluations), settings);
-      if (next.empty()) {
-        finish(*o.state, StopReason::nothing_left_to_evaluate, std::move(o.evaluations));
-        continue;
-      }
-      observer_->on_proposal(problem.speed_kmh, next);
-      for (const auto& point : detail::both_directions(next, problem.speed_kmh))
+      r.proposal = propose_angles(r.models, r.estimate.angle_deg, detail::angles_of(r.evaluations),
+                                  settings);
+    }
+    for (auto* o : open)
+      if (o->proposal.empty())
+        finish(*o->state, StopReason::nothing_left_to_evaluate, std::move(o->evaluations));
+    open.erase(std::remove_if(open.begin(), open.end(),
+                              [](const SpeedRound* o) { return o->state->finished; }),
+               open.end());
+    if (open.empty()) break;
+
+    const auto chosen = choose_speeds(
+        rounds, open, models, static_cast<std::size_t>(std::min(refine.batch, angles_left)));
+    std::vector<DesignPoint> next_points;
+    for (const auto* r : chosen) {
+      observer_->on_proposal(r->state->problem->speed_kmh, r->proposal);
+      for (const auto& point : detail::both_directions(r->proposal, r->state->problem->speed_kmh))
         next_points.push_back(point);
     }
-    if (next_points.empty()) continue;  // the speeds left are refitted and asked again
     const int before = ledger_.evaluations_run();
     ledger_.evaluate(next_points);
     if (ledger_.evaluations_run() == before) {
-      // Only the speeds that proposed learnt nothing; the others are asked in the next round.
-      for (std::size_t k = 0; k < take; ++k)
-        if (!open[k].state->finished)
-          finish(*open[k].state, StopReason::proposals_already_evaluated,
-                 std::move(open[k].evaluations));
+      // Nothing new was learnt, so the next round would propose the same points again.
+      for (auto* o : open)
+        finish(*o->state, StopReason::proposals_already_evaluated, std::move(o->evaluations));
+      break;
     }
   }
 
+  // A verified speed's answer is final, but the pairs evaluated at its speed afterwards (chosen
+  // for the other speeds) count among its evaluations too.
   std::vector<CampaignResult> results;
-  for (auto& state : states) results.push_back(std::move(state.result));
+  for (auto& state : states) {
+    auto& result = state.result;
+    result.evaluations = 0;
+    result.angles_evaluated.clear();
+    result.failed.clear();
+    detail::summarise(result, ledger_.finished(state.problem->speed_kmh));
+    results.push_back(std::move(result));
+  }
   return results;
 }
 

@@ -12,15 +12,22 @@
 //     verified, the equalisation problem with that speed's window and static uplift is solved on
 //     the model's uplift at that speed (UpliftAtSpeed);
 //  3. a speed is VERIFIED by an evaluation pair at that speed, by the rule of the one-speed
-//     runner (verification.hpp: verify()); its answer is then final;
-//  4. otherwise the next batch: the speeds not yet verified, those with the largest root sd
-//     first, up to refine.batch of them, each its own proposal at its speed (batch_proposal.hpp:
-//     the estimate there, or the contour criterion's best angle when the estimate was evaluated
-//     already), all evaluated in one batch; then back to 2.
+//     runner (verification.hpp: verify()), with the smallest noise floor of the requested speeds
+//     as the floor (the one model averages the pairs of every speed, so the root sd at a low
+//     speed can go below that speed's own floor); its answer is then final;
+//  4. otherwise the next batch, up to refine.batch angles, at most one per speed: every requested
+//     speed, verified or not, has its proposal (batch_proposal.hpp: the estimate there, or the
+//     contour criterion's best angle when the estimate was evaluated already). First the open
+//     speeds whose root is pinned (root sd within what verify() accepts: they need only a pair
+//     at their speed), the least certain first; then the proposals that most shrink the root
+//     variance of the other open speeds and of the speeds midway between them and their
+//     neighbours (speed_proposal.hpp; with noise, often a pair at the highest speed); with least
+//     squares, those open speeds' own proposals, the least certain first. All evaluated in one
+//     batch; then back to 2.
 // The budget refine.max_evaluations counts every finished evaluation of the campaign at any of
-// its speeds. A batch holds at most one angle per unverified speed (so refine.batch beyond the
-// number of speeds left does not fill up). Each speed's CampaignResult counts the evaluations at
-// its own speed.
+// its speeds. A batch holds at most one angle per requested speed (so refine.batch beyond the
+// number of speeds does not fill up). Each speed's CampaignResult counts every evaluation at its
+// own speed when the run ends (a verified speed's answer is that of its verification).
 //
 // Example:
 //   #include "pantopt/core/local_executor.hpp"

@@ -66,17 +66,20 @@ EvaluatedPairs evaluated_pairs(const std::vector<Evaluation>& evaluations) {
   return pairs;
 }
 
+double noise_floor_deg(const MismatchModel& mismatch, double angle_deg) {
+  const double slope = std::abs(mismatch.predict(angle_deg).slope_N_per_deg);
+  return slope > 0.0 ? mismatch.noise_sd_N() / slope : 0.0;
+}
+
 Verification verify(const optimize::Optimum& estimate, const EvaluatedPairs& pairs,
                     const MismatchModel& mismatch,
-                    const optimize::EqualisationProblem& equalisation, double tol) {
+                    const optimize::EqualisationProblem& equalisation, double tol,
+                    std::optional<double> floor_deg) {
   Verification v;
-  const auto at_estimate = mismatch.predict(estimate.angle_deg);
-  const double noise_sd_N = mismatch.noise_sd_N();
-  const double slope = std::abs(at_estimate.slope_N_per_deg);
-  v.noise_floor_deg = slope > 0.0 ? noise_sd_N / slope : 0.0;
+  v.noise_floor_deg = noise_floor_deg(mismatch, estimate.angle_deg);
   // The root's sd may reach half the noise floor (about four evaluation pairs' worth of averaging)
   // when that exceeds the tolerance.
-  v.accepted_sd_deg = std::max(tol, 0.5 * v.noise_floor_deg);
+  v.accepted_sd_deg = std::max(tol, 0.5 * floor_deg.value_or(v.noise_floor_deg));
   if (pairs.empty()) return v;
   if (!estimate.feasible)
     return verify_least_violation(v, estimate, pairs, mismatch, equalisation, tol);

@@ -6,7 +6,8 @@
 //    the mismatch need not vanish): the evaluated mismatch, or with noisy evaluations (a Kriging
 //    nugget) the surrogates' denoised one there; and the root's sd within tolerance, or within
 //    half the noise floor sd(D noise) / |D'| when that is larger, since no evaluation pair pins
-//    the zero more precisely than its own noise;
+//    the zero more precisely than its own noise (in a campaign over several speeds, whose one
+//    model averages the pairs of every speed, the smallest floor over its speeds: floor_deg);
 //  - no angle satisfies the window: the least violation may sit on a plateau (a saturated
 //    direction) where its angle is ill-defined, so the evaluated angle of least evaluated
 //    violation is verified when that violation is within tol x slope + 2 noise sd of the
@@ -61,13 +62,21 @@ struct Verification {
   // (infeasible: |c - estimate|).
   double error_deg = 0.0;
   double noise_floor_deg = 0.0;  // sd(noise of D) / |D'| at the estimate (0 without a nugget)
-  double accepted_sd_deg = 0.0;  // max(tolerance, noise floor / 2): the root sd accepted
+  // max(tolerance, floor / 2): the root sd accepted, the floor this estimate's noise floor or
+  // the floor_deg given to verify()
+  double accepted_sd_deg = 0.0;
 
   bool verified() const { return angle_deg.has_value(); }
 };
 
+// floor_deg: the noise floor whose half the root sd may reach; none: this estimate's own.
 Verification verify(const optimize::Optimum& estimate, const EvaluatedPairs& pairs,
                     const MismatchModel& mismatch,
-                    const optimize::EqualisationProblem& equalisation, double tolerance_deg);
+                    const optimize::EqualisationProblem& equalisation, double tolerance_deg,
+                    std::optional<double> floor_deg = std::nullopt);
+
+// sd(noise of D) / |D'| at the angle (deg; 0 without a nugget or on a flat mismatch): how
+// precisely one evaluation pair there locates the zero of D.
+double noise_floor_deg(const MismatchModel& mismatch, double angle_deg);
 
 }  // namespace pantopt::doe

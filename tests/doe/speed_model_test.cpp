@@ -1,7 +1,9 @@
 // The speed model (doe/speed_model.hpp): the UpliftAtSpeed adapter scales mean, variance and angle
 // gradient by q, q^2 and q exactly; one stored speed gives the v^2 scaling of the per-speed model
 // (exactly the per-speed model at its own speed); two stored speeds give a model over (angle,
-// speed) whose adapter gradient agrees with finite differences.
+// speed) whose adapter gradient agrees with finite differences; the joint covariance of the uplift
+// and the root-variance shrinkage that a campaign over speeds chooses its next pair by
+// (doe/speed_proposal.hpp).
 #include <gtest/gtest.h>
 
 #include <array>
@@ -14,6 +16,7 @@
 #include "pantopt/core/error.hpp"
 #include "pantopt/doe/direction_models.hpp"
 #include "pantopt/doe/speed_model.hpp"
+#include "pantopt/doe/speed_proposal.hpp"
 #include "support/analytic_surrogate.hpp"
 
 namespace pantopt::doe {
@@ -376,6 +379,92 @@ TEST(SpeedModel, ADirectionAtOneSpeedOnlyIsAnErrorNamingTheSpeeds) {
     EXPECT_NE(message.find("300, 380 km/h"), std::string::npos) << message;
   }
   EXPECT_THROW(fit_speed_models({}, SpeedModelSettings{}), Error);
+}
+
+// The joint covariance of the uplift: its diagonal is the adapters' variance at each point (N^2),
+// symmetric, and correlated along speed at one angle; with one stored speed too (v^2 scaled).
+TEST(SpeedModel, UpliftCovarianceHasTheAdaptersVariancesOnItsDiagonal) {
+  const std::vector<std::array<double, 2>> points = {{2.0, 200.0}, {2.0, 400.0}, {5.0, 300.0}};
+  std::vector<Evaluation> at_300;
+  for (const auto& e : force_noise_evaluations(0.3, 4))
+    if (e.point.speed_kmh == 300.0) at_300.push_back(e);
+  for (const auto& evaluations : {force_noise_evaluations(0.3, 4), at_300}) {
+    const SpeedModels models = fit_speed_models(evaluations, noisy_settings(SpeedNoise::force));
+    SCOPED_TRACE(to_string(models.kind()));
+    for (Direction d : kDirections) {
+      const auto covariance = models.uplift_covariance(d, points);
+      ASSERT_TRUE(covariance.has_value());
+      ASSERT_EQ(covariance->size(), 9u);
+      for (std::size_t i = 0; i < 3; ++i) {
+        const double variance = models.at_speed(d, points[i][1])->predict({points[i][0]}).variance;
+        EXPECT_NEAR((*covariance)[i * 3 + i], variance, 1e-9 * variance) << i;
+        for (std::size_t j = 0; j < 3; ++j)
+          EXPECT_NEAR((*covariance)[i * 3 + j], (*covariance)[j * 3 + i],
+                      1e-12 * std::abs((*covariance)[i * 3 + j]));
+      }
+      EXPECT_GT((*covariance)[1], 0.0);
+    }
+  }
+  SpeedModelSettings linear;
+  linear.surrogate.kind = surrogate::ModelKind::linear;
+  const SpeedModels least_squares = fit_speed_models(force_noise_evaluations(0.3, 4), linear);
+  EXPECT_FALSE(least_squares.uplift_covariance(Direction::downstream, points).has_value());
+  EXPECT_FALSE(root_variance_reductions(least_squares, {{2.0, 200.0, 1.0}}, {{2.0, 200.0}}));
+  EXPECT_THROW(least_squares.uplift_covariance(Direction::upstream, {{2.0, 0.0}}), Error);
+}
+
+// Noise-free models: a pair at the target itself would pin it, removing its whole root variance
+// var(D) / D'^2; a pair elsewhere removes less.
+TEST(SpeedProposal, APairAtTheTargetOfNoiseFreeModelsRemovesItsWholeRootVariance) {
+  const SpeedModels models = fit_speed_models(evaluations_at({250.0, 400.0}), {});
+  const double angle = 3.0, speed = 320.0;
+  const auto down = models.at_speed(Direction::downstream, speed);
+  const auto up = models.at_speed(Direction::upstream, speed);
+  const auto pd = down->predict({angle});
+  const auto pu = up->predict({angle});
+  const double slope = pd.mean_gradient[0] - pu.mean_gradient[0];
+  const double root_variance = (pd.variance + pu.variance) / (slope * slope);
+  ASSERT_GT(root_variance, 0.0);
+  const auto gains =
+      root_variance_reductions(models, {{angle, speed, slope}}, {{angle, speed}, {9.0, 400.0}});
+  ASSERT_TRUE(gains.has_value());
+  ASSERT_EQ(gains->size(), 2u);
+  EXPECT_NEAR((*gains)[0], root_variance, 1e-6 * root_variance);
+  EXPECT_LT((*gains)[1], 0.5 * root_variance);
+  EXPECT_GE((*gains)[1], 0.0);
+  // A flat target adds nothing.
+  EXPECT_EQ(root_variance_reductions(models, {{angle, speed, 0.0}}, {{angle, speed}})->front(),
+            0.0);
+}
+
+// With noise, a pair at c removes cov_d(t, c)^2 / (var_d(c) + noise_d(c)) of each direction's
+// variance at t, the noise that of one evaluation at c's speed (the same in N at every speed
+// here): the sum over directions and targets, each over its slope squared.
+TEST(SpeedProposal, NoisyCandidatesShrinkTheRootVarianceByTheNoisyObservationFormula) {
+  const SpeedModels models =
+      fit_speed_models(force_noise_evaluations(0.5, 5), noisy_settings(SpeedNoise::force));
+  const std::vector<RootTarget> targets = {{4.0, 200.0, 2.0}, {3.0, 350.0, -5.0}};
+  const std::vector<AngleAtSpeed> candidates = {{4.0, 400.0}, {6.0, 300.0}, {4.0, 200.0}};
+  const auto gains = root_variance_reductions(models, targets, candidates);
+  ASSERT_TRUE(gains.has_value());
+  ASSERT_EQ(gains->size(), 3u);
+  std::vector<std::array<double, 2>> points;
+  for (const auto& t : targets) points.push_back({t.angle_deg, t.speed_kmh});
+  for (const auto& c : candidates) points.push_back({c.angle_deg, c.speed_kmh});
+  for (std::size_t k = 0; k < candidates.size(); ++k) {
+    double expected = 0.0;
+    for (Direction d : kDirections) {
+      const auto covariance = *models.uplift_covariance(d, points);
+      const double noise_N2 = models.at_speed(d, candidates[k].speed_kmh)->noise_variance();
+      ASSERT_GT(noise_N2, 0.0);
+      const std::size_t c = 2 + k;
+      for (std::size_t t = 0; t < 2; ++t)
+        expected += std::pow(covariance[t * 5 + c], 2) / (covariance[c * 5 + c] + noise_N2) /
+                    std::pow(targets[t].slope_N_per_deg, 2);
+    }
+    EXPECT_NEAR((*gains)[k], expected, 1e-9 * expected) << k;
+    EXPECT_GT((*gains)[k], 0.0) << k;
+  }
 }
 
 }  // namespace

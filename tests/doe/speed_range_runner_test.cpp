@@ -4,6 +4,7 @@
 
 #include <atomic>
 #include <cmath>
+#include <random>
 #include <vector>
 
 #include "pantopt/core/error.hpp"
@@ -48,6 +49,22 @@ class DriftEvaluator : public Evaluator {
     return e;
   }
   mutable std::atomic<int> calls{0};
+};
+
+// The drift curves plus noise constant in N (sd 1 N at every speed), the same at the same point
+// like a repeatable CFD run.
+class NoisyDriftEvaluator : public DriftEvaluator {
+ public:
+  std::string fingerprint() const override { return "formula:noisy-drift"; }
+  Evaluation evaluate(const DesignPoint& p, const EvaluationContext& context) const override {
+    Evaluation e = DriftEvaluator::evaluate(p, context);
+    std::seed_seq seed{static_cast<long long>(std::llround(*p.angle_deg * 1e6)),
+                       static_cast<long long>(index(p.direction)),
+                       static_cast<long long>(std::llround(p.speed_kmh))};
+    std::mt19937 rng(seed);
+    *e.uplift_N += 1.0 * std::normal_distribution<double>(0.0, 1.0)(rng);
+    return e;
+  }
 };
 
 struct Fixture {
@@ -108,6 +125,27 @@ TEST(SpeedRangeRunner, VerifiesEverySpeedInFewerEvaluationsThanOneCampaignPerSpe
   }
   // Measured: 24 against 40 (10 per speed).
   EXPECT_LT(evaluator.calls.load(), separate_total);
+}
+
+// Noisy evaluations: each result counts every evaluation at its speed, those evaluated there
+// after its verification for the other speeds included (measured: two speeds get 6 more after
+// theirs; before the counts were taken at the end, they were missing).
+TEST(SpeedRangeRunner, NoisyEvaluationsAreCountedAtTheirSpeedAfterItsVerificationToo) {
+  Fixture f;
+  NoisyDriftEvaluator evaluator;
+  const std::vector<double> speeds_kmh = {200.0, 300.0, 400.0};
+  auto problems = problems_at(speeds_kmh);
+  for (auto& p : problems) p.refine.max_evaluations = 90;  // 30 per speed, as campaign files
+  const auto results = run_over_speeds(f, evaluator, problems);
+  int per_speed_total = 0;
+  for (const auto& r : results) {
+    EvaluationFilter filter;
+    filter.campaign_id = f.campaign;
+    filter.speed_kmh = r.speed_kmh;
+    EXPECT_EQ(r.evaluations, static_cast<int>(f.store.evaluations(filter).size())) << r.speed_kmh;
+    per_speed_total += r.evaluations;
+  }
+  EXPECT_EQ(per_speed_total, evaluator.calls.load());
 }
 
 TEST(SpeedRangeRunner, TheDesignRunsAtTheLowestAndHighestSpeedOnly) {
