@@ -152,7 +152,7 @@ int run_sweep(const SweepOptions& options) {
   ResolvedProblem problem =
       resolve_problem(given_problem, options.problem, given, study,
                       {"--speeds", "--static-uplift", "--window", "--angles", "--air-density",
-                       "--model", "--kernel", "--trend", "--nugget"});
+                       "--noise-over-speed", "--model", "--kernel", "--trend", "--nugget"});
   SpeedAnswers answers(load_study_evaluations(store, given), std::move(problem));
   const std::string model_name = answers.problem().model_name();
 

@@ -77,6 +77,14 @@ void add_problem_options(CLI::App& command, ProblemOptions& options) {
       ->check(positive_number())
       ->capture_default_str();
   command
+      .add_option("--noise-over-speed", options.noise_over_speed,
+                  "How the evaluations' noise varies with speed, for the uplift-coefficient model "
+                  "over speed when it fits a nugget: force (constant in N) or coefficient "
+                  "(proportional to the dynamic pressure) (default: the campaign's "
+                  "noise_over_speed, else force)")
+      ->check(CLI::IsMember(doe::speed_noise_names()))
+      ->capture_default_str();
+  command
       .add_option("--robust", options.robust_k,
                   "Hold mean contact +/- K predictive sd inside the window in each direction, "
                   "K >= 0 (default 0: the mean)")
@@ -106,6 +114,9 @@ ResolvedProblem resolve_problem(const GivenProblem& given, const ProblemOptions&
   result.window = given.window.value_or(stored.problem.window);
   result.air_density_kg_m3 = study.was_given("--air-density") ? options.air_density_kg_m3
                                                               : stored.problem.air_density_kg_m3;
+  result.noise_over_speed = study.was_given("--noise-over-speed")
+                                ? doe::parse_speed_noise(options.noise_over_speed)
+                                : stored.problem.noise_over_speed;
   const auto [angle_min, angle_max] = given.angles_deg.value_or(
       std::pair<double, double>{stored.problem.angle_min_deg, stored.problem.angle_max_deg});
   result.angle_min_deg = angle_min;
@@ -201,6 +212,7 @@ SpeedAnswer SpeedAnswers::models_at(double speed_kmh, std::ostream& warnings) {
       // The (angle, speed) model's trend: linear unless --trend says otherwise.
       if (problem_.trend_given) settings.trend_with_speed = problem_.surrogate.trend;
       settings.air_density_kg_m3 = problem_.air_density_kg_m3;
+      settings.noise = problem_.noise_over_speed;
       speed_models_ = doe::fit_speed_models(evaluations_, settings);
     }
     const auto& speed_models = *speed_models_;

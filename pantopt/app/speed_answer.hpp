@@ -57,11 +57,12 @@
 
 namespace pantopt::app {
 
-// --static-uplift, --window, --angles, --air-density, --robust and --ipopt-output as the command
-// line gives them.
+// --static-uplift, --window, --angles, --air-density, --noise-over-speed, --robust and
+// --ipopt-output as the command line gives them.
 struct ProblemOptions {
   std::string static_uplift = format_compact(paper_case::kStaticUpliftN);  // N, or a table
   double air_density_kg_m3 = pantograph::kAirDensity_kg_m3;
+  std::string noise_over_speed = doe::to_string(doe::SpeedNoise::force);
   std::string window =
       format_compact(paper_case::kWindowMinN) + ":" + format_compact(paper_case::kWindowMaxN);
   std::string angles =
@@ -71,7 +72,8 @@ struct ProblemOptions {
   double robust_k = 0.0;
 };
 
-// Registers --static-uplift, --window, --angles, --air-density and --robust (each command
+// Registers --static-uplift, --window, --angles, --air-density, --noise-over-speed and --robust
+// (each command
 // registers its own flags, e.g. --ipopt-output for verbose_ipopt).
 void add_problem_options(CLI::App& command, ProblemOptions& options);
 
@@ -91,6 +93,7 @@ struct ResolvedProblem {
   StaticUplift static_uplift = StaticUplift::constant(paper_case::kStaticUpliftN);
   ContactWindow window = ContactWindow::paper_default();
   double air_density_kg_m3 = pantograph::kAirDensity_kg_m3;
+  doe::SpeedNoise noise_over_speed = doe::SpeedNoise::force;
   double angle_min_deg = paper_case::kAngleMinDeg;
   double angle_max_deg = paper_case::kAngleMaxDeg;
   surrogate::SurrogateOptions surrogate = surrogate::user_defaults();
@@ -111,7 +114,8 @@ ResolvedProblem resolve_problem(const GivenProblem& given, const ProblemOptions&
                                 const StudyOptions& study, const StudyProblem& stored,
                                 const std::vector<std::string>& override_names = {
                                     "--speed", "--static-uplift", "--window", "--angles",
-                                    "--air-density", "--model", "--kernel", "--trend", "--nugget"});
+                                    "--air-density", "--noise-over-speed", "--model", "--kernel",
+                                    "--trend", "--nugget"});
 
 // The band's grid: this many equal intervals over the angle bounds; each edge is then refined by
 // bisection to kBandEdgeToleranceDeg.

@@ -20,6 +20,7 @@ pantopt_layer(doe
     evaluation_ledger.cpp
     mismatch_model.cpp
     speed_model.cpp
+    speed_noise.cpp
     speed_proposal.cpp
     speed_range_runner.cpp
     stop_reason.cpp

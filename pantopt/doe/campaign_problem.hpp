@@ -14,6 +14,7 @@
 #include "pantopt/core/contact_window.hpp"
 #include "pantopt/core/paper_case.hpp"
 #include "pantopt/doe/contour_criterion.hpp"
+#include "pantopt/doe/speed_noise.hpp"
 #include "pantopt/pantograph/baffle_aero.hpp"
 #include "pantopt/surrogate/surrogate_options.hpp"
 
@@ -44,6 +45,7 @@ struct CampaignProblem {
   std::vector<double> initial_angles_deg{std::begin(paper_case::kDesignAnglesDeg),
                                          std::end(paper_case::kDesignAnglesDeg)};
   double air_density_kg_m3 = pantograph::kAirDensity_kg_m3;  // for models over speed
+  SpeedNoise noise_over_speed = SpeedNoise::force;           // for models over speed
   RefinementSettings refine;
   surrogate::SurrogateOptions surrogate;
 };

@@ -39,6 +39,7 @@ CampaignProblem campaign_problem(const CampaignSpec& spec, double speed_kmh) {
   problem.static_uplift_N = spec.problem.static_uplift.at(speed_kmh);
   problem.window = spec.problem.window.limits_at(speed_kmh);
   problem.air_density_kg_m3 = spec.problem.air_density_kg_m3;
+  problem.noise_over_speed = spec.problem.noise_over_speed;
   problem.initial_angles_deg =
       initial_angles_deg(spec.design, problem.angle_min_deg, problem.angle_max_deg);
   problem.refine = spec.refine;

@@ -69,10 +69,6 @@ std::size_t distinct_speeds(const surrogate::SampleSet& samples) {
 
 }  // namespace
 
-std::string to_string(SpeedNoise noise) {
-  return noise == SpeedNoise::force ? "force" : "coefficient";
-}
-
 std::string to_string(SpeedModelKind kind) {
   return kind == SpeedModelKind::one_speed ? "one-speed" : "angle-and-speed";
 }

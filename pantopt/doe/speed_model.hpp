@@ -46,6 +46,7 @@
 
 #include "pantopt/core/direction.hpp"
 #include "pantopt/core/evaluation.hpp"
+#include "pantopt/doe/speed_noise.hpp"
 #include "pantopt/pantograph/baffle_aero.hpp"
 #include "pantopt/surrogate/factory.hpp"
 
@@ -57,19 +58,12 @@ using pantograph::dynamic_pressure_Pa;
 enum class SpeedModelKind { one_speed, angle_and_speed };
 std::string to_string(SpeedModelKind kind);  // "one-speed" | "angle-and-speed"
 
-// How the evaluations' noise varies with speed (the (angle, speed) model's nugget).
-enum class SpeedNoise {
-  force,        // constant in N at every speed (an absolute uncertainty of the uplift)
-  coefficient,  // constant in C = U / q: proportional to q in N (e.g. fluctuations of the flow)
-};
-std::string to_string(SpeedNoise noise);  // "force" | "coefficient"
-
 struct SpeedModelSettings {
   surrogate::SurrogateOptions surrogate = surrogate::user_defaults();
   // The trend of the (angle, speed) model; the one-speed model keeps surrogate.trend.
   surrogate::TrendKind trend_with_speed = surrogate::TrendKind::linear;
   double air_density_kg_m3 = pantograph::kAirDensity_kg_m3;
-  SpeedNoise noise = SpeedNoise::force;
+  SpeedNoise noise = SpeedNoise::force;  // how the noise varies with speed (speed_noise.hpp)
 };
 
 // U in N over the angle at a fixed speed, from a model of C: mean, variance and the angle

@@ -171,6 +171,7 @@ std::vector<CampaignResult> SpeedRangeRunner::run() {
   SpeedModelSettings model_settings;
   model_settings.surrogate = shared.surrogate;
   model_settings.air_density_kg_m3 = shared.air_density_kg_m3;
+  model_settings.noise = shared.noise_over_speed;
 
   const auto finish = [&](SpeedState& state, StopReason stop, std::vector<Evaluation> evals,
                           const std::string& sentence = "") {

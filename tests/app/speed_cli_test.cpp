@@ -122,7 +122,10 @@ TEST(SpeedCli, CampaignAt300DefaultsFitsSpeedAndOptimizesAt320) {
 
 TEST(SpeedCli, TwoStoredSpeedsGiveOneModelOverAngleAndSpeed) {
   CliWorkspace work;
-  work.write("two.toml", paper_campaign("two", "speed_kmh = [300, 380]"));
+  // The built-in model has no noise: noise_over_speed matters only when a nugget is fitted.
+  work.write("two.toml",
+             paper_campaign("two", "speed_kmh = [300, 380]",
+                            "window_N = [110, 180]\nnoise_over_speed = \"coefficient\""));
   const json run = run_json(work, "two.toml");
   // Several speeds: one object, the per-speed answers under "answers" (as `pantopt sweep --json`).
   ASSERT_TRUE(run.is_object()) << run.dump();
@@ -196,6 +199,24 @@ TEST(SpeedCli, TwoStoredSpeedsGiveOneModelOverAngleAndSpeed) {
                 "coefficient is extrapolated in speed"),
             std::string::npos)
       << at_420.result.err;
+
+  // With a nugget the answer names the noise's shape: the campaign's noise_over_speed
+  // (coefficient), or --noise-over-speed.
+  const auto noise_assumption = [&](std::vector<std::string> extra) {
+    std::vector<std::string> args = {"--store", "two.db", "--speed", "340", "--nugget", "1e-4"};
+    args.insert(args.end(), extra.begin(), extra.end());
+    const Answer a = optimize(work, args);
+    if (!a.document.is_object() || a.document.at("assumptions").size() != 1u) return std::string();
+    return a.document.at("assumptions")[0].get<std::string>();
+  };
+  EXPECT_NE(noise_assumption({}).find("proportional to the dynamic pressure"), std::string::npos)
+      << noise_assumption({});
+  EXPECT_NE(noise_assumption({"--noise-over-speed", "force"}).find("noise constant in N"),
+            std::string::npos);
+  const CliResult bad_noise =
+      work.run({"optimize", "--store", "two.db", "--speed", "340", "--noise-over-speed", "forse"});
+  EXPECT_EQ(bad_noise.exit_status, 2);
+  EXPECT_NE(bad_noise.err.find("--noise-over-speed"), std::string::npos) << bad_noise.err;
 
   // Without --speed, a campaign of two speeds names them.
   const CliResult no_speed = work.run({"optimize", "--store", "two.db"});

@@ -172,6 +172,9 @@ TEST(CampaignSpecErrors, SpeedTablesAndAirDensityNameTheirLine) {
   EXPECT_EQ(error_of(replaced(kGood, "window_N", "air_density = 1.2\nwindow_N")),
             "paper-350.toml:8: [problem] unknown key 'air_density' (did you mean "
             "'air_density_kg_m3'?)");
+  EXPECT_EQ(error_of(replaced(kGood, "window_N", "noise_over_speed = \"forse\"\nwindow_N")),
+            "paper-350.toml:8: [problem] noise_over_speed \"forse\" is not known (did you mean "
+            "'force'?)");
 }
 
 TEST(CampaignSpecErrors, MisspeltValuesGetADidYouMean) {

@@ -220,6 +220,20 @@ TEST(CampaignSpec, AirDensityDefaultsToTheStandardAtmosphere) {
   EXPECT_EQ(campaign_problem(spec, 300.0).air_density_kg_m3, 1.225);
 }
 
+// The noise over speed: force (constant in N) unless the file says coefficient; the problem at
+// every speed carries it.
+TEST(CampaignSpec, NoiseOverSpeedIsForceUnlessGiven) {
+  const CampaignSpec plain = parse_campaign_spec(kMinimal, "mini.toml", "/x");
+  EXPECT_EQ(plain.problem.noise_over_speed, SpeedNoise::force);
+  EXPECT_EQ(campaign_problem(plain, 300.0).noise_over_speed, SpeedNoise::force);
+  std::string text = kMinimal;
+  text.replace(text.find("window_N = [100, 170]"), 21,
+               "window_N = [100, 170]\nnoise_over_speed = \"coefficient\"");
+  const CampaignSpec spec = parse_campaign_spec(text, "mini.toml", "/x");
+  EXPECT_EQ(spec.problem.noise_over_speed, SpeedNoise::coefficient);
+  EXPECT_EQ(campaign_problem(spec, 250.0).noise_over_speed, SpeedNoise::coefficient);
+}
+
 // A window table and a static-uplift table over speed, interpolated by campaign_problem() at each
 // speed (the runner's problem there), the nearest row held outside the tables.
 TEST(CampaignSpec, WindowAndStaticUpliftTablesOverSpeed) {

@@ -45,6 +45,7 @@ struct ProblemSpec {
   StaticUplift static_uplift = StaticUplift::constant(0.0);  // N, constant or over speed
   ContactWindow window = ContactWindow::paper_default();
   double air_density_kg_m3 = pantograph::kAirDensity_kg_m3;  // q = rho v^2 / 2 over speeds
+  SpeedNoise noise_over_speed = SpeedNoise::force;           // the evaluations' noise over speed
 };
 
 enum class EvaluatorKind { model, command };

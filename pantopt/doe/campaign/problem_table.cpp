@@ -6,14 +6,14 @@
 
 #include "pantopt/core/error.hpp"
 #include "pantopt/core/number_text.hpp"
+#include "pantopt/doe/speed_noise.hpp"
 
 namespace pantopt::doe::campaign_file {
 
 const std::vector<std::string>& problem_table_keys() {
   static const std::vector<std::string> keys = {
-      "air_density_kg_m3", "angle_deg",       "directions",
-      "speed_kmh",         "static_uplift_N", "window",
-      "window_N",          "window_lower_N",  "window_table"};
+      "air_density_kg_m3", "angle_deg", "directions", "noise_over_speed", "speed_kmh",
+      "static_uplift_N",   "window",    "window_N",   "window_lower_N",   "window_table"};
   return keys;
 }
 
@@ -215,6 +215,8 @@ void read_problem_table(const TomlTable& t, ProblemSpec& problem) {
                 "air_density_kg_m3 must be positive (kg/m^3), got " + format_compact(rho));
     problem.air_density_kg_m3 = rho;
   }
+  if (auto noise = t.choice("noise_over_speed", speed_noise_names()))
+    problem.noise_over_speed = parse_speed_noise(*noise);
 }
 
 }  // namespace pantopt::doe::campaign_file
