@@ -260,7 +260,9 @@ SpeedModels fit_speed_models(const std::vector<Evaluation>& evaluations,
                   std::to_string(samples.size()) + " samples at " +
                   speeds_text(result.speeds_kmh_) + "): " + e.what());
     }
-    result.noisy_ = result.noisy_ || has_nugget(*model);
+    // Least squares always take the residuals as noise, weighed by the noise scales.
+    result.noisy_ =
+        result.noisy_ || has_nugget(*model) || options.kind != surrogate::ModelKind::kriging;
     result.models_[index(d)] = std::shared_ptr<const surrogate::Surrogate>(std::move(model));
     result.samples_[index(d)] = std::move(samples);
   }

@@ -20,7 +20,9 @@
 //    is the same in C at every speed (force noise proportional to q). An average of k repeats
 //    has 1/k of the variance. A homoscedastic nugget in C would take the low speeds' evaluations
 //    as precise as the high speeds' and report a root sd there several times too small.
-//    assumptions() names the shape whenever a direction's model has a nugget.
+//    Least squares (a linear or quadratic surrogate) fit with the same scales as weights and
+//    always take the residuals as noise. assumptions() names the shape whenever a direction's
+//    model has a nugget, and always with least squares.
 //
 // A query outside [lowest, highest] stored speed is an extrapolation in speed (extrapolates());
 // with one stored speed, every other speed is. Only successful evaluations with a baffle count.

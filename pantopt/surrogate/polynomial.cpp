@@ -85,10 +85,18 @@ void PolynomialLeastSquares::fit(const SampleSet& data) {
   const std::string name = degree_name(m.degree);
   m.fitted = false;
   m.box = detail::UnitBox(data);
+  data.check_noise_scales();
   const Eigen::MatrixXd u = m.box.scale_all(data);
-  const Eigen::MatrixXd design = detail::polynomial_design_matrix(u, m.degree);
   const Eigen::Map<const Eigen::VectorXd> y(data.outputs.data(),
                                             static_cast<Eigen::Index>(data.size()));
+  // Weighted least squares with noise scales: each row by 1 / sqrt(scale), so that sigma2 is the
+  // noise variance of a sample of scale 1 and the fit weighs each sample by its precision.
+  Eigen::VectorXd row_weight = Eigen::VectorXd::Ones(y.size());
+  for (std::size_t i = 0; i < data.noise_scales.size(); ++i)
+    row_weight[static_cast<Eigen::Index>(i)] = 1.0 / std::sqrt(data.noise_scales[i]);
+  const Eigen::MatrixXd design =
+      row_weight.asDiagonal() * detail::polynomial_design_matrix(u, m.degree);
+  const Eigen::VectorXd weighted_y = row_weight.cwiseProduct(y);
   const Eigen::Index n = design.rows();
   const Eigen::Index p = design.cols();
 
@@ -103,14 +111,14 @@ void PolynomialLeastSquares::fit(const SampleSet& data) {
                 " coefficients (rank " + std::to_string(qr.rank()) +
                 "); add points that vary every input independently");
   }
-  m.coefficients = qr.solve(y);
+  m.coefficients = qr.solve(weighted_y);
   const Eigen::MatrixXd r_inverse =
       qr.matrixR().topLeftCorner(p, p).triangularView<Eigen::Upper>().solve(
           Eigen::MatrixXd::Identity(p, p));
   const Eigen::MatrixXd permuted = qr.colsPermutation() * r_inverse;
   m.inverse_gram = permuted * permuted.transpose();
 
-  const Eigen::VectorXd residuals = y - design * m.coefficients;
+  const Eigen::VectorXd residuals = weighted_y - design * m.coefficients;  // weighted
   const Eigen::Index dof = n - p;
   FitSummary s;
   s.model = name;
@@ -124,9 +132,13 @@ void PolynomialLeastSquares::fit(const SampleSet& data) {
                          " coefficients): its variance is unknown and reported as 0");
   }
 
+  // In output units: a sample's LOO error is its weighted one over its weight, with the
+  // variance sigma2 scale / (1 - leverage).
   const Eigen::VectorXd leverage = (design * m.inverse_gram).cwiseProduct(design).rowwise().sum();
-  const Eigen::VectorXd loo_error = residuals.array() / (1.0 - leverage.array());
-  const Eigen::VectorXd loo_variance = m.residual_variance / (1.0 - leverage.array());
+  const Eigen::VectorXd loo_error =
+      residuals.array() / (1.0 - leverage.array()) / row_weight.array();
+  const Eigen::VectorXd loo_variance =
+      m.residual_variance / (1.0 - leverage.array()) / row_weight.array().square();
   const bool loo_defined = (1.0 - leverage.array()).minCoeff() > 1e-10 && dof > 0;
   if (loo_defined) {
     detail::set_loo_statistics(y, loo_error, loo_variance, s);

@@ -11,6 +11,9 @@
 //                                            // identify the coefficients
 //   Prediction p = model.predict({4.75});    // variance: of the fitted mean, sigma^2 f'(X'X)^-1 f
 //
+// With noise scales (SampleSet::noise_scales) the fit is weighted least squares, each sample
+// weighed by 1 / scale: sigma2 is then the noise variance of a sample of scale 1.
+//
 // summary() lists the coefficients in raw input units ("c[1]", "c[x1]", "c[x1^2]", "c[x1*x2]"),
 // the residual variance "sigma2", and closed-form leave-one-out residuals (hat matrix). With no
 // residual degree of freedom the variance is reported as 0 and the LOO error as NaN, with warnings.

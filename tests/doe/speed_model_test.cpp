@@ -411,6 +411,10 @@ TEST(SpeedModel, UpliftCovarianceHasTheAdaptersVariancesOnItsDiagonal) {
   EXPECT_FALSE(least_squares.uplift_covariance(Direction::downstream, points).has_value());
   EXPECT_FALSE(root_variance_reductions(least_squares, {{2.0, 200.0, 1.0}}, {{2.0, 200.0}}));
   EXPECT_THROW(least_squares.uplift_covariance(Direction::upstream, {{2.0, 0.0}}), Error);
+  // Least squares take the residuals as noise, weighed by its shape, and say so.
+  ASSERT_EQ(least_squares.assumptions().size(), 1u);
+  EXPECT_NE(least_squares.assumptions()[0].find("noise constant in N"), std::string::npos);
+  EXPECT_EQ(least_squares.coefficient_samples(Direction::downstream).noise_scales.size(), 27u);
 }
 
 // Noise-free models: a pair at the target itself would pin it, removing its whole root variance

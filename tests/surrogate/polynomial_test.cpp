@@ -128,6 +128,54 @@ TEST(PolynomialLeastSquares, ClosedFormLooEqualsRefits) {
   }
 }
 
+// Noise scales weigh the samples: a sample of scale 1/2 counts as two of scale 1 at its point
+// (the same coefficients and mean), and the closed-form LOO of the weighted fit equals weighted
+// refits without each sample.
+TEST(PolynomialLeastSquares, NoiseScalesWeighTheSamples) {
+  const SampleSet data = test_support::sample_2d(12);
+  SampleSet repeated = data;
+  repeated.add(data.row(3), data.outputs[3]);
+  SampleSet weighted = data;
+  std::vector<double> scales(data.size(), 1.0);
+  scales[3] = 0.5;
+  weighted.set_noise_scales(scales);
+  for (int degree : {1, 2}) {
+    SCOPED_TRACE(degree);
+    PolynomialLeastSquares a(degree), b(degree), plain(degree);
+    a.fit(repeated);
+    b.fit(weighted);
+    plain.fit(data);
+    const auto ca = coefficients(a), cb = coefficients(b), cp = coefficients(plain);
+    for (const auto& [name, value] : ca) {
+      if (name == "sigma2") continue;  // the repeat adds a degree of freedom
+      EXPECT_NEAR(cb.at(name), value, 1e-9 * (1.0 + std::abs(value))) << name;
+    }
+    EXPECT_GT(std::abs(cb.at("c[1]") - cp.at("c[1]")), 1e-9);  // the weight changed the fit
+    EXPECT_NEAR(b.predict({0.3, 250.0}).mean, a.predict({0.3, 250.0}).mean, 1e-9);
+
+    double press = 0.0;
+    for (std::size_t i = 0; i < weighted.size(); ++i) {
+      SampleSet rest(2);
+      std::vector<double> rest_scales;
+      for (std::size_t j = 0; j < weighted.size(); ++j)
+        if (j != i) {
+          rest.add(weighted.row(j), weighted.outputs[j]);
+          rest_scales.push_back(scales[j]);
+        }
+      rest.set_noise_scales(rest_scales);
+      PolynomialLeastSquares refit(degree);
+      refit.fit(rest);
+      press += std::pow(weighted.outputs[i] - refit.predict(weighted.row(i)).mean, 2);
+    }
+    EXPECT_NEAR(b.summary().loo_rmse, std::sqrt(press / weighted.size()), 1e-9);
+  }
+  SampleSet bad = data;
+  bad.noise_scales.assign(data.size(), 1.0);
+  bad.noise_scales[0] = 0.0;
+  PolynomialLeastSquares model(1);
+  EXPECT_THROW(model.fit(bad), Error);
+}
+
 TEST(PolynomialLeastSquares, GradientsMatchFiniteDifferences) {
   const SampleSet data = test_support::sample_2d(15);
   PolynomialLeastSquares model(2);
