@@ -45,7 +45,13 @@ void run_fit(const FitOptions& options) {
   for (Direction d : kDirections) {
     const auto summary = answer.models[index(d)]->summary();
     const auto summary_json = to_json(summary);
-    if (record) store.record_fit(std::nullopt, to_string(d), model_name, summary_json.dump());
+    if (record) {
+      // The stored fit says what it is a fit of: the speed and, over speeds, the speed model.
+      nlohmann::json recorded = summary_json;
+      recorded["speed_kmh"] = speed_kmh;
+      if (answer.basis.speed_model) add_speed_model(recorded, *answer.basis.speed_model);
+      store.record_fit(std::nullopt, to_string(d), model_name, recorded.dump());
+    }
     document[to_string(d)] = summary_json;
     if (!options.json) print_fit_summary(std::cout, to_string(d), summary);
   }

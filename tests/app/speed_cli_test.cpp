@@ -4,6 +4,7 @@
 // (against the model's own equalisation angle by bisection with `pantopt eval`), and a speed
 // outside the stored ones flagged as extrapolated.
 #include <gtest/gtest.h>
+#include <sqlite3.h>
 
 #include <cmath>
 #include <filesystem>
@@ -182,6 +183,25 @@ TEST(SpeedCli, TwoStoredSpeedsGiveOneModelOverAngleAndSpeed) {
               std::string::npos)
         << fitted.at(d).at("model");
     EXPECT_GT(fitted.at(d).at("samples").get<int>(), 4) << d;
+  }
+  // Each recorded fit names its speed and speed model.
+  {
+    sqlite3* db = nullptr;
+    ASSERT_EQ(sqlite3_open_v2(work.file("two.db").c_str(), &db, SQLITE_OPEN_READONLY, nullptr),
+              SQLITE_OK);
+    sqlite3_stmt* statement = nullptr;
+    ASSERT_EQ(sqlite3_prepare_v2(db, "SELECT summary_json FROM fits ORDER BY id DESC LIMIT 1", -1,
+                                 &statement, nullptr),
+              SQLITE_OK);
+    ASSERT_EQ(sqlite3_step(statement), SQLITE_ROW);
+    const json recorded =
+        json::parse(reinterpret_cast<const char*>(sqlite3_column_text(statement, 0)));
+    sqlite3_finalize(statement);
+    sqlite3_close(db);
+    EXPECT_DOUBLE_EQ(recorded.at("speed_kmh").get<double>(), 340.0);
+    EXPECT_EQ(recorded.at("speed_model"), "angle-and-speed");
+    EXPECT_EQ(recorded.at("stored_speeds_kmh"), json::array({300.0, 380.0}));
+    EXPECT_EQ(recorded.at("model"), fitted.at("upstream").at("model"));
   }
   const CliResult fit_text = work.run({"fit", "--store", "two.db", "--speed", "340"});
   ASSERT_EQ(fit_text.exit_status, 0) << fit_text.err;
