@@ -206,6 +206,24 @@ TEST(Verification, WithANuggetTheDenoisedMismatchCountsAndTheSdAcceptanceWidens)
             VerificationVerdict::root_sd_too_large);
 }
 
+// A campaign over speeds gives the smallest floor of its speeds: the root sd is held to half of
+// that (0.2 deg here), while the speed's own floor (1 deg) is still reported.
+TEST(Verification, AGivenNoiseFloorSetsTheAcceptedSd) {
+  Lines lines;
+  lines.down.set_noise_variance(18.0);
+  lines.up.set_noise_variance(18.0);  // this speed's floor: 1 deg
+  const MismatchModel mismatch(lines.down, lines.up, {});
+  const auto pair = lines.pair_at(5.01, 3.0);
+  const auto strict = verify(estimate_at(5.0, 0.3), pair, mismatch, open_window(), kTol, 0.4);
+  EXPECT_NEAR(strict.noise_floor_deg, 1.0, 1e-12);
+  EXPECT_NEAR(strict.accepted_sd_deg, 0.2, 1e-12);
+  EXPECT_EQ(strict.verdict, VerificationVerdict::root_sd_too_large);
+  EXPECT_TRUE(verify(estimate_at(5.0, 0.15), pair, mismatch, open_window(), kTol, 0.4).verified());
+  // Never below the tolerance.
+  EXPECT_EQ(verify(estimate_at(5.0, 0.3), pair, mismatch, open_window(), kTol, 0.0).accepted_sd_deg,
+            kTol);
+}
+
 TEST(Verification, EvaluatedPairsKeepAnglesOkInBothDirectionsOnly) {
   const auto at = [](std::optional<double> angle, Direction d, EvaluationStatus status,
                      double uplift) {
