@@ -4,10 +4,12 @@
 //   BM_Fit/n                   Kriging fit, d = 3, Matern-5/2, one start
 //   BM_PredictBatch/n/outputs  5000 points, d = 3; outputs 0 mean, 1 mean+variance, 2 +gradients
 //   BM_IpoptSolve/n            EqualisationSolver::run() on two fitted direction models, n angles
-//   BM_RefinementStep/n        fit both directions (the default surrogate: kernel and nugget
-//                              chosen, 5 starts), solve, propose the next angle
+//   BM_RefinementStep/n        fit both directions (the campaigns' default surrogate: kernel and
+//                              nugget chosen, 5 starts each), solve, propose the next angle
+//   BM_RefinementPart/n/part   its parts: 0 the fits, 1 the Ipopt solve, 2 the proposal
+// CPU times of the refinement benchmarks are the process's (every thread).
 //
-//   build/bench/bench_kriging_gbench --benchmark_filter=RefinementStep
+//   build/bench/bench_kriging_gbench --benchmark_filter=Refinement
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -15,8 +17,10 @@
 
 #include "pantopt/doe/batch_proposal.hpp"
 #include "pantopt/optimize/equalisation.hpp"
+#include "pantopt/surrogate/factory.hpp"
 #include "pantopt/surrogate/kriging.hpp"
 #include "pantopt/surrogate/kriging/likelihood.hpp"
+#include "pantopt/surrogate/surrogate_options.hpp"
 
 namespace {
 
@@ -98,27 +102,69 @@ void BM_IpoptSolve(benchmark::State& state) {
 }
 BENCHMARK(BM_IpoptSolve)->Arg(10)->Arg(100)->Unit(benchmark::kMillisecond);
 
-void BM_RefinementStep(benchmark::State& state) {
-  const int n = static_cast<int>(state.range(0));
+// A refinement step's data: n angles per direction and their models, fitted as a campaign does
+// with the campaigns' default surrogate (user_defaults(): kernel and nugget chosen by likelihood,
+// 2 x 2 candidates of 5 starts each).
+struct StepData {
   doe::DirectionModels models;
-  models.samples = {direction_data(n, true), direction_data(n, false)};
   std::vector<double> evaluated;
-  for (std::size_t i = 0; i < models.samples[0].size(); ++i)
-    evaluated.push_back(models.samples[0].inputs[i]);
-  doe::ProposalSettings settings;
-  for (auto _ : state) {
-    for (int d = 0; d < 2; ++d) {
-      models.models[static_cast<std::size_t>(d)] = surrogate::make_surrogate({});
-      models.models[static_cast<std::size_t>(d)]->fit(models.samples[static_cast<std::size_t>(d)]);
+
+  explicit StepData(int n) {
+    models.samples = {direction_data(n, true), direction_data(n, false)};
+    for (std::size_t i = 0; i < models.samples[0].size(); ++i)
+      evaluated.push_back(models.samples[0].inputs[i]);
+    fit();
+  }
+  void fit() {
+    for (std::size_t d = 0; d < 2; ++d) {
+      models.models[d] = surrogate::make_surrogate(surrogate::user_defaults());
+      models.models[d]->fit(models.samples[d]);
     }
+  }
+};
+
+// One step: fit both directions, solve, propose the next angle.
+void BM_RefinementStep(benchmark::State& state) {
+  StepData step(static_cast<int>(state.range(0)));
+  const doe::ProposalSettings settings;
+  for (auto _ : state) {
+    step.fit();
     const optimize::EqualisationSolver solver(optimize::EqualisationProblem{},
-                                              models.model(Direction::downstream),
-                                              models.model(Direction::upstream));
+                                              step.models.model(Direction::downstream),
+                                              step.models.model(Direction::upstream));
     const optimize::Optimum best = solver.run();
-    benchmark::DoNotOptimize(doe::propose_angles(models, best.angle_deg, evaluated, settings));
+    benchmark::DoNotOptimize(
+        doe::propose_angles(step.models, best.angle_deg, step.evaluated, settings));
   }
 }
-BENCHMARK(BM_RefinementStep)->Arg(10)->Arg(30)->Arg(100)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_RefinementStep)
+    ->Arg(10)
+    ->Arg(30)
+    ->Arg(100)
+    ->MeasureProcessCPUTime()
+    ->Unit(benchmark::kMillisecond);
+
+// The step's parts: 0 the two fits, 1 the Ipopt solve, 2 the proposal.
+void BM_RefinementPart(benchmark::State& state) {
+  StepData step(static_cast<int>(state.range(0)));
+  const int part = static_cast<int>(state.range(1));
+  const optimize::EqualisationSolver solver(optimize::EqualisationProblem{},
+                                            step.models.model(Direction::downstream),
+                                            step.models.model(Direction::upstream));
+  const optimize::Optimum best = solver.run();
+  const doe::ProposalSettings settings;
+  for (auto _ : state) {
+    if (part == 0) step.fit();
+    if (part == 1) benchmark::DoNotOptimize(solver.run().angle_deg);
+    if (part == 2)
+      benchmark::DoNotOptimize(
+          doe::propose_angles(step.models, best.angle_deg, step.evaluated, settings));
+  }
+}
+BENCHMARK(BM_RefinementPart)
+    ->ArgsProduct({{10, 30, 100}, {0, 1, 2}})
+    ->MeasureProcessCPUTime()
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace
 
