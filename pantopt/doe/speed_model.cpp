@@ -10,6 +10,7 @@
 #include "pantopt/core/speed.hpp"
 #include "pantopt/doe/direction_models.hpp"
 #include "pantopt/surrogate/kriging.hpp"
+#include "pantopt/surrogate/polynomial.hpp"
 
 namespace pantopt::doe {
 namespace {
@@ -119,8 +120,12 @@ surrogate::FitSummary UpliftAtSpeed::summary() const {
   // In uplift units at this speed: the process variance by scale^2, the noise as
   // noise_variance(); the LOO RMSE is the coefficient model's (over every stored speed) times q.
   s.loo_rmse *= scale_;
+  // Least squares' sigma2 is the noise variance (of a sample of noise scale 1), Kriging's the
+  // process variance.
+  const bool least_squares =
+      dynamic_cast<const surrogate::PolynomialLeastSquares*>(coefficient_.get()) != nullptr;
   for (auto& [name, value] : s.hyperparameters) {
-    if (name == "sigma2") value *= scale_ * scale_;
+    if (name == "sigma2") value *= least_squares ? noise_scale_ * noise_scale_ : scale_ * scale_;
     if (name == "noise_variance") value = noise_variance();
   }
   return s;

@@ -80,7 +80,8 @@ class UpliftAtSpeed : public surrogate::Surrogate {
 
   void fit(const surrogate::SampleSet& data) override;
   surrogate::Prediction predict(const std::vector<double>& x) const override;
-  // The coefficient model's summary in uplift units at this speed (sigma2 by scale^2,
+  // The coefficient model's summary in uplift units at this speed (sigma2 by scale^2; least
+  // squares', a noise variance, by noise_scale^2;
   // noise_variance as noise_variance(), the LOO RMSE by scale: the coefficient model's over every
   // stored speed), its model text prefixed; the log-likelihood and length-scales stay its own
   // (the speed's in km/h).

@@ -3,8 +3,8 @@
 // `[problem] noise_over_speed` and the --noise-over-speed option name it.
 //
 // Example:
-//   SpeedNoise noise = parse_speed_noise("coefficient");   // throws pantopt::Error: "forse"
-//   std::string name = to_string(noise);                    // "coefficient"
+//   SpeedNoise noise = parse_speed_noise("coefficient");  // "forse" would throw pantopt::Error
+//   std::string name = to_string(noise);                   // "coefficient"
 #pragma once
 
 #include <string>

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <set>
+#include <string>
 #include <utility>
 
 #include "pantopt/core/error.hpp"
@@ -53,9 +55,9 @@ double mismatch_slope(const surrogate::Surrogate& down, const surrogate::Surroga
 }
 
 // The speeds whose proposals the next batch evaluates, at most `slots` (one or more):
-//  1. an open speed whose root is pinned (root sd within accepted_sd_deg) needs only an
-//     evaluation pair at its own speed near its estimate: those speeds' proposals first, the
-//     least certain first;
+//  1. an open speed whose root is pinned (root sd within its accepted sd), or with no angle
+//     inside the window (the least violation), needs only an evaluation pair at its own speed
+//     near its estimate: those speeds' proposals first, the least certain first;
 //  2. then the proposals, at any requested speed, that most shrink the root variance of the open
 //     speeds not pinned and of the speeds midway between each of them and its neighbours
 //     (speed_proposal.hpp); without a joint covariance (least squares), the open speeds' own
@@ -66,7 +68,10 @@ std::vector<const SpeedRound*> choose_speeds(const std::vector<SpeedRound>& roun
   std::vector<const SpeedRound*> pinned;
   std::vector<const SpeedRound*> loose;
   for (const auto* o : open)
-    (o->estimate.root_sd_deg <= o->accepted_sd_deg ? pinned : loose).push_back(o);
+    // No angle keeps the window (the least violation): a pair near the estimate verifies, as
+    // for a pinned root, and there is no root whose variance a pair could shrink.
+    (!o->estimate.feasible || o->estimate.root_sd_deg <= o->accepted_sd_deg ? pinned : loose)
+        .push_back(o);
   const auto less_certain_first = [](const SpeedRound* a, const SpeedRound* b) {
     return a->estimate.root_sd_deg > b->estimate.root_sd_deg;
   };
@@ -167,6 +172,22 @@ std::vector<CampaignResult> SpeedRangeRunner::run() {
   for (const auto& problem : problems_)
     for (const auto& point : ledger_.pending(problem.speed_kmh)) first_points.push_back(point);
   ledger_.evaluate(first_points);
+  // The points this run has asked for (DesignPoint::key()): the fits see only those. A rerun on a
+  // store that holds later rounds then replays the rounds as they were, each point it asks for
+  // again being stored already, instead of verifying the speeds verified early on data they
+  // never saw. A pending point of a killed run, evaluated above, joins when it is asked again.
+  std::set<std::string> asked;
+  for (const auto& point : detail::both_directions(shared.initial_angles_deg, lowest.speed_kmh))
+    asked.insert(point.key());
+  for (const auto& point : detail::both_directions(shared.initial_angles_deg, highest.speed_kmh))
+    asked.insert(point.key());
+  const auto asked_only = [&asked](std::vector<Evaluation> evaluations) {
+    evaluations.erase(
+        std::remove_if(evaluations.begin(), evaluations.end(),
+                       [&](const Evaluation& e) { return !asked.count(e.point.key()); }),
+        evaluations.end());
+    return evaluations;
+  };
 
   SpeedModelSettings model_settings;
   model_settings.surrogate = shared.surrogate;
@@ -190,7 +211,7 @@ std::vector<CampaignResult> SpeedRangeRunner::run() {
     std::vector<std::vector<Evaluation>> at_speed;
     std::vector<Evaluation> evals;
     for (const auto& problem : problems_) {
-      at_speed.push_back(ledger_.finished(problem.speed_kmh));
+      at_speed.push_back(asked_only(ledger_.finished(problem.speed_kmh)));
       evals.insert(evals.end(), at_speed.back().begin(), at_speed.back().end());
     }
     const std::string failing = detail::failure_stop(evals, refine);
@@ -234,9 +255,8 @@ std::vector<CampaignResult> SpeedRangeRunner::run() {
       const auto& up = r.models.model(Direction::upstream);
       const auto equalisation = detail::equalisation_of(*state.problem);
       const MismatchModel mismatch(down, up, equalisation.extra_inputs);
-      const auto verification = verify(
-          estimate, evaluated_pairs(r.evaluations), mismatch, equalisation, refine.tolerance_deg,
-          campaign_floor_deg < 0 ? std::nullopt : std::optional<double>(campaign_floor_deg));
+      const auto verification = verify(estimate, evaluated_pairs(r.evaluations), mismatch,
+                                       equalisation, refine.tolerance_deg, campaign_floor_deg);
       result.noise_floor_deg = verification.noise_floor_deg;
       r.accepted_sd_deg = verification.accepted_sd_deg;
       if (verification.verified()) {
@@ -280,9 +300,10 @@ std::vector<CampaignResult> SpeedRangeRunner::run() {
       for (const auto& point : detail::both_directions(r->proposal, r->state->problem->speed_kmh))
         next_points.push_back(point);
     }
-    const int before = ledger_.evaluations_run();
+    bool new_point = false;
+    for (const auto& point : next_points) new_point = asked.insert(point.key()).second || new_point;
     ledger_.evaluate(next_points);
-    if (ledger_.evaluations_run() == before) {
+    if (!new_point) {
       // Nothing new was learnt, so the next round would propose the same points again.
       for (auto* o : open)
         finish(*o->state, StopReason::proposals_already_evaluated, std::move(o->evaluations));

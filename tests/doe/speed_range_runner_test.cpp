@@ -148,6 +148,28 @@ TEST(SpeedRangeRunner, NoisyEvaluationsAreCountedAtTheirSpeedAfterItsVerificatio
   EXPECT_EQ(per_speed_total, evaluator.calls.load());
 }
 
+// A rerun of a finished noisy campaign replays its rounds on the stored points (each fit sees
+// the points asked for so far): nothing is evaluated again and every answer stays as it was.
+// (Fitting every stored evaluation from the first round on re-verified the speeds verified early
+// on pairs evaluated after them: 10 more evaluations, an answer moved by 0.14 deg.)
+TEST(SpeedRangeRunner, RerunningANoisyCampaignReplaysItsRounds) {
+  Fixture f;
+  NoisyDriftEvaluator first;
+  auto problems = problems_at({200.0, 300.0, 400.0});
+  for (auto& p : problems) p.refine.max_evaluations = 40;
+  const auto a = run_over_speeds(f, first, problems);
+  NoisyDriftEvaluator second;
+  const auto b = run_over_speeds(f, second, problems);
+  EXPECT_EQ(second.calls.load(), 0);
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(b[i].verified, a[i].verified) << a[i].speed_kmh;
+    EXPECT_EQ(b[i].stop, a[i].stop) << a[i].speed_kmh;
+    EXPECT_DOUBLE_EQ(b[i].optimum.angle_deg, a[i].optimum.angle_deg) << a[i].speed_kmh;
+    EXPECT_EQ(b[i].evaluations, a[i].evaluations) << a[i].speed_kmh;
+  }
+}
+
 TEST(SpeedRangeRunner, TheDesignRunsAtTheLowestAndHighestSpeedOnly) {
   Fixture f;
   DriftEvaluator evaluator;
