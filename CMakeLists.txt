@@ -28,9 +28,8 @@ add_library(pantopt_warnings INTERFACE)
 target_compile_options(pantopt_warnings INTERFACE -Wall -Wextra $<$<BOOL:${PANTOPT_WERROR}>:-Werror>)
 
 # Sanitizers on every target this project builds (libraries, executable, tests, benchmarks), e.g.
-# -DPANTOPT_SANITIZE=address,undefined (any compiler; scripts/test.sh's build-asan gets the same
-# two from PANTOPT_FUZZ below). A finding aborts the program, so the test that met it fails.
-# Third-party libraries stay uninstrumented.
+# -DPANTOPT_SANITIZE=address,undefined (scripts/test.sh's second build, build-asan). A finding
+# aborts the program, so the test that met it fails. Third-party libraries stay uninstrumented.
 set(PANTOPT_SANITIZE "" CACHE STRING "Sanitizers for all targets, e.g. address,undefined")
 if(PANTOPT_SANITIZE)
   add_compile_options(-fsanitize=${PANTOPT_SANITIZE} -fno-sanitize-recover=all
@@ -44,11 +43,9 @@ if(PANTOPT_SANITIZE)
   endif()
 endif()
 
-# libFuzzer targets in fuzz/ (scripts/fuzz.sh): clang only (-DPANTOPT_FUZZ=ON
-# -DCMAKE_CXX_COMPILER=clang++). Every target is built with coverage instrumentation,
-# AddressSanitizer and UndefinedBehaviorSanitizer; the fuzz targets link libFuzzer, the others
-# only the sanitizers (the coverage hooks are no-ops there), so one such build serves the fuzz
-# targets and the whole test suite under the sanitizers (scripts/test.sh's build-asan).
+# libFuzzer targets in fuzz/ (scripts/fuzz.sh): clang only, in a build directory of their own
+# (-DPANTOPT_FUZZ=ON -DCMAKE_CXX_COMPILER=clang++). The layers are built with coverage
+# instrumentation, AddressSanitizer and UndefinedBehaviorSanitizer.
 option(PANTOPT_FUZZ "Build the libFuzzer targets in fuzz/ (needs clang)" OFF)
 if(PANTOPT_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
