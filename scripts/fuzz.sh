@@ -4,9 +4,6 @@
 # starting from its committed seeds in fuzz/corpus/<target>/ (copied; what a run adds stays in
 # build-fuzz/corpus/). Exits non-zero on the first finding; the input that caused it is written
 # to build-fuzz/findings/ (replay: build-fuzz/fuzz/<target> build-fuzz/findings/<file>).
-# PANTOPT_FUZZ_BUILD=DIR uses a build directory configured already with -DPANTOPT_FUZZ=ON instead
-# (scripts/test.sh: build-asan, whose one clang build serves the sanitizer suite too); its
-# corpus and findings go there.
 #
 #   scripts/fuzz.sh            # each target 60 s
 #   scripts/fuzz.sh 300        # each target 5 min
@@ -17,19 +14,14 @@ seconds=${1:-60}
 shift || true
 targets=("$@")
 [ ${#targets[@]} -gt 0 ] || targets=(fuzz_campaign_file fuzz_evaluation_csv fuzz_json_result)
-build=${PANTOPT_FUZZ_BUILD:-build-fuzz}
+build=build-fuzz
 jobs=$(nproc 2>/dev/null || echo 2)
 
-if [ -z "${PANTOPT_FUZZ_BUILD:-}" ]; then
-  launcher=()
-  command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
-  cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release "-DCMAKE_CXX_FLAGS_RELEASE=-O1 -g1" \
-    -DCMAKE_CXX_COMPILER=clang++ -DPANTOPT_FUZZ=ON -DBUILD_TESTING=OFF -DPANTOPT_BUILD_BENCH=OFF \
-    "${launcher[@]}" >/dev/null
-elif ! grep -q '^PANTOPT_FUZZ:BOOL=ON$' "$build/CMakeCache.txt" 2>/dev/null; then
-  echo "fuzz: $build is not a build directory configured with -DPANTOPT_FUZZ=ON" >&2
-  exit 2
-fi
+launcher=()
+command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release "-DCMAKE_CXX_FLAGS_RELEASE=-O1 -g1" \
+  -DCMAKE_CXX_COMPILER=clang++ -DPANTOPT_FUZZ=ON -DBUILD_TESTING=OFF -DPANTOPT_BUILD_BENCH=OFF \
+  "${launcher[@]}" >/dev/null
 cmake --build "$build" -j"$jobs" --target "${targets[@]}"
 
 mkdir -p "$build/findings"
