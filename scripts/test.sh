@@ -43,12 +43,17 @@ else
   echo "test: sanitizer build took $((SECONDS - start)) s"
   start=$SECONDS
   export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1}
-  # Each program's tests, found by running it (the other targets are not built here).
+  # Each program's tests, found by running it (the other targets are not built here), less the
+  # noisy campaigns over speeds (PANTOPT_ASAN_SKIP_TESTS, a gtest negative filter): a whole noisy
+  # campaign of 40 to 90 Kriging fits each takes over 10 minutes under ASan at -O1; the noise-free
+  # campaigns over speeds run the same code here, and the normal stage runs those two too.
+  asan_skipped_tests=${PANTOPT_ASAN_SKIP_TESTS:-SpeedRangeRunner.Noisy*:SpeedRangeRunner.Rerunning*}
   for program in "${library_tests[@]}"; do
     binary=$(find build-asan/tests -type f -name "$program" -perm -u+x | head -n 1)
     [ -n "$binary" ] || { echo "test: $program was not built in build-asan" >&2; exit 1; }
     echo "test: $program under ASan + UBSan"
-    (cd "$(dirname "$binary")" && timeout 1800 "./$program" --gtest_brief=1)
+    (cd "$(dirname "$binary")" &&
+      timeout 1800 "./$program" --gtest_brief=1 "--gtest_filter=-$asan_skipped_tests")
   done
 fi
 echo "test: sanitizer suite took $((SECONDS - start)) s"
