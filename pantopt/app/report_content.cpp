@@ -111,11 +111,10 @@ void verify_part(SpeedPart& part, const std::vector<Evaluation>& ok_rows,
 
 // Over several campaign speeds, the runner's floor: the smallest noise floor of the speeds.
 void verify_over_speeds(std::vector<SpeedPart>& parts, const std::vector<Evaluation>& ok_rows) {
-  double smallest = 0.0;
+  std::vector<double> floors_deg;
   for (const auto& part : parts)
-    if (part.verification && part.verification->noise_floor_deg > 0.0 &&
-        (smallest == 0.0 || part.verification->noise_floor_deg < smallest))
-      smallest = part.verification->noise_floor_deg;
+    if (part.verification) floors_deg.push_back(part.verification->noise_floor_deg);
+  const double smallest = doe::smallest_noise_floor_deg(floors_deg);
   if (smallest == 0.0) return;
   for (auto& part : parts)
     if (part.answer) verify_part(part, ok_rows, smallest);

@@ -39,15 +39,6 @@ struct SpeedRound {
   std::vector<double> proposal;         // its next angle (empty: nothing left to learn there)
 };
 
-// The smallest positive noise floor over the speeds (0 when none has one).
-double smallest_floor_deg(const std::vector<SpeedRound>& rounds) {
-  double smallest = 0.0;
-  for (const auto& r : rounds)
-    if (r.noise_floor_deg > 0.0 && (smallest == 0.0 || r.noise_floor_deg < smallest))
-      smallest = r.noise_floor_deg;
-  return smallest;
-}
-
 // The mismatch's slope dD/d angle of the models at a speed (N/deg).
 double mismatch_slope(const surrogate::Surrogate& down, const surrogate::Surrogate& up,
                       double angle_deg) {
@@ -240,7 +231,9 @@ std::vector<CampaignResult> SpeedRangeRunner::run() {
     }
     // One model averages the pairs of every speed, so the root sd at any speed may go down to
     // half the smallest floor (that of the speed where a pair locates the zero best).
-    const double campaign_floor_deg = smallest_floor_deg(rounds);
+    std::vector<double> floors_deg;
+    for (const auto& r : rounds) floors_deg.push_back(r.noise_floor_deg);
+    const double campaign_floor_deg = smallest_noise_floor_deg(floors_deg);
 
     std::vector<SpeedRound*> open;  // not verified by this fit
     for (auto& r : rounds) {

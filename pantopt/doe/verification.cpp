@@ -66,6 +66,13 @@ EvaluatedPairs evaluated_pairs(const std::vector<Evaluation>& evaluations) {
   return pairs;
 }
 
+double smallest_noise_floor_deg(const std::vector<double>& floors_deg) {
+  double smallest = 0.0;
+  for (double floor : floors_deg)
+    if (floor > 0.0 && (smallest == 0.0 || floor < smallest)) smallest = floor;
+  return smallest;
+}
+
 double noise_floor_deg(const MismatchModel& mismatch, double angle_deg) {
   const double slope = std::abs(mismatch.predict(angle_deg).slope_N_per_deg);
   return slope > 0.0 ? mismatch.noise_sd_N() / slope : 0.0;

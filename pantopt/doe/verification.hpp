@@ -75,6 +75,10 @@ Verification verify(const optimize::Optimum& estimate, const EvaluatedPairs& pai
                     const optimize::EqualisationProblem& equalisation, double tolerance_deg,
                     std::optional<double> floor_deg = std::nullopt);
 
+// The floor a campaign over several speeds verifies each speed with: the smallest positive one
+// of the speeds' floors (0 when none has one: interpolating fits).
+double smallest_noise_floor_deg(const std::vector<double>& floors_deg);
+
 // sd(noise of D) / |D'| at the angle (deg; 0 without a nugget or on a flat mismatch): how
 // precisely one evaluation pair there locates the zero of D.
 double noise_floor_deg(const MismatchModel& mismatch, double angle_deg);

@@ -219,6 +219,9 @@ TEST(Verification, AGivenNoiseFloorSetsTheAcceptedSd) {
   EXPECT_NEAR(strict.accepted_sd_deg, 0.2, 1e-12);
   EXPECT_EQ(strict.verdict, VerificationVerdict::root_sd_too_large);
   EXPECT_TRUE(verify(estimate_at(5.0, 0.15), pair, mismatch, open_window(), kTol, 0.4).verified());
+  // The floor a campaign over speeds passes: the smallest positive one of its speeds'.
+  EXPECT_EQ(smallest_noise_floor_deg({0.0, 0.7, 0.4, 0.9}), 0.4);
+  EXPECT_EQ(smallest_noise_floor_deg({0.0, 0.0}), 0.0);
   // Never below the tolerance.
   EXPECT_EQ(verify(estimate_at(5.0, 0.3), pair, mismatch, open_window(), kTol, 0.0).accepted_sd_deg,
             kTol);
