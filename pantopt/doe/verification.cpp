@@ -25,6 +25,32 @@ double window_violation_N(const std::array<double, 2>& uplifts_N, double static_
   return worst;
 }
 
+// |secant slope| of the evaluated mismatch between c and the nearest other evaluated angle: the
+// surrogates' slope at c may be borrowed from elsewhere (from other speeds in a model over angle
+// and speed, from a trend), and the mismatch over a too steep slope understates the distance to
+// the root. Infinity (no check) when the secant has not the sign of the surrogates' slope (the
+// pairs do not span a monotone stretch) or when the noise of D makes it uncertain by more than a
+// quarter of itself (sd = sqrt(2) noise_sd / |c - c2|).
+double evaluated_slope_N_per_deg(const EvaluatedPairs& pairs, double c,
+                                 double surrogate_slope_N_per_deg, double noise_sd_N) {
+  constexpr double kInfinite = std::numeric_limits<double>::infinity();
+  constexpr double kMaxRelativeSd = 0.25;
+  const EvaluatedPairs::value_type* nearest = nullptr;
+  for (const auto& pair : pairs)
+    if (pair.first != c &&
+        (nearest == nullptr || std::abs(pair.first - c) < std::abs(nearest->first - c)))
+      nearest = &pair;
+  if (nearest == nullptr) return kInfinite;
+  const auto& at_c = pairs.at(c);
+  const double separation_deg = c - nearest->first;
+  const double secant =
+      ((at_c[0] - at_c[1]) - (nearest->second[0] - nearest->second[1])) / separation_deg;
+  const double secant_sd = std::sqrt(2.0) * noise_sd_N / std::abs(separation_deg);
+  const bool informative =
+      secant * surrogate_slope_N_per_deg > 0.0 && secant_sd <= kMaxRelativeSd * std::abs(secant);
+  return informative ? std::abs(secant) : kInfinite;
+}
+
 // No angle satisfies the window: the evaluated angle of least evaluated violation.
 Verification verify_least_violation(Verification v, const optimize::Optimum& estimate,
                                     const EvaluatedPairs& pairs, const MismatchModel& mismatch,
@@ -105,8 +131,14 @@ Verification verify(const optimize::Optimum& estimate, const EvaluatedPairs& pai
   // the evaluated mismatch.
   const double mismatch_N = v.noise_floor_deg > 0.0 ? at_candidate.mean_N : uplifts[0] - uplifts[1];
   double error_deg = std::abs(candidate - estimate.angle_deg);
-  if (!window_limit_active(estimate) && std::abs(at_candidate.slope_N_per_deg) > 0.0)
-    error_deg = std::max(error_deg, std::abs(mismatch_N / at_candidate.slope_N_per_deg));
+  if (!window_limit_active(estimate)) {
+    double slope_N_per_deg = std::abs(at_candidate.slope_N_per_deg);
+    slope_N_per_deg = std::min(
+        slope_N_per_deg, evaluated_slope_N_per_deg(pairs, candidate, at_candidate.slope_N_per_deg,
+                                                   mismatch.noise_sd_N()));
+    if (slope_N_per_deg > 0.0)
+      error_deg = std::max(error_deg, std::abs(mismatch_N) / slope_N_per_deg);
+  }
   if (!(error_deg <= tol)) {
     v.verdict = VerificationVerdict::mismatch_too_large;
   } else if (!(estimate.root_sd_deg <= v.accepted_sd_deg)) {

@@ -4,7 +4,10 @@
 //  - feasible estimate: the evaluated angle c nearest to it must lie within tolerance, with the
 //    mismatch over the slope at c within tolerance too (unless a window limit is active, where
 //    the mismatch need not vanish): the evaluated mismatch, or with noisy evaluations (a Kriging
-//    nugget) the surrogates' denoised one there; and the root's sd within tolerance, or within
+//    nugget) the surrogates' denoised one there, over the smaller of the surrogates' slope at c
+//    and the evaluated secant slope from c to the nearest other evaluated angle (when that has
+//    the same sign and its noise is under a quarter of it: the surrogates' slope may be borrowed
+//    from other speeds or a trend); and the root's sd within tolerance, or within
 //    half the noise floor sd(D noise) / |D'| when that is larger, since no evaluation pair pins
 //    the zero more precisely than its own noise (in a campaign over several speeds, whose one
 //    model averages the pairs of every speed, the smallest floor over its speeds: floor_deg);

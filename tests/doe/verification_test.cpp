@@ -227,6 +227,59 @@ TEST(Verification, AGivenNoiseFloorSetsTheAcceptedSd) {
             kTol);
 }
 
+// The surrogates' slope at c (6 N/deg) may be borrowed from elsewhere; the evaluated pairs say
+// the mismatch climbs 2 N/deg from 2 to 5.02 deg. D(5.02) = 0.12 N is 0.02 deg over the surrogates'
+// slope but 0.06 deg over the evaluated one: rejected.
+TEST(Verification, AnEvaluatedSlopeFlatterThanTheSurrogatesWidensTheError) {
+  const Lines lines;
+  const MismatchModel mismatch(lines.down, lines.up, {});
+  EvaluatedPairs pairs = lines.pair_at(5.02);  // D = 0.12 N
+  const auto alone = verify(estimate_at(5.0, 0.01), pairs, mismatch, open_window(), kTol);
+  ASSERT_TRUE(alone.verified());
+  EXPECT_NEAR(alone.error_deg, 0.02, 1e-9);
+  // D(2) = 0.12 - 2 x 3.02 = -5.92 N, the line's -18 N plus 12.08 N.
+  pairs.merge(lines.pair_at(2.0, 12.08));
+  const auto v = verify(estimate_at(5.0, 0.01), pairs, mismatch, open_window(), kTol);
+  EXPECT_EQ(v.verdict, VerificationVerdict::mismatch_too_large);
+  EXPECT_FALSE(v.verified());
+  // A steeper evaluated slope than the surrogates' changes nothing (the smaller slope counts).
+  EvaluatedPairs steeper = lines.pair_at(5.02);
+  steeper.merge(lines.pair_at(2.0, -12.0));  // 10 N/deg
+  const auto s = verify(estimate_at(5.0, 0.01), steeper, mismatch, open_window(), kTol);
+  ASSERT_TRUE(s.verified());
+  EXPECT_NEAR(s.error_deg, 0.02, 1e-9);
+}
+
+// The secant says nothing when the pairs do not span a monotone stretch (its sign is not the
+// surrogates') or when the noise of D makes it uncertain by more than a quarter of itself.
+TEST(Verification, ASecantOfTheOtherSignOrDrownedInNoiseIsIgnored) {
+  {
+    const Lines lines;
+    const MismatchModel mismatch(lines.down, lines.up, {});
+    EvaluatedPairs pairs = lines.pair_at(5.02);
+    pairs.merge(lines.pair_at(2.0, 23.0));  // D(2) = 5 N > D(5.02): secant -1.6 N/deg
+    const auto v = verify(estimate_at(5.0, 0.01), pairs, mismatch, open_window(), kTol);
+    ASSERT_TRUE(v.verified());
+    EXPECT_NEAR(v.error_deg, 0.02, 1e-9);
+  }
+  for (const double variance_N2 : {1.0, 0.1}) {
+    Lines lines;
+    lines.down.set_noise_variance(variance_N2);
+    lines.up.set_noise_variance(variance_N2);
+    const MismatchModel mismatch(lines.down, lines.up, {});
+    EvaluatedPairs pairs = lines.pair_at(5.02);
+    pairs.merge(lines.pair_at(2.0, 12.08));  // secant 2 N/deg over 3.02 deg
+    // sd of the secant sqrt(2) sd(D) / 3.02: 0.66 N/deg (ignored) or 0.21 N/deg (counted).
+    const auto v = verify(estimate_at(5.0, 0.01), pairs, mismatch, open_window(), kTol);
+    if (variance_N2 == 1.0) {
+      ASSERT_TRUE(v.verified());
+      EXPECT_NEAR(v.error_deg, 0.02, 1e-9);
+    } else {
+      EXPECT_EQ(v.verdict, VerificationVerdict::mismatch_too_large);
+    }
+  }
+}
+
 TEST(Verification, EvaluatedPairsKeepAnglesOkInBothDirectionsOnly) {
   const auto at = [](std::optional<double> angle, Direction d, EvaluationStatus status,
                      double uplift) {
