@@ -2,7 +2,8 @@
 // running direction, fitted to the stored evaluations at a speed; prints their summaries and
 // records them in the store. The speed and the surrogate settings default to the campaign's
 // (stored_study.hpp: study_problem(); the speed when the campaign has one), else the paper's;
-// --speed, --model, --kernel, --trend and --nugget given override them. The models at the speed
+// --speed, --air-density, --noise-over-speed, --model, --kernel, --trend and --nugget given
+// override them. The models at the speed
 // are those `pantopt optimize` answers with (app/speed_answer.hpp): over the angle from the
 // evaluations at that speed when every stored evaluation is there, else the uplift-coefficient
 // model over speed (doe/speed_model.hpp), whose basis (speed model, stored speeds, assumptions)
@@ -25,6 +26,7 @@ namespace {
 
 struct FitOptions {
   StudyOptions study;
+  ProblemOptions problem;  // --air-density and --noise-over-speed only
   bool json = false;
 };
 
@@ -32,10 +34,10 @@ void run_fit(const FitOptions& options) {
   ResultsStore store = open_existing_store(options.study.store_path);
   const StudyProblem study = study_problem(store, options.study);
   const double speed_kmh = study_speed_kmh(study, options.study);
-  const ProblemOptions defaults;  // fit takes no window or static uplift of its own
   SpeedAnswers answers(load_study_evaluations(store, options.study),
-                       resolve_problem(check_given_problem(defaults, options.study), defaults,
-                                       options.study, study));
+                       resolve_problem({}, options.problem, options.study, study,
+                                       {"--speed", "--air-density", "--noise-over-speed", "--model",
+                                        "--kernel", "--trend", "--nugget"}));
   const std::string model_name = answers.problem().model_name();
   const SpeedAnswer answer = answers.models_at(speed_kmh, std::cerr);
   nlohmann::json document = {
@@ -71,6 +73,7 @@ void add_fit_command(CLI::App& app, int& exit_status) {
   auto* command = app.add_subcommand(
       "fit", "Fit one surrogate per running direction to the stored evaluations and summarise it");
   add_study_options(*command, options->study);
+  add_speed_model_options(*command, options->problem);
   command->add_flag("--json", options->json, "Print one JSON object");
   command->callback([options, command, &exit_status] {
     note_given_options(*command, options->study);

@@ -33,7 +33,8 @@ constexpr double kDefaultAngleStepDeg = 0.5;
 
 struct PredictOptions {
   StudyOptions study;
-  std::string angles;  // empty: the problem's bounds, kDefaultAngleStepDeg apart
+  ProblemOptions problem;  // --air-density and --noise-over-speed only
+  std::string angles;      // empty: the problem's bounds, kDefaultAngleStepDeg apart
   bool csv = false;
   bool json = false;
 };
@@ -116,9 +117,9 @@ int run_predict(const PredictOptions& options) {
   const ResultsStore store = open_existing_store(study_options.store_path);
   const StudyProblem study = study_problem(store, study_options);
   const double speed_kmh = study_speed_kmh(study, study_options);
-  ResolvedProblem problem =
-      resolve_problem({}, ProblemOptions{}, study_options, study,
-                      {"--speed", "--model", "--kernel", "--trend", "--nugget"});
+  ResolvedProblem problem = resolve_problem({}, options.problem, study_options, study,
+                                            {"--speed", "--air-density", "--noise-over-speed",
+                                             "--model", "--kernel", "--trend", "--nugget"});
   if (!angles) {
     std::ostringstream range;
     range << format_round_trip(problem.angle_min_deg) << ':'
@@ -145,6 +146,7 @@ void add_predict_command(CLI::App& app, int& exit_status) {
   auto* command = app.add_subcommand(
       "predict", "The surrogates' uplift mean and sd per direction on a grid of angles");
   add_study_options(*command, options->study);
+  add_speed_model_options(*command, options->problem);
   command->add_option("--angles", options->angles,
                       "Angles in deg: MIN:MAX:STEP or A1,A2,... (default: the problem's angle "
                       "bounds in steps of 0.5)");

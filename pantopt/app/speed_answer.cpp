@@ -51,6 +51,23 @@ CLI::Validator static_uplift_text() {
 
 }  // namespace
 
+void add_speed_model_options(CLI::App& command, ProblemOptions& options) {
+  command
+      .add_option("--air-density", options.air_density_kg_m3,
+                  "Air density in kg/m^3 for the uplift-coefficient model over speed (default: the "
+                  "campaign's air_density_kg_m3, else 1.225)")
+      ->check(positive_number())
+      ->capture_default_str();
+  command
+      .add_option("--noise-over-speed", options.noise_over_speed,
+                  "How the evaluations' noise varies with speed, for the uplift-coefficient model "
+                  "over speed when it fits a nugget: force (constant in N) or coefficient "
+                  "(proportional to the dynamic pressure) (default: the campaign's "
+                  "noise_over_speed, else force)")
+      ->check(CLI::IsMember(doe::speed_noise_names()))
+      ->capture_default_str();
+}
+
 void add_problem_options(CLI::App& command, ProblemOptions& options) {
   command
       .add_option(
@@ -70,20 +87,7 @@ void add_problem_options(CLI::App& command, ProblemOptions& options) {
       .add_option("--angles", options.angles,
                   "Baffle angle bounds MIN:MAX in deg (default: the campaign's, else the paper's)")
       ->capture_default_str();
-  command
-      .add_option("--air-density", options.air_density_kg_m3,
-                  "Air density in kg/m^3 for the uplift-coefficient model over speed (default: the "
-                  "campaign's air_density_kg_m3, else 1.225)")
-      ->check(positive_number())
-      ->capture_default_str();
-  command
-      .add_option("--noise-over-speed", options.noise_over_speed,
-                  "How the evaluations' noise varies with speed, for the uplift-coefficient model "
-                  "over speed when it fits a nugget: force (constant in N) or coefficient "
-                  "(proportional to the dynamic pressure) (default: the campaign's "
-                  "noise_over_speed, else force)")
-      ->check(CLI::IsMember(doe::speed_noise_names()))
-      ->capture_default_str();
+  add_speed_model_options(command, options);
   command
       .add_option("--robust", options.robust_k,
                   "Hold mean contact +/- K predictive sd inside the window in each direction, "

@@ -72,10 +72,13 @@ struct ProblemOptions {
   double robust_k = 0.0;
 };
 
-// Registers --static-uplift, --window, --angles, --air-density, --noise-over-speed and --robust
-// (each command
-// registers its own flags, e.g. --ipopt-output for verbose_ipopt).
+// Registers --static-uplift, --window, --angles, --robust and the speed model's options (each
+// command registers its own flags, e.g. --ipopt-output for verbose_ipopt).
 void add_problem_options(CLI::App& command, ProblemOptions& options);
+
+// Registers --air-density and --noise-over-speed only: the options of the uplift-coefficient
+// model over speed, for the commands that fit models without solving (fit, predict).
+void add_speed_model_options(CLI::App& command, ProblemOptions& options);
 
 // The static uplift, window and angle bounds given on the command line, read before the store is
 // opened.

@@ -233,6 +233,32 @@ TEST(SpeedCli, TwoStoredSpeedsGiveOneModelOverAngleAndSpeed) {
       << noise_assumption({});
   EXPECT_NE(noise_assumption({"--noise-over-speed", "force"}).find("noise constant in N"),
             std::string::npos);
+  // fit and predict take the speed model's options too: the fit's JSON names the noise's shape
+  // and the air density given; predict's sd follows the noise assumed.
+  const auto fit_json = [&](std::vector<std::string> extra) {
+    std::vector<std::string> args = {"fit", "--store",  "two.db", "--speed",
+                                     "340", "--nugget", "1e-4",   "--json"};
+    args.insert(args.end(), extra.begin(), extra.end());
+    const CliResult r = work.run(args);
+    EXPECT_EQ(r.exit_status, 0) << r.err;
+    return r.exit_status == 0 ? json::parse(r.out) : json();
+  };
+  const json fit_force = fit_json({"--noise-over-speed", "force", "--air-density", "1.1"});
+  ASSERT_EQ(fit_force.at("assumptions").size(), 1u);
+  EXPECT_NE(fit_force.at("assumptions")[0].get<std::string>().find("noise constant in N"),
+            std::string::npos);
+  EXPECT_DOUBLE_EQ(fit_force.at("air_density_kg_m3").get<double>(), 1.1);
+  EXPECT_NE(fit_json({}).at("assumptions")[0].get<std::string>().find(
+                "proportional to the dynamic pressure"),
+            std::string::npos);
+  const auto predicted_sd_N = [&](const std::string& noise) {
+    const CliResult r = work.run({"predict", "--store", "two.db", "--speed", "340", "--nugget",
+                                  "1e-4", "--angles", "5", "--noise-over-speed", noise, "--json"});
+    EXPECT_EQ(r.exit_status, 0) << r.err;
+    return r.exit_status == 0 ? json::parse(r.out).at("upstream").at("sd_N")[0].get<double>() : 0.0;
+  };
+  EXPECT_NE(predicted_sd_N("force"), predicted_sd_N("coefficient"));
+  EXPECT_EQ(work.run({"fit", "--store", "two.db", "--noise-over-speed", "forse"}).exit_status, 2);
   const CliResult bad_noise =
       work.run({"optimize", "--store", "two.db", "--speed", "340", "--noise-over-speed", "forse"});
   EXPECT_EQ(bad_noise.exit_status, 2);
