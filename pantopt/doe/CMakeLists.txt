@@ -16,6 +16,7 @@ pantopt_layer(doe
     contour_criterion.cpp
     design.cpp
     detail/campaign_steps.cpp
+    detail/speed_batch.cpp
     direction_models.cpp
     evaluation_ledger.cpp
     mismatch_model.cpp

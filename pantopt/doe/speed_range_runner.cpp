@@ -11,9 +11,9 @@
 #include "pantopt/core/speed.hpp"
 #include "pantopt/doe/batch_proposal.hpp"
 #include "pantopt/doe/detail/campaign_steps.hpp"
+#include "pantopt/doe/detail/speed_batch.hpp"
 #include "pantopt/doe/mismatch_model.hpp"
 #include "pantopt/doe/speed_model.hpp"
-#include "pantopt/doe/speed_proposal.hpp"
 #include "pantopt/doe/verification.hpp"
 
 namespace pantopt::doe {
@@ -38,90 +38,6 @@ struct SpeedRound {
   double accepted_sd_deg = 0.0;         // the root sd its verification accepts
   std::vector<double> proposal;         // its next angle (empty: nothing left to learn there)
 };
-
-// The mismatch's slope dD/d angle of the models at a speed (N/deg).
-double mismatch_slope(const surrogate::Surrogate& down, const surrogate::Surrogate& up,
-                      double angle_deg) {
-  return MismatchModel(down, up, {}).predict(angle_deg).slope_N_per_deg;
-}
-
-// The speeds whose proposals the next batch evaluates, at most `slots` (one or more):
-//  1. an open speed whose root is pinned (root sd within its accepted sd), or with no angle
-//     inside the window (the least violation), needs only an evaluation pair at its own speed
-//     near its estimate: those speeds' proposals first, the least certain first;
-//  2. then the proposals, at any requested speed, that most shrink the root variance of the open
-//     speeds not pinned and of the speeds midway between each of them and its neighbours
-//     (speed_proposal.hpp); without a joint covariance (least squares), the open speeds' own
-//     proposals, the least certain first.
-std::vector<const SpeedRound*> choose_speeds(const std::vector<SpeedRound>& rounds,
-                                             const std::vector<SpeedRound*>& open,
-                                             const SpeedModels& models, std::size_t slots) {
-  std::vector<const SpeedRound*> pinned;
-  std::vector<const SpeedRound*> loose;
-  for (const auto* o : open)
-    // No angle keeps the window (the least violation): a pair near the estimate verifies, as
-    // for a pinned root, and there is no root whose variance a pair could shrink.
-    (!o->estimate.feasible || o->estimate.root_sd_deg <= o->accepted_sd_deg ? pinned : loose)
-        .push_back(o);
-  const auto less_certain_first = [](const SpeedRound* a, const SpeedRound* b) {
-    return a->estimate.root_sd_deg > b->estimate.root_sd_deg;
-  };
-  std::stable_sort(pinned.begin(), pinned.end(), less_certain_first);
-  std::stable_sort(loose.begin(), loose.end(), less_certain_first);
-  std::vector<const SpeedRound*> chosen;
-  for (const auto* p : pinned)
-    if (chosen.size() < slots) chosen.push_back(p);
-  if (chosen.size() == slots || loose.empty()) return chosen;
-
-  const auto is_loose = [&](const SpeedRound& r) {
-    return std::find(loose.begin(), loose.end(), &r) != loose.end();
-  };
-  const auto speed_of = [](const SpeedRound& r) { return r.state->problem->speed_kmh; };
-  std::vector<RootTarget> targets;
-  for (const auto* r : loose)
-    targets.push_back(
-        {r->estimate.angle_deg, speed_of(*r),
-         mismatch_slope(r->models.model(Direction::downstream),
-                        r->models.model(Direction::upstream), r->estimate.angle_deg)});
-  std::vector<const SpeedRound*> by_speed;
-  for (const auto& r : rounds) by_speed.push_back(&r);
-  std::sort(by_speed.begin(), by_speed.end(),
-            [&](const SpeedRound* a, const SpeedRound* b) { return speed_of(*a) < speed_of(*b); });
-  for (std::size_t i = 0; i + 1 < by_speed.size(); ++i) {
-    const SpeedRound& a = *by_speed[i];
-    const SpeedRound& b = *by_speed[i + 1];
-    if (!is_loose(a) && !is_loose(b)) continue;
-    const double speed_kmh = 0.5 * (speed_of(a) + speed_of(b));
-    const double angle_deg = 0.5 * (a.estimate.angle_deg + b.estimate.angle_deg);
-    targets.push_back(
-        {angle_deg, speed_kmh,
-         mismatch_slope(*models.at_speed(Direction::downstream, speed_kmh),
-                        *models.at_speed(Direction::upstream, speed_kmh), angle_deg)});
-  }
-
-  std::vector<const SpeedRound*> proposers;
-  std::vector<AngleAtSpeed> candidates;
-  for (const auto& r : rounds)
-    if (!r.proposal.empty() && std::find(chosen.begin(), chosen.end(), &r) == chosen.end()) {
-      proposers.push_back(&r);
-      candidates.push_back({r.proposal.front(), speed_of(r)});
-    }
-  const auto gains = root_variance_reductions(models, targets, candidates);
-  std::vector<std::size_t> order(proposers.size());
-  for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
-  if (gains) {
-    std::stable_sort(order.begin(), order.end(),
-                     [&](std::size_t a, std::size_t b) { return (*gains)[a] > (*gains)[b]; });
-  }
-  if (!gains || order.empty() || !((*gains)[order.front()] > 0.0)) {
-    for (const auto* r : loose)
-      if (chosen.size() < slots) chosen.push_back(r);
-    return chosen;
-  }
-  for (std::size_t k : order)
-    if (chosen.size() < slots && (*gains)[k] > 0.0) chosen.push_back(proposers[k]);
-  return chosen;
-}
 
 }  // namespace
 
@@ -285,12 +201,29 @@ std::vector<CampaignResult> SpeedRangeRunner::run() {
                open.end());
     if (open.empty()) break;
 
-    const auto chosen = choose_speeds(
-        rounds, open, models, static_cast<std::size_t>(std::min(refine.batch, angles_left)));
+    std::vector<detail::SpeedOption> options;
+    for (const auto& r : rounds) {
+      detail::SpeedOption o;
+      o.speed_kmh = r.state->problem->speed_kmh;
+      o.estimate_deg = r.estimate.angle_deg;
+      o.root_sd_deg = r.estimate.root_sd_deg;
+      o.feasible = r.estimate.feasible;
+      o.accepted_sd_deg = r.accepted_sd_deg;
+      o.slope_N_per_deg = MismatchModel(r.models.model(Direction::downstream),
+                                        r.models.model(Direction::upstream), {})
+                              .predict(r.estimate.angle_deg)
+                              .slope_N_per_deg;
+      if (!r.proposal.empty()) o.proposal_deg = r.proposal.front();
+      o.open = std::find(open.begin(), open.end(), &r) != open.end();
+      options.push_back(o);
+    }
+    const auto chosen = detail::choose_speeds(
+        options, models, static_cast<std::size_t>(std::min(refine.batch, angles_left)));
     std::vector<DesignPoint> next_points;
-    for (const auto* r : chosen) {
-      observer_->on_proposal(r->state->problem->speed_kmh, r->proposal);
-      for (const auto& point : detail::both_directions(r->proposal, r->state->problem->speed_kmh))
+    for (std::size_t i : chosen) {
+      const SpeedRound& r = rounds[i];
+      observer_->on_proposal(r.state->problem->speed_kmh, r.proposal);
+      for (const auto& point : detail::both_directions(r.proposal, r.state->problem->speed_kmh))
         next_points.push_back(point);
     }
     bool new_point = false;

@@ -14,5 +14,5 @@ pantopt_test(test_doe_policies
   SOURCES batch_proposal_test.cpp mismatch_model_test.cpp verification_test.cpp
   LIBS pantopt::doe)
 pantopt_test(test_doe_speed_model
-  SOURCES speed_model_test.cpp speed_range_runner_test.cpp
+  SOURCES speed_batch_test.cpp speed_model_test.cpp speed_range_runner_test.cpp
   LIBS pantopt::doe)
