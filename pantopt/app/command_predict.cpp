@@ -1,6 +1,7 @@
 // pantopt predict --store FILE.db [--campaign NAME] [--angles -17:17:0.5 | A1,A2,...] [--speed V]
-// [--model ...] [--csv | --json]: the fitted surrogates' mean and standard deviation of the uplift
-// per running direction on a grid of angles, for users' own plots.
+// [--air-density RHO] [--noise-over-speed force|coefficient] [--model ...] [--csv | --json]: the
+// fitted surrogates' mean and standard deviation of the uplift per running direction on a grid of
+// angles, for users' own plots.
 //
 // The models are those `pantopt optimize --speed V` solves with (speed_answer.hpp:
 // SpeedAnswers::at(V)): one surrogate per direction over the angle when every successful baffle

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
+#include <vector>
 
 namespace pantopt::doe {
 namespace {
@@ -25,30 +27,44 @@ double window_violation_N(const std::array<double, 2>& uplifts_N, double static_
   return worst;
 }
 
-// |secant slope| of the evaluated mismatch between c and the nearest other evaluated angle: the
-// surrogates' slope at c may be borrowed from elsewhere (from other speeds in a model over angle
-// and speed, from a trend), and the mismatch over a too steep slope understates the distance to
-// the root. Infinity (no check) when the secant has not the sign of the surrogates' slope (the
-// pairs do not span a monotone stretch) or when the noise of D makes it uncertain by more than a
-// quarter of itself (sd = sqrt(2) noise_sd / |c - c2|).
+// |secant slope| of the evaluated mismatch from c to the nearest other evaluated angle c2 that
+// can say something about the slope at c: the surrogates' slope at c may be borrowed from
+// elsewhere (from other speeds in a model over angle and speed, from a trend), and the mismatch
+// over a too steep slope understates the distance to the root. A pair counts when
+//  - it lies at least the tolerance away (closer pairs, e.g. near-duplicates from an import,
+//    give a secant of round-off or noise),
+//  - the secant has the sign of the surrogates' slope at c, and their slope keeps that sign on
+//    [c, c2] (the stretch is monotone: no hump or extremum between whose far side flattens it),
+//  - the noise of D leaves it uncertain by at most a quarter of itself
+//    (sd = sqrt(2) noise_sd / |c - c2|).
+// Infinity (no check) when no pair counts.
 double evaluated_slope_N_per_deg(const EvaluatedPairs& pairs, double c,
-                                 double surrogate_slope_N_per_deg, double noise_sd_N) {
+                                 const MismatchModel& mismatch, double surrogate_slope_N_per_deg,
+                                 double tol_deg) {
   constexpr double kInfinite = std::numeric_limits<double>::infinity();
   constexpr double kMaxRelativeSd = 0.25;
-  const EvaluatedPairs::value_type* nearest = nullptr;
-  for (const auto& pair : pairs)
-    if (pair.first != c &&
-        (nearest == nullptr || std::abs(pair.first - c) < std::abs(nearest->first - c)))
-      nearest = &pair;
-  if (nearest == nullptr) return kInfinite;
+  constexpr int kMonotonyChecks = 16;  // points on (c, c2] where the surrogates' slope is asked
   const auto& at_c = pairs.at(c);
-  const double separation_deg = c - nearest->first;
-  const double secant =
-      ((at_c[0] - at_c[1]) - (nearest->second[0] - nearest->second[1])) / separation_deg;
-  const double secant_sd = std::sqrt(2.0) * noise_sd_N / std::abs(separation_deg);
-  const bool informative =
-      secant * surrogate_slope_N_per_deg > 0.0 && secant_sd <= kMaxRelativeSd * std::abs(secant);
-  return informative ? std::abs(secant) : kInfinite;
+  std::vector<std::pair<double, double>> by_distance;  // (|c2 - c|, c2)
+  for (const auto& pair : pairs)
+    if (std::abs(pair.first - c) >= tol_deg)
+      by_distance.emplace_back(std::abs(pair.first - c), pair.first);
+  std::sort(by_distance.begin(), by_distance.end());
+  for (const auto& [distance_deg, c2] : by_distance) {
+    const auto& at_c2 = pairs.at(c2);
+    const double secant_N_per_deg = ((at_c[0] - at_c[1]) - (at_c2[0] - at_c2[1])) / (c - c2);
+    const double secant_sd_N_per_deg = std::sqrt(2.0) * mismatch.noise_sd_N() / distance_deg;
+    if (!(secant_N_per_deg * surrogate_slope_N_per_deg > 0.0)) continue;
+    if (secant_sd_N_per_deg > kMaxRelativeSd * std::abs(secant_N_per_deg)) continue;
+    std::vector<double> between_deg;
+    for (int k = 1; k <= kMonotonyChecks; ++k)
+      between_deg.push_back(c + (c2 - c) * k / kMonotonyChecks);
+    bool monotone = true;
+    for (const auto& p : mismatch.predict_all(between_deg))
+      monotone = monotone && p.slope_N_per_deg * surrogate_slope_N_per_deg > 0.0;
+    if (monotone) return std::abs(secant_N_per_deg);
+  }
+  return kInfinite;
 }
 
 // No angle satisfies the window: the evaluated angle of least evaluated violation.
@@ -134,8 +150,8 @@ Verification verify(const optimize::Optimum& estimate, const EvaluatedPairs& pai
   if (!window_limit_active(estimate)) {
     double slope_N_per_deg = std::abs(at_candidate.slope_N_per_deg);
     slope_N_per_deg = std::min(
-        slope_N_per_deg, evaluated_slope_N_per_deg(pairs, candidate, at_candidate.slope_N_per_deg,
-                                                   mismatch.noise_sd_N()));
+        slope_N_per_deg,
+        evaluated_slope_N_per_deg(pairs, candidate, mismatch, at_candidate.slope_N_per_deg, tol));
     if (slope_N_per_deg > 0.0)
       error_deg = std::max(error_deg, std::abs(mismatch_N) / slope_N_per_deg);
   }

@@ -5,9 +5,10 @@
 //    mismatch over the slope at c within tolerance too (unless a window limit is active, where
 //    the mismatch need not vanish): the evaluated mismatch, or with noisy evaluations (a Kriging
 //    nugget) the surrogates' denoised one there, over the smaller of the surrogates' slope at c
-//    and the evaluated secant slope from c to the nearest other evaluated angle (when that has
-//    the same sign and its noise is under a quarter of it: the surrogates' slope may be borrowed
-//    from other speeds or a trend); and the root's sd within tolerance, or within
+//    and the evaluated secant slope from c to the nearest other evaluated angle at least the
+//    tolerance away across which the surrogates' slope keeps its sign, the secant's sign the
+//    same and its noise under a quarter of it (the surrogates' slope may be borrowed from other
+//    speeds or a trend); and the root's sd within tolerance, or within
 //    half the noise floor sd(D noise) / |D'| when that is larger, since no evaluation pair pins
 //    the zero more precisely than its own noise (in a campaign over several speeds, whose one
 //    model averages the pairs of every speed, the smallest floor over its speeds: floor_deg);
@@ -61,8 +62,8 @@ struct Verification {
   VerificationVerdict verdict = VerificationVerdict::nothing_evaluated;
   std::optional<double> angle_deg;            // the verified, evaluated angle; empty: not verified
   std::array<double, 2> uplifts_N{0.0, 0.0};  // evaluated there {downstream, upstream}
-  // When verified: |c - estimate| or the mismatch over the slope at c, whichever is larger
-  // (infeasible: |c - estimate|).
+  // When verified: |c - estimate| or the mismatch over the slope at c (the smaller of the
+  // surrogates' and the evaluated secant slope), whichever is larger (infeasible: |c - estimate|).
   double error_deg = 0.0;
   double noise_floor_deg = 0.0;  // sd(noise of D) / |D'| at the estimate (0 without a nugget)
   // max(tolerance, floor / 2): the root sd accepted, the floor this estimate's noise floor or

@@ -95,8 +95,9 @@ TEST(ConcurrentCampaign, ASecondRunOnTheSameStoreIsRefusedWhileTheFirstRuns) {
     EXPECT_EQ(second.exit_status, 1);
     EXPECT_NE(second.err.find("is in use by another pantopt run (pid "), std::string::npos)
         << second.err;
-    // The whole campaign (about 10 s here; several minutes under the sanitizers).
-    ASSERT_TRUE(wait_until([&] { return !first.running(); }, std::chrono::seconds(600)));
+    // The whole campaign (about 10 s here; minutes under the sanitizers), within ctest's
+    // 600 s for the test.
+    ASSERT_TRUE(wait_until([&] { return !first.running(); }, std::chrono::seconds(450)));
   }
   // The first run went on alone: every point once; a later run reuses them all.
   const auto starts = starts_by_point(read_calls(log));

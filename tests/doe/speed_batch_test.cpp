@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -100,6 +101,36 @@ TEST(SpeedBatch, WithoutAJointCovarianceTheOpenSpeedsProposeTheLeastCertainFirst
   // A speed with nothing left to propose is never chosen.
   options[1].proposal_deg.reset();
   EXPECT_EQ(choose_speeds(options, least_squares, 3), (std::vector<std::size_t>{2}));
+}
+
+// The roots midway between an open speed and its neighbours count too, at the mean of the two
+// estimates: with 300 km/h open at 4 deg and its verified neighbours at 0 (200 km/h) and -10 deg
+// (400 km/h), the proposal at 200 km/h locates the three roots best, while 300 km/h's own
+// proposal would win on its root alone, or with the midway roots taken at the wrong angles.
+TEST(SpeedBatch, TheRootsMidwayToTheNeighboursCountAtTheMeanOfTheirEstimates) {
+  std::vector<SpeedOption> options = {open_at(200.0, 0.0), open_at(300.0, 9.0),
+                                      open_at(400.0, -12.0)};
+  options[0].open = false;
+  options[0].estimate_deg = 0.0;
+  options[2].open = false;
+  options[2].estimate_deg = -10.0;
+  const SpeedModels& models = kriging_models();
+  const auto slope = [&](double angle_deg, double speed_kmh) {
+    const auto pd = models.at_speed(Direction::downstream, speed_kmh)->predict({angle_deg});
+    const auto pu = models.at_speed(Direction::upstream, speed_kmh)->predict({angle_deg});
+    return pd.mean_gradient[0] - pu.mean_gradient[0];
+  };
+  options[1].slope_N_per_deg = slope(4.0, 300.0);
+  const std::vector<AngleAtSpeed> candidates = {{0.0, 200.0}, {9.0, 300.0}, {-12.0, 400.0}};
+  const auto best = [&](const std::vector<RootTarget>& targets) {
+    const auto gains = *root_variance_reductions(models, targets, candidates);
+    return static_cast<std::size_t>(std::max_element(gains.begin(), gains.end()) - gains.begin());
+  };
+  const RootTarget own = {4.0, 300.0, options[1].slope_N_per_deg};
+  ASSERT_EQ(best({own}), 1u);
+  ASSERT_EQ(best({own, {0.0, 250.0, slope(0.0, 250.0)}, {4.0, 350.0, slope(4.0, 350.0)}}), 1u);
+  ASSERT_EQ(best({own, {2.0, 250.0, slope(2.0, 250.0)}, {-3.0, 350.0, slope(-3.0, 350.0)}}), 0u);
+  EXPECT_EQ(choose_speeds(options, models, 1), (std::vector<std::size_t>{0}));
 }
 
 }  // namespace

@@ -280,6 +280,46 @@ TEST(Verification, ASecantOfTheOtherSignOrDrownedInNoiseIsIgnored) {
   }
 }
 
+// The nearest pair that counts decides: at 4 deg the pairs climb 6 N/deg to 5.02 (as the lines),
+// at 2 deg they would say 2 N/deg; pairs closer than the tolerance (a near-duplicate, one 0.02
+// deg away with a secant of 0.5 N/deg) say nothing.
+TEST(Verification, TheNearestPairAtLeastTheToleranceAwayGivesTheEvaluatedSlope) {
+  const Lines lines;
+  const MismatchModel mismatch(lines.down, lines.up, {});
+  EvaluatedPairs pairs = lines.pair_at(5.02);  // D = 0.12 N
+  pairs.merge(lines.pair_at(4.0));             // D = -6 N: secant 6 N/deg
+  pairs.merge(lines.pair_at(2.0, 12.08));      // D = -5.92 N: secant 2 N/deg
+  pairs.merge(lines.pair_at(5.02 + 1e-9, -6e-9 + 1e-10));
+  pairs.merge(lines.pair_at(5.04, -0.11));  // D = 0.13 N: secant 0.5 N/deg, 0.02 deg away
+  const auto v = verify(estimate_at(5.0, 0.01), pairs, mismatch, open_window(), kTol);
+  ASSERT_TRUE(v.verified()) << static_cast<int>(v.verdict);
+  EXPECT_DOUBLE_EQ(*v.angle_deg, 5.02);
+  EXPECT_NEAR(v.error_deg, 0.02, 1e-6);
+  // Without the pair at 4 deg the one at 2 deg counts: rejected.
+  pairs.erase(4.0);
+  EXPECT_EQ(verify(estimate_at(5.0, 0.01), pairs, mismatch, open_window(), kTol).verdict,
+            VerificationVerdict::mismatch_too_large);
+}
+
+// A pair beyond a hump of the surrogates' mismatch says nothing about the slope at c: D = 6 (x -
+// 5) - (x - 5)^2 peaks at 8 deg, and the pair at 10.5 deg gives a flat secant of 0.48 N/deg.
+TEST(Verification, APairBeyondAnExtremumOfTheSurrogatesIsIgnored) {
+  const AnalyticSurrogate down(
+      [](double x) { return 10.0 + 6.0 * (x - 5.0) - (x - 5.0) * (x - 5.0); },
+      [](double x) { return 6.0 - 2.0 * (x - 5.0); }, 1.0);
+  const AnalyticSurrogate up = AnalyticSurrogate::line(10.0, 0.0, 1.0);
+  const MismatchModel mismatch(down, up, {});
+  EvaluatedPairs pairs = {{5.02, {down.mean(5.02), 10.0}}, {10.5, {down.mean(10.5), 10.0}}};
+  const auto v = verify(estimate_at(5.0, 0.01), pairs, mismatch, open_window(), kTol);
+  ASSERT_TRUE(v.verified()) << static_cast<int>(v.verdict);
+  EXPECT_NEAR(v.error_deg, 0.02, 1e-3);
+  // The same flat secant on a monotone stretch (the pair at 7.5 deg, 0.48 N/deg lower than the
+  // curve says) rejects.
+  pairs = {{5.02, {down.mean(5.02), 10.0}}, {7.5, {down.mean(5.02) + 0.48 * 2.48, 10.0}}};
+  EXPECT_EQ(verify(estimate_at(5.0, 0.01), pairs, mismatch, open_window(), kTol).verdict,
+            VerificationVerdict::mismatch_too_large);
+}
+
 TEST(Verification, EvaluatedPairsKeepAnglesOkInBothDirectionsOnly) {
   const auto at = [](std::optional<double> angle, Direction d, EvaluationStatus status,
                      double uplift) {
