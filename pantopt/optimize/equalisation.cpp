@@ -1,5 +1,6 @@
 #include "pantopt/optimize/equalisation.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <optional>
@@ -23,9 +24,13 @@ using detail::kFeasibilityToleranceN;
 using detail::kUp;
 using detail::SolveOutcome;
 
-// Grid over the angle bounds: a safeguard against starts that all miss the feasible set or the
-// global minimum, the start of the least-violation solve, and the objective's scale.
+// Grid over the angle bounds: Ipopt's starts (next to each root and local minimum it brackets), a
+// safeguard against starts that all miss the feasible set or the global minimum, the start of the
+// least-violation solve, and the objective's scale.
 constexpr int kGridPoints = 1001;
+// A converged start this close to a root of m_down - m_up (|m_down - m_up| <= this times the
+// grid's rms slope) ends the starts.
+constexpr double kRootToleranceDeg = 1e-4;
 // Below this |d(m_down - m_up)/dx| the root's standard deviation is reported as infinite.
 constexpr double kFlatSlopeNPerDeg = 1e-9;
 
@@ -34,7 +39,48 @@ struct GridScan {
   AngleState least_violating;
   double least_violation_N = std::numeric_limits<double>::infinity();
   double rms_slope_N_per_deg = 0.0;  // of m_down - m_up
+  // Ipopt's starts, best first: grid angles next to a root of m_down - m_up or at a local minimum
+  // of its square, inside the window before outside, then by (m_down - m_up)^2.
+  std::vector<double> starts_deg;
 };
+
+// The grid angles worth an Ipopt start: of each pair of neighbours where m_down - m_up changes
+// sign the one nearer zero, and each local minimum of (m_down - m_up)^2 (strictly below its left
+// neighbour, not above its right one: one angle per plateau). Ordered inside the window first,
+// then by objective, then by angle; at most `limit`; never empty.
+std::vector<double> grid_starts(const EqualisationFunctions& f, const std::vector<AngleState>& s,
+                                int limit) {
+  struct Start {
+    bool feasible;
+    double objective_N2;
+    std::size_t index;
+  };
+  std::vector<Start> starts;
+  std::vector<bool> taken(s.size(), false);
+  const auto add = [&](std::size_t i) {
+    if (taken[i]) return;
+    taken[i] = true;
+    starts.push_back({f.violation_N(s[i]) <= kFeasibilityToleranceN, s[i].objective_N2(), i});
+  };
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    const double here = s[i].objective_N2();
+    const bool below_left = i == 0 || here < s[i - 1].objective_N2();
+    const bool not_above_right = i + 1 == s.size() || here <= s[i + 1].objective_N2();
+    if (below_left && not_above_right) add(i);
+    if (i + 1 < s.size() && (s[i].mismatch_N() < 0.0) != (s[i + 1].mismatch_N() < 0.0))
+      add(std::abs(s[i].mismatch_N()) <= std::abs(s[i + 1].mismatch_N()) ? i : i + 1);
+  }
+  if (starts.empty()) add(0);
+  std::sort(starts.begin(), starts.end(), [](const Start& a, const Start& b) {
+    if (a.feasible != b.feasible) return a.feasible;
+    if (a.objective_N2 != b.objective_N2) return a.objective_N2 < b.objective_N2;
+    return a.index < b.index;
+  });
+  std::vector<double> angles;
+  for (std::size_t k = 0; k < starts.size() && angles.size() < static_cast<std::size_t>(limit); ++k)
+    angles.push_back(s[starts[k].index].angle_deg);
+  return angles;
+}
 
 GridScan scan(const EqualisationFunctions& f) {
   const EqualisationProblem& p = f.problem();
@@ -44,7 +90,8 @@ GridScan scan(const EqualisationFunctions& f) {
   for (int i = 0; i < kGridPoints; ++i)
     angles[static_cast<std::size_t>(i)] =
         p.angle_min_deg + (p.angle_max_deg - p.angle_min_deg) * i / (kGridPoints - 1.0);
-  for (const AngleState& s : f.at_all(angles)) {
+  const std::vector<AngleState> states = f.at_all(angles);
+  for (const AngleState& s : states) {
     slope_sum_sq += s.mismatch_gradient_N_per_deg() * s.mismatch_gradient_N_per_deg();
     const double violation = f.violation_N(s);
     if (violation < grid.least_violation_N) {
@@ -57,6 +104,7 @@ GridScan scan(const EqualisationFunctions& f) {
     }
   }
   grid.rms_slope_N_per_deg = std::sqrt(slope_sum_sq / kGridPoints);
+  grid.starts_deg = grid_starts(f, states, p.starts);
   return grid;
 }
 
@@ -150,18 +198,22 @@ Optimum EqualisationSolver::run() const {
     settings.objective_scale = 1.0 / (grid.rms_slope_N_per_deg * grid.rms_slope_N_per_deg);
   }
 
+  detail::IpoptSession ipopt(f, settings);
   std::vector<Candidate> candidates;
-  const double width = problem_.angle_max_deg - problem_.angle_min_deg;
-  for (int i = 0; i < problem_.starts; ++i) {
-    const double start = problem_.angle_min_deg + width * (i + 0.5) / problem_.starts;
-    candidates.push_back(candidate(f, detail::solve_equalisation(f, start, settings)));
+  // (m_down - m_up)^2 >= 0: once a start converges inside the window to a root (to
+  // kRootToleranceDeg), no other start can do better than that.
+  const double root_mismatch_N = kRootToleranceDeg * grid.rms_slope_N_per_deg;
+  for (double start : grid.starts_deg) {
+    candidates.push_back(candidate(f, ipopt.solve_equalisation(start)));
+    const Candidate& c = candidates.back();
+    if (c.outcome.converged && c.feasible() && std::abs(c.state.mismatch_N()) <= root_mismatch_N)
+      break;
   }
   // Safeguard: the grid saw a feasible angle better than every start reached; start from it.
   const Candidate* best = best_feasible(candidates);
   if (grid.best_feasible &&
       (best == nullptr || grid.best_feasible->objective_N2() < best->state.objective_N2())) {
-    candidates.push_back(
-        candidate(f, detail::solve_equalisation(f, grid.best_feasible->angle_deg, settings)));
+    candidates.push_back(candidate(f, ipopt.solve_equalisation(grid.best_feasible->angle_deg)));
     best = best_feasible(candidates);
   }
 
@@ -182,7 +234,7 @@ Optimum EqualisationSolver::run() const {
 
   // No angle keeps both directions inside the window: report the least-violating angle.
   const Candidate fallback =
-      candidate(f, detail::solve_least_violation(f, grid.least_violating.angle_deg, settings));
+      candidate(f, ipopt.solve_least_violation(grid.least_violating.angle_deg));
   const bool use_solve = fallback.violation_N <= grid.least_violation_N;
   const AngleState& least = use_solve ? fallback.state : grid.least_violating;
   // A window narrower than the grid step that every start missed: say so rather than "infeasible".

@@ -13,13 +13,18 @@
 // ("upstream contact + 2 sd <= 180 N (robust K=2)"). With K = 0 every number is the same as
 // without the option. The objective and root_sd_deg do not depend on K.
 //
-// solved with Ipopt (exact gradients from the surrogates, limited-memory Hessian, several starts
-// spread over the bounds, plus a 1001-point grid scan as a safeguard against starts that all miss
-// the window or the global minimum). When no angle satisfies the window in both directions, the
-// result says so (feasible = false) and gives the least-violating angle (min t subject to
-// min - t <= contact_d - K s_d, contact_d + K s_d <= max + t), with the limits it breaks; it never
-// reports that angle as optimal. `feasible` is always decided by checking the window at the
-// reported angle (1e-6 N).
+// solved with Ipopt (exact gradients from the surrogates; the 1 x 1 Hessian of the Lagrangian from
+// central differences of those gradients; one IpoptApplication re-solving from each start). The
+// starts come from a 1001-point grid scan: the grid angles next to a root of m_down - m_up or at a
+// local minimum of its square, inside the window first, at most `starts` of them, stopping at the
+// first that converges inside the window to a root; the scan's best feasible angle is a further
+// start when it beats them all. Ipopt's tolerance is 1e-10 on the scaled gradient (about 5e-11
+// deg); where round-off in the surrogates' means stops short of that, an iterate within 1e-4
+// (about 5e-5 deg) ends as Solved_To_Acceptable_Level. When no angle satisfies the window in both
+// directions, the result says so (feasible = false) and gives the least-violating angle (min t
+// subject to min - t <= contact_d - K s_d, contact_d + K s_d <= max + t; limited-memory Hessian),
+// with the limits it breaks; it never reports that angle as optimal. `feasible` is always decided
+// by checking the window at the reported angle (1e-6 N).
 //
 // Example:
 //   #include "pantopt/surrogate/factory.hpp"
@@ -56,6 +61,7 @@ struct EqualisationProblem {
   // Inputs appended after the angle in each surrogate's input vector (e.g. {speed_kmh}); empty
   // when the models take the angle alone.
   std::vector<double> extra_inputs;
+  // At most this many Ipopt starts, chosen from the grid scan (see above).
   int starts = 5;
   bool print_ipopt = false;
   // K >= 0: the window holds mean contact +/- K predictive sd in each direction (0: the mean).

@@ -131,6 +131,48 @@ TEST(Equalisation, EscapesALocalMinimumOfTheSquaredMismatch) {
   }
 }
 
+// m_down - m_up = (x + 10)(x - 8) / 10 with the upstream contact 80 + 30 + 2x: roots at -10 deg
+// (contact 90 N, below the 110 N limit) and 8 deg (126 N). The starts come from the grid scan,
+// inside the window first: even one start must find the feasible root.
+TEST(Equalisation, FindsTheFeasibleOfTwoRootsWhenTheOtherBreaksTheWindow) {
+  const auto up_mean = [](double x) { return 30.0 + 2.0 * x; };
+  const AnalyticSurrogate down([=](double x) { return up_mean(x) + (x + 10.0) * (x - 8.0) / 10.0; },
+                               [](double x) { return 2.0 + (2.0 * x + 2.0) / 10.0; }, 1.0);
+  const AnalyticSurrogate up = AnalyticSurrogate::line(30.0, 2.0, 1.0);
+  for (int starts : {1, 5}) {
+    EqualisationProblem problem;
+    problem.starts = starts;
+    const Optimum o = EqualisationSolver(problem, down, up).run();
+    EXPECT_EQ(o.solve_status, SolveStatus::solved) << starts << " " << o.status;
+    EXPECT_EQ(o.status, "Solve_Succeeded") << starts;
+    EXPECT_TRUE(o.feasible) << starts;
+    EXPECT_NEAR(o.angle_deg, 8.0, 1e-6) << starts;
+    EXPECT_NEAR(o.up.contact_N, 126.0, 1e-5) << starts;
+  }
+}
+
+// A mismatch with round-off noise of 2e-5 N in the mean (as the Kriging means of
+// bench_kriging_gbench at n = 10), smooth gradients, root at -5 deg. Ipopt cannot reach its
+// 1e-10 tolerance (5e-11 deg) there; the acceptable level (about 5e-5 deg) must end the solve
+// as converged rather than in "no start converged".
+TEST(Equalisation, ConvergesWhenTheMismatchCarriesRoundOffNoise) {
+  // A hash of the angle in [-1, 1): unrelated values at angles 1e-12 deg apart.
+  const auto jitter = [](double x) {
+    const double h = std::sin(x * 12.9898) * 43758.5453;
+    return 2.0 * (h - std::floor(h)) - 1.0;
+  };
+  const AnalyticSurrogate down([=](double x) { return 50.0 + 2.0 * x + 2e-5 * jitter(x); },
+                               [](double) { return 2.0; }, 1.0);
+  const AnalyticSurrogate up = AnalyticSurrogate::line(45.0, 1.0, 1.0);
+  const EqualisationSolver solver(EqualisationProblem{}, down, up);
+  const Optimum o = solver.run();
+  EXPECT_EQ(o.solve_status, SolveStatus::solved) << o.status;
+  EXPECT_TRUE(o.is_usable()) << o.status;
+  EXPECT_NEAR(o.angle_deg, -5.0, 1e-4);
+  // Deterministic: the same inputs give the same angle to the bit.
+  EXPECT_EQ(solver.run().angle_deg, o.angle_deg);
+}
+
 // Contacts 100 + 6x and 130 + 3x: equal (160 N) at 10 deg, above a 150 N upper limit; both inside
 // 110-150 N on [5/3, 20/3] deg, where the mismatch 3x - 30 is smallest at 20/3 deg.
 TEST(Equalisation, StopsAtTheWindowEdgeWhenTheRootIsOutside) {

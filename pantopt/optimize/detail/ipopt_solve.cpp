@@ -3,6 +3,8 @@
 #include <coin/IpIpoptApplication.hpp>
 #include <coin/IpTNLP.hpp>
 
+#include <coin/IpSolveStatistics.hpp>
+
 #include <exception>
 #include <optional>
 
@@ -16,6 +18,8 @@ using Ipopt::Index;
 using Ipopt::Number;
 
 constexpr Number kInfinity = 2e19;  // beyond Ipopt's nlp_{lower,upper}_bound_inf (1e19)
+// Step of the central differences of the gradients that give the Hessian (deg).
+constexpr double kCurvatureStepDeg = 1e-4;
 
 std::string status_text(Ipopt::ApplicationReturnStatus status) {
   switch (status) {
@@ -68,6 +72,13 @@ class AngleNlp : public Ipopt::TNLP {
   AngleNlp(const EqualisationFunctions& functions, double start_deg)
       : functions_(functions), start_deg_(start_deg) {}
 
+  // Before each solve (the application re-solves the same object from another start).
+  void restart(double start_deg) {
+    start_deg_ = start_deg;
+    state_.reset();
+    error_ = nullptr;
+    solution_deg_.reset();
+  }
   void rethrow_callback_error() const {
     if (error_) std::rethrow_exception(error_);
   }
@@ -110,7 +121,12 @@ class AngleNlp : public Ipopt::TNLP {
 };
 
 // x = {angle}; f = (m_down - m_up)^2; g_d = static + m_d in [window.min, window.max]. Robust
-// (K > 0): rows 2d: contact_d - K s_d >= min, rows 2d+1: contact_d + K s_d <= max.
+// (K > 0): rows 2d: contact_d - K s_d >= min, rows 2d+1: contact_d + K s_d <= max. The Hessian of
+// the Lagrangian (1 x 1): 2 (D'^2 + D D'') for f (D = m_down - m_up) plus lambda_i g_i'', the
+// second derivatives by central differences of the exact gradients (the surrogates give none).
+// Measured against Ipopt's limited-memory approximation and against Gauss-Newton (2 D'^2 alone,
+// which vanishes at a local minimum of |D| and then stalls): fewest iterations, fewest failed
+// starts.
 class EqualisationNlp : public AngleNlp {
  public:
   using AngleNlp::AngleNlp;
@@ -120,7 +136,7 @@ class EqualisationNlp : public AngleNlp {
     n = 1;
     m = row_count();
     nnz_jac_g = row_count();
-    nnz_h_lag = 0;
+    nnz_h_lag = 1;
     index_style = C_STYLE;
     return true;
   }
@@ -182,6 +198,41 @@ class EqualisationNlp : public AngleNlp {
           values[d] = s.direction[d].uplift_gradient_N_per_deg;
         }
       }
+    });
+  }
+  bool eval_h(Index, const Number* x, bool new_x, Number obj_factor, Index, const Number* lambda,
+              bool, Index, Index* rows, Index* cols, Number* values) override {
+    if (values == nullptr) {
+      rows[0] = 0;
+      cols[0] = 0;
+      return true;
+    }
+    return evaluate(x, new_x, [&](const AngleState& s) {
+      // Second derivatives as central differences of the surrogates' exact gradients.
+      const AngleState below = functions().at(x[0] - kCurvatureStepDeg);
+      const AngleState above = functions().at(x[0] + kCurvatureStepDeg);
+      const auto curvature = [&](auto gradient) {
+        return (gradient(above) - gradient(below)) / (2.0 * kCurvatureStepDeg);
+      };
+      const double slope = s.mismatch_gradient_N_per_deg();
+      const double mismatch_curvature =
+          curvature([](const AngleState& a) { return a.mismatch_gradient_N_per_deg(); });
+      double h = obj_factor * 2.0 * (slope * slope + s.mismatch_N() * mismatch_curvature);
+      for (int d : {kDown, kUp}) {
+        if (functions().robust()) {
+          h += lambda[2 * d] * curvature([&](const AngleState& a) {
+                 return functions().lower_contact_gradient_N_per_deg(a, d);
+               });
+          h += lambda[2 * d + 1] * curvature([&](const AngleState& a) {
+                 return functions().upper_contact_gradient_N_per_deg(a, d);
+               });
+        } else {
+          h += lambda[d] * curvature([&](const AngleState& a) {
+                 return a.direction[d].uplift_gradient_N_per_deg;
+               });
+        }
+      }
+      values[0] = h;
     });
   }
 
@@ -264,51 +315,102 @@ class LeastViolationNlp : public AngleNlp {
   double start_t_N_;
 };
 
-SolveOutcome solve(const Ipopt::SmartPtr<AngleNlp>& nlp, double start_deg, double objective_scale,
-                   bool print) {
-  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
-  Ipopt::OptionsList& options = *app->Options();
+void set_common_options(Ipopt::OptionsList& options, bool print) {
   options.SetIntegerValue("print_level", print ? 5 : 0);
   options.SetStringValue("sb", print ? "no" : "yes");
-  options.SetStringValue("hessian_approximation", "limited-memory");
-  options.SetNumericValue("obj_scaling_factor", objective_scale);
   options.SetNumericValue("tol", 1e-10);
-  options.SetNumericValue("acceptable_tol", 1e-8);
   options.SetNumericValue("constr_viol_tol", 1e-8);
   // Ipopt relaxes all bounds by this factor times max(1, |bound|); the default 1e-8 would let a
   // 180 N limit be exceeded by 1.8e-6 N.
   options.SetNumericValue("bound_relax_factor", 1e-10);
   options.SetIntegerValue("max_iter", 500);
+}
 
-  if (app->Initialize("") != Ipopt::Solve_Succeeded) {
-    throw Error("equalisation: Ipopt could not be initialised (check the Ipopt installation)");
-  }
-  const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(nlp);
-  nlp->rethrow_callback_error();
+// The equalisation problem's options. Its scaled objective's gradient is about twice the distance
+// to the root in deg (see EqualisationSolver::run()), so tol 1e-10 asks for the angle to 5e-11 deg:
+// often below the round-off of the Kriging means (m_down - m_up jitters by 2e-5 N at n = 10 in
+// bench_kriging_gbench, by 2e-7 N at n = 100), where Ipopt wandered to max_iter or a failed
+// restoration. An iterate within 1e-4 (about 5e-5 deg, far below any root_sd_deg or campaign
+// tolerance) and inside the window by pantopt's own 1e-6 N ends the solve as
+// Solved_To_Acceptable_Level after Ipopt's 15 acceptable iterates or a failed line search.
+void set_equalisation_options(Ipopt::OptionsList& options, double objective_scale) {
+  options.SetStringValue("hessian_approximation", "exact");
+  options.SetNumericValue("obj_scaling_factor", objective_scale);
+  options.SetNumericValue("acceptable_tol", 1e-4);
+  options.SetNumericValue("acceptable_constr_viol_tol", kFeasibilityToleranceN);
+}
 
+// The least-violation problem's options (as before the session: limited-memory Hessian; the
+// objective t is in N).
+void set_least_violation_options(Ipopt::OptionsList& options) {
+  options.SetStringValue("hessian_approximation", "limited-memory");
+  options.SetNumericValue("obj_scaling_factor", 1.0);
+  options.SetNumericValue("acceptable_tol", 1e-8);
+  options.SetNumericValue("acceptable_constr_viol_tol", 1e-2);  // Ipopt's default
+}
+
+SolveOutcome outcome_of(Ipopt::IpoptApplication& app, Ipopt::ApplicationReturnStatus status,
+                        const AngleNlp& nlp, double start_deg) {
+  nlp.rethrow_callback_error();
   SolveOutcome outcome;
   outcome.start_deg = start_deg;
-  outcome.angle_deg = nlp->solution_deg().value_or(start_deg);
+  outcome.angle_deg = nlp.solution_deg().value_or(start_deg);
   outcome.status = status_text(status);
   outcome.converged =
       status == Ipopt::Solve_Succeeded || status == Ipopt::Solved_To_Acceptable_Level;
+  const Ipopt::SmartPtr<Ipopt::SolveStatistics> statistics = app.Statistics();
+  if (Ipopt::IsValid(statistics)) outcome.iterations = statistics->IterationCount();
   return outcome;
 }
 
 }  // namespace
 
-SolveOutcome solve_equalisation(const EqualisationFunctions& functions, double start_deg,
-                                const IpoptSettings& settings) {
-  return solve(new EqualisationNlp(functions, start_deg), start_deg, settings.objective_scale,
-               settings.print);
+struct IpoptSession::State {
+  const EqualisationFunctions& functions;
+  IpoptSettings settings;
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app;
+  Ipopt::SmartPtr<EqualisationNlp> equalisation;  // null until the first start
+};
+
+IpoptSession::IpoptSession(const EqualisationFunctions& functions, const IpoptSettings& settings)
+    : state_(new State{functions, settings, IpoptApplicationFactory(), nullptr}) {
+  Ipopt::OptionsList& options = *state_->app->Options();
+  set_common_options(options, settings.print);
+  set_equalisation_options(options, settings.objective_scale);
+  if (state_->app->Initialize("") != Ipopt::Solve_Succeeded) {
+    throw Error("equalisation: Ipopt could not be initialised (check the Ipopt installation)");
+  }
 }
 
-SolveOutcome solve_least_violation(const EqualisationFunctions& functions, double start_deg,
-                                   const IpoptSettings& settings) {
+IpoptSession::~IpoptSession() = default;
+
+SolveOutcome IpoptSession::solve_equalisation(double start_deg) {
+  State& s = *state_;
+  Ipopt::ApplicationReturnStatus status;
+  if (Ipopt::IsNull(s.equalisation)) {
+    s.equalisation = new EqualisationNlp(s.functions, start_deg);
+    status = s.app->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(Ipopt::GetRawPtr(s.equalisation)));
+  } else {
+    s.equalisation->restart(start_deg);
+    status = s.app->ReOptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(Ipopt::GetRawPtr(s.equalisation)));
+  }
+  return outcome_of(*s.app, status, *s.equalisation, start_deg);
+}
+
+SolveOutcome IpoptSession::solve_least_violation(double start_deg) {
+  State& s = *state_;
   // Start t above the violation at the start so that the start is strictly feasible in t.
-  const double start_t_N = functions.violation_N(functions.at(start_deg)) + 1.0;
-  return solve(new LeastViolationNlp(functions, start_deg, start_t_N), start_deg, 1.0,
-               settings.print);
+  const double start_t_N = s.functions.violation_N(s.functions.at(start_deg)) + 1.0;
+  Ipopt::SmartPtr<LeastViolationNlp> nlp = new LeastViolationNlp(s.functions, start_deg, start_t_N);
+  Ipopt::OptionsList& options = *s.app->Options();
+  set_least_violation_options(options);
+  const Ipopt::ApplicationReturnStatus status =
+      s.app->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(Ipopt::GetRawPtr(nlp)));
+  // The application now holds the least-violation problem: a later equalisation start begins a
+  // new OptimizeTNLP.
+  s.equalisation = nullptr;
+  set_equalisation_options(options, s.settings.objective_scale);
+  return outcome_of(*s.app, status, *nlp, start_deg);
 }
 
 }  // namespace pantopt::optimize::detail

@@ -1,12 +1,14 @@
-// One Ipopt solve of the equalisation problem or of its least-violation fallback, from one start
-// (private to pantopt::optimize; Ipopt itself stays inside ipopt_solve.cpp).
+// IpoptSession: the Ipopt solves of one EqualisationSolver::run(), the equalisation problem from
+// each start and its least-violation fallback, on one IpoptApplication (private to
+// pantopt::optimize; Ipopt itself stays inside ipopt_solve.cpp).
 //
-//   IpoptSettings settings{false, 1.0 / (typical_slope * typical_slope)};
-//   SolveOutcome o = solve_equalisation(functions, -8.5, settings);
+//   IpoptSession ipopt(functions, {false, 1.0 / (typical_slope * typical_slope)});
+//   SolveOutcome o = ipopt.solve_equalisation(-8.5);
 //   if (o.converged) use(o.angle_deg);   // o.status is Ipopt's return status, e.g.
-//   "Solve_Succeeded"
+//   "Solve_Succeeded"; o.iterations Ipopt's iteration count
 #pragma once
 
+#include <memory>
 #include <string>
 
 #include "pantopt/optimize/detail/equalisation_functions.hpp"
@@ -23,17 +25,31 @@ struct SolveOutcome {
   double angle_deg = 0.0;  // the start itself when Ipopt returned no point
   std::string status;      // Ipopt's ApplicationReturnStatus as text
   bool converged = false;  // Solve_Succeeded or Solved_To_Acceptable_Level
+  int iterations = 0;      // Ipopt's iteration count
 };
 
-// minimise (m_down - m_up)^2 over the angle bounds subject to the contact window in both
-// directions (of contact -/+ K sd when robust_k = K > 0).
-SolveOutcome solve_equalisation(const EqualisationFunctions& functions, double start_deg,
-                                const IpoptSettings& settings);
+// One IpoptApplication, initialised once, for every solve of one EqualisationSolver::run(): the
+// equalisation problem re-solved from each start (ReOptimizeTNLP on the same problem object), and
+// the least-violation fallback.
+class IpoptSession {
+ public:
+  IpoptSession(const EqualisationFunctions& functions, const IpoptSettings& settings);
+  ~IpoptSession();
+  IpoptSession(const IpoptSession&) = delete;
+  IpoptSession& operator=(const IpoptSession&) = delete;
 
-// minimise t over (angle, t >= 0) subject to min - t <= contact_d - K s_d and
-// contact_d + K s_d <= max + t in both directions (K = robust_k): the angle whose largest window
-// violation is smallest.
-SolveOutcome solve_least_violation(const EqualisationFunctions& functions, double start_deg,
-                                   const IpoptSettings& settings);
+  // minimise (m_down - m_up)^2 over the angle bounds subject to the contact window in both
+  // directions (of contact -/+ K sd when robust_k = K > 0).
+  SolveOutcome solve_equalisation(double start_deg);
+
+  // minimise t over (angle, t >= 0) subject to min - t <= contact_d - K s_d and
+  // contact_d + K s_d <= max + t in both directions (K = robust_k): the angle whose largest
+  // window violation is smallest.
+  SolveOutcome solve_least_violation(double start_deg);
+
+ private:
+  struct State;  // Ipopt's types stay inside ipopt_solve.cpp
+  std::unique_ptr<State> state_;
+};
 
 }  // namespace pantopt::optimize::detail
