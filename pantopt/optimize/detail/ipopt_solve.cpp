@@ -340,8 +340,9 @@ void set_equalisation_options(Ipopt::OptionsList& options, double objective_scal
   options.SetNumericValue("acceptable_constr_viol_tol", kFeasibilityToleranceN);
 }
 
-// The least-violation problem's options (as before the session: limited-memory Hessian; the
-// objective t is in N).
+// The least-violation problem's options, as they were when each solve had its own application
+// (limited-memory Hessian, Ipopt's acceptable level but 1e-8; the objective t is in N): the
+// equalisation options set on the shared application must not reach it.
 void set_least_violation_options(Ipopt::OptionsList& options) {
   options.SetStringValue("hessian_approximation", "limited-memory");
   options.SetNumericValue("obj_scaling_factor", 1.0);
