@@ -1,16 +1,14 @@
 #!/usr/bin/env bash
 # Installs what the tests need, builds pantopt with warnings as errors and runs the whole test
-# suite with ctest (arguments go to that ctest, e.g. -L layering, -LE install, -R Kriging; the
-# sanitizer stage's library programs run whole, its whole-suite ctest takes them too). Then, unless
-# PANTOPT_SANITIZERS=0:
+# suite with ctest (arguments go to that ctest and to the sanitizer stage's, e.g. -L layering,
+# -LE install, -R Kriging). Then, unless PANTOPT_SANITIZERS=0:
 # - in build-asan, built with AddressSanitizer + UndefinedBehaviorSanitizer (LeakSanitizer too;
-#   -O1 -g0; no benchmarks or header examples): by default (CI) the library layers' test programs
-#   (core, surrogate, optimize, doe, pantograph); with PANTOPT_SANITIZE_ALL=1 the pantopt
-#   executable and every test program, the app's end-to-end and report tests included (each
-#   starting the sanitized pantopt), left out there by PANTOPT_ASAN_EXCLUDE (a ctest -LE regex,
-#   default install|layering|slurm: no memory of pantopt's to check in the first two; the
-#   scheduler's waits in the third). The whole suite takes CI past its 40 minutes on 2 cores
-#   (measured estimate 43 min), so CI runs the library programs only;
+#   -O1 -g0; no benchmarks or header examples): the pantopt executable and every test program,
+#   and the whole suite again there with ctest, the app's end-to-end and report tests included
+#   (each starting the sanitized pantopt), less PANTOPT_ASAN_EXCLUDE (a ctest -LE regex, default
+#   install|layering|slurm: no memory of pantopt's to check in the first two; the scheduler's
+#   waits in the third). PANTOPT_SANITIZE_ALL=0 builds and runs the library layers' test programs
+#   only (core, surrogate, optimize, doe, pantograph), for a quicker local check;
 # - the three libFuzzer targets (campaign file, CSV tables, pipeline results) for
 #   PANTOPT_FUZZ_SECONDS each (default 30; scripts/fuzz.sh, clang, build-fuzz).
 # Each stage prints its time. docs/reliability.md.
@@ -25,7 +23,7 @@ start=$SECONDS
 cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Release "-DCMAKE_CXX_FLAGS_RELEASE=-O1 -g0" \
   -DPANTOPT_SANITIZE=address,undefined -DPANTOPT_BUILD_BENCH=OFF -DPANTOPT_WERROR=ON \
   -DPANTOPT_UNITY_TESTS=ON -DCMAKE_GTEST_DISCOVER_TESTS_DISCOVERY_MODE=PRE_TEST >/dev/null
-if [ "${PANTOPT_SANITIZE_ALL:-0}" = 1 ]; then
+if [ "${PANTOPT_SANITIZE_ALL:-1}" = 1 ]; then
   # The executable and every test program (the header examples, compiled by the normal build
   # already, and the benchmarks are not built here).
   mapfile -t test_programs < <(grep -ho -E '(pantopt_test|add_executable)\(test_[a-z_0-9]+' \
@@ -43,17 +41,12 @@ else
   echo "test: sanitizer build took $((SECONDS - start)) s"
   start=$SECONDS
   export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1}
-  # Each program's tests, found by running it (the other targets are not built here), less the
-  # noisy campaigns over speeds (PANTOPT_ASAN_SKIP_TESTS, a gtest negative filter): a whole noisy
-  # campaign of 40 to 90 Kriging fits each takes over 10 minutes under ASan at -O1; the noise-free
-  # campaigns over speeds run the same code here, and the normal stage runs those two too.
-  asan_skipped_tests=${PANTOPT_ASAN_SKIP_TESTS:-SpeedRangeRunner.Noisy*:SpeedRangeRunner.Rerunning*}
+  # Each program's tests, found by running it (the other targets are not built here).
   for program in "${library_tests[@]}"; do
     binary=$(find build-asan/tests -type f -name "$program" -perm -u+x | head -n 1)
     [ -n "$binary" ] || { echo "test: $program was not built in build-asan" >&2; exit 1; }
     echo "test: $program under ASan + UBSan"
-    (cd "$(dirname "$binary")" &&
-      timeout 1800 "./$program" --gtest_brief=1 "--gtest_filter=-$asan_skipped_tests")
+    (cd "$(dirname "$binary")" && timeout 1800 "./$program" --gtest_brief=1)
   done
 fi
 echo "test: sanitizer suite took $((SECONDS - start)) s"
