@@ -43,6 +43,23 @@ if(PANTOPT_SANITIZE)
   endif()
 endif()
 
+# PANTOPT_NATIVE: every target this project builds, for this machine's instruction set up to
+# AVX2 / FMA (-march=native -mno-avx512f; bench/README.md measures the gain). Off by default, so
+# that binaries run on any x86-64. All targets alike, and Eigen's alignment held at 16 bytes:
+# Eigen objects built for different alignments must never meet (in this project's layers, or in
+# Ceres, which Debian builds for SSE2). AVX-512 is left out (GCC 12 reports its own AVX-512
+# headers as maybe uninitialised). With GCC, -Wno-array-bounds: GCC 12 reports Eigen's 4-wide
+# packet loop as reading past a Vector2d copied into a VectorXd, a branch the size rules out at
+# run time (a known false positive), which -Werror would turn into a failed build.
+option(PANTOPT_NATIVE "Build for this machine's CPU (-march=native, without AVX-512)" OFF)
+if(PANTOPT_NATIVE)
+  add_compile_options(-march=native -mno-avx512f)
+  add_compile_definitions(EIGEN_MAX_ALIGN_BYTES=16)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    add_compile_options(-Wno-array-bounds)
+  endif()
+endif()
+
 # libFuzzer targets in fuzz/ (scripts/fuzz.sh): clang only, in a build directory of their own
 # (-DPANTOPT_FUZZ=ON -DCMAKE_CXX_COMPILER=clang++). The layers are built with coverage
 # instrumentation, AddressSanitizer and UndefinedBehaviorSanitizer.
