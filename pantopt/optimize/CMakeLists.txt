@@ -1,6 +1,7 @@
 pantopt_layer(optimize
   SOURCES
     detail/equalisation_functions.cpp
+    detail/grid_starts.cpp
     detail/ipopt_solve.cpp
     detail/limit_report.cpp
     equalisation.cpp

@@ -10,6 +10,7 @@
 
 #include "pantopt/core/error.hpp"
 #include "pantopt/optimize/detail/equalisation_functions.hpp"
+#include "pantopt/optimize/detail/grid_starts.hpp"
 #include "pantopt/optimize/detail/ipopt_solve.hpp"
 #include "pantopt/optimize/detail/limit_report.hpp"
 
@@ -44,44 +45,6 @@ struct GridScan {
   std::vector<double> starts_deg;
 };
 
-// The grid angles worth an Ipopt start: of each pair of neighbours where m_down - m_up changes
-// sign the one nearer zero, and each local minimum of (m_down - m_up)^2 (strictly below its left
-// neighbour, not above its right one: one angle per plateau). Ordered inside the window first,
-// then by objective, then by angle; at most `limit`; never empty.
-std::vector<double> grid_starts(const EqualisationFunctions& f, const std::vector<AngleState>& s,
-                                int limit) {
-  struct Start {
-    bool feasible;
-    double objective_N2;
-    std::size_t index;
-  };
-  std::vector<Start> starts;
-  std::vector<bool> taken(s.size(), false);
-  const auto add = [&](std::size_t i) {
-    if (taken[i]) return;
-    taken[i] = true;
-    starts.push_back({f.violation_N(s[i]) <= kFeasibilityToleranceN, s[i].objective_N2(), i});
-  };
-  for (std::size_t i = 0; i < s.size(); ++i) {
-    const double here = s[i].objective_N2();
-    const bool below_left = i == 0 || here < s[i - 1].objective_N2();
-    const bool not_above_right = i + 1 == s.size() || here <= s[i + 1].objective_N2();
-    if (below_left && not_above_right) add(i);
-    if (i + 1 < s.size() && (s[i].mismatch_N() < 0.0) != (s[i + 1].mismatch_N() < 0.0))
-      add(std::abs(s[i].mismatch_N()) <= std::abs(s[i + 1].mismatch_N()) ? i : i + 1);
-  }
-  if (starts.empty()) add(0);
-  std::sort(starts.begin(), starts.end(), [](const Start& a, const Start& b) {
-    if (a.feasible != b.feasible) return a.feasible;
-    if (a.objective_N2 != b.objective_N2) return a.objective_N2 < b.objective_N2;
-    return a.index < b.index;
-  });
-  std::vector<double> angles;
-  for (std::size_t k = 0; k < starts.size() && angles.size() < static_cast<std::size_t>(limit); ++k)
-    angles.push_back(s[starts[k].index].angle_deg);
-  return angles;
-}
-
 GridScan scan(const EqualisationFunctions& f) {
   const EqualisationProblem& p = f.problem();
   GridScan grid;
@@ -104,7 +67,7 @@ GridScan scan(const EqualisationFunctions& f) {
     }
   }
   grid.rms_slope_N_per_deg = std::sqrt(slope_sum_sq / kGridPoints);
-  grid.starts_deg = grid_starts(f, states, p.starts);
+  grid.starts_deg = detail::grid_starts(f, states, p.starts);
   return grid;
 }
 
@@ -192,8 +155,8 @@ Optimum EqualisationSolver::run() const {
   const GridScan grid = scan(f);
   detail::IpoptSettings settings;
   settings.print = problem_.print_ipopt;
-  // With f / slope^2 the scaled objective's gradient is about the distance to the root in deg,
-  // so Ipopt's tolerance reads as an angle accuracy.
+  // With f / slope^2 the scaled objective's gradient is about twice the distance to the root in
+  // deg (where |D'| is about the rms slope), so Ipopt's tolerance reads as an angle accuracy.
   if (grid.rms_slope_N_per_deg > kFlatSlopeNPerDeg) {
     settings.objective_scale = 1.0 / (grid.rms_slope_N_per_deg * grid.rms_slope_N_per_deg);
   }

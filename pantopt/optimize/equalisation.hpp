@@ -20,8 +20,9 @@
 // first that converges inside the window to a root; the scan's best feasible angle is a further
 // start when it beats them all. Ipopt's tolerance is 1e-10 on the scaled gradient (about 5e-11
 // deg); where round-off in the surrogates' means stops short of that, an iterate within 1e-4
-// (about 5e-5 deg) ends as Solved_To_Acceptable_Level. When no angle satisfies the window in both
-// directions, the result says so (feasible = false) and gives the least-violating angle (min t
+// (5e-5 (s/|D'|)^2 deg, s the grid's rms slope of D = m_down - m_up: about 5e-5 deg where the
+// local slope is about s) ends as Solved_To_Acceptable_Level. When no angle satisfies the window in
+// both directions, the result says so (feasible = false) and gives the least-violating angle (min t
 // subject to min - t <= contact_d - K s_d, contact_d + K s_d <= max + t; limited-memory Hessian),
 // with the limits it breaks; it never reports that angle as optimal. `feasible` is always decided
 // by checking the window at the reported angle (1e-6 N).
@@ -61,7 +62,8 @@ struct EqualisationProblem {
   // Inputs appended after the angle in each surrogate's input vector (e.g. {speed_kmh}); empty
   // when the models take the angle alone.
   std::vector<double> extra_inputs;
-  // At most this many Ipopt starts, chosen from the grid scan (see above).
+  // At most this many Ipopt starts, chosen from the grid scan (see above); the scan's best feasible
+  // angle may add one more solve.
   int starts = 5;
   bool print_ipopt = false;
   // K >= 0: the window holds mean contact +/- K predictive sd in each direction (0: the mean).

@@ -3,8 +3,10 @@
 #include <coin/IpIpoptApplication.hpp>
 #include <coin/IpTNLP.hpp>
 
+#include <coin/IpException.hpp>
 #include <coin/IpSolveStatistics.hpp>
 
+#include <atomic>
 #include <exception>
 #include <optional>
 
@@ -330,9 +332,10 @@ void set_common_options(Ipopt::OptionsList& options, bool print) {
 // to the root in deg (see EqualisationSolver::run()), so tol 1e-10 asks for the angle to 5e-11 deg:
 // often below the round-off of the Kriging means (m_down - m_up jitters by 2e-5 N at n = 10 in
 // bench_kriging_gbench, by 2e-7 N at n = 100), where Ipopt wandered to max_iter or a failed
-// restoration. An iterate within 1e-4 (about 5e-5 deg, far below any root_sd_deg or campaign
-// tolerance) and inside the window by pantopt's own 1e-6 N ends the solve as
-// Solved_To_Acceptable_Level after Ipopt's 15 acceptable iterates or a failed line search.
+// restoration. An iterate within 1e-4 (5e-5 (s/|D'|)^2 deg, s the rms slope: about 5e-5 deg where
+// the local slope is about s; far below any root_sd_deg or campaign tolerance) and inside the
+// window by pantopt's own 1e-6 N ends the solve as Solved_To_Acceptable_Level after Ipopt's 15
+// acceptable iterates or a failed line search.
 void set_equalisation_options(Ipopt::OptionsList& options, double objective_scale) {
   options.SetStringValue("hessian_approximation", "exact");
   options.SetNumericValue("obj_scaling_factor", objective_scale);
@@ -364,14 +367,46 @@ SolveOutcome outcome_of(Ipopt::IpoptApplication& app, Ipopt::ApplicationReturnSt
   return outcome;
 }
 
+// Whether a solve got as far as Ipopt's algorithm: only then may the next start re-solve the same
+// problem object (ReOptimizeTNLP throws INVALID_WARMSTART outside Ipopt's own try block otherwise).
+bool built_algorithm(Ipopt::ApplicationReturnStatus status) {
+  switch (status) {
+    case Ipopt::Invalid_Option:
+    case Ipopt::Invalid_Problem_Definition:
+    case Ipopt::Unrecoverable_Exception:
+    case Ipopt::NonIpopt_Exception_Thrown:
+    case Ipopt::Insufficient_Memory:
+    case Ipopt::Internal_Error:
+      return false;
+    default:
+      return true;
+  }
+}
+
+// Runs an Ipopt call; an Ipopt exception that escapes it becomes a pantopt::Error.
+template <typename Call>
+Ipopt::ApplicationReturnStatus guarded(const char* what, Call call) {
+  try {
+    return call();
+  } catch (const Ipopt::IpoptException& e) {
+    throw Error(std::string("equalisation: Ipopt failed in the ") + what +
+                " solve: " + e.Message() +
+                " (check the Ipopt installation and its linear solver; rerun with print_ipopt for "
+                "Ipopt's log)");
+  }
+}
+
 }  // namespace
 
 struct IpoptSession::State {
   const EqualisationFunctions& functions;
   IpoptSettings settings;
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app;
-  Ipopt::SmartPtr<EqualisationNlp> equalisation;  // null until the first start
+  // Null until the first start, and again after a solve that never reached Ipopt's algorithm.
+  Ipopt::SmartPtr<EqualisationNlp> equalisation;
 };
+
+static std::atomic<long> equalisation_solve_count{0};  // see equalisation_solves_in_process()
 
 IpoptSession::IpoptSession(const EqualisationFunctions& functions, const IpoptSettings& settings)
     : state_(new State{functions, settings, IpoptApplicationFactory(), nullptr}) {
@@ -387,15 +422,22 @@ IpoptSession::~IpoptSession() = default;
 
 SolveOutcome IpoptSession::solve_equalisation(double start_deg) {
   State& s = *state_;
+  ++equalisation_solve_count;
   Ipopt::ApplicationReturnStatus status;
   if (Ipopt::IsNull(s.equalisation)) {
     s.equalisation = new EqualisationNlp(s.functions, start_deg);
-    status = s.app->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(Ipopt::GetRawPtr(s.equalisation)));
+    status = guarded("equalisation", [&] {
+      return s.app->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(Ipopt::GetRawPtr(s.equalisation)));
+    });
   } else {
     s.equalisation->restart(start_deg);
-    status = s.app->ReOptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(Ipopt::GetRawPtr(s.equalisation)));
+    status = guarded("equalisation", [&] {
+      return s.app->ReOptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(Ipopt::GetRawPtr(s.equalisation)));
+    });
   }
-  return outcome_of(*s.app, status, *s.equalisation, start_deg);
+  const Ipopt::SmartPtr<EqualisationNlp> solved = s.equalisation;
+  if (!built_algorithm(status)) s.equalisation = nullptr;  // the next start begins anew
+  return outcome_of(*s.app, status, *solved, start_deg);
 }
 
 SolveOutcome IpoptSession::solve_least_violation(double start_deg) {
@@ -405,13 +447,16 @@ SolveOutcome IpoptSession::solve_least_violation(double start_deg) {
   Ipopt::SmartPtr<LeastViolationNlp> nlp = new LeastViolationNlp(s.functions, start_deg, start_t_N);
   Ipopt::OptionsList& options = *s.app->Options();
   set_least_violation_options(options);
-  const Ipopt::ApplicationReturnStatus status =
-      s.app->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(Ipopt::GetRawPtr(nlp)));
+  const Ipopt::ApplicationReturnStatus status = guarded("least-violation", [&] {
+    return s.app->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(Ipopt::GetRawPtr(nlp)));
+  });
   // The application now holds the least-violation problem: a later equalisation start begins a
   // new OptimizeTNLP.
   s.equalisation = nullptr;
   set_equalisation_options(options, s.settings.objective_scale);
   return outcome_of(*s.app, status, *nlp, start_deg);
 }
+
+long IpoptSession::equalisation_solves_in_process() { return equalisation_solve_count.load(); }
 
 }  // namespace pantopt::optimize::detail

@@ -30,7 +30,9 @@ struct SolveOutcome {
 
 // One IpoptApplication, initialised once, for every solve of one EqualisationSolver::run(): the
 // equalisation problem re-solved from each start (ReOptimizeTNLP on the same problem object), and
-// the least-violation fallback.
+// the least-violation fallback. A solve that stops before Ipopt's algorithm (e.g. Invalid_Option)
+// makes the next start a fresh OptimizeTNLP; an Ipopt exception escaping a solve is a
+// pantopt::Error.
 class IpoptSession {
  public:
   IpoptSession(const EqualisationFunctions& functions, const IpoptSettings& settings);
@@ -46,6 +48,9 @@ class IpoptSession {
   // contact_d + K s_d <= max + t in both directions (K = robust_k): the angle whose largest
   // window violation is smallest.
   SolveOutcome solve_least_violation(double start_deg);
+
+  // How many equalisation solves all sessions of this process have run (for tests of the starts).
+  static long equalisation_solves_in_process();
 
  private:
   struct State;  // Ipopt's types stay inside ipopt_solve.cpp
