@@ -59,6 +59,34 @@ TEST(GridStarts, OneAnglePerPlateau) {
   EXPECT_EQ(starts_for(wide_problem(1e4), down, up, 5), (std::vector<double>{-10.0}));
 }
 
+// D = 1 up to 0 deg, then 1 - 4x: the sign change between 0 and 1 gives 0 (nearer zero), not a
+// local minimum of D^2 (equal to its left neighbour); the plateau gives -10.
+TEST(GridStarts, TheSignChangeNeighbourNearerZero) {
+  const AnalyticSurrogate up = AnalyticSurrogate::line(100.0, 0.0, 1.0);
+  const AnalyticSurrogate down{[](double x) { return 101.0 - (x > 0.0 ? 4.0 * x : 0.0); },
+                               [](double x) { return x > 0.0 ? -4.0 : 0.0; }, 1.0};
+  EXPECT_EQ(starts_for(wide_problem(1e4), down, up, 5), (std::vector<double>{-10.0, 0.0}));
+}
+
+// Gauss-Newton (2 D'^2 alone) vanishes at a local minimum of |D|: from next to the one of
+// D = -x^3 + 13x + 18.1 at -2.08 deg (D = 0.06, away from any root) the exact Hessian takes 12
+// and 11 iterations from -2.0 and -2.3 deg; Gauss-Newton took 170 and 21 and ended more than
+// 1e-4 deg from it.
+TEST(IpoptHessian, NextToALocalMinimumOfTheMismatch) {
+  const EqualisationProblem problem = wide_problem(1e4);
+  const AnalyticSurrogate up = AnalyticSurrogate::line(100.0, 0.0, 1.0);
+  const AnalyticSurrogate down{[](double x) { return 100.0 - x * x * x + 13.0 * x + 18.1; },
+                               [](double x) { return -3.0 * x * x + 13.0; }, 1.0};
+  const EqualisationFunctions f(problem, down, up);
+  IpoptSession ipopt(f, {false, 1.0 / 400.0});
+  for (double start : {-2.0, -2.3}) {
+    const SolveOutcome o = ipopt.solve_equalisation(start);
+    EXPECT_TRUE(o.converged) << o.status;
+    EXPECT_NEAR(o.angle_deg, -std::sqrt(13.0 / 3.0), 1e-4);
+    EXPECT_LE(o.iterations, 12);
+  }
+}
+
 long solves_in(const EqualisationProblem& problem, const AnalyticSurrogate& down,
                const AnalyticSurrogate& up, Optimum& o) {
   const long before = IpoptSession::equalisation_solves_in_process();
