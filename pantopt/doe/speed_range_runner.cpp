@@ -34,6 +34,7 @@ struct SpeedRound {
   // Samples unused: a proposal of one angle never refits the models (batch_proposal.hpp).
   DirectionModels models{{}, {surrogate::SampleSet(2), surrogate::SampleSet(2)}};
   std::vector<Evaluation> evaluations;  // finished at its speed
+  double slope_N_per_deg = 0.0;         // dD/d angle of its models at the estimate
   double noise_floor_deg = 0.0;         // of one pair at the estimate (0 without a nugget)
   double accepted_sd_deg = 0.0;         // the root sd its verification accepts
   std::vector<double> proposal;         // its next angle (empty: nothing left to learn there)
@@ -142,8 +143,9 @@ std::vector<CampaignResult> SpeedRangeRunner::run() {
       const auto& up = r.models.model(Direction::upstream);
       const auto equalisation = detail::equalisation_of(*states[i].problem);
       r.estimate = optimize::EqualisationSolver(equalisation, down, up).run();
-      r.noise_floor_deg =
-          noise_floor_deg(MismatchModel(down, up, equalisation.extra_inputs), r.estimate.angle_deg);
+      const MismatchModel mismatch(down, up, equalisation.extra_inputs);
+      r.slope_N_per_deg = mismatch.predict(r.estimate.angle_deg).slope_N_per_deg;
+      r.noise_floor_deg = noise_floor_deg(mismatch, r.estimate.angle_deg);
     }
     // One model averages the pairs of every speed, so the root sd at any speed may go down to
     // half the smallest floor (that of the speed where a pair locates the zero best).
@@ -209,10 +211,7 @@ std::vector<CampaignResult> SpeedRangeRunner::run() {
       o.root_sd_deg = r.estimate.root_sd_deg;
       o.feasible = r.estimate.feasible;
       o.accepted_sd_deg = r.accepted_sd_deg;
-      o.slope_N_per_deg = MismatchModel(r.models.model(Direction::downstream),
-                                        r.models.model(Direction::upstream), {})
-                              .predict(r.estimate.angle_deg)
-                              .slope_N_per_deg;
+      o.slope_N_per_deg = r.slope_N_per_deg;
       if (!r.proposal.empty()) o.proposal_deg = r.proposal.front();
       o.open = std::find(open.begin(), open.end(), &r) != open.end();
       options.push_back(o);

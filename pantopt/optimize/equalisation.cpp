@@ -1,6 +1,5 @@
 #include "pantopt/optimize/equalisation.hpp"
 
-#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <optional>
