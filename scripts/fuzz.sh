@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer targets of fuzz/ with clang (build directory build-fuzz, -DPANTOPT_FUZZ=ON:
-# coverage, AddressSanitizer, UndefinedBehaviorSanitizer) and runs each for SECONDS (default 60),
-# starting from its committed seeds in fuzz/corpus/<target>/ (copied; what a run adds stays in
-# build-fuzz/corpus/). Exits non-zero on the first finding; the input that caused it is written
-# to build-fuzz/findings/ (replay: build-fuzz/fuzz/<target> build-fuzz/findings/<file>).
+# coverage, AddressSanitizer, UndefinedBehaviorSanitizer) and runs them side by side, each for
+# SECONDS (default 60) from its committed seeds in fuzz/corpus/<target>/ (copied; what a run adds
+# stays in build-fuzz/corpus/). Exits non-zero when a target found something; the input that
+# caused it is written to build-fuzz/findings/ (replay: build-fuzz/fuzz/<target> build-fuzz/findings/<file>).
 #
 #   scripts/fuzz.sh            # each target 60 s
 #   scripts/fuzz.sh 300        # each target 5 min
@@ -24,7 +24,10 @@ cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release "-DCMAKE_CXX_FLAGS_RELEASE=-O1
   "${launcher[@]}" >/dev/null
 cmake --build "$build" -j"$jobs" --target "${targets[@]}"
 
+# The targets run side by side (libFuzzer is single-threaded; on 2 cores three targets of 60 s
+# take about 65 s of wall time, each with 40 s or more of CPU).
 mkdir -p "$build/findings"
+pids=()
 for target in "${targets[@]}"; do
   seeds="fuzz/corpus/${target#fuzz_}"
   corpus="$build/corpus/${target#fuzz_}"
@@ -33,13 +36,24 @@ for target in "${targets[@]}"; do
     [ -e "$corpus/${seed##*/}" ] || cp "$seed" "$corpus/"
   done
   echo "fuzz: $target for $seconds s (seeds $seeds)"
-  if ! "$build/fuzz/$target" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
+  "$build/fuzz/$target" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
     -print_final_stats=1 -artifact_prefix="$build/findings/$target-" "$corpus" \
-    >"$build/$target.log" 2>&1; then
-    tail -n 60 "$build/$target.log"
-    echo "fuzz: $target found a problem; the input is in $build/findings/" >&2
-    exit 1
-  fi
-  grep -E '^stat::number_of_executed_units|^stat::new_units_added' "$build/$target.log" || true
+    >"$build/$target.log" 2>&1 &
+  pids+=($!)
 done
+found=()
+for i in "${!targets[@]}"; do
+  target=${targets[$i]}
+  if wait "${pids[$i]}"; then
+    echo "fuzz: $target: $(grep -E '^stat::(number_of_executed_units|new_units_added)' \
+      "$build/$target.log" | tr '\n' ' ')"
+  else
+    tail -n 60 "$build/$target.log"
+    found+=("$target")
+  fi
+done
+if [ ${#found[@]} -gt 0 ]; then
+  echo "fuzz: ${found[*]} found a problem; the inputs are in $build/findings/" >&2
+  exit 1
+fi
 echo "fuzz: no finding in ${targets[*]}"

@@ -10,7 +10,7 @@
 #   waits in the third). PANTOPT_SANITIZE_ALL=0 builds and runs the library layers' test programs
 #   only (core, surrogate, optimize, doe, pantograph), for a quicker local check;
 # - the three libFuzzer targets (campaign file, CSV tables, pipeline results) for
-#   PANTOPT_FUZZ_SECONDS each (default 30; scripts/fuzz.sh, clang, build-fuzz).
+#   PANTOPT_FUZZ_SECONDS each (default 60, side by side; scripts/fuzz.sh, clang, build-fuzz).
 # Each stage prints its time. docs/reliability.md.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -51,5 +51,5 @@ else
 fi
 echo "test: sanitizer suite took $((SECONDS - start)) s"
 start=$SECONDS
-scripts/fuzz.sh "${PANTOPT_FUZZ_SECONDS:-30}"
+scripts/fuzz.sh "${PANTOPT_FUZZ_SECONDS:-60}"
 echo "test: fuzzing took $((SECONDS - start)) s"

@@ -78,7 +78,7 @@ TEST(IpoptHessian, NextToALocalMinimumOfTheMismatch) {
   const AnalyticSurrogate down{[](double x) { return 100.0 - x * x * x + 13.0 * x + 18.1; },
                                [](double x) { return -3.0 * x * x + 13.0; }, 1.0};
   const EqualisationFunctions f(problem, down, up);
-  IpoptSession ipopt(f, {false, 1.0 / 400.0});
+  IpoptSession ipopt(f, {false, 1.0 / 400.0, {}});
   for (double start : {-2.0, -2.3}) {
     const SolveOutcome o = ipopt.solve_equalisation(start);
     EXPECT_TRUE(o.converged) << o.status;
@@ -135,7 +135,7 @@ TEST(IpoptHessian, CurvedActiveLimitInFewIterations) {
   const AnalyticSurrogate down{[](double x) { return 30.0 + 2.0 * x + 0.3 * x * x - (x - 12.0); },
                                [](double x) { return 1.0 + 0.6 * x; }, 1.0};
   const EqualisationFunctions f(problem, down, up);
-  IpoptSession ipopt(f, {false, 1.0});
+  IpoptSession ipopt(f, {false, 1.0, {}});
   const SolveOutcome o = ipopt.solve_equalisation(5.0);
   EXPECT_TRUE(o.converged) << o.status;
   EXPECT_LE(o.iterations, 8);

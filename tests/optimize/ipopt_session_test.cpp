@@ -3,7 +3,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
+#include <utility>
 
+#include "pantopt/core/error.hpp"
 #include "support/analytic_surrogate.hpp"
 
 namespace pantopt::optimize::detail {
@@ -27,7 +30,7 @@ TEST(IpoptSession, ConvergesInFewIterationsWithTheHessian) {
   const EqualisationProblem problem;
   const AnalyticSurrogate down = cubic_down(), up = wavy_up();
   const EqualisationFunctions f(problem, down, up);
-  IpoptSession ipopt(f, {false, 1.0 / 100.0});
+  IpoptSession ipopt(f, {false, 1.0 / 100.0, {}});
   const SolveOutcome near = ipopt.solve_equalisation(7.2);
   EXPECT_EQ(near.status, "Solve_Succeeded");
   EXPECT_TRUE(near.converged);
@@ -45,9 +48,9 @@ TEST(IpoptSession, ReSolvingFromAStartRepeatsItsResult) {
   const EqualisationProblem problem;
   const AnalyticSurrogate down = cubic_down(), up = wavy_up();
   const EqualisationFunctions f(problem, down, up);
-  IpoptSession first(f, {false, 1.0 / 100.0});
+  IpoptSession first(f, {false, 1.0 / 100.0, {}});
   const SolveOutcome alone = first.solve_equalisation(3.0);
-  IpoptSession second(f, {false, 1.0 / 100.0});
+  IpoptSession second(f, {false, 1.0 / 100.0, {}});
   second.solve_equalisation(-12.0);
   second.solve_least_violation(0.0);
   second.solve_equalisation(14.0);
@@ -55,6 +58,42 @@ TEST(IpoptSession, ReSolvingFromAStartRepeatsItsResult) {
   EXPECT_EQ(after.status, alone.status);
   EXPECT_EQ(after.iterations, alone.iterations);
   EXPECT_EQ(after.angle_deg, alone.angle_deg);
+}
+
+// A solve that fails before Ipopt's algorithm (here: a linear solver this Ipopt cannot load) is
+// an outcome, not an exception, and the next start begins with a fresh problem: re-solving the
+// old one would throw INVALID_WARMSTART.
+TEST(IpoptSession, ASolveThatCannotStartIsAnOutcomeAndTheNextStartsAfresh) {
+  const EqualisationProblem problem;
+  const AnalyticSurrogate down = cubic_down(), up = wavy_up();
+  const EqualisationFunctions f(problem, down, up);
+  IpoptSettings settings{false, 1.0 / 100.0, {{"linear_solver", "ma27"}}};
+  IpoptSession ipopt(f, settings);
+  for (double start_deg : {3.0, -5.0}) {
+    const SolveOutcome o = ipopt.solve_equalisation(start_deg);
+    EXPECT_FALSE(o.converged);
+    EXPECT_EQ(o.status, "Invalid_Option");
+    EXPECT_EQ(o.angle_deg, start_deg);
+    EXPECT_EQ(o.iterations, 0);
+  }
+}
+
+// An option Ipopt does not know, or a value it does not accept, stops the session at once with
+// the option named.
+TEST(IpoptSession, AnOptionIpoptRefusesIsAnErrorNamingIt) {
+  const EqualisationProblem problem;
+  const AnalyticSurrogate down = cubic_down(), up = wavy_up();
+  const EqualisationFunctions f(problem, down, up);
+  for (const auto& [name, value] :
+       {std::pair<std::string, std::string>{"no_such_option", "yes"}, {"mu_strategy", "bogus"}}) {
+    try {
+      IpoptSession ipopt(f, {false, 1.0, {{name, value}}});
+      ADD_FAILURE() << name << " was accepted";
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find(name + " = \"" + value + "\""), std::string::npos)
+          << e.what();
+    }
+  }
 }
 
 }  // namespace

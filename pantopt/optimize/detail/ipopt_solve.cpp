@@ -413,6 +413,9 @@ IpoptSession::IpoptSession(const EqualisationFunctions& functions, const IpoptSe
   Ipopt::OptionsList& options = *state_->app->Options();
   set_common_options(options, settings.print);
   set_equalisation_options(options, settings.objective_scale);
+  for (const auto& [name, value] : settings.string_options)
+    if (!options.SetStringValue(name, value))
+      throw Error("equalisation: Ipopt refused the option " + name + " = \"" + value + "\"");
   if (state_->app->Initialize("") != Ipopt::Solve_Succeeded) {
     throw Error("equalisation: Ipopt could not be initialised (check the Ipopt installation)");
   }

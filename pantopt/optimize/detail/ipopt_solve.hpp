@@ -10,6 +10,8 @@
 
 #include <memory>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "pantopt/optimize/detail/equalisation_functions.hpp"
 
@@ -18,6 +20,10 @@ namespace pantopt::optimize::detail {
 struct IpoptSettings {
   bool print = false;            // Ipopt's iteration log and banner
   double objective_scale = 1.0;  // multiplies (m_down - m_up)^2 (Ipopt's obj_scaling_factor)
+  // More Ipopt string options (name, value), set after pantopt's own: for tests that make Ipopt
+  // fail (e.g. linear_solver "ma27" where HSL is absent). A name or value Ipopt refuses is a
+  // pantopt::Error.
+  std::vector<std::pair<std::string, std::string>> string_options;
 };
 
 struct SolveOutcome {
