@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <string>
 #include <vector>
 
 #include "pantopt/core/results_store.hpp"
@@ -151,8 +152,8 @@ CliResult run_as_nobody(const CliWorkspace& work, const std::string& args) {
   return result;
 }
 
-// status, fit and optimize read a store they may not write (a colleague's, a read-only mount):
-// they used to fail to open it at all.
+// status, fit, optimize, export and report read a store they may not write (a colleague's, a
+// read-only mount): they used to fail to open it at all.
 TEST(StatusCli, AReadOnlyStoreIsListedFittedAndOptimisedWithoutRecording) {
   if (::geteuid() != 0 || !std::filesystem::exists("/usr/bin/setpriv"))
     GTEST_SKIP() << "needs root and setpriv to run pantopt as another user";
@@ -176,6 +177,19 @@ TEST(StatusCli, AReadOnlyStoreIsListedFittedAndOptimisedWithoutRecording) {
   ASSERT_EQ(optimum.exit_status, 0) << optimum.err;
   EXPECT_NE(optimum.err.find("the optimum is not recorded"), std::string::npos) << optimum.err;
   EXPECT_TRUE(json::parse(optimum.out).contains("angle_deg")) << optimum.out;
+  const CliResult exported = run_as_nobody(work, "export --store study.db --format json");
+  ASSERT_EQ(exported.exit_status, 0) << exported.err;
+  EXPECT_EQ(json::parse(exported.out).at("evaluations").size(), 10u) << exported.out;
+  // The report goes where nobody may write: a fresh folder of its own under /tmp.
+  const auto report_dir =
+      std::filesystem::temp_directory_path() / ("pantopt-ro-report-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(report_dir);
+  std::filesystem::permissions(report_dir, std::filesystem::perms::all);
+  const std::string report = (report_dir / "study.html").string();
+  const CliResult reported = run_as_nobody(work, "report --store study.db --out '" + report + "'");
+  EXPECT_EQ(reported.exit_status, 0) << reported.err;
+  EXPECT_NE(read_text(report).find("<svg"), std::string::npos);
+  std::filesystem::remove_all(report_dir);
   EXPECT_EQ(read_text(store), before);
   // Its owner still records there.
   std::filesystem::permissions(store, std::filesystem::perms(0644));
