@@ -81,6 +81,23 @@ void expect_a_spaced_batch_near_the_root(const std::vector<double>& next,
   }
 }
 
+// max_parallel = 10000 does not spend the budget in one clustered batch: the batch stops when the
+// window near the root holds no more angle a tolerance from the others.
+TEST(BatchProposal, AHugeBatchSizeStopsWhenTheWindowNearTheRootIsFull) {
+  const std::vector<double> evaluated{-17.0, -5.0, 5.0, 17.0};
+  const auto models = fit_direction_models(smooth_pair(evaluated), 350.0, {});
+  const MismatchModel mismatch(models.model(Direction::downstream),
+                               models.model(Direction::upstream), {});
+  const RootPosterior root = root_posterior(mismatch, 4.0);
+  ProposalSettings settings;
+  settings.batch = 10000;
+  const auto next = propose_angles(models, 4.0, evaluated, settings);
+  const double half_width = kRootWindowSd * std::max(root.sd_deg, settings.tolerance_deg);
+  EXPECT_GE(next.size(), 2u);
+  EXPECT_LE(next.size(), static_cast<std::size_t>(2.0 * half_width / settings.tolerance_deg) + 1);
+  expect_a_spaced_batch_near_the_root(next, evaluated, 4.0, root.sd_deg, settings.tolerance_deg);
+}
+
 TEST(BatchProposal, ABatchOfKrigingModelsHoldsSpacedAnglesNearTheRoot) {
   const std::vector<double> evaluated{-17.0, -5.0, 5.0, 17.0};
   const auto models = fit_direction_models(smooth_pair(evaluated), 350.0, {});
