@@ -78,10 +78,10 @@ int main(int argc, char** argv) {
     options.kernel = pantopt::surrogate::KernelKind::matern52;
     options.trend = pantopt::surrogate::TrendKind::constant;
     options.starts = starts;
-    pantopt::surrogate::Kriging model(options);
+    const pantopt::surrogate::KrigingBuilder builder(options);
 
     auto start = std::chrono::steady_clock::now();
-    model.fit(train);
+    const pantopt::surrogate::Kriging model = builder.train_kriging(train);
     const double fit_s = seconds_since(start);
 
     // Mean alone, then mean and variance, each by one predict_batch() call over the test rows;

@@ -17,7 +17,7 @@
 
 #include "pantopt/doe/batch_proposal.hpp"
 #include "pantopt/optimize/equalisation.hpp"
-#include "pantopt/surrogate/factory.hpp"
+#include "pantopt/surrogate/builder.hpp"
 #include "pantopt/surrogate/kriging.hpp"
 #include "pantopt/surrogate/kriging/likelihood.hpp"
 #include "pantopt/surrogate/surrogate_options.hpp"
@@ -76,16 +76,16 @@ BENCHMARK(BM_LikelihoodGradient)->Arg(100)->Arg(1000)->Arg(2000)->Unit(benchmark
 void BM_Fit(benchmark::State& state) {
   const surrogate::SampleSet data = smooth_3d(static_cast<int>(state.range(0)), 2);
   for (auto _ : state) {
-    surrogate::Kriging model(one_start());
-    model.fit(data);
+    const surrogate::Kriging model = surrogate::KrigingBuilder(one_start()).train_kriging(data);
     benchmark::DoNotOptimize(model.summary().log_likelihood);
   }
 }
 BENCHMARK(BM_Fit)->Arg(100)->Arg(1000)->Unit(benchmark::kMillisecond);
 
 void BM_PredictBatch(benchmark::State& state) {
-  surrogate::Kriging model(one_start());
-  model.fit(smooth_3d(static_cast<int>(state.range(0)), 3));
+  const surrogate::Kriging model =
+      surrogate::KrigingBuilder(one_start())
+          .train_kriging(smooth_3d(static_cast<int>(state.range(0)), 3));
   const std::vector<double> points = smooth_3d(5000, 4).inputs;
   const auto outputs = static_cast<surrogate::PredictOutputs>(state.range(1));
   for (auto _ : state) benchmark::DoNotOptimize(model.predict_batch(points, 3, outputs).mean[0]);
@@ -94,9 +94,9 @@ BENCHMARK(BM_PredictBatch)->ArgsProduct({{100, 1000}, {0, 1, 2}})->Unit(benchmar
 
 void BM_IpoptSolve(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0));
-  surrogate::Kriging down(one_start()), up(one_start());
-  down.fit(direction_data(n, true));
-  up.fit(direction_data(n, false));
+  const surrogate::KrigingBuilder builder(one_start());
+  const surrogate::Kriging down = builder.train_kriging(direction_data(n, true));
+  const surrogate::Kriging up = builder.train_kriging(direction_data(n, false));
   const optimize::EqualisationSolver solver(optimize::EqualisationProblem{}, down, up);
   for (auto _ : state) benchmark::DoNotOptimize(solver.run().angle_deg);
 }
@@ -116,10 +116,8 @@ struct StepData {
     fit();
   }
   void fit() {
-    for (std::size_t d = 0; d < 2; ++d) {
-      models.models[d] = surrogate::make_surrogate(surrogate::user_defaults());
-      models.models[d]->fit(models.samples[d]);
-    }
+    models.builder = surrogate::make_builder(surrogate::user_defaults());
+    for (std::size_t d = 0; d < 2; ++d) models.models[d] = models.builder->train(models.samples[d]);
   }
 };
 

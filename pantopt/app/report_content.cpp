@@ -10,7 +10,7 @@
 #include "pantopt/core/speed.hpp"
 #include "pantopt/doe/direction_models.hpp"
 #include "pantopt/doe/mismatch_model.hpp"
-#include "pantopt/surrogate/factory.hpp"
+#include "pantopt/surrogate/builder.hpp"
 
 namespace pantopt::app {
 namespace {
@@ -77,15 +77,13 @@ void leave_one_out(DirectionPart& part, const surrogate::SampleSet& samples,
     return;
   }
   try {
-    auto full = surrogate::make_surrogate(options);
-    full->fit(samples);
-    part.loo_fit = full->summary();
+    const auto builder = surrogate::make_builder(options);
+    part.loo_fit = builder->train(samples)->summary();
     for (std::size_t i = 0; i < samples.size(); ++i) {
       surrogate::SampleSet rest(samples.dim);
       for (std::size_t j = 0; j < samples.size(); ++j)
         if (j != i) rest.add(samples.row(j), samples.outputs[j]);
-      auto model = surrogate::make_surrogate(options);
-      model->fit(rest);
+      const auto model = builder->train(rest);
       const auto p = model->predict(samples.row(i));
       part.loo.push_back({samples.input(i, 0), samples.outputs[i], p.mean, std::sqrt(p.variance)});
     }

@@ -61,22 +61,24 @@ std::optional<double> best_contour_angle(const MismatchModel& mismatch,
 }
 
 // The model conditioned on one more sample at its own mean (kriging believer): a Kriging model
-// with its hyperparameters held, any other surrogate refitted.
-std::unique_ptr<surrogate::Surrogate> believed(const surrogate::Surrogate& model,
-                                               const surrogate::SampleSet& samples,
-                                               const std::vector<double>& x,
-                                               BelieverUpdate update) {
+// with its hyperparameters held, any other surrogate trained again by the models' builder (a model
+// without one cannot be conditioned: pantopt::Error).
+std::shared_ptr<const surrogate::Surrogate> believed(const surrogate::Surrogate& model,
+                                                     const surrogate::SurrogateBuilder* builder,
+                                                     const surrogate::SampleSet& samples,
+                                                     const std::vector<double>& x,
+                                                     BelieverUpdate update) {
   surrogate::SampleSet extra(x.size());
   extra.add(x, model.predict(x).mean);
   const auto* kriging = dynamic_cast<const surrogate::Kriging*>(&model);
   if (kriging && update != BelieverUpdate::refit)
-    return std::make_unique<surrogate::Kriging>(
+    return std::make_shared<const surrogate::Kriging>(
         kriging->conditioned_on(extra, update == BelieverUpdate::refactorise));
+  if (!builder)
+    throw Error("a believer step needs the builder that trained the models; these have none");
   surrogate::SampleSet all = samples;
   all.add(x, extra.outputs[0]);
-  auto refitted = model.clone();
-  refitted->fit(all);
-  return refitted;
+  return builder->train(all);
 }
 
 }  // namespace
@@ -135,7 +137,7 @@ std::vector<double> propose_angles(const DirectionModels& models, double estimat
     return next;
   }
 
-  std::array<std::unique_ptr<surrogate::Surrogate>, 2> believer;
+  std::array<std::shared_ptr<const surrogate::Surrogate>, 2> believer;
   std::array<surrogate::SampleSet, 2> believer_samples = models.samples;
   while (static_cast<int>(next.size()) < settings.batch) {
     std::optional<MismatchModel> believed_mismatch;
@@ -144,7 +146,8 @@ std::vector<double> propose_angles(const DirectionModels& models, double estimat
         for (Direction d : kDirections) {
           const auto& model = believer[index(d)] ? *believer[index(d)] : models.model(d);
           const auto x = fitted.input(next.back());
-          auto updated = believed(model, believer_samples[index(d)], x, settings.believer);
+          auto updated = believed(model, models.builder.get(), believer_samples[index(d)], x,
+                                  settings.believer);
           believer_samples[index(d)].add(x, model.predict(x).mean);
           believer[index(d)] = std::move(updated);
         }

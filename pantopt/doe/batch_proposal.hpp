@@ -11,8 +11,10 @@
 //    estimate alone, or the one best angle near it when it was evaluated already;
 //  - otherwise up to `batch` angles, each the criterion's maximum near the root on models
 //    conditioned on their own mean at the angles proposed so far (kriging believer; a Kriging
-//    model keeps its hyperparameters, Kriging::conditioned_on), at least a tolerance from each
-//    other and 0.2 tolerance from every evaluated angle.
+//    model keeps its hyperparameters, Kriging::conditioned_on; another model, or
+//    BelieverUpdate::refit, is trained again by DirectionModels::builder, and without a builder
+//    the batch stops there), at least a tolerance from each other and 0.2 tolerance from every
+//    evaluated angle.
 // Empty: nothing left to learn on the grid.
 //
 // Example:

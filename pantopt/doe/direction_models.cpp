@@ -61,9 +61,9 @@ DirectionModels fit_direction_models(const std::vector<Evaluation>& evaluations,
               << speeds_present(evaluations) << ")";
       throw Error(message.str());
     }
-    result.models[index(d)] = surrogate::make_surrogate(options);
+    if (!result.builder) result.builder = surrogate::make_builder(options);
     try {
-      result.models[index(d)]->fit(samples);
+      result.models[index(d)] = result.builder->train(samples);
     } catch (const Error& e) {
       throw Error("fitting the " + to_string(d) + " model: " + e.what());
     }

@@ -20,7 +20,7 @@
 
 #include "pantopt/core/direction.hpp"
 #include "pantopt/core/evaluation.hpp"
-#include "pantopt/surrogate/factory.hpp"
+#include "pantopt/surrogate/builder.hpp"
 
 namespace pantopt::doe {
 
@@ -33,14 +33,18 @@ std::array<surrogate::SampleSet, 2> angle_samples(const std::vector<Evaluation>&
                                                   double speed_kmh);
 
 struct DirectionModels {
-  std::array<std::unique_ptr<surrogate::Surrogate>, 2> models;
+  std::array<std::shared_ptr<const surrogate::Surrogate>, 2> models;
   std::array<surrogate::SampleSet, 2> samples;
+  // What trained the models from the samples (propose_angles() trains believer models with it);
+  // null for models made otherwise (an uplift-at-speed view, a test's formula).
+  std::shared_ptr<const surrogate::SurrogateBuilder> builder;
 
   const surrogate::Surrogate& model(Direction d) const { return *models[index(d)]; }
 };
 
-// Throws pantopt::Error when a direction has too few samples at that speed, naming the speeds
-// that the evaluations do have.
+// Both directions' models from one builder, make_builder(options). Throws pantopt::Error when a
+// direction has too few samples at that speed, naming the speeds that the evaluations do have, or
+// when the options break the surrogate layer's rule.
 DirectionModels fit_direction_models(const std::vector<Evaluation>& evaluations, double speed_kmh,
                                      const surrogate::SurrogateOptions& options);
 

@@ -89,12 +89,6 @@ UpliftAtSpeed::UpliftAtSpeed(std::shared_ptr<const surrogate::Surrogate> coeffic
         format_compact(scale));
 }
 
-void UpliftAtSpeed::fit(const surrogate::SampleSet&) {
-  throw Error(
-      "an uplift-at-speed view is not fitted itself: fit the coefficient model "
-      "(doe::fit_speed_models)");
-}
-
 surrogate::Prediction UpliftAtSpeed::predict(const std::vector<double>& x) const {
   if (x.size() != 1)
     throw Error("UpliftAtSpeed::predict takes one input (the angle in deg), got " +
@@ -131,10 +125,6 @@ surrogate::FitSummary UpliftAtSpeed::summary() const {
   return s;
 }
 
-std::unique_ptr<surrogate::Surrogate> UpliftAtSpeed::clone() const {
-  return std::make_unique<UpliftAtSpeed>(*this);
-}
-
 double UpliftAtSpeed::noise_variance() const {
   return noise_scale_ * noise_scale_ * coefficient_->noise_variance();
 }
@@ -159,7 +149,8 @@ std::vector<std::string> SpeedModels::assumptions() const {
   return result;
 }
 
-std::unique_ptr<surrogate::Surrogate> SpeedModels::at_speed(Direction d, double speed_kmh) const {
+std::shared_ptr<const surrogate::Surrogate> SpeedModels::at_speed(Direction d,
+                                                                  double speed_kmh) const {
   if (!std::isfinite(speed_kmh) || speed_kmh <= 0.0)
     throw Error("the speed must be a finite number > 0 km/h, got " + format_compact(speed_kmh));
   const auto& model = models_[index(d)];
@@ -168,14 +159,15 @@ std::unique_ptr<surrogate::Surrogate> SpeedModels::at_speed(Direction d, double 
     const double ratio = speed_kmh / speeds_kmh_.front();
     // The model is of U at V0: its noise holds in N (force) or scales with q (coefficient).
     const double noise_scale = noise_ == SpeedNoise::force ? 1.0 : ratio * ratio;
-    return std::make_unique<UpliftAtSpeed>(model, false, speed_kmh, ratio * ratio, noise_scale);
+    return std::make_shared<const UpliftAtSpeed>(model, false, speed_kmh, ratio * ratio,
+                                                 noise_scale);
   }
   const double q_Pa = dynamic_pressure_Pa(speed_kmh, air_density_kg_m3_);
   // The coefficient model's noise is that of an evaluation at the highest stored speed (scale 1).
   const double noise_q_Pa = noise_ == SpeedNoise::force
                                 ? dynamic_pressure_Pa(speeds_kmh_.back(), air_density_kg_m3_)
                                 : q_Pa;
-  return std::make_unique<UpliftAtSpeed>(model, true, speed_kmh, q_Pa, noise_q_Pa);
+  return std::make_shared<const UpliftAtSpeed>(model, true, speed_kmh, q_Pa, noise_q_Pa);
 }
 
 std::optional<std::vector<double>> SpeedModels::uplift_covariance(
@@ -230,8 +222,7 @@ SpeedModels fit_speed_models(const std::vector<Evaluation>& evaluations,
     DirectionModels per_speed = fit_direction_models(evaluations, speed_kmh, settings.surrogate);
     const double q_Pa = dynamic_pressure_Pa(speed_kmh, settings.air_density_kg_m3);
     for (Direction d : kDirections) {
-      result.models_[index(d)] =
-          std::shared_ptr<const surrogate::Surrogate>(std::move(per_speed.models[index(d)]));
+      result.models_[index(d)] = per_speed.models[index(d)];
       auto& samples = result.samples_[index(d)];
       samples = per_speed.samples[index(d)];
       for (double& y : samples.outputs) y /= q_Pa;
@@ -257,9 +248,10 @@ SpeedModels fit_speed_models(const std::vector<Evaluation>& evaluations,
                  "--campaign)";
       throw Error(message.str());
     }
-    auto model = surrogate::make_surrogate(options);
+    const auto builder = surrogate::make_builder(options);
+    std::shared_ptr<const surrogate::Surrogate> model;
     try {
-      model->fit(samples);
+      model = builder->train(samples);
     } catch (const Error& e) {
       throw Error("fitting the " + to_string(d) + " uplift coefficient over angle and speed (" +
                   std::to_string(samples.size()) + " samples at " +
@@ -268,7 +260,7 @@ SpeedModels fit_speed_models(const std::vector<Evaluation>& evaluations,
     // Least squares always take the residuals as noise, weighed by the noise scales.
     result.noisy_ =
         result.noisy_ || has_nugget(*model) || options.kind != surrogate::ModelKind::kriging;
-    result.models_[index(d)] = std::shared_ptr<const surrogate::Surrogate>(std::move(model));
+    result.models_[index(d)] = std::move(model);
     result.samples_[index(d)] = std::move(samples);
   }
   return result;

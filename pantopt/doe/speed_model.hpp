@@ -34,7 +34,7 @@
 //   const std::vector<Evaluation> evaluations = read_evaluations_csv("uplift_350kmh.csv");
 //   SpeedModelSettings settings;                     // user_defaults(), rho 1.225 kg/m^3
 //   SpeedModels models = fit_speed_models(evaluations, settings);
-//   std::unique_ptr<surrogate::Surrogate> down = models.at_speed(Direction::downstream, 300.0);
+//   std::shared_ptr<const surrogate::Surrogate> down = models.at_speed(Direction::downstream, 300);
 //   double uplift_N = down->predict({4.75}).mean;    // q(300) C(4.75)
 //   bool outside = models.extrapolates(300.0);       // true: the data are at 350 only
 //   std::vector<std::string> notes = models.assumptions();
@@ -50,7 +50,7 @@
 #include "pantopt/core/evaluation.hpp"
 #include "pantopt/doe/speed_noise.hpp"
 #include "pantopt/pantograph/baffle_aero.hpp"
-#include "pantopt/surrogate/factory.hpp"
+#include "pantopt/surrogate/builder.hpp"
 
 namespace pantopt::doe {
 
@@ -72,13 +72,12 @@ struct SpeedModelSettings {
 // gradients of the coefficient model scaled by scale, scale^2 and scale (scale = q(V) in Pa for a
 // model of C); its noise variance by noise_scale^2 (0: scale; the noise shape of SpeedNoise). With
 // speed_is_input the coefficient model takes (angle_deg, speed_kmh) and is asked at the fixed
-// speed; its speed gradient is dropped. Not fittable: fit() throws pantopt::Error.
+// speed; its speed gradient is dropped. A view of the shared coefficient model, not trained itself.
 class UpliftAtSpeed : public surrogate::Surrogate {
  public:
   UpliftAtSpeed(std::shared_ptr<const surrogate::Surrogate> coefficient_model, bool speed_is_input,
                 double speed_kmh, double scale, double noise_scale = 0.0);
 
-  void fit(const surrogate::SampleSet& data) override;
   surrogate::Prediction predict(const std::vector<double>& x) const override;
   // The coefficient model's summary in uplift units at this speed (sigma2 by scale^2; least
   // squares', a noise variance, by noise_scale^2;
@@ -86,7 +85,6 @@ class UpliftAtSpeed : public surrogate::Surrogate {
   // stored speed), its model text prefixed; the log-likelihood and length-scales stay its own
   // (the speed's in km/h).
   surrogate::FitSummary summary() const override;
-  std::unique_ptr<surrogate::Surrogate> clone() const override;
   double noise_variance() const override;  // the coefficient model's times noise_scale^2
 
   double speed_kmh() const { return speed_kmh_; }
@@ -113,7 +111,7 @@ class SpeedModels {
   // The samples (angle_deg or angle_deg, speed_kmh -> C in m^2) a direction's model was fitted on.
   const surrogate::SampleSet& coefficient_samples(Direction d) const { return samples_[index(d)]; }
   // The uplift of direction d over the angle at speed_kmh (> 0).
-  std::unique_ptr<surrogate::Surrogate> at_speed(Direction d, double speed_kmh) const;
+  std::shared_ptr<const surrogate::Surrogate> at_speed(Direction d, double speed_kmh) const;
   // The joint posterior covariance of direction d's uplift (the latent function, noise left out)
   // at the points {angle_deg, speed_kmh}, in N^2: n x n, row-major. Empty when the model gives
   // no joint covariance (least squares); throws pantopt::Error for a speed not finite and > 0.

@@ -31,8 +31,9 @@ struct SpeedState {
 struct SpeedRound {
   SpeedState* state = nullptr;
   optimize::Optimum estimate;
-  // Samples unused: a proposal of one angle never refits the models (batch_proposal.hpp).
-  DirectionModels models{{}, {surrogate::SampleSet(2), surrogate::SampleSet(2)}};
+  // Samples unused and no builder: a proposal of one angle never refits the models
+  // (batch_proposal.hpp); the models are uplift-at-speed views of the speed model.
+  DirectionModels models{{}, {surrogate::SampleSet(2), surrogate::SampleSet(2)}, nullptr};
   std::vector<Evaluation> evaluations;  // finished at its speed
   double slope_N_per_deg = 0.0;         // dD/d angle of its models at the estimate
   double noise_floor_deg = 0.0;         // of one pair at the estimate (0 without a nugget)

@@ -28,16 +28,15 @@
 // by checking the window at the reported angle (1e-6 N).
 //
 // Example:
-//   #include "pantopt/surrogate/factory.hpp"
+//   #include "pantopt/surrogate/builder.hpp"
 //   surrogate::SampleSet down_data(1), up_data(1);
 //   for (double a : {-17.0, 0.0, 17.0}) {
 //     down_data.add({a}, 10.0 + 3.0 * a);
 //     up_data.add({a}, 20.0 + 1.0 * a);
 //   }
-//   auto model_down = surrogate::make_surrogate({});
-//   auto model_up = surrogate::make_surrogate({});
-//   model_down->fit(down_data);
-//   model_up->fit(up_data);
+//   const auto builder = surrogate::make_builder({});  // Kriging, Matern-5/2, no nugget
+//   const auto model_down = builder->train(down_data);
+//   const auto model_up = builder->train(up_data);
 //   EqualisationProblem problem;                    // -17..17 deg, 80 N static, 110-180 N
 //   EqualisationSolver solver(problem, *model_down, *model_up);
 //   Optimum best = solver.run();                    // 5 deg, where 10 + 3a = 20 + a

@@ -1,9 +1,9 @@
 pantopt_layer(surrogate
   SOURCES
+    builder.cpp
     detail/loo_statistics.cpp
     detail/polynomial_basis.cpp
     detail/unit_box.cpp
-    factory.cpp
     kriging.cpp
     kriging/blas.cpp
     kriging/conditioning.cpp

@@ -67,8 +67,6 @@ SampleSet designed_subset(const SampleSet& data, std::size_t size) {
 }  // namespace
 
 struct Kriging::Impl {
-  SurrogateOptions options;
-  bool fitted = false;
   detail::UnitBox box;
   double y_mean = 0.0;
   double y_sd = 1.0;
@@ -78,20 +76,10 @@ struct Kriging::Impl {
   FitSummary summary;
   double noise_variance = 0.0;  // output units squared; 0 without a nugget
 
-  void require_fitted() const {
-    if (!fitted) throw Error("kriging surrogate used before fit()");
-  }
   void fit_constant(const SampleSet& data, FitSummary& s);
 };
 
-Kriging::Kriging(const SurrogateOptions& options) : impl_(std::make_unique<Impl>()) {
-  try {
-    validate(options);
-  } catch (const Error& e) {
-    throw Error(std::string("kriging: ") + e.what());
-  }
-  impl_->options = options;
-}
+Kriging::Kriging(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
 
 Kriging::Kriging(const Kriging& other) : impl_(std::make_unique<Impl>(*other.impl_)) {}
 
@@ -101,8 +89,6 @@ Kriging& Kriging::operator=(const Kriging& other) {
 }
 
 Kriging::~Kriging() = default;
-
-std::unique_ptr<Surrogate> Kriging::clone() const { return std::make_unique<Kriging>(*this); }
 
 void Kriging::Impl::fit_constant(const SampleSet& data, FitSummary& s) {
   constant = true;
@@ -136,68 +122,124 @@ void require_finite_fit(const FitSummary& s, double y_mean, double y_sd, const S
                 "values or rescale the output");
 }
 
-// Model selection by likelihood over the kernels and nugget modes asked to be chosen; an estimated
-// nugget must earn its extra parameter by kNoiseEvidenceLogLik.
-void Kriging::fit_selected(const SampleSet& data) {
-  impl_->fitted = false;  // a candidate that throws leaves no model of the previous data
-  const SurrogateOptions requested = impl_->options;
+KrigingBuilder::KrigingBuilder(const SurrogateOptions& options) : options_(options) {
+  try {
+    validate(options);
+  } catch (const Error& e) {
+    throw Error(std::string("kriging: ") + e.what());
+  }
+  if (options.choose_kernel || options.nugget == NuggetMode::automatic)
+    throw Error("kriging: a KrigingBuilder fits one kernel and one nugget mode, not kernel " +
+                kernel_setting(options) + " and nugget " + nugget_setting(options) +
+                "; a choice (\"auto\") is a KrigingSelection (make_builder() makes it)");
+}
+
+template <class Fit>
+std::unique_ptr<Kriging::Impl> Kriging::trained(const SampleSet& data, const Fit& fit) {
+  data.check_noise_scales();  // before a designed subset reads them
+  if (data.size() <= kExactFitLimit) return fit(data);
+  const SampleSet subset = designed_subset(data, kExactFitLimit);
+  std::unique_ptr<Impl> impl = fit(subset);
+  FitSummary& s = impl->summary;
+  const std::string what = "a designed subset of " + std::to_string(subset.size()) + " of " +
+                           std::to_string(data.size()) + " samples";
+  s.model += " on " + what;
+  s.warnings.push_back("kriging: " + std::to_string(data.size()) +
+                       " samples exceed the exact-fit limit of " + std::to_string(kExactFitLimit) +
+                       ": fitted to " + what +
+                       " (greedy maximin in the unit box); the LOO statistics are the subset's");
+  return impl;
+}
+
+std::unique_ptr<Kriging::Impl> KrigingBuilder::trained(const SampleSet& data) const {
+  return Kriging::trained(data,
+                          [this](const SampleSet& d) { return Kriging::fit_exact(options_, d); });
+}
+
+Kriging KrigingBuilder::train_kriging(const SampleSet& data) const {
+  return Kriging(trained(data));
+}
+
+std::shared_ptr<const Surrogate> KrigingBuilder::train(const SampleSet& data) const {
+  return std::shared_ptr<const Kriging>(new Kriging(trained(data)));
+}
+
+KrigingSelection::KrigingSelection(std::vector<KrigingBuilder> candidates)
+    : candidates_(std::move(candidates)) {
+  if (candidates_.empty()) throw Error("kriging: a model selection needs a candidate");
+}
+
+namespace {
+
+std::vector<KrigingBuilder> candidates_of(const SurrogateOptions& requested) {
+  try {
+    validate(requested);
+  } catch (const Error& e) {
+    throw Error(std::string("kriging: ") + e.what());
+  }
   std::vector<KernelKind> kernels{requested.kernel};
   if (requested.choose_kernel) kernels = kernel_kinds();
   std::vector<NuggetMode> nuggets{requested.nugget};
   if (requested.nugget == NuggetMode::automatic)
     nuggets = {NuggetMode::none, NuggetMode::estimated};
-  std::unique_ptr<Impl> best;
-  double best_score = -std::numeric_limits<double>::infinity();
-  std::string tried;
+  std::vector<KrigingBuilder> candidates;
   for (KernelKind kernel : kernels)
     for (NuggetMode nugget : nuggets) {
       SurrogateOptions options = requested;
       options.kernel = kernel;
       options.nugget = nugget;
       options.choose_kernel = false;
-      Kriging candidate(options);
-      candidate.fit(data);
-      const double log_likelihood = candidate.impl_->summary.log_likelihood;
-      // The nugget actually used: duplicate inputs turn "none" into "estimated".
-      const bool with_nugget = candidate.impl_->problem.nugget == NuggetMode::estimated;
-      const double score = log_likelihood - (with_nugget ? kNoiseEvidenceLogLik : 0.0);
-      tried += (tried.empty() ? "" : ", ") + candidate.impl_->summary.model + " " +
-               format(log_likelihood);
-      if (score > best_score) {
-        best_score = score;
-        best = std::move(candidate.impl_);
-      }
+      candidates.emplace_back(options);
     }
-  if (!best)  // every candidate's likelihood was NaN or -inf: nothing to choose
-    throw Error("kriging: no candidate model has a finite likelihood (" + tried + ") on " +
-                output_range(data) + "; check the stored values or rescale the output");
-  impl_ = std::move(best);
-  impl_->options = requested;
-  impl_->summary.warnings.push_back("kriging: chose " + impl_->summary.model +
-                                    " by log-likelihood (" + tried + ")");
+  return candidates;
 }
 
-void Kriging::fit(const SampleSet& data) {
-  data.check_noise_scales();  // before a designed subset reads them
-  if (data.size() > kExactFitLimit) {
-    const SampleSet subset = designed_subset(data, kExactFitLimit);
-    fit(subset);
-    FitSummary& s = impl_->summary;
-    const std::string what = "a designed subset of " + std::to_string(subset.size()) + " of " +
-                             std::to_string(data.size()) + " samples";
-    s.model += " on " + what;
-    s.warnings.push_back("kriging: " + std::to_string(data.size()) +
-                         " samples exceed the exact-fit limit of " +
-                         std::to_string(kExactFitLimit) + ": fitted to " + what +
-                         " (greedy maximin in the unit box); the LOO statistics are the subset's");
-    return;
-  }
-  if (impl_->options.nugget == NuggetMode::automatic || impl_->options.choose_kernel)
-    return fit_selected(data);
-  Impl& m = *impl_;
-  const SurrogateOptions& o = m.options;
-  m.fitted = false;
-  m.constant = false;
+}  // namespace
+
+KrigingSelection::KrigingSelection(const SurrogateOptions& options)
+    : KrigingSelection(candidates_of(options)) {}
+
+// Model selection by likelihood over the candidates; an estimated nugget must earn its extra
+// parameter by kNoiseEvidenceLogLik.
+std::unique_ptr<Kriging::Impl> KrigingSelection::trained(const SampleSet& data) const {
+  return Kriging::trained(data, [this](const SampleSet& d) {
+    std::unique_ptr<Kriging::Impl> best;
+    double best_score = -std::numeric_limits<double>::infinity();
+    std::string tried;
+    for (const KrigingBuilder& candidate : candidates_) {
+      std::unique_ptr<Kriging::Impl> fit = Kriging::fit_exact(candidate.options(), d);
+      const double log_likelihood = fit->summary.log_likelihood;
+      // The nugget actually used: duplicate inputs turn "none" into "estimated".
+      const bool with_nugget = fit->problem.nugget == NuggetMode::estimated;
+      const double score = log_likelihood - (with_nugget ? kNoiseEvidenceLogLik : 0.0);
+      tried += (tried.empty() ? "" : ", ") + fit->summary.model + " " + format(log_likelihood);
+      if (score > best_score) {
+        best_score = score;
+        best = std::move(fit);
+      }
+    }
+    if (!best)  // every candidate's likelihood was NaN or -inf: nothing to choose
+      throw Error("kriging: no candidate model has a finite likelihood (" + tried + ") on " +
+                  output_range(d) + "; check the stored values or rescale the output");
+    best->summary.warnings.push_back("kriging: chose " + best->summary.model +
+                                     " by log-likelihood (" + tried + ")");
+    return best;
+  });
+}
+
+Kriging KrigingSelection::train_kriging(const SampleSet& data) const {
+  return Kriging(trained(data));
+}
+
+std::shared_ptr<const Surrogate> KrigingSelection::train(const SampleSet& data) const {
+  return std::shared_ptr<const Kriging>(new Kriging(trained(data)));
+}
+
+std::unique_ptr<Kriging::Impl> Kriging::fit_exact(const SurrogateOptions& o,
+                                                  const SampleSet& data) {
+  auto impl = std::make_unique<Impl>();
+  Impl& m = *impl;
+
   m.box = detail::UnitBox(data);
   const Eigen::MatrixXd u = m.box.scale_all(data);
   const Eigen::Map<const Eigen::VectorXd> y(data.outputs.data(),
@@ -231,8 +273,7 @@ void Kriging::fit(const SampleSet& data) {
     s.model = model_name(o, nugget);
     m.fit_constant(data, s);
     m.summary = std::move(s);
-    m.fitted = true;
-    return;
+    return impl;
   }
   const std::size_t distinct = detail::count_distinct_rows(u);
   if (distinct < static_cast<std::size_t>(n) && nugget == NuggetMode::none) {
@@ -283,12 +324,11 @@ void Kriging::fit(const SampleSet& data) {
   s.log_likelihood = f.log_likelihood - static_cast<double>(n) * std::log(m.y_sd);
   require_finite_fit(s, m.y_mean, m.y_sd, data);
   m.summary = std::move(s);
-  m.fitted = true;
+  return impl;
 }
 
 Prediction Kriging::predict(const std::vector<double>& x) const {
   const Impl& m = *impl_;
-  m.require_fitted();
   const Eigen::VectorXd u = m.box.scale(x);
   Prediction p;
   if (m.constant) {
@@ -311,7 +351,6 @@ Prediction Kriging::predict(const std::vector<double>& x) const {
 BatchPrediction Kriging::predict_batch(const std::vector<double>& points, std::size_t dim,
                                        PredictOutputs outputs) const {
   const Impl& m = *impl_;
-  m.require_fitted();
   check_batch_shape(points, dim);
   if (static_cast<Eigen::Index>(dim) != m.box.lo.size())
     throw Error("kriging predict_batch: points have " + std::to_string(dim) +
@@ -359,7 +398,6 @@ BatchPrediction Kriging::predict_batch(const std::vector<double>& points, std::s
 std::vector<double> Kriging::posterior_covariance(
     const std::vector<std::vector<double>>& points) const {
   const Impl& m = *impl_;
-  m.require_fitted();
   const Eigen::Index count = static_cast<Eigen::Index>(points.size());
   const Eigen::Index dim = m.box.lo.size();
   Eigen::MatrixXd u(dim, count);
@@ -382,19 +420,12 @@ std::vector<double> Kriging::posterior_covariance(
 
 std::string Kriging::linear_algebra() { return kriging::linear_algebra(); }
 
-FitSummary Kriging::summary() const {
-  impl_->require_fitted();
-  return impl_->summary;
-}
+FitSummary Kriging::summary() const { return impl_->summary; }
 
-double Kriging::noise_variance() const {
-  impl_->require_fitted();
-  return impl_->noise_variance;
-}
+double Kriging::noise_variance() const { return impl_->noise_variance; }
 
 Kriging Kriging::conditioned_on(const SampleSet& extra, bool refactorise) const {
   const Impl& m = *impl_;
-  m.require_fitted();
   const Eigen::Index dim = m.box.lo.size();
   if (static_cast<Eigen::Index>(extra.dim) != dim)
     throw Error("kriging conditioned_on: samples of " + std::to_string(extra.dim) +

@@ -47,24 +47,16 @@ Eigen::VectorXd raw_coefficients(const Eigen::VectorXd& scaled, const detail::Un
 }  // namespace
 
 struct PolynomialLeastSquares::Impl {
-  int degree;
-  bool fitted = false;
+  int degree = 1;
   detail::UnitBox box;
   Eigen::VectorXd coefficients;  // on the unit-box basis
   Eigen::MatrixXd inverse_gram;  // (X'X)^-1 on the unit-box basis
   double residual_variance = 0.0;
   FitSummary summary;
-
-  void require_fitted() const {
-    if (!fitted) throw Error(degree_name(degree) + " surrogate used before fit()");
-  }
 };
 
-PolynomialLeastSquares::PolynomialLeastSquares(int degree) : impl_(std::make_unique<Impl>()) {
-  if (degree != 1 && degree != 2)
-    throw Error("polynomial surrogate degree must be 1 or 2, got " + std::to_string(degree));
-  impl_->degree = degree;
-}
+PolynomialLeastSquares::PolynomialLeastSquares(std::unique_ptr<Impl> impl)
+    : impl_(std::move(impl)) {}
 
 PolynomialLeastSquares::PolynomialLeastSquares(const PolynomialLeastSquares& other)
     : impl_(std::make_unique<Impl>(*other.impl_)) {}
@@ -76,14 +68,25 @@ PolynomialLeastSquares& PolynomialLeastSquares::operator=(const PolynomialLeastS
 
 PolynomialLeastSquares::~PolynomialLeastSquares() = default;
 
-std::unique_ptr<Surrogate> PolynomialLeastSquares::clone() const {
-  return std::make_unique<PolynomialLeastSquares>(*this);
+PolynomialBuilder::PolynomialBuilder(int degree) : degree_(degree) {
+  if (degree != 1 && degree != 2)
+    throw Error("polynomial surrogate degree must be 1 or 2, got " + std::to_string(degree));
 }
 
-void PolynomialLeastSquares::fit(const SampleSet& data) {
-  Impl& m = *impl_;
+PolynomialLeastSquares PolynomialBuilder::train_polynomial(const SampleSet& data) const {
+  return PolynomialLeastSquares(trained(data));
+}
+
+std::shared_ptr<const Surrogate> PolynomialBuilder::train(const SampleSet& data) const {
+  return std::shared_ptr<const PolynomialLeastSquares>(new PolynomialLeastSquares(trained(data)));
+}
+
+std::unique_ptr<PolynomialLeastSquares::Impl> PolynomialBuilder::trained(
+    const SampleSet& data) const {
+  auto impl = std::make_unique<PolynomialLeastSquares::Impl>();
+  PolynomialLeastSquares::Impl& m = *impl;
+  m.degree = degree_;
   const std::string name = degree_name(m.degree);
-  m.fitted = false;
   m.box = detail::UnitBox(data);
   data.check_noise_scales();
   const Eigen::MatrixXd u = m.box.scale_all(data);
@@ -155,12 +158,11 @@ void PolynomialLeastSquares::fit(const SampleSet& data) {
     s.hyperparameters.emplace_back("c[" + terms[static_cast<std::size_t>(j)] + "]", raw[j]);
   s.hyperparameters.emplace_back("sigma2", m.residual_variance);
   m.summary = std::move(s);
-  m.fitted = true;
+  return impl;
 }
 
 Prediction PolynomialLeastSquares::predict(const std::vector<double>& x) const {
   const Impl& m = *impl_;
-  m.require_fitted();
   const Eigen::VectorXd u = m.box.scale(x);
   const Eigen::VectorXd f = detail::polynomial_basis(u, m.degree);
   const Eigen::MatrixXd jac = detail::polynomial_basis_jacobian(u, m.degree);
@@ -177,9 +179,6 @@ Prediction PolynomialLeastSquares::predict(const std::vector<double>& x) const {
   return p;
 }
 
-FitSummary PolynomialLeastSquares::summary() const {
-  impl_->require_fitted();
-  return impl_->summary;
-}
+FitSummary PolynomialLeastSquares::summary() const { return impl_->summary; }
 
 }  // namespace pantopt::surrogate

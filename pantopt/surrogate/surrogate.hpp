@@ -2,14 +2,14 @@
 // Kriging). One model maps a continuous input vector (the baffle angle, later also the speed) to
 // one output (an uplift in N).
 //
-// Algorithms follow construct -> fit() -> predict()/summary():
+// A Surrogate is a fitted model: a builder (builder.hpp) trains it from a sample set, and it only
+// answers const queries (no refit; share one by std::shared_ptr<const Surrogate>):
 //
 // Example:
-//   #include "pantopt/surrogate/factory.hpp"
+//   #include "pantopt/surrogate/builder.hpp"
 //   SampleSet data(1);
 //   for (double angle_deg : {-17.0, 0.0, 17.0}) data.add({angle_deg}, 10.0 + 3.0 * angle_deg);
-//   std::unique_ptr<Surrogate> model = make_surrogate(SurrogateOptions{});  // Kriging
-//   model->fit(data);                                 // throws pantopt::Error on unusable data
+//   std::shared_ptr<const Surrogate> model = make_builder(SurrogateOptions{})->train(data);
 //   Prediction p = model->predict({4.75});            // mean, variance and their gradients in x
 //   FitSummary s = model->summary();                  // hyperparameters, LOO RMSE, Q2, warnings
 //   BatchPrediction b = model->predict_batch({-5.0, 0.0, 5.0}, 1, PredictOutputs::mean_variance);
@@ -70,14 +70,12 @@ void check_batch_shape(const std::vector<double>& points, std::size_t dim);
 class Surrogate {
  public:
   virtual ~Surrogate() = default;
-  virtual void fit(const SampleSet& data) = 0;
   virtual Prediction predict(const std::vector<double>& x) const = 0;
   // points: row-major, points.size() a multiple of the model's input dimension `dim`. The default
   // calls predict() per point; throws pantopt::Error when points.size() is not a multiple of dim.
   virtual BatchPrediction predict_batch(const std::vector<double>& points, std::size_t dim,
                                         PredictOutputs outputs) const;
   virtual FitSummary summary() const = 0;
-  virtual std::unique_ptr<Surrogate> clone() const = 0;
   // Variance of the noise the fit attributes to the observations (output units squared): the
   // Kriging nugget times the process variance; 0 for a model that interpolates or does not say.
   virtual double noise_variance() const { return 0.0; }

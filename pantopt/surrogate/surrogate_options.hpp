@@ -1,7 +1,7 @@
 // SurrogateOptions and their one vocabulary: the model, kernel, trend and nugget names users write
 // (campaign files, the CLI), their parsers and to_string, the lists of accepted names (for
 // did-you-mean hints and help texts) and the validity rule. The campaign file reader, the CLI and
-// make_surrogate() all take names and rules from here, so a new kernel or trend is added in this
+// make_builder() all take names and rules from here, so a new kernel or trend is added in this
 // layer only.
 //
 // Example:
@@ -71,7 +71,7 @@ std::string kernel_setting(const SurrogateOptions& options);  // the inverse
 void set_nugget_setting(SurrogateOptions& options, const std::string& text);
 std::string nugget_setting(const SurrogateOptions& options);  // the inverse (a number when fixed)
 
-// The validity rule, the same for campaign files, the CLI and make_surrogate(): a fixed nugget is
+// The validity rule, the same for campaign files, the CLI and make_builder(): a fixed nugget is
 // a finite number >= 0 (0 fixes it at zero: an interpolating fit). Every combination of model,
 // kernel, trend and nugget is allowed (kernel, trend and nugget are ignored by the polynomial
 // models). Throws pantopt::Error saying what is wrong.

@@ -20,9 +20,9 @@ using test_support::AnalyticSurrogate;
 DirectionModels lines(double variance) {
   DirectionModels models;
   models.models[index(Direction::downstream)] =
-      std::make_unique<AnalyticSurrogate>(AnalyticSurrogate::line(10.0, 4.0, variance));
+      std::make_shared<const AnalyticSurrogate>(AnalyticSurrogate::line(10.0, 4.0, variance));
   models.models[index(Direction::upstream)] =
-      std::make_unique<AnalyticSurrogate>(AnalyticSurrogate::line(40.0, -2.0, variance));
+      std::make_shared<const AnalyticSurrogate>(AnalyticSurrogate::line(40.0, -2.0, variance));
   return models;
 }
 
@@ -160,13 +160,13 @@ TEST(BatchProposal, APinnedKrigingRootProposesNothingFarOff) {
   EXPECT_EQ(propose_angles(models, estimate, evaluated, settings), (std::vector<double>{estimate}));
 }
 
-// Kriging on n samples of a 1-d function, with the given options.
+// Kriging on n samples of a 1-d function, with the given options (make_builder(): a selection
+// for "auto").
 surrogate::Kriging kriging_of(const std::vector<double>& x, surrogate::SurrogateOptions options) {
   surrogate::SampleSet data(1);
   for (double a : x) data.add({a}, 20.0 + 5.0 * a + 8.0 * std::sin(a / 3.0));
-  surrogate::Kriging model(options);
-  model.fit(data);
-  return model;
+  const auto model = surrogate::make_builder(options)->train(data);
+  return dynamic_cast<const surrogate::Kriging&>(*model);
 }
 
 TEST(KrigingConditioning, TheIncrementalUpdateEqualsAFullFactorisationWithHeldHyperparameters) {

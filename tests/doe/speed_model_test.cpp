@@ -27,16 +27,12 @@ using test_support::AnalyticSurrogate;
 // A surrogate of two inputs (angle, speed) given by formulas, recording its last input.
 class PlaneSurrogate : public surrogate::Surrogate {
  public:
-  void fit(const surrogate::SampleSet&) override { throw Error("not fittable"); }
   surrogate::Prediction predict(const std::vector<double>& x) const override {
     last_input = x;
     const double a = x.at(0), v = x.at(1);
     return {1e-3 * a * a + 2e-5 * v, 1e-8 + 1e-10 * a * a, {2e-3 * a, 2e-5}, {2e-10 * a, 7.0}};
   }
   surrogate::FitSummary summary() const override { return {}; }
-  std::unique_ptr<surrogate::Surrogate> clone() const override {
-    return std::make_unique<PlaneSurrogate>(*this);
-  }
   mutable std::vector<double> last_input;
 };
 
@@ -86,10 +82,8 @@ TEST(SpeedModel, AdapterScalesMeanVarianceAndAngleGradientExactly) {
   ASSERT_EQ(pu.variance_gradient.size(), 1u);
   EXPECT_EQ(pu.variance_gradient[0], q * q * pc.variance_gradient[0]);
   EXPECT_EQ(c->last_input(), std::vector<double>{4.75});
-  auto clone = u.clone();
-  EXPECT_EQ(clone->predict({4.75}).mean, pu.mean);
-  surrogate::SampleSet data(1);
-  EXPECT_THROW(clone->fit(data), Error);
+  const UpliftAtSpeed copy = u;  // shares the coefficient model
+  EXPECT_EQ(copy.predict({4.75}).mean, pu.mean);
   EXPECT_THROW(u.predict({4.75, 300.0}), Error);
 }
 

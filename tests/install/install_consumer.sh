@@ -25,7 +25,7 @@ mv "$scratch/staged" "$scratch/prefix"
 prefix=$scratch/prefix
 
 step "checking the installed files"
-for f in bin/pantopt include/pantopt/core/version.hpp include/pantopt/surrogate/factory.hpp \
+for f in bin/pantopt include/pantopt/core/version.hpp include/pantopt/surrogate/builder.hpp \
          include/pantopt/doe/design.hpp share/pantopt/campaigns/paper-350.toml \
          share/pantopt/models/reduced-350.toml lib/cmake/pantopt/pantoptConfig.cmake \
          lib/cmake/pantopt/pantoptConfigVersion.cmake; do

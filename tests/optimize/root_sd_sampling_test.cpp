@@ -91,9 +91,9 @@ SampledRoots sample_roots(const surrogate::Kriging& down, const surrogate::Krigi
 // `sd_tolerance` bounds |sampled / delta - 1|, `mean_tolerance_sd` |mean root - angle| / root_sd.
 void expect_delta_method_agrees(const std::vector<double>& angles_deg, double sd_tolerance,
                                 double mean_tolerance_sd) {
-  surrogate::Kriging down, up;  // Matern-5/2, constant trend, no nugget: interpolates
-  down.fit(sampled(down_N, angles_deg));
-  up.fit(sampled(up_N, angles_deg));
+  const surrogate::KrigingBuilder builder;  // Matern-5/2, constant trend, no nugget: interpolates
+  const surrogate::Kriging down = builder.train_kriging(sampled(down_N, angles_deg));
+  const surrogate::Kriging up = builder.train_kriging(sampled(up_N, angles_deg));
   EqualisationProblem problem;
   problem.window = {0.0, 1000.0, false};  // the window plays no part here
   const Optimum o = EqualisationSolver(problem, down, up).run();

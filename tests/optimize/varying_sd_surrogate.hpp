@@ -1,6 +1,6 @@
 // VaryingSdSurrogate: a Surrogate given by formulas for the mean and the predictive sd (and their
 // derivatives), for tests of the robust window (contact -/+ K sd) whose answers are known in
-// closed form. fit() is not supported.
+// closed form. Not trained: made from its formulas.
 //
 //   VaryingSdSurrogate up = VaryingSdSurrogate::line_with_sd(50.0, 3.0, 1.0, 0.1);  // sd 1 + 0.1x
 //   Prediction p = up.predict({2.0});   // variance (1 + 0.1 x)^2, variance_gradient 0.2 (1+0.1x)
@@ -33,17 +33,11 @@ class VaryingSdSurrogate : public surrogate::Surrogate {
             [=](double x) { return sd0 + sd_slope * x; }, [=](double) { return sd_slope; }};
   }
 
-  void fit(const surrogate::SampleSet&) override {
-    throw Error("VaryingSdSurrogate cannot be fitted");
-  }
   surrogate::Prediction predict(const std::vector<double>& x) const override {
     const double a = x.at(0), sd = sd_(a);
     return {mean_(a), sd * sd, {mean_derivative_(a)}, {2.0 * sd * sd_derivative_(a)}};
   }
   surrogate::FitSummary summary() const override { return {}; }
-  std::unique_ptr<surrogate::Surrogate> clone() const override {
-    return std::make_unique<VaryingSdSurrogate>(*this);
-  }
 
  private:
   Function mean_, mean_derivative_, sd_, sd_derivative_;

@@ -1,5 +1,6 @@
 // AnalyticSurrogate: a Surrogate given by formulas (mean, its derivative, a constant variance), for
-// tests of the optimisers whose answers are known in closed form. fit() is not supported.
+// tests of the optimisers whose answers are known in closed form. Not trained: made from its
+// formulas.
 //
 //   AnalyticSurrogate line = AnalyticSurrogate::line(10.56, 5.2, 4.0);   // 10.56 + 5.2 x, s2 = 4
 //   Prediction p = line.predict({2.0});
@@ -45,17 +46,11 @@ class AnalyticSurrogate : public surrogate::Surrogate {
 
   double mean(double x) const { return mean_(x); }
 
-  void fit(const surrogate::SampleSet&) override {
-    throw Error("AnalyticSurrogate cannot be fitted");
-  }
   surrogate::Prediction predict(const std::vector<double>& x) const override {
     last_input_ = x;
     return {mean_(x.at(0)), variance_, {derivative_(x.at(0))}, {0.0}};
   }
   surrogate::FitSummary summary() const override { return {}; }
-  std::unique_ptr<surrogate::Surrogate> clone() const override {
-    return std::make_unique<AnalyticSurrogate>(*this);
-  }
   const std::vector<double>& last_input() const { return last_input_; }
   double noise_variance() const override { return noise_variance_; }
   void set_noise_variance(double variance) { noise_variance_ = variance; }

@@ -36,9 +36,8 @@ TEST(KrigingAccuracy, D2TestRmseAsMeasuredAndBelowScikitLearn) {
   const SampleSet test = read_csv(std::string(PANTOPT_DATA_DIR) + "/bench/d2_test.csv");
   ASSERT_EQ(train.size(), 200u);
   ASSERT_EQ(test.size(), 5000u);
-  Kriging model;  // Matern-5/2, constant trend, no nugget
   const auto start = std::chrono::steady_clock::now();
-  model.fit(train);
+  const Kriging model = KrigingBuilder().train_kriging(train);  // Matern-5/2, constant, no nugget
   const double fit_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   double sum_sq = 0.0;

@@ -88,8 +88,7 @@ TEST(BatchPrediction, KrigingMatchesPointwiseOnOneThread) {
         options.nugget = NuggetMode::fixed;
         options.nugget_value = 1e-6;
       }
-      Kriging model(options);
-      model.fit(branin_like(25, 3));
+      const Kriging model = KrigingBuilder(options).train_kriging(branin_like(25, 3));
       SCOPED_TRACE(to_string(kernel) + ", " + to_string(trend));
       expect_matches_pointwise(model, grid_points(300, 4));  // 7500 pairs: one thread
     }
@@ -100,8 +99,7 @@ TEST(BatchPrediction, KrigingMatchesPointwiseOnTwoThreads) {
   options.starts = 1;
   options.nugget = NuggetMode::fixed;  // bounded conditioning: agreement to rounding
   options.nugget_value = 1e-6;
-  Kriging model(options);
-  model.fit(branin_like(300, 5));
+  const Kriging model = KrigingBuilder(options).train_kriging(branin_like(300, 5));
   expect_matches_pointwise(model, grid_points(1500, 6));  // 450,000 pairs, 12 blocks: threaded
 }
 
@@ -109,8 +107,7 @@ TEST(BatchPrediction, KrigingAtTheSamplesInterpolatesWithZeroVariance) {
   const SampleSet data = branin_like(30, 7);
   SurrogateOptions options;
   options.starts = 1;
-  Kriging model(options);
-  model.fit(data);
+  const Kriging model = KrigingBuilder(options).train_kriging(data);
   const BatchPrediction b = model.predict_batch(data.inputs, 2, PredictOutputs::mean_variance);
   for (std::size_t i = 0; i < data.size(); ++i) {
     EXPECT_NEAR(b.mean[i], data.outputs[i], 1e-6 * (std::abs(data.outputs[i]) + 1.0)) << i;
@@ -121,29 +118,27 @@ TEST(BatchPrediction, KrigingAtTheSamplesInterpolatesWithZeroVariance) {
 TEST(BatchPrediction, ConstantKrigingAndDefaultImplementation) {
   SampleSet flat(2);
   for (int i = 0; i < 4; ++i) flat.add({1.0 * i, 2.0 * i * i}, 7.5);
-  Kriging constant;
-  constant.fit(flat);
+  const Kriging constant = KrigingBuilder().train_kriging(flat);
   const BatchPrediction c =
       constant.predict_batch({0.5, 1.0, 2.0, 3.0}, 2, PredictOutputs::with_gradients);
   EXPECT_EQ(c.mean, (std::vector<double>{7.5, 7.5}));
   EXPECT_EQ(c.variance, (std::vector<double>{0.0, 0.0}));
   EXPECT_EQ(c.mean_gradient, std::vector<double>(4, 0.0));
 
-  PolynomialLeastSquares line(1);  // default predict_batch: predict() per point
-  line.fit(branin_like(20, 8));
+  // The default predict_batch: predict() per point.
+  const PolynomialLeastSquares line = PolynomialBuilder(1).train_polynomial(branin_like(20, 8));
   expect_matches_pointwise(line, grid_points(50, 9));
 }
 
 TEST(BatchPrediction, ShapeErrorsNameTheProblem) {
   SurrogateOptions options;
   options.starts = 1;
-  Kriging model(options);
-  model.fit(branin_like(10, 10));
+  const Kriging model = KrigingBuilder(options).train_kriging(branin_like(10, 10));
   EXPECT_THROW(model.predict_batch({1.0, 2.0, 3.0}, 2, PredictOutputs::mean), Error);
   EXPECT_THROW(model.predict_batch({1.0, 2.0, 3.0}, 3, PredictOutputs::mean), Error);
   EXPECT_THROW(model.predict_batch({1.0}, 0, PredictOutputs::mean), Error);
   EXPECT_TRUE(model.predict_batch({}, 2, PredictOutputs::mean).mean.empty());
-  EXPECT_THROW(Kriging().predict_batch({1.0, 2.0}, 2, PredictOutputs::mean), Error);
+  EXPECT_THROW(model.predict_batch({1.0, 2.0, 3.0, 4.0}, 4, PredictOutputs::mean), Error);
 }
 
 }  // namespace

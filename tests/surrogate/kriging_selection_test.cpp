@@ -1,12 +1,18 @@
-// Kriging's automatic nugget (SurrogateOptions nugget automatic): an estimated nugget is kept only
-// when it raises the log-likelihood by more than kNoiseEvidenceLogLik (2) over the interpolating
-// fit. Noisy data on both sides of that rule: the gains are measured by fitting each model alone.
+// Kriging's model selection (KrigingSelection; kernel "auto", nugget automatic): an estimated
+// nugget is kept only when it raises the log-likelihood by more than kNoiseEvidenceLogLik (2) over
+// the interpolating fit. Noisy data on both sides of that rule: the gains are measured by fitting
+// each model alone. The selection is the candidate the rule picks from single-candidate builders'
+// fits, that fit exactly, with a warning listing every candidate.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <sstream>
+#include <string>
+#include <vector>
 
 #include "pantopt/surrogate/kriging.hpp"
 #include "pantopt/surrogate/surrogate_options.hpp"
+#include "support/sample_data.hpp"
 
 namespace pantopt::surrogate {
 namespace {
@@ -25,16 +31,14 @@ SampleSet noisy_curve(double noise_N) {
 double log_likelihood_with(const SampleSet& data, NuggetMode nugget) {
   SurrogateOptions options;
   options.nugget = nugget;
-  Kriging model(options);
-  model.fit(data);
+  const Kriging model = KrigingBuilder(options).train_kriging(data);
   return model.summary().log_likelihood;
 }
 
 std::string automatic_model(const SampleSet& data) {
   SurrogateOptions options;
   options.nugget = NuggetMode::automatic;
-  Kriging model(options);
-  model.fit(data);
+  const Kriging model = KrigingSelection(options).train_kriging(data);
   return model.summary().model;
 }
 
@@ -51,6 +55,114 @@ TEST(KrigingSelection, AnEstimatedNuggetMustRaiseTheLogLikelihoodByMoreThanTwo) 
                             log_likelihood_with(large, NuggetMode::none);
   EXPECT_NEAR(large_gain, 3.00, 0.05);
   EXPECT_EQ(automatic_model(large), "kriging(matern52, constant trend, estimated nugget)");
+}
+
+std::string format(double value) {
+  std::ostringstream out;
+  out << value;
+  return out.str();
+}
+
+// The rule, applied to the candidates' own fits: the highest log-likelihood, less
+// kNoiseEvidenceLogLik for an estimated nugget, ties to the earlier candidate. Returns the index.
+std::size_t chosen_by_the_rule(const std::vector<Kriging>& fits) {
+  std::size_t best = fits.size();
+  double best_score = -INFINITY;
+  for (std::size_t i = 0; i < fits.size(); ++i) {
+    const FitSummary s = fits[i].summary();
+    const bool with_nugget = s.model.find("estimated nugget") != std::string::npos;
+    const double score = s.log_likelihood - (with_nugget ? kNoiseEvidenceLogLik : 0.0);
+    if (score > best_score) {
+      best_score = score;
+      best = i;
+    }
+  }
+  return best;
+}
+
+// The selection of user_defaults() (both kernels, nugget none and estimated) on the data: the
+// model of the candidate the rule picks, bit for bit, and the warning naming every candidate.
+// Returns the chosen candidate's index.
+std::size_t expect_selection_follows_the_rule(const SampleSet& data, TrendKind trend) {
+  SurrogateOptions options = user_defaults();
+  options.trend = trend;
+  const KrigingSelection selection(options);
+  std::vector<Kriging> fits;
+  std::string tried;
+  for (const KrigingBuilder& candidate : selection.candidates()) {
+    fits.push_back(candidate.train_kriging(data));
+    const FitSummary s = fits.back().summary();
+    tried += (tried.empty() ? "" : ", ") + s.model + " " + format(s.log_likelihood);
+  }
+  const std::size_t best = chosen_by_the_rule(fits);
+  EXPECT_LT(best, fits.size());
+  if (best >= fits.size()) return best;
+  const Kriging chosen = selection.train_kriging(data);
+  const FitSummary s = chosen.summary(), expected = fits[best].summary();
+  EXPECT_EQ(s.model, expected.model);
+  EXPECT_EQ(s.log_likelihood, expected.log_likelihood);
+  EXPECT_EQ(s.hyperparameters, expected.hyperparameters);
+  EXPECT_EQ(s.standardized_loo_residuals, expected.standardized_loo_residuals);
+  std::vector<std::string> warnings = expected.warnings;
+  warnings.push_back("kriging: chose " + expected.model + " by log-likelihood (" + tried + ")");
+  EXPECT_EQ(s.warnings, warnings);
+  for (double x : {-16.0, -4.4, 0.0, 3.7, 12.5}) {
+    std::vector<double> p{x};
+    if (data.dim == 2) p.push_back(300.0 + 5.0 * x);
+    EXPECT_EQ(chosen.predict(p).mean, fits[best].predict(p).mean) << x;
+    EXPECT_EQ(chosen.predict(p).variance, fits[best].predict(p).variance) << x;
+  }
+  EXPECT_EQ(chosen.noise_variance(), fits[best].noise_variance());
+  // make_builder() gives the same selection.
+  EXPECT_EQ(make_builder(options)->train(data)->predict(std::vector<double>(data.dim, 1.0)).mean,
+            chosen.predict(std::vector<double>(data.dim, 1.0)).mean);
+  return best;
+}
+
+TEST(KrigingSelection, PicksTheCandidateOfTheRuleOnNoiseFreeData) {
+  // Noise-free: an interpolating candidate (index 0 or 2) wins.
+  const std::size_t one =
+      expect_selection_follows_the_rule(test_support::sample_1d(8), TrendKind::constant);
+  EXPECT_TRUE(one == 0 || one == 2) << one;
+  const std::size_t two = expect_selection_follows_the_rule(
+      test_support::sample_2d(16, test_support::wavy_2d), TrendKind::linear);
+  EXPECT_TRUE(two == 0 || two == 2) << two;
+}
+
+TEST(KrigingSelection, PicksTheCandidateOfTheRuleOnNoisyData) {
+  // Noise 0.7 N: the nugget's gain (0.68) is below the penalty: interpolated.
+  const std::size_t small =
+      expect_selection_follows_the_rule(noisy_curve(0.7), TrendKind::constant);
+  EXPECT_TRUE(small == 0 || small == 2) << small;
+  // Noise 2 N: an estimated nugget (index 1 or 3) wins.
+  const std::size_t large =
+      expect_selection_follows_the_rule(noisy_curve(2.0), TrendKind::constant);
+  EXPECT_TRUE(large == 1 || large == 3) << large;
+  SampleSet noisy_2d = test_support::sample_2d(20, test_support::wavy_2d);
+  for (std::size_t i = 0; i < noisy_2d.size(); ++i)
+    noisy_2d.outputs[i] += 1.5 * std::sin(7.0 * i * i);
+  expect_selection_follows_the_rule(noisy_2d, TrendKind::constant);
+}
+
+// A tie goes to the earlier candidate: no nugget and a nugget fixed at 0 are the same fit under
+// two names (the same log-likelihood, bit for bit), so the order decides.
+TEST(KrigingSelection, ATieGoesToTheEarlierCandidate) {
+  SurrogateOptions none, zero;
+  zero.nugget = NuggetMode::fixed;
+  zero.nugget_value = 0.0;
+  const SampleSet data = test_support::sample_1d(7);
+  const KrigingBuilder a(none), b(zero);
+  ASSERT_EQ(a.train_kriging(data).summary().log_likelihood,
+            b.train_kriging(data).summary().log_likelihood);
+  EXPECT_EQ(KrigingSelection({a, b}).train_kriging(data).summary().model,
+            "kriging(matern52, constant trend)");
+  EXPECT_EQ(KrigingSelection({b, a}).train_kriging(data).summary().model,
+            "kriging(matern52, constant trend, fixed nugget)");
+  const std::string warning =
+      KrigingSelection({a, b}).train_kriging(data).summary().warnings.back();
+  EXPECT_EQ(warning.find("kriging: chose kriging(matern52, constant trend) by log-likelihood ("),
+            0u)
+      << warning;
 }
 
 }  // namespace

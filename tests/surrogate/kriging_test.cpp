@@ -20,8 +20,7 @@ bool any_warning_contains(const FitSummary& s, const std::string& text) {
 void expect_interpolates(const SampleSet& data, KernelKind kernel) {
   SurrogateOptions options;
   options.kernel = kernel;
-  Kriging model(options);
-  model.fit(data);
+  const Kriging model = KrigingBuilder(options).train_kriging(data);
   double sigma2 = 0.0;
   for (const auto& [name, value] : model.summary().hyperparameters)
     if (name == "sigma2") sigma2 = value;
@@ -77,8 +76,7 @@ TEST(Kriging, PredictionGradientsMatchFiniteDifferences) {
         options.nugget = nugget;
         options.nugget_value = 1e-3;
         options.starts = 2;
-        Kriging model(options);
-        model.fit(data);
+        const Kriging model = KrigingBuilder(options).train_kriging(data);
         const std::string label = model.summary().model + " input ";
         for (const std::vector<double>& x :
              {std::vector<double>{3.3, 281.0}, std::vector<double>{-15.2, 390.0},
@@ -88,8 +86,7 @@ TEST(Kriging, PredictionGradientsMatchFiniteDifferences) {
 }
 
 TEST(Kriging, SummaryReportsHyperparametersInRawUnits) {
-  Kriging model;
-  model.fit(test_support::sample_2d(20));
+  const Kriging model = KrigingBuilder().train_kriging(test_support::sample_2d(20));
   const FitSummary s = model.summary();
   EXPECT_EQ(s.model, "kriging(matern52, constant trend)");
   ASSERT_EQ(s.hyperparameters.size(), 3u);
@@ -111,11 +108,11 @@ TEST(Kriging, HugeOutputsGiveAClearErrorNamingTheDataRange) {
   SampleSet data = test_support::sample_1d(6);
   for (double& y : data.outputs) y *= 1e155;
   for (const SurrogateOptions& options : {user_defaults(), SurrogateOptions()}) {
-    Kriging model(options);
+    const auto builder = make_builder(options);
     try {
-      model.fit(data);
-      ADD_FAILURE() << "fitted " << model.summary().model << " with log-likelihood "
-                    << model.summary().log_likelihood;
+      const auto model = builder->train(data);
+      ADD_FAILURE() << "fitted " << model->summary().model << " with log-likelihood "
+                    << model->summary().log_likelihood;
     } catch (const Error& e) {
       EXPECT_NE(std::string(e.what()).find("6 outputs from "), std::string::npos) << e.what();
       EXPECT_NE(std::string(e.what()).find("rescale the output"), std::string::npos) << e.what();
@@ -129,19 +126,19 @@ TEST(Kriging, EveryFitIsFiniteOrAnError) {
     SampleSet data = test_support::sample_1d(7);
     for (double& y : data.outputs) y *= scale;
     for (const SurrogateOptions& options : {user_defaults(), SurrogateOptions()}) {
-      Kriging model(options);
+      std::shared_ptr<const Surrogate> model;
       try {
-        model.fit(data);
+        model = make_builder(options)->train(data);
       } catch (const Error&) {
         continue;
       }
-      const FitSummary s = model.summary();
+      const FitSummary s = model->summary();
       EXPECT_TRUE(std::isfinite(s.log_likelihood)) << scale;
       EXPECT_TRUE(std::isfinite(s.loo_rmse)) << scale;
       EXPECT_TRUE(std::isfinite(s.q2)) << scale;
       for (const auto& [name, value] : s.hyperparameters)
         EXPECT_TRUE(std::isfinite(value)) << name << " at scale " << scale;
-      const Prediction p = model.predict({1.0});
+      const Prediction p = model->predict({1.0});
       EXPECT_TRUE(std::isfinite(p.mean) && std::isfinite(p.variance)) << scale;
     }
   }
@@ -151,8 +148,7 @@ TEST(Kriging, DuplicatePointsEstimateANugget) {
   SampleSet data = test_support::sample_1d(6);
   data.add(data.row(2), data.outputs[2] + 0.5);  // a repeated, noisy evaluation
   data.add(data.row(4), data.outputs[4]);        // an exact repeat
-  Kriging model;
-  model.fit(data);
+  const Kriging model = KrigingBuilder().train_kriging(data);
   const FitSummary s = model.summary();
   EXPECT_TRUE(any_warning_contains(s, "2 duplicate input points")) << s.warnings.size();
   EXPECT_EQ(s.model, "kriging(matern52, constant trend, estimated nugget)");
@@ -167,8 +163,7 @@ TEST(Kriging, DuplicatePointsEstimateANugget) {
 TEST(Kriging, ConstantOutputsPredictTheConstant) {
   SampleSet data(2);
   for (int i = 0; i < 5; ++i) data.add({1.0 * i, 3.0 * i * i}, 42.0);
-  Kriging model;
-  model.fit(data);
+  const Kriging model = KrigingBuilder().train_kriging(data);
   const Prediction p = model.predict({1.5, 2.0});
   EXPECT_EQ(p.mean, 42.0);
   EXPECT_EQ(p.variance, 0.0);
@@ -180,20 +175,18 @@ TEST(Kriging, TooFewPointsForTheTrendIsAnError) {
   SampleSet data = test_support::sample_2d(6);
   SurrogateOptions options;
   options.trend = TrendKind::quadratic;
-  Kriging model(options);
+  const KrigingBuilder builder(options);
   try {
-    model.fit(data);
+    builder.train_kriging(data);
     FAIL() << "expected pantopt::Error";
   } catch (const Error& e) {
     EXPECT_STREQ(e.what(),
                  "kriging with a quadratic trend in 2 inputs needs at least 7 points, got 6");
   }
-  EXPECT_THROW(model.predict({0.0, 300.0}), Error);
 }
 
 TEST(Kriging, WrongInputDimensionIsAnError) {
-  Kriging model;
-  model.fit(test_support::sample_1d(5));
+  const Kriging model = KrigingBuilder().train_kriging(test_support::sample_1d(5));
   EXPECT_THROW(model.predict({1.0, 2.0}), Error);
 }
 

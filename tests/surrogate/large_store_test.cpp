@@ -25,8 +25,7 @@ TEST(KrigingLargeStore, FitsADesignedSubsetAndSaysSo) {
   }
   SurrogateOptions options;
   options.starts = 1;
-  Kriging model(options);
-  model.fit(data);
+  const Kriging model = KrigingBuilder(options).train_kriging(data);
   const FitSummary s = model.summary();
   EXPECT_EQ(s.samples, 2000u);
   EXPECT_NE(s.model.find("on a designed subset of 2000 of 2300 samples"), std::string::npos)

@@ -105,9 +105,9 @@ TEST(NoiseScales, TheRightScalesFitHeteroscedasticNoiseBetter) {
     SampleSet plain = heteroscedastic_data(sd, seed, scales);
     SampleSet scaled = plain;
     scaled.set_noise_scales(scales);
-    Kriging without(options), with(options);
-    without.fit(plain);
-    with.fit(scaled);
+    const KrigingBuilder builder(options);
+    const Kriging without = builder.train_kriging(plain);
+    const Kriging with = builder.train_kriging(scaled);
     if (with.summary().log_likelihood > without.summary().log_likelihood + 1.0) ++better_likelihood;
     // The noise variance at scale 1 (the highest speed): tau sigma2 against sd^2.
     const double error_with = std::abs(std::log(with.noise_variance() / (sd * sd)));
@@ -131,9 +131,11 @@ TEST(NoiseScales, ScalesOfOneGiveTheNumbersOfNoScales) {
     const SampleSet plain = heteroscedastic_data(0.02, 3, scales);
     SampleSet ones = plain;
     ones.set_noise_scales(std::vector<double>(plain.size(), 1.0));
-    Kriging a(options), b(options);
-    a.fit(plain);
-    b.fit(ones);
+    const auto builder = make_builder(options);  // a selection for nugget automatic
+    const auto kriging = [&](const SampleSet& data) {
+      return dynamic_cast<const Kriging&>(*builder->train(data));
+    };
+    const Kriging a = kriging(plain), b = kriging(ones);
     const FitSummary sa = a.summary(), sb = b.summary();
     EXPECT_EQ(sa.model, sb.model);
     EXPECT_NEAR(sa.log_likelihood, sb.log_likelihood, 1e-12 * std::abs(sa.log_likelihood));
@@ -163,8 +165,7 @@ TEST(NoiseScales, PosteriorCovarianceDiagonalIsThePredictiveVariance) {
   std::vector<double> scales;
   SampleSet data = heteroscedastic_data(0.02, 4, scales);
   data.set_noise_scales(scales);
-  Kriging model(options);
-  model.fit(data);
+  const Kriging model = KrigingBuilder(options).train_kriging(data);
   const std::vector<std::vector<double>> points{{4.75, 250.0}, {-3.0, 210.0}};
   const std::vector<double> c = model.posterior_covariance(points);
   for (std::size_t i = 0; i < points.size(); ++i) {
@@ -198,8 +199,7 @@ TEST(NoiseScales, KrigingRejectsScalesOfTheWrongSize) {
   data.noise_scales = {1.0, 2.0};  // set directly, bypassing the setter
   SurrogateOptions options;
   options.nugget = NuggetMode::estimated;
-  Kriging model(options);
-  EXPECT_THROW(model.fit(data), Error);
+  EXPECT_THROW(KrigingBuilder(options).train_kriging(data), Error);
 }
 
 }  // namespace

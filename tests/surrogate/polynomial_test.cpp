@@ -28,8 +28,7 @@ TEST(PolynomialLeastSquares, QuadraticIsExactOnAQuadratic) {
       const double x1 = -17.0 + 11.0 * i, x2 = 200.0 + 100.0 * j;
       data.add({x1, x2}, known_quadratic(x1, x2));
     }
-  PolynomialLeastSquares model(2);
-  model.fit(data);
+  const PolynomialLeastSquares model = PolynomialBuilder(2).train_polynomial(data);
   auto c = coefficients(model);
   EXPECT_NEAR(c["c[1]"], 3.0, 1e-6);
   EXPECT_NEAR(c["c[x1]"], 2.0, 1e-9);
@@ -52,8 +51,7 @@ TEST(PolynomialLeastSquares, ResidualVarianceIsOverTheDegreesOfFreedom) {
   SampleSet data(1);
   const double y[] = {0.0, 1.0, 1.0, 3.0};
   for (int i = 0; i < 4; ++i) data.add({1.0 * i}, y[i]);
-  PolynomialLeastSquares model(1);
-  model.fit(data);
+  const PolynomialLeastSquares model = PolynomialBuilder(1).train_polynomial(data);
   double sigma2 = -1.0;
   for (const auto& [name, value] : model.summary().hyperparameters)
     if (name == "sigma2") sigma2 = value;
@@ -68,9 +66,9 @@ TEST(PolynomialLeastSquares, PaperLinesCrossAt679Degrees) {
   up.add({-17.0}, 202.47);
   up.add({0.0}, 81.47);
   up.add({17.0}, 26.15);
-  PolynomialLeastSquares line_down(1), line_up(1);
-  line_down.fit(down);
-  line_up.fit(up);
+  const PolynomialBuilder line(1);
+  const PolynomialLeastSquares line_down = line.train_polynomial(down);
+  const PolynomialLeastSquares line_up = line.train_polynomial(up);
   auto d = coefficients(line_down);
   auto u = coefficients(line_up);
   const double crossing_deg = (u["c[1]"] - d["c[1]"]) / (d["c[x1]"] - u["c[x1]"]);
@@ -85,16 +83,16 @@ TEST(PolynomialLeastSquares, ReportsTooFewDistinctPoints) {
   data.add({0.0, 1.0}, 1.0);
   data.add({1.0, 2.0}, 2.0);
   data.add({1.0, 2.0}, 2.5);
-  PolynomialLeastSquares model(1);
+  const PolynomialBuilder line(1);
   try {
-    model.fit(data);
+    line.train_polynomial(data);
     FAIL() << "expected pantopt::Error";
   } catch (const Error& e) {
     EXPECT_STREQ(e.what(), "linear fit needs at least 3 distinct points, got 2");
   }
   SampleSet aligned(2);
   for (int i = 0; i < 4; ++i) aligned.add({1.0 * i, 2.0 * i}, 1.0 * i);
-  EXPECT_THROW(model.fit(aligned), Error);
+  EXPECT_THROW(line.train_polynomial(aligned), Error);
 }
 
 TEST(PolynomialLeastSquares, NoResidualDegreeOfFreedomIsReported) {
@@ -102,8 +100,7 @@ TEST(PolynomialLeastSquares, NoResidualDegreeOfFreedomIsReported) {
   data.add({-17.0}, 1.0);
   data.add({0.0}, 3.0);
   data.add({17.0}, 2.0);
-  PolynomialLeastSquares model(2);
-  model.fit(data);
+  const PolynomialLeastSquares model = PolynomialBuilder(2).train_polynomial(data);
   const FitSummary s = model.summary();
   EXPECT_EQ(model.predict({3.0}).variance, 0.0);
   EXPECT_TRUE(std::isnan(s.loo_rmse));
@@ -113,15 +110,13 @@ TEST(PolynomialLeastSquares, NoResidualDegreeOfFreedomIsReported) {
 TEST(PolynomialLeastSquares, ClosedFormLooEqualsRefits) {
   const SampleSet data = test_support::sample_2d(15);
   for (int degree : {1, 2}) {
-    PolynomialLeastSquares model(degree);
-    model.fit(data);
+    const PolynomialLeastSquares model = PolynomialBuilder(degree).train_polynomial(data);
     double press = 0.0;
     for (std::size_t i = 0; i < data.size(); ++i) {
       SampleSet rest(2);
       for (std::size_t j = 0; j < data.size(); ++j)
         if (j != i) rest.add(data.row(j), data.outputs[j]);
-      PolynomialLeastSquares refit(degree);
-      refit.fit(rest);
+      const PolynomialLeastSquares refit = PolynomialBuilder(degree).train_polynomial(rest);
       press += std::pow(data.outputs[i] - refit.predict(data.row(i)).mean, 2);
     }
     EXPECT_NEAR(model.summary().loo_rmse, std::sqrt(press / data.size()), 1e-9) << degree;
@@ -141,10 +136,10 @@ TEST(PolynomialLeastSquares, NoiseScalesWeighTheSamples) {
   weighted.set_noise_scales(scales);
   for (int degree : {1, 2}) {
     SCOPED_TRACE(degree);
-    PolynomialLeastSquares a(degree), b(degree), plain(degree);
-    a.fit(repeated);
-    b.fit(weighted);
-    plain.fit(data);
+    const PolynomialBuilder builder(degree);
+    const PolynomialLeastSquares a = builder.train_polynomial(repeated);
+    const PolynomialLeastSquares b = builder.train_polynomial(weighted);
+    const PolynomialLeastSquares plain = builder.train_polynomial(data);
     const auto ca = coefficients(a), cb = coefficients(b), cp = coefficients(plain);
     for (const auto& [name, value] : ca) {
       if (name == "sigma2") continue;  // the repeat adds a degree of freedom
@@ -163,8 +158,7 @@ TEST(PolynomialLeastSquares, NoiseScalesWeighTheSamples) {
           rest_scales.push_back(scales[j]);
         }
       rest.set_noise_scales(rest_scales);
-      PolynomialLeastSquares refit(degree);
-      refit.fit(rest);
+      const PolynomialLeastSquares refit = PolynomialBuilder(degree).train_polynomial(rest);
       press += std::pow(weighted.outputs[i] - refit.predict(weighted.row(i)).mean, 2);
     }
     EXPECT_NEAR(b.summary().loo_rmse, std::sqrt(press / weighted.size()), 1e-9);
@@ -172,14 +166,12 @@ TEST(PolynomialLeastSquares, NoiseScalesWeighTheSamples) {
   SampleSet bad = data;
   bad.noise_scales.assign(data.size(), 1.0);
   bad.noise_scales[0] = 0.0;
-  PolynomialLeastSquares model(1);
-  EXPECT_THROW(model.fit(bad), Error);
+  EXPECT_THROW(PolynomialBuilder(1).train_polynomial(bad), Error);
 }
 
 TEST(PolynomialLeastSquares, GradientsMatchFiniteDifferences) {
   const SampleSet data = test_support::sample_2d(15);
-  PolynomialLeastSquares model(2);
-  model.fit(data);
+  const PolynomialLeastSquares model = PolynomialBuilder(2).train_polynomial(data);
   const std::vector<double> x{3.3, 280.0};
   const Prediction p = model.predict(x);
   for (std::size_t k = 0; k < 2; ++k) {

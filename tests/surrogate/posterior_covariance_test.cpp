@@ -49,8 +49,7 @@ TEST(PosteriorCovariance, DiagonalIsThePredictiveVarianceAndTheMatrixIsPsd1D) {
   for (TrendKind trend : {TrendKind::constant, TrendKind::linear}) {
     SurrogateOptions options;
     options.trend = trend;
-    Kriging model(options);
-    model.fit(test_support::sample_1d(6));
+    const Kriging model = KrigingBuilder(options).train_kriging(test_support::sample_1d(6));
     std::vector<std::vector<double>> points;
     for (int i = 0; i <= 40; ++i) points.push_back({-20.0 + 40.0 * i / 40.0});
     expect_covariance_of(model, points, to_string(trend));
@@ -60,10 +59,9 @@ TEST(PosteriorCovariance, DiagonalIsThePredictiveVarianceAndTheMatrixIsPsd1D) {
 TEST(PosteriorCovariance, DiagonalIsThePredictiveVarianceAndTheMatrixIsPsd2DWithNugget) {
   SurrogateOptions options;
   options.nugget = NuggetMode::estimated;
-  Kriging model(options);
   SampleSet data = test_support::sample_2d(20, test_support::wavy_2d);
   for (std::size_t i = 0; i < data.size(); ++i) data.outputs[i] += 0.3 * std::sin(7.0 * i);
-  model.fit(data);
+  const Kriging model = KrigingBuilder(options).train_kriging(data);
   std::vector<std::vector<double>> points;
   for (int i = 0; i < 25; ++i)
     points.push_back({-17.0 + 34.0 * (i % 5) / 4.0, 200.0 + 50.0 * (i / 5)});
@@ -73,9 +71,8 @@ TEST(PosteriorCovariance, DiagonalIsThePredictiveVarianceAndTheMatrixIsPsd2DWith
 // The latent function at a sample of a noise-free fit is known: no covariance with anything;
 // two close points are almost fully correlated.
 TEST(PosteriorCovariance, VanishesAtTheSamplesOfAnInterpolatingFitAndIsContinuous) {
-  Kriging model;
   const SampleSet data = test_support::sample_1d(6);
-  model.fit(data);
+  const Kriging model = KrigingBuilder().train_kriging(data);
   const double sigma2 = sigma2_of(model);
   const std::vector<std::vector<double>> points{{data.row(2)[0]}, {-5.0}, {-4.999}, {12.3}};
   const Eigen::MatrixXd c = as_matrix(model.posterior_covariance(points), points.size());
@@ -88,13 +85,10 @@ TEST(PosteriorCovariance, VanishesAtTheSamplesOfAnInterpolatingFitAndIsContinuou
 TEST(PosteriorCovariance, ConstantModelHasNoneAndWrongInputsThrow) {
   SampleSet flat(1);
   for (double a : {-17.0, 0.0, 17.0}) flat.add({a}, 5.0);
-  Kriging constant;
-  constant.fit(flat);
+  const Kriging constant = KrigingBuilder().train_kriging(flat);
   EXPECT_EQ(constant.posterior_covariance({{1.0}, {2.0}}), std::vector<double>(4, 0.0));
 
-  Kriging model;
-  EXPECT_THROW(model.posterior_covariance({{1.0}}), Error);  // before fit()
-  model.fit(test_support::sample_1d(6));
+  const Kriging model = KrigingBuilder().train_kriging(test_support::sample_1d(6));
   EXPECT_TRUE(model.posterior_covariance({}).empty());
   try {
     model.posterior_covariance({{1.0}, {1.0, 2.0}});

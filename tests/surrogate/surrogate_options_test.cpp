@@ -1,5 +1,5 @@
 // The surrogate layer's option vocabulary: every name in the tables parses and round-trips, and the
-// one nugget rule (finite, >= 0) is applied by validate(), the setters and make_surrogate().
+// one nugget rule (finite, >= 0) is applied by validate(), the setters and make_builder().
 #include "pantopt/surrogate/surrogate_options.hpp"
 
 #include <gtest/gtest.h>
@@ -8,7 +8,7 @@
 #include <limits>
 
 #include "pantopt/core/error.hpp"
-#include "pantopt/surrogate/factory.hpp"
+#include "pantopt/surrogate/builder.hpp"
 
 namespace pantopt::surrogate {
 namespace {
@@ -93,7 +93,7 @@ TEST(SurrogateOptions, TheFixedNuggetIsFiniteAndNotNegative) {
     options.nugget = NuggetMode::fixed;
     options.nugget_value = tau;
     EXPECT_NO_THROW(validate(options));
-    EXPECT_NO_THROW(make_surrogate(options));
+    EXPECT_NO_THROW(make_builder(options));
   }
   for (double tau : {-1.0, -1e-12, std::numeric_limits<double>::infinity(), std::nan("")}) {
     SCOPED_TRACE(tau);
@@ -101,7 +101,7 @@ TEST(SurrogateOptions, TheFixedNuggetIsFiniteAndNotNegative) {
     options.nugget = NuggetMode::fixed;
     options.nugget_value = tau;
     EXPECT_THROW(validate(options), Error);
-    EXPECT_THROW(make_surrogate(options), Error);
+    EXPECT_THROW(make_builder(options), Error);
   }
   EXPECT_EQ(error_of(set_nugget_setting, "0"), "(no error)");
   EXPECT_EQ(error_of(set_nugget_setting, "-1"),

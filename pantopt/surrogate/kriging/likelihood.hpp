@@ -15,7 +15,8 @@
 
 #include <Eigen/Dense>
 
-#include "pantopt/surrogate/factory.hpp"
+#include "pantopt/surrogate/surrogate.hpp"
+#include "pantopt/surrogate/surrogate_options.hpp"
 
 namespace pantopt::surrogate::kriging {
 

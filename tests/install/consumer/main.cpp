@@ -13,7 +13,7 @@
 #include "pantopt/doe/design.hpp"
 #include "pantopt/optimize/equalisation.hpp"
 #include "pantopt/pantograph/data_paths.hpp"
-#include "pantopt/surrogate/factory.hpp"
+#include "pantopt/surrogate/builder.hpp"
 
 namespace {
 
@@ -40,10 +40,9 @@ int main(int argc, char** argv) {
     up.add(row, up_N(row[0]));
   }
   const surrogate::SurrogateOptions options;  // Kriging, Matern-5/2, constant trend
-  std::unique_ptr<surrogate::Surrogate> model_down = surrogate::make_surrogate(options);
-  std::unique_ptr<surrogate::Surrogate> model_up = surrogate::make_surrogate(options);
-  model_down->fit(down);
-  model_up->fit(up);
+  const std::unique_ptr<surrogate::SurrogateBuilder> builder = surrogate::make_builder(options);
+  const std::shared_ptr<const surrogate::Surrogate> model_down = builder->train(down);
+  const std::shared_ptr<const surrogate::Surrogate> model_up = builder->train(up);
 
   bool ok = near("down at a sample (0 deg)", model_down->predict({0.0}).mean, down_N(0.0), 1e-6);
   ok =
