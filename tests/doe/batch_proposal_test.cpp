@@ -107,6 +107,29 @@ TEST(BatchProposal, ABatchOfKrigingModelsHoldsSpacedAnglesNearTheRoot) {
                                       settings.tolerance_deg);
 }
 
+// A believer pick of a model other than Kriging (least squares) is a new fit, by the builder that
+// trained the models (DirectionModels::builder); models without a builder cannot be conditioned:
+// the batch is the estimate alone.
+TEST(BatchProposal, OtherModelsAreTrainedAgainByTheModelsBuilder) {
+  const std::vector<double> evaluated{-17.0, -9.0, -3.0, 5.0, 11.0, 17.0};
+  surrogate::SurrogateOptions options;
+  options.kind = surrogate::ModelKind::quadratic;
+  auto models = fit_direction_models(smooth_pair(evaluated), 350.0, options);
+  ASSERT_NE(models.builder, nullptr);
+  const MismatchModel mismatch(models.model(Direction::downstream),
+                               models.model(Direction::upstream), {});
+  const RootPosterior root = root_posterior(mismatch, 4.0);
+  ASSERT_GT(root.sd_deg, 0.05);  // not pinned: a full batch
+  ProposalSettings settings;
+  settings.batch = 3;
+  const auto next = propose_angles(models, 4.0, evaluated, settings);
+  ASSERT_EQ(next.size(), 3u);
+  EXPECT_DOUBLE_EQ(next[0], 4.0);
+  expect_a_spaced_batch_near_the_root(next, evaluated, 4.0, root.sd_deg, settings.tolerance_deg);
+  models.builder = nullptr;
+  EXPECT_EQ(propose_angles(models, 4.0, evaluated, settings), (std::vector<double>{4.0}));
+}
+
 // The window near the root is kRootWindowSd root sd wide when the root sd (0.0625 deg here) is
 // above the tolerance (0.05 deg): the second pick, 3.825 deg, lies 0.175 deg off the estimate,
 // beyond 3 tolerances (0.15 deg) but within 3 root sd (0.1875 deg). Measured angles.
