@@ -28,6 +28,8 @@ cmake --build "$build" -j"$jobs" --target "${targets[@]}"
 # take about 65 s of wall time, each with 40 s or more of CPU).
 mkdir -p "$build/findings"
 pids=()
+# An aborted run (Ctrl-C, a CI timeout) takes the fuzzers with it.
+trap '[ ${#pids[@]} -eq 0 ] || kill "${pids[@]}" 2>/dev/null || true' EXIT
 for target in "${targets[@]}"; do
   seeds="fuzz/corpus/${target#fuzz_}"
   corpus="$build/corpus/${target#fuzz_}"

@@ -46,7 +46,7 @@ std::string format(double value) {
   return out.str();
 }
 
-// Beyond this many samples fit() uses a designed subset of this size (see kriging.hpp).
+// Beyond this many samples training uses a designed subset of this size (see kriging.hpp).
 constexpr std::size_t kExactFitLimit = 2000;
 
 // A space-filling subset of `size` samples (kriging::maximin_subset in the unit box), so the

@@ -14,6 +14,7 @@
 
 #include "pantopt/core/results_store.hpp"
 #include "support/campaign_workspace.hpp"
+#include "support/temp_dir.hpp"
 
 namespace pantopt::test_support {
 namespace {
@@ -154,7 +155,7 @@ CliResult run_as_nobody(const CliWorkspace& work, const std::string& args) {
 
 // status, fit, optimize, export and report read a store they may not write (a colleague's, a
 // read-only mount): they used to fail to open it at all.
-TEST(StatusCli, AReadOnlyStoreIsListedFittedAndOptimisedWithoutRecording) {
+TEST(StatusCli, AReadOnlyStoreServesEveryReadingCommandWithoutRecording) {
   if (::geteuid() != 0 || !std::filesystem::exists("/usr/bin/setpriv"))
     GTEST_SKIP() << "needs root and setpriv to run pantopt as another user";
   CliWorkspace work;
@@ -180,16 +181,13 @@ TEST(StatusCli, AReadOnlyStoreIsListedFittedAndOptimisedWithoutRecording) {
   const CliResult exported = run_as_nobody(work, "export --store study.db --format json");
   ASSERT_EQ(exported.exit_status, 0) << exported.err;
   EXPECT_EQ(json::parse(exported.out).at("evaluations").size(), 10u) << exported.out;
-  // The report goes where nobody may write: a fresh folder of its own under /tmp.
-  const auto report_dir =
-      std::filesystem::temp_directory_path() / ("pantopt-ro-report-" + std::to_string(::getpid()));
-  std::filesystem::create_directories(report_dir);
-  std::filesystem::permissions(report_dir, std::filesystem::perms::all);
-  const std::string report = (report_dir / "study.html").string();
+  // The report goes to a fresh folder that the user nobody may write (removed with it).
+  const TempDir report_dir("pantopt-ro-report");
+  std::filesystem::permissions(report_dir.path(), std::filesystem::perms::all);
+  const std::string report = (report_dir.path() / "study.html").string();
   const CliResult reported = run_as_nobody(work, "report --store study.db --out '" + report + "'");
   EXPECT_EQ(reported.exit_status, 0) << reported.err;
   EXPECT_NE(read_text(report).find("<svg"), std::string::npos);
-  std::filesystem::remove_all(report_dir);
   EXPECT_EQ(read_text(store), before);
   // Its owner still records there.
   std::filesystem::permissions(store, std::filesystem::perms(0644));

@@ -9,6 +9,7 @@
 #include <cmath>
 
 #include "pantopt/core/error.hpp"
+#include "pantopt/optimize/equalisation.hpp"
 #include "pantopt/surrogate/kriging.hpp"
 #include "support/analytic_surrogate.hpp"
 
@@ -52,7 +53,7 @@ TEST(BatchProposal, NothingIsProposedWhereTheSurrogatesAreCertain) {
   EXPECT_TRUE(propose_angles(models, 5.0, {5.0}, settings).empty());
 }
 
-// Evaluations of a smooth pair whose mismatch has its zero near 3.55 deg.
+// Evaluations of a smooth pair whose mismatch has its zero near 5.86 deg.
 std::vector<Evaluation> smooth_pair(const std::vector<double>& angles) {
   std::vector<Evaluation> evaluations;
   for (double a : angles)
@@ -81,21 +82,28 @@ void expect_a_spaced_batch_near_the_root(const std::vector<double>& next,
   }
 }
 
-// max_parallel = 10000 does not spend the budget in one clustered batch: the batch stops when the
-// window near the root holds no more angle a tolerance from the others.
-TEST(BatchProposal, AHugeBatchSizeStopsWhenTheWindowNearTheRootIsFull) {
+// A batch size of 10000 (what max_parallel = 20000 would ask) does not spend the budget in one
+// clustered batch: from the estimate at the surrogates' root, every angle is a tolerance from
+// the others near the root, so the batch holds at most the window's width over the tolerance;
+// it ends sooner when a believer model cannot take another point (a near repeat for a smooth
+// model without a nugget) or the criterion vanishes.
+TEST(BatchProposal, AHugeBatchSizeGivesABoundedSpacedBatchNearTheRoot) {
   const std::vector<double> evaluated{-17.0, -5.0, 5.0, 17.0};
   const auto models = fit_direction_models(smooth_pair(evaluated), 350.0, {});
-  const MismatchModel mismatch(models.model(Direction::downstream),
-                               models.model(Direction::upstream), {});
-  const RootPosterior root = root_posterior(mismatch, 4.0);
+  const auto& down = models.model(Direction::downstream);
+  const auto& up = models.model(Direction::upstream);
+  const double estimate = optimize::EqualisationSolver({}, down, up).run().angle_deg;
+  ASSERT_NEAR(estimate, 5.86, 0.1);
+  const RootPosterior root = root_posterior(MismatchModel(down, up, {}), estimate);
   ProposalSettings settings;
   settings.batch = 10000;
-  const auto next = propose_angles(models, 4.0, evaluated, settings);
+  const auto next = propose_angles(models, estimate, evaluated, settings);
   const double half_width = kRootWindowSd * std::max(root.sd_deg, settings.tolerance_deg);
-  EXPECT_GE(next.size(), 2u);
+  ASSERT_GE(next.size(), 2u);
+  EXPECT_EQ(next[0], estimate);
   EXPECT_LE(next.size(), static_cast<std::size_t>(2.0 * half_width / settings.tolerance_deg) + 1);
-  expect_a_spaced_batch_near_the_root(next, evaluated, 4.0, root.sd_deg, settings.tolerance_deg);
+  expect_a_spaced_batch_near_the_root(next, evaluated, estimate, root.sd_deg,
+                                      settings.tolerance_deg);
 }
 
 TEST(BatchProposal, ABatchOfKrigingModelsHoldsSpacedAnglesNearTheRoot) {

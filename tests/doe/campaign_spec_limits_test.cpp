@@ -86,6 +86,13 @@ TEST(CampaignSpecLimits, IntegersOutsideTheirRangeNameTheRange) {
   EXPECT_EQ(error_of(model_campaign("[refine]\nbatch = 0\n")),
             "limits.toml:11: [refine] batch must be between 1 and 1024, got 0");
   EXPECT_EQ(error_of(model_campaign("[design]\nkind = \"sobol\"\npoints = 10000\n")), "(no error)");
+  // The default batch, half of max_parallel, stays inside the range an explicit one must keep.
+  const auto batch_of = [](const std::string& executor) {
+    return parse_campaign_spec(model_campaign(executor), "limits.toml", "/studies").refine.batch;
+  };
+  EXPECT_EQ(batch_of("[executor]\nmax_parallel = 10000\n"), 1024);
+  EXPECT_EQ(batch_of("[executor]\nmax_parallel = 9\n"), 4);
+  EXPECT_EQ(batch_of("[executor]\nmax_parallel = 1\n"), 1);
 }
 
 TEST(CampaignSpecLimits, ACampaignNameWithControlCharactersIsRefused) {

@@ -1,4 +1,4 @@
-// Beyond 2000 samples Kriging::fit uses a designed subset of 2000, says so, and stays accurate on
+// Beyond 2000 samples KrigingBuilder trains on a designed subset of 2000, says so, and stays accurate on
 // a smooth function.
 #include <gtest/gtest.h>
 

@@ -90,7 +90,7 @@ struct CampaignSpec {
   EvaluatorSpec evaluator;
   ExecutorSpec executor;
   DesignSpec design;
-  RefinementSettings refine;  // batch defaults to max(1, executor.max_parallel / 2)
+  RefinementSettings refine;  // batch defaults to max_parallel / 2, within 1..1024
   surrogate::SurrogateOptions surrogate = surrogate::user_defaults();
   std::string text;       // the file as read
   std::string text_hash;  // 16 hex digits (FNV-1a, 64 bit) of text

@@ -28,8 +28,10 @@ void read_refine_table(const TomlTable& t, const ExecutorSpec& executor, std::si
   const int default_budget =
       std::min<int>(kMaxEvaluations, refine.max_evaluations * static_cast<int>(speeds));
   refine.max_evaluations = t.count("max_evaluations", 0, kMaxEvaluations, default_budget);
-  // Default: one wave of max_parallel evaluations, each angle two of them (one per direction).
-  refine.batch = t.count("batch", 1, kMaxBatch, std::max(1, executor.max_parallel / 2));
+  // Default: one wave of max_parallel evaluations, each angle two of them (one per direction),
+  // within the range an explicit batch has.
+  refine.batch =
+      t.count("batch", 1, kMaxBatch, std::clamp(executor.max_parallel / 2, 1, kMaxBatch));
 }
 
 }  // namespace pantopt::doe::campaign_file

@@ -131,7 +131,7 @@ double Problem::nugget_of(const Eigen::VectorXd& log_params) const {
       return fixed_nugget;
     case NuggetMode::estimated:
       return std::exp(log_params[dim()]);
-    case NuggetMode::automatic:  // resolved by Kriging::fit into none or estimated
+    case NuggetMode::automatic:  // resolved by KrigingSelection into none and estimated
       break;
   }
   return 0.0;
