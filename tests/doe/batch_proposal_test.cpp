@@ -68,6 +68,13 @@ std::vector<Evaluation> smooth_pair(const std::vector<double>& angles) {
   return evaluations;
 }
 
+// The root posterior of the models' mismatch at the estimate.
+RootPosterior root_of(const DirectionModels& models, double estimate_deg) {
+  const MismatchModel mismatch(models.model(Direction::downstream),
+                               models.model(Direction::upstream), {});
+  return root_posterior(mismatch, estimate_deg);
+}
+
 // Every angle of the batch near the root (kRootWindowSd root sd, at least as many tolerances),
 // a tolerance from the others, 0.2 tolerance from the evaluated ones.
 void expect_a_spaced_batch_near_the_root(const std::vector<double>& next,
@@ -94,7 +101,7 @@ TEST(BatchProposal, AHugeBatchSizeGivesABoundedSpacedBatchNearTheRoot) {
   const auto& up = models.model(Direction::upstream);
   const double estimate = optimize::EqualisationSolver({}, down, up).run().angle_deg;
   ASSERT_NEAR(estimate, 5.86, 0.1);
-  const RootPosterior root = root_posterior(MismatchModel(down, up, {}), estimate);
+  const RootPosterior root = root_of(models, estimate);
   ProposalSettings settings;
   settings.batch = 10000;
   const auto next = propose_angles(models, estimate, evaluated, settings);
@@ -109,9 +116,7 @@ TEST(BatchProposal, AHugeBatchSizeGivesABoundedSpacedBatchNearTheRoot) {
 TEST(BatchProposal, ABatchOfKrigingModelsHoldsSpacedAnglesNearTheRoot) {
   const std::vector<double> evaluated{-17.0, -5.0, 5.0, 17.0};
   const auto models = fit_direction_models(smooth_pair(evaluated), 350.0, {});
-  const MismatchModel mismatch(models.model(Direction::downstream),
-                               models.model(Direction::upstream), {});
-  const RootPosterior root = root_posterior(mismatch, 4.0);
+  const RootPosterior root = root_of(models, 4.0);
   ASSERT_GT(root.sd_deg, 0.05);  // not pinned: a full batch
   ProposalSettings settings;
   settings.batch = 3;
@@ -141,9 +146,7 @@ TEST(BatchProposal, OtherModelsAreTrainedAgainByTheModelsBuilder) {
   options.kind = surrogate::ModelKind::quadratic;
   auto models = fit_direction_models(smooth_pair(evaluated), 350.0, options);
   ASSERT_NE(models.builder, nullptr);
-  const MismatchModel mismatch(models.model(Direction::downstream),
-                               models.model(Direction::upstream), {});
-  const RootPosterior root = root_posterior(mismatch, 4.0);
+  const RootPosterior root = root_of(models, 4.0);
   ASSERT_GT(root.sd_deg, 0.05);  // not pinned: a full batch
   ProposalSettings settings;
   settings.batch = 3;
