@@ -71,6 +71,12 @@ void TextProgress::on_campaign_started(const std::string& name, const std::strin
              true);
 }
 
+void TextProgress::on_run_lock_taken_over(const std::string& previous_holder) {
+  write_line("took over the store's run lock from " + terminal_text(previous_holder) +
+                 ", which ended without releasing it (killed?)",
+             true);
+}
+
 void TextProgress::on_design(const doe::CampaignProblem& problem) {
   write_line("initial design: " + std::to_string(problem.initial_angles_deg.size()) +
                  " angles x 2 directions at " + number(problem.speed_kmh) + " km/h",
@@ -243,6 +249,10 @@ void JsonLinesProgress::on_campaign_started(const std::string& name, const std::
          {"campaign", name},
          {"store", store_path},
          {"resumed", resumed}});
+}
+
+void JsonLinesProgress::on_run_lock_taken_over(const std::string& previous_holder) {
+  write({{"event", "run_lock_taken_over"}, {"previous_holder", previous_holder}});
 }
 
 void JsonLinesProgress::on_design(const doe::CampaignProblem& problem) {

@@ -48,6 +48,7 @@ class TextProgress : public doe::CampaignObserver {
   explicit TextProgress(std::ostream& out);
   void on_campaign_started(const std::string& name, const std::string& store_path,
                            bool resumed) override;
+  void on_run_lock_taken_over(const std::string& previous_holder) override;
   void on_design(const doe::CampaignProblem& problem) override;
   void on_iteration(int iteration, double speed_kmh, const optimize::Optimum& estimate,
                     int evaluations) override;
@@ -118,6 +119,7 @@ class JsonLinesProgress : public doe::CampaignObserver {
       : out_(out), start_(std::chrono::steady_clock::now()) {}
   void on_campaign_started(const std::string& name, const std::string& store_path,
                            bool resumed) override;
+  void on_run_lock_taken_over(const std::string& previous_holder) override;
   void on_design(const doe::CampaignProblem& problem) override;
   void on_iteration(int iteration, double speed_kmh, const optimize::Optimum& estimate,
                     int evaluations) override;

@@ -97,28 +97,41 @@ RunLock RunLock::acquire(const std::string& store_path) {
                   "); wait for it to finish or stop it, then run again");
     throw Error("cannot lock " + path + ": " + std::strerror(error));
   }
+  std::string previous = read_all(fd);  // a clean release leaves the file empty
   const std::string holder =
       "pid " + std::to_string(::getpid()) + " on " + host_name() + ", started " + utc_now() + "\n";
-  if (::ftruncate(fd, 0) != 0 || ::write(fd, holder.data(), holder.size()) < 0) {
+  if (::ftruncate(fd, 0) != 0 ||
+      ::pwrite(fd, holder.data(), holder.size(), 0) != static_cast<ssize_t>(holder.size())) {
     // The lock holds without the note; only the message of a refused run is poorer.
   }
-  return RunLock(std::move(path), fd);
+  return RunLock(std::move(path), fd, std::move(previous));
 }
 
 RunLock::RunLock(RunLock&& other) noexcept
-    : path_(std::move(other.path_)), fd_(std::exchange(other.fd_, -1)) {}
+    : path_(std::move(other.path_)),
+      fd_(std::exchange(other.fd_, -1)),
+      taken_over_from_(std::move(other.taken_over_from_)) {}
 
 RunLock& RunLock::operator=(RunLock&& other) noexcept {
   if (this != &other) {
-    if (fd_ >= 0) ::close(fd_);
+    release();
     path_ = std::move(other.path_);
     fd_ = std::exchange(other.fd_, -1);
+    taken_over_from_ = std::move(other.taken_over_from_);
   }
   return *this;
 }
 
-RunLock::~RunLock() {
-  if (fd_ >= 0) ::close(fd_);  // closing the descriptor releases the flock
+RunLock::~RunLock() { release(); }
+
+void RunLock::release() {
+  if (fd_ < 0) return;
+  // An empty file tells the next holder that this run ended cleanly; a failure to empty it only
+  // makes the next run say that it took the lock over.
+  if (::ftruncate(fd_, 0) != 0) {
+  }
+  ::close(fd_);  // closing the descriptor releases the flock
+  fd_ = -1;
 }
 
 }  // namespace pantopt

@@ -4,7 +4,9 @@
 //
 // The lock is an exclusive flock(2) on a file beside the store, `<store>.lock`, which holds the
 // holder's pid and start time for the message. The kernel drops it when the process ends however
-// it ends (SIGKILL included), so a killed run never leaves a stale lock; the file itself stays. It
+// it ends (SIGKILL included), so a killed run never leaves a stale lock; the file itself stays,
+// and a clean release empties it, so a note found by the next holder names a run that ended
+// without releasing the lock (killed, or its machine went down): taken_over_from(). It
 // is not the store file: closing any descriptor of an SQLite file would drop SQLite's own POSIX
 // locks. Like SQLite's WAL, flock needs a local file system: a store on a network file system
 // (NFS, SMB/CIFS, Lustre, GPFS, Ceph, AFS, 9p) is refused before anything is written to it.
@@ -33,11 +35,18 @@ class RunLock {
   ~RunLock();
 
   const std::string& path() const { return path_; }  // the lock file
+  // The note of the run whose lock this one took over ("pid 4242 on host, started
+  // 2026-12-17T10:00:00Z"): a run that ended without releasing it. Empty when the last holder
+  // released it, or there was none.
+  const std::string& taken_over_from() const { return taken_over_from_; }
 
  private:
-  RunLock(std::string path, int fd) : path_(std::move(path)), fd_(fd) {}
+  RunLock(std::string path, int fd, std::string taken_over_from)
+      : path_(std::move(path)), fd_(fd), taken_over_from_(std::move(taken_over_from)) {}
+  void release();
   std::string path_;
   int fd_ = -1;
+  std::string taken_over_from_;
 };
 
 // The kind of network file system with statfs(2) magic number `magic` ("nfs", "cifs", "lustre",

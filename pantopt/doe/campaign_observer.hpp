@@ -34,6 +34,9 @@ class CampaignObserver {
   // run_campaign() opened the campaign's store: a new campaign, or one resumed from the store.
   virtual void on_campaign_started(const std::string& /*name*/, const std::string& /*store_path*/,
                                    bool /*resumed*/) {}
+  // The store's run lock was taken over from a run that ended without releasing it (killed, or
+  // its machine went down): previous_holder is that run's note, "pid 4242 on host, started ...".
+  virtual void on_run_lock_taken_over(const std::string& /*previous_holder*/) {}
   // The initial design is about to be evaluated (with any pending points of a killed run).
   virtual void on_design(const CampaignProblem& /*problem*/) {}
   // The models were refitted and solved: the estimate at speed_kmh of iteration `iteration` (from

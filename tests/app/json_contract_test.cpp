@@ -312,8 +312,10 @@ const char* const kFailsAt17 =
     "if angle == 17:\n    sys.stderr.write('diverged\\n')\n    sys.exit(1)\n";
 
 void produce_outputs(const CliWorkspace& work, Outputs& outputs) {
-  // The built-in model's campaign at 350 km/h, with JSON progress lines.
+  // The built-in model's campaign at 350 km/h, with JSON progress lines; its store's run lock
+  // holds the note of a run killed before (run_lock_taken_over).
   work.write("p1.toml", paper_campaign("p1", "speed_kmh = 350"));
+  work.write("p1.db.lock", "pid 4242 on cluster-node-7, started 2026-12-17T10:00:00Z\n");
   const json p1 = outputs.run("run --json", {"run", "p1.toml", "--json", "--log-format", "json"});
   EXPECT_TRUE(p1.value("verified", false)) << p1.dump(2);
   outputs.add_log_lines_of_last_run();

@@ -53,7 +53,12 @@ TEST(KilledCampaign, ResumesWithoutRepeatingFinishedPoints) {
   RecordProperty("finished_at_kill", static_cast<int>(finished_at_kill.size()));
   RecordProperty("pending_at_kill", static_cast<int>(pending_at_kill.size()));
 
-  const json result = run_json(work, "truth.toml");
+  const CliResult rerun = work.run({"run", "truth.toml", "--json"});
+  ASSERT_EQ(rerun.exit_status, 0) << rerun.err;
+  // The killed run held the store's run lock: the rerun says it took it over, and from whom.
+  EXPECT_NE(rerun.err.find("took over the store's run lock from pid "), std::string::npos)
+      << rerun.err;
+  const json result = json::parse(rerun.out);
   ASSERT_TRUE(result.is_object());
   EXPECT_TRUE(result.at("verified").get<bool>()) << result.dump(2);
   EXPECT_NEAR(result.at("angle_deg").get<double>(), truth_root_deg(), 0.05);
@@ -102,7 +107,10 @@ TEST(ConcurrentCampaign, ASecondRunOnTheSameStoreIsRefusedWhileTheFirstRuns) {
   // The first run went on alone: every point once; a later run reuses them all.
   const auto starts = starts_by_point(read_calls(log));
   for (const auto& [point, count] : starts) EXPECT_EQ(count, 1) << describe(point);
-  const json again = run_json(work, "truth.toml");
+  const CliResult later = work.run({"run", "truth.toml", "--json"});
+  ASSERT_EQ(later.exit_status, 0) << later.err;
+  EXPECT_EQ(later.err.find("took over"), std::string::npos) << later.err;  // released cleanly
+  const json again = json::parse(later.out);
   ASSERT_TRUE(again.is_object());
   EXPECT_TRUE(again.at("verified").get<bool>());
   EXPECT_EQ(starts_by_point(read_calls(log)), starts);

@@ -1,6 +1,8 @@
 #include "pantopt/core/run_lock.hpp"
 
 #include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <filesystem>
@@ -74,6 +76,39 @@ TEST(RunLock, AMovedLockOutlivesTheLockItWasMovedFrom) {
   EXPECT_NE(error_of(store), "");
   assigned.reset();
   EXPECT_EQ(error_of(store), "");
+}
+
+// A clean release empties the lock file; a holder killed with SIGKILL leaves its note, and the
+// next lock says whose lock it took over.
+TEST(RunLock, ALockOfAKilledHolderIsTakenOverNamingIt) {
+  test_support::TempDir dir;
+  const std::string store = dir.file("study.db");
+  { const RunLock clean = RunLock::acquire(store); }
+  EXPECT_EQ(RunLock::acquire(store).taken_over_from(), "");
+
+  int ready[2];
+  ASSERT_EQ(::pipe(ready), 0);
+  const pid_t holder = ::fork();
+  ASSERT_GE(holder, 0);
+  if (holder == 0) {  // the child holds the lock until it is killed
+    const RunLock held = RunLock::acquire(store);
+    const char byte = 'x';
+    if (::write(ready[1], &byte, 1) != 1) ::_exit(1);
+    for (;;) ::pause();
+  }
+  char byte = 0;
+  ASSERT_EQ(::read(ready[0], &byte, 1), 1);
+  ::close(ready[0]);
+  ::close(ready[1]);
+  EXPECT_NE(error_of(store), "");  // held by the child
+  ::kill(holder, SIGKILL);
+  int status = 0;
+  ASSERT_EQ(::waitpid(holder, &status, 0), holder);
+  const RunLock next = RunLock::acquire(store);
+  EXPECT_EQ(next.taken_over_from().rfind("pid " + std::to_string(holder) + " on ", 0), 0u)
+      << next.taken_over_from();
+  EXPECT_NE(next.taken_over_from().find(", started 20"), std::string::npos)
+      << next.taken_over_from();
 }
 
 TEST(RunLock, AStoreInAMissingFolderNamesTheLockFile) {

@@ -92,6 +92,8 @@ CampaignRun run_campaign(const CampaignSpec& spec, CampaignObserver* observer,
   check_stored_results_apply(store, run.campaign_id, spec, evaluator->fingerprint());
   store.update_campaign_spec(run.campaign_id, spec.text, spec.text_hash);
   if (observer) observer->on_campaign_started(spec.name, spec.store_path, run.resumed);
+  if (observer && !lock.taken_over_from().empty())
+    observer->on_run_lock_taken_over(lock.taken_over_from());
 
   const auto executor = make_executor(spec.executor, *evaluator);
   EvaluationLedger ledger(store, run.campaign_id, *evaluator, *executor, spec.work_dir, observer,
