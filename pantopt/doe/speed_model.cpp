@@ -234,6 +234,7 @@ SpeedModels fit_speed_models(const std::vector<Evaluation>& evaluations,
   result.kind_ = SpeedModelKind::angle_and_speed;
   surrogate::SurrogateOptions options = settings.surrogate;
   options.trend = settings.trend_with_speed;
+  std::unique_ptr<surrogate::SurrogateBuilder> builder;  // one for both directions
   for (Direction d : kDirections) {
     auto samples = coefficient_samples_2d(evaluations, d, settings.air_density_kg_m3,
                                           settings.noise, result.speeds_kmh_.back());
@@ -248,7 +249,7 @@ SpeedModels fit_speed_models(const std::vector<Evaluation>& evaluations,
                  "--campaign)";
       throw Error(message.str());
     }
-    const auto builder = surrogate::make_builder(options);
+    if (!builder) builder = surrogate::make_builder(options);
     std::shared_ptr<const surrogate::Surrogate> model;
     try {
       model = builder->train(samples);

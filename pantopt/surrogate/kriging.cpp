@@ -64,6 +64,15 @@ SampleSet designed_subset(const SampleSet& data, std::size_t size) {
   return subset;
 }
 
+// validate(options), its message prefixed "kriging: ".
+void validate_kriging(const SurrogateOptions& options) {
+  try {
+    validate(options);
+  } catch (const Error& e) {
+    throw Error(std::string("kriging: ") + e.what());
+  }
+}
+
 }  // namespace
 
 struct Kriging::Impl {
@@ -123,11 +132,7 @@ void require_finite_fit(const FitSummary& s, double y_mean, double y_sd, const S
 }
 
 KrigingBuilder::KrigingBuilder(const SurrogateOptions& options) : options_(options) {
-  try {
-    validate(options);
-  } catch (const Error& e) {
-    throw Error(std::string("kriging: ") + e.what());
-  }
+  validate_kriging(options);
   if (options.choose_kernel || options.nugget == NuggetMode::automatic)
     throw Error("kriging: a KrigingBuilder fits one kernel and one nugget mode, not kernel " +
                 kernel_setting(options) + " and nugget " + nugget_setting(options) +
@@ -172,11 +177,7 @@ KrigingSelection::KrigingSelection(std::vector<KrigingBuilder> candidates)
 namespace {
 
 std::vector<KrigingBuilder> candidates_of(const SurrogateOptions& requested) {
-  try {
-    validate(requested);
-  } catch (const Error& e) {
-    throw Error(std::string("kriging: ") + e.what());
-  }
+  validate_kriging(requested);
   std::vector<KernelKind> kernels{requested.kernel};
   if (requested.choose_kernel) kernels = kernel_kinds();
   std::vector<NuggetMode> nuggets{requested.nugget};

@@ -89,6 +89,21 @@ void expect_a_spaced_batch_near_the_root(const std::vector<double>& next,
   }
 }
 
+// The batch of 3 from the estimate 4.0 deg, where the root is not pinned: 3 spaced angles near
+// the root, the estimate first.
+std::vector<double> expect_a_full_batch_of_three(const DirectionModels& models,
+                                                 const std::vector<double>& evaluated,
+                                                 const ProposalSettings& settings) {
+  const RootPosterior root = root_of(models, 4.0);
+  EXPECT_GT(root.sd_deg, 0.05);  // not pinned: a full batch
+  const auto next = propose_angles(models, 4.0, evaluated, settings);
+  EXPECT_EQ(next.size(), 3u);
+  if (next.empty()) return next;
+  EXPECT_DOUBLE_EQ(next[0], 4.0);  // the estimate first
+  expect_a_spaced_batch_near_the_root(next, evaluated, 4.0, root.sd_deg, settings.tolerance_deg);
+  return next;
+}
+
 // A batch size of 10000 (what max_parallel = 20000 would ask) does not spend the budget in one
 // clustered batch: from the estimate at the surrogates' root, every angle is a tolerance from
 // the others near the root, so the batch holds at most the window's width over the tolerance;
@@ -116,14 +131,11 @@ TEST(BatchProposal, AHugeBatchSizeGivesABoundedSpacedBatchNearTheRoot) {
 TEST(BatchProposal, ABatchOfKrigingModelsHoldsSpacedAnglesNearTheRoot) {
   const std::vector<double> evaluated{-17.0, -5.0, 5.0, 17.0};
   const auto models = fit_direction_models(smooth_pair(evaluated), 350.0, {});
-  const RootPosterior root = root_of(models, 4.0);
-  ASSERT_GT(root.sd_deg, 0.05);  // not pinned: a full batch
   ProposalSettings settings;
   settings.batch = 3;
-  const auto next = propose_angles(models, 4.0, evaluated, settings);
+  const auto next = expect_a_full_batch_of_three(models, evaluated, settings);
   ASSERT_EQ(next.size(), 3u);
-  EXPECT_DOUBLE_EQ(next[0], 4.0);  // the estimate first
-  expect_a_spaced_batch_near_the_root(next, evaluated, 4.0, root.sd_deg, settings.tolerance_deg);
+  const RootPosterior root = root_of(models, 4.0);
   // Deterministic: asked again, the same angles.
   EXPECT_EQ(propose_angles(models, 4.0, evaluated, settings), next);
   // The believer models from a new factorisation are the same models: the same angles.
@@ -146,14 +158,9 @@ TEST(BatchProposal, OtherModelsAreTrainedAgainByTheModelsBuilder) {
   options.kind = surrogate::ModelKind::quadratic;
   auto models = fit_direction_models(smooth_pair(evaluated), 350.0, options);
   ASSERT_NE(models.builder, nullptr);
-  const RootPosterior root = root_of(models, 4.0);
-  ASSERT_GT(root.sd_deg, 0.05);  // not pinned: a full batch
   ProposalSettings settings;
   settings.batch = 3;
-  const auto next = propose_angles(models, 4.0, evaluated, settings);
-  ASSERT_EQ(next.size(), 3u);
-  EXPECT_DOUBLE_EQ(next[0], 4.0);
-  expect_a_spaced_batch_near_the_root(next, evaluated, 4.0, root.sd_deg, settings.tolerance_deg);
+  const auto next = expect_a_full_batch_of_three(models, evaluated, settings);
   models.builder = nullptr;
   EXPECT_EQ(propose_angles(models, 4.0, evaluated, settings), (std::vector<double>{4.0}));
 }
