@@ -4,7 +4,14 @@
 // unconstrained: length-scales in [0.01, 10] (unit-box units), nugget in [1e-10, 10].
 // Above 400 samples the starts run on a designed subset of 250 samples (maximin_subset) and one
 // local search at full size continues from the subset's best: far fewer evaluations at full
-// size (each O(n^3)); up to 400 samples every start runs at full size.
+// size (each O(n^3)); up to 400 samples every start runs at full size. From 1000 samples a
+// search on the nested subset of 500 (from the first subset's optimum) comes between, and the
+// full-size search starts from the move between the two optima extrapolated linearly in log n
+// (the optimum drifts with n; at d = 3 of the benchmarks it doubles the length-scales per
+// doubling), falling back to a search from the 500-sample optimum when that one ends less
+// likely. Parameters within 1e-3 (log units) of a bound at the first subset's optimum are held
+// exactly on it (the sigmoid leaves them almost no gradient) and released for one more search
+// when the full-size likelihood rises inwards from the bound.
 //
 //   SearchResult best = maximise_likelihood(problem, 5, 1);   // start 0: theta = 0.5, tau = 1e-3
 //   Factorisation f = factorise(problem, best.log_params);
@@ -31,7 +38,7 @@ struct SearchResult {
   int starts_converged = 0;
   int starts_failed = 0;       // starts where the likelihood could not be evaluated
   int evaluations = 0;         // of the likelihood at full size
-  int subset_evaluations = 0;  // on the designed subset (0 when the search ran at full size)
+  int subset_evaluations = 0;  // on the designed subsets (0 when the search ran at full size)
   bool length_scale_at_bound = false;
   bool nugget_at_upper_bound = false;
 };

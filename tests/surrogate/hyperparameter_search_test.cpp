@@ -1,0 +1,84 @@
+// The likelihood search from a thousand samples (the subset path of hyperparameter_search.hpp):
+// it ends at the full-size optimum (stationary in the free parameters, a held bound where the
+// likelihood rises beyond it) in few full-size evaluations.
+#include "pantopt/surrogate/kriging/hyperparameter_search.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+#include <vector>
+
+#include "pantopt/surrogate/kriging/subset.hpp"
+
+namespace pantopt::surrogate::kriging {
+namespace {
+
+// n random points in the unit cube of dimension 3 and the standardised outputs of
+// sin(2 x1) + x2^2 + 0.5 x3: the last input is linear, so its length-scale wants to grow past
+// the upper bound.
+Problem smooth_problem(int n, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  Eigen::MatrixXd points(n, 3);
+  Eigen::VectorXd z(n);
+  for (int i = 0; i < n; ++i) {
+    for (int k = 0; k < 3; ++k) points(i, k) = unit(rng);
+    z[i] = std::sin(2.0 * points(i, 0)) + points(i, 1) * points(i, 1) + 0.5 * points(i, 2);
+  }
+  z = (z.array() - z.mean()) / std::sqrt((z.array() - z.mean()).square().mean());
+  return make_problem(points, z, KernelKind::matern52, 0, NuggetMode::none, 0.0);
+}
+
+double log_likelihood_at(const Problem& problem, const Eigen::VectorXd& log_params) {
+  return concentrated_log_likelihood(problem, log_params, false).value;
+}
+
+TEST(HyperparameterSearch, FromAThousandSamplesEndsAtTheFullSizeOptimumInFewEvaluations) {
+  const Problem problem = smooth_problem(1000, 3);
+  const SearchResult result = maximise_likelihood(problem, 1, 1);
+  // Measured 9 full-size evaluations (20 to 40 from the first subset's optimum alone).
+  EXPECT_LE(result.evaluations, 14);
+  EXPECT_GT(result.subset_evaluations, 0);
+  // The linear input's length-scale is held exactly on its upper bound, where the likelihood
+  // still rises outwards (measured d/d log theta3 = +742).
+  EXPECT_EQ(result.log_params[2], length_scale_bounds().hi);
+  EXPECT_TRUE(result.length_scale_at_bound);
+  const LikelihoodValue at = concentrated_log_likelihood(problem, result.log_params, true);
+  EXPECT_GT(at.gradient[2], 1.0);
+  // The free ones are at a local maximum: no step of 0.05 in log theta gains likelihood.
+  for (Eigen::Index k = 0; k < 2; ++k) {
+    EXPECT_LT(std::abs(at.gradient[k]), 1.0) << k;  // measured 0.25 and 0.19
+    for (const double step : {-0.05, 0.05}) {
+      Eigen::VectorXd moved = result.log_params;
+      moved[k] += step;
+      EXPECT_LE(log_likelihood_at(problem, moved), result.log_likelihood + 1e-6) << k << step;
+    }
+  }
+}
+
+// With noise of sd 3e-4 (standardised) the first subset's optimum has the nugget on its lower
+// bound (its 250 spread-out samples do not show the noise); the full set's likelihood pulls the
+// held nugget inwards, so it is released and ends inside.
+TEST(HyperparameterSearch, ABoundHeldFromTheSubsetIsReleasedWhenTheFullSetPullsInwards) {
+  Problem problem = smooth_problem(1000, 5);
+  Eigen::VectorXd z = problem.z;
+  std::mt19937 rng(7);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  for (Eigen::Index i = 0; i < z.size(); ++i) z[i] += 3e-4 * normal(rng);
+  problem = make_problem(problem.points.transpose(), z, KernelKind::matern52, 0,
+                         NuggetMode::estimated, 0.0);
+  const Eigen::Index nugget = 3;
+  const double lowest = nugget_bounds().lo;
+  const SearchResult on_subset =
+      maximise_likelihood(subset_of(problem, maximin_subset(problem.points, 250)), 1, 1);
+  ASSERT_LT(on_subset.log_params[nugget] - lowest, 1e-3);  // the precondition: held
+  const SearchResult result = maximise_likelihood(problem, 1, 1);
+  EXPECT_GT(result.log_params[nugget], lowest + 1.0);  // measured log tau -20.9 (bound -23.0)
+  Eigen::VectorXd held = result.log_params;
+  held[nugget] = lowest;
+  EXPECT_GT(result.log_likelihood, log_likelihood_at(problem, held) + 1.0);
+}
+
+}  // namespace
+}  // namespace pantopt::surrogate::kriging
