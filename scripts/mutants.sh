@@ -63,9 +63,13 @@ done <"$list"
 build_and_test() {
   local log=$1 option=$2 value=$3
   shift 3
+  # The numbers of -I already leave out the slurm tests; ctest 3.25 combines -I with -LE wrongly
+  # (numbers above the count of tests left by the label filter select nothing).
+  local labels=(-LE slurm)
+  [ "$option" = -I ] && labels=()
   cmake --build "$build" -j"$jobs" --target "$@" >"$log" 2>&1 || return 2
-  (cd "$build" && ctest "$option" "$value" -LE slurm --no-tests=error -j"$jobs" --timeout 300) \
-    >>"$log" 2>&1 || return 1
+  (cd "$build" && ctest "$option" "$value" "${labels[@]}" --no-tests=error -j"$jobs" \
+    --timeout 300) >>"$log" 2>&1 || return 1
   return 0
 }
 

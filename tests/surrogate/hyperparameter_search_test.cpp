@@ -1,6 +1,6 @@
 // The likelihood search from a thousand samples (the subset path of hyperparameter_search.hpp):
-// it ends at the full-size optimum (stationary in the free parameters, a held bound where the
-// likelihood rises beyond it) in few full-size evaluations.
+// it ends at the full-size optimum (a local maximum in the free parameters, a held bound where
+// the likelihood rises beyond it), in few full-size evaluations where the optimum drifts with n.
 #include "pantopt/surrogate/kriging/hyperparameter_search.hpp"
 
 #include <gtest/gtest.h>
@@ -14,47 +14,87 @@
 namespace pantopt::surrogate::kriging {
 namespace {
 
-// n random points in the unit cube of dimension 3 and the standardised outputs of
-// sin(2 x1) + x2^2 + 0.5 x3: the last input is linear, so its length-scale wants to grow past
-// the upper bound.
-Problem smooth_problem(int n, unsigned seed) {
+// The Hartmann-3 test function on the unit cube.
+double hartmann3(const Eigen::Vector3d& x) {
+  const double a[4] = {1.0, 1.2, 3.0, 3.2};
+  const double A[4][3] = {{3, 10, 30}, {0.1, 10, 35}, {3, 10, 30}, {0.1, 10, 35}};
+  const double P[4][3] = {{0.3689, 0.1170, 0.2673},
+                          {0.4699, 0.4387, 0.7470},
+                          {0.1091, 0.8732, 0.5547},
+                          {0.0381, 0.5743, 0.8828}};
+  double sum = 0.0;
+  for (int i = 0; i < 4; ++i) {
+    double exponent = 0.0;
+    for (int k = 0; k < 3; ++k) exponent += A[i][k] * std::pow(x[k] - P[i][k], 2);
+    sum -= a[i] * std::exp(-exponent);
+  }
+  return sum;
+}
+
+// n random points in the unit cube and the standardised outputs of `f`.
+template <class F>
+Problem problem_of(int n, unsigned seed, F f) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   Eigen::MatrixXd points(n, 3);
   Eigen::VectorXd z(n);
   for (int i = 0; i < n; ++i) {
     for (int k = 0; k < 3; ++k) points(i, k) = unit(rng);
-    z[i] = std::sin(2.0 * points(i, 0)) + points(i, 1) * points(i, 1) + 0.5 * points(i, 2);
+    z[i] = f(Eigen::Vector3d(points.row(i).transpose()));
   }
   z = (z.array() - z.mean()) / std::sqrt((z.array() - z.mean()).square().mean());
   return make_problem(points, z, KernelKind::matern52, 0, NuggetMode::none, 0.0);
+}
+
+// sin(2 x1) + x2^2 + 0.5 x3: the last input is linear, so its length-scale wants to grow past
+// the upper bound.
+Problem smooth_problem(int n, unsigned seed) {
+  return problem_of(n, seed, [](const Eigen::Vector3d& x) {
+    return std::sin(2.0 * x[0]) + x[1] * x[1] + 0.5 * x[2];
+  });
 }
 
 double log_likelihood_at(const Problem& problem, const Eigen::VectorXd& log_params) {
   return concentrated_log_likelihood(problem, log_params, false).value;
 }
 
-TEST(HyperparameterSearch, FromAThousandSamplesEndsAtTheFullSizeOptimumInFewEvaluations) {
-  const Problem problem = smooth_problem(1000, 3);
-  const SearchResult result = maximise_likelihood(problem, 1, 1);
-  // Measured 9 full-size evaluations (20 to 40 from the first subset's optimum alone).
-  EXPECT_LE(result.evaluations, 14);
-  EXPECT_GT(result.subset_evaluations, 0);
-  // The linear input's length-scale is held exactly on its upper bound, where the likelihood
-  // still rises outwards (measured d/d log theta3 = +742).
-  EXPECT_EQ(result.log_params[2], length_scale_bounds().hi);
-  EXPECT_TRUE(result.length_scale_at_bound);
+// The free parameters at `log_params` are at a local maximum: a small gradient, and no step of
+// 0.05 in a log parameter gains likelihood.
+void expect_local_maximum(const Problem& problem, const SearchResult& result,
+                          const std::vector<Eigen::Index>& free) {
   const LikelihoodValue at = concentrated_log_likelihood(problem, result.log_params, true);
-  EXPECT_GT(at.gradient[2], 1.0);
-  // The free ones are at a local maximum: no step of 0.05 in log theta gains likelihood.
-  for (Eigen::Index k = 0; k < 2; ++k) {
-    EXPECT_LT(std::abs(at.gradient[k]), 1.0) << k;  // measured 0.25 and 0.19
+  for (const Eigen::Index k : free) {
+    EXPECT_LT(std::abs(at.gradient[k]), 1.0) << k;  // of a log-likelihood in the thousands
     for (const double step : {-0.05, 0.05}) {
       Eigen::VectorXd moved = result.log_params;
       moved[k] += step;
       EXPECT_LE(log_likelihood_at(problem, moved), result.log_likelihood + 1e-6) << k << step;
     }
   }
+}
+
+// Hartmann-3's optimum drifts with n (its length-scales grow with the samples, as in the d = 3
+// benchmark): the extrapolated start saves most of the full-size search.
+TEST(HyperparameterSearch, FromAThousandSamplesTheFullSizeSearchStartsNearItsOptimum) {
+  const Problem problem = problem_of(1000, 3, hartmann3);
+  const SearchResult result = maximise_likelihood(problem, 1, 1);
+  // Measured 8 full-size evaluations; 23 from the 500-sample optimum without the extrapolation.
+  EXPECT_LE(result.evaluations, 14);
+  EXPECT_GT(result.subset_evaluations, 0);
+  EXPECT_FALSE(result.length_scale_at_bound);
+  expect_local_maximum(problem, result, {0, 1, 2});
+}
+
+TEST(HyperparameterSearch, ALengthScaleOnItsBoundAtTheSubsetIsHeldExactlyThere) {
+  const Problem problem = smooth_problem(1000, 3);
+  const SearchResult result = maximise_likelihood(problem, 1, 1);
+  // The linear input's length-scale is held exactly on its upper bound, where the likelihood
+  // still rises outwards (measured d/d log theta3 = +742).
+  EXPECT_EQ(result.log_params[2], length_scale_bounds().hi);
+  EXPECT_TRUE(result.length_scale_at_bound);
+  const LikelihoodValue at = concentrated_log_likelihood(problem, result.log_params, true);
+  EXPECT_GT(at.gradient[2], 1.0);
+  expect_local_maximum(problem, result, {0, 1});
 }
 
 // With noise of sd 3e-4 (standardised) the first subset's optimum has the nugget on its lower
