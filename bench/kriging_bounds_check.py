@@ -7,8 +7,9 @@ FIT.json is bench_kriging's output on PEER/data/d{d}_train_n{n}.csv (its "hyper"
 length-scales in raw units and sigma2). Fits scikit-learn's GaussianProcessRegressor on the same
 files twice, set up as PEER/kriging_bench.py (Matern-5/2, normalize_y, alpha 1e-10, one start):
 1. with the kernel fixed at pantopt's hyperparameters (no optimisation);
-2. optimised with pantopt's bounds (length-scales up to 10 x range, the amplitude up to 1e5
-   instead of 2 x range and 1e3).
+2. optimised with pantopt's length-scale bounds (0.01 to 10 x range, where the peer script has
+   0.01 to 2 x range) and the amplitude up to 1e5 instead of 1e3 (pantopt concentrates sigma2
+   out and bounds it not at all).
 Prints one JSON line each: test RMSE, log-likelihood (original output units, as the peer script
 reports it), length-scales and the normalised amplitude. When both give pantopt's RMSE, the gap
 comes from the optimum the likelihood picks inside wider bounds, not from pantopt's numerics.
@@ -57,7 +58,7 @@ def main():
     report("sklearn at pantopt's hyperparameters",
            GaussianProcessRegressor(fixed, alpha=1e-10, normalize_y=True, optimizer=None)
            .fit(x, y), xt, yt, y)
-    wide = ConstantKernel(1.0, (1e-3, 1e5)) * Matern(0.5 * span, [(0.01, 10 * r) for r in span],
+    wide = ConstantKernel(1.0, (1e-3, 1e5)) * Matern(0.5 * span, [(0.01 * r, 10 * r) for r in span],
                                                      nu=2.5)
     report("sklearn optimised with pantopt's bounds",
            GaussianProcessRegressor(wide, alpha=1e-10, normalize_y=True, n_restarts_optimizer=0)

@@ -83,7 +83,8 @@ struct Kriging::Impl {
   kriging::Problem problem;
   kriging::Factorisation factorisation;
   FitSummary summary;
-  double noise_variance = 0.0;  // output units squared; 0 without a nugget
+  double noise_variance = 0.0;               // output units squared; 0 without a nugget
+  bool length_scale_at_lower_bound = false;  // the search's flag (the selection weighs it)
 
   void fit_constant(const SampleSet& data, FitSummary& s);
 };
@@ -201,7 +202,10 @@ KrigingSelection::KrigingSelection(const SurrogateOptions& options)
     : KrigingSelection(candidates_of(options)) {}
 
 // Model selection by likelihood over the candidates; an estimated nugget must earn its extra
-// parameter by kNoiseEvidenceLogLik.
+// parameter by kNoiseEvidenceLogLik, and so must a length-scale on its lower bound (1 % of the
+// input's range: neighbouring samples barely correlated, the model is its trend plus a spike at
+// each sample, and its slope between samples means nothing; with noisy samples clustered near a
+// root such a fit can tie with a smooth one).
 std::unique_ptr<Kriging::Impl> KrigingSelection::trained(const SampleSet& data) const {
   return Kriging::trained(data, [this](const SampleSet& d) {
     std::unique_ptr<Kriging::Impl> best;
@@ -212,7 +216,8 @@ std::unique_ptr<Kriging::Impl> KrigingSelection::trained(const SampleSet& data) 
       const double log_likelihood = fit->summary.log_likelihood;
       // The nugget actually used: duplicate inputs turn "none" into "estimated".
       const bool with_nugget = fit->problem.nugget == NuggetMode::estimated;
-      const double score = log_likelihood - (with_nugget ? kNoiseEvidenceLogLik : 0.0);
+      const double score = log_likelihood - (with_nugget ? kNoiseEvidenceLogLik : 0.0) -
+                           (fit->length_scale_at_lower_bound ? kNoiseEvidenceLogLik : 0.0);
       tried += (tried.empty() ? "" : ", ") + fit->summary.model + " " + format(log_likelihood);
       if (score > best_score) {
         best_score = score;
@@ -304,6 +309,7 @@ std::unique_ptr<Kriging::Impl> Kriging::fit_exact(const SurrogateOptions& o,
                          " to the correlation diagonal (matrix not positive definite)");
   if (search.length_scale_at_bound)
     s.warnings.push_back("kriging: a length-scale is at its bound [0.01, 10] x input range");
+  m.length_scale_at_lower_bound = search.length_scale_at_lower_bound;
   if (search.nugget_at_upper_bound)
     s.warnings.push_back("kriging: the nugget is at its upper bound (output looks like noise)");
 

@@ -2,7 +2,8 @@
 // anisotropic Matern-5/2 or Gaussian correlation and an optional nugget. Inputs are scaled to the
 // unit box and outputs standardised internally; the length-scales (and nugget) maximise the
 // concentrated log-likelihood (L-BFGS, several starts, analytic gradients; above 400 samples the
-// starts run on a designed subset of 250 and one search at full size continues from the best).
+// starts run on a designed subset of 250 and one search at full size continues from the best,
+// from 1000 samples by way of a second subset of 500: kriging/hyperparameter_search.hpp).
 // A Kriging is a fitted model, made by a KrigingBuilder (one kernel, one nugget mode) or a
 // KrigingSelection (the likeliest of several KrigingBuilders' fits); it is a copyable value.
 //
@@ -116,7 +117,9 @@ class KrigingBuilder : public SurrogateBuilder {
 
 // Model selection by likelihood: fits every candidate and keeps the highest score, the
 // log-likelihood minus kNoiseEvidenceLogLik for a candidate that used an estimated nugget (an
-// estimated nugget must earn its extra parameter; duplicate inputs turn "none" into "estimated");
+// estimated nugget must earn its extra parameter; duplicate inputs turn "none" into "estimated")
+// and minus kNoiseEvidenceLogLik again for one with a length-scale on its lower bound (1 % of
+// the input's range: a near-white-noise fit whose slope between samples means nothing);
 // ties go to the earlier candidate. The model says what it chose in a warning ("kriging: chose
 // ... by log-likelihood (each candidate's model and log-likelihood)"). Above the exact-fit limit
 // every candidate is fitted to the same designed subset.

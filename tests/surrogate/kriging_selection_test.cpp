@@ -1,11 +1,13 @@
 // Kriging's model selection (KrigingSelection; kernel "auto", nugget automatic): an estimated
 // nugget is kept only when it raises the log-likelihood by more than kNoiseEvidenceLogLik (2) over
-// the interpolating fit. Noisy data on both sides of that rule: the gains are measured by fitting
-// each model alone. The selection is the candidate the rule picks from single-candidate builders'
+// the interpolating fit, and so must a length-scale on its lower bound (a near-white-noise fit).
+// Noisy data on both sides of the nugget rule: the gains are measured by fitting each model
+// alone. The selection is the candidate the rule picks from single-candidate builders'
 // fits, that fit exactly, with a warning listing every candidate.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -63,15 +65,27 @@ std::string format(double value) {
   return out.str();
 }
 
-// The rule, applied to the candidates' own fits: the highest log-likelihood, less
-// kNoiseEvidenceLogLik for an estimated nugget, ties to the earlier candidate. Returns the index.
-std::size_t chosen_by_the_rule(const std::vector<Kriging>& fits) {
+// The rule, applied to the candidates' own fits to `data`: the highest log-likelihood, less
+// kNoiseEvidenceLogLik for an estimated nugget and again for a length-scale on its lower bound
+// (within 1e-3 in log of 1 % of the input's range), ties to the earlier candidate. Returns the
+// index.
+std::size_t chosen_by_the_rule(const std::vector<Kriging>& fits, const SampleSet& data) {
   std::size_t best = fits.size();
   double best_score = -INFINITY;
   for (std::size_t i = 0; i < fits.size(); ++i) {
     const FitSummary s = fits[i].summary();
     const bool with_nugget = s.model.find("estimated nugget") != std::string::npos;
-    const double score = s.log_likelihood - (with_nugget ? kNoiseEvidenceLogLik : 0.0);
+    bool on_lower_bound = false;
+    for (std::size_t k = 0; k < data.dim; ++k) {
+      double lo = INFINITY, hi = -INFINITY;
+      for (std::size_t j = 0; j < data.size(); ++j) {
+        lo = std::min(lo, data.input(j, k));
+        hi = std::max(hi, data.input(j, k));
+      }
+      if (s.hyperparameters[k].second < 0.01 * (hi - lo) * std::exp(1e-3)) on_lower_bound = true;
+    }
+    const double score = s.log_likelihood - (with_nugget ? kNoiseEvidenceLogLik : 0.0) -
+                         (on_lower_bound ? kNoiseEvidenceLogLik : 0.0);
     if (score > best_score) {
       best_score = score;
       best = i;
@@ -94,7 +108,7 @@ std::size_t expect_selection_follows_the_rule(const SampleSet& data, TrendKind t
     const FitSummary s = fits.back().summary();
     tried += (tried.empty() ? "" : ", ") + s.model + " " + format(s.log_likelihood);
   }
-  const std::size_t best = chosen_by_the_rule(fits);
+  const std::size_t best = chosen_by_the_rule(fits, data);
   EXPECT_LT(best, fits.size());
   if (best >= fits.size()) return best;
   const Kriging chosen = selection.train_kriging(data);
@@ -163,6 +177,55 @@ TEST(KrigingSelection, ATieGoesToTheEarlierCandidate) {
   EXPECT_EQ(warning.find("kriging: chose kriging(matern52, constant trend) by log-likelihood ("),
             0u)
       << warning;
+}
+
+// The downstream uplifts of a noisy campaign over 200, 300 and 400 km/h (noise sd 1 N) after 42
+// evaluations, as its model over angle and speed fits them: C = U / q, noise constant in N (scale
+// (400 / v)^4 relative to 400 km/h), linear trend. There Matern-5/2 with a nugget found its angle
+// length-scale on the lower bound (0.34 deg, 1 % of the 34 deg range) with a log-likelihood 0.01
+// above the smooth Gaussian fit's, and the campaign verified 200 km/h 0.24 deg off at a root sd
+// of 0.036 deg from that model's slope (about 4 times the true one).
+SampleSet noisy_speed_campaign() {
+  std::ifstream in(std::string(PANTOPT_DATA_DIR) + "/bench/noisy-speeds-downstream.csv");
+  EXPECT_TRUE(in.good());
+  std::string line;
+  std::getline(in, line);  // angle_deg,speed_kmh,uplift_N
+  SampleSet data(2);
+  std::vector<double> scales;
+  while (std::getline(in, line)) {
+    double angle_deg = 0.0, speed_kmh = 0.0, uplift_N = 0.0;
+    char comma = ',';
+    std::istringstream(line) >> angle_deg >> comma >> speed_kmh >> comma >> uplift_N;
+    const double q_Pa = 0.5 * 1.225 * std::pow(speed_kmh / 3.6, 2);
+    data.add({angle_deg, speed_kmh}, uplift_N / q_Pa);
+    scales.push_back(std::pow(400.0 / speed_kmh, 4));
+  }
+  data.set_noise_scales(scales);
+  return data;
+}
+
+TEST(KrigingSelection, ALengthScaleOnItsLowerBoundMustRaiseTheLogLikelihoodByMoreThanTwo) {
+  const SampleSet data = noisy_speed_campaign();
+  ASSERT_EQ(data.size(), 21u);
+  SurrogateOptions options = user_defaults();  // kernel auto, nugget auto: the campaigns'
+  options.trend = TrendKind::linear;
+  auto alone = [&](KernelKind kernel) {
+    SurrogateOptions one = options;
+    one.choose_kernel = false;
+    one.kernel = kernel;
+    one.nugget = NuggetMode::estimated;
+    return KrigingBuilder(one).train_kriging(data).summary();
+  };
+  const FitSummary matern = alone(KernelKind::matern52);
+  const FitSummary gaussian = alone(KernelKind::gaussian);
+  EXPECT_NEAR(matern.hyperparameters[0].second, 0.34, 1e-6);  // length_scale[x1], deg
+  EXPECT_GT(gaussian.hyperparameters[0].second, 3.4);         // measured 6.6 deg
+  const double lead = matern.log_likelihood - gaussian.log_likelihood;
+  EXPECT_GT(lead, 0.0);  // measured 0.011: the likelier, by far less than 2
+  EXPECT_LT(lead, 2.0);
+  const Kriging chosen = KrigingSelection(options).train_kriging(data);
+  EXPECT_EQ(chosen.summary().model, "kriging(gaussian, linear trend, estimated nugget)");
+  EXPECT_EQ(expect_selection_follows_the_rule(data, TrendKind::linear), 3u);
 }
 
 }  // namespace

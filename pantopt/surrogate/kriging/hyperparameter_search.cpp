@@ -7,6 +7,7 @@
 #include <cmath>
 #include <exception>
 #include <limits>
+#include <memory>
 #include <random>
 #include <thread>
 
@@ -111,34 +112,44 @@ struct StartOutcome {
   int evaluations = 0;  // of the likelihood (with or without its gradient)
 };
 
+// The log-likelihood at `log_params`, -infinity where it cannot be evaluated.
+double log_likelihood_or_minus_infinity(const Problem& problem, const Eigen::VectorXd& log_params) {
+  try {
+    return concentrated_log_likelihood(problem, log_params, false).value;
+  } catch (const Error&) {
+    return -std::numeric_limits<double>::infinity();
+  }
+}
+
 // One L-BFGS search from `start` (log parameters, inside their bounds) over the parameters not
-// `held` (empty: all free); the held ones keep their start value.
+// `held` (empty: all free); the held ones keep their start value. With every parameter held
+// there is nothing to search: the outcome is the start, converged.
 StartOutcome run_start(const Problem& problem, const std::vector<ParameterBounds>& bounds,
                        const ceres::GradientProblemSolver::Options& options,
                        const Eigen::VectorXd& start, const std::vector<bool>& held = {}) {
-  // GradientProblem takes ownership of the function (Ceres API).
-  auto* function = new NegativeLogLikelihood(problem, start, held);
-  const ceres::GradientProblem gradient_problem(function);
+  auto function = std::make_unique<NegativeLogLikelihood>(problem, start, held);
   std::vector<double> t;
   for (const Eigen::Index k : function->free_parameters()) {
     const ParameterBounds& b = bounds[static_cast<std::size_t>(k)];
     t.push_back(logit((start[k] - b.lo) / (b.hi - b.lo)));
   }
   StartOutcome outcome;
-  outcome.converged = true;
-  if (!t.empty()) {
+  if (t.empty()) {
+    outcome.log_params = start;
+    outcome.converged = true;
+  } else {
+    const NegativeLogLikelihood& searched = *function;
+    const ceres::GradientProblem gradient_problem(function.release());  // takes ownership
     ceres::GradientProblemSolver::Summary summary;
     ceres::Solve(options, gradient_problem, t.data(), &summary);
+    // Ceres reports a line-search failure near the optimum as FAILURE: keep the last accepted
+    // point whenever its likelihood can be evaluated.
+    outcome.log_params = searched.log_params(t.data());
     outcome.converged = summary.termination_type == ceres::CONVERGENCE;
+    outcome.evaluations = searched.evaluations();
   }
-  // Ceres reports a line-search failure near the optimum as FAILURE: keep the last accepted
-  // point whenever its likelihood can be evaluated.
-  outcome.log_params = function->log_params(t.data());
-  outcome.evaluations = function->evaluations() + 1;
-  try {
-    outcome.log_likelihood = concentrated_log_likelihood(problem, outcome.log_params, false).value;
-  } catch (const Error&) {
-  }
+  outcome.evaluations += 1;
+  outcome.log_likelihood = log_likelihood_or_minus_infinity(problem, outcome.log_params);
   return outcome;
 }
 
@@ -207,6 +218,11 @@ ceres::GradientProblemSolver::Options search_options() {
 // A parameter this close (in log units) to a bound is taken to be on it.
 constexpr double kNearBound = 1e-3;
 
+// True when a log parameter lies in the upper half of its range (so its nearer bound is hi).
+bool in_upper_half(double log_param, const ParameterBounds& b) {
+  return log_param - b.lo > 0.5 * (b.hi - b.lo);
+}
+
 // Which parameters of `log_params` are within kNearBound of a bound.
 std::vector<bool> near_a_bound(const Eigen::VectorXd& log_params,
                                const std::vector<ParameterBounds>& bounds) {
@@ -230,54 +246,56 @@ Eigen::VectorXd search_start(const Eigen::VectorXd& log_params,
     const ParameterBounds& b = bounds[static_cast<std::size_t>(k)];
     const double fraction = (start[k] - b.lo) / (b.hi - b.lo);
     if (!held.empty() && held[static_cast<std::size_t>(k)])
-      start[k] = fraction < 0.5 ? b.lo : b.hi;
+      start[k] = in_upper_half(start[k], b) ? b.hi : b.lo;
     else
       start[k] = b.lo + (b.hi - b.lo) * std::clamp(fraction, kEdge, 1.0 - kEdge);
   }
   return start;
 }
 
-// The full-size log-likelihood at `log_params`, -infinity where it cannot be evaluated.
-double full_size_log_likelihood(const Problem& problem, const Eigen::VectorXd& log_params) {
-  try {
-    return concentrated_log_likelihood(problem, log_params, false).value;
-  } catch (const Error&) {
-    return -std::numeric_limits<double>::infinity();
-  }
-}
-
-// True when the log-likelihood at `log_params` rises into the box from a held bound (its
-// derivative along the inward direction above kInwardSlope per log unit: a move of 0.1 would
-// gain more than the polish's tolerance at these sizes).
-bool held_bound_pulls_inward(const Problem& problem, const Eigen::VectorXd& log_params,
-                             const std::vector<ParameterBounds>& bounds,
-                             const std::vector<bool>& held) {
+// Which of the `held` parameters (each on a bound) stay held at `log_params`: those where the
+// full-size log-likelihood does not rise into the box by more than kInwardSlope per log unit
+// (below it, leaving the bound would gain under 1e-3 for a move of 0.1). All stay held when the
+// gradient cannot be evaluated.
+std::vector<bool> bounds_still_held(const Problem& problem, const Eigen::VectorXd& log_params,
+                                    const std::vector<ParameterBounds>& bounds,
+                                    const std::vector<bool>& held) {
   constexpr double kInwardSlope = 1e-2;
   LikelihoodValue ll;
   try {
     ll = concentrated_log_likelihood(problem, log_params, true);
   } catch (const Error&) {
-    return false;  // the polished point evaluated a moment ago: not expected
+    return held;
   }
+  std::vector<bool> still = held;
   for (std::size_t k = 0; k < held.size(); ++k) {
     if (!held[k]) continue;
     const Eigen::Index i = static_cast<Eigen::Index>(k);
-    const bool at_upper = log_params[i] == bounds[k].hi;
-    if ((at_upper ? -ll.gradient[i] : ll.gradient[i]) > kInwardSlope) return true;
+    const bool at_upper = in_upper_half(log_params[i], bounds[k]);
+    if ((at_upper ? -ll.gradient[i] : ll.gradient[i]) > kInwardSlope) still[k] = false;
   }
-  return false;
+  return still;
 }
 
 // Above kSubsetFrom samples (see hyperparameter_search.hpp): the starts on a designed subset of
 // kSubsetSize samples; from kMiddleFrom samples one search on the nested subset of twice that
 // size, whose move from the first subset's optimum is extrapolated linearly in log n to the full
-// size (the optimum's length-scales drift with n: at d = 3 they double per doubling of n); one
-// search at full size from the likelier of that and the second subset's optimum. Parameters
-// on a bound at the first subset's optimum are held there, and released for one more search
-// when the full-size likelihood pulls them inwards.
+// size (the optimum's length-scales drift with n: in the d = 3 benchmark they grow 1.5-2x per
+// doubling), at most kMaxExtrapolation per log parameter; one search at full size from there,
+// and one from the second subset's optimum when the first ends less likely than that point.
+// Parameters on a bound at the first subset's optimum are held there; those the full-size
+// likelihood pulls inwards are released for one more search, until none does.
 SearchResult search_from_subset(const Problem& problem, int starts, unsigned seed) {
+  constexpr double kMaxExtrapolation = 2.0;  // log units (a factor of 7.4)
   const std::vector<ParameterBounds> bounds = bounds_of(problem);
-  const Problem small = subset_of(problem, maximin_subset(problem.points, kSubsetSize));
+  // Greedy maximin subsets are nested: the first kSubsetSize of the larger one are the smaller.
+  const bool two_subsets = problem.size() >= kMiddleFrom;
+  const std::vector<Eigen::Index> order =
+      maximin_subset(problem.points, two_subsets ? 2 * kSubsetSize : kSubsetSize);
+  const std::vector<Eigen::Index> first_taken(
+      order.begin(),
+      order.begin() + static_cast<std::ptrdiff_t>(std::min(order.size(), kSubsetSize)));
+  const Problem small = subset_of(problem, first_taken);
   const SearchResult coarse =
       best_of(run_starts(small, bounds, search_options(), start_points(small, starts, seed)));
   // At full size a looser function tolerance: the last L-BFGS iterations there changed the
@@ -286,45 +304,61 @@ SearchResult search_from_subset(const Problem& problem, int starts, unsigned see
   polish.function_tolerance = kPolishFunctionTolerance;
   const std::vector<bool> held = near_a_bound(coarse.log_params, bounds);
   const Eigen::VectorXd first = search_start(coarse.log_params, bounds, held);
+  auto search_at_full_size = [&](const Eigen::VectorXd& from, const std::vector<bool>& hold) {
+    return run_start(problem, bounds, polish, search_start(from, bounds, hold), hold);
+  };
   int subset_evaluations = coarse.evaluations;
   int full_evaluations = 0;
   StartOutcome polished;
-  if (problem.size() >= kMiddleFrom) {
-    const std::size_t middle_size = 2 * kSubsetSize;
-    const Problem middle = subset_of(problem, maximin_subset(problem.points, middle_size));
+  if (two_subsets && order.size() > first_taken.size()) {  // fewer when points repeat
+    const Problem middle = subset_of(problem, order);
     const StartOutcome second = run_start(middle, bounds, polish, first, held);
     subset_evaluations += second.evaluations;
     if (std::isfinite(second.log_likelihood)) {
-      const double doublings =
-          std::log2(static_cast<double>(problem.size()) / static_cast<double>(middle_size));
-      polished = run_start(
-          problem, bounds, polish,
-          search_start(second.log_params + doublings * (second.log_params - first), bounds, held),
-          held);
-      full_evaluations += polished.evaluations + 1;
+      const double steps = std::log(static_cast<double>(problem.size()) / order.size()) /
+                           std::log(static_cast<double>(order.size()) / first_taken.size());
+      const Eigen::VectorXd move = (steps * (second.log_params - first))
+                                       .cwiseMax(-kMaxExtrapolation)
+                                       .cwiseMin(kMaxExtrapolation);
+      polished = search_at_full_size(second.log_params + move, held);
+      full_evaluations += polished.evaluations;
       // An extrapolation that led elsewhere: the search from the second subset's optimum too.
-      if (!(polished.log_likelihood >= full_size_log_likelihood(problem, second.log_params))) {
-        const StartOutcome direct =
-            run_start(problem, bounds, polish, search_start(second.log_params, bounds, held), held);
+      ++full_evaluations;
+      if (!(polished.log_likelihood >=
+            log_likelihood_or_minus_infinity(problem, second.log_params))) {
+        const StartOutcome direct = search_at_full_size(second.log_params, held);
         full_evaluations += direct.evaluations;
         if (!(polished.log_likelihood >= direct.log_likelihood)) polished = direct;
       }
     }
   }
-  if (polished.log_params.size() == 0) {
+  if (!std::isfinite(polished.log_likelihood)) {  // no second subset, or nothing finite from it
     polished = run_start(problem, bounds, polish, first, held);
     full_evaluations += polished.evaluations;
   }
   if (!std::isfinite(polished.log_likelihood))
     throw Error("kriging: the likelihood could not be evaluated at full size");
-  if (std::find(held.begin(), held.end(), true) != held.end()) {
+  // Releasing one bound can make another pull inwards: check again after each release (at most
+  // once per held parameter).
+  std::vector<bool> hold = held;
+  while (std::find(hold.begin(), hold.end(), true) != hold.end()) {
     ++full_evaluations;
-    if (held_bound_pulls_inward(problem, polished.log_params, bounds, held)) {
-      const StartOutcome released =
-          run_start(problem, bounds, polish, search_start(polished.log_params, bounds, {}));
-      full_evaluations += released.evaluations;
-      if (released.log_likelihood > polished.log_likelihood) polished = released;
-    }
+    const std::vector<bool> still = bounds_still_held(problem, polished.log_params, bounds, hold);
+    if (still == hold) break;
+    // A released parameter starts 5 % of its range inside (at sigmoid(-8), where search_start
+    // would put it, the transform leaves it too little gradient to leave the bound).
+    Eigen::VectorXd from = polished.log_params;
+    for (std::size_t k = 0; k < hold.size(); ++k)
+      if (hold[k] && !still[k]) {
+        const ParameterBounds& b = bounds[k];
+        const Eigen::Index i = static_cast<Eigen::Index>(k);
+        from[i] += (in_upper_half(from[i], b) ? -0.05 : 0.05) * (b.hi - b.lo);
+      }
+    const StartOutcome released = search_at_full_size(from, still);
+    full_evaluations += released.evaluations;
+    if (!(released.log_likelihood > polished.log_likelihood)) break;
+    polished = released;
+    hold = still;
   }
   SearchResult best;
   best.log_params = polished.log_params;
@@ -357,6 +391,9 @@ SearchResult maximise_likelihood(const Problem& problem, int starts, unsigned se
   const std::vector<bool> near = near_a_bound(best.log_params, bounds_of(problem));
   best.length_scale_at_bound =
       std::find(near.begin(), near.begin() + problem.dim(), true) != near.begin() + problem.dim();
+  for (Eigen::Index k = 0; k < problem.dim(); ++k)
+    if (best.log_params[k] - length_scale_bounds().lo < kNearBound)
+      best.length_scale_at_lower_bound = true;
   if (problem.nugget == NuggetMode::estimated &&
       nugget_bounds().hi - best.log_params[problem.dim()] < kNearBound)
     best.nugget_at_upper_bound = true;

@@ -39,7 +39,8 @@ struct SearchResult {
   int starts_failed = 0;       // starts where the likelihood could not be evaluated
   int evaluations = 0;         // of the likelihood at full size
   int subset_evaluations = 0;  // on the designed subsets (0 when the search ran at full size)
-  bool length_scale_at_bound = false;
+  bool length_scale_at_bound = false;        // within 1e-3 (log units) of either bound
+  bool length_scale_at_lower_bound = false;  // of the lower one: neighbours barely correlated
   bool nugget_at_upper_bound = false;
 };
 
