@@ -218,7 +218,8 @@ std::unique_ptr<Kriging::Impl> KrigingSelection::trained(const SampleSet& data) 
       const bool with_nugget = fit->problem.nugget == NuggetMode::estimated;
       const double score = log_likelihood - (with_nugget ? kNoiseEvidenceLogLik : 0.0) -
                            (fit->length_scale_at_lower_bound ? kNoiseEvidenceLogLik : 0.0);
-      tried += (tried.empty() ? "" : ", ") + fit->summary.model + " " + format(log_likelihood);
+      tried += (tried.empty() ? "" : ", ") + fit->summary.model + " " + format(log_likelihood) +
+               (fit->length_scale_at_lower_bound ? " (a length-scale on its lower bound)" : "");
       if (score > best_score) {
         best_score = score;
         best = std::move(fit);

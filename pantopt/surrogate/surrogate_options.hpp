@@ -31,7 +31,8 @@ struct SurrogateOptions {
   KernelKind kernel = KernelKind::matern52;
   TrendKind trend = TrendKind::constant;
   NuggetMode nugget = NuggetMode::none;
-  // Fit with every kernel and keep the one of higher likelihood (kernel setting "auto").
+  // Fit with every kernel and keep the one of higher likelihood (kernel setting "auto"; the
+  // selection's rule, with its evidence margins: KrigingSelection in kriging.hpp).
   bool choose_kernel = false;
   double nugget_value = 0.0;  // relative to the standardised output variance (fixed mode)
   int starts = 5;             // likelihood optimiser starts

@@ -111,7 +111,7 @@ TEST(HyperparameterSearch, ABoundHeldFromTheSubsetIsReleasedWhenTheFullSetPullsI
   std::mt19937 rng(7);
   for (Eigen::Index i = 0; i < z.size(); ++i) {  // Box-Muller: standard normal noise
     const double radius = std::sqrt(-2.0 * std::log(unit_from(rng)));
-    z[i] += 2e-4 * radius * std::cos(2.0 * M_PI * unit_from(rng));
+    z[i] += 2e-4 * radius * std::cos(2.0 * std::acos(-1.0) * unit_from(rng));
   }
   problem = make_problem(problem.points.transpose(), z, KernelKind::matern52, 0,
                          NuggetMode::estimated, 0.0);

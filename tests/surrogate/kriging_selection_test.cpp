@@ -65,27 +65,31 @@ std::string format(double value) {
   return out.str();
 }
 
+// True when a fit to `data` has a length-scale on its lower bound: within 1e-3 in log of 1 % of
+// the input's range (the summary's length-scales are in the inputs' units).
+bool on_lower_bound(const FitSummary& s, const SampleSet& data) {
+  for (std::size_t k = 0; k < data.dim && k < s.hyperparameters.size(); ++k) {
+    double lo = INFINITY, hi = -INFINITY;
+    for (std::size_t j = 0; j < data.size(); ++j) {
+      lo = std::min(lo, data.input(j, k));
+      hi = std::max(hi, data.input(j, k));
+    }
+    if (s.hyperparameters[k].second < 0.01 * (hi - lo) * std::exp(1e-3)) return true;
+  }
+  return false;
+}
+
 // The rule, applied to the candidates' own fits to `data`: the highest log-likelihood, less
-// kNoiseEvidenceLogLik for an estimated nugget and again for a length-scale on its lower bound
-// (within 1e-3 in log of 1 % of the input's range), ties to the earlier candidate. Returns the
-// index.
+// kNoiseEvidenceLogLik for an estimated nugget and again for a length-scale on its lower bound,
+// ties to the earlier candidate. Returns the index.
 std::size_t chosen_by_the_rule(const std::vector<Kriging>& fits, const SampleSet& data) {
   std::size_t best = fits.size();
   double best_score = -INFINITY;
   for (std::size_t i = 0; i < fits.size(); ++i) {
     const FitSummary s = fits[i].summary();
     const bool with_nugget = s.model.find("estimated nugget") != std::string::npos;
-    bool on_lower_bound = false;
-    for (std::size_t k = 0; k < data.dim; ++k) {
-      double lo = INFINITY, hi = -INFINITY;
-      for (std::size_t j = 0; j < data.size(); ++j) {
-        lo = std::min(lo, data.input(j, k));
-        hi = std::max(hi, data.input(j, k));
-      }
-      if (s.hyperparameters[k].second < 0.01 * (hi - lo) * std::exp(1e-3)) on_lower_bound = true;
-    }
     const double score = s.log_likelihood - (with_nugget ? kNoiseEvidenceLogLik : 0.0) -
-                         (on_lower_bound ? kNoiseEvidenceLogLik : 0.0);
+                         (on_lower_bound(s, data) ? kNoiseEvidenceLogLik : 0.0);
     if (score > best_score) {
       best_score = score;
       best = i;
@@ -106,7 +110,8 @@ std::size_t expect_selection_follows_the_rule(const SampleSet& data, TrendKind t
   for (const KrigingBuilder& candidate : selection.candidates()) {
     fits.push_back(candidate.train_kriging(data));
     const FitSummary s = fits.back().summary();
-    tried += (tried.empty() ? "" : ", ") + s.model + " " + format(s.log_likelihood);
+    tried += (tried.empty() ? "" : ", ") + s.model + " " + format(s.log_likelihood) +
+             (on_lower_bound(s, data) ? " (a length-scale on its lower bound)" : "");
   }
   const std::size_t best = chosen_by_the_rule(fits, data);
   EXPECT_LT(best, fits.size());
@@ -184,7 +189,10 @@ TEST(KrigingSelection, ATieGoesToTheEarlierCandidate) {
 // (400 / v)^4 relative to 400 km/h), linear trend. There Matern-5/2 with a nugget found its angle
 // length-scale on the lower bound (0.34 deg, 1 % of the 34 deg range) with a log-likelihood 0.01
 // above the smooth Gaussian fit's, and the campaign verified 200 km/h 0.24 deg off at a root sd
-// of 0.036 deg from that model's slope (about 4 times the true one).
+// of 0.036 deg from that model's slope (about 4 times the true one). The four candidates'
+// log-likelihoods there: Matern 114.19, with a nugget 130.32; Gaussian 78.09, with a nugget
+// 130.31 (the 0.011 lead depends on the searches' random starts, std::uniform_real_distribution
+// of libstdc++).
 SampleSet noisy_speed_campaign() {
   std::ifstream in(std::string(PANTOPT_DATA_DIR) + "/bench/noisy-speeds-downstream.csv");
   EXPECT_TRUE(in.good());
@@ -194,11 +202,16 @@ SampleSet noisy_speed_campaign() {
   std::vector<double> scales;
   while (std::getline(in, line)) {
     double angle_deg = 0.0, speed_kmh = 0.0, uplift_N = 0.0;
-    char comma = ',';
-    std::istringstream(line) >> angle_deg >> comma >> speed_kmh >> comma >> uplift_N;
-    const double q_Pa = 0.5 * 1.225 * std::pow(speed_kmh / 3.6, 2);
-    data.add({angle_deg, speed_kmh}, uplift_N / q_Pa);
-    scales.push_back(std::pow(400.0 / speed_kmh, 4));
+    char first = ' ', second = ' ';
+    EXPECT_TRUE(std::istringstream(line) >> angle_deg >> first >> speed_kmh >> second >> uplift_N)
+        << line;
+    EXPECT_EQ(std::string() + first + second, ",,") << line;
+    // As the model over speed makes them (up to rounding): q = rho v^2 / 2 at 1.225 kg/m^3, the
+    // noise scale (q(400) / q(v))^2.
+    const double speed_m_s = speed_kmh / 3.6;
+    data.add({angle_deg, speed_kmh}, uplift_N / (0.5 * 1.225 * speed_m_s * speed_m_s));
+    const double ratio2 = (400.0 / speed_kmh) * (400.0 / speed_kmh);
+    scales.push_back(ratio2 * ratio2);
   }
   data.set_noise_scales(scales);
   return data;
@@ -218,8 +231,8 @@ TEST(KrigingSelection, ALengthScaleOnItsLowerBoundMustRaiseTheLogLikelihoodByMor
   };
   const FitSummary matern = alone(KernelKind::matern52);
   const FitSummary gaussian = alone(KernelKind::gaussian);
-  EXPECT_NEAR(matern.hyperparameters[0].second, 0.34, 1e-6);  // length_scale[x1], deg
-  EXPECT_GT(gaussian.hyperparameters[0].second, 3.4);         // measured 6.6 deg
+  EXPECT_LT(matern.hyperparameters[0].second, 0.34 * std::exp(1e-3));  // length_scale[x1], deg
+  EXPECT_GT(gaussian.hyperparameters[0].second, 3.4);                  // measured 6.6 deg
   const double lead = matern.log_likelihood - gaussian.log_likelihood;
   EXPECT_GT(lead, 0.0);  // measured 0.011: the likelier, by far less than 2
   EXPECT_LT(lead, 2.0);

@@ -6,12 +6,13 @@
 // local search at full size continues from the subset's best: far fewer evaluations at full
 // size (each O(n^3)); up to 400 samples every start runs at full size. From 1000 samples a
 // search on the nested subset of 500 (from the first subset's optimum) comes between, and the
-// full-size search starts from the move between the two optima extrapolated linearly in log n
-// (the optimum drifts with n; at d = 3 of the benchmarks it doubles the length-scales per
-// doubling), falling back to a search from the 500-sample optimum when that one ends less
-// likely. Parameters within 1e-3 (log units) of a bound at the first subset's optimum are held
-// exactly on it (the sigmoid leaves them almost no gradient) and released for one more search
-// when the full-size likelihood rises inwards from the bound.
+// full-size search starts from the move between the two optima extrapolated linearly in log n,
+// at most 2 log units per parameter (the optimum drifts with n; in the d = 3 benchmark its
+// length-scales grow 1.5-2x per doubling), with a search from the 500-sample optimum too when
+// that one ends less likely. Parameters within 1e-3 (log units) of a bound at the first
+// subset's optimum are held exactly on it (the sigmoid leaves them almost no gradient); those
+// the full-size likelihood pulls inwards are released for one more search, from 5 % of their
+// range inside, until none does.
 //
 //   SearchResult best = maximise_likelihood(problem, 5, 1);   // start 0: theta = 0.5, tau = 1e-3
 //   Factorisation f = factorise(problem, best.log_params);
