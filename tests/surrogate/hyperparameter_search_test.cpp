@@ -83,7 +83,7 @@ void expect_local_maximum(const Problem& problem, const SearchResult& result,
 TEST(HyperparameterSearch, FromAThousandSamplesTheFullSizeSearchStartsNearItsOptimum) {
   const Problem problem = problem_of(1000, 3, hartmann3);
   const SearchResult result = maximise_likelihood(problem, 1, 1);
-  // Measured 8 full-size evaluations; 23 from the 500-sample optimum without the extrapolation.
+  // Measured 8 full-size evaluations; 21 from the 500-sample optimum without the extrapolation.
   EXPECT_LE(result.evaluations, 14);
   EXPECT_GT(result.subset_evaluations, 0);
   EXPECT_FALSE(result.length_scale_at_bound);

@@ -321,9 +321,9 @@ SearchResult search_from_subset(const Problem& problem, int starts, unsigned see
                                        .cwiseMax(-kMaxExtrapolation)
                                        .cwiseMin(kMaxExtrapolation);
       polished = search_at_full_size(second.log_params + move, held);
-      full_evaluations += polished.evaluations;
-      // An extrapolation that led elsewhere: the search from the second subset's optimum too.
-      ++full_evaluations;
+      // An extrapolation that led elsewhere: the search from the second subset's optimum too
+      // (one more evaluation, of the likelihood there).
+      full_evaluations += polished.evaluations + 1;
       if (!(polished.log_likelihood >=
             log_likelihood_or_minus_infinity(problem, second.log_params))) {
         const StartOutcome direct = search_at_full_size(second.log_params, held);
@@ -388,12 +388,13 @@ SearchResult maximise_likelihood(const Problem& problem, int starts, unsigned se
   if (!done)
     best = best_of(run_starts(problem, bounds_of(problem), search_options(),
                               start_points(problem, starts, seed)));
-  const std::vector<bool> near = near_a_bound(best.log_params, bounds_of(problem));
-  best.length_scale_at_bound =
-      std::find(near.begin(), near.begin() + problem.dim(), true) != near.begin() + problem.dim();
-  for (Eigen::Index k = 0; k < problem.dim(); ++k)
-    if (best.log_params[k] - length_scale_bounds().lo < kNearBound)
-      best.length_scale_at_lower_bound = true;
+  const ParameterBounds b = length_scale_bounds();
+  for (Eigen::Index k = 0; k < problem.dim(); ++k) {
+    const bool at_lower = best.log_params[k] - b.lo < kNearBound;
+    best.length_scale_at_lower_bound = best.length_scale_at_lower_bound || at_lower;
+    best.length_scale_at_bound =
+        best.length_scale_at_bound || at_lower || b.hi - best.log_params[k] < kNearBound;
+  }
   if (problem.nugget == NuggetMode::estimated &&
       nugget_bounds().hi - best.log_params[problem.dim()] < kNearBound)
     best.nugget_at_upper_bound = true;
