@@ -99,6 +99,10 @@ void TextProgress::on_proposal(double speed_kmh, const std::vector<double>& angl
   write_line(text, true);
 }
 
+void TextProgress::on_speed_reopened(double speed_kmh, const std::string& reason) {
+  write_line("re-opened " + number(speed_kmh) + " km/h: " + reason, true);
+}
+
 void TextProgress::on_evaluation_started(const DesignPoint& point, const std::string& job_id) {
   started_at_[point.key()] = Clock::now();
   write_line("  started: " + point.describe() + (job_id.empty() ? "" : " (job " + job_id + ")"),
@@ -275,6 +279,10 @@ void JsonLinesProgress::on_iteration(int iteration, double speed_kmh,
 
 void JsonLinesProgress::on_proposal(double speed_kmh, const std::vector<double>& angles_deg) {
   write({{"event", "proposal"}, {"speed_kmh", speed_kmh}, {"angles_deg", angles_deg}});
+}
+
+void JsonLinesProgress::on_speed_reopened(double speed_kmh, const std::string& reason) {
+  write({{"event", "speed_reopened"}, {"speed_kmh", speed_kmh}, {"reason", reason}});
 }
 
 void JsonLinesProgress::on_evaluation_started(const DesignPoint& point, const std::string& job_id) {

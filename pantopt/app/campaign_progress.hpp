@@ -55,6 +55,7 @@ class TextProgress : public doe::CampaignObserver {
   void on_proposal(double speed_kmh, const std::vector<double>& angles_deg) override;
   void on_evaluation_started(const DesignPoint& point, const std::string& job_id) override;
   void on_evaluation_finished(int done, int total, const Evaluation& evaluation) override;
+  void on_speed_reopened(double speed_kmh, const std::string& reason) override;
 
  protected:
   using Clock = std::chrono::steady_clock;
@@ -127,6 +128,7 @@ class JsonLinesProgress : public doe::CampaignObserver {
   void on_evaluation_started(const DesignPoint& point, const std::string& job_id) override;
   void on_evaluation_finished(int done, int total, const Evaluation& evaluation) override;
   void on_campaign_finished(const doe::CampaignResult& result) override;
+  void on_speed_reopened(double speed_kmh, const std::string& reason) override;
 
  private:
   // Adds "time" and "elapsed_s", writes the object as one line and flushes it.

@@ -4,7 +4,8 @@
 // the lowest and the highest speed of a campaign over speeds), then per batch
 // on_evaluation_started / on_evaluation_finished (from the ledger), per refit and speed
 // on_iteration, then on_proposal (per speed) before the next batch, and on_campaign_finished
-// when a speed's answer is final. Text and JSON-lines printers
+// when a speed's answer is final (in a campaign over speeds, on_speed_reopened before
+// on_iteration when a later fit undoes a speed's verification). Text and JSON-lines printers
 // are in app/campaign_progress.hpp.
 //
 // Example:
@@ -51,6 +52,10 @@ class CampaignObserver {
   virtual void on_evaluation_finished(int /*done*/, int /*total*/,
                                       const Evaluation& /*evaluation*/) {}
   virtual void on_campaign_finished(const CampaignResult& /*result*/) {}
+  // A campaign over speeds re-opened a speed it had finished as verified (`reason`, a sentence):
+  // a later fit found noise that the verifying fit had not. A new on_campaign_finished follows
+  // when the speed is finished again.
+  virtual void on_speed_reopened(double /*speed_kmh*/, const std::string& /*reason*/) {}
 };
 
 // The observer that hears nothing: what a null observer pointer stands for.

@@ -8,6 +8,7 @@
 #include <utility>
 
 #include "pantopt/core/error.hpp"
+#include "pantopt/core/number_text.hpp"
 #include "pantopt/core/speed.hpp"
 #include "pantopt/doe/batch_proposal.hpp"
 #include "pantopt/doe/detail/campaign_steps.hpp"
@@ -24,6 +25,9 @@ struct SpeedState {
   const CampaignProblem* problem = nullptr;
   CampaignResult result;
   bool finished = false;
+  // Verified by a fit without a nugget: that fit took the evaluations for exact, so a later fit
+  // that finds noise repeats the verification (see the round loop).
+  bool verified_as_exact = false;
 };
 
 // A requested speed in one round: the latest fit's estimate and models there. Every speed is
@@ -36,6 +40,7 @@ struct SpeedRound {
   DirectionModels models{{}, {surrogate::SampleSet(2), surrogate::SampleSet(2)}, nullptr};
   std::vector<Evaluation> evaluations;  // finished at its speed
   double slope_N_per_deg = 0.0;         // dD/d angle of its models at the estimate
+  double noise_sd_N = 0.0;              // of D = down - up by its models (0 without a nugget)
   double noise_floor_deg = 0.0;         // of one pair at the estimate (0 without a nugget)
   double accepted_sd_deg = 0.0;         // the root sd its verification accepts
   std::vector<double> proposal;         // its next angle (empty: nothing left to learn there)
@@ -147,12 +152,32 @@ std::vector<CampaignResult> SpeedRangeRunner::run() {
       const MismatchModel mismatch(down, up, equalisation.extra_inputs);
       r.slope_N_per_deg = mismatch.predict(r.estimate.angle_deg).slope_N_per_deg;
       r.noise_floor_deg = noise_floor_deg(mismatch, r.estimate.angle_deg);
+      r.noise_sd_N = mismatch.noise_sd_N();
     }
     // One model averages the pairs of every speed, so the root sd at any speed may go down to
     // half the smallest floor (that of the speed where a pair locates the zero best).
     std::vector<double> floors_deg;
     for (const auto& r : rounds) floors_deg.push_back(r.noise_floor_deg);
     const double campaign_floor_deg = smallest_noise_floor_deg(floors_deg);
+
+    // A speed verified by a fit without a nugget was verified on evaluations taken for exact:
+    // an interpolating fit follows their noise, and its root sd ignores it. When a later fit
+    // finds noise, the speed is open again and verified anew by that fit (below, in this round).
+    for (auto& r : rounds) {
+      auto& state = *r.state;
+      if (!state.verified_as_exact || !(r.noise_sd_N > 0.0)) continue;
+      observer_->on_speed_reopened(
+          state.result.speed_kmh,
+          "verified at " + format_compact(state.result.optimum.angle_deg) +
+              " deg by a fit without a nugget; this fit finds noise (noise sd of the mismatch " +
+              format_compact(r.noise_sd_N) + " N) and verifies the speed anew");
+      CampaignResult open_again;  // its iterations go on: this round adds the next one
+      open_again.speed_kmh = state.result.speed_kmh;
+      open_again.iterations = std::move(state.result.iterations);
+      state.result = std::move(open_again);
+      state.finished = false;
+      state.verified_as_exact = false;
+    }
 
     std::vector<SpeedRound*> open;  // not verified by this fit
     for (auto& r : rounds) {
@@ -174,6 +199,7 @@ std::vector<CampaignResult> SpeedRangeRunner::run() {
       if (verification.verified()) {
         const optimize::EqualisationSolver solver(equalisation, down, up);
         detail::report_verified(result, estimate, verification, solver);
+        state.verified_as_exact = !(r.noise_sd_N > 0.0);
         finish(state, result.stop, r.evaluations);
         continue;
       }

@@ -10,6 +10,8 @@
 //    carries format_version 1.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstddef>
 #include <map>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -311,6 +313,20 @@ const char* const kAlwaysFails = "sys.stderr.write('mesh failed\\n')\nsys.exit(1
 const char* const kFailsAt17 =
     "if angle == 17:\n    sys.stderr.write('diverged\\n')\n    sys.exit(1)\n";
 
+// Uplifts scaled by (v/350)^2, the upstream curve drifting with speed, plus repeatable noise of
+// sd 0.3 N (Python's random seeded by the point's text and the draw in argv[4]).
+const char* const kNoisyOverSpeed =
+    "import json, math, random, sys\n"
+    "angle_text, direction, speed_text, draw = sys.argv[1:5]\n"
+    "angle, v = float(angle_text), float(speed_text)\n"
+    "q = (v / 350.0) ** 2\n"
+    "if direction == 'down':\n"
+    "    uplift = q * (12.0 + 6.5 * angle + 0.08 * angle ** 2)\n"
+    "else:\n"
+    "    uplift = q * (80.0 - 60.0 * math.tanh((angle + 0.004 * (v - 300.0)) / 12.0))\n"
+    "noise = random.Random(' '.join([angle_text, direction, speed_text, draw])).gauss(0.0, 1.0)\n"
+    "print(json.dumps({'uplift_N': uplift + 0.3 * noise}))\n";
+
 void produce_outputs(const CliWorkspace& work, Outputs& outputs) {
   // The built-in model's campaign at 350 km/h, with JSON progress lines; its store's run lock
   // holds the note of a run killed before (run_lock_taken_over).
@@ -324,6 +340,27 @@ void produce_outputs(const CliWorkspace& work, Outputs& outputs) {
   work.write("two.toml", paper_campaign("two", "speed_kmh = [300, 380]"));
   const json two = outputs.run("run --json (several speeds)", {"run", "two.toml", "--json"});
   EXPECT_EQ(two.value("answers", json::array()).size(), 2u) << two.dump(2);
+
+  // Noisy evaluations over speeds: 300 km/h is verified by a fit without a nugget, then re-opened
+  // by the fit that finds noise (speed_reopened; draw 0 of 12 tried, 7 of which re-open a speed).
+  work.write("noisy.py", kNoisyOverSpeed);
+  work.write("noisy.toml",
+             "[campaign]\nname = \"noisy\"\nstore = \"noisy.db\"\n\n"
+             "[problem]\nangle_deg = [-17.0, 17.0]\nspeed_kmh = [200, 300, 400]\n"
+             "static_uplift_N = 80\nwindow_N = [0, 1000]\n\n"
+             "[evaluator]\nkind = \"command\"\n"
+             "argv = [\"/usr/bin/python3\", \"{campaign_dir}/noisy.py\", \"{angle_deg}\", "
+             "\"{direction}\", \"{speed_kmh}\", \"0\"]\n"
+             "direction_names = { downstream = \"down\", upstream = \"up\" }\n\n"
+             "[refine]\ntolerance_deg = 0.05\nmax_evaluations = 60\n");
+  outputs.run("run --json (several speeds)",
+              {"run", "noisy.toml", "--json", "--log-format", "json"});
+  const std::size_t logged = outputs.all().size();
+  outputs.add_log_lines_of_last_run();
+  EXPECT_TRUE(std::any_of(outputs.all().begin() + static_cast<std::ptrdiff_t>(logged),
+                          outputs.all().end(),
+                          [](const Output& o) { return o.document == "log speed_reopened"; }))
+      << "no speed re-opened: the noisy campaign no longer shows the event";
 
   // A pipeline failing at 17 deg: failed rows with their reasons (run and status).
   work.write("truth.py", pipeline_script(kFailsAt17));

@@ -2,9 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "pantopt/core/error.hpp"
@@ -67,6 +69,43 @@ class NoisyDriftEvaluator : public DriftEvaluator {
   }
 };
 
+// The drift curves plus noise of sd noise_sd_N in N, the same at the same point (draw: which of
+// many such noise fields). Portable: raw mt19937 output through Box-Muller, no std:: distribution.
+class DrawnNoiseEvaluator : public DriftEvaluator {
+ public:
+  DrawnNoiseEvaluator(double noise_sd_N, int draw) : noise_sd_N_(noise_sd_N), draw_(draw) {}
+  std::string fingerprint() const override {
+    return "formula:drift-noise-" + std::to_string(noise_sd_N_) + "-" + std::to_string(draw_);
+  }
+  Evaluation evaluate(const DesignPoint& p, const EvaluationContext& context) const override {
+    Evaluation e = DriftEvaluator::evaluate(p, context);
+    std::seed_seq seed{static_cast<long long>(std::llround(*p.angle_deg * 1e6)),
+                       static_cast<long long>(index(p.direction)),
+                       static_cast<long long>(std::llround(p.speed_kmh)),
+                       static_cast<long long>(draw_)};
+    std::mt19937 rng(seed);
+    const double u1 = (static_cast<double>(rng()) + 1.0) / 4294967296.0;  // (0, 1]
+    const double u2 = static_cast<double>(rng()) / 4294967296.0;
+    *e.uplift_N += noise_sd_N_ * std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * kPi * u2);
+    return e;
+  }
+
+ private:
+  static constexpr double kPi = 3.14159265358979323846;
+  double noise_sd_N_;
+  int draw_;
+};
+
+// Counts the speeds re-opened.
+struct ReopenCounter : CampaignObserver {
+  std::vector<double> reopened_kmh;
+  std::vector<std::string> reasons;
+  void on_speed_reopened(double speed_kmh, const std::string& reason) override {
+    reopened_kmh.push_back(speed_kmh);
+    reasons.push_back(reason);
+  }
+};
+
 struct Fixture {
   test_support::TempDir dir;
   ResultsStore store{dir.file("campaign.db")};
@@ -88,10 +127,11 @@ std::vector<CampaignProblem> problems_at(const std::vector<double>& speeds_kmh) 
 
 std::vector<CampaignResult> run_over_speeds(Fixture& f, const Evaluator& evaluator,
                                             std::vector<CampaignProblem> problems,
-                                            int max_parallel = 1) {
+                                            int max_parallel = 1,
+                                            CampaignObserver* observer = nullptr) {
   LocalExecutor executor(max_parallel);
   EvaluationLedger ledger(f.store, f.campaign, evaluator, executor, f.dir.file("work"), nullptr);
-  return SpeedRangeRunner(std::move(problems), ledger, nullptr).run();
+  return SpeedRangeRunner(std::move(problems), ledger, observer).run();
 }
 
 TEST(SpeedRangeRunner, VerifiesEverySpeedInFewerEvaluationsThanOneCampaignPerSpeed) {
@@ -167,6 +207,33 @@ TEST(SpeedRangeRunner, RerunningANoisyCampaignReplaysItsRounds) {
     EXPECT_EQ(b[i].stop, a[i].stop) << a[i].speed_kmh;
     EXPECT_DOUBLE_EQ(b[i].optimum.angle_deg, a[i].optimum.angle_deg) << a[i].speed_kmh;
     EXPECT_EQ(b[i].evaluations, a[i].evaluations) << a[i].speed_kmh;
+  }
+}
+
+// A speed verified by a fit without a nugget (the automatic nugget not yet earned) is verified
+// anew once a later fit finds noise. With noise of 0.3 N, draw 10 (found by a search over draws
+// 0-11, where 13 of 24 runs at 0.1 and 0.3 N re-opened a speed): 200 and 300 km/h were verified
+// by interpolating fits (noise floor 0), and re-verified by the fit that found noise.
+TEST(SpeedRangeRunner, ASpeedVerifiedByAFitWithoutANuggetIsVerifiedAnewWhenALaterFitFindsNoise) {
+  Fixture f;
+  DrawnNoiseEvaluator evaluator(0.3, 10);
+  auto problems = problems_at({200.0, 300.0, 400.0});
+  for (auto& p : problems) {
+    p.refine.max_evaluations = 90;
+    p.surrogate = surrogate::user_defaults();  // nugget "auto", as campaign files
+  }
+  ReopenCounter counter;
+  const auto results = run_over_speeds(f, evaluator, problems, 1, &counter);
+  ASSERT_FALSE(counter.reopened_kmh.empty());
+  EXPECT_NE(counter.reasons.front().find("without a nugget"), std::string::npos)
+      << counter.reasons.front();
+  for (double v : counter.reopened_kmh) {
+    const auto& r = *std::find_if(results.begin(), results.end(),
+                                  [v](const CampaignResult& c) { return c.speed_kmh == v; });
+    ASSERT_TRUE(r.verified) << v << " km/h: " << r.stop_reason;
+    // Verified again, by a fit with a nugget: a noise floor (0 for an interpolating fit).
+    EXPECT_GT(r.noise_floor_deg, 0.0) << v << " km/h";
+    EXPECT_NEAR(r.optimum.angle_deg, true_root_deg(v), 0.05 + 0.1 * 0.3) << v << " km/h";
   }
 }
 
