@@ -6,7 +6,8 @@
 //    the run started: "2026-12-16T23:59:01.123Z +12.3s   started: angle 5 deg, downstream,
 //    350 km/h (job 3)", "... +14.5s   [3/8] angle 5 deg, downstream, 350 km/h: uplift 36.6 N
 //    (2.2 s)", "iteration 2 at 350 km/h: estimate ...", "  next at 350 km/h: 4.8 deg" (written
-//    when proposed, before the batch runs). "started" is when the job was handed to the executor
+//    when proposed, before the batch runs), "re-opened 300 km/h: verified at ... by a fit without
+//    a nugget; ..." (a campaign over speeds). "started" is when the job was handed to the executor
 //    (queued behind max_parallel running ones with the local executor). It never changes the
 //    stream's format flags: it formats its own numbers, with 6 significant digits until its first
 //    iteration line and 3 after it.

@@ -26,8 +26,11 @@ struct SpeedState {
   CampaignResult result;
   bool finished = false;
   // Verified by a fit without a nugget: that fit took the evaluations for exact, so a later fit
-  // that finds noise repeats the verification (see the round loop).
-  bool verified_as_exact = false;
+  // that finds noise checks the verification again (see the round loop).
+  bool verified_without_nugget = false;
+  // Set when that check re-opened the speed: the sentence its stop reason then ends with, unless
+  // it is verified again.
+  std::string reopened_note;
 };
 
 // A requested speed in one round: the latest fit's estimate and models there. Every speed is
@@ -40,6 +43,7 @@ struct SpeedRound {
   DirectionModels models{{}, {surrogate::SampleSet(2), surrogate::SampleSet(2)}, nullptr};
   std::vector<Evaluation> evaluations;  // finished at its speed
   double slope_N_per_deg = 0.0;         // dD/d angle of its models at the estimate
+  bool has_nugget = false;              // its models carry a nugget: they see noise
   double noise_sd_N = 0.0;              // of D = down - up by its models (0 without a nugget)
   double noise_floor_deg = 0.0;         // of one pair at the estimate (0 without a nugget)
   double accepted_sd_deg = 0.0;         // the root sd its verification accepts
@@ -115,6 +119,7 @@ std::vector<CampaignResult> SpeedRangeRunner::run() {
     result.stop_reason = sentence.empty()
                              ? stop_message(stop, result.optimum.angle_deg, refine.max_evaluations)
                              : sentence;
+    result.stop_reason += state.reopened_note;
     detail::summarise(result, std::move(evals));
     state.finished = true;
     observer_->on_campaign_finished(result);
@@ -153,6 +158,7 @@ std::vector<CampaignResult> SpeedRangeRunner::run() {
       r.slope_N_per_deg = mismatch.predict(r.estimate.angle_deg).slope_N_per_deg;
       r.noise_floor_deg = noise_floor_deg(mismatch, r.estimate.angle_deg);
       r.noise_sd_N = mismatch.noise_sd_N();
+      r.has_nugget = r.noise_sd_N > 0.0;
     }
     // One model averages the pairs of every speed, so the root sd at any speed may go down to
     // half the smallest floor (that of the speed where a pair locates the zero best).
@@ -165,18 +171,22 @@ std::vector<CampaignResult> SpeedRangeRunner::run() {
     // finds noise, the speed is open again and verified anew by that fit (below, in this round).
     for (auto& r : rounds) {
       auto& state = *r.state;
-      if (!state.verified_as_exact || !(r.noise_sd_N > 0.0)) continue;
-      observer_->on_speed_reopened(
-          state.result.speed_kmh,
-          "verified at " + format_compact(state.result.optimum.angle_deg) +
-              " deg by a fit without a nugget; this fit finds noise (noise sd of the mismatch " +
-              format_compact(r.noise_sd_N) + " N) and verifies the speed anew");
+      if (!state.verified_without_nugget || !r.has_nugget) continue;
+      const std::string verified_at = "verified at " +
+                                      format_compact(state.result.optimum.angle_deg) +
+                                      " deg by a fit without a nugget";
+      observer_->on_speed_reopened(state.result.speed_kmh,
+                                   verified_at +
+                                       "; this fit finds noise (noise sd of the "
+                                       "mismatch " +
+                                       format_compact(r.noise_sd_N) + " N) and checks it again");
+      state.reopened_note = " (re-opened: " + verified_at + ", before a later fit found noise)";
       CampaignResult open_again;  // its iterations go on: this round adds the next one
       open_again.speed_kmh = state.result.speed_kmh;
       open_again.iterations = std::move(state.result.iterations);
       state.result = std::move(open_again);
       state.finished = false;
-      state.verified_as_exact = false;
+      state.verified_without_nugget = false;
     }
 
     std::vector<SpeedRound*> open;  // not verified by this fit
@@ -199,7 +209,8 @@ std::vector<CampaignResult> SpeedRangeRunner::run() {
       if (verification.verified()) {
         const optimize::EqualisationSolver solver(equalisation, down, up);
         detail::report_verified(result, estimate, verification, solver);
-        state.verified_as_exact = !(r.noise_sd_N > 0.0);
+        state.verified_without_nugget = !r.has_nugget;
+        state.reopened_note.clear();
         finish(state, result.stop, r.evaluations);
         continue;
       }

@@ -313,10 +313,11 @@ const char* const kAlwaysFails = "sys.stderr.write('mesh failed\\n')\nsys.exit(1
 const char* const kFailsAt17 =
     "if angle == 17:\n    sys.stderr.write('diverged\\n')\n    sys.exit(1)\n";
 
-// Uplifts scaled by (v/350)^2, the upstream curve drifting with speed, plus repeatable noise of
-// sd 0.3 N (Python's random seeded by the point's text and the draw in argv[4]).
+// Uplifts scaled by (v/350)^2, the upstream curve drifting with speed: exact for the first 18
+// calls (counted in noisy.calls beside the script), then with repeatable noise of sd 2 N
+// (Python's random seeded by the point's text and the draw in argv[4]).
 const char* const kNoisyOverSpeed =
-    "import json, math, random, sys\n"
+    "import json, math, os, random, sys\n"
     "angle_text, direction, speed_text, draw = sys.argv[1:5]\n"
     "angle, v = float(angle_text), float(speed_text)\n"
     "q = (v / 350.0) ** 2\n"
@@ -324,8 +325,15 @@ const char* const kNoisyOverSpeed =
     "    uplift = q * (12.0 + 6.5 * angle + 0.08 * angle ** 2)\n"
     "else:\n"
     "    uplift = q * (80.0 - 60.0 * math.tanh((angle + 0.004 * (v - 300.0)) / 12.0))\n"
-    "noise = random.Random(' '.join([angle_text, direction, speed_text, draw])).gauss(0.0, 1.0)\n"
-    "print(json.dumps({'uplift_N': uplift + 0.3 * noise}))\n";
+    "calls_path = os.path.join(os.path.dirname(os.path.abspath(__file__)), 'noisy.calls')\n"
+    "with open(calls_path, 'a') as calls:\n"
+    "    calls.write(angle_text + '\\n')\n"
+    "with open(calls_path) as calls:\n"
+    "    call = sum(1 for _ in calls)\n"
+    "if call > 18:\n"
+    "    seed = ' '.join([angle_text, direction, speed_text, draw])\n"
+    "    uplift += 2.0 * random.Random(seed).gauss(0.0, 1.0)\n"
+    "print(json.dumps({'uplift_N': uplift}))\n";
 
 void produce_outputs(const CliWorkspace& work, Outputs& outputs) {
   // The built-in model's campaign at 350 km/h, with JSON progress lines; its store's run lock
@@ -341,8 +349,9 @@ void produce_outputs(const CliWorkspace& work, Outputs& outputs) {
   const json two = outputs.run("run --json (several speeds)", {"run", "two.toml", "--json"});
   EXPECT_EQ(two.value("answers", json::array()).size(), 2u) << two.dump(2);
 
-  // Noisy evaluations over speeds: 300 km/h is verified by a fit without a nugget, then re-opened
-  // by the fit that finds noise (speed_reopened; draw 0 of 12 tried, 7 of which re-open a speed).
+  // Evaluations that turn noisy over speeds: a speed verified by a fit without a nugget while they
+  // were exact is re-opened by a later fit that finds the noise (speed_reopened; draws 0-5 tried,
+  // each re-opened one or two speeds).
   work.write("noisy.py", kNoisyOverSpeed);
   work.write("noisy.toml",
              "[campaign]\nname = \"noisy\"\nstore = \"noisy.db\"\n\n"
@@ -352,7 +361,7 @@ void produce_outputs(const CliWorkspace& work, Outputs& outputs) {
              "argv = [\"/usr/bin/python3\", \"{campaign_dir}/noisy.py\", \"{angle_deg}\", "
              "\"{direction}\", \"{speed_kmh}\", \"0\"]\n"
              "direction_names = { downstream = \"down\", upstream = \"up\" }\n\n"
-             "[refine]\ntolerance_deg = 0.05\nmax_evaluations = 60\n");
+             "[refine]\ntolerance_deg = 0.05\nmax_evaluations = 36\n");
   outputs.run("run --json (several speeds)",
               {"run", "noisy.toml", "--json", "--log-format", "json"});
   const std::size_t logged = outputs.all().size();

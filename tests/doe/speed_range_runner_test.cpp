@@ -69,17 +69,19 @@ class NoisyDriftEvaluator : public DriftEvaluator {
   }
 };
 
-// The drift curves plus noise of sd noise_sd_N in N, the same at the same point (draw: which of
-// many such noise fields). Portable: raw mt19937 output through Box-Muller, no std:: distribution.
-class DrawnNoiseEvaluator : public DriftEvaluator {
+// The drift curves, exact for the first `exact_calls` evaluations, then with noise of sd
+// noise_sd_N in N, the same at the same point (draw: which of many such noise fields). Raw mt19937
+// output through Box-Muller (no std:: distribution, whose sequence differs between libraries).
+// Call order is deterministic with max_parallel 1.
+class LateNoiseEvaluator : public DriftEvaluator {
  public:
-  DrawnNoiseEvaluator(double noise_sd_N, int draw) : noise_sd_N_(noise_sd_N), draw_(draw) {}
-  std::string fingerprint() const override {
-    return "formula:drift-noise-" + std::to_string(noise_sd_N_) + "-" + std::to_string(draw_);
-  }
+  LateNoiseEvaluator(int exact_calls, double noise_sd_N, int draw)
+      : exact_calls_(exact_calls), noise_sd_N_(noise_sd_N), draw_(draw) {}
+  std::string fingerprint() const override { return "formula:drift-late-noise"; }
   Evaluation evaluate(const DesignPoint& p, const EvaluationContext& context) const override {
     Evaluation e = DriftEvaluator::evaluate(p, context);
-    std::seed_seq seed{static_cast<long long>(std::llround(*p.angle_deg * 1e6)),
+    if (calls.load() <= exact_calls_) return e;
+    std::seed_seq seed{static_cast<long long>(std::llround(p.angle_deg.value_or(0.0) * 1e6)),
                        static_cast<long long>(index(p.direction)),
                        static_cast<long long>(std::llround(p.speed_kmh)),
                        static_cast<long long>(draw_)};
@@ -92,17 +94,30 @@ class DrawnNoiseEvaluator : public DriftEvaluator {
 
  private:
   static constexpr double kPi = 3.14159265358979323846;
+  int exact_calls_;
   double noise_sd_N_;
   int draw_;
 };
 
-// Counts the speeds re-opened.
-struct ReopenCounter : CampaignObserver {
-  std::vector<double> reopened_kmh;
-  std::vector<std::string> reasons;
-  void on_speed_reopened(double speed_kmh, const std::string& reason) override {
-    reopened_kmh.push_back(speed_kmh);
-    reasons.push_back(reason);
+// The runner's events at each speed, in order: "iteration N", "finished verified|open FLOOR",
+// "reopened".
+struct EventLog : CampaignObserver {
+  struct Event {
+    double speed_kmh;
+    std::string kind;  // iteration, finished, reopened
+    int iteration = 0;
+    bool verified = false;
+    double noise_floor_deg = 0.0;
+  };
+  std::vector<Event> events;
+  void on_iteration(int iteration, double speed_kmh, const optimize::Optimum&, int) override {
+    events.push_back({speed_kmh, "iteration", iteration});
+  }
+  void on_campaign_finished(const CampaignResult& r) override {
+    events.push_back({r.speed_kmh, "finished", 0, r.verified, r.noise_floor_deg});
+  }
+  void on_speed_reopened(double speed_kmh, const std::string&) override {
+    events.push_back({speed_kmh, "reopened"});
   }
 };
 
@@ -210,30 +225,77 @@ TEST(SpeedRangeRunner, RerunningANoisyCampaignReplaysItsRounds) {
   }
 }
 
-// A speed verified by a fit without a nugget (the automatic nugget not yet earned) is verified
-// anew once a later fit finds noise. With noise of 0.3 N, draw 10 (found by a search over draws
-// 0-11, where 13 of 24 runs at 0.1 and 0.3 N re-opened a speed): 200 and 300 km/h were verified
-// by interpolating fits (noise floor 0), and re-verified by the fit that found noise.
-TEST(SpeedRangeRunner, ASpeedVerifiedByAFitWithoutANuggetIsVerifiedAnewWhenALaterFitFindsNoise) {
-  Fixture f;
-  DrawnNoiseEvaluator evaluator(0.3, 10);
-  auto problems = problems_at({200.0, 300.0, 400.0});
-  for (auto& p : problems) {
-    p.refine.max_evaluations = 90;
-    p.surrogate = surrogate::user_defaults();  // nugget "auto", as campaign files
-  }
-  ReopenCounter counter;
-  const auto results = run_over_speeds(f, evaluator, problems, 1, &counter);
-  ASSERT_FALSE(counter.reopened_kmh.empty());
-  EXPECT_NE(counter.reasons.front().find("without a nugget"), std::string::npos)
-      << counter.reasons.front();
-  for (double v : counter.reopened_kmh) {
-    const auto& r = *std::find_if(results.begin(), results.end(),
-                                  [v](const CampaignResult& c) { return c.speed_kmh == v; });
-    ASSERT_TRUE(r.verified) << v << " km/h: " << r.stop_reason;
-    // Verified again, by a fit with a nugget: a noise floor (0 for an interpolating fit).
-    EXPECT_GT(r.noise_floor_deg, 0.0) << v << " km/h";
-    EXPECT_NEAR(r.optimum.angle_deg, true_root_deg(v), 0.05 + 0.1 * 0.3) << v << " km/h";
+// A speed verified by a fit without a nugget (evaluations that look exact) is checked again by a
+// later fit that finds noise: re-opened, its iterations counted on, finished once more, and
+// counted and replayed like any other speed. The evaluations are exact for the first 18 (300
+// km/h is verified by then, by an interpolating fit), then noisy (2 N): in each of draws 0-5
+// tried at 1 and 2 N, a later fit found the noise and re-opened a speed.
+TEST(SpeedRangeRunner, ASpeedVerifiedByAFitWithoutANuggetIsReopenedWhenALaterFitFindsNoise) {
+  for (int draw : {0, 1, 2}) {
+    SCOPED_TRACE("draw " + std::to_string(draw));
+    Fixture f;
+    LateNoiseEvaluator evaluator(18, 2.0, draw);
+    auto problems = problems_at({200.0, 300.0, 400.0});
+    for (auto& p : problems) {
+      p.refine.max_evaluations = 90;
+      p.surrogate = surrogate::user_defaults();  // nugget "auto", as campaign files
+    }
+    EventLog log;
+    const auto results = run_over_speeds(f, evaluator, problems, 1, &log);
+    int reopened = 0;
+    for (const auto& r : results) {
+      const double v = r.speed_kmh;
+      int finished = 0, reopens = 0, last_iteration = 0;
+      const EventLog::Event* last_finished = nullptr;
+      bool finished_now = false;  // finished, and not re-opened since
+      for (const auto& e : log.events) {
+        if (e.speed_kmh != v) continue;
+        if (e.kind == "iteration") {
+          // Counted on through a re-opening: 1, 2, 3, ... at each speed.
+          EXPECT_EQ(e.iteration, last_iteration + 1) << v;
+          last_iteration = e.iteration;
+          EXPECT_FALSE(finished_now) << v << " km/h: an iteration after its finish";
+        } else if (e.kind == "finished") {
+          ++finished;
+          last_finished = &e;
+          finished_now = true;
+        } else {
+          ++reopens;
+          // Only a speed verified by a fit without a nugget is re-opened.
+          ASSERT_NE(last_finished, nullptr) << v;
+          EXPECT_TRUE(last_finished->verified) << v;
+          EXPECT_EQ(last_finished->noise_floor_deg, 0.0) << v;
+          EXPECT_TRUE(finished_now) << v;
+          finished_now = false;
+        }
+      }
+      EXPECT_EQ(finished, 1 + reopens) << v << " km/h: one finish per re-opening";
+      EXPECT_EQ(static_cast<int>(r.iterations.size()), last_iteration) << v;
+      reopened += reopens;
+      if (reopens > 0) {
+        // Verified again (now by a fit that sees the noise), or not verified and saying why.
+        if (r.verified) {
+          EXPECT_GT(r.noise_floor_deg, 0.0) << v;
+          EXPECT_EQ(r.stop_reason.find("re-opened"), std::string::npos) << r.stop_reason;
+        } else {
+          EXPECT_NE(r.stop_reason.find("re-opened: verified at"), std::string::npos)
+              << r.stop_reason;
+        }
+      }
+      EvaluationFilter filter;
+      filter.campaign_id = f.campaign;
+      filter.speed_kmh = v;
+      EXPECT_EQ(r.evaluations, static_cast<int>(f.store.evaluations(filter).size())) << v;
+    }
+    EXPECT_GE(reopened, 1);
+    // A rerun replays the rounds, re-openings included: nothing evaluated, the same answers.
+    LateNoiseEvaluator again(18, 2.0, draw);
+    const auto rerun = run_over_speeds(f, again, problems);
+    EXPECT_EQ(again.calls.load(), 0);
+    for (std::size_t i = 0; i < results.size(); ++i) {
+      EXPECT_EQ(rerun[i].verified, results[i].verified) << results[i].speed_kmh;
+      EXPECT_DOUBLE_EQ(rerun[i].optimum.angle_deg, results[i].optimum.angle_deg);
+    }
   }
 }
 
