@@ -168,7 +168,7 @@ std::vector<CampaignResult> SpeedRangeRunner::run() {
 
     // A speed verified by a fit without a nugget was verified on evaluations taken for exact:
     // an interpolating fit follows their noise, and its root sd ignores it. When a later fit
-    // finds noise, the speed is open again and verified anew by that fit (below, in this round).
+    // finds noise, the speed is open again and that fit checks it (below, in this round).
     for (auto& r : rounds) {
       auto& state = *r.state;
       if (!state.verified_without_nugget || !r.has_nugget) continue;
@@ -274,8 +274,8 @@ std::vector<CampaignResult> SpeedRangeRunner::run() {
     }
   }
 
-  // A verified speed's answer is final, but the pairs evaluated at its speed afterwards (chosen
-  // for the other speeds) count among its evaluations too.
+  // A verified speed's answer is that of its (last) verification, but the pairs evaluated at its
+  // speed afterwards (chosen for the other speeds) count among its evaluations too.
   std::vector<CampaignResult> results;
   for (auto& state : states) {
     auto& result = state.result;

@@ -8,13 +8,15 @@
 //     directions (with any point of a killed run still pending at a requested speed);
 //  2. per direction, one model of the uplift coefficient C = U / q over (angle, speed)
 //     (speed_model.hpp: fit_speed_models(), speed a Kriging input, linear trend in speed) fitted
-//     to every finished evaluation at the requested speeds; at each requested speed not yet
-//     verified, the equalisation problem with that speed's window and static uplift is solved on
+//     to every finished evaluation at the requested speeds; at each requested speed (verified or
+//     not), the equalisation problem with that speed's window and static uplift is solved on
 //     the model's uplift at that speed (UpliftAtSpeed);
 //  3. a speed is VERIFIED by an evaluation pair at that speed, by the rule of the one-speed
 //     runner (verification.hpp: verify()), with the smallest noise floor of the requested speeds
 //     as the floor (the one model averages the pairs of every speed, so the root sd at a low
-//     speed can go below that speed's own floor); its answer is then final;
+//     speed can go below that speed's own floor); its answer is then final, unless the fit that
+//     verified it had no nugget: then any later fit that carries one re-opens the speed and
+//     checks it again in that round (an interpolating fit took the noise for signal);
 //  4. otherwise the next batch, up to refine.batch angles, at most one per speed: every requested
 //     speed, verified or not, has its proposal (batch_proposal.hpp: the estimate there, or the
 //     contour criterion's best angle when the estimate was evaluated already). First the open

@@ -83,6 +83,7 @@ TEST(TextProgress, EveryLineStartsWithAUtcTimeStampAndTheElapsedTime) {
   progress.on_evaluation_started({5.0, Direction::downstream, 350.0}, "3");
   progress.on_evaluation_finished(1, 1, finished(5.0, Direction::downstream, true));
   progress.on_proposal(350.0, {4.8});
+  progress.on_speed_reopened(300.0, "verified at 5.86 deg by a fit without a nugget; ...");
   const std::regex stamp(R"(^\d{4}-\d\d-\d\dT\d\d:\d\d:\d\d\.\d{3}Z \+\d+\.\ds (.*)$)");
   std::istringstream lines(out.str());
   std::vector<std::string> texts;
@@ -91,12 +92,13 @@ TEST(TextProgress, EveryLineStartsWithAUtcTimeStampAndTheElapsedTime) {
     ASSERT_TRUE(std::regex_match(line, match, stamp)) << line;
     texts.push_back(match[1]);
   }
-  ASSERT_EQ(texts.size(), 4u) << out.str();
+  ASSERT_EQ(texts.size(), 5u) << out.str();
   EXPECT_EQ(texts[0], "starting campaign 'paper' (paper.db)");
   EXPECT_EQ(texts[1], "  started: angle 5 deg, downstream, 350 km/h (job 3)");
   EXPECT_EQ(texts[2].rfind("  [1/1] angle 5 deg, downstream, 350 km/h: uplift 12.5 N (", 0), 0u)
       << texts[2];
   EXPECT_EQ(texts[3], "  next at 350 km/h: 4.8 deg");
+  EXPECT_EQ(texts[4], "re-opened 300 km/h: verified at 5.86 deg by a fit without a nugget; ...");
 }
 
 }  // namespace

@@ -99,8 +99,8 @@ class LateNoiseEvaluator : public DriftEvaluator {
   int draw_;
 };
 
-// The runner's events at each speed, in order: "iteration N", "finished verified|open FLOOR",
-// "reopened".
+// The runner's events, in order: kind "iteration" (with its number), "finished" (with verified
+// and the noise floor) or "reopened", each at its speed.
 struct EventLog : CampaignObserver {
   struct Event {
     double speed_kmh;
@@ -297,6 +297,34 @@ TEST(SpeedRangeRunner, ASpeedVerifiedByAFitWithoutANuggetIsReopenedWhenALaterFit
       EXPECT_DOUBLE_EQ(rerun[i].optimum.angle_deg, results[i].optimum.angle_deg);
     }
   }
+}
+
+// Re-opened in the round that spends the budget (24: the fit after the first three noisy pairs
+// finds the noise): the speed ends unverified, and its stop reason says what it had been.
+TEST(SpeedRangeRunner, AReopenedSpeedThatEndsUnverifiedSaysItHadBeenVerifiedWithoutANugget) {
+  Fixture f;
+  LateNoiseEvaluator evaluator(18, 2.0, 0);
+  auto problems = problems_at({200.0, 300.0, 400.0});
+  for (auto& p : problems) {
+    p.refine.max_evaluations = 24;
+    p.surrogate = surrogate::user_defaults();
+  }
+  EventLog log;
+  const auto results = run_over_speeds(f, evaluator, problems, 1, &log);
+  const auto reopened = std::find_if(log.events.begin(), log.events.end(),
+                                     [](const EventLog::Event& e) { return e.kind == "reopened"; });
+  ASSERT_NE(reopened, log.events.end());
+  const auto& r = *std::find_if(results.begin(), results.end(), [&](const CampaignResult& c) {
+    return c.speed_kmh == reopened->speed_kmh;
+  });
+  EXPECT_FALSE(r.verified);
+  EXPECT_EQ(r.stop, StopReason::budget_spent);
+  EXPECT_NE(r.stop_reason.find("evaluation budget of 24 spent"), std::string::npos)
+      << r.stop_reason;
+  EXPECT_NE(r.stop_reason.find("(re-opened: verified at "), std::string::npos) << r.stop_reason;
+  EXPECT_NE(r.stop_reason.find("by a fit without a nugget, before a later fit found noise)"),
+            std::string::npos)
+      << r.stop_reason;
 }
 
 TEST(SpeedRangeRunner, TheDesignRunsAtTheLowestAndHighestSpeedOnly) {
