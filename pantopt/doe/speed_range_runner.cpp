@@ -43,11 +43,12 @@ struct SpeedRound {
   DirectionModels models{{}, {surrogate::SampleSet(2), surrogate::SampleSet(2)}, nullptr};
   std::vector<Evaluation> evaluations;  // finished at its speed
   double slope_N_per_deg = 0.0;         // dD/d angle of its models at the estimate
-  bool has_nugget = false;              // its models carry a nugget: they see noise
   double noise_sd_N = 0.0;              // of D = down - up by its models (0 without a nugget)
   double noise_floor_deg = 0.0;         // of one pair at the estimate (0 without a nugget)
   double accepted_sd_deg = 0.0;         // the root sd its verification accepts
   std::vector<double> proposal;         // its next angle (empty: nothing left to learn there)
+
+  bool has_nugget() const { return noise_sd_N > 0.0; }  // its models see noise
 };
 
 }  // namespace
@@ -158,7 +159,6 @@ std::vector<CampaignResult> SpeedRangeRunner::run() {
       r.slope_N_per_deg = mismatch.predict(r.estimate.angle_deg).slope_N_per_deg;
       r.noise_floor_deg = noise_floor_deg(mismatch, r.estimate.angle_deg);
       r.noise_sd_N = mismatch.noise_sd_N();
-      r.has_nugget = r.noise_sd_N > 0.0;
     }
     // One model averages the pairs of every speed, so the root sd at any speed may go down to
     // half the smallest floor (that of the speed where a pair locates the zero best).
@@ -171,15 +171,13 @@ std::vector<CampaignResult> SpeedRangeRunner::run() {
     // finds noise, the speed is open again and that fit checks it (below, in this round).
     for (auto& r : rounds) {
       auto& state = *r.state;
-      if (!state.verified_without_nugget || !r.has_nugget) continue;
+      if (!state.verified_without_nugget || !r.has_nugget()) continue;
       const std::string verified_at = "verified at " +
                                       format_compact(state.result.optimum.angle_deg) +
                                       " deg by a fit without a nugget";
-      observer_->on_speed_reopened(state.result.speed_kmh,
-                                   verified_at +
-                                       "; this fit finds noise (noise sd of the "
-                                       "mismatch " +
-                                       format_compact(r.noise_sd_N) + " N) and checks it again");
+      const std::string noise_found = "this fit finds noise (noise sd of the mismatch " +
+                                      format_compact(r.noise_sd_N) + " N) and checks it again";
+      observer_->on_speed_reopened(state.result.speed_kmh, verified_at + "; " + noise_found);
       state.reopened_note = " (re-opened: " + verified_at + ", before a later fit found noise)";
       CampaignResult open_again;  // its iterations go on: this round adds the next one
       open_again.speed_kmh = state.result.speed_kmh;
@@ -209,7 +207,7 @@ std::vector<CampaignResult> SpeedRangeRunner::run() {
       if (verification.verified()) {
         const optimize::EqualisationSolver solver(equalisation, down, up);
         detail::report_verified(result, estimate, verification, solver);
-        state.verified_without_nugget = !r.has_nugget;
+        state.verified_without_nugget = !r.has_nugget();
         state.reopened_note.clear();
         finish(state, result.stop, r.evaluations);
         continue;

@@ -350,8 +350,8 @@ void produce_outputs(const CliWorkspace& work, Outputs& outputs) {
   EXPECT_EQ(two.value("answers", json::array()).size(), 2u) << two.dump(2);
 
   // Evaluations that turn noisy over speeds: a speed verified by a fit without a nugget while they
-  // were exact is re-opened by a later fit that finds the noise (speed_reopened; draws 0-5 tried,
-  // each re-opened one or two speeds).
+  // were exact is re-opened by a later fit that finds the noise (speed_reopened; draws 0-5 tried
+  // with a budget of 60 each re-opened one or two speeds, draws 0-2 with this budget of 36 one).
   work.write("noisy.py", kNoisyOverSpeed);
   work.write("noisy.toml",
              "[campaign]\nname = \"noisy\"\nstore = \"noisy.db\"\n\n"
