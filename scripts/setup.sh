@@ -11,6 +11,7 @@ packages=(
   build-essential cmake pkg-config git python3
   libeigen3-dev libceres-dev coinor-libipopt-dev libsqlite3-dev sqlite3
   libtomlplusplus-dev nlohmann-json3-dev libcli11-dev libboost-dev libgtest-dev
+  libopenblas-dev                      # the Kriging's large factorisations (Eigen's kernels without it)
   slurmctld slurmd slurm-client munge  # the `slurm` tests start a one-node cluster of their own
   openfoam                             # the OpenFOAM pipeline and its `openfoam` test
   gnuplot-nox chromium                 # `pantopt report` plots; the report test's headless browser

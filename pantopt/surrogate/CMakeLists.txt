@@ -27,5 +27,8 @@ if(PANTOPT_OPENBLAS)
     target_link_libraries(pantopt_surrogate PRIVATE ${PANTOPT_OPENBLAS_LIBRARY})
     set_property(SOURCE kriging/blas.cpp APPEND PROPERTY COMPILE_DEFINITIONS
                  PANTOPT_WITH_OPENBLAS)
+  else()
+    message(WARNING "OpenBLAS not found (Debian: libopenblas-dev): the Kriging factorises with "
+                    "Eigen's own kernels, about 2x slower fits and predictions at n = 1000-2000")
   endif()
 endif()
