@@ -9,6 +9,7 @@
 #include <cstring>
 #include <ctime>
 #include <filesystem>
+#include <functional>
 #include <utility>
 
 #include "pantopt/core/error.hpp"
@@ -84,27 +85,52 @@ RunLock RunLock::acquire(const std::string& store_path) {
                 "), where SQLite's WAL journal and file locks are unsafe: put the store on a "
                 "local disk of the host running pantopt (e.g. /var/tmp/$USER/study.db); the run "
                 "directories ([campaign] work_dir) may stay on the shared file system");
-  std::string path = store_path + ".lock";
+  return lock_file(store_path + ".lock", [&](const std::string& holder) {
+    return "the store " + store_path + " is in use by another pantopt run (" + holder +
+           "); wait for it to finish or stop it, then run again";
+  });
+}
+
+std::optional<RunLock> RunLock::acquire_work_dir(const std::string& work_dir,
+                                                 const std::string& store_path) {
+  if (!network_file_system_of(work_dir).empty()) return std::nullopt;
+  std::error_code error;
+  std::filesystem::create_directories(work_dir, error);
+  if (error) throw Error("cannot create the work_dir " + work_dir + ": " + error.message());
+  RunLock lock = lock_file(
+      (std::filesystem::path(work_dir) / ".pantopt-run.lock").string(),
+      [&](const std::string& holder) {
+        return "the work_dir " + work_dir + " is in use by another pantopt run (" + holder +
+               "): run directories are named by the design point alone, so two campaigns "
+               "running in one work_dir would run and end each other's evaluations; give each "
+               "campaign its own [campaign] work_dir, or wait for the other run to finish";
+      },
+      store_path);
+  lock.taken_over_from_.clear();  // the store's lock says whether a run ended unreleased
+  return lock;
+}
+
+RunLock RunLock::lock_file(const std::string& path,
+                           const std::function<std::string(const std::string&)>& in_use,
+                           const std::string& store_path) {
   const int fd = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC | O_NOFOLLOW, 0644);
   if (fd < 0) throw Error("cannot create the run lock " + path + ": " + std::strerror(errno));
   if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
     const int error = errno;
     const std::string holder = read_all(fd);
     ::close(fd);
-    if (error == EWOULDBLOCK)
-      throw Error("the store " + store_path + " is in use by another pantopt run (" +
-                  (holder.empty() ? std::string("holder unknown") : holder) +
-                  "); wait for it to finish or stop it, then run again");
+    if (error == EWOULDBLOCK) throw Error(in_use(holder.empty() ? "holder unknown" : holder));
     throw Error("cannot lock " + path + ": " + std::strerror(error));
   }
   std::string previous = read_all(fd);  // a clean release leaves the file empty
-  const std::string holder =
-      "pid " + std::to_string(::getpid()) + " on " + host_name() + ", started " + utc_now() + "\n";
+  const std::string holder = "pid " + std::to_string(::getpid()) + " on " + host_name() +
+                             ", started " + utc_now() +
+                             (store_path.empty() ? "" : ", store " + store_path) + "\n";
   if (::ftruncate(fd, 0) != 0 ||
       ::pwrite(fd, holder.data(), holder.size(), 0) != static_cast<ssize_t>(holder.size())) {
     // The lock holds without the note; only the message of a refused run is poorer.
   }
-  return RunLock(std::move(path), fd, std::move(previous));
+  return RunLock(path, fd, std::move(previous));
 }
 
 RunLock::RunLock(RunLock&& other) noexcept

@@ -11,11 +11,21 @@
 // locks. Like SQLite's WAL, flock needs a local file system: a store on a network file system
 // (NFS, SMB/CIFS, Lustre, GPFS, Ceph, AFS, 9p) is refused before anything is written to it.
 //
+// A second lock of the same kind is on the campaign's work_dir, `<work_dir>/.pantopt-run.lock`:
+// run directories are named by the design point alone (`<work_dir>/<point_id>`), so two
+// campaigns with different stores but one work_dir would run the same point in one run directory
+// and end each other's programs as leftovers; the second run is refused instead. It is skipped
+// when the work_dir is on a network file system (flock is unreliable there; cluster jobs keep
+// their run directories on one), where the store's lock still holds.
+//
 // Example:
 //   RunLock lock = RunLock::acquire("study.db");  // throws pantopt::Error when held
-//   // ... run the campaign; the lock is released when `lock` goes out of scope
+//   std::optional<RunLock> work = RunLock::acquire_work_dir("study.work", "study.db");
+//   // ... run the campaign; the locks are released when they go out of scope
 #pragma once
 
+#include <functional>
+#include <optional>
 #include <string>
 #include <utility>
 
@@ -27,6 +37,11 @@ class RunLock {
   // process holds the lock, naming the file system when the store's folder is on a network file
   // system, or naming the lock file when it cannot be created.
   static RunLock acquire(const std::string& store_path);
+  // The lock of a work_dir (created when missing), its note naming `store_path`; std::nullopt on a
+  // network file system. Throws pantopt::Error naming the work_dir and its holder when another
+  // process holds it, or naming the folder or lock file when it cannot be created.
+  static std::optional<RunLock> acquire_work_dir(const std::string& work_dir,
+                                                 const std::string& store_path);
 
   RunLock(RunLock&& other) noexcept;
   RunLock& operator=(RunLock&& other) noexcept;
@@ -41,6 +56,11 @@ class RunLock {
   const std::string& taken_over_from() const { return taken_over_from_; }
 
  private:
+  // Takes an exclusive flock on `path`, writing the holder's note (with `store_path` when given);
+  // throws pantopt::Error(in_use(holder)) when another process holds it.
+  static RunLock lock_file(const std::string& path,
+                           const std::function<std::string(const std::string&)>& in_use,
+                           const std::string& store_path = {});
   RunLock(std::string path, int fd, std::string taken_over_from)
       : path_(std::move(path)), fd_(fd), taken_over_from_(std::move(taken_over_from)) {}
   void release();

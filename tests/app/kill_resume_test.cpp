@@ -2,6 +2,7 @@
 // holds one row per point and none pending, and no point that had finished is evaluated again.
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <map>
 #include <set>
 
@@ -114,6 +115,46 @@ TEST(ConcurrentCampaign, ASecondRunOnTheSameStoreIsRefusedWhileTheFirstRuns) {
   ASSERT_TRUE(again.is_object());
   EXPECT_TRUE(again.at("verified").get<bool>());
   EXPECT_EQ(starts_by_point(read_calls(log)), starts);
+}
+
+TEST(ConcurrentCampaign, ASecondCampaignInTheSameWorkDirIsRefusedWhileTheFirstRuns) {
+  CliWorkspace work;
+  work.write("truth.py", pipeline_script("time.sleep(0.3)"));
+  CampaignText campaign;
+  work.write("truth.toml", campaign.text());
+  // Another campaign, another store, the first one's run directories (truth.work, its default).
+  CampaignText other;
+  other.name = "other";
+  std::string other_text = other.text();
+  const std::string store_line = "store = \"other.db\"\n";
+  ASSERT_NE(other_text.find(store_line), std::string::npos);
+  other_text.replace(other_text.find(store_line), store_line.size(),
+                     store_line + "work_dir = \"truth.work\"\n");
+  work.write("other.toml", other_text);
+  const std::string log = work.file("calls.log");
+  {
+    BackgroundPantopt first(work.file("."), {"run", "truth.toml", "--json"});
+    ASSERT_TRUE(wait_until([&] { return count_events(log, "start") >= 1 || !first.running(); },
+                           std::chrono::seconds(20)));
+    ASSERT_TRUE(first.running());
+    const CliResult second = work.run({"run", "other.toml"});
+    EXPECT_EQ(second.exit_status, 1);
+    EXPECT_NE(second.err.find("the work_dir " + work.file("truth.work") +
+                              " is in use by another pantopt run (pid "),
+              std::string::npos)
+        << second.err;
+    EXPECT_NE(second.err.find("store " + work.file("truth.db")), std::string::npos) << second.err;
+    EXPECT_FALSE(std::filesystem::exists(work.file("other.db")));  // refused before the store
+    ASSERT_TRUE(wait_until([&] { return !first.running(); }, std::chrono::seconds(450)));
+  }
+  // The first campaign's evaluations all ran once and none failed.
+  for (const auto& [point, count] : starts_by_point(read_calls(log)))
+    EXPECT_EQ(count, 1) << describe(point);
+  for (const auto& row : status_rows(work, campaign.store(), campaign.name))
+    EXPECT_EQ(row.at("status"), "ok") << row.dump();
+  // Once it has finished, the work_dir is free again.
+  const CliResult later = work.run({"run", "other.toml", "--json"});
+  EXPECT_EQ(later.exit_status, 0) << later.err;
 }
 
 }  // namespace

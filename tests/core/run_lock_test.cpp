@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <filesystem>
+#include <fstream>
 #include <optional>
 #include <string>
 
@@ -37,6 +38,45 @@ TEST(RunLock, ASecondLockOnTheStoreIsRefusedNamingTheHolder) {
   EXPECT_NE(message.find(", started "), std::string::npos) << message;
   // Another store is free.
   EXPECT_EQ(error_of(dir.file("other.db")), "");
+}
+
+TEST(RunLock, ASecondLockOnAWorkDirIsRefusedNamingTheHolderAndItsStore) {
+  test_support::TempDir dir;
+  const std::string work_dir = dir.file("runs/shared");  // created by the lock
+  const std::optional<RunLock> held = RunLock::acquire_work_dir(work_dir, "a.db");
+  ASSERT_TRUE(held.has_value());  // a local file system
+  EXPECT_EQ(held->path(), work_dir + "/.pantopt-run.lock");
+  EXPECT_EQ(held->taken_over_from(), "");
+  std::string message;
+  try {
+    RunLock::acquire_work_dir(work_dir, "b.db");
+  } catch (const Error& e) {
+    message = e.what();
+  }
+  EXPECT_NE(message.find("the work_dir " + work_dir + " is in use by another pantopt run (pid " +
+                         std::to_string(::getpid()) + " on "),
+            std::string::npos)
+      << message;
+  EXPECT_NE(message.find(", store a.db)"), std::string::npos) << message;
+  EXPECT_NE(message.find("give each campaign its own [campaign] work_dir"), std::string::npos)
+      << message;
+  // The store's lock and another work_dir are separate locks.
+  EXPECT_EQ(error_of(dir.file("a.db")), "");
+  EXPECT_TRUE(RunLock::acquire_work_dir(dir.file("runs/other"), "b.db").has_value());
+}
+
+TEST(RunLock, AWorkDirThatCannotBeCreatedIsNamed) {
+  test_support::TempDir dir;
+  const std::string file = dir.file("plain-file");
+  std::ofstream(file) << "x";
+  try {
+    RunLock::acquire_work_dir(file + "/runs", "a.db");
+    FAIL() << "a work_dir below a file was accepted";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("cannot create the work_dir " + file + "/runs: "),
+              std::string::npos)
+        << e.what();
+  }
 }
 
 TEST(RunLock, NetworkFileSystemsAreToldFromLocalOnes) {

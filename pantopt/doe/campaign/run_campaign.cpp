@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <optional>
 #include <utility>
 #include <vector>
 
@@ -85,6 +86,10 @@ CampaignRun run_campaign(const CampaignSpec& spec, CampaignObserver* observer,
   preflight_checks(spec);
   std::filesystem::create_directories(std::filesystem::path(spec.store_path).parent_path());
   const RunLock lock = RunLock::acquire(spec.store_path);  // before the store is touched
+  // The built-in model writes no run directories: only commands need their work_dir to themselves.
+  std::optional<RunLock> work_dir_lock;
+  if (spec.evaluator.kind == EvaluatorKind::command)
+    work_dir_lock = RunLock::acquire_work_dir(spec.work_dir, spec.store_path);
   ResultsStore store(spec.store_path);
   CampaignRun run;
   run.resumed = store.campaign(spec.name).has_value();
