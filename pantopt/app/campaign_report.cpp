@@ -57,6 +57,7 @@ nlohmann::json to_json(const doe::CampaignResult& result, const doe::CampaignSpe
       if (document.contains(key)) document[key] = nullptr;
   document["verification_error_deg"] = result.verification_error_deg;
   document["noise_floor_deg"] = result.noise_floor_deg;
+  if (spec.problem.speeds_kmh.size() > 1) document["assumptions"] = result.assumptions;
   document["campaign"] = spec.name;
   document["store"] = spec.store_path;
   return document;
@@ -111,6 +112,7 @@ void print_campaign_result(std::ostream& out, const doe::CampaignResult& result,
   if (result.noise_floor_deg > 0.0)
     out << "; noise floor " << result.noise_floor_deg << " deg (tolerance widened by it)";
   out << "\n" << std::defaultfloat;
+  for (const auto& a : result.assumptions) out << "  assumption: " << a << "\n";
   print_evaluation_totals(out, result, spec);
 }
 

@@ -24,6 +24,7 @@
 
 #include "pantopt/app/commands.hpp"
 #include "pantopt/app/evaluation_json.hpp"
+#include "pantopt/app/json_format.hpp"
 #include "pantopt/core/error.hpp"
 #include "pantopt/core/evaluation_csv.hpp"
 #include "pantopt/core/number_text.hpp"
@@ -51,6 +52,15 @@ std::vector<StoredEvaluation> read_json_table(const std::string& path, const std
     throw Error(path +
                 ": expected an object with an array \"evaluations\" (pantopt export "
                 "--format json)");
+  // A document of a later format may mean other things by the same fields: refused.
+  const auto version = document.find("format_version");
+  if (version != document.end() &&
+      !(version->is_number_integer() && version->get<long long>() >= 1 &&
+        version->get<long long>() <= kJsonFormatVersion))
+    throw Error(path + ": format_version " + version->dump() +
+                " is not one this pantopt reads (whole numbers from 1 to " +
+                std::to_string(kJsonFormatVersion) +
+                "): import it with the pantopt that wrote it, or export it from there as CSV");
   std::vector<StoredEvaluation> rows;
   for (std::size_t i = 0; i < list->size(); ++i)
     rows.push_back(

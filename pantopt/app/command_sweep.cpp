@@ -25,6 +25,7 @@
 
 #include "pantopt/app/commands.hpp"
 #include "pantopt/app/json_format.hpp"
+#include "pantopt/app/number_checks.hpp"
 #include "pantopt/app/optimum_report.hpp"
 #include "pantopt/app/speed_answer.hpp"
 #include "pantopt/app/stored_study.hpp"
@@ -47,12 +48,14 @@ struct SweepOptions {
   bool csv = false;
 };
 
-// core/speed_table's parse_number_list(), every speed > 0.
+// core/speed_table's parse_number_list(), every speed plausible (core's speed_out_of_range).
 std::vector<double> parse_speeds(const std::string& text) {
   const auto bad = [&](const std::string& why) {
-    return Error("--speeds '" + text + "': " + why +
-                 "; expected MIN:MAX:STEP in km/h (0 < MIN <= MAX, STEP > 0) or a list of speeds "
-                 "> 0, e.g. 300:400:50 or 300,320,350");
+    return Error("'" + text + "': " + why +
+                 "; expected MIN:MAX:STEP in km/h (MIN <= MAX, STEP > 0) or a list of speeds, "
+                 "each from " +
+                 format_compact(kMinSpeedKmh) + " to " + format_compact(kMaxSpeedKmh) +
+                 " km/h, e.g. 300:400:50 or 300,320,350");
   };
   std::vector<double> speeds;
   try {
@@ -60,9 +63,8 @@ std::vector<double> parse_speeds(const std::string& text) {
   } catch (const Error& e) {
     throw bad(e.what());
   }
-  const bool range = text.find(':') != std::string::npos;
   for (double v : speeds)
-    if (!(v > 0.0)) throw bad(range ? "MIN must be > 0" : "'" + format_compact(v) + "' is not > 0");
+    if (!speed_out_of_range(v).empty()) throw bad("the speed " + speed_out_of_range(v));
   return speeds;
 }
 
@@ -215,6 +217,7 @@ void add_sweep_command(CLI::App& app, int& exit_status) {
       ->add_option("--speeds", options->speeds,
                    "Speeds in km/h: MIN:MAX:STEP (MAX included when reached) or V1,V2,... (at most "
                    "1000)")
+      ->check(parsed_by(parse_speeds, "speeds"))
       ->required();
   add_problem_options(*command, options->problem);
   auto* json = command->add_flag("--json", options->json, "Print one JSON object");

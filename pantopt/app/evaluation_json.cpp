@@ -77,8 +77,12 @@ StoredEvaluation evaluation_from_json(const json& document, const std::string& w
     throw Error(message.rfind(where, 0) == 0 ? message : where + ": " + message);
   }
   e.point.angle_deg = number(document, "angle_deg", where);
+  if (e.point.angle_deg && !angle_out_of_range(*e.point.angle_deg).empty())
+    throw Error(where + ": field 'angle_deg' " + angle_out_of_range(*e.point.angle_deg));
   const auto speed = number(document, "speed_kmh", where);
   if (!speed) throw Error(where + ": field 'speed_kmh' is null");
+  if (!speed_out_of_range(*speed).empty())
+    throw Error(where + ": field 'speed_kmh' " + speed_out_of_range(*speed));
   e.point.speed_kmh = *speed;
   e.uplift_N = number(document, "uplift_N", where);
   if (e.status == EvaluationStatus::ok && !e.uplift_N)

@@ -2,6 +2,7 @@
 
 #include <string>
 
+#include "pantopt/core/design_point.hpp"
 #include "pantopt/core/number_text.hpp"
 
 namespace pantopt::app {
@@ -23,5 +24,16 @@ CLI::Validator number_at_least(double lower, bool strict, const std::string& des
 
 CLI::Validator positive_number() { return number_at_least(0.0, true, "positive"); }
 CLI::Validator non_negative_number() { return number_at_least(0.0, false, "zero or positive"); }
+
+CLI::Validator speed_number() {
+  return CLI::Validator(
+      [](const std::string& text) {
+        const auto value = parse_finite_number(text);
+        if (!value) return "'" + text + "' is not a number";
+        const std::string out_of_range = speed_out_of_range(*value);
+        return out_of_range.empty() ? out_of_range : "the speed " + out_of_range;
+      },
+      "km/h");
+}
 
 }  // namespace pantopt::app

@@ -18,9 +18,14 @@ std::pair<double, double> parse_angle_range(const std::string& text) {
   if (colon != std::string::npos) {
     const auto lo = parse_finite_number(text.substr(0, colon));
     const auto hi = parse_finite_number(text.substr(colon + 1));
-    if (lo && hi && *lo < *hi) return {*lo, *hi};
+    if (lo && hi && *lo < *hi) {
+      for (const double angle : {*lo, *hi})
+        if (!angle_out_of_range(angle).empty())
+          throw Error("'" + text + "': an angle " + angle_out_of_range(angle));
+      return {*lo, *hi};
+    }
   }
-  throw Error("--angles '" + text + "': expected MIN:MAX in deg with MIN < MAX, e.g. -17:17");
+  throw Error("'" + text + "': expected MIN:MAX in deg with MIN < MAX, e.g. -17:17");
 }
 
 // The evaluations' baffle speeds are V alone: the per-speed model applies.
@@ -33,20 +38,6 @@ std::string problem_text(const StaticUplift& static_uplift, const ContactWindow&
                          double angle_min, double angle_max) {
   return "static uplift " + static_uplift.describe() + ", window " + window.describe() +
          ", angles " + format_compact(angle_min) + ".." + format_compact(angle_max) + " deg";
-}
-
-// --static-uplift checked as it is parsed (a usage error), by StaticUplift's own rule.
-CLI::Validator static_uplift_text() {
-  return CLI::Validator(
-      [](std::string& text) {
-        try {
-          StaticUplift::parse(text);
-          return std::string();
-        } catch (const Error& e) {
-          return std::string(e.what());
-        }
-      },
-      "", "static uplift");
 }
 
 }  // namespace
@@ -75,17 +66,19 @@ void add_problem_options(CLI::App& command, ProblemOptions& options) {
           "Static uplift: N (>= 0), or a table over speed SPEED=N,SPEED=N,... in km/h and N "
           "(e.g. 200=70,350=80), interpolated, held outside (default: the campaign's, else "
           "the paper's)")
-      ->check(static_uplift_text())
+      ->check(parsed_by(StaticUplift::parse, "static uplift"))
       ->capture_default_str();
   command
       .add_option("--window", options.window,
                   "Contact-force window: MIN:MAX in N, en50367-ac[:LOWER], or a table over speed "
                   "SPEED=MIN:MAX,SPEED=MIN:MAX,... (e.g. 200=110:160,400=110:180), interpolated, "
                   "held outside (default: the campaign's, else the paper's)")
+      ->check(parsed_by(ContactWindow::parse, "contact window"))
       ->capture_default_str();
   command
       .add_option("--angles", options.angles,
                   "Baffle angle bounds MIN:MAX in deg (default: the campaign's, else the paper's)")
+      ->check(parsed_by(parse_angle_range, "angle range"))
       ->capture_default_str();
   add_speed_model_options(command, options);
   command
@@ -248,6 +241,12 @@ SpeedAnswer SpeedAnswers::at(double speed_kmh, std::ostream& warnings) {
   answer.problem.angle_max_deg = problem_.angle_max_deg;
   answer.problem.static_uplift_N = problem_.static_uplift.at(speed_kmh);
   answer.problem.window = problem_.window.limits_at(speed_kmh);
+  if (!(answer.problem.window.min_N <= answer.problem.window.max_N))
+    throw Error("the contact window is empty at " + format_compact(speed_kmh) + " km/h (" +
+                problem_.window.describe() + ": " + format_compact(answer.problem.window.min_N) +
+                " to " + format_compact(answer.problem.window.max_N) +
+                " N): no contact force lies in it; give a lower limit below the upper one there "
+                "(--window en50367-ac:LOWER, or MIN:MAX) or ask at speeds where it is not empty");
   answer.window = problem_.window;
   answer.static_uplift = problem_.static_uplift;
   answer.problem.print_ipopt = problem_.print_ipopt;

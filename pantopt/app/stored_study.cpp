@@ -39,7 +39,7 @@ void add_study_options(CLI::App& command, StudyOptions& options) {
   command
       .add_option("--speed", options.speed_kmh,
                   "Train speed in km/h (default: the campaign's when it has one, else the paper's)")
-      ->check(positive_number())
+      ->check(speed_number())
       ->capture_default_str();
 }
 

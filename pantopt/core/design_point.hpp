@@ -9,6 +9,13 @@
 //   std::string key = p.key();         // the same for the same point in every run
 //   std::string text = p.describe();   // "angle 4.75 deg, downstream, 350 km/h"
 //   DesignPoint reference{std::nullopt, Direction::upstream, 350.0};  // no baffle
+//   std::string why = speed_out_of_range(1e308);  // "must be from 1 to 1000 km/h, got 1e+308"
+//
+// Plausible inputs: every speed pantopt takes (campaign files, imported tables, --speed) lies in
+// [kMinSpeedKmh, kMaxSpeedKmh] and every baffle angle within kMaxAbsAngleDeg. The uplift model
+// over speed divides by the dynamic pressure q = rho v^2 / 2 and scales with v^2, which holds for
+// incompressible flow: at 1000 km/h the Mach number is 0.8, and near 0 km/h q underflows. A baffle
+// turned beyond 90 deg is another geometry.
 #pragma once
 
 #include <optional>
@@ -26,5 +33,14 @@ struct DesignPoint {
   std::string key() const;
   std::string describe() const;  // "angle 4.75 deg, downstream, 350 km/h"
 };
+
+inline constexpr double kMinSpeedKmh = 1.0;
+inline constexpr double kMaxSpeedKmh = 1000.0;
+inline constexpr double kMaxAbsAngleDeg = 90.0;
+
+// Empty when the value is plausible (above); else why not, to follow a name:
+// "must be from 1 to 1000 km/h, got 0", "must be within +/-90 deg, got 1e+308".
+std::string speed_out_of_range(double speed_kmh);
+std::string angle_out_of_range(double angle_deg);
 
 }  // namespace pantopt

@@ -13,6 +13,7 @@
 #include <set>
 #include <sstream>
 
+#include "pantopt/core/design_point.hpp"
 #include "pantopt/core/error.hpp"
 #include "pantopt/core/number_text.hpp"
 
@@ -159,7 +160,10 @@ class RowParser {
       throw Error(at(row.line) + "column 'direction': " + error.what());
     }
     e.point.angle_deg = optional_number(row, "angle_deg");
+    if (e.point.angle_deg)
+      check_plausible(row, "angle_deg", angle_out_of_range(*e.point.angle_deg));
     e.point.speed_kmh = required_number(row, "speed_kmh");
+    check_plausible(row, "speed_kmh", speed_out_of_range(e.point.speed_kmh));
     // Only an ok row must have an uplift; a failed or pending one may have none.
     e.uplift_N = e.status == EvaluationStatus::ok ? required_number(row, "uplift_N")
                                                   : optional_number(row, "uplift_N");
@@ -218,6 +222,13 @@ class RowParser {
     if (!std::isfinite(value))
       throw Error(at(row.line) + "column '" + column + "': '" + text + "' is not a finite number");
     return value;
+  }
+
+  // Throws naming the row and column when `out_of_range` (angle_out_of_range(), ...) says why.
+  void check_plausible(const Record& row, const std::string& column,
+                       const std::string& out_of_range) const {
+    if (!out_of_range.empty())
+      throw Error(at(row.line) + "column '" + column + "': " + out_of_range);
   }
 
   double required_number(const Record& row, const std::string& column) const {

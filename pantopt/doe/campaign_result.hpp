@@ -39,6 +39,9 @@ struct CampaignResult {
   std::vector<Evaluation> failed;
   std::vector<double> angles_evaluated;  // distinct angles, in evaluation order
   std::vector<IterationRecord> iterations;
+  // What the surrogates of the answer assume, in sentences (SpeedModels::assumptions() of the
+  // campaign over speeds' last fit, e.g. how the noise varies with speed); empty for one speed.
+  std::vector<std::string> assumptions;
 };
 
 }  // namespace pantopt::doe

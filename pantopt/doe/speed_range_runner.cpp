@@ -113,10 +113,12 @@ std::vector<CampaignResult> SpeedRangeRunner::run() {
   model_settings.air_density_kg_m3 = shared.air_density_kg_m3;
   model_settings.noise = shared.noise_over_speed;
 
+  std::vector<std::string> fit_assumptions;  // of the latest fit, which every answer comes from
   const auto finish = [&](SpeedState& state, StopReason stop, std::vector<Evaluation> evals,
                           const std::string& sentence = "") {
     auto& result = state.result;
     result.stop = stop;
+    result.assumptions = fit_assumptions;
     result.stop_reason = sentence.empty()
                              ? stop_message(stop, result.optimum.angle_deg, refine.max_evaluations)
                              : sentence;
@@ -143,6 +145,7 @@ std::vector<CampaignResult> SpeedRangeRunner::run() {
     }
     const int spent = static_cast<int>(evals.size());
     const SpeedModels models = fit_speed_models(evals, model_settings);
+    fit_assumptions = models.assumptions();
 
     std::vector<SpeedRound> rounds(states.size());
     for (std::size_t i = 0; i < states.size(); ++i) {

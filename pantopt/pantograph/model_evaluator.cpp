@@ -1,5 +1,6 @@
 #include "pantopt/pantograph/model_evaluator.hpp"
 
+#include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <fstream>
@@ -62,8 +63,16 @@ Evaluation ModelEvaluator::evaluate(const DesignPoint& point,
                           {"strip_drag_N", out.strip_drag_N},
                           {"panhead_drag_N", out.panhead_drag_N}};
     if (out.alpha_eff_deg) evaluation.outputs["alpha_eff_deg"] = *out.alpha_eff_deg;
+    // Overflow far outside the calibrated range: a failed point, never a number to store.
+    if (!std::isfinite(out.uplift_N) || !std::isfinite(out.baffle_lift_N))
+      throw Error("the model's uplift is not finite");
+    for (const auto& [name, value] : evaluation.outputs)
+      if (!std::isfinite(value)) throw Error("the model's output " + name + " is not finite");
     evaluation.components_json = components_json(out.loads);
   } catch (const Error& e) {
+    evaluation.uplift_N.reset();  // a failed point carries no numbers
+    evaluation.baffle_lift_N.reset();
+    evaluation.outputs.clear();
     evaluation.status = EvaluationStatus::failed;
     evaluation.message = std::string(e.what()) + " (" + point.describe() + ")";
   }

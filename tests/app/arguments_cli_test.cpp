@@ -56,10 +56,15 @@ TEST(ArgumentsCli, BadArgumentsExitWithAOneLineReason) {
       {{"optimize", "--store", "study.db", "--static-uplift", "-5"}, 2},  // negative
       {{"fit", "--store", "study.db", "--speed", "0"}, 2},                // not positive
       {{"optimize", "--store", "study.db", "--air-density", "0"}, 2},
-      {{"optimize", "--store", "study.db", "--window", "180:110"}, 1},  // checked after parsing
-      {{"optimize", "--store", "study.db", "--window", "wide"}, 1},
-      {{"optimize", "--store", "study.db", "--angles", "x"}, 1},
-      {{"optimize", "--store", "study.db", "--angles", "17:-17"}, 1},
+      {{"optimize", "--store", "study.db", "--window", "180:110"}, 2},  // by its own parser
+      {{"optimize", "--store", "study.db", "--window", "wide"}, 2},
+      {{"optimize", "--store", "study.db", "--window", "nan:180"}, 2},
+      {{"optimize", "--store", "study.db", "--angles", "x"}, 2},
+      {{"optimize", "--store", "study.db", "--angles", "17:-17"}, 2},
+      {{"optimize", "--store", "study.db", "--angles", "-17:1e308"}, 2},  // beyond +-90 deg
+      {{"optimize", "--store", "study.db", "--speed", "1e308"}, 2},       // beyond 1000 km/h
+      {{"optimize", "--store", "study.db", "--speed", "1e-300"}, 2},      // below 1 km/h
+      {{"eval", "--angle", "0", "--direction", "downstream", "--speed", "1e200"}, 2},
   };
   for (const auto& c : cases) {
     std::string joined;
@@ -93,7 +98,11 @@ TEST(ArgumentsCli, ValueErrorsNameTheValue) {
   const CliResult window = work.run({"optimize", "--store", "study.db", "--window", "180:110"});
   EXPECT_NE(window.err.find("180:110"), std::string::npos) << window.err;
   const CliResult angles = work.run({"optimize", "--store", "study.db", "--angles", "x"});
-  EXPECT_NE(angles.err.find("--angles 'x'"), std::string::npos) << angles.err;
+  EXPECT_NE(angles.err.find("--angles: 'x'"), std::string::npos) << angles.err;
+  const CliResult speed = work.run({"optimize", "--store", "study.db", "--speed", "1e308"});
+  EXPECT_NE(speed.err.find("--speed: the speed must be from 1 to 1000 km/h, got 1e+308"),
+            std::string::npos)
+      << speed.err;
   const CliResult model = work.run({"fit", "--store", "study.db", "--model", "foo"});
   EXPECT_NE(model.err.find("foo"), std::string::npos) << model.err;
 }

@@ -145,6 +145,25 @@ TEST(ExportCli, JsonRoundTripThroughImportGivesTheSameBytes) {
   // And across formats: the JSON-imported store exports the same CSV as the original.
   EXPECT_EQ(work.run({"export", "--store", "b.db"}).out,
             work.run({"export", "--store", "a.db"}).out);
+
+  // A later format, or an implausible point, is refused naming it; nothing is imported.
+  const auto refused = [&](json changed, const std::string& says) {
+    work.write("changed.json", changed.dump());
+    const CliResult r = work.run({"import", "--store", "c.db", "changed.json"});
+    EXPECT_EQ(r.exit_status, 1) << changed.dump();
+    EXPECT_NE(r.err.find(says), std::string::npos) << r.err;
+    EXPECT_FALSE(std::filesystem::exists(work.file("c.db")));
+  };
+  json later = document;
+  later["format_version"] = 99;
+  refused(later, "changed.json: format_version 99 is not one this pantopt reads");
+  json stopped = document;
+  stopped["evaluations"][1]["speed_kmh"] = 0;
+  refused(stopped,
+          "changed.json: evaluation 2: field 'speed_kmh' must be from 1 to 1000 km/h, got 0");
+  json turned = document;
+  turned["evaluations"][0]["angle_deg"] = -120;
+  refused(turned, "changed.json: evaluation 1: field 'angle_deg' must be within +/-90 deg");
 }
 
 TEST(ExportCli, CampaignSelectsItsRowsAndAMistypedOneGetsASuggestion) {

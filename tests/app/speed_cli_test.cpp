@@ -264,6 +264,29 @@ TEST(SpeedCli, TwoStoredSpeedsGiveOneModelOverAngleAndSpeed) {
   EXPECT_EQ(bad_noise.exit_status, 2);
   EXPECT_NE(bad_noise.err.find("--noise-over-speed"), std::string::npos) << bad_noise.err;
 
+  // The campaign's own answers name it too, when its fits carry a nugget (a fixed one here).
+  std::string fixed_nugget = paper_campaign("fixed", "speed_kmh = [300, 380]",
+                                            "window_N = [110, 180]\nnoise_over_speed = "
+                                            "\"coefficient\"");
+  const std::string auto_nugget = "nugget = \"auto\"";
+  ASSERT_NE(fixed_nugget.find(auto_nugget), std::string::npos);
+  fixed_nugget.replace(fixed_nugget.find(auto_nugget), auto_nugget.size(), "nugget = 1e-4");
+  work.write("fixed.toml", fixed_nugget);
+  const json fixed_run = run_json(work, "fixed.toml");
+  ASSERT_TRUE(fixed_run.is_object()) << fixed_run.dump();
+  for (const json& answer : fixed_run.at("answers")) {
+    ASSERT_EQ(answer.at("assumptions").size(), 1u) << answer.dump();
+    EXPECT_NE(
+        answer.at("assumptions")[0].get<std::string>().find("proportional to the dynamic pressure"),
+        std::string::npos);
+  }
+  EXPECT_TRUE(run.at("answers")[0].at("assumptions").empty());  // no nugget: nothing assumed
+  const CliResult fixed_text = work.run({"run", "fixed.toml"});
+  EXPECT_NE(fixed_text.out.find("  assumption: evaluation noise proportional to the dynamic "
+                                "pressure"),
+            std::string::npos)
+      << fixed_text.out;
+
   // Without --speed, a campaign of two speeds names them.
   const CliResult no_speed = work.run({"optimize", "--store", "two.db"});
   EXPECT_EQ(no_speed.exit_status, 1);

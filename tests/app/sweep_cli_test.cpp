@@ -280,13 +280,37 @@ TEST(SweepCli, WindowAndStaticUpliftTablesGiveTheInterpolatedValuesAtEachSpeed) 
       << text.out;
 }
 
+// EN 50367 AC at 200 km/h: upper limit 0.00047 v^2 + 90 = 108.8 N, below the default lower 110 N.
+TEST(SweepCli, AnEmptyWindowAtASpeedIsNamed) {
+  CliWorkspace work;
+  run_paper_campaign(work);
+  for (const std::vector<std::string>& args :
+       {std::vector<std::string>{"sweep", "--store", "paper-350.db", "--speeds", "200:400:50",
+                                 "--window", "en50367-ac"},
+        std::vector<std::string>{"optimize", "--store", "paper-350.db", "--speed", "200",
+                                 "--window", "en50367-ac"}}) {
+    SCOPED_TRACE(args[0]);
+    const CliResult r = work.run(args);
+    EXPECT_EQ(r.exit_status, 1);
+    EXPECT_NE(r.err.find("the contact window is empty at 200 km/h (EN 50367 AC rule, lower 110 "
+                         "N: 110 to 108.8 N)"),
+              std::string::npos)
+        << r.err;
+    EXPECT_TRUE(r.out.empty()) << r.out;
+  }
+  // From 210 km/h the rule's upper limit (110.7 N) is above the lower one: answered.
+  EXPECT_TRUE(run_for_json(work, {"sweep", "--store", "paper-350.db", "--speeds", "210:400:50",
+                                  "--window", "en50367-ac"})
+                  .is_object());
+}
+
 TEST(SweepCli, BadSpeedsAreRefusedNamingTheText) {
   CliWorkspace work;
   for (const std::string text : {"300:400", "fast", "400:300:50", "300:400:0", "0:100:10",
-                                 "300,,350", "300:400:x", "1:1001:1"}) {
+                                 "300,,350", "300:400:x", "1:1001:1", "1e308", "300,0.5"}) {
     const CliResult r = work.run({"sweep", "--store", "none.db", "--speeds", text});
-    EXPECT_EQ(r.exit_status, 1) << text;
-    EXPECT_NE(r.err.find("--speeds '" + text + "'"), std::string::npos) << r.err;
+    EXPECT_EQ(r.exit_status, 2) << text;  // a usage error
+    EXPECT_NE(r.err.find("--speeds: '" + text + "'"), std::string::npos) << r.err;
     EXPECT_TRUE(r.out.empty()) << text;
   }
   const CliResult too_many = work.run({"sweep", "--store", "none.db", "--speeds", "1:1001:1"});

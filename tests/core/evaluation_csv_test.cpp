@@ -122,6 +122,16 @@ TEST(EvaluationCsv, ErrorsNameFileLineColumnAndValue) {
   EXPECT_EQ(error_of("direction,angle_deg,speed_kmh,uplift_N,uplift_N\n"),
             "uplift.csv:1: header names column 'uplift_N' twice");
   EXPECT_EQ(error_of("# only comments\n").rfind("uplift.csv: no header line", 0), 0u);
+  // Implausible points (core/design_point.hpp): the q-scaling of the model over speed divides by
+  // the dynamic pressure, and 0 km/h would make it infinite.
+  EXPECT_EQ(error_of(header + "up,0,0,1,,\n"),
+            "uplift.csv:4: column 'speed_kmh': must be from 1 to 1000 km/h, got 0");
+  EXPECT_EQ(error_of(header + "up,0,-350,1,,\n"),
+            "uplift.csv:4: column 'speed_kmh': must be from 1 to 1000 km/h, got -350");
+  EXPECT_EQ(error_of(header + "up,1e308,350,1,,\n"),
+            "uplift.csv:4: column 'angle_deg': must be within +/-90 deg, got 1e+308");
+  EXPECT_EQ(error_of(header + "up,,1000,1,,\nup,-90,1,1,,\n"),
+            "no pantopt::Error thrown");  // edges
 }
 
 TEST(EvaluationCsv, NamesAFileThatCannotBeOpened) {

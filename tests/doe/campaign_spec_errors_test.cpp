@@ -102,6 +102,15 @@ TEST(CampaignSpecErrors, ImpossibleValuesAreRefused) {
             "paper-350.toml:18: [design] angles_deg: 20 is outside [problem] angle_deg [-17, 17]");
   EXPECT_EQ(error_of(kGood + "[executor]\nmax_parallel = 0\n"),
             "paper-350.toml:18: [executor] max_parallel must be at least 1, got 0");
+  // Implausible speeds and angles (core/design_point.hpp), before anything is evaluated.
+  EXPECT_EQ(error_of(replaced(kGood, "speed_kmh = 350", "speed_kmh = [250, 1e308]")),
+            "paper-350.toml:6: [problem] speed_kmh must be from 1 to 1000 km/h, got 1e+308");
+  EXPECT_EQ(error_of(replaced(kGood, "speed_kmh = 350", "speed_kmh = 1e-300")),
+            "paper-350.toml:6: [problem] speed_kmh must be from 1 to 1000 km/h, got 1e-300");
+  EXPECT_EQ(error_of(replaced(kGood, "speed_kmh = 350", "speed_kmh = 0")),
+            "paper-350.toml:6: [problem] speed_kmh must be from 1 to 1000 km/h, got 0");
+  EXPECT_EQ(error_of(replaced(kGood, "angle_deg = [-17, 17]", "angle_deg = [-17, 1e308]")),
+            "paper-350.toml:5: [problem] angle_deg must be within +/-90 deg, got 1e+308");
 }
 
 // The window and static uplift over speed, and the air density: each error names the line of the

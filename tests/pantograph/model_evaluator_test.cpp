@@ -102,6 +102,12 @@ TEST(ModelEvaluator, PointsOutsideTheModelRangeAreFailedEvaluations) {
   for (double edge : {-30.0, 30.0}) {
     EXPECT_TRUE(model.evaluate({edge, Direction::downstream, 350.0}, {}).ok());
   }
+  // Far beyond any train's speed (the CLI and campaign files refuse it) the loads overflow: a
+  // failed point saying so, never a non-finite number for the store to refuse.
+  const Evaluation overflow = model.evaluate({0.0, Direction::downstream, 1e200}, {});
+  EXPECT_EQ(overflow.status, EvaluationStatus::failed);
+  EXPECT_FALSE(overflow.uplift_N.has_value());
+  EXPECT_NE(overflow.message.find("not finite"), std::string::npos) << overflow.message;
 }
 
 // The timing (evaluations per second) is bench/model_gbench.cpp's: no timed assertion here.

@@ -4,6 +4,7 @@
 #include <cstddef>
 #include <utility>
 
+#include "pantopt/core/design_point.hpp"
 #include "pantopt/core/error.hpp"
 #include "pantopt/core/number_text.hpp"
 #include "pantopt/doe/speed_noise.hpp"
@@ -160,6 +161,10 @@ void read_problem_table(const TomlTable& t, ProblemSpec& problem) {
   if (!(angles[0] < angles[1]))
     t.fail_at("angle_deg", "angle_deg [min, max]: min " + format_compact(angles[0]) +
                                " must be below max " + format_compact(angles[1]));
+  for (const double angle : angles) {
+    const std::string out_of_range = angle_out_of_range(angle);
+    if (!out_of_range.empty()) t.fail_at("angle_deg", "angle_deg " + out_of_range);
+  }
   problem.angle_min_deg = angles[0];
   problem.angle_max_deg = angles[1];
 
@@ -196,9 +201,8 @@ void read_problem_table(const TomlTable& t, ProblemSpec& problem) {
               "speed_kmh must be a number or an array of numbers (km/h), got " + type_name(speed));
   if (problem.speeds_kmh.empty()) t.fail_at("speed_kmh", "speed_kmh must not be an empty array");
   for (std::size_t i = 0; i < problem.speeds_kmh.size(); ++i) {
-    if (!(problem.speeds_kmh[i] > 0.0))
-      t.fail_at("speed_kmh",
-                "speed_kmh must be positive, got " + format_compact(problem.speeds_kmh[i]));
+    const std::string out_of_range = speed_out_of_range(problem.speeds_kmh[i]);
+    if (!out_of_range.empty()) t.fail_at("speed_kmh", "speed_kmh " + out_of_range);
     for (std::size_t j = 0; j < i; ++j)
       if (problem.speeds_kmh[j] == problem.speeds_kmh[i])
         t.fail_at("speed_kmh",
