@@ -4,10 +4,10 @@
 // the lowest and the highest speed of a campaign over speeds), then per batch
 // on_evaluation_started / on_evaluation_finished (from the ledger), per refit and speed
 // on_iteration, then on_proposal (per speed) before the next batch, and on_campaign_finished
-// when a speed is finished. In a campaign over speeds a speed verified by a fit without a nugget
-// may be re-opened: on_speed_reopened, before that round's on_iteration for it, when a later fit
-// finds noise and checks the verification again; another on_campaign_finished follows when it is
-// finished again. Text and JSON-lines printers
+// when a speed is finished. In a campaign over speeds a verified speed may be re-opened:
+// on_speed_reopened, before that round's on_iteration for it, when a later fit no longer verifies
+// it (or finds noise that the verifying fit, without a nugget, had not) and checks it again;
+// another on_campaign_finished follows when it is finished again. Text and JSON-lines printers
 // are in app/campaign_progress.hpp.
 //
 // Example:
@@ -55,8 +55,9 @@ class CampaignObserver {
                                       const Evaluation& /*evaluation*/) {}
   virtual void on_campaign_finished(const CampaignResult& /*result*/) {}
   // A campaign over speeds re-opened a speed it had finished as verified (`reason`, a sentence):
-  // a later fit found noise that the verifying fit, without a nugget, had not. Another
-  // on_campaign_finished follows when the speed is finished again.
+  // a later fit does not verify it, or its root lies beyond the tolerance from the answer, or it
+  // found noise that the verifying fit, without a nugget, had not. Another on_campaign_finished
+  // follows when the speed is finished again.
   virtual void on_speed_reopened(double /*speed_kmh*/, const std::string& /*reason*/) {}
 };
 

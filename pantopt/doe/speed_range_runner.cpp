@@ -169,19 +169,48 @@ std::vector<CampaignResult> SpeedRangeRunner::run() {
     for (const auto& r : rounds) floors_deg.push_back(r.noise_floor_deg);
     const double campaign_floor_deg = smallest_noise_floor_deg(floors_deg);
 
-    // A speed verified by a fit without a nugget was verified on evaluations taken for exact:
-    // an interpolating fit follows their noise, and its root sd ignores it. When a later fit
-    // finds noise, the speed is open again and that fit checks it (below, in this round).
+    // A verified speed stays verified while each later fit verifies it too: a later fit knows
+    // more (pairs at the other speeds inform this one), and its root may have moved from the
+    // verified angle. A speed verified by a fit without a nugget took the evaluations for exact
+    // (an interpolating fit follows their noise, and its root sd ignores it): a later fit that
+    // finds noise checks it again in any case. A speed that fails the check is open again, and
+    // this round's verification below checks it as any open speed.
     for (auto& r : rounds) {
       auto& state = *r.state;
-      if (!state.verified_without_nugget || !r.has_nugget()) continue;
-      const std::string verified_at = "verified at " +
-                                      format_compact(state.result.optimum.angle_deg) +
-                                      " deg by a fit without a nugget";
-      const std::string noise_found = "this fit finds noise (noise sd of the mismatch " +
-                                      format_compact(r.noise_sd_N) + " N) and checks it again";
-      observer_->on_speed_reopened(state.result.speed_kmh, verified_at + "; " + noise_found);
-      state.reopened_note = " (re-opened: " + verified_at + ", before a later fit found noise)";
+      if (!state.finished || !state.result.verified) continue;
+      const std::string verified_at =
+          "verified at " + format_compact(state.result.optimum.angle_deg) + " deg" +
+          (state.verified_without_nugget ? " by a fit without a nugget" : "");
+      std::string reason;
+      if (state.verified_without_nugget && r.has_nugget()) {
+        reason = "this fit finds noise (noise sd of the mismatch " + format_compact(r.noise_sd_N) +
+                 " N) and checks it again";
+        state.reopened_note = " (re-opened: " + verified_at + ", before a later fit found noise)";
+      } else {
+        const auto equalisation = detail::equalisation_of(*state.problem);
+        const MismatchModel mismatch(r.models.model(Direction::downstream),
+                                     r.models.model(Direction::upstream),
+                                     equalisation.extra_inputs);
+        const Verification check = verify(r.estimate, evaluated_pairs(r.evaluations), mismatch,
+                                          equalisation, refine.tolerance_deg, campaign_floor_deg);
+        const std::string root = "this fit's root is " + format_compact(r.estimate.angle_deg) +
+                                 " deg (sd " + format_compact(r.estimate.root_sd_deg) + " deg)";
+        // Another pair nearer the root is taken only when the answer lies beyond the tolerance
+        // from it: two acceptable pairs near the root do not take turns.
+        const double answer_deg = state.result.optimum.angle_deg;
+        if (!check.verified()) {
+          reason = root + " and does not verify it";
+        } else if (*check.angle_deg != answer_deg &&
+                   std::abs(answer_deg - r.estimate.angle_deg) > refine.tolerance_deg) {
+          reason = root + ", beyond the tolerance from it, and verifies the pair at " +
+                   format_compact(*check.angle_deg) + " deg instead";
+        } else {
+          continue;
+        }
+        state.reopened_note =
+            " (re-opened: " + verified_at + ", before a later fit no longer verified it)";
+      }
+      observer_->on_speed_reopened(state.result.speed_kmh, verified_at + "; " + reason);
       CampaignResult open_again;  // its iterations go on: this round adds the next one
       open_again.speed_kmh = state.result.speed_kmh;
       open_again.iterations = std::move(state.result.iterations);

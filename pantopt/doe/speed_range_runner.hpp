@@ -14,9 +14,11 @@
 //  3. a speed is VERIFIED by an evaluation pair at that speed, by the rule of the one-speed
 //     runner (verification.hpp: verify()), with the smallest noise floor of the requested speeds
 //     as the floor (the one model averages the pairs of every speed, so the root sd at a low
-//     speed can go below that speed's own floor); its answer is then final, unless the fit that
-//     verified it had no nugget: then any later fit that carries one re-opens the speed and
-//     checks it again in that round (an interpolating fit took the noise for signal);
+//     speed can go below that speed's own floor); it stays verified while every later fit (which
+//     knows the pairs evaluated since, at every speed) verifies it too: a later fit that does
+//     not, or whose root lies beyond the tolerance from the answer while it verifies another
+//     pair, re-opens the speed and checks it again in that round; so does any later fit with a
+//     nugget when the verifying fit had none (an interpolating fit took the noise for signal);
 //  4. otherwise the next batch, up to refine.batch angles, at most one per speed: every requested
 //     speed, verified or not, has its proposal (batch_proposal.hpp: the estimate there, or the
 //     contour criterion's best angle when the estimate was evaluated already). First the open

@@ -116,9 +116,11 @@ struct EventLog : CampaignObserver {
   void on_campaign_finished(const CampaignResult& r) override {
     events.push_back({r.speed_kmh, "finished", 0, r.verified, r.noise_floor_deg});
   }
-  void on_speed_reopened(double speed_kmh, const std::string&) override {
+  void on_speed_reopened(double speed_kmh, const std::string& reason) override {
     events.push_back({speed_kmh, "reopened"});
+    reasons.push_back(reason);
   }
+  std::vector<std::string> reasons;  // of the re-openings, in order
 };
 
 struct Fixture {
@@ -243,6 +245,10 @@ TEST(SpeedRangeRunner, ASpeedVerifiedByAFitWithoutANuggetIsReopenedWhenALaterFit
     EventLog log;
     const auto results = run_over_speeds(f, evaluator, problems, 1, &log);
     int reopened = 0;
+    // The noise found re-opens a speed verified by a fit without a nugget.
+    EXPECT_TRUE(std::any_of(log.reasons.begin(), log.reasons.end(), [](const std::string& why) {
+      return why.find("by a fit without a nugget; this fit finds noise") != std::string::npos;
+    }));
     for (const auto& r : results) {
       const double v = r.speed_kmh;
       int finished = 0, reopens = 0, last_iteration = 0;
@@ -261,10 +267,9 @@ TEST(SpeedRangeRunner, ASpeedVerifiedByAFitWithoutANuggetIsReopenedWhenALaterFit
           finished_now = true;
         } else {
           ++reopens;
-          // Only a speed verified by a fit without a nugget is re-opened.
+          // Only a verified speed is re-opened.
           ASSERT_NE(last_finished, nullptr) << v;
           EXPECT_TRUE(last_finished->verified) << v;
-          EXPECT_EQ(last_finished->noise_floor_deg, 0.0) << v;
           EXPECT_TRUE(finished_now) << v;
           finished_now = false;
         }
@@ -297,6 +302,53 @@ TEST(SpeedRangeRunner, ASpeedVerifiedByAFitWithoutANuggetIsReopenedWhenALaterFit
       EXPECT_DOUBLE_EQ(rerun[i].optimum.angle_deg, results[i].optimum.angle_deg);
     }
   }
+}
+
+// Noisy from the first evaluation (0.3 N, draw 0): 400 km/h, verified at 5.694 deg by a fit with
+// a nugget, is no longer verified by a later fit whose root (5.747 deg) knows the other speeds'
+// pairs too: re-opened, then verified again at the pair the later fit verifies (the truth is
+// 5.721: 0.026 deg off against 0.027 before; the answer now agrees with the campaign's own
+// later model). Draws 0-5 at 0.3 N re-opened none to two speeds so.
+TEST(SpeedRangeRunner, AVerifiedSpeedIsReopenedWhenALaterFitNoLongerVerifiesIt) {
+  Fixture f;
+  LateNoiseEvaluator evaluator(0, 0.3, 0);
+  auto problems = problems_at({200.0, 300.0, 400.0});
+  for (auto& p : problems) {
+    p.refine.max_evaluations = 90;
+    p.surrogate = surrogate::user_defaults();
+  }
+  EventLog log;
+  const auto results = run_over_speeds(f, evaluator, problems, 1, &log);
+  ASSERT_EQ(log.reasons.size(), 1u);
+  EXPECT_NE(log.reasons[0].find("verified at 5.69376 deg; this fit's root is 5.74733 deg"),
+            std::string::npos)
+      << log.reasons[0];
+  EXPECT_NE(log.reasons[0].find("and does not verify it"), std::string::npos) << log.reasons[0];
+  const auto reopened = std::find_if(log.events.begin(), log.events.end(),
+                                     [](const EventLog::Event& e) { return e.kind == "reopened"; });
+  ASSERT_NE(reopened, log.events.end());
+  EXPECT_DOUBLE_EQ(reopened->speed_kmh, 400.0);
+  // It had been verified by a fit with a nugget (a noise floor), then once more after.
+  const auto before = std::find_if(std::make_reverse_iterator(reopened), log.events.rend(),
+                                   [](const EventLog::Event& e) { return e.kind == "finished"; });
+  ASSERT_NE(before, log.events.rend());
+  EXPECT_GT(before->noise_floor_deg, 0.0);
+  EXPECT_EQ(std::count_if(reopened, log.events.end(),
+                          [](const EventLog::Event& e) {
+                            return e.kind == "finished" && e.speed_kmh == 400.0 && e.verified;
+                          }),
+            1);
+  for (const auto& r : results) {
+    ASSERT_TRUE(r.verified) << r.speed_kmh << ": " << r.stop_reason;
+    EXPECT_EQ(r.stop_reason.find("re-opened"), std::string::npos) << r.stop_reason;
+  }
+  EXPECT_NEAR(results[2].optimum.angle_deg, true_root_deg(400.0), 0.03);
+  // A rerun replays it: nothing evaluated, the same answers.
+  LateNoiseEvaluator again(0, 0.3, 0);
+  const auto rerun = run_over_speeds(f, again, problems);
+  EXPECT_EQ(again.calls.load(), 0);
+  for (std::size_t i = 0; i < results.size(); ++i)
+    EXPECT_DOUBLE_EQ(rerun[i].optimum.angle_deg, results[i].optimum.angle_deg);
 }
 
 // Re-opened in the round that spends the budget (24: the fit after the first three noisy pairs
