@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <cstdio>
 #include <random>
 #include <string>
 #include <vector>
@@ -249,6 +250,17 @@ TEST(SpeedRangeRunner, ASpeedVerifiedByAFitWithoutANuggetIsReopenedWhenALaterFit
     EXPECT_TRUE(std::any_of(log.reasons.begin(), log.reasons.end(), [](const std::string& why) {
       return why.find("by a fit without a nugget; this fit finds noise") != std::string::npos;
     }));
+    // A later fit that verifies another pair re-opens the speed only when its root lies beyond
+    // the tolerance (0.05 deg) from the answer: two acceptable pairs do not take turns.
+    for (const std::string& why : log.reasons) {
+      double answer_deg = 0.0, root_deg = 0.0;
+      if (why.find(" instead") == std::string::npos) continue;
+      ASSERT_EQ(std::sscanf(why.c_str(), "verified at %lf deg; this fit's root is %lf", &answer_deg,
+                            &root_deg),
+                2)
+          << why;
+      EXPECT_GT(std::abs(answer_deg - root_deg), 0.05) << why;
+    }
     for (const auto& r : results) {
       const double v = r.speed_kmh;
       int finished = 0, reopens = 0, last_iteration = 0;
