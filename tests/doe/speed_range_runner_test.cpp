@@ -143,6 +143,16 @@ std::vector<CampaignProblem> problems_at(const std::vector<double>& speeds_kmh) 
   return problems;
 }
 
+// At 200, 300 and 400 km/h with the campaign files' surrogate (nugget "auto", kernel "auto").
+std::vector<CampaignProblem> campaign_file_problems(int max_evaluations) {
+  auto problems = problems_at({200.0, 300.0, 400.0});
+  for (auto& p : problems) {
+    p.refine.max_evaluations = max_evaluations;
+    p.surrogate = surrogate::user_defaults();
+  }
+  return problems;
+}
+
 std::vector<CampaignResult> run_over_speeds(Fixture& f, const Evaluator& evaluator,
                                             std::vector<CampaignProblem> problems,
                                             int max_parallel = 1,
@@ -238,11 +248,7 @@ TEST(SpeedRangeRunner, ASpeedVerifiedByAFitWithoutANuggetIsReopenedWhenALaterFit
     SCOPED_TRACE("draw " + std::to_string(draw));
     Fixture f;
     LateNoiseEvaluator evaluator(18, 2.0, draw);
-    auto problems = problems_at({200.0, 300.0, 400.0});
-    for (auto& p : problems) {
-      p.refine.max_evaluations = 90;
-      p.surrogate = surrogate::user_defaults();  // nugget "auto", as campaign files
-    }
+    const auto problems = campaign_file_problems(90);
     EventLog log;
     const auto results = run_over_speeds(f, evaluator, problems, 1, &log);
     int reopened = 0;
@@ -324,11 +330,7 @@ TEST(SpeedRangeRunner, ASpeedVerifiedByAFitWithoutANuggetIsReopenedWhenALaterFit
 TEST(SpeedRangeRunner, AVerifiedSpeedIsReopenedWhenALaterFitNoLongerVerifiesIt) {
   Fixture f;
   LateNoiseEvaluator evaluator(0, 0.3, 0);
-  auto problems = problems_at({200.0, 300.0, 400.0});
-  for (auto& p : problems) {
-    p.refine.max_evaluations = 90;
-    p.surrogate = surrogate::user_defaults();
-  }
+  const auto problems = campaign_file_problems(90);
   EventLog log;
   const auto results = run_over_speeds(f, evaluator, problems, 1, &log);
   ASSERT_EQ(log.reasons.size(), 1u);
@@ -368,11 +370,7 @@ TEST(SpeedRangeRunner, AVerifiedSpeedIsReopenedWhenALaterFitNoLongerVerifiesIt) 
 TEST(SpeedRangeRunner, AReopenedSpeedThatEndsUnverifiedSaysItHadBeenVerifiedWithoutANugget) {
   Fixture f;
   LateNoiseEvaluator evaluator(18, 2.0, 0);
-  auto problems = problems_at({200.0, 300.0, 400.0});
-  for (auto& p : problems) {
-    p.refine.max_evaluations = 24;
-    p.surrogate = surrogate::user_defaults();
-  }
+  const auto problems = campaign_file_problems(24);
   EventLog log;
   const auto results = run_over_speeds(f, evaluator, problems, 1, &log);
   const auto reopened = std::find_if(log.events.begin(), log.events.end(),
