@@ -63,8 +63,10 @@ std::vector<double> parse_speeds(const std::string& text) {
   } catch (const Error& e) {
     throw bad(e.what());
   }
-  for (double v : speeds)
-    if (!speed_out_of_range(v).empty()) throw bad("the speed " + speed_out_of_range(v));
+  for (double v : speeds) {
+    const std::string out_of_range = speed_out_of_range(v);
+    if (!out_of_range.empty()) throw bad("the speed " + out_of_range);
+  }
   return speeds;
 }
 

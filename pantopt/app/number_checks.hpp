@@ -1,5 +1,6 @@
-// Validators for numeric CLI options with a one-line reason (CLI11's own PositiveNumber and
-// NonNegativeNumber print the largest double in full).
+// Validators for CLI options with a one-line reason: numbers (CLI11's own PositiveNumber and
+// NonNegativeNumber print the largest double in full), speeds, and text checked by its own
+// parser (parsed_by).
 //
 // Example:
 //   CLI::App app{"pantopt"};

@@ -246,7 +246,8 @@ SpeedAnswer SpeedAnswers::at(double speed_kmh, std::ostream& warnings) {
                 problem_.window.describe() + ": " + format_compact(answer.problem.window.min_N) +
                 " to " + format_compact(answer.problem.window.max_N) +
                 " N): no contact force lies in it; give a lower limit below the upper one there "
-                "(--window en50367-ac:LOWER, or MIN:MAX) or ask at speeds where it is not empty");
+                "(--window en50367-ac:LOWER or MIN:MAX, or the campaign's window) or ask at "
+                "speeds where it is not empty");
   answer.window = problem_.window;
   answer.static_uplift = problem_.static_uplift;
   answer.problem.print_ipopt = problem_.print_ipopt;

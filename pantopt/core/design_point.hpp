@@ -11,8 +11,10 @@
 //   DesignPoint reference{std::nullopt, Direction::upstream, 350.0};  // no baffle
 //   std::string why = speed_out_of_range(1e308);  // "must be from 1 to 1000 km/h, got 1e+308"
 //
-// Plausible inputs: every speed pantopt takes (campaign files, imported tables, --speed) lies in
-// [kMinSpeedKmh, kMaxSpeedKmh] and every baffle angle within kMaxAbsAngleDeg. The uplift model
+// Plausible inputs: every speed of a campaign file, an imported table, --speed or --speeds lies in
+// [kMinSpeedKmh, kMaxSpeedKmh], and every baffle angle of a campaign file, an imported table or
+// the --angles bounds of optimize and sweep within kMaxAbsAngleDeg (the built-in model refuses
+// beyond +-30 deg itself). The uplift model
 // over speed divides by the dynamic pressure q = rho v^2 / 2 and scales with v^2, which holds for
 // incompressible flow: at 1000 km/h the Mach number is 0.8, and near 0 km/h q underflows. A baffle
 // turned beyond 90 deg is another geometry.

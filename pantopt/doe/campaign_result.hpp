@@ -40,7 +40,8 @@ struct CampaignResult {
   std::vector<double> angles_evaluated;  // distinct angles, in evaluation order
   std::vector<IterationRecord> iterations;
   // What the surrogates of the answer assume, in sentences (SpeedModels::assumptions() of the
-  // campaign over speeds' last fit, e.g. how the noise varies with speed); empty for one speed.
+  // campaign over speeds' fit in the round the speed finished, e.g. how the noise varies with
+  // speed); empty for one speed.
   std::vector<std::string> assumptions;
 };
 

@@ -113,7 +113,7 @@ std::vector<CampaignResult> SpeedRangeRunner::run() {
   model_settings.air_density_kg_m3 = shared.air_density_kg_m3;
   model_settings.noise = shared.noise_over_speed;
 
-  std::vector<std::string> fit_assumptions;  // of the latest fit, which every answer comes from
+  std::vector<std::string> fit_assumptions;  // of this round's fit: a speed finished now keeps them
   const auto finish = [&](SpeedState& state, StopReason stop, std::vector<Evaluation> evals,
                           const std::string& sentence = "") {
     auto& result = state.result;

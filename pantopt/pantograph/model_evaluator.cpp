@@ -64,8 +64,8 @@ Evaluation ModelEvaluator::evaluate(const DesignPoint& point,
                           {"panhead_drag_N", out.panhead_drag_N}};
     if (out.alpha_eff_deg) evaluation.outputs["alpha_eff_deg"] = *out.alpha_eff_deg;
     // Overflow far outside the calibrated range: a failed point, never a number to store.
-    if (!std::isfinite(out.uplift_N) || !std::isfinite(out.baffle_lift_N))
-      throw Error("the model's uplift is not finite");
+    if (!std::isfinite(out.uplift_N)) throw Error("the model's uplift_N is not finite");
+    if (!std::isfinite(out.baffle_lift_N)) throw Error("the model's baffle_lift_N is not finite");
     for (const auto& [name, value] : evaluation.outputs)
       if (!std::isfinite(value)) throw Error("the model's output " + name + " is not finite");
     evaluation.components_json = components_json(out.loads);

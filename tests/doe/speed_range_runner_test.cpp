@@ -5,8 +5,8 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
-#include <cstdio>
 #include <random>
+#include <regex>
 #include <string>
 #include <vector>
 
@@ -258,14 +258,14 @@ TEST(SpeedRangeRunner, ASpeedVerifiedByAFitWithoutANuggetIsReopenedWhenALaterFit
     }));
     // A later fit that verifies another pair re-opens the speed only when its root lies beyond
     // the tolerance (0.05 deg) from the answer: two acceptable pairs do not take turns.
+    const std::regex instead(
+        R"(verified at ([-0-9.e+]+) deg(?: by a fit without a nugget)?; this fit's root is )"
+        R"(([-0-9.e+]+) deg.* instead)");
     for (const std::string& why : log.reasons) {
-      double answer_deg = 0.0, root_deg = 0.0;
+      std::smatch m;
       if (why.find(" instead") == std::string::npos) continue;
-      ASSERT_EQ(std::sscanf(why.c_str(), "verified at %lf deg; this fit's root is %lf", &answer_deg,
-                            &root_deg),
-                2)
-          << why;
-      EXPECT_GT(std::abs(answer_deg - root_deg), 0.05) << why;
+      ASSERT_TRUE(std::regex_search(why, m, instead)) << why;
+      EXPECT_GT(std::abs(std::stod(m[1]) - std::stod(m[2])), 0.05) << why;
     }
     for (const auto& r : results) {
       const double v = r.speed_kmh;
