@@ -242,9 +242,10 @@ TEST(SpeedRangeRunner, RerunningANoisyCampaignReplaysItsRounds) {
 // later fit that finds noise: re-opened, its iterations counted on, finished once more, and
 // counted and replayed like any other speed. The evaluations are exact for the first 18 (300
 // km/h is verified by then, by an interpolating fit), then noisy (2 N): in each of draws 0-5
-// tried at 1 and 2 N, a later fit found the noise and re-opened a speed.
+// tried at 1 and 2 N, a later fit found the noise and re-opened a speed. Two draws kill every
+// re-open mutant (draw 2 alone took 18 s, 5 min under the sanitizers).
 TEST(SpeedRangeRunner, ASpeedVerifiedByAFitWithoutANuggetIsReopenedWhenALaterFitFindsNoise) {
-  for (int draw : {0, 1, 2}) {
+  for (int draw : {0, 1}) {
     SCOPED_TRACE("draw " + std::to_string(draw));
     Fixture f;
     LateNoiseEvaluator evaluator(18, 2.0, draw);
