@@ -76,13 +76,15 @@ StoredEvaluation evaluation_from_json(const json& document, const std::string& w
     const std::string message = error.what();
     throw Error(message.rfind(where, 0) == 0 ? message : where + ": " + message);
   }
+  // Throws naming the field when `out_of_range` (angle_out_of_range(), ...) says why.
+  const auto check_plausible = [&](const char* name, const std::string& out_of_range) {
+    if (!out_of_range.empty()) throw Error(where + ": field '" + name + "' " + out_of_range);
+  };
   e.point.angle_deg = number(document, "angle_deg", where);
-  if (e.point.angle_deg && !angle_out_of_range(*e.point.angle_deg).empty())
-    throw Error(where + ": field 'angle_deg' " + angle_out_of_range(*e.point.angle_deg));
+  if (e.point.angle_deg) check_plausible("angle_deg", angle_out_of_range(*e.point.angle_deg));
   const auto speed = number(document, "speed_kmh", where);
   if (!speed) throw Error(where + ": field 'speed_kmh' is null");
-  if (!speed_out_of_range(*speed).empty())
-    throw Error(where + ": field 'speed_kmh' " + speed_out_of_range(*speed));
+  check_plausible("speed_kmh", speed_out_of_range(*speed));
   e.point.speed_kmh = *speed;
   e.uplift_N = number(document, "uplift_N", where);
   if (e.status == EvaluationStatus::ok && !e.uplift_N)

@@ -19,9 +19,10 @@ std::pair<double, double> parse_angle_range(const std::string& text) {
     const auto lo = parse_finite_number(text.substr(0, colon));
     const auto hi = parse_finite_number(text.substr(colon + 1));
     if (lo && hi && *lo < *hi) {
-      for (const double angle : {*lo, *hi})
-        if (!angle_out_of_range(angle).empty())
-          throw Error("'" + text + "': an angle " + angle_out_of_range(angle));
+      for (const double angle : {*lo, *hi}) {
+        const std::string out_of_range = angle_out_of_range(angle);
+        if (!out_of_range.empty()) throw Error("'" + text + "': an angle " + out_of_range);
+      }
       return {*lo, *hi};
     }
   }

@@ -45,10 +45,16 @@ struct SpeedRound {
   double slope_N_per_deg = 0.0;         // dD/d angle of its models at the estimate
   double noise_sd_N = 0.0;              // of D = down - up by its models (0 without a nugget)
   double noise_floor_deg = 0.0;         // of one pair at the estimate (0 without a nugget)
-  double accepted_sd_deg = 0.0;         // the root sd its verification accepts
-  std::vector<double> proposal;         // its next angle (empty: nothing left to learn there)
+  optimize::EqualisationProblem equalisation;  // of its speed (window, static uplift there)
+  Verification verification;     // this fit's check of the pairs at its speed (verify())
+  double accepted_sd_deg = 0.0;  // the root sd its verification accepts, once open
+  std::vector<double> proposal;  // its next angle (empty: nothing left to learn there)
 
   bool has_nugget() const { return noise_sd_N > 0.0; }  // its models see noise
+  MismatchModel mismatch() const {
+    return MismatchModel(models.model(Direction::downstream), models.model(Direction::upstream),
+                         equalisation.extra_inputs);
+  }
 };
 
 }  // namespace
@@ -154,11 +160,12 @@ std::vector<CampaignResult> SpeedRangeRunner::run() {
       r.evaluations = std::move(at_speed[i]);
       for (Direction d : kDirections)
         r.models.models[index(d)] = models.at_speed(d, states[i].problem->speed_kmh);
-      const auto& down = r.models.model(Direction::downstream);
-      const auto& up = r.models.model(Direction::upstream);
-      const auto equalisation = detail::equalisation_of(*states[i].problem);
-      r.estimate = optimize::EqualisationSolver(equalisation, down, up).run();
-      const MismatchModel mismatch(down, up, equalisation.extra_inputs);
+      r.equalisation = detail::equalisation_of(*states[i].problem);
+      r.estimate =
+          optimize::EqualisationSolver(r.equalisation, r.models.model(Direction::downstream),
+                                       r.models.model(Direction::upstream))
+              .run();
+      const MismatchModel mismatch = r.mismatch();
       r.slope_N_per_deg = mismatch.predict(r.estimate.angle_deg).slope_N_per_deg;
       r.noise_floor_deg = noise_floor_deg(mismatch, r.estimate.angle_deg);
       r.noise_sd_N = mismatch.noise_sd_N();
@@ -168,6 +175,9 @@ std::vector<CampaignResult> SpeedRangeRunner::run() {
     std::vector<double> floors_deg;
     for (const auto& r : rounds) floors_deg.push_back(r.noise_floor_deg);
     const double campaign_floor_deg = smallest_noise_floor_deg(floors_deg);
+    for (auto& r : rounds)
+      r.verification = verify(r.estimate, evaluated_pairs(r.evaluations), r.mismatch(),
+                              r.equalisation, refine.tolerance_deg, campaign_floor_deg);
 
     // A verified speed stays verified while each later fit verifies it too: a later fit knows
     // more (pairs at the other speeds inform this one), and its root may have moved from the
@@ -187,12 +197,7 @@ std::vector<CampaignResult> SpeedRangeRunner::run() {
                  " N) and checks it again";
         state.reopened_note = " (re-opened: " + verified_at + ", before a later fit found noise)";
       } else {
-        const auto equalisation = detail::equalisation_of(*state.problem);
-        const MismatchModel mismatch(r.models.model(Direction::downstream),
-                                     r.models.model(Direction::upstream),
-                                     equalisation.extra_inputs);
-        const Verification check = verify(r.estimate, evaluated_pairs(r.evaluations), mismatch,
-                                          equalisation, refine.tolerance_deg, campaign_floor_deg);
+        const Verification& check = r.verification;
         const std::string root = "this fit's root is " + format_compact(r.estimate.angle_deg) +
                                  " deg (sd " + format_compact(r.estimate.root_sd_deg) + " deg)";
         // Another pair nearer the root is taken only when the answer lies beyond the tolerance
@@ -228,16 +233,13 @@ std::vector<CampaignResult> SpeedRangeRunner::run() {
       result.iterations.push_back({estimate.angle_deg, estimate.root_sd_deg, spent});
       observer_->on_iteration(static_cast<int>(result.iterations.size()), state.problem->speed_kmh,
                               estimate, spent);
-      const auto& down = r.models.model(Direction::downstream);
-      const auto& up = r.models.model(Direction::upstream);
-      const auto equalisation = detail::equalisation_of(*state.problem);
-      const MismatchModel mismatch(down, up, equalisation.extra_inputs);
-      const auto verification = verify(estimate, evaluated_pairs(r.evaluations), mismatch,
-                                       equalisation, refine.tolerance_deg, campaign_floor_deg);
+      const Verification& verification = r.verification;
       result.noise_floor_deg = verification.noise_floor_deg;
       r.accepted_sd_deg = verification.accepted_sd_deg;
       if (verification.verified()) {
-        const optimize::EqualisationSolver solver(equalisation, down, up);
+        const optimize::EqualisationSolver solver(r.equalisation,
+                                                  r.models.model(Direction::downstream),
+                                                  r.models.model(Direction::upstream));
         detail::report_verified(result, estimate, verification, solver);
         state.verified_without_nugget = !r.has_nugget();
         state.reopened_note.clear();

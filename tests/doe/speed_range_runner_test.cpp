@@ -242,8 +242,8 @@ TEST(SpeedRangeRunner, RerunningANoisyCampaignReplaysItsRounds) {
 // later fit that finds noise: re-opened, its iterations counted on, finished once more, and
 // counted and replayed like any other speed. The evaluations are exact for the first 18 (300
 // km/h is verified by then, by an interpolating fit), then noisy (2 N): in each of draws 0-5
-// tried at 1 and 2 N, a later fit found the noise and re-opened a speed. Two draws kill every
-// re-open mutant (draw 2 alone took 18 s, 5 min under the sanitizers).
+// tried at 1 and 2 N, a later fit found the noise and re-opened a speed. Draws 0 and 1 kill every
+// re-open mutant (with draw 2 too the test took 26 s, 324 s under the sanitizers; now 8 and 110).
 TEST(SpeedRangeRunner, ASpeedVerifiedByAFitWithoutANuggetIsReopenedWhenALaterFitFindsNoise) {
   for (int draw : {0, 1}) {
     SCOPED_TRACE("draw " + std::to_string(draw));
