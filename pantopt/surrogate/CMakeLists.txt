@@ -7,6 +7,7 @@ pantopt_layer(surrogate
     kriging.cpp
     kriging/blas.cpp
     kriging/conditioning.cpp
+    kriging/cross_correlation.cpp
     kriging/hyperparameter_search.cpp
     kriging/likelihood.cpp
     kriging/prediction.cpp
@@ -18,6 +19,14 @@ pantopt_layer(surrogate
   PUBLIC_DEPS pantopt::core
   PRIVATE_DEPS Eigen3::Eigen Ceres::ceres
 )
+# The batch prediction's kernel loops vectorise (libmvec's exp, sqrt) only without errno and, with
+# GCC, OpenMP's simd pragmas (no OpenMP runtime); the rest of the project keeps the defaults.
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  set_property(SOURCE kriging/cross_correlation.cpp APPEND PROPERTY COMPILE_OPTIONS -fno-math-errno)
+endif()
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  set_property(SOURCE kriging/cross_correlation.cpp APPEND PROPERTY COMPILE_OPTIONS -fopenmp-simd)
+endif()
 # OpenBLAS's multithreaded LAPACK for the Kriging's Cholesky factor and triangular inverses when
 # the library is found (Debian: libopenblas-dev); Eigen's own kernels otherwise.
 option(PANTOPT_OPENBLAS "Factorise large Kriging correlation matrices with OpenBLAS" ON)

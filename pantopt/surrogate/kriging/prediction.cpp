@@ -6,6 +6,7 @@
 
 #include "pantopt/surrogate/detail/polynomial_basis.hpp"
 #include "pantopt/surrogate/kriging/blas.hpp"
+#include "pantopt/surrogate/kriging/cross_correlation.hpp"
 #include "pantopt/surrogate/kriging/kernel.hpp"
 
 namespace pantopt::surrogate::kriging {
@@ -98,15 +99,31 @@ constexpr Eigen::Index kBatchBlock = 128;
 // thread costs about as much as 50,000 evaluations.
 constexpr double kThreadedWork = 4e5;
 
+// The mean alone: per point, sum_i alpha_i k(u, x_i) without storing the correlations.
+void predict_means(const Problem& problem, const Factorisation& f, const Eigen::MatrixXd& points,
+                   const Eigen::MatrixXd& samples, Eigen::Index begin, Eigen::Index end,
+                   StandardBatch& out) {
+  const auto n = static_cast<std::size_t>(problem.size());
+  const auto d = static_cast<std::size_t>(problem.dim());
+  Eigen::VectorXd scaled_u(problem.dim());
+  for (Eigen::Index j = begin; j < end; ++j) {
+    scaled_u = f.inv_length_scales.cwiseProduct(points.col(j));
+    out.mean[j] =
+        detail::polynomial_basis(points.col(j), problem.trend_degree).dot(f.beta) +
+        correlation_dot(problem.kernel, samples.data(), n, d, scaled_u.data(), f.alpha.data());
+  }
+}
+
+// Mean and variance (and their gradients), by blocks of kBatchBlock points.
 void predict_columns(const Problem& problem, const Factorisation& f, const Eigen::MatrixXd& points,
                      const Eigen::MatrixXd& samples, PredictOutputs outputs, Eigen::Index begin,
                      Eigen::Index end, StandardBatch& out) {
   const Eigen::Index n = problem.size();
   const Eigen::Index d = problem.dim();
-  const bool variance = outputs != PredictOutputs::mean;
   const bool gradients = outputs == PredictOutputs::with_gradients;
   const auto inverse_lower = f.inverse_lower.triangularView<Eigen::Lower>();
-  Eigen::ArrayXd s(n), ds(n), dr(n);
+  Eigen::ArrayXd dr(n);
+  Eigen::VectorXd scaled_u(d);
   Eigen::MatrixXd r, dk, w, g, q;
   for (Eigen::Index j0 = begin; j0 < end; j0 += kBatchBlock) {
     const Eigen::Index b = std::min(kBatchBlock, end - j0);
@@ -115,16 +132,13 @@ void predict_columns(const Problem& problem, const Factorisation& f, const Eigen
     Eigen::MatrixXd basis(f.beta.size(), b);
     for (Eigen::Index jj = 0; jj < b; ++jj) {
       const Eigen::Index j = j0 + jj;
-      s = (samples.col(0).array() - f.inv_length_scales[0] * points(0, j)).square();
-      for (Eigen::Index k = 1; k < d; ++k)
-        s += (samples.col(k).array() - f.inv_length_scales[k] * points(k, j)).square();
-      Eigen::Map<Eigen::ArrayXd> column(r.col(jj).data(), n);
-      correlations(problem.kernel, s, column, gradients ? &ds : nullptr);
-      if (gradients) dk.col(jj) = ds.matrix();
+      scaled_u = f.inv_length_scales.cwiseProduct(points.col(j));
+      correlation_column(problem.kernel, samples.data(), static_cast<std::size_t>(n),
+                         static_cast<std::size_t>(d), scaled_u.data(), r.col(jj).data(),
+                         gradients ? dk.col(jj).data() : nullptr);
       basis.col(jj) = detail::polynomial_basis(points.col(j), problem.trend_degree);
     }
     out.mean.segment(j0, b) = basis.transpose() * f.beta + r.transpose() * f.alpha;
-    if (!variance) continue;
     multiply_lower(f.inverse_lower, r);  // L^-1 r, in place: r is not needed after the mean
     const Eigen::MatrixXd& v = r;
     w = basis;
@@ -175,20 +189,26 @@ StandardBatch predict_batch_standardised(const Problem& problem, const Factorisa
   const Eigen::MatrixXd samples = f.scaled_points.transpose();  // n x d: columns vectorise
   const double work = static_cast<double>(m) * static_cast<double>(problem.size());
   const Eigen::Index blocks = (m + kBatchBlock - 1) / kBatchBlock;
+  const auto predict_range = [&](Eigen::Index begin, Eigen::Index end) {
+    if (outputs == PredictOutputs::mean)
+      predict_means(problem, f, points, samples, begin, end, out);
+    else
+      predict_columns(problem, f, points, samples, outputs, begin, end, out);
+  };
   if (threads < 2 || work < kThreadedWork || blocks < 2) {
-    predict_columns(problem, f, points, samples, outputs, 0, m, out);
+    predict_range(0, m);
   } else {
     // Two halves on whole blocks; each thread writes its own columns of `out`.
     const Eigen::Index split = (blocks / 2) * kBatchBlock;
     std::exception_ptr error;
     std::thread other([&] {
       try {
-        predict_columns(problem, f, points, samples, outputs, split, m, out);
+        predict_range(split, m);
       } catch (...) {
         error = std::current_exception();
       }
     });
-    predict_columns(problem, f, points, samples, outputs, 0, split, out);
+    predict_range(0, split);
     other.join();
     if (error) std::rethrow_exception(error);
   }

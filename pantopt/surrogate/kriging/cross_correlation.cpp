@@ -1,0 +1,101 @@
+#include "pantopt/surrogate/kriging/cross_correlation.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+// The loops below vectorise only with -fno-math-errno (sqrt) and, for GCC, -fopenmp-simd (the
+// pragmas), both set on this file alone by the layer's CMakeLists.txt. Other compilers and
+// platforms get the same loops, vectorised as far as they can.
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && defined(__GLIBC__)
+// glibc declares libmvec's vector variants of exp only under -ffast-math; this declaration makes
+// them known with exact IEEE semantics kept everywhere else (libmvec: _ZGVbN2v_exp for SSE2,
+// _ZGVdN4v_exp for AVX2, linked through libm).
+extern "C" __attribute__((simd("notinbranch"))) double exp(double) noexcept;
+#define PANTOPT_CLONED __attribute__((target_clones("arch=x86-64-v3", "default")))
+#define PANTOPT_SIMD _Pragma("omp simd")
+#define PANTOPT_SIMD_SUM _Pragma("omp simd reduction(+ : sum)")
+#else
+#define PANTOPT_CLONED
+#define PANTOPT_SIMD
+#define PANTOPT_SIMD_SUM
+#endif
+
+namespace pantopt::surrogate::kriging {
+
+namespace {
+
+// Samples per chunk: the squared distances of a chunk stay in L1.
+constexpr std::size_t kChunk = 256;
+
+// s[i] = sum_k (samples(begin + i, k) - u_k)^2, i < len. Inlined into each clone, so compiled for
+// its ISA.
+[[gnu::always_inline]] inline void squared_distances(const double* samples, std::size_t n,
+                                                     std::size_t d, const double* u,
+                                                     std::size_t begin, std::size_t len,
+                                                     double* s) {
+  const double* x = samples + begin;
+  for (std::size_t i = 0; i < len; ++i) s[i] = (x[i] - u[0]) * (x[i] - u[0]);
+  for (std::size_t k = 1; k < d; ++k) {
+    x = samples + k * n + begin;
+    for (std::size_t i = 0; i < len; ++i) s[i] += (x[i] - u[k]) * (x[i] - u[k]);
+  }
+}
+
+}  // namespace
+
+// kernel.hpp's formulas: Matern-5/2 (1 + a + a^2 / 3) exp(-a), a = sqrt(5 s), dk/ds =
+// -(5/6) (1 + a) exp(-a); Gaussian exp(-s / 2), dk/ds = -k / 2.
+PANTOPT_CLONED void correlation_column(KernelKind kind, const double* samples, std::size_t n,
+                                       std::size_t d, const double* scaled_u, double* values,
+                                       double* ds) {
+  double s[kChunk];
+  for (std::size_t begin = 0; begin < n; begin += kChunk) {
+    const std::size_t len = std::min(kChunk, n - begin);
+    squared_distances(samples, n, d, scaled_u, begin, len, s);
+    double* value = values + begin;
+    if (kind == KernelKind::gaussian) {
+      PANTOPT_SIMD
+      for (std::size_t i = 0; i < len; ++i) value[i] = std::exp(-0.5 * s[i]);
+      if (ds)
+        for (std::size_t i = 0; i < len; ++i) ds[begin + i] = -0.5 * value[i];
+    } else if (ds) {
+      PANTOPT_SIMD
+      for (std::size_t i = 0; i < len; ++i) {
+        const double a = std::sqrt(5.0 * s[i]);
+        const double e = std::exp(-a);
+        value[i] = (1.0 + a + a * a * (1.0 / 3.0)) * e;
+        ds[begin + i] = -(5.0 / 6.0) * (1.0 + a) * e;
+      }
+    } else {
+      PANTOPT_SIMD
+      for (std::size_t i = 0; i < len; ++i) {
+        const double a = std::sqrt(5.0 * s[i]);
+        value[i] = (1.0 + a + a * a * (1.0 / 3.0)) * std::exp(-a);
+      }
+    }
+  }
+}
+
+PANTOPT_CLONED double correlation_dot(KernelKind kind, const double* samples, std::size_t n,
+                                      std::size_t d, const double* scaled_u, const double* alpha) {
+  double s[kChunk];
+  double sum = 0.0;
+  for (std::size_t begin = 0; begin < n; begin += kChunk) {
+    const std::size_t len = std::min(kChunk, n - begin);
+    squared_distances(samples, n, d, scaled_u, begin, len, s);
+    const double* weight = alpha + begin;
+    if (kind == KernelKind::gaussian) {
+      PANTOPT_SIMD_SUM
+      for (std::size_t i = 0; i < len; ++i) sum += weight[i] * std::exp(-0.5 * s[i]);
+    } else {
+      PANTOPT_SIMD_SUM
+      for (std::size_t i = 0; i < len; ++i) {
+        const double a = std::sqrt(5.0 * s[i]);
+        sum += weight[i] * (1.0 + a + a * a * (1.0 / 3.0)) * std::exp(-a);
+      }
+    }
+  }
+  return sum;
+}
+
+}  // namespace pantopt::surrogate::kriging
