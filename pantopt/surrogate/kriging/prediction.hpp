@@ -33,10 +33,11 @@ struct StandardBatch {
 };
 
 // predict_standardised() at every column of `points` (unit box, d x m), computing only the outputs
-// asked for: the cross-correlations by vectorised kernel evaluations, in blocks of columns; the
-// variances by one triangular product L^-1 R_x per block (and R^-1 R_x for their gradients). Up
-// to `threads` threads share the blocks when the work is large enough. Agrees with
-// predict_standardised() to rounding (the vectorised exp differs from std::exp in the last bits).
+// asked for: the cross-correlations by vectorised kernel evaluations (cross_correlation.hpp; the
+// mean alone without storing them), in blocks of columns; the variances by one triangular product
+// L^-1 R_x per block (and R^-1 R_x for their gradients). Up to `threads` threads share the blocks
+// when the work is large enough. Agrees with predict_standardised() to rounding (the vectorised
+// exp differs from std::exp in the last bits).
 StandardBatch predict_batch_standardised(const Problem& problem, const Factorisation& f,
                                          const Eigen::MatrixXd& points, PredictOutputs outputs,
                                          unsigned threads);
