@@ -244,7 +244,7 @@ void JsonLinesProgress::write(nlohmann::json event) {
   event["time"] = utc_now_iso8601();
   event["elapsed_s"] =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-  out_ << versioned(event).dump() << std::endl;
+  out_ << json_text(versioned(event)) << std::endl;
 }
 
 void JsonLinesProgress::on_campaign_started(const std::string& name, const std::string& store_path,

@@ -50,7 +50,7 @@ int run_eval(const EvalOptions& options) {
     if (e.baffle_lift_N) document["baffle_lift_N"] = *e.baffle_lift_N;
     for (const auto& [name, value] : e.outputs) document[name] = value;
     if (!e.ok()) document["message"] = e.message;
-    std::cout << versioned(document).dump(2) << "\n";
+    std::cout << json_text(versioned(document), 2) << "\n";
   } else if (e.ok()) {
     std::cout << point.describe() << ": uplift " << std::setprecision(6) << *e.uplift_N << " N";
     if (e.baffle_lift_N) std::cout << " (baffle lift " << *e.baffle_lift_N << " N)";

@@ -52,7 +52,7 @@ void write_export(std::ostream& out, const std::vector<StoredEvaluation>& rows,
   }
   nlohmann::json list = nlohmann::json::array();
   for (const auto& row : rows) list.push_back(evaluation_json(row));
-  out << versioned(nlohmann::json{{"evaluations", list}}).dump(2) << "\n";
+  out << json_text(versioned(nlohmann::json{{"evaluations", list}}), 2) << "\n";
 }
 
 void run_export(const ExportOptions& options) {

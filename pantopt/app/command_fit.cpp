@@ -52,13 +52,13 @@ void run_fit(const FitOptions& options) {
       nlohmann::json recorded = summary_json;
       recorded["speed_kmh"] = speed_kmh;
       if (answer.basis.speed_model) add_speed_model(recorded, *answer.basis.speed_model);
-      store.record_fit(std::nullopt, to_string(d), model_name, recorded.dump());
+      store.record_fit(std::nullopt, to_string(d), model_name, json_text(recorded));
     }
     document[to_string(d)] = summary_json;
     if (!options.json) print_fit_summary(std::cout, to_string(d), summary);
   }
   if (options.json) {
-    std::cout << versioned(document).dump(2) << "\n";
+    std::cout << json_text(versioned(document), 2) << "\n";
   } else {
     std::cout << "speed " << format_compact(speed_kmh) << " km/h, problem: " << study.source
               << "\n";

@@ -46,8 +46,9 @@ void add_mbs_command(CLI::App& app, int& exit_status) {
         geometry, options->loads_path,
         height->count() ? std::optional<double>(options->height_m) : std::nullopt);
     if (options->json)
-      std::cout << versioned(nlohmann::ordered_json::parse(pantograph::statics_report_json(result)))
-                       .dump(2)
+      std::cout << json_text(versioned(nlohmann::ordered_json::parse(
+                                 pantograph::statics_report_json(result))),
+                             2)
                 << "\n";
     else
       std::cout << pantograph::statics_report_text(result);

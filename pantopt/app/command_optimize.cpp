@@ -51,9 +51,9 @@ int run_optimize(const OptimizeOptions& options) {
   const SpeedAnswer answer = answers.at(speed_kmh, std::cerr);
   const auto document = answer.to_json(model_name);
   if (can_record(store, "the optimum is", std::cerr))
-    store.record_optimum(std::nullopt, model_name, speed_kmh, document.dump());
+    store.record_optimum(std::nullopt, model_name, speed_kmh, json_text(document));
   if (options.json) {
-    std::cout << versioned(document).dump(2) << "\n";
+    std::cout << json_text(versioned(document), 2) << "\n";
   } else {
     print_optimum(std::cout, answer.optimum, speed_kmh);
     print_in_force(std::cout, answer.window, answer.static_uplift, speed_kmh);

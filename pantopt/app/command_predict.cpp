@@ -132,7 +132,7 @@ int run_predict(const PredictOptions& options) {
   const SpeedAnswer answer = answers.at(speed_kmh, std::cerr);
   const GridPrediction grid = predict_grid(answer, *angles);
   if (options.json)
-    std::cout << to_json(grid, answer, model_name, study.source).dump(2) << "\n";
+    std::cout << json_text(to_json(grid, answer, model_name, study.source), 2) << "\n";
   else if (options.csv)
     print_csv(std::cout, grid, speed_kmh);
   else

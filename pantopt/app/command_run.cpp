@@ -91,7 +91,7 @@ int run_campaign(const RunOptions& options) {
   auto progress = make_progress(options, spec, progress_on_stderr ? std::cerr : std::cout);
   nlohmann::json::array_t results;
   const auto document = [&](const doe::CampaignResult& result, double speed_kmh) {
-    return to_json(result, spec, speed_kmh).dump();
+    return json_text(to_json(result, spec, speed_kmh));
   };
   doe::CampaignRunOptions run_options;
   run_options.retry_failed = options.retry_failed;
@@ -127,7 +127,7 @@ int run_campaign(const RunOptions& options) {
     const nlohmann::json document = spec.problem.speeds_kmh.size() == 1 && results.size() == 1
                                         ? std::move(results.front())
                                         : campaign_json(spec, std::move(results));
-    std::cout << versioned(document).dump(2) << "\n";
+    std::cout << json_text(versioned(document), 2) << "\n";
   }
   // An unverified answer is still an answer (exit 0); a pipeline that keeps failing is not.
   for (const auto& speed : run.speeds)

@@ -129,7 +129,7 @@ void print_json(const ResultsStore& store, const std::vector<CampaignStatus>& ca
                     {"pending", count(campaign, EvaluationStatus::pending)},
                     {"evaluations", rows}});
   }
-  std::cout << versioned(nlohmann::json{{"store", store.path()}, {"campaigns", list}}).dump(2)
+  std::cout << json_text(versioned(nlohmann::json{{"store", store.path()}, {"campaigns", list}}), 2)
             << "\n";
 }
 

@@ -177,7 +177,7 @@ int run_sweep(const SweepOptions& options) {
     row.band = row.answer.band(&row.band_contiguous);
     row.document = row.answer.to_json(model_name);
     add_band(row.document, row.band, row.band_contiguous);
-    if (record) store.record_optimum(std::nullopt, model_name, speed_kmh, row.document.dump());
+    if (record) store.record_optimum(std::nullopt, model_name, speed_kmh, json_text(row.document));
     rows.push_back(std::move(row));
   }
   if (!extrapolated_kmh.empty())
@@ -196,7 +196,7 @@ int run_sweep(const SweepOptions& options) {
     document["problem"] = basis.problem_text;
     document["model"] = model_name;
     document["assumptions"] = assumptions;
-    std::cout << versioned(document).dump(2) << "\n";
+    std::cout << json_text(versioned(document), 2) << "\n";
   } else if (options.csv) {
     print_csv(std::cout, rows);
   } else {

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "pantopt/app/json_format.hpp"
 #include "pantopt/core/error.hpp"
 
 namespace pantopt::app {
@@ -101,7 +102,7 @@ StoredEvaluation evaluation_from_json(const json& document, const std::string& w
   if (components.is_string())
     e.components_json = components.get<std::string>();
   else if (!components.is_null())
-    e.components_json = components.dump();
+    e.components_json = json_text(components);
   e.source = text(document, "source", where);
   e.message = text(document, "message", where);
   e.started_at = text(document, "started_at", where);

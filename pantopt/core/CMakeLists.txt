@@ -21,6 +21,7 @@ pantopt_layer(core
     store/schema.cpp
     store/sqlite.cpp
     terminal_text.cpp
+    utf8_text.cpp
     text_hash.cpp
   PRIVATE_DEPS SQLite::SQLite3 nlohmann_json::nlohmann_json Threads::Threads
 )

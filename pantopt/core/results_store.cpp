@@ -10,6 +10,7 @@
 #include "pantopt/core/speed.hpp"
 #include "pantopt/core/store/schema.hpp"
 #include "pantopt/core/store/sqlite.hpp"
+#include "pantopt/core/utf8_text.hpp"
 
 namespace pantopt {
 namespace {
@@ -253,7 +254,7 @@ RETURNING id)sql");
       .bind(":outputs_json", outputs)
       .bind(":components_json", evaluation.components_json)
       .bind(":source", evaluation.source)
-      .bind(":message", evaluation.message)
+      .bind(":message", valid_utf8(evaluation.message))  // a pipeline's stderr may be any bytes
       .bind(":started_at", evaluation.started_at)
       .bind(":finished_at", evaluation.finished_at)
       .bind(":attempt", static_cast<std::int64_t>(evaluation.attempt))

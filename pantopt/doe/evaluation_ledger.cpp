@@ -5,6 +5,7 @@
 #include <map>
 
 #include "pantopt/core/error.hpp"
+#include "pantopt/core/utf8_text.hpp"
 
 namespace pantopt::doe {
 namespace {
@@ -92,6 +93,7 @@ std::vector<Evaluation> EvaluationLedger::evaluate(const std::vector<DesignPoint
     row.point = jobs[job].point;  // stored under the requested point's key
     if (row.run_dir.empty()) row.run_dir = jobs[job].context.run_dir;
     if (row.source.empty()) row.source = fingerprint_;
+    row.message = valid_utf8(row.message);  // as the store keeps it, for the observer too
     row.job_id = pending_rows[job].job_id;
     store_.record_evaluation(campaign_id_, fingerprint_, row);
     results[job_slot[job]] = row;

@@ -141,5 +141,38 @@ TEST(FailingPipeline, ADesignThatFailsEverywhereStopsOnFailuresNotOnTheFit) {
   EXPECT_EQ(result.at("evaluations").get<int>(), 6);
 }
 
+// A solver's stderr need not be UTF-8 (a locale's bytes, a binary dump): the reason keeps each bad
+// byte as \xNN, and every JSON output (the run's, its progress lines, status, export) stays valid.
+TEST(FailingPipeline, AReasonThatIsNotUtf8IsStoredEscapedAndEveryJsonOutputStaysValid) {
+  CliWorkspace work;
+  work.write("truth.py", pipeline_script("if angle == 17:\n"
+                                         "    sys.stderr.buffer.write(b'\\xff\\xfe diverged\\n')\n"
+                                         "    sys.exit(1)\n"));
+  CampaignText campaign;
+  campaign.design_angles_deg = "[-17, -8, 0, 8, 17]";
+  work.write("truth.toml", campaign.text());
+  const CliResult run = work.run({"run", "truth.toml", "--json", "--log-format", "json"});
+  ASSERT_EQ(run.exit_status, 0) << run.err;
+  const json result = json::parse(run.out);
+  EXPECT_TRUE(result.at("verified").get<bool>()) << result.dump(2);
+  ASSERT_EQ(result.at("failed").size(), 2u) << result.at("failed").dump(2);
+  for (const auto& f : result.at("failed"))
+    EXPECT_EQ(f.at("message"), "exit code 1: \\xff\\xfe diverged") << f.dump();
+  std::istringstream progress(run.err);
+  std::size_t lines = 0;
+  for (std::string line; std::getline(progress, line); ++lines)
+    EXPECT_TRUE(json::accept(line)) << line;
+  EXPECT_GT(lines, 6u);
+
+  const CliResult status = work.run({"status", "--store", campaign.store(), "--json"});
+  ASSERT_EQ(status.exit_status, 0) << status.err;
+  EXPECT_NE(json::parse(status.out).dump().find("\\\\xff\\\\xfe diverged"), std::string::npos)
+      << status.out;
+  const CliResult exported =
+      work.run({"export", "--store", campaign.store(), "--format", "json", "--out", "all.json"});
+  ASSERT_EQ(exported.exit_status, 0) << exported.err;
+  EXPECT_TRUE(json::accept(read_text(work.file("all.json"))));
+}
+
 }  // namespace
 }  // namespace pantopt::test_support
