@@ -29,6 +29,7 @@
 #include "pantopt/core/evaluation_csv.hpp"
 #include "pantopt/core/number_text.hpp"
 #include "pantopt/core/results_store.hpp"
+#include "pantopt/core/terminal_text.hpp"
 
 namespace pantopt::app {
 namespace {
@@ -57,7 +58,7 @@ std::vector<StoredEvaluation> read_json_table(const std::string& path, const std
   if (version != document.end() &&
       !(version->is_number_integer() && version->get<long long>() >= 1 &&
         version->get<long long>() <= kJsonFormatVersion))
-    throw Error(path + ": format_version " + version->dump() +
+    throw Error(path + ": format_version " + quoted_value(version->dump()) +
                 " is not one this pantopt reads (whole numbers from 1 to " +
                 std::to_string(kJsonFormatVersion) +
                 "): import it with the pantopt that wrote it, or export it from there as CSV");

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "pantopt/core/error.hpp"
+#include "pantopt/core/terminal_text.hpp"
 
 namespace pantopt::app {
 namespace {
@@ -94,7 +95,7 @@ StoredEvaluation evaluation_from_json(const json& document, const std::string& w
   if (!outputs.is_object()) throw Error(where + ": field 'outputs' is not an object");
   for (const auto& [name, value] : outputs.items()) {
     if (!value.is_number() || !std::isfinite(value.get<double>()))
-      throw Error(where + ": output '" + name + "' is not a finite number");
+      throw Error(where + ": output " + quoted_value(name) + " is not a finite number");
     e.outputs[name] = value.get<double>();
   }
   const json& components = field(document, "components", where);

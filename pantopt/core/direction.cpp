@@ -4,6 +4,7 @@
 #include <cctype>
 
 #include "pantopt/core/error.hpp"
+#include "pantopt/core/terminal_text.hpp"
 
 namespace pantopt {
 
@@ -18,8 +19,8 @@ Direction parse_direction(std::string_view text) {
   if (key == "upstream" || key == "up" || key == "u" || key == "knuckle-upstream" || key == "ku" ||
       key == "knuckle-up")
     return Direction::upstream;
-  throw Error("unknown direction '" + std::string(text) +
-              "' (expected downstream / knuckle-downstream / down, or upstream / "
+  throw Error("unknown direction " + quoted_value(text) +
+              " (expected downstream / knuckle-downstream / down, or upstream / "
               "knuckle-upstream / up)");
 }
 

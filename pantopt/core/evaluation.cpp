@@ -7,6 +7,7 @@
 
 #include "pantopt/core/error.hpp"
 #include "pantopt/core/number_text.hpp"
+#include "pantopt/core/terminal_text.hpp"
 
 namespace pantopt {
 
@@ -26,7 +27,8 @@ EvaluationStatus parse_evaluation_status(const std::string& text) {
   if (text == "pending") return EvaluationStatus::pending;
   if (text == "ok") return EvaluationStatus::ok;
   if (text == "failed") return EvaluationStatus::failed;
-  throw Error("unknown evaluation status '" + text + "' (expected pending, ok or failed)");
+  throw Error("unknown evaluation status " + quoted_value(text) +
+              " (expected pending, ok or failed)");
 }
 
 void check_max_abs_uplift(double max_abs_uplift_N) {

@@ -16,6 +16,7 @@
 #include "pantopt/core/design_point.hpp"
 #include "pantopt/core/error.hpp"
 #include "pantopt/core/number_text.hpp"
+#include "pantopt/core/terminal_text.hpp"
 
 namespace pantopt {
 namespace {
@@ -105,8 +106,8 @@ class CsvReader {
       }
       while (pos_ < text_.size() && blank(text_[pos_])) ++pos_;
       if (pos_ < text_.size() && text_[pos_] != ',' && !at_line_end())
-        throw Error(name_ + ":" + std::to_string(line_) + ": text after the closing quote of \"" +
-                    value + "\"");
+        throw Error(name_ + ":" + std::to_string(line_) + ": text after the closing quote of " +
+                    quoted_value(value));
       return value;
     }
     while (pos_ < text_.size() && text_[pos_] != ',' && !at_line_end()) value += text_[pos_++];
@@ -130,7 +131,7 @@ class RowParser {
       if (column.empty())
         throw Error(at(header.line) + "header column " + std::to_string(i + 1) + " has no name");
       if (!columns_.emplace(column, i).second)
-        throw Error(at(header.line) + "header names column '" + column + "' twice");
+        throw Error(at(header.line) + "header names column " + quoted_value(column) + " twice");
     }
     for (const char* required : kRequiredColumns)
       if (!columns_.count(required))
@@ -182,8 +183,8 @@ class RowParser {
     if (has("attempt")) {
       const std::optional<double> attempt = optional_number(row, "attempt");
       if (attempt && !(*attempt >= 1.0 && *attempt <= 1e9 && std::floor(*attempt) == *attempt))
-        throw Error(at(row.line) + "column 'attempt': '" + cell(row, "attempt") +
-                    "' is not a whole number >= 1");
+        throw Error(at(row.line) + "column 'attempt': " + quoted_value(cell(row, "attempt")) +
+                    " is not a whole number >= 1");
       if (attempt) e.attempt = static_cast<int>(*attempt);
     }
     for (const std::string& column : names_) {
@@ -218,9 +219,11 @@ class RowParser {
     double value = 0.0;
     const auto [end, error] = std::from_chars(first, last, value);
     if (error != std::errc() || end != last)
-      throw Error(at(row.line) + "column '" + column + "': '" + text + "' is not a number");
+      throw Error(at(row.line) + "column " + quoted_value(column) + ": " + quoted_value(text) +
+                  " is not a number");
     if (!std::isfinite(value))
-      throw Error(at(row.line) + "column '" + column + "': '" + text + "' is not a finite number");
+      throw Error(at(row.line) + "column " + quoted_value(column) + ": " + quoted_value(text) +
+                  " is not a finite number");
     return value;
   }
 

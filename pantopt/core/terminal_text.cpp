@@ -20,4 +20,12 @@ std::string terminal_text(std::string_view text, bool keep_newlines) {
   return out;
 }
 
+std::string quoted_value(std::string_view text) {
+  if (text.size() <= kQuotedValueMaxBytes) return "'" + terminal_text(text) + "'";
+  std::size_t cut = kQuotedValueMaxBytes;
+  while (cut > 0 && (static_cast<unsigned char>(text[cut]) & 0xc0) == 0x80) --cut;
+  return "'" + terminal_text(text.substr(0, cut)) + "...' (" + std::to_string(text.size()) +
+         " bytes)";
+}
+
 }  // namespace pantopt

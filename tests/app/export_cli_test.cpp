@@ -156,7 +156,7 @@ TEST(ExportCli, JsonRoundTripThroughImportGivesTheSameBytes) {
   };
   json later = document;
   later["format_version"] = 99;
-  refused(later, "changed.json: format_version 99 is not one this pantopt reads");
+  refused(later, "changed.json: format_version '99' is not one this pantopt reads");
   json stopped = document;
   stopped["evaluations"][1]["speed_kmh"] = 0;
   refused(stopped,

@@ -335,5 +335,30 @@ TEST(ImportCli, FailedImportIntoANewStoreCreatesNoFile) {
   EXPECT_FALSE(std::filesystem::exists(work.file("new.db")));
 }
 
+// A bad cell is quoted short and escaped: a 200 KB cell by its first bytes and its size (it was
+// echoed in full), a NUL byte as \x00 with the rest of the message after it (it ended there).
+TEST(ImportCli, ABadCellIsQuotedShortAndWithItsControlCharactersEscaped) {
+  CliWorkspace work;
+  const std::string header = "direction,angle_deg,speed_kmh,uplift_N\n";
+  work.write("long.csv", header + "downstream,0,350," + std::string(200000, '7') + "x\n");
+  const CliResult long_cell = work.run({"import", "--store", "s.db", "long.csv"});
+  EXPECT_EQ(long_cell.exit_status, 1);
+  EXPECT_NE(long_cell.err.find("long.csv:2: column 'uplift_N': '777"), std::string::npos)
+      << long_cell.err.substr(0, 300);
+  EXPECT_NE(long_cell.err.find("...' (200001 bytes) is not a number"), std::string::npos)
+      << long_cell.err.substr(0, 300);
+  EXPECT_LT(long_cell.err.size(), 300u) << long_cell.err.substr(0, 300);
+
+  work.write("nul.csv", header + "downstream,0,350,4" + std::string(1, '\0') + "7.5\n");
+  const CliResult nul = work.run({"import", "--store", "s.db", "nul.csv"});
+  EXPECT_EQ(nul.exit_status, 1);
+  EXPECT_NE(nul.err.find("nul.csv:2: column 'uplift_N': '4\\x007.5' is not a number"),
+            std::string::npos)
+      << nul.err;
+  EXPECT_EQ(nul.err.find('\0'), std::string::npos) << nul.err;
+  EXPECT_EQ(split_lines(nul.err).size(), 1u) << nul.err;
+  EXPECT_FALSE(std::filesystem::exists(work.file("s.db")));
+}
+
 }  // namespace
 }  // namespace pantopt::test_support
