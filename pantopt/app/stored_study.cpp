@@ -115,7 +115,7 @@ ResultsStore open_existing_store(const std::string& path) {
   if (folder.empty()) folder = ".";
   if (::access(path.c_str(), W_OK) != 0 || ::access(folder.c_str(), W_OK) != 0)
     return ResultsStore::open_read_only(path);
-  return ResultsStore(path);
+  return ResultsStore::open_existing(path);
 }
 
 bool can_record(const ResultsStore& store, const std::string& what, std::ostream& notes) {

@@ -85,8 +85,9 @@ StudyProblem study_problem(const ResultsStore& store, const StudyOptions& option
 // Throws pantopt::Error when the campaign has several speeds and --speed was not given.
 double study_speed_kmh(const StudyProblem& problem, const StudyOptions& options);
 
-// Opens an existing store; throws pantopt::Error when the file does not exist. When the file or its
-// folder may not be written by this user, opens it read-only (ResultsStore::open_read_only).
+// Opens an existing store (ResultsStore::open_existing); throws pantopt::Error when the file does
+// not exist or is empty, and leaves it as it was. When the file or its folder may not be written
+// by this user, opens it read-only (ResultsStore::open_read_only).
 ResultsStore open_existing_store(const std::string& path);
 // False (with a note on `notes`) when `store` is read-only, so that `what` (the fit, the optimum)
 // is not recorded; true when it can be.

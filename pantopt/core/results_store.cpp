@@ -92,8 +92,9 @@ void require_json(const std::string& text, const std::string& what, const std::s
 }  // namespace
 
 struct ResultsStore::Impl {
-  explicit Impl(const std::string& path) : db(path, kBusyTimeout_ms) {
-    schema_version = store::open_store(db);
+  // `open`: store::open_store or store::open_existing_store.
+  Impl(const std::string& path, int (*open)(store::Database&)) : db(path, kBusyTimeout_ms) {
+    schema_version = open(db);
   }
   Impl(const std::string& path, store::Database::ReadOnly read_only)
       : db(path, kBusyTimeout_ms, read_only) {
@@ -135,8 +136,13 @@ struct ResultsStore::Impl {
   int schema_version = 0;
 };
 
-ResultsStore::ResultsStore(const std::string& path) : impl_(std::make_unique<Impl>(path)) {}
+ResultsStore::ResultsStore(const std::string& path)
+    : impl_(std::make_unique<Impl>(path, store::open_store)) {}
 ResultsStore::ResultsStore(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+
+ResultsStore ResultsStore::open_existing(const std::string& path) {
+  return ResultsStore(std::make_unique<Impl>(path, store::open_existing_store));
+}
 
 ResultsStore ResultsStore::open_read_only(const std::string& path) {
   return ResultsStore(std::make_unique<Impl>(path, store::Database::ReadOnly{}));

@@ -18,6 +18,7 @@
 //   evaluation.uplift_N = 49.15;
 //   store.record_evaluation(c, "import", evaluation);
 //   std::vector<StoredEvaluation> rows = store.evaluations({});  // all campaigns
+//   ResultsStore again = ResultsStore::open_existing("study.db");  // never creates one
 //   const ResultsStore shared = ResultsStore::open_read_only("study.db");  // reads only
 #pragma once
 
@@ -65,6 +66,10 @@ class ResultsStore {
   ~ResultsStore();
   ResultsStore(ResultsStore&&) noexcept;
   ResultsStore& operator=(ResultsStore&&) noexcept;
+
+  // Opens (and migrates) a store that exists already: throws pantopt::Error naming the path when
+  // the file is empty, writing nothing to it, where the constructor would make it a store.
+  static ResultsStore open_existing(const std::string& path);
 
   // Opens an existing store without writing to it (a file or folder without write permission:
   // SQLite's read-only mode, immutable when its -shm file cannot be made). Reads work as usual;

@@ -172,15 +172,28 @@ void migrate(Database& db) {
   }
 }
 
+int configure_and_migrate(Database& db) {
+  configure(db);
+  migrate(db);
+  return static_cast<int>(pragma_integer(db, "user_version", "reading the schema version"));
+}
+
 }  // namespace
 
 int latest_schema_version() { return kMigrations[std::size(kMigrations) - 1].version; }
 
 int open_store(Database& db) {
   check_identity(db);
-  configure(db);
-  migrate(db);
-  return static_cast<int>(pragma_integer(db, "user_version", "reading the schema version"));
+  return configure_and_migrate(db);
+}
+
+int open_existing_store(Database& db) {
+  check_identity(db);
+  if (pragma_integer(db, "application_id", "opening results store") != kApplicationId)
+    throw Error(db.path() +
+                ": not a pantopt results store: the file is empty (create a store with `pantopt "
+                "import` or `pantopt run`)");
+  return configure_and_migrate(db);
 }
 
 int open_store_read_only(Database& db) {

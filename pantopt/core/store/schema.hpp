@@ -21,6 +21,9 @@ int latest_schema_version();
 
 // Checks, configures and migrates the connection; returns the schema version now in the file.
 int open_store(Database& db);
+// open_store() of a file that must hold a store already: throws pantopt::Error naming the path,
+// having written nothing, when the file is empty (a new file open_store() would make a store).
+int open_existing_store(Database& db);
 // Checks a read-only connection (no configuration, no migration): throws pantopt::Error when the
 // file is not a pantopt store, is new and empty, or has another schema version than this build's.
 int open_store_read_only(Database& db);
