@@ -9,10 +9,12 @@
 #include "pantopt/app/commands.hpp"
 #include "pantopt/app/json_format.hpp"
 #include "pantopt/app/number_checks.hpp"
+#include "pantopt/core/design_point.hpp"
 #include "pantopt/core/direction.hpp"
 #include "pantopt/core/error.hpp"
 #include "pantopt/core/number_text.hpp"
 #include "pantopt/core/paper_case.hpp"
+#include "pantopt/core/terminal_text.hpp"
 #include "pantopt/pantograph/model_evaluator.hpp"
 
 namespace pantopt::app {
@@ -26,11 +28,13 @@ struct EvalOptions {
   bool json = false;
 };
 
+// No angle for "" and "none"; else a plausible angle (core's angle_out_of_range).
 std::optional<double> parse_angle(const std::string& text) {
   if (text.empty() || text == "none") return std::nullopt;
   const auto value = parse_finite_number(text);
-  if (!value)
-    throw CLI::ValidationError("--angle", "'" + text + "' is not a number of deg (or 'none')");
+  if (!value) throw Error(quoted_value(text) + " is not a number of deg (or 'none')");
+  const std::string out_of_range = angle_out_of_range(*value);
+  if (!out_of_range.empty()) throw Error("the angle " + out_of_range);
   return value;
 }
 
@@ -67,8 +71,11 @@ void add_eval_command(CLI::App& app, int& exit_status) {
   auto options = std::make_shared<EvalOptions>();
   auto* command =
       app.add_subcommand("eval", "Evaluate the built-in pantograph model at one design point");
-  command->add_option("--angle", options->angle, "Baffle angle in deg ('none': no baffle)")
-      ->required();
+  command
+      ->add_option("--angle", options->angle,
+                   "Baffle angle in deg, within +/-90 ('none': no baffle)")
+      ->required()
+      ->check(parsed_by(parse_angle, "angle"));
   command
       ->add_option("--direction", options->direction,
                    "Running direction: downstream (knuckle-downstream, down) or upstream")

@@ -8,7 +8,8 @@
 // evaluation is at V, else the uplift-coefficient model at V. sd is the square root of the
 // predictive variance (Kriging: the posterior's; least squares: the fitted mean's). --angles
 // defaults to the problem's angle bounds in steps of 0.5 deg; angles outside them are predicted
-// too (an extrapolation).
+// too (an extrapolation), angles beyond +/-90 deg are refused (core/design_point.hpp) as the
+// option is parsed.
 #include <CLI/CLI.hpp>
 #include <cmath>
 #include <cstdio>
@@ -19,12 +20,13 @@
 
 #include "pantopt/app/commands.hpp"
 #include "pantopt/app/json_format.hpp"
+#include "pantopt/app/number_checks.hpp"
 #include "pantopt/app/speed_answer.hpp"
 #include "pantopt/app/stored_study.hpp"
+#include "pantopt/core/design_point.hpp"
 #include "pantopt/core/error.hpp"
 #include "pantopt/core/number_text.hpp"
 #include "pantopt/core/results_store.hpp"
-#include "pantopt/core/speed_table.hpp"
 
 namespace pantopt::app {
 namespace {
@@ -46,14 +48,12 @@ struct GridPrediction {
   std::array<std::vector<double>, 2> sd_N;
 };
 
+// Every angle plausible (core's angle_out_of_range).
 std::vector<double> parse_angles(const std::string& text) {
-  try {
-    return parse_number_list(text, kMaxAngles, "angles");
-  } catch (const Error& e) {
-    throw Error("--angles '" + text + "': " + e.what() +
-                "; expected MIN:MAX:STEP in deg (MIN <= MAX, STEP > 0) or a list of angles, e.g. "
-                "-17:17:0.5 or -5,0,5");
-  }
+  return parse_plausible_grid(
+      text, {"angles", "an angle", angle_out_of_range, kMaxAngles,
+             "MIN:MAX:STEP in deg (MIN <= MAX, STEP > 0) or a list of angles, each within +/-" +
+                 format_compact(kMaxAbsAngleDeg) + " deg, e.g. -17:17:0.5 or -5,0,5"});
 }
 
 GridPrediction predict_grid(const SpeedAnswer& answer, const std::vector<double>& angles_deg) {
@@ -113,7 +113,7 @@ nlohmann::json to_json(const GridPrediction& grid, const SpeedAnswer& answer,
 int run_predict(const PredictOptions& options) {
   const auto& study_options = options.study;
   std::optional<std::vector<double>> angles;
-  if (!options.angles.empty()) angles = parse_angles(options.angles);  // before opening the store
+  if (!options.angles.empty()) angles = parse_angles(options.angles);  // checked as it was parsed
 
   const ResultsStore store = open_existing_store(study_options.store_path);
   const StudyProblem study = study_problem(store, study_options);
@@ -148,9 +148,11 @@ void add_predict_command(CLI::App& app, int& exit_status) {
       "predict", "The surrogates' uplift mean and sd per direction on a grid of angles");
   add_study_options(*command, options->study);
   add_speed_model_options(*command, options->problem);
-  command->add_option("--angles", options->angles,
-                      "Angles in deg: MIN:MAX:STEP or A1,A2,... (default: the problem's angle "
-                      "bounds in steps of 0.5)");
+  command
+      ->add_option("--angles", options->angles,
+                   "Angles in deg: MIN:MAX:STEP or A1,A2,... (default: the problem's angle "
+                   "bounds in steps of 0.5)")
+      ->check(parsed_by(parse_angles, "angles"));
   auto* csv = command->add_flag("--csv", options->csv, "Print CSV (one row per angle)");
   command->add_flag("--json", options->json, "Print one JSON object")->excludes(csv);
   command->callback([options, command, &exit_status] {

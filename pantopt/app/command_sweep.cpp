@@ -33,7 +33,6 @@
 #include "pantopt/core/evaluation_csv.hpp"
 #include "pantopt/core/number_text.hpp"
 #include "pantopt/core/results_store.hpp"
-#include "pantopt/core/speed_table.hpp"
 
 namespace pantopt::app {
 namespace {
@@ -48,26 +47,13 @@ struct SweepOptions {
   bool csv = false;
 };
 
-// core/speed_table's parse_number_list(), every speed plausible (core's speed_out_of_range).
+// Every speed plausible (core's speed_out_of_range).
 std::vector<double> parse_speeds(const std::string& text) {
-  const auto bad = [&](const std::string& why) {
-    return Error("'" + text + "': " + why +
-                 "; expected MIN:MAX:STEP in km/h (MIN <= MAX, STEP > 0) or a list of speeds, "
-                 "each from " +
+  return parse_plausible_grid(
+      text, {"speeds", "the speed", speed_out_of_range, kMaxSpeeds,
+             "MIN:MAX:STEP in km/h (MIN <= MAX, STEP > 0) or a list of speeds, each from " +
                  format_compact(kMinSpeedKmh) + " to " + format_compact(kMaxSpeedKmh) +
-                 " km/h, e.g. 300:400:50 or 300,320,350");
-  };
-  std::vector<double> speeds;
-  try {
-    speeds = parse_number_list(text, kMaxSpeeds, "speeds");
-  } catch (const Error& e) {
-    throw bad(e.what());
-  }
-  for (double v : speeds) {
-    const std::string out_of_range = speed_out_of_range(v);
-    if (!out_of_range.empty()) throw bad("the speed " + out_of_range);
-  }
-  return speeds;
+                 " km/h, e.g. 300:400:50 or 300,320,350"});
 }
 
 struct SweepRow {

@@ -1,20 +1,26 @@
 #include "pantopt/app/number_checks.hpp"
 
+#include <limits>
 #include <string>
 
 #include "pantopt/core/design_point.hpp"
 #include "pantopt/core/number_text.hpp"
+#include "pantopt/core/speed_table.hpp"
+#include "pantopt/core/terminal_text.hpp"
 
 namespace pantopt::app {
 namespace {
 
-CLI::Validator number_at_least(double lower, bool strict, const std::string& description) {
+// A finite number above `lower` (or at it, unless strict) and at most `upper`, which
+// `description` says ("positive", "from 0 to 10").
+CLI::Validator number_within(double lower, bool strict, double upper,
+                             const std::string& description) {
   return CLI::Validator(
       [=](const std::string& text) {
         const auto value = parse_finite_number(text);
-        if (!value) return "'" + text + "' is not a number";
-        if (strict ? !(*value > lower) : !(*value >= lower))
-          return "'" + text + "' must be " + description;
+        if (!value) return quoted_value(text) + " is not a number";
+        if (!(strict ? *value > lower : *value >= lower) || !(*value <= upper))
+          return quoted_value(text) + " must be " + description;
         return std::string();
       },
       description);
@@ -22,18 +28,45 @@ CLI::Validator number_at_least(double lower, bool strict, const std::string& des
 
 }  // namespace
 
-CLI::Validator positive_number() { return number_at_least(0.0, true, "positive"); }
-CLI::Validator non_negative_number() { return number_at_least(0.0, false, "zero or positive"); }
+CLI::Validator positive_number() {
+  return number_within(0.0, true, std::numeric_limits<double>::infinity(), "positive");
+}
+
+CLI::Validator positive_number_up_to(double highest) {
+  return number_within(0.0, true, highest, "positive, at most " + format_compact(highest));
+}
+
+CLI::Validator number_from_to(double lowest, double highest) {
+  return number_within(lowest, false, highest,
+                       "from " + format_compact(lowest) + " to " + format_compact(highest));
+}
 
 CLI::Validator speed_number() {
   return CLI::Validator(
       [](const std::string& text) {
         const auto value = parse_finite_number(text);
-        if (!value) return "'" + text + "' is not a number";
+        if (!value) return quoted_value(text) + " is not a number";
         const std::string out_of_range = speed_out_of_range(*value);
         return out_of_range.empty() ? out_of_range : "the speed " + out_of_range;
       },
       "km/h");
+}
+
+std::vector<double> parse_plausible_grid(const std::string& text, const PlausibleGrid& grid) {
+  const auto bad = [&](const std::string& why) {
+    return Error(quoted_value(text) + ": " + why + "; expected " + grid.expected);
+  };
+  std::vector<double> values;
+  try {
+    values = parse_number_list(text, grid.max_count, grid.values);
+  } catch (const Error& e) {
+    throw bad(e.what());
+  }
+  for (double v : values) {
+    const std::string out_of_range = grid.out_of_range(v);
+    if (!out_of_range.empty()) throw bad(grid.value + " " + out_of_range);
+  }
+  return values;
 }
 
 }  // namespace pantopt::app

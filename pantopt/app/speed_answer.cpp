@@ -47,8 +47,9 @@ void add_speed_model_options(CLI::App& command, ProblemOptions& options) {
   command
       .add_option("--air-density", options.air_density_kg_m3,
                   "Air density in kg/m^3 for the uplift-coefficient model over speed (default: the "
-                  "campaign's air_density_kg_m3, else 1.225)")
-      ->check(positive_number())
+                  "campaign's air_density_kg_m3, else 1.225), at most " +
+                      format_compact(pantograph::kMaxAirDensity_kg_m3))
+      ->check(positive_number_up_to(pantograph::kMaxAirDensity_kg_m3))
       ->capture_default_str();
   command
       .add_option("--noise-over-speed", options.noise_over_speed,
@@ -85,8 +86,9 @@ void add_problem_options(CLI::App& command, ProblemOptions& options) {
   command
       .add_option("--robust", options.robust_k,
                   "Hold mean contact +/- K predictive sd inside the window in each direction, "
-                  "K >= 0 (default 0: the mean)")
-      ->check(non_negative_number())
+                  "K from 0 to " +
+                      format_compact(kMaxRobustK) + " (default 0: the mean)")
+      ->check(number_from_to(0.0, kMaxRobustK))
       ->capture_default_str();
 }
 

@@ -72,6 +72,10 @@ struct ProblemOptions {
   double robust_k = 0.0;
 };
 
+// --robust K's largest value: K sd beyond 10 is no margin a Gaussian model tells apart (the chance
+// of 10 sd is 1e-23), and larger K only overflows.
+inline constexpr double kMaxRobustK = 10.0;
+
 // Registers --static-uplift, --window, --angles, --robust and the speed model's options (each
 // command registers its own flags, e.g. --ipopt-output for verbose_ipopt).
 void add_problem_options(CLI::App& command, ProblemOptions& options);

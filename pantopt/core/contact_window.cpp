@@ -21,6 +21,16 @@ double parse_number(const std::string& text, const std::string& whole) {
   return *value;
 }
 
+// The one rule for a window's limits: empty when they keep it, else which part they break.
+std::string limits_problem(double min_N, double max_N) {
+  if (!(std::abs(min_N) <= ContactWindow::kMaxAbsLimitN &&
+        std::abs(max_N) <= ContactWindow::kMaxAbsLimitN))
+    return "each limit must be a number within +/-" + format_compact(ContactWindow::kMaxAbsLimitN) +
+           " N";
+  if (!(min_N < max_N)) return "the minimum must be below the maximum";
+  return "";
+}
+
 // The table rule, in messages named `what` ("contact window table" or the text parsed).
 void check_table(const std::vector<WindowTableRow>& rows, const std::string& what) {
   if (rows.empty()) throw Error(what + ": it needs at least one row");
@@ -30,8 +40,8 @@ void check_table(const std::vector<WindowTableRow>& rows, const std::string& wha
                             format_compact(r.speed_kmh) + " km/h, " + format_compact(r.min_N) +
                             ":" + format_compact(r.max_N) + " N): ";
     check_row_speed(rows, i, row);
-    if (!std::isfinite(r.min_N) || !std::isfinite(r.max_N) || !(r.min_N < r.max_N))
-      throw Error(row + "the minimum must be below the maximum");
+    const std::string problem = limits_problem(r.min_N, r.max_N);
+    if (!problem.empty()) throw Error(row + problem);
   }
 }
 
@@ -54,16 +64,17 @@ ContactWindow parse_table(const std::string& text) {
 }  // namespace
 
 ContactWindow ContactWindow::fixed(double min_N, double max_N) {
-  if (!std::isfinite(min_N) || !std::isfinite(max_N) || !(min_N < max_N))
+  const std::string problem = limits_problem(min_N, max_N);
+  if (!problem.empty())
     throw Error("contact window " + format_compact(min_N) + ":" + format_compact(max_N) +
-                " N: the minimum must be below the maximum");
+                " N: " + problem);
   return ContactWindow(Kind::fixed, min_N, max_N);
 }
 
 ContactWindow ContactWindow::en50367_ac(double lower_N) {
-  if (!std::isfinite(lower_N) || lower_N < 0.0)
+  if (!(lower_N >= 0.0 && lower_N <= kMaxAbsLimitN))
     throw Error("contact window en50367-ac: lower limit " + format_compact(lower_N) +
-                " N must be a non-negative number");
+                " N must be a number from 0 to " + format_compact(kMaxAbsLimitN));
   return ContactWindow(Kind::en50367_ac, lower_N, 0.0);
 }
 

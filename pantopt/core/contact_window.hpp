@@ -45,10 +45,15 @@ class ContactWindow {
 
   static constexpr double kDefaultLowerN = paper_case::kWindowMinN;
   static constexpr double kRulePublishedUpToKmh = 320.0;
+  // Every limit (fixed, a table's, the rule's lower one) lies within +/- this, N: a hundred times
+  // any pantograph's contact force, and far from the largest double, which left the solver no
+  // finite room.
+  static constexpr double kMaxAbsLimitN = 10000.0;
 
   static ContactWindow fixed(double min_N, double max_N);
   static ContactWindow en50367_ac(double lower_N = kDefaultLowerN);
-  // At least one row; speeds finite, >= 0 and strictly ascending; limits finite, min < max.
+  // At least one row; speeds finite, >= 0 and strictly ascending; limits within
+  // +/-kMaxAbsLimitN, min < max.
   // Throws pantopt::Error naming the row (1-based) otherwise.
   static ContactWindow table(std::vector<WindowTableRow> rows);
   // The paper's window: fixed 110-180 N.

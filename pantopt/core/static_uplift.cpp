@@ -10,16 +10,17 @@
 namespace pantopt {
 namespace {
 
-const char* const kExpected =
-    "expected a number of N >= 0 (e.g. 80) or a table over speed SPEED=N,SPEED=N,... in km/h "
-    "and N (e.g. 200=70,350=80)";
+const std::string kExpected = "expected a number of N from 0 to " +
+                              format_compact(kMaxStaticUpliftN) +
+                              " (e.g. 80) or a table over speed SPEED=N,SPEED=N,... in km/h and "
+                              "N (e.g. 200=70,350=80)";
 
 // The one rule for a static uplift value; `row` (when given) names the table row.
 void check_value(double uplift_N, const std::string& row = "") {
-  if (std::isfinite(uplift_N) && uplift_N >= 0.0) return;
-  if (row.empty())
-    throw Error("static uplift " + format_compact(uplift_N) + " N must be a finite number >= 0");
-  throw Error(row + "the static uplift must be a finite number >= 0");
+  if (std::isfinite(uplift_N) && uplift_N >= 0.0 && uplift_N <= kMaxStaticUpliftN) return;
+  const std::string rule = "a finite number from 0 to " + format_compact(kMaxStaticUpliftN) + " N";
+  if (row.empty()) throw Error("static uplift " + format_compact(uplift_N) + " N must be " + rule);
+  throw Error(row + "the static uplift must be " + rule);
 }
 
 void check_table(const std::vector<StaticUpliftRow>& rows, const std::string& what) {

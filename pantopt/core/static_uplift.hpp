@@ -1,10 +1,11 @@
 // StaticUplift: the static contact force of the pantograph (N), a constant or a table over speed
 // (pneumatic control changes it in service). The contact force is static + aerodynamic uplift.
 //
-// One rule for its values, here only (campaign files and the command line alike): finite and
-// >= 0 N. A table has at least one row, speeds finite, >= 0 and strictly ascending; at(V) is
-// linearly interpolated between rows and the nearest row's value is held outside the table's
-// speeds (extrapolates(V) says so).
+// One rule for its values, here only (campaign files and the command line alike): finite, from 0
+// to kMaxStaticUpliftN (1000 N: a pantograph's static force is some 40-120 N, and a force near
+// the largest double leaves no window that the contact could be held in). A table has at least
+// one row, speeds finite, >= 0 and strictly ascending; at(V) is linearly interpolated between
+// rows and the nearest row's value is held outside the table's speeds (extrapolates(V) says so).
 //
 // Example:
 //   StaticUplift plain = StaticUplift::parse("80");         // constant 80 N
@@ -20,6 +21,8 @@
 
 namespace pantopt {
 
+inline constexpr double kMaxStaticUpliftN = 1000.0;
+
 struct StaticUpliftRow {
   double speed_kmh = 0.0;
   double uplift_N = 0.0;
@@ -27,7 +30,7 @@ struct StaticUpliftRow {
 
 class StaticUplift {
  public:
-  // Throws pantopt::Error unless uplift_N is finite and >= 0.
+  // Throws pantopt::Error unless uplift_N is finite and from 0 to kMaxStaticUpliftN.
   static StaticUplift constant(double uplift_N);
   // Throws pantopt::Error naming the row (1-based) that breaks the rule.
   static StaticUplift table(std::vector<StaticUpliftRow> rows);

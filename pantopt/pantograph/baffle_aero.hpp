@@ -22,6 +22,9 @@
 namespace pantopt::pantograph {
 
 inline constexpr double kAirDensity_kg_m3 = 1.225;  // ISA sea level (15 C, 101325 Pa)
+// The largest air density a campaign file or --air-density may give: 8x sea level's (air at 8 bar)
+// is beyond any open-air line, and a rho near the largest double makes q overflow.
+inline constexpr double kMaxAirDensity_kg_m3 = 10.0;
 inline constexpr double kPi = 3.14159265358979323846;
 
 // q = rho v^2 / 2 with v in m/s from km/h: pantopt's one formula of the dynamic pressure.

@@ -107,6 +107,53 @@ TEST(ArgumentsCli, ValueErrorsNameTheValue) {
   EXPECT_NE(model.err.find("foo"), std::string::npos) << model.err;
 }
 
+struct ImplausibleValue {
+  std::vector<std::string> args;
+  std::string named;  // the option and the value as the reason gives them
+};
+
+// Values no answer can come from (angles beyond +-90 deg, --robust beyond 10, a static uplift,
+// window or air density near the largest double) are usage errors naming the option and the
+// value, instead of an answer of -nan, a window printed in 300 digits, or a "non-finite
+// prediction" error naming no option.
+TEST(ArgumentsCli, ImplausibleValuesAreUsageErrorsNamingOptionAndValue) {
+  CliWorkspace work;
+  ASSERT_EQ(work.import_paper("study.db").exit_status, 0);
+  const std::vector<ImplausibleValue> cases{
+      {{"predict", "--store", "study.db", "--angles", "1e308"}, "--angles: '1e308'"},
+      {{"predict", "--store", "study.db", "--angles", "-1e308:1e308:1e300"},
+       "--angles: '-1e308:1e308:1e300'"},
+      {{"predict", "--store", "study.db", "--angles", "-5,95"}, "got 95"},
+      {{"eval", "--angle", "1e308", "--direction", "down"}, "--angle: the angle must be within"},
+      {{"eval", "--angle", "-91", "--direction", "down"}, "got -91"},
+      {{"eval", "--angle", "nan", "--direction", "down"}, "--angle: 'nan' is not a number"},
+      {{"eval", "--angle", "inf", "--direction", "down"}, "--angle: 'inf' is not a number"},
+      {{"optimize", "--store", "study.db", "--robust", "1e200"}, "--robust: '1e200' must be"},
+      {{"sweep", "--store", "study.db", "--speeds", "350", "--robust", "11"},
+       "--robust: '11' must be from 0 to 10"},
+      {{"optimize", "--store", "study.db", "--static-uplift", "1e308"},
+       "--static-uplift: static uplift 1e+308 N must be"},
+      {{"sweep", "--store", "study.db", "--speeds", "350", "--static-uplift", "200=80,350=1e308"},
+       "--static-uplift: static uplift '200=80,350=1e308': row 2"},
+      {{"optimize", "--store", "study.db", "--window", "-1e308:1e308"},
+       "--window: contact window -1e+308:1e+308 N: each limit must be a number within +/-10000 N"},
+      {{"sweep", "--store", "study.db", "--speeds", "350", "--window", "300=110:1e308"},
+       "--window: contact window '300=110:1e308': row 1"},
+      {{"optimize", "--store", "study.db", "--air-density", "1e308"},
+       "--air-density: '1e308' must be positive, at most 10"},
+      {{"predict", "--store", "study.db", "--air-density", "1e308"}, "--air-density: '1e308'"},
+  };
+  for (const auto& c : cases) {
+    std::string joined;
+    for (const auto& a : c.args) joined += " " + a;
+    SCOPED_TRACE("pantopt" + joined);
+    const CliResult r = work.run(c.args);
+    EXPECT_EQ(r.exit_status, 2) << r.err;
+    expect_one_line_reason(r);
+    EXPECT_NE(r.err.find(c.named), std::string::npos) << r.err;
+  }
+}
+
 TEST(ArgumentsCli, MissingStoreIsAnErrorNamingItsPath) {
   CliWorkspace work;
   for (const std::string command : {"fit", "optimize", "status"}) {
@@ -117,6 +164,33 @@ TEST(ArgumentsCli, MissingStoreIsAnErrorNamingItsPath) {
     expect_one_line_reason(r);
     EXPECT_FALSE(std::filesystem::exists(work.file("no-such-study.db")));
   }
+}
+
+// An empty file (e.g. made by `touch`) is no store: the commands that read a store refuse it,
+// naming it, and leave it empty instead of writing a store's schema into it.
+TEST(ArgumentsCli, AnEmptyFileIsNoStoreAndStaysEmpty) {
+  CliWorkspace work;
+  work.write("empty.db", "");
+  const std::vector<std::vector<std::string>> commands{
+      {"status", "--store", "empty.db"},
+      {"fit", "--store", "empty.db"},
+      {"optimize", "--store", "empty.db"},
+      {"predict", "--store", "empty.db"},
+      {"sweep", "--store", "empty.db", "--speeds", "350"},
+      {"export", "--store", "empty.db"},
+      {"report", "--store", "empty.db", "--out", "report.html"}};
+  for (const auto& args : commands) {
+    SCOPED_TRACE(args[0]);
+    const CliResult r = work.run(args);
+    EXPECT_EQ(r.exit_status, 1) << r.err;
+    expect_one_line_reason(r);
+    EXPECT_NE(r.err.find("empty.db: not a pantopt results store: the file is empty"),
+              std::string::npos)
+        << r.err;
+    EXPECT_EQ(std::filesystem::file_size(work.file("empty.db")), 0u);
+    EXPECT_FALSE(std::filesystem::exists(work.file("empty.db-wal")));
+  }
+  EXPECT_FALSE(std::filesystem::exists(work.file("report.html")));
 }
 
 // The version comes from project(VERSION) in CMakeLists.txt, through the generated

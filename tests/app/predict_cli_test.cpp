@@ -119,8 +119,15 @@ TEST(PredictCli, AGridRangeCoversTheBoundsAndBadAnglesAreArgumentErrors) {
   EXPECT_EQ(split_lines(text.out).size(), 4u) << text.out;
 
   const CliResult bad = work.run({"predict", "--store", "s.db", "--angles", "5:-5:1"});
-  EXPECT_EQ(bad.exit_status, 1);
-  EXPECT_NE(bad.err.find("--angles '5:-5:1': MAX must be >= MIN"), std::string::npos) << bad.err;
+  EXPECT_EQ(bad.exit_status, 2);  // a usage error
+  EXPECT_NE(bad.err.find("--angles: '5:-5:1': MAX must be >= MIN"), std::string::npos) << bad.err;
+  // Beyond +-90 deg (the surrogates' means were -nan there): refused like optimize's --angles.
+  for (const std::string text : {"1e308", "-1e308:1e308:1e300", "0,90.5"}) {
+    const CliResult far = work.run({"predict", "--store", "s.db", "--angles", text});
+    EXPECT_EQ(far.exit_status, 2) << text;
+    EXPECT_NE(far.err.find("--angles: '" + text + "'"), std::string::npos) << far.err;
+    EXPECT_TRUE(far.out.empty()) << far.out;
+  }
   EXPECT_EQ(work.run({"predict", "--store", "s.db", "--csv", "--json"}).exit_status, 2);
 }
 

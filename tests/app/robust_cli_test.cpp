@@ -99,15 +99,17 @@ TEST(RobustCli, OptimizeHoldsContactPlusTwoSdInsideTheWindow) {
   EXPECT_LT(std::min(std::abs(angle - lo), std::abs(angle - hi)), 1e-6) << at_350.dump(2);
 }
 
+// K from 0 to 10: a larger K (1e200 ended in a non-finite prediction) is refused as well.
 TEST(RobustCli, NegativeOrNonNumericKIsRefusedNamingTheValue) {
   CliWorkspace work;
   ASSERT_NO_FATAL_FAILURE(import_study(work));
-  for (const std::string& k : {std::string("-1"), std::string("nan"), std::string("two")}) {
+  for (const std::string& k : {std::string("-1"), std::string("nan"), std::string("two"),
+                               std::string("10.5"), std::string("1e200")}) {
     for (const char* command : {"optimize", "sweep"}) {
       std::vector<std::string> args{command, "--store", "study.db", "--robust", k};
       if (std::string(command) == "sweep") args.insert(args.end(), {"--speeds", "350"});
       const CliResult r = work.run(args);
-      EXPECT_NE(r.exit_status, 0) << command << " " << k;
+      EXPECT_EQ(r.exit_status, 2) << command << " " << k;
       EXPECT_NE(r.err.find("--robust"), std::string::npos) << r.err;
       EXPECT_NE(r.err.find("'" + k + "'"), std::string::npos) << r.err;
       EXPECT_TRUE(r.out.empty()) << r.out;

@@ -118,4 +118,16 @@ TEST(ContactWindow, BadTextIsRejectedWithTheText) {
   }
 }
 
+// Limits within +/-10000 N (near the largest double they left the solver no finite room).
+TEST(ContactWindow, LimitsBeyondTenThousandNewtonsAreRejected) {
+  EXPECT_EQ(error_of("-1e308:1e308"),
+            "contact window -1e+308:1e+308 N: each limit must be a number within +/-10000 N");
+  EXPECT_EQ(error_of("200=110:160,400=110:1e5"),
+            "contact window '200=110:160,400=110:1e5': row 2 (400 km/h, 110:100000 N): each limit "
+            "must be a number within +/-10000 N");
+  EXPECT_EQ(error_of("en50367-ac:1e308"),
+            "contact window en50367-ac: lower limit 1e+308 N must be a number from 0 to 10000");
+  EXPECT_EQ(error_of("-10000:10000"), "(no error)");
+}
+
 }  // namespace pantopt

@@ -58,15 +58,17 @@ TEST(StaticUplift, TableInterpolatesBetweenRowsAndHoldsTheNearestRowOutside) {
   EXPECT_TRUE(one.extrapolates(350.0));
 }
 
-// The one rule: finite and >= 0 N, for constants and rows alike.
+// The one rule: finite, from 0 to 1000 N, for constants and rows alike.
 TEST(StaticUplift, ValuesMustBeFiniteAndNotNegative) {
-  EXPECT_EQ(error_of("-5"), "static uplift -5 N must be a finite number >= 0");
+  EXPECT_EQ(error_of("-5"), "static uplift -5 N must be a finite number from 0 to 1000 N");
+  EXPECT_EQ(error_of("1e308"), "static uplift 1e+308 N must be a finite number from 0 to 1000 N");
+  EXPECT_NO_THROW(StaticUplift::constant(kMaxStaticUpliftN));
   EXPECT_THROW(StaticUplift::constant(-0.1), Error);
   EXPECT_THROW(StaticUplift::constant(std::numeric_limits<double>::infinity()), Error);
   EXPECT_THROW(StaticUplift::constant(std::numeric_limits<double>::quiet_NaN()), Error);
   EXPECT_EQ(error_of("200=70,350=-1"),
             "static uplift '200=70,350=-1': row 2 (350 km/h, -1 N): the static uplift must be a "
-            "finite number >= 0");
+            "finite number from 0 to 1000 N");
   try {
     StaticUplift::table({{200.0, 70.0}, {350.0, -1.0}});
     FAIL();
@@ -87,7 +89,8 @@ TEST(StaticUplift, BadTablesAndTextAreRejectedNamingTheText) {
   EXPECT_EQ(error_of("-1=70"),
             "static uplift '-1=70': row 1 (-1 km/h, 70 N): the speed must be a finite number >= 0");
   const std::string expected =
-      "expected a number of N >= 0 (e.g. 80) or a table over speed SPEED=N,SPEED=N,... in km/h "
+      "expected a number of N from 0 to 1000 (e.g. 80) or a table over speed SPEED=N,SPEED=N,... "
+      "in km/h "
       "and N (e.g. 200=70,350=80)";
   EXPECT_EQ(error_of("heavy"), "static uplift 'heavy': 'heavy' is not a number; " + expected);
   EXPECT_EQ(error_of(""), "static uplift '': '' is not a number; " + expected);

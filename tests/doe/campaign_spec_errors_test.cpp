@@ -149,13 +149,16 @@ TEST(CampaignSpecErrors, SpeedTablesAndAirDensityNameTheirLine) {
   const auto with_static = [&](const std::string& line) {
     return error_of(replaced(kGood, "static_uplift_N = 80", line));
   };
-  // The rule a campaign file and --static-uplift share: finite and >= 0 N.
+  // The rule a campaign file and --static-uplift share: finite, from 0 to 1000 N.
   EXPECT_EQ(with_static("static_uplift_N = -5"),
             "paper-350.toml:7: [problem] static_uplift_N: static uplift -5 N must be a finite "
-            "number >= 0");
+            "number from 0 to 1000 N");
+  EXPECT_EQ(with_static("static_uplift_N = 1e308"),
+            "paper-350.toml:7: [problem] static_uplift_N: static uplift 1e+308 N must be a finite "
+            "number from 0 to 1000 N");
   EXPECT_EQ(with_static("static_uplift_N = [[200, 70],\n  [350, -1]]"),
             "paper-350.toml:8: [problem] static_uplift_N: static uplift table: row 2 (350 km/h, "
-            "-1 N): the static uplift must be a finite number >= 0");
+            "-1 N): the static uplift must be a finite number from 0 to 1000 N");
   EXPECT_EQ(with_static("static_uplift_N = [[350, 70], [200, 80]]"),
             "paper-350.toml:7: [problem] static_uplift_N: static uplift table: row 2 (200 km/h, "
             "80 N): speeds must be strictly ascending (the row before is at 350 km/h)");
@@ -170,10 +173,12 @@ TEST(CampaignSpecErrors, SpeedTablesAndAirDensityNameTheirLine) {
     return error_of(replaced(kGood, "window_N = [110, 180]\n",
                              "window_N = [110, 180]\nair_density_kg_m3 = " + value + "\n"));
   };
-  EXPECT_EQ(with_rho("0"),
-            "paper-350.toml:9: [problem] air_density_kg_m3 must be positive (kg/m^3), got 0");
-  EXPECT_EQ(with_rho("-1.2"),
-            "paper-350.toml:9: [problem] air_density_kg_m3 must be positive (kg/m^3), got -1.2");
+  const std::string rule =
+      "paper-350.toml:9: [problem] air_density_kg_m3 must be positive and at "
+      "most 10 (kg/m^3), got ";
+  EXPECT_EQ(with_rho("0"), rule + "0");
+  EXPECT_EQ(with_rho("-1.2"), rule + "-1.2");
+  EXPECT_EQ(with_rho("1e308"), rule + "1e+308");
   EXPECT_EQ(with_rho("nan"),
             "paper-350.toml:9: [problem] air_density_kg_m3 must be a finite number");
   EXPECT_EQ(with_rho("\"1.2\""),

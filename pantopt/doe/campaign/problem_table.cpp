@@ -8,6 +8,7 @@
 #include "pantopt/core/error.hpp"
 #include "pantopt/core/number_text.hpp"
 #include "pantopt/doe/speed_noise.hpp"
+#include "pantopt/pantograph/baffle_aero.hpp"
 
 namespace pantopt::doe::campaign_file {
 
@@ -214,9 +215,10 @@ void read_problem_table(const TomlTable& t, ProblemSpec& problem) {
 
   if (t.has("air_density_kg_m3")) {
     const double rho = *t.number("air_density_kg_m3");
-    if (!(rho > 0.0))
-      t.fail_at("air_density_kg_m3",
-                "air_density_kg_m3 must be positive (kg/m^3), got " + format_compact(rho));
+    if (!(rho > 0.0 && rho <= pantograph::kMaxAirDensity_kg_m3))
+      t.fail_at("air_density_kg_m3", "air_density_kg_m3 must be positive and at most " +
+                                         format_compact(pantograph::kMaxAirDensity_kg_m3) +
+                                         " (kg/m^3), got " + format_compact(rho));
     problem.air_density_kg_m3 = rho;
   }
   if (auto noise = t.choice("noise_over_speed", speed_noise_names()))
