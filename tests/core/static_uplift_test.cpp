@@ -75,7 +75,7 @@ TEST(StaticUplift, ValuesMustBeFiniteAndNotNegative) {
   } catch (const Error& e) {
     EXPECT_EQ(std::string(e.what()),
               "static uplift table: row 2 (350 km/h, -1 N): the static uplift must be a finite "
-              "number >= 0");
+              "number from 0 to 1000 N");
   }
 }
 
