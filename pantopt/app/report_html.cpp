@@ -72,6 +72,8 @@ std::string verdict_text(doe::VerificationVerdict verdict) {
       return "not verified: no angle evaluated in both directions";
     case doe::VerificationVerdict::candidate_too_far:
       return "not verified: the nearest evaluated angle lies beyond the tolerance";
+    case doe::VerificationVerdict::candidate_outside_window:
+      return "not verified: every evaluated angle within the tolerance leaves the window";
     case doe::VerificationVerdict::mismatch_too_large:
       return "not verified: the evaluated mismatch over the slope exceeds the tolerance";
     case doe::VerificationVerdict::root_sd_too_large:

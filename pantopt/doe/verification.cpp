@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <utility>
 #include <vector>
 
@@ -133,14 +134,32 @@ Verification verify(const optimize::Optimum& estimate, const EvaluatedPairs& pai
   if (!estimate.feasible)
     return verify_least_violation(v, estimate, pairs, mismatch, equalisation, tol);
 
-  double candidate = pairs.begin()->first;
-  for (const auto& [angle, uplifts] : pairs)
-    if (std::abs(angle - estimate.angle_deg) < std::abs(candidate - estimate.angle_deg))
-      candidate = angle;
-  if (std::abs(candidate - estimate.angle_deg) > tol) {
+  // The evaluated angle nearest the estimate among those within tolerance that keep inside the
+  // window as the answer would be reported there (EqualisationSolver::at: the surrogates' contact
+  // forces, denoised with a nugget, robust_k included): an angle outside it does not verify a
+  // feasible estimate, however near it lies, since the answer would be that infeasible angle.
+  std::vector<std::pair<double, double>> within_tol;  // (|c - estimate|, c)
+  for (const auto& pair : pairs) {
+    const double distance = std::abs(pair.first - estimate.angle_deg);
+    if (distance <= tol) within_tol.emplace_back(distance, pair.first);
+  }
+  if (within_tol.empty()) {
     v.verdict = VerificationVerdict::candidate_too_far;
     return v;
   }
+  std::sort(within_tol.begin(), within_tol.end());
+  const optimize::EqualisationSolver report(equalisation, mismatch.down(), mismatch.up());
+  std::optional<double> inside;
+  for (const auto& [distance, angle] : within_tol)
+    if (report.at(angle).feasible) {
+      inside = angle;
+      break;
+    }
+  if (!inside) {
+    v.verdict = VerificationVerdict::candidate_outside_window;
+    return v;
+  }
+  const double candidate = *inside;
   const auto& uplifts = pairs.at(candidate);
   const auto at_candidate = mismatch.predict(candidate);
   // With a nugget the surrogates' mean at c is the denoised mismatch there; without one it equals

@@ -69,6 +69,35 @@ TEST(Verification, ACandidateBeyondToleranceIsRejected) {
   EXPECT_FALSE(v.verified());
 }
 
+// Contact = 80 N static + uplift: 110 N in both directions at the root, 5 deg; the window's upper
+// limit of 110.1 N is broken downstream from 5.025 deg on (110 + 4 (x - 5) N).
+optimize::EqualisationProblem window_up_to_110_1() {
+  optimize::EqualisationProblem p;
+  p.static_uplift_N = 80.0;
+  p.window = {0.0, 110.1, false};
+  return p;
+}
+
+TEST(Verification, AnEvaluatedAngleOutsideTheWindowDoesNotVerifyAFeasibleEstimate) {
+  const Lines lines;
+  const MismatchModel mismatch(lines.down, lines.up, {});
+  // 5.03 deg lies within tolerance of the estimate, but its downstream contact is 110.12 N.
+  const auto outside =
+      verify(estimate_at(5.0, 0.01), lines.pair_at(5.03), mismatch, window_up_to_110_1(), kTol);
+  EXPECT_EQ(outside.verdict, VerificationVerdict::candidate_outside_window);
+  EXPECT_FALSE(outside.verified());
+  // A farther evaluated angle inside the window verifies it: 4.965 deg, contacts 109.86 / 110.07 N.
+  EvaluatedPairs pairs = lines.pair_at(5.03);
+  pairs[4.965] = {lines.down_at(4.965), lines.up_at(4.965)};
+  const auto v = verify(estimate_at(5.0, 0.01), pairs, mismatch, window_up_to_110_1(), kTol);
+  EXPECT_EQ(v.verdict, VerificationVerdict::verified);
+  ASSERT_TRUE(v.verified());
+  EXPECT_DOUBLE_EQ(*v.angle_deg, 4.965);
+  // In an open window the nearer one verifies.
+  EXPECT_DOUBLE_EQ(*verify(estimate_at(5.0, 0.01), pairs, mismatch, open_window(), kTol).angle_deg,
+                   5.03);
+}
+
 TEST(Verification, AnEvaluatedMismatchOverTheSlopeAboveToleranceIsRejected) {
   const Lines lines;
   const MismatchModel mismatch(lines.down, lines.up, {});
@@ -119,14 +148,15 @@ TEST(Verification, NothingEvaluatedInBothDirectionsVerifiesNothing) {
 TEST(Verification, AnActiveWindowLimitSkipsTheMismatchTerm) {
   const Lines lines;
   const MismatchModel mismatch(lines.down, lines.up, {});
-  // The estimate sits on the window's lower limit (downstream contact 110 N): the mismatch need
+  // The estimate sits on the window's lower limit (upstream contact 109.9 N): the mismatch need
   // not vanish there, so 0.6 N (0.1 deg over the slope) does not reject it; only |c - x| counts.
+  // At 5.02 deg the contacts are 110.68 N (80 + 10 + 4 x + 0.6) and 109.96 N: inside the window.
   optimize::EqualisationProblem problem;
-  problem.window = {110.0, 180.0, false};
+  problem.window = {109.9, 180.0, false};
   auto estimate = estimate_at(5.0, 0.01);
   estimate.window = problem.window;
-  estimate.down.contact_N = 110.0;
-  estimate.up.contact_N = 150.0;
+  estimate.down.contact_N = 150.0;
+  estimate.up.contact_N = 109.9;
   const auto v = verify(estimate, lines.pair_at(5.02, 0.6), mismatch, problem, kTol);
   EXPECT_EQ(v.verdict, VerificationVerdict::verified);
   ASSERT_TRUE(v.verified());
