@@ -41,6 +41,19 @@ std::string host_name() {
   return ::gethostname(name, sizeof name - 1) == 0 ? name : "unknown host";
 }
 
+// The store's real path: every symlink resolved, one at the store's own name too even when what it
+// names does not exist yet (SQLite creates the store through it), so that every name of one store
+// gives one lock file.
+std::filesystem::path real_store_path(const std::string& store_path) {
+  namespace fs = std::filesystem;
+  std::error_code error;
+  fs::path path = fs::absolute(store_path, error);
+  for (int hops = 0; hops < 40 && fs::is_symlink(path, error); ++hops)
+    path = path.parent_path() / fs::read_symlink(path, error);
+  const fs::path real = fs::weakly_canonical(path, error);
+  return error ? path.lexically_normal() : real;
+}
+
 }  // namespace
 
 std::string network_file_system_kind(long magic) {
@@ -85,8 +98,10 @@ RunLock RunLock::acquire(const std::string& store_path) {
                 "), where SQLite's WAL journal and file locks are unsafe: put the store on a "
                 "local disk of the host running pantopt (e.g. /var/tmp/$USER/study.db); the run "
                 "directories ([campaign] work_dir) may stay on the shared file system");
-  return lock_file(store_path + ".lock", [&](const std::string& holder) {
-    return "the store " + store_path + " is in use by another pantopt run (" + holder +
+  const std::string real = real_store_path(store_path).string();
+  const std::string named = store_path + (real == store_path ? "" : " (" + real + ")");
+  return lock_file(real + ".lock", [&](const std::string& holder) {
+    return "the store " + named + " is in use by another pantopt run (" + holder +
            "); wait for it to finish or stop it, then run again";
   });
 }

@@ -2,8 +2,10 @@
 // store would evaluate every point twice, at once, in the same run directories, and stop on each
 // other's results; the second is refused instead.
 //
-// The lock is an exclusive flock(2) on a file beside the store, `<store>.lock`, which holds the
-// holder's pid and start time for the message. The kernel drops it when the process ends however
+// The lock is an exclusive flock(2) on a file beside the store, `<store>.lock` for the store's
+// real path (symlinks resolved: `link.db -> study.db` locks `study.db.lock`, so a second run
+// reaching the store through another name is refused too), which holds the holder's pid and start
+// time for the message. The kernel drops it when the process ends however
 // it ends (SIGKILL included), so a killed run never leaves a stale lock; the file itself stays,
 // and a clean release empties it, so a note found by the next holder names a run that ended
 // without releasing the lock (killed, or its machine went down): taken_over_from(). It

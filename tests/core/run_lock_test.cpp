@@ -40,6 +40,29 @@ TEST(RunLock, ASecondLockOnTheStoreIsRefusedNamingTheHolder) {
   EXPECT_EQ(error_of(dir.file("other.db")), "");
 }
 
+// `link.db -> study.db` locked link.db.lock: two runs worked on one store at once.
+TEST(RunLock, AStoreReachedThroughASymlinkHasTheSameLock) {
+  test_support::TempDir dir;
+  const std::string store = dir.file("study.db");
+  const std::string link = dir.file("link.db");
+  std::filesystem::create_symlink("study.db", link);  // dangling: no store yet
+  {
+    const RunLock held = RunLock::acquire(link);
+    EXPECT_EQ(held.path(), store + ".lock");
+    EXPECT_NE(error_of(store).find("the store " + store + " is in use by another pantopt run"),
+              std::string::npos);
+  }
+  std::ofstream(store) << "";  // the store exists now
+  const RunLock held = RunLock::acquire(store);
+  const std::string message = error_of(link);
+  EXPECT_NE(message.find("the store " + link + " (" + store + ") is in use by another pantopt run"),
+            std::string::npos)
+      << message;
+  std::filesystem::create_directories(dir.file("folder"));
+  std::filesystem::create_symlink(dir.file("."), dir.file("folder/up"));
+  EXPECT_NE(error_of(dir.file("folder/up/link.db")), "");
+}
+
 TEST(RunLock, ASecondLockOnAWorkDirIsRefusedNamingTheHolderAndItsStore) {
   test_support::TempDir dir;
   const std::string work_dir = dir.file("runs/shared");  // created by the lock
