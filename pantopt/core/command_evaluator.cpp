@@ -6,9 +6,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
 #include "pantopt/core/command_limits.hpp"
 #include "pantopt/core/did_you_mean.hpp"
@@ -100,6 +98,25 @@ void keep_attempt_output(const fs::path& run_dir, int attempt) {
                  run_dir / (std::string(stem) + ".attempt" + std::to_string(attempt) + ".txt"),
                  ignored);
   }
+}
+
+// The result of a finished run in `run_dir` (its stdout.txt, or result_file) into `evaluation`;
+// the failure reason, empty on success.
+std::string read_result(const CommandSettings& settings, const fs::path& run_dir,
+                        Evaluation& evaluation) {
+  if (settings.result_file.empty()) {
+    const FileText out = read_file_tail((run_dir / "stdout.txt").string(), kMaxResultBytes);
+    if (!out.found)
+      return "the captured stdout.txt is missing from the run directory (did the pipeline remove "
+             "it, or its run directory?)";
+    if (!out.problem.empty()) return "the captured stdout.txt " + out.problem;
+    return read_stdout_result(out.text, evaluation);
+  }
+  const std::string& name = settings.result_file;
+  const FileText result = read_regular_file(run_dir.string(), name, kMaxResultBytes);
+  if (!result.found) return "result file '" + name + "' was not written";
+  if (!result.problem.empty()) return "result file '" + name + "' " + result.problem;
+  return read_file_result(result.text, name, evaluation);
 }
 
 }  // namespace
@@ -203,7 +220,7 @@ PreparedCommand CommandEvaluator::prepare(const DesignPoint& point,
   }
   // The run directory outlives attempts and reruns: a result file left by an earlier one must not
   // pass for this one's.
-  if (!settings_.result_file.empty()) fs::remove(run_dir / settings_.result_file, ignored);
+  if (!settings_.result_file.empty()) remove_run_file(context.run_dir, settings_.result_file);
   write_own_file((run_dir / "command.txt").string(), shell_quoted(command.argv) + "\n");
   return command;
 }
@@ -218,20 +235,7 @@ Evaluation CommandEvaluator::finish(const DesignPoint& point, const EvaluationCo
   e.attempt = run.attempt;
   e.started_at = run.started_at.empty() ? utc_now_iso8601() : run.started_at;
   std::string reason = run.failure;
-  if (reason.empty()) {
-    if (settings_.result_file.empty()) {
-      reason = read_stdout_result(read_file_tail((run_dir / "stdout.txt").string(), 4 << 20), e);
-    } else {
-      std::ifstream in(run_dir / settings_.result_file, std::ios::binary);
-      if (!in) {
-        reason = "result file '" + settings_.result_file + "' was not written";
-      } else {
-        std::stringstream text;
-        text << in.rdbuf();
-        reason = read_file_result(text.str(), settings_.result_file, e);
-      }
-    }
-  }
+  if (reason.empty()) reason = read_result(settings_, run_dir, e);
   e.finished_at = utc_now_iso8601();
   if (reason.empty()) {
     e.status = EvaluationStatus::ok;

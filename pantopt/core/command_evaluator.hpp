@@ -16,7 +16,10 @@
 // the point again (run_process.hpp); leftovers of a finished program's group are ended too.
 // request_batch_stop() (executor.hpp) ends a running program's group and fails the attempt as
 // "interrupted" without retrying. Its result is the last line of stdout that is a JSON object, or
-// the JSON object in result_file (relative to the run directory) when that is set. The object must
+// the JSON object in result_file (relative to the run directory) when that is set; both are read
+// without following a symlink or blocking (run_process.hpp: a FIFO, directory or symlink there, a
+// removed stdout.txt or a result file over kMaxResultBytes fails the attempt naming it; of stdout,
+// the last kMaxResultBytes are read). The object must
 // hold a finite number "uplift_N" or a "components" object (below); "baffle_lift_N" fills
 // Evaluation::baffle_lift_N, other numeric top-level members go to Evaluation::outputs and a
 // "components" object is kept as JSON text. NaN/Infinity (as Python's json writes them) are

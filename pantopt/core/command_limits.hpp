@@ -5,7 +5,9 @@
 //    that far ahead still fits the steady clock's arithmetic, 1e10 s would overflow it and time
 //    every attempt out at once); timeout_s positive, kill_grace_s zero or more;
 //  - result_file: a path inside the run directory: relative, not empty, without a ".." component
-//    (an absolute path or "../x" would let pantopt delete or read files outside it).
+//    (an absolute path or "../x" would let pantopt delete or read files outside it);
+//  - what pantopt reads of a result: the last kMaxResultBytes of stdout, a result file of at most
+//    kMaxResultBytes (a larger one fails the evaluation: reading 100 MB took 923 MB of memory).
 //
 // Example:
 //   check_command_seconds("timeout_s", 600.0, /*zero_allowed=*/false);  // fine
@@ -13,11 +15,13 @@
 //   check_result_file("../../victim.txt");  // throws pantopt::Error naming the path
 #pragma once
 
+#include <cstddef>
 #include <string>
 
 namespace pantopt {
 
 inline constexpr double kMaxCommandSeconds = 1e7;
+inline constexpr std::size_t kMaxResultBytes = 4 << 20;  // 4 MiB
 
 // Throws pantopt::Error "<name> must be ..." naming the value.
 void check_command_seconds(const std::string& name, double seconds, bool zero_allowed);

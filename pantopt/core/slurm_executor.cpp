@@ -136,8 +136,8 @@ SlurmTool run_slurm_tool(const std::vector<std::string>& argv, const std::string
   request.kill_grace_s = 5.0;
   const ProcessOutcome outcome = run_process(request);
   SlurmTool tool;
-  tool.out = read_file_tail(request.stdout_path, 1 << 20);
-  tool.err = read_file_tail(request.stderr_path, 64 * 1024);
+  tool.out = read_file_tail(request.stdout_path, 1 << 20).text;
+  tool.err = read_file_tail(request.stderr_path, 64 * 1024).text;
   if (outcome.end == ProcessEnd::exited) {
     tool.ran = true;
     tool.exit_code = outcome.exit_code;

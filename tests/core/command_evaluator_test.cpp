@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <signal.h>
 
+#include <poll.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -12,6 +13,7 @@
 #include <sstream>
 #include <thread>
 
+#include "pantopt/core/command_limits.hpp"
 #include "pantopt/core/error.hpp"
 #include "pantopt/core/executor.hpp"
 #include "pantopt/core/process/run_process.hpp"
@@ -36,6 +38,43 @@ CommandSettings settings_for(const std::string& script, const ScratchDir& dir) {
 Evaluation run(const CommandSettings& settings, const ScratchDir& dir,
                const DesignPoint& point = kPoint) {
   return CommandEvaluator(settings).evaluate(point, {dir / "runs/p1", "p1"});
+}
+
+// The message of run(settings, dir) (failed: "failed: <reason>", else "ok"), evaluated in a child
+// process that is killed after `limit_s`: a regression that blocks fails the test ("hung")
+// instead of hanging it.
+std::string run_within(double limit_s, const CommandSettings& settings, const ScratchDir& dir) {
+  int out[2];
+  if (::pipe(out) != 0) return "pipe failed";
+  const pid_t child = ::fork();
+  if (child == 0) {
+    ::close(out[0]);
+    const Evaluation e = run(settings, dir);
+    const std::string text = e.status == EvaluationStatus::failed ? "failed: " + e.message : "ok";
+    const bool written =
+        ::write(out[1], text.data(), text.size()) == static_cast<ssize_t>(text.size());
+    ::_exit(written ? 0 : 1);
+  }
+  ::close(out[1]);
+  std::string text;
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(limit_s);
+  for (;;) {
+    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
+        deadline - std::chrono::steady_clock::now());
+    pollfd ready{out[0], POLLIN, 0};
+    if (left.count() <= 0 || ::poll(&ready, 1, static_cast<int>(left.count())) == 0) {
+      ::kill(child, SIGKILL);
+      text = "hung";
+      break;
+    }
+    char buffer[4096];
+    const ssize_t n = ::read(out[0], buffer, sizeof buffer);
+    if (n <= 0) break;
+    text.append(buffer, static_cast<std::size_t>(n));
+  }
+  ::close(out[0]);
+  ::waitpid(child, nullptr, 0);
+  return text;
 }
 
 TEST(CommandEvaluator, ReadsTheLastJsonLineWithOutputsAndComponents) {
@@ -262,6 +301,91 @@ TEST(CommandEvaluator, ReadsAResultFileWhenConfigured) {
   const std::string silent = dir.script("silent.sh", "exit 0\n");
   s.argv = {silent};
   EXPECT_EQ(run(s, dir).message, "result file 'out/result.json' was not written");
+}
+
+// A FIFO at result_file blocked pantopt for good (past timeout_s, SIGTERM and SIGINT); a
+// directory there was "not valid JSON".
+TEST(CommandEvaluator, AResultFileThatIsNotARegularFileFailsNamingWhatItIs) {
+  ScratchDir dir;
+  CommandSettings s = settings_for(dir.script("fifo.sh", "mkfifo result.json\n"), dir);
+  s.result_file = "result.json";
+  s.timeout_s = 5.0;
+  EXPECT_EQ(run_within(10.0, s, dir),
+            "failed: result file 'result.json' is a FIFO, not a regular file");
+  s.argv = {dir.script("dir.sh", "mkdir -p result.json\n")};
+  EXPECT_EQ(run_within(10.0, s, dir),
+            "failed: result file 'result.json' is a directory, not a regular file");
+}
+
+// result.json -> /etc/passwd was read and parsed; a folder on the way symlinked out of the run
+// directory was followed too.
+TEST(CommandEvaluator, AResultFileReachedThroughASymlinkIsRefusedNamingIt) {
+  ScratchDir dir;
+  const std::string outside = dir.write("outside/result.json", "{\"uplift_N\": 666}\n");
+  CommandSettings s =
+      settings_for(dir.script("link.sh", "ln -s " + outside + " result.json\n"), dir);
+  s.result_file = "result.json";
+  Evaluation e = run(s, dir);
+  EXPECT_EQ(e.status, EvaluationStatus::failed);
+  EXPECT_EQ(e.message, "result file 'result.json' is a symbolic link (to '" + outside +
+                           "'), not a regular file");
+  // Inside the run directory too: pantopt follows no symlink there.
+  s.argv = {dir.script("inside.sh",
+                       "echo '{\"uplift_N\": 3}' > real.json\n"
+                       "ln -s real.json result.json\n")};
+  EXPECT_EQ(run(s, dir).message,
+            "result file 'result.json' is a symbolic link (to 'real.json'), not a regular file");
+  s.argv = {dir.script("folder.sh", "ln -sfn " + dir.file("outside") + " out\n")};
+  s.result_file = "out/result.json";
+  e = run(s, dir);
+  EXPECT_EQ(e.status, EvaluationStatus::failed);
+  EXPECT_EQ(e.message, "result file 'out/result.json' is below 'out', a symbolic link (to '" +
+                           dir.file("outside") + "'), not a folder");
+  run(s, dir);  // a rerun removes the earlier result file: not the one outside
+  EXPECT_EQ(read_text(outside), "{\"uplift_N\": 666}\n");
+}
+
+// A 100 MB result file took 923 MB of memory; stdout is read to its last kMaxResultBytes alike.
+TEST(CommandEvaluator, AResultFileLargerThanTheLimitFailsNamingItsSize) {
+  ScratchDir dir;
+  const auto padded = [&](std::size_t bytes) {  // `bytes` in all, the JSON line at the end
+    return dir.script("pad" + std::to_string(bytes) + ".sh",
+                      "head -c " + std::to_string(bytes - 16) +
+                          " /dev/zero | tr '\\0' ' ' > result.json\n"
+                          "echo '{\"uplift_N\": 1}' >> result.json\n");
+  };
+  CommandSettings s = settings_for(padded(kMaxResultBytes), dir);
+  s.result_file = "result.json";
+  const Evaluation at_limit = run(s, dir);
+  ASSERT_TRUE(at_limit.ok()) << at_limit.message;
+  EXPECT_EQ(*at_limit.uplift_N, 1.0);
+  s.argv = {padded(kMaxResultBytes + 1)};
+  const Evaluation e = run(s, dir);
+  EXPECT_EQ(e.status, EvaluationStatus::failed);
+  EXPECT_EQ(e.message,
+            "result file 'result.json' is 4194305 bytes, more than the limit of "
+            "4194304 bytes");
+}
+
+// A pipeline that replaces its captured stdout.txt: a symlink there was read (a JSON line in its
+// target passed for the result), a FIFO blocked pantopt; a removed run directory was "stdout is
+// empty" although the pipeline printed its result.
+TEST(CommandEvaluator, AReplacedOrRemovedStdoutFileIsNamed) {
+  ScratchDir dir;
+  const std::string victim = dir.write("victim.txt", "{\"uplift_N\": 666}\n");
+  CommandSettings s =
+      settings_for(dir.script("link.sh", "echo '{\"uplift_N\": 1}'\nrm stdout.txt\nln -s " +
+                                             victim + " stdout.txt\n"),
+                   dir);
+  EXPECT_EQ(run_within(10.0, s, dir), "failed: the captured stdout.txt is a symbolic link (to '" +
+                                          victim + "'), not a regular file");
+  s.argv = {dir.script("fifo.sh", "echo '{\"uplift_N\": 1}'\nrm stdout.txt\nmkfifo stdout.txt\n")};
+  EXPECT_EQ(run_within(10.0, s, dir),
+            "failed: the captured stdout.txt is a FIFO, not a regular file");
+  s.argv = {dir.script("rmdir.sh", "echo '{\"uplift_N\": 1}'\ncd /\nrm -rf \"$1\"\n"), "{run_dir}"};
+  EXPECT_EQ(run_within(10.0, s, dir),
+            "failed: the captured stdout.txt is missing from the run directory (did the pipeline "
+            "remove it, or its run directory?)");
 }
 
 TEST(CommandEvaluator, PassesTheExtraEnvironmentWithPlaceholders) {

@@ -16,6 +16,8 @@
 #include <iostream>
 #include <sstream>
 #include <thread>
+#include <utility>
+#include <vector>
 
 #include "pantopt/core/error.hpp"
 #include "pantopt/core/executor.hpp"
@@ -35,16 +37,141 @@ class Fd {
   Fd(const Fd&) = delete;
   Fd& operator=(const Fd&) = delete;
   int get() const { return fd_; }
-  void reset() {
+  void reset(int fd = -1) {
     if (fd_ >= 0) ::close(fd_);
-    fd_ = -1;
+    fd_ = fd;
   }
+  int release() { return std::exchange(fd_, -1); }
 
  private:
   int fd_;
 };
 
 int open_output(const std::string& path) { return create_own_file(path); }
+
+// "a FIFO", "a directory", "a symbolic link (to '/etc/passwd')", ...: what `name` in the folder
+// `folder` is, as lstat found it (`info`).
+std::string file_kind(const struct stat& info, int folder, const std::string& name) {
+  if (S_ISLNK(info.st_mode)) {
+    char target[4096];
+    const ssize_t n = ::readlinkat(folder, name.c_str(), target, sizeof target);
+    return "a symbolic link" + (n > 0 ? " (to '" + std::string(target, n) + "')" : std::string());
+  }
+  if (S_ISREG(info.st_mode)) return "a regular file";
+  if (S_ISDIR(info.st_mode)) return "a directory";
+  if (S_ISFIFO(info.st_mode)) return "a FIFO";
+  if (S_ISSOCK(info.st_mode)) return "a socket";
+  if (S_ISCHR(info.st_mode)) return "a character device";
+  if (S_ISBLK(info.st_mode)) return "a block device";
+  return "not a file";
+}
+
+// The parts of a relative path, without "." and empty ones.
+std::vector<std::string> path_parts(const std::string& relative) {
+  std::vector<std::string> parts;
+  for (const auto& part : std::filesystem::path(relative))
+    if (!part.empty() && part != ".") parts.push_back(part.string());
+  return parts;
+}
+
+// Opens the folder below `dir` that holds parts.back(), following no symlink on the way (see
+// run_process.hpp). -1 with `problem` empty when a folder is missing, else saying what is there.
+int open_folder_of(const std::string& dir, const std::vector<std::string>& parts,
+                   std::string& problem) {
+  problem.clear();
+  Fd folder(::open(dir.empty() ? "." : dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC));
+  if (folder.get() < 0) {
+    if (errno != ENOENT) problem = std::string("cannot be read: ") + std::strerror(errno);
+    return -1;
+  }
+  if (parts.empty()) {
+    problem = "names no file";
+    return -1;
+  }
+  std::filesystem::path walked;
+  for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
+    const char* name = parts[i].c_str();
+    walked /= parts[i];
+    struct stat info {};
+    if (::fstatat(folder.get(), name, &info, AT_SYMLINK_NOFOLLOW) != 0) {
+      if (errno != ENOENT) problem = std::string("cannot be read: ") + std::strerror(errno);
+      return -1;
+    }
+    const int next =
+        S_ISDIR(info.st_mode)
+            ? ::openat(folder.get(), name, O_RDONLY | O_DIRECTORY | O_NOFOLLOW | O_CLOEXEC)
+            : -1;
+    if (next < 0) {  // not a folder, or replaced by a symlink since the lstat (ELOOP)
+      problem = "is below '" + walked.string() + "', " + file_kind(info, folder.get(), name) +
+                ", not a folder";
+      return -1;
+    }
+    folder.reset(next);
+  }
+  return folder.release();
+}
+
+// Opens the regular file `relative` below `dir` as run_process.hpp says (no symlink followed, no
+// blocking open). -1 with `problem` empty when nothing is there, else with what is there instead.
+int open_regular_file(const std::string& dir, const std::string& relative, std::string& problem) {
+  const std::vector<std::string> parts = path_parts(relative);
+  const Fd folder(open_folder_of(dir, parts, problem));
+  if (folder.get() < 0) return -1;
+  const char* name = parts.back().c_str();
+  struct stat info {};
+  if (::fstatat(folder.get(), name, &info, AT_SYMLINK_NOFOLLOW) != 0) {
+    if (errno != ENOENT) problem = std::string("cannot be read: ") + std::strerror(errno);
+    return -1;
+  }
+  if (!S_ISREG(info.st_mode)) {
+    problem = "is " + file_kind(info, folder.get(), name) + ", not a regular file";
+    return -1;
+  }
+  const int fd = ::openat(folder.get(), name, O_RDONLY | O_CLOEXEC | O_NOFOLLOW | O_NONBLOCK);
+  // Replaced since the lstat: by a symlink (ELOOP) or something else, or unreadable.
+  if (fd < 0 || ::fstat(fd, &info) != 0 || !S_ISREG(info.st_mode)) {
+    problem = std::string("cannot be opened as a regular file: ") +
+              std::strerror(fd < 0 ? errno : EINVAL);
+    if (fd >= 0) ::close(fd);
+    return -1;
+  }
+  return fd;
+}
+
+std::string too_big(std::uintmax_t size_bytes, std::size_t max_bytes) {
+  return "is " + std::to_string(size_bytes) + " bytes, more than the limit of " +
+         std::to_string(max_bytes) + " bytes";
+}
+
+// Up to `count` bytes of `fd` from `offset`.
+std::string read_at(int fd, off_t offset, std::size_t count) {
+  std::string text(count, '\0');
+  std::size_t done = 0;
+  while (done < count) {
+    const ssize_t n =
+        ::pread(fd, text.data() + done, count - done, offset + static_cast<off_t>(done));
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) break;
+    done += static_cast<std::size_t>(n);
+  }
+  text.resize(done);
+  return text;
+}
+
+// Opens `dir`/`relative` as open_regular_file() does, giving its size; -1 with `file` saying why
+// not.
+int open_for_reading(const std::string& dir, const std::string& relative, FileText& file,
+                     std::uintmax_t& size_bytes) {
+  Fd fd(open_regular_file(dir, relative, file.problem));
+  file.found = fd.get() >= 0 || !file.problem.empty();
+  struct stat info {};
+  if (fd.get() >= 0 && ::fstat(fd.get(), &info) != 0) {
+    file.problem = std::string("cannot be read: ") + std::strerror(errno);
+    return -1;
+  }
+  size_bytes = static_cast<std::uintmax_t>(info.st_size);
+  return fd.release();
+}
 
 // Fields of /proc/<pid>/stat that tell a process apart: its state, process group and start time.
 struct ProcStat {
@@ -275,14 +402,14 @@ void write_own_file(const std::string& path, const std::string& text) {
 }
 
 std::string end_recorded_process(const std::string& process_file, double kill_grace_s) {
-  std::ifstream in(process_file);
-  if (!in) return {};
+  const FileText record = read_file_tail(process_file, 64 * 1024);
+  if (!record.found) return {};
   std::map<std::string, std::string> fields;
+  std::istringstream in(record.text);
   for (std::string line; std::getline(in, line);) {
     const std::size_t eq = line.find('=');
     if (eq != std::string::npos) fields[line.substr(0, eq)] = line.substr(eq + 1);
   }
-  in.close();
   std::error_code ignored;
   if (fields["host"] != this_host()) return {};  // another machine's: cannot be checked here
   const long pgid = std::atol(fields["pgid"].c_str());
@@ -412,27 +539,48 @@ ProcessOutcome run_process(const ProcessRequest& request) {
   return outcome;
 }
 
-std::string read_file_tail(const std::string& path, std::size_t max_bytes) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return {};
-  in.seekg(0, std::ios::end);
-  const std::streamoff size = in.tellg();
-  if (size <= 0) return {};
-  const std::streamoff start = size > static_cast<std::streamoff>(max_bytes)
-                                   ? size - static_cast<std::streamoff>(max_bytes)
-                                   : 0;
-  in.seekg(start);
-  std::string text(static_cast<std::size_t>(size - start), '\0');
-  in.read(text.data(), static_cast<std::streamsize>(text.size()));
-  if (start > 0) {
-    const std::size_t newline = text.find('\n');
-    text.erase(0, newline == std::string::npos ? text.size() : newline + 1);
+void remove_run_file(const std::string& dir, const std::string& relative) {
+  const std::vector<std::string> parts = path_parts(relative);
+  std::string problem;
+  const Fd folder(open_folder_of(dir, parts, problem));
+  if (folder.get() < 0) return;
+  if (::unlinkat(folder.get(), parts.back().c_str(), 0) != 0 && errno == EISDIR)
+    ::unlinkat(folder.get(), parts.back().c_str(), AT_REMOVEDIR);  // an empty folder only
+}
+
+FileText read_regular_file(const std::string& dir, const std::string& relative,
+                           std::size_t max_bytes) {
+  FileText file;
+  std::uintmax_t size_bytes = 0;
+  const Fd fd(open_for_reading(dir, relative, file, size_bytes));
+  if (fd.get() < 0) return file;
+  // One byte more than fstat's size tells a file that grew past the limit since.
+  file.text = size_bytes > max_bytes ? std::string() : read_at(fd.get(), 0, size_bytes + 1);
+  if (size_bytes > max_bytes || file.text.size() > max_bytes) {
+    file.problem = too_big(std::max<std::uintmax_t>(size_bytes, file.text.size()), max_bytes);
+    file.text.clear();
   }
-  return text;
+  return file;
+}
+
+FileText read_file_tail(const std::string& path, std::size_t max_bytes) {
+  const std::filesystem::path file_path(path);
+  FileText file;
+  std::uintmax_t size_bytes = 0;
+  const Fd fd(open_for_reading(file_path.parent_path().string(), file_path.filename().string(),
+                               file, size_bytes));
+  if (fd.get() < 0) return file;
+  const std::uintmax_t start = size_bytes > max_bytes ? size_bytes - max_bytes : 0;
+  file.text = read_at(fd.get(), static_cast<off_t>(start), size_bytes - start);
+  if (start > 0) {
+    const std::size_t newline = file.text.find('\n');
+    file.text.erase(0, newline == std::string::npos ? file.text.size() : newline + 1);
+  }
+  return file;
 }
 
 std::string last_line_of_file(const std::string& path) {
-  const std::string text = read_file_tail(path, 64 * 1024);
+  const std::string text = read_file_tail(path, 64 * 1024).text;
   std::size_t end = text.find_last_not_of(" \t\r\n");
   if (end == std::string::npos) return {};
   const std::size_t newline = text.rfind('\n', end);

@@ -78,8 +78,27 @@ void write_own_file(const std::string& path, const std::string& text);
 // did ("" when nothing ran). Removes the file when its group is gone.
 std::string end_recorded_process(const std::string& process_file, double kill_grace_s);
 
-// The last `max_bytes` of a file (from a line start when cut); empty when it cannot be read.
-std::string read_file_tail(const std::string& path, std::size_t max_bytes);
+// Files a program leaves in its run directory are read without following a symlink and without
+// blocking: the file and every folder on the way to it below the (trusted) starting folder are
+// checked with lstat and opened with O_NOFOLLOW, the file with O_NONBLOCK too, so that a symlink
+// out of the run directory is never read and a FIFO or device never blocks pantopt. What is found
+// instead of a regular file is the problem: "is a FIFO, not a regular file", "is a symbolic link
+// (to '/etc/passwd'), not a regular file", "is below 'out', a symbolic link (to '/etc'), not a
+// folder", ...
+struct FileText {
+  bool found = false;   // something is at that name (every folder on the way too)
+  std::string text;     // empty when not read
+  std::string problem;  // why it was not read although found; empty when read
+};
+// The whole regular file `relative` below `dir`; not read when it holds more than `max_bytes`
+// (problem: "is 104857616 bytes, more than the limit of 4194304 bytes").
+FileText read_regular_file(const std::string& dir, const std::string& relative,
+                           std::size_t max_bytes);
+// Removes `relative` below `dir` (a file, a symlink itself, an empty folder) without following a
+// symlink on the way; nothing when it is missing or cannot be reached so.
+void remove_run_file(const std::string& dir, const std::string& relative);
+// The last `max_bytes` of the regular file at `path` (from a line start when cut).
+FileText read_file_tail(const std::string& path, std::size_t max_bytes);
 // The last non-blank line of a file (at most 300 characters, then "..."), empty if none.
 std::string last_line_of_file(const std::string& path);
 
