@@ -20,6 +20,7 @@ pantopt_layer(app
     json_format.cpp
     number_checks.cpp
     optimum_report.cpp
+    output_file.cpp
     report_content.cpp
     report_gnuplot.cpp
     report_html.cpp

@@ -12,8 +12,8 @@
 #include "pantopt/app/commands.hpp"
 #include "pantopt/app/evaluation_json.hpp"
 #include "pantopt/app/json_format.hpp"
+#include "pantopt/app/output_file.hpp"
 #include "pantopt/app/stored_study.hpp"
-#include "pantopt/core/did_you_mean.hpp"
 #include "pantopt/core/error.hpp"
 #include "pantopt/core/evaluation_csv.hpp"
 #include "pantopt/core/results_store.hpp"
@@ -32,14 +32,7 @@ std::vector<StoredEvaluation> rows_to_export(const ResultsStore& store,
                                              const std::string& campaign) {
   EvaluationFilter filter;
   if (!campaign.empty()) {
-    const auto record = store.campaign(campaign);
-    if (!record) {
-      std::vector<std::string> names;
-      for (const auto& c : store.campaigns()) names.push_back(c.name);
-      throw Error("no campaign '" + campaign + "' in " + store.path() +
-                  (names.empty() ? std::string(" (it has none)") : name_hint(campaign, names)));
-    }
-    filter.campaign_id = record->id;
+    filter.campaign_id = named_campaign(store, campaign).id;
   }
   return store.evaluations(filter);
 }
@@ -56,6 +49,8 @@ void write_export(std::ostream& out, const std::vector<StoredEvaluation>& rows,
 }
 
 void run_export(const ExportOptions& options) {
+  if (!options.out_path.empty())
+    refuse_store_as_output(options.out_path, options.store_path, "--out");
   const ResultsStore store = open_existing_store(options.store_path);
   const auto rows = rows_to_export(store, options.campaign);
   if (options.out_path.empty()) {

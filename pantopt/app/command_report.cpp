@@ -3,13 +3,12 @@
 // report_html.hpp: the page and its plots, drawn by gnuplot: report_gnuplot.hpp).
 #include <CLI/CLI.hpp>
 #include <chrono>
-#include <filesystem>
-#include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <memory>
 
 #include "pantopt/app/commands.hpp"
+#include "pantopt/app/output_file.hpp"
 #include "pantopt/app/report_content.hpp"
 #include "pantopt/app/report_gnuplot.hpp"
 #include "pantopt/app/report_html.hpp"
@@ -25,17 +24,11 @@ struct ReportOptions {
 
 int run_report(const ReportOptions& options) {
   const auto start = std::chrono::steady_clock::now();
+  refuse_store_as_output(options.out, options.request.store_path, "--out");
   Gnuplot gnuplot;  // first: a missing gnuplot is said before any fitting
   const ReportContent content = collect_report_content(options.request);
   const std::string html = render_report_html(content, gnuplot);
-  const std::filesystem::path out(options.out);
-  const std::filesystem::path partial = out.string() + ".partial";
-  {
-    std::ofstream file(partial, std::ios::binary);
-    file << html;
-    if (!file) throw Error("cannot write the report to " + partial.string());
-  }
-  std::filesystem::rename(partial, out);
+  write_replacing(options.out, html);
   const std::chrono::duration<double> elapsed = std::chrono::steady_clock::now() - start;
   std::cout << "report of campaign '" << content.campaign.name << "' ("
             << content.evaluations.size() << " evaluations) written to " << options.out << " in "

@@ -6,6 +6,7 @@
 #include <set>
 #include <sstream>
 
+#include "pantopt/app/stored_study.hpp"
 #include "pantopt/core/error.hpp"
 #include "pantopt/core/speed.hpp"
 #include "pantopt/doe/direction_models.hpp"
@@ -29,14 +30,7 @@ std::vector<Evaluation> ok_evaluations(const std::vector<StoredEvaluation>& rows
 
 CampaignRecord chosen_campaign(const ResultsStore& store, const ReportRequest& request) {
   if (!request.campaign.empty()) {
-    auto record = store.campaign(request.campaign);
-    if (!record) {
-      std::string names;
-      for (const auto& c : store.campaigns()) names += (names.empty() ? "" : ", ") + c.name;
-      throw Error("no campaign '" + request.campaign + "' in " + store.path() +
-                  (names.empty() ? " (it holds none)" : " (it holds: " + names + ")"));
-    }
-    return *record;
+    return named_campaign(store, request.campaign);
   }
   const auto all = store.campaigns();
   if (all.empty())

@@ -4,9 +4,11 @@
 #include <CLI/CLI.hpp>
 
 #include <filesystem>
+#include <iostream>
 #include <sstream>
 
 #include "pantopt/app/number_checks.hpp"
+#include "pantopt/core/did_you_mean.hpp"
 #include "pantopt/core/error.hpp"
 #include "pantopt/core/number_text.hpp"
 #include "pantopt/core/results_store.hpp"
@@ -58,7 +60,22 @@ bool holds_campaign_file(const CampaignRecord& record) {
   return !record.spec_hash.empty() && !record.spec_text.empty();
 }
 
+std::string campaign_names(const std::vector<CampaignRecord>& campaigns) {
+  std::string names;
+  for (const auto& c : campaigns) names += (names.empty() ? "" : ", ") + c.name;
+  return names;
+}
+
 }  // namespace
+
+CampaignRecord named_campaign(const ResultsStore& store, const std::string& name) {
+  const auto record = store.campaign(name);
+  if (record) return *record;
+  std::vector<std::string> names;
+  for (const auto& c : store.campaigns()) names.push_back(c.name);
+  throw Error("no campaign '" + name + "' in " + store.path() +
+              (names.empty() ? std::string(" (it holds none)") : name_hint(name, names)));
+}
 
 StudyProblem study_problem(const ResultsStore& store, const StudyOptions& options) {
   StudyProblem result;
@@ -70,11 +87,15 @@ StudyProblem study_problem(const ResultsStore& store, const StudyOptions& option
 
   std::optional<CampaignRecord> record;
   if (!options.campaign.empty()) {
-    record = store.campaign(options.campaign);
-    if (!record) throw Error("no campaign '" + options.campaign + "' in " + store.path());
+    record = named_campaign(store, options.campaign);
   } else {
     const auto all = store.campaigns();
     if (all.size() == 1) record = all.front();
+    if (all.size() > 1)
+      std::cerr << "pantopt: warning: " << store.path() << " holds " << all.size() << " campaigns ("
+                << campaign_names(all)
+                << "): their evaluations are fitted together, under the paper's default problem; "
+                   "give --campaign NAME for one campaign's evaluations and problem\n";
   }
   if (!record || !holds_campaign_file(*record)) return result;
 
@@ -130,9 +151,7 @@ std::vector<Evaluation> load_study_evaluations(const ResultsStore& store,
   EvaluationFilter filter;
   filter.ok_only = true;
   if (!options.campaign.empty()) {
-    const auto campaign = store.campaign(options.campaign);
-    if (!campaign) throw Error("no campaign '" + options.campaign + "' in " + store.path());
-    filter.campaign_id = campaign->id;
+    filter.campaign_id = named_campaign(store, options.campaign).id;
   }
   std::vector<Evaluation> evaluations;
   for (auto& stored : store.evaluations(filter))

@@ -40,6 +40,7 @@ class App;
 
 namespace pantopt {
 class ResultsStore;
+struct CampaignRecord;
 }
 
 namespace pantopt::app {
@@ -89,6 +90,9 @@ double study_speed_kmh(const StudyProblem& problem, const StudyOptions& options)
 // not exist or is empty, and leaves it as it was. When the file or its folder may not be written
 // by this user, opens it read-only (ResultsStore::open_read_only).
 ResultsStore open_existing_store(const std::string& path);
+// The store's campaign of that name; throws pantopt::Error naming the store and the campaigns it
+// holds (the nearest name when it looks like a typo) when there is none.
+CampaignRecord named_campaign(const ResultsStore& store, const std::string& name);
 // False (with a note on `notes`) when `store` is read-only, so that `what` (the fit, the optimum)
 // is not recorded; true when it can be.
 bool can_record(const ResultsStore& store, const std::string& what, std::ostream& notes);

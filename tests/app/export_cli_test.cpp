@@ -4,6 +4,8 @@
 // lists the same fields.
 #include <gtest/gtest.h>
 
+#include <filesystem>
+
 #include <nlohmann/json.hpp>
 
 #include "pantopt/core/evaluation_csv.hpp"
@@ -179,6 +181,45 @@ TEST(ExportCli, CampaignSelectsItsRowsAndAMistypedOneGetsASuggestion) {
   EXPECT_NE(typo.err.find("did you mean 'paper-350'?"), std::string::npos) << typo.err;
   EXPECT_EQ(work.run({"export", "--store", "a.db", "--format", "xml"}).exit_status, 2);
   EXPECT_EQ(work.run({"export", "--store", "missing.db"}).exit_status, 1);
+}
+
+// --out naming the store (by its name, a companion file or a link) would destroy every evaluation:
+// export and report refuse it, and the store stays as it was.
+TEST(ExportCli, AnOutputNamingTheStoreIsRefusedAndTheStoreIsKept) {
+  CliWorkspace work;
+  write_store(work.file("a.db"));
+  const std::string before = read_text(work.file("a.db"));
+  std::filesystem::create_symlink(work.file("a.db"), work.file("link.html"));
+  for (const char* command : {"export", "report"})
+    for (const char* out : {"a.db", "./a.db", "link.html", "a.db-wal"}) {
+      std::vector<std::string> args = {command, "--store", "a.db", "--out", out};
+      if (std::string(command) == "report") args.insert(args.end(), {"--campaign", "paper-350"});
+      const CliResult refused = work.run(args);
+      EXPECT_EQ(refused.exit_status, 1) << command << " " << out;
+      EXPECT_NE(refused.err.find("--out '" + std::string(out) + "' is the store a.db"),
+                std::string::npos)
+          << refused.err;
+      EXPECT_EQ(read_text(work.file("a.db")), before) << command << " " << out;
+    }
+  EXPECT_EQ(work.run({"status", "--store", "a.db"}).exit_status, 0);
+}
+
+// The commands that fit a store's evaluations say when they pool several campaigns, and a
+// mistyped --campaign gets the nearest name.
+TEST(ExportCli, FittingAStoreOfSeveralCampaignsWarnsAndATypoGetsASuggestion) {
+  CliWorkspace work;
+  write_store(work.file("a.db"));
+  for (const char* command : {"fit", "optimize", "predict"}) {
+    const CliResult pooled = work.run({command, "--store", "a.db"});
+    EXPECT_NE(pooled.err.find("warning: a.db holds 2 campaigns (paper-350, "), std::string::npos)
+        << command << ": " << pooled.err;
+    EXPECT_NE(pooled.err.find("give --campaign NAME"), std::string::npos) << pooled.err;
+    const CliResult typo = work.run({command, "--store", "a.db", "--campaign", "paper-305"});
+    EXPECT_EQ(typo.exit_status, 1) << command;
+    EXPECT_NE(typo.err.find("no campaign 'paper-305' in a.db (did you mean 'paper-350'?)"),
+              std::string::npos)
+        << command << ": " << typo.err;
+  }
 }
 
 TEST(ExportCli, ImportWithCampaignOverridesTheExportsCampaignsAndOldTablesStillImport) {

@@ -1,0 +1,25 @@
+// Files the commands write at a path the user gives (--out): never the store they read, and a
+// report either complete or not there at all.
+//
+// Example:
+//   refuse_store_as_output("report.html", "study.db", "--out");  // throws if it is the store
+//   write_replacing("report.html", "<html></html>");  // a fresh temporary, renamed over it
+#pragma once
+
+#include <string>
+
+namespace pantopt::app {
+
+// Throws pantopt::Error naming `option` when `out` is the store itself or one of its companion
+// files (SQLite's -wal, -shm and -journal, pantopt's run lock .lock), by name or through a link:
+// writing there would destroy the evaluations.
+void refuse_store_as_output(const std::string& out, const std::string& store_path,
+                            const std::string& option);
+
+// Writes `text` to `out`. Into a regular file (or a new one): through a new temporary file in the
+// same folder (a fresh name, so no file or link already there is followed) renamed over `out`
+// once complete; on failure the temporary is removed and `out` is as it was. Into anything else
+// that exists (/dev/stdout, a FIFO): directly. Throws pantopt::Error with the reason.
+void write_replacing(const std::string& out, const std::string& text);
+
+}  // namespace pantopt::app
