@@ -4,10 +4,10 @@
 // "evaluations": [...]} with one app/evaluation_json.hpp object per row. Rows keep the store's
 // order; export -> import into a new store -> export gives the same bytes.
 #include <CLI/CLI.hpp>
-#include <fstream>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "pantopt/app/commands.hpp"
 #include "pantopt/app/evaluation_json.hpp"
@@ -59,11 +59,9 @@ void run_export(const ExportOptions& options) {
     if (!std::cout) throw Error("writing the export to stdout failed");
     return;
   }
-  std::ofstream out(options.out_path, std::ios::binary | std::ios::trunc);
-  if (!out) throw Error(options.out_path + ": cannot write the export");
-  write_export(out, rows, options.format);
-  out.close();
-  if (!out) throw Error(options.out_path + ": writing the export failed");
+  std::ostringstream text;
+  write_export(text, rows, options.format);
+  write_replacing(options.out_path, text.str());
 }
 
 }  // namespace

@@ -7,7 +7,6 @@
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <system_error>
 #include <vector>
 
@@ -21,7 +20,7 @@ namespace {
 bool same_file(const fs::path& a, const fs::path& b) {
   std::error_code ec;
   if (fs::exists(a, ec) && fs::exists(b, ec)) return fs::equivalent(a, b, ec) && !ec;
-  return fs::weakly_canonical(a, ec) == fs::weakly_canonical(b, ec);
+  return fs::weakly_canonical(fs::absolute(a), ec) == fs::weakly_canonical(fs::absolute(b), ec);
 }
 
 // Writes all of text to fd; false with errno set on failure.
@@ -40,8 +39,12 @@ bool write_all(int fd, const std::string& text) {
 
 void refuse_store_as_output(const std::string& out, const std::string& store_path,
                             const std::string& option) {
+  // SQLite and the run lock name the companion files after the store's real path (links
+  // resolved): a store reached through a link has them beside its target.
+  std::error_code ec;
+  const std::string real_store = fs::weakly_canonical(fs::absolute(store_path), ec).string();
   for (const char* suffix : {"", "-wal", "-shm", "-journal", ".lock"})
-    if (same_file(out, store_path + suffix))
+    if (same_file(out, store_path + suffix) || (!ec && same_file(out, real_store + suffix)))
       throw Error(option + " '" + out + "' is the store " + store_path +
                   (*suffix ? std::string(" (its ") + suffix + " file)" : std::string()) +
                   ": writing there would destroy its evaluations; give another file");
@@ -49,12 +52,20 @@ void refuse_store_as_output(const std::string& out, const std::string& store_pat
 
 void write_replacing(const std::string& out, const std::string& text) {
   struct stat existing {};
-  if (::stat(out.c_str(), &existing) == 0 && !S_ISREG(existing.st_mode)) {
-    if (S_ISDIR(existing.st_mode)) throw Error(out + " is a directory; give a file name");
-    std::ofstream direct(out, std::ios::binary);
-    direct << text;
-    direct.close();
-    if (!direct) throw Error("cannot write to " + out + ": " + std::strerror(errno));
+  const bool exists = ::lstat(out.c_str(), &existing) == 0;
+  if (exists && S_ISDIR(existing.st_mode)) throw Error(out + " is a directory; give a file name");
+  if (exists && !S_ISREG(existing.st_mode)) {
+    // A link (written through, as a shell's > would), a device, a FIFO: opened as it is, never
+    // created or replaced; O_NONBLOCK so that a FIFO without a reader fails instead of hanging.
+    const int fd = ::open(out.c_str(), O_WRONLY | O_NOCTTY | O_CLOEXEC | O_NONBLOCK);
+    if (fd < 0) throw Error("cannot write to " + out + ": " + std::strerror(errno));
+    struct stat target {};
+    const bool regular = ::fstat(fd, &target) == 0 && S_ISREG(target.st_mode);
+    const bool written = ::fcntl(fd, F_SETFL, 0) == 0 && (!regular || ::ftruncate(fd, 0) == 0) &&
+                         write_all(fd, text);
+    const int error = errno;
+    ::close(fd);
+    if (!written) throw Error("cannot write to " + out + ": " + std::strerror(error));
     return;
   }
   const fs::path target(out);
@@ -67,10 +78,15 @@ void write_replacing(const std::string& out, const std::string& text) {
     throw Error("cannot write " + out + ": cannot create a file in " + folder.string() + ": " +
                 std::strerror(errno));
   const std::string temporary(buffer.data());
-  // mkstemp makes the file 0600; a report gets the permissions any new file would.
-  const mode_t mask = ::umask(0);
-  ::umask(mask);
-  const bool complete = write_all(fd, text) && ::fchmod(fd, 0666 & ~mask) == 0 && ::fsync(fd) == 0;
+  // mkstemp makes the file 0600: a replaced file keeps its mode, a new one gets what any new file
+  // would (0666 less the umask; pantopt's commands run on one thread here).
+  mode_t mode = existing.st_mode & 07777;
+  if (!exists) {
+    const mode_t mask = ::umask(0);
+    ::umask(mask);
+    mode = 0666 & ~mask;
+  }
+  const bool complete = write_all(fd, text) && ::fchmod(fd, mode) == 0 && ::fsync(fd) == 0;
   const int error = errno;
   ::close(fd);
   std::error_code ec;

@@ -17,9 +17,11 @@ void refuse_store_as_output(const std::string& out, const std::string& store_pat
                             const std::string& option);
 
 // Writes `text` to `out`. Into a regular file (or a new one): through a new temporary file in the
-// same folder (a fresh name, so no file or link already there is followed) renamed over `out`
-// once complete; on failure the temporary is removed and `out` is as it was. Into anything else
-// that exists (/dev/stdout, a FIFO): directly. Throws pantopt::Error with the reason.
+// same folder (a fresh name: nothing already there is followed or truncated) renamed over `out`
+// once complete, the replaced file's mode kept; on failure the temporary is removed and `out` is
+// as it was. Into a link (followed, as a shell's > would), a device (/dev/stdout) or a FIFO with
+// a reader: directly, never replacing it. Throws pantopt::Error with the reason (a directory, a
+// FIFO without a reader, a folder that cannot be written).
 void write_replacing(const std::string& out, const std::string& text);
 
 }  // namespace pantopt::app

@@ -35,7 +35,7 @@ std::string outputs_to_json(const Evaluation& evaluation, const std::string& pat
   nlohmann::json outputs = nlohmann::json::object();
   for (const auto& [name, value] : evaluation.outputs) {
     require_finite(value, ("output '" + name + "'").c_str(), evaluation, path);
-    outputs[name] = value;
+    outputs[valid_utf8(name)] = value;  // a table's column name may be any bytes
   }
   return outputs.dump();
 }

@@ -92,14 +92,14 @@ std::string network_file_system_of(const std::string& path) {
 }
 
 RunLock RunLock::acquire(const std::string& store_path) {
-  const std::string network = network_file_system_of(store_path);
+  const std::string real = real_store_path(store_path).string();
+  const std::string named = store_path + (real == store_path ? "" : " (" + real + ")");
+  const std::string network = network_file_system_of(real);  // where the link leads
   if (!network.empty())
-    throw Error("the store " + store_path + " is on a network file system (" + network +
+    throw Error("the store " + named + " is on a network file system (" + network +
                 "), where SQLite's WAL journal and file locks are unsafe: put the store on a "
                 "local disk of the host running pantopt (e.g. /var/tmp/$USER/study.db); the run "
                 "directories ([campaign] work_dir) may stay on the shared file system");
-  const std::string real = real_store_path(store_path).string();
-  const std::string named = store_path + (real == store_path ? "" : " (" + real + ")");
   return lock_file(real + ".lock", [&](const std::string& holder) {
     return "the store " + named + " is in use by another pantopt run (" + holder +
            "); wait for it to finish or stop it, then run again";

@@ -136,8 +136,10 @@ Verification verify(const optimize::Optimum& estimate, const EvaluatedPairs& pai
 
   // The evaluated angle nearest the estimate among those within tolerance that keep inside the
   // window as the answer would be reported there (EqualisationSolver::at: the surrogates' contact
-  // forces, denoised with a nugget, robust_k included): an angle outside it does not verify a
-  // feasible estimate, however near it lies, since the answer would be that infeasible angle.
+  // forces, denoised with a nugget, robust_k included): an angle outside it does not verify an
+  // estimate inside the window, however near it lies, since the answer would be that infeasible
+  // angle. On an active limit the estimate sits on the window's edge, and an evaluated angle next
+  // to it lies on either side by round-off or noise: the nearest one within tolerance counts.
   std::vector<std::pair<double, double>> within_tol;  // (|c - estimate|, c)
   for (const auto& pair : pairs) {
     const double distance = std::abs(pair.first - estimate.angle_deg);
@@ -148,25 +150,30 @@ Verification verify(const optimize::Optimum& estimate, const EvaluatedPairs& pai
     return v;
   }
   std::sort(within_tol.begin(), within_tol.end());
+  const bool on_limit = window_limit_active(estimate);
   const optimize::EqualisationSolver report(equalisation, mismatch.down(), mismatch.up());
-  std::optional<double> inside;
+  const auto inside_window = [&](double angle) {
+    return angle >= equalisation.angle_min_deg && angle <= equalisation.angle_max_deg &&
+           report.at(angle).feasible;  // at() refuses an angle beyond the bounds (imported rows)
+  };
+  std::optional<double> chosen;
   for (const auto& [distance, angle] : within_tol)
-    if (report.at(angle).feasible) {
-      inside = angle;
+    if (on_limit || inside_window(angle)) {
+      chosen = angle;
       break;
     }
-  if (!inside) {
+  if (!chosen) {
     v.verdict = VerificationVerdict::candidate_outside_window;
     return v;
   }
-  const double candidate = *inside;
+  const double candidate = *chosen;
   const auto& uplifts = pairs.at(candidate);
   const auto at_candidate = mismatch.predict(candidate);
   // With a nugget the surrogates' mean at c is the denoised mismatch there; without one it equals
   // the evaluated mismatch.
   const double mismatch_N = v.noise_floor_deg > 0.0 ? at_candidate.mean_N : uplifts[0] - uplifts[1];
   double error_deg = std::abs(candidate - estimate.angle_deg);
-  if (!window_limit_active(estimate)) {
+  if (!on_limit) {
     double slope_N_per_deg = std::abs(at_candidate.slope_N_per_deg);
     slope_N_per_deg = std::min(
         slope_N_per_deg,

@@ -1,8 +1,9 @@
 // Verification: is a surrogate estimate of the equalisation angle confirmed by an angle evaluated
 // in both directions? The campaign stops on a verified estimate; the answer is the evaluated angle.
 //
-//  - feasible estimate: the evaluated angle c nearest to it must lie within tolerance and inside
-//    the window as the answer there is reported (EqualisationSolver::at), with the
+//  - feasible estimate: the evaluated angle c nearest to it must lie within tolerance and, unless
+//    a window limit is active, inside the window as the answer there is reported
+//    (EqualisationSolver::at; the nearest such angle), with the
 //    mismatch over the slope at c within tolerance too (unless a window limit is active, where
 //    the mismatch need not vanish): the evaluated mismatch, or with noisy evaluations (a Kriging
 //    nugget) the surrogates' denoised one there, over the smaller of the surrogates' slope at c
@@ -54,7 +55,7 @@ enum class VerificationVerdict {
   verified,
   nothing_evaluated,         // no angle was evaluated in both directions
   candidate_too_far,         // feasible: the nearest evaluated angle lies beyond tolerance
-  candidate_outside_window,  // feasible: every evaluated angle within tolerance breaks the window
+  candidate_outside_window,  // feasible, no limit active: each angle within tolerance breaks it
   mismatch_too_large,        // feasible: its mismatch over the slope exceeds tolerance
   root_sd_too_large,         // feasible: the root's sd exceeds the accepted sd
   violation_above_least,     // infeasible: the evaluated least violation exceeds the accepted

@@ -2,6 +2,8 @@
 // extra outputs, component loads, times, run directories, full fingerprints) in CSV and JSON, and
 // the round trip export -> import into a new store -> export giving the same bytes; status --json
 // lists the same fields.
+#include <sys/stat.h>
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -202,6 +204,44 @@ TEST(ExportCli, AnOutputNamingTheStoreIsRefusedAndTheStoreIsKept) {
       EXPECT_EQ(read_text(work.file("a.db")), before) << command << " " << out;
     }
   EXPECT_EQ(work.run({"status", "--store", "a.db"}).exit_status, 0);
+}
+
+// --out: a regular file is replaced whole, keeping its mode; a link is written through and kept;
+// a FIFO without a reader and a directory are errors (no hang); and a store reached through a
+// link has its companion files beside its target, refused there too.
+TEST(ExportCli, OutReplacesAFileWholeWritesThroughALinkAndNeverHangsOnAFifo) {
+  namespace fs = std::filesystem;
+  CliWorkspace work;
+  write_store(work.file("a.db"));
+  const CliResult expected = work.run({"export", "--store", "a.db"});
+  ASSERT_EQ(expected.exit_status, 0) << expected.err;
+
+  work.write("old.csv", "old\n");
+  fs::permissions(work.file("old.csv"), fs::perms(0640));
+  ASSERT_EQ(work.run({"export", "--store", "a.db", "--out", "old.csv"}).exit_status, 0);
+  EXPECT_EQ(read_text(work.file("old.csv")), expected.out);
+  EXPECT_EQ(fs::status(work.file("old.csv")).permissions() & fs::perms::all, fs::perms(0640));
+
+  work.write("target.csv", "");
+  fs::create_symlink("target.csv", work.file("link.csv"));
+  ASSERT_EQ(work.run({"export", "--store", "a.db", "--out", "link.csv"}).exit_status, 0);
+  EXPECT_TRUE(fs::is_symlink(work.file("link.csv")));
+  EXPECT_EQ(read_text(work.file("target.csv")), expected.out);
+
+  ASSERT_EQ(::mkfifo(work.file("fifo").c_str(), 0600), 0);
+  const CliResult fifo = work.run({"export", "--store", "a.db", "--out", "fifo"});
+  EXPECT_EQ(fifo.exit_status, 1);
+  EXPECT_NE(fifo.err.find("cannot write to fifo"), std::string::npos) << fifo.err;
+  fs::create_directory(work.file("folder"));
+  EXPECT_NE(work.run({"export", "--store", "a.db", "--out", "folder"}).err.find("is a directory"),
+            std::string::npos);
+
+  fs::create_symlink("a.db", work.file("store-link.db"));
+  const CliResult lock = work.run({"export", "--store", "store-link.db", "--out", "a.db.lock"});
+  EXPECT_EQ(lock.exit_status, 1);
+  EXPECT_NE(lock.err.find("is the store store-link.db (its .lock file)"), std::string::npos)
+      << lock.err;
+  EXPECT_FALSE(fs::exists(work.file("a.db.lock")));
 }
 
 // The commands that fit a store's evaluations say when they pool several campaigns, and a

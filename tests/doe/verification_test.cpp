@@ -93,6 +93,10 @@ TEST(Verification, AnEvaluatedAngleOutsideTheWindowDoesNotVerifyAFeasibleEstimat
   EXPECT_EQ(v.verdict, VerificationVerdict::verified);
   ASSERT_TRUE(v.verified());
   EXPECT_DOUBLE_EQ(*v.angle_deg, 4.965);
+  // An evaluated angle beyond the problem's angle bounds (an imported row) is not a candidate.
+  optimize::EqualisationProblem narrow = window_up_to_110_1();
+  narrow.angle_max_deg = 5.01;
+  EXPECT_DOUBLE_EQ(*verify(estimate_at(5.0, 0.01), pairs, mismatch, narrow, kTol).angle_deg, 4.965);
   // In an open window the nearer one verifies.
   EXPECT_DOUBLE_EQ(*verify(estimate_at(5.0, 0.01), pairs, mismatch, open_window(), kTol).angle_deg,
                    5.03);
@@ -148,23 +152,28 @@ TEST(Verification, NothingEvaluatedInBothDirectionsVerifiesNothing) {
 TEST(Verification, AnActiveWindowLimitSkipsTheMismatchTerm) {
   const Lines lines;
   const MismatchModel mismatch(lines.down, lines.up, {});
-  // The estimate sits on the window's lower limit (upstream contact 109.9 N): the mismatch need
-  // not vanish there, so 0.6 N (0.1 deg over the slope) does not reject it; only |c - x| counts.
-  // At 5.02 deg the contacts are 110.68 N (80 + 10 + 4 x + 0.6) and 109.96 N: inside the window.
+  // The estimate sits on the window's lower limit (downstream contact 110 N): the mismatch need
+  // not vanish there, so 0.6 N (0.1 deg over the slope) does not reject it; only |c - x| counts,
+  // though the pair at 5.02 deg lies just outside (upstream 80 + 40 - 2 x = 109.96 N): next to a
+  // limit an evaluated angle lies on either side of it.
   optimize::EqualisationProblem problem;
-  problem.window = {109.9, 180.0, false};
+  problem.window = {110.0, 180.0, false};
   auto estimate = estimate_at(5.0, 0.01);
   estimate.window = problem.window;
-  estimate.down.contact_N = 150.0;
-  estimate.up.contact_N = 109.9;
+  estimate.down.contact_N = 110.0;
+  estimate.up.contact_N = 150.0;
   const auto v = verify(estimate, lines.pair_at(5.02, 0.6), mismatch, problem, kTol);
   EXPECT_EQ(v.verdict, VerificationVerdict::verified);
   ASSERT_TRUE(v.verified());
   EXPECT_NEAR(v.error_deg, 0.02, 1e-9);
-  // The same pair, the limit not active: rejected on the mismatch.
+  // The same pair, no limit active: outside this window it verifies nothing; in an open one it is
+  // rejected on the mismatch.
   EXPECT_EQ(
       verify(estimate_at(5.0, 0.01), lines.pair_at(5.02, 0.6), mismatch, problem, kTol).verdict,
-      VerificationVerdict::mismatch_too_large);
+      VerificationVerdict::candidate_outside_window);
+  EXPECT_EQ(verify(estimate_at(5.0, 0.01), lines.pair_at(5.02, 0.6), mismatch, open_window(), kTol)
+                .verdict,
+            VerificationVerdict::mismatch_too_large);
 }
 
 // Contacts 80 + uplift in a 104-106 N window. At 1 deg the evaluated pair {30, 20} N breaks it by

@@ -6,7 +6,9 @@
 // The loops below vectorise only with -fno-math-errno (sqrt) and, for GCC, -fopenmp-simd (the
 // pragmas), both set on this file alone by the layer's CMakeLists.txt. Other compilers and
 // platforms get the same loops, vectorised as far as they can.
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && defined(__GLIBC__)
+// target_clones("arch=x86-64-v3") needs GCC 11; libmvec ships with glibc on x86-64 (2.22 on).
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && __GNUC__ >= 11 && \
+    defined(__GLIBC__)
 // glibc declares libmvec's vector variants of exp only under -ffast-math; this declaration makes
 // them known with exact IEEE semantics kept everywhere else (libmvec: _ZGVbN2v_exp for SSE2,
 // _ZGVdN4v_exp for AVX2, linked through libm).
