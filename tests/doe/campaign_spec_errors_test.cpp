@@ -251,6 +251,28 @@ TEST(CampaignSpecErrors, DirectionNamesTakeOnlyTheTwoDirections) {
             "'upstream'?)");
 }
 
+TEST(CampaignSpecErrors, DirectionNamesMustDiffer) {
+  const std::string text =
+      replaced(kGood, "kind = \"model\"",
+               "kind = \"command\"\nargv = [\"run\", \"{direction}\"]\n"
+               "direction_names = { downstream = \"same\", upstream = \"same\" }");
+  EXPECT_EQ(error_of(text),
+            "paper-350.toml:13: [evaluator] direction_names: downstream and upstream are both "
+            "'same': {direction} would not tell the pipeline which one to run");
+}
+
+// Without `store`, the name gives the store's file beside the campaign file.
+TEST(CampaignSpecErrors, ANameThatCannotNameTheDefaultStoreIsRefused) {
+  for (const char* name : {"../../escaped", "sub/x", ".", ".hidden"})
+    EXPECT_NE(
+        error_of(replaced(kGood, "name = \"paper-350\"", std::string("name = \"") + name + "\""))
+            .find("paper-350.toml:2: [campaign] name '"),
+        std::string::npos)
+        << name;
+  EXPECT_EQ(error_of(replaced(kGood, "name = \"paper-350\"", "name = \"sub/x\"\nstore = \"x.db\"")),
+            "(no error)");
+}
+
 TEST(CampaignSpecErrors, TomlSyntaxErrorsGiveLineAndColumn) {
   const std::string message = error_of(replaced(kGood, "speed_kmh = 350", "speed_kmh = = 350"));
   EXPECT_EQ(message.rfind("paper-350.toml:6:", 0), 0u) << message;

@@ -19,6 +19,14 @@ void read_campaign_table(const TomlTable& t, const std::string& dir, CampaignSpe
   for (unsigned char c : spec.name)
     if (c < 0x20 || c == 0x7f)
       t.fail_at("name", "name must not hold control characters (newlines, tabs, escapes)");
+  // Without `store` the name is the store's file name in the campaign file's folder: it must not
+  // lead elsewhere ("../x", "sub/x") or hide the file ("." gives "..db").
+  if (!t.string("store") &&
+      (spec.name.find_first_of("/\\") != std::string::npos || spec.name.front() == '.'))
+    t.fail_at("name", "name '" + spec.name +
+                          "' cannot name the default store file <name>.db beside the campaign "
+                          "file (it holds a '/' or '\\' or starts with '.'): give `store = "
+                          "\"FILE.db\"` too, or another name");
   const std::string store = t.string("store").value_or(spec.name + ".db");
   if (store.empty()) t.fail_at("store", "store must name a file");
   spec.store_path = absolute_path(dir, store);

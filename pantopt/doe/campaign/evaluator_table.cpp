@@ -51,6 +51,11 @@ CommandSettings read_command(const TomlTable& t, const std::string& dir) {
       command.direction_names[index(d)] = *name;
     }
   }
+  // {direction} is how the pipeline tells the directions apart.
+  if (command.direction_names[0] == command.direction_names[1])
+    t.fail_at("direction_names", "direction_names: downstream and upstream are both '" +
+                                     command.direction_names[0] +
+                                     "': {direction} would not tell the pipeline which one to run");
 
   // The rules of core/command_limits.hpp, with the key's line.
   const auto checked = [&t](const char* key, const auto& check) {
