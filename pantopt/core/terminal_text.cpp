@@ -4,15 +4,19 @@
 
 namespace pantopt {
 
+std::string escaped_byte(unsigned char byte) {
+  char escaped[5];
+  std::snprintf(escaped, sizeof escaped, "\\x%02x", byte);
+  return escaped;
+}
+
 std::string terminal_text(std::string_view text, bool keep_newlines) {
   std::string out;
   out.reserve(text.size());
   for (const char c : text) {
     const auto byte = static_cast<unsigned char>(c);
     if ((byte < 0x20 && !(keep_newlines && c == '\n')) || byte == 0x7f) {
-      char escaped[5];
-      std::snprintf(escaped, sizeof escaped, "\\x%02x", byte);
-      out += escaped;
+      out += escaped_byte(byte);
     } else {
       out += c;
     }

@@ -23,6 +23,9 @@ namespace pantopt {
 // With keep_newlines, '\n' is kept (for multi-line messages); every other control byte is escaped.
 std::string terminal_text(std::string_view text, bool keep_newlines = false);
 
+// The escape terminal_text() writes for one byte: "\xNN" (also valid_utf8()'s, utf8_text.hpp).
+std::string escaped_byte(unsigned char byte);
+
 // Values of more than this many bytes are quoted by their first kQuotedValueMaxBytes (cut back to
 // the start of a UTF-8 character) and their size.
 inline constexpr std::size_t kQuotedValueMaxBytes = 60;

@@ -1,6 +1,6 @@
 #include "pantopt/core/utf8_text.hpp"
 
-#include <cstdio>
+#include "pantopt/core/terminal_text.hpp"
 
 namespace pantopt {
 
@@ -46,9 +46,7 @@ std::string valid_utf8(std::string_view text) {
       out.append(text.substr(i, length));
       i += length;
     } else {
-      char escaped[5];
-      std::snprintf(escaped, sizeof escaped, "\\x%02x", static_cast<unsigned char>(text[i]));
-      out += escaped;
+      out += escaped_byte(static_cast<unsigned char>(text[i]));
       ++i;
     }
   }
