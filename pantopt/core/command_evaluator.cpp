@@ -186,6 +186,35 @@ std::string CommandEvaluator::program_problem() const {
   return {};
 }
 
+std::string CommandEvaluator::point_input_problem(bool several_speeds) const {
+  // Each placeholder expanded to a marker of its own name: the markers left show which are used.
+  Values markers;
+  for (const std::string& name : command_placeholders()) markers[name] = "\x01" + name + "\x02";
+  std::string expanded;
+  for (const std::string& arg : settings_.argv) expanded += expand(arg, markers, "command argv");
+  for (const auto& [name, value] : expand_env(settings_, markers)) expanded += value;
+  const auto used = [&](const std::string& name) {
+    return expanded.find(markers.at(name)) != std::string::npos;
+  };
+  if (used("point_id") || used("run_dir")) return {};
+  // (placeholder, an argument passing it)
+  std::vector<std::pair<std::string, std::string>> missing;
+  if (!used("angle_deg")) missing.emplace_back("{angle_deg}", "--angle={angle_deg}");
+  if (!used("direction")) missing.emplace_back("{direction}", "--direction={direction}");
+  if (several_speeds && !used("speed_kmh"))
+    missing.emplace_back("{speed_kmh}", "--speed={speed_kmh}");
+  if (missing.empty()) return {};
+  std::string list;
+  for (std::size_t i = 0; i < missing.size(); ++i)
+    list += (i == 0 ? "" : i + 1 == missing.size() ? " or " : ", ") + missing[i].first;
+  return "neither argv nor env passes " + list +
+         " to the program, so every point would run the same command and return the same "
+         "uplift; add it to argv (e.g. \"" +
+         missing.front().second +
+         "\") or to an env value ({point_id} or {run_dir} name the whole point, for a pipeline "
+         "that reads it from there)";
+}
+
 std::vector<std::string> CommandEvaluator::expand_argv(const DesignPoint& point,
                                                        const EvaluationContext& context) const {
   const Values values = placeholder_values(settings_, point, context);

@@ -21,9 +21,10 @@
 // removed stdout.txt or a result file over kMaxResultBytes fails the attempt naming it; of stdout,
 // the last kMaxResultBytes are read). The object must
 // hold a finite number "uplift_N" or a "components" object (below); "baffle_lift_N" fills
-// Evaluation::baffle_lift_N, other numeric top-level members go to Evaluation::outputs and a
-// "components" object is kept as JSON text. NaN/Infinity (as Python's json writes them) are
-// recognised and reported as not finite.
+// Evaluation::baffle_lift_N, other numeric top-level members go to Evaluation::outputs (except
+// those named like a table column, is_table_column() in evaluation_csv.hpp, which are ignored)
+// and a "components" object is kept as JSON text. NaN/Infinity (as Python's json writes them)
+// and numbers beyond a double's range (1e400) are recognised and reported as not finite.
 //
 // A result with a "components" object of loads ({name: {Fx_N, Fz_N, My_Nm}}) and no "uplift_N" has
 // status ok and uplift_N empty (so Evaluation::ok() is false until the uplift is filled in): wrap
@@ -103,6 +104,11 @@ class CommandEvaluator : public Evaluator, public BatchCommand {
   // perl, Rscript, ...) its script argv[1] must exist. Arguments with per-point placeholders
   // ({run_dir}, {angle_deg}, ...) and relative paths (to the run directory) are not checked.
   std::string program_problem() const;
+  // Pre-flight: "" when argv and env tell the program the point: its angle and direction, and
+  // with several_speeds its speed ({angle_deg}, {direction}, {speed_kmh}; {point_id} or {run_dir}
+  // name the whole point and stand for any of them); else which are missing and why that
+  // matters (without {direction}, both directions would run one command and give one uplift).
+  std::string point_input_problem(bool several_speeds) const;
 
   // The command line evaluate() runs for that point.
   std::vector<std::string> expand_argv(const DesignPoint& point,

@@ -188,7 +188,7 @@ class RowParser {
       if (attempt) e.attempt = static_cast<int>(*attempt);
     }
     for (const std::string& column : names_) {
-      if (is_fixed(column)) continue;
+      if (is_table_column(column)) continue;
       if (const std::optional<double> value = optional_number(row, column))
         e.outputs[column] = *value;
     }
@@ -196,12 +196,6 @@ class RowParser {
   }
 
  private:
-  static bool is_fixed(const std::string& column) {
-    for (const char* fixed : kFixedColumns)
-      if (column == fixed) return true;
-    return false;
-  }
-
   bool has(const char* column) const { return columns_.count(column) > 0; }
 
   std::string at(int line) const { return name_ + ":" + std::to_string(line) + ": "; }
@@ -282,6 +276,12 @@ std::vector<Evaluation> read_evaluations_csv(const std::string& path) {
   return evaluations;
 }
 
+bool is_table_column(const std::string& name) {
+  for (const char* fixed : kFixedColumns)
+    if (name == fixed) return true;
+  return false;
+}
+
 namespace {
 
 // The output columns of the rows (sorted); throws for an output named like a fixed column.
@@ -289,10 +289,9 @@ std::set<std::string> output_columns(const std::vector<const Evaluation*>& evalu
   std::set<std::string> outputs;
   for (const Evaluation* e : evaluations) {
     for (const auto& entry : e->outputs) {
-      for (const char* fixed : kFixedColumns)
-        if (entry.first == fixed)
-          throw Error("cannot write " + e->point.describe() + " as CSV: its output '" +
-                      entry.first + "' has the name of a fixed column");
+      if (is_table_column(entry.first))
+        throw Error("cannot write " + e->point.describe() + " as CSV: its output '" + entry.first +
+                    "' has the name of a fixed column");
       outputs.insert(entry.first);
     }
   }

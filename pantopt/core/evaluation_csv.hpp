@@ -61,4 +61,8 @@ void write_stored_evaluations_csv(std::ostream& out, const std::vector<StoredEva
 // a quote or a line break, or starts or ends with a blank; as it is otherwise.
 std::string csv_field(const std::string& text);
 
+// True when `name` is one of the tables' own columns (direction, angle_deg, speed_kmh, uplift_N,
+// baffle_lift_N, source and the export's columns above): no further output may be named so.
+bool is_table_column(const std::string& name);
+
 }  // namespace pantopt

@@ -15,6 +15,7 @@ pantopt_layer(doe
     campaign_setup.cpp
     contour_criterion.cpp
     design.cpp
+    design_check.cpp
     detail/campaign_steps.cpp
     detail/speed_batch.cpp
     direction_models.cpp

@@ -67,6 +67,44 @@ TEST(Preflight, AWindowNoContactForceMeetsIsRefused) {
   EXPECT_FALSE(std::filesystem::exists(work.file(campaign.store())));
 }
 
+// A design whose evaluations no fit could use, whatever they return.
+TEST(Preflight, ADesignTheSurrogatesCannotBeFittedToIsRefused) {
+  CliWorkspace work;
+  work.write("truth.py", pipeline_script(""));
+  CampaignText one_angle;
+  one_angle.design_angles_deg = "[0]";
+  work.write("one.toml", one_angle.text());
+  const CliResult r = work.run({"run", "one.toml"});
+  EXPECT_EQ(r.exit_status, 1);
+  EXPECT_NE(r.err.find("one.toml: [design] the initial design (1 angle(s)) cannot be fitted by "
+                       "the [surrogate] settings: too few evaluations to fit the downstream model "
+                       "at 350 km/h: 1 distinct baffle angle(s), need at least 2"),
+            std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find("(pre-flight check: nothing was evaluated)"), std::string::npos) << r.err;
+
+  // Quadratic in speed from the design's two speeds: never identified.
+  CampaignText quadratic;
+  quadratic.speed_kmh = "[300, 350, 400]";
+  quadratic.extra_argv = ", \"{speed_kmh}\"";
+  work.write("quadratic.toml", quadratic.text() + "\n[surrogate]\nmodel = \"quadratic\"\n");
+  const CliResult q = work.run({"run", "quadratic.toml"});
+  EXPECT_EQ(q.exit_status, 1);
+  EXPECT_NE(q.err.find("quadratic.toml: [design] the initial design (3 angle(s), evaluated at the "
+                       "lowest and the highest speed) cannot be fitted by the [surrogate] "
+                       "settings: a quadratic least-squares model over angle and speed needs "
+                       "evaluations at three speeds or more"),
+            std::string::npos)
+      << q.err;
+  EXPECT_EQ(starts(work), 0);
+  EXPECT_FALSE(std::filesystem::exists(work.file(one_angle.store())));
+
+  // Enough angles for a quadratic at one speed: the campaign runs.
+  CampaignText three_angles;
+  work.write("three.toml", three_angles.text() + "\n[surrogate]\nmodel = \"quadratic\"\n");
+  EXPECT_EQ(work.run({"run", "three.toml"}).exit_status, 0);
+}
+
 TEST(Preflight, ASmokeTestStopsAfterOneFailedPoint) {
   CliWorkspace work;
   work.write("truth.py", pipeline_script("sys.exit('no licence for the solver')"));

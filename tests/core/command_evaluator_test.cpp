@@ -177,6 +177,9 @@ TEST(CommandEvaluator, NonFiniteOrMissingUpliftIsAFailure) {
             "the result has neither \"uplift_N\" nor a \"components\" object");
   EXPECT_EQ(message_for(R"({"uplift_N": "12"})"), "\"uplift_N\" is a string, not a number");
   EXPECT_EQ(message_for(R"({"uplift_N": null})"), "\"uplift_N\" is null, not a number");
+  // Valid JSON that no double holds.
+  EXPECT_EQ(message_for(R"({"uplift_N": 1e400})"), "\"uplift_N\" is not finite (1e400)");
+  EXPECT_EQ(message_for(R"({"uplift_N": -2.5E+999})"), "\"uplift_N\" is not finite (-2.5E+999)");
 }
 
 TEST(CommandEvaluator, NonFiniteExtraOutputsAreSkippedWithANote) {
@@ -187,6 +190,31 @@ TEST(CommandEvaluator, NonFiniteExtraOutputsAreSkippedWithANote) {
   ASSERT_TRUE(e.ok()) << e.message;
   EXPECT_TRUE(e.outputs.empty());
   EXPECT_EQ(e.message, "\"drag_N\" is not finite (NaN): ignored");
+
+  // A number beyond a double's range is the same; one below it is 0; the others are kept.
+  const Evaluation huge =
+      run(settings_for(dir.script("huge.sh",
+                                  "echo '{\"uplift_N\": 2, \"drag_N\": 1e400, "
+                                  "\"tiny\": 1e-400, \"lift\": [1e400], \"cl\": 0.5}'\n"),
+                       dir),
+          dir);
+  ASSERT_TRUE(huge.ok()) << huge.message;
+  EXPECT_EQ(huge.uplift_N, 2.0);
+  EXPECT_EQ(huge.outputs, (std::map<std::string, double>{{"cl", 0.5}, {"tiny", 0.0}}));
+  EXPECT_EQ(huge.message, "\"drag_N\" is not finite (1e400): ignored");
+}
+
+TEST(CommandEvaluator, MembersNamedLikeATableColumnAreNotOutputs) {
+  ScratchDir dir;
+  const std::string script =
+      dir.script("eval.sh",
+                 "echo '{\"uplift_N\": 2, \"angle_deg\": 5, \"speed_kmh\": 350, \"status\": 1, "
+                 "\"baffle_lift_N\": 0.25, \"drag_N\": 3}'\n");
+  const Evaluation e = run(settings_for(script, dir), dir);
+  ASSERT_TRUE(e.ok()) << e.message;
+  EXPECT_EQ(e.outputs, (std::map<std::string, double>{{"drag_N", 3.0}}));
+  EXPECT_EQ(e.baffle_lift_N, 0.25);
+  EXPECT_EQ(e.message, "");
 }
 
 TEST(CommandEvaluator, TimeoutKillsTheWholeProcessGroup) {

@@ -10,18 +10,18 @@ namespace {
 
 // [evaluator] starts at line 9; the line under test is line 11.
 std::string command_campaign(const std::string& line) {
-  return "[campaign]\n"                                    // 1
-         "name = \"limits\"\n"                             // 2
-         "[problem]\n"                                     // 3
-         "angle_deg = [-17, 17]\n"                         // 4
-         "speed_kmh = 350\n"                               // 5
-         "static_uplift_N = 80\n"                          // 6
-         "window_N = [110, 180]\n"                         // 7
-         "\n"                                              // 8
-         "[evaluator]\n"                                   // 9
-         "kind = \"command\"\n"                            // 10
-         + line + "\n" +                                   // 11
-         "argv = [\"./pipeline.sh\", \"{angle_deg}\"]\n";  // 12
+  return "[campaign]\n"                                                     // 1
+         "name = \"limits\"\n"                                              // 2
+         "[problem]\n"                                                      // 3
+         "angle_deg = [-17, 17]\n"                                          // 4
+         "speed_kmh = 350\n"                                                // 5
+         "static_uplift_N = 80\n"                                           // 6
+         "window_N = [110, 180]\n"                                          // 7
+         "\n"                                                               // 8
+         "[evaluator]\n"                                                    // 9
+         "kind = \"command\"\n"                                             // 10
+         + line + "\n" +                                                    // 11
+         "argv = [\"./pipeline.sh\", \"{angle_deg}\", \"{direction}\"]\n";  // 12
 }
 
 std::string error_of(const std::string& text) {

@@ -1,9 +1,13 @@
 #include "pantopt/core/process/json_result.hpp"
 
 #include <cctype>
+#include <cerrno>
 #include <cmath>
+#include <cstdlib>
 #include <nlohmann/json.hpp>
 #include <optional>
+
+#include "pantopt/core/evaluation_csv.hpp"
 
 namespace pantopt {
 namespace {
@@ -15,6 +19,27 @@ using nlohmann::json;
 constexpr char kNonFinite[] = "\x01non-finite:";
 
 bool is_word_char(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; }
+
+bool is_number_char(char c) {
+  return std::isdigit(static_cast<unsigned char>(c)) || c == '-' || c == '+' || c == '.' ||
+         c == 'e' || c == 'E';
+}
+
+// The length of the number at text[i] when it is beyond the range of a double (1e400, which the
+// JSON grammar allows and a double cannot hold), else 0.
+std::size_t overflowing_number_length(std::string_view text, std::size_t i) {
+  const char c = text[i];
+  if (!(std::isdigit(static_cast<unsigned char>(c)) || c == '-')) return 0;
+  if (i > 0 && (is_word_char(text[i - 1]) || text[i - 1] == '.')) return 0;
+  std::size_t end = i + 1;
+  while (end < text.size() && is_number_char(text[end])) ++end;
+  const std::string token(text.substr(i, end - i));
+  char* parsed_end = nullptr;
+  errno = 0;
+  const double value = std::strtod(token.c_str(), &parsed_end);
+  const bool whole = parsed_end == token.c_str() + token.size();
+  return whole && errno == ERANGE && std::isinf(value) ? token.size() : 0;
+}
 
 std::string mark_non_finite(std::string_view text) {
   std::string out;
@@ -34,6 +59,11 @@ std::string mark_non_finite(std::string_view text) {
     if (c == '"') {
       in_string = true;
       out += c;
+      continue;
+    }
+    if (const std::size_t length = overflowing_number_length(text, i)) {
+      out += "\"\\u0001non-finite:" + std::string(text.substr(i, length)) + "\"";
+      i += length - 1;
       continue;
     }
     bool replaced = false;
@@ -102,7 +132,9 @@ std::string apply(const json& object, Evaluation& evaluation) {
   }
 
   for (const auto& [name, value] : object.items()) {
-    if (name == "uplift_N") continue;
+    // The store keeps the point's angle, direction and speed (and its own columns) itself; a
+    // pipeline echoing them must not add a second column of the name.
+    if (name == "uplift_N" || (name != "baffle_lift_N" && is_table_column(name))) continue;
     if (name == "components") {
       if (value.is_object())
         evaluation.components_json = value.dump();

@@ -14,6 +14,7 @@
 #include "pantopt/core/run_lock.hpp"
 #include "pantopt/doe/campaign_runner.hpp"
 #include "pantopt/doe/campaign_setup.hpp"
+#include "pantopt/doe/design_check.hpp"
 #include "pantopt/doe/evaluation_ledger.hpp"
 #include "pantopt/doe/speed_range_runner.hpp"
 #include "pantopt/doe/stored_results_check.hpp"
@@ -58,6 +59,18 @@ void preflight_checks(const CampaignSpec& spec) {
                   " km/h, which no contact force meets (it needs min < max and max > 0 N); "
                   "change the window or the speeds (pre-flight check: nothing was evaluated)");
   }
+  // 3. The surrogates can be fitted to the initial design, whatever its evaluations return.
+  std::vector<CampaignProblem> problems;
+  for (double speed_kmh : spec.problem.speeds_kmh)
+    problems.push_back(campaign_problem(spec, speed_kmh));
+  const std::string design_problem = initial_design_problem(problems);
+  if (!design_problem.empty())
+    throw Error(spec.file + ": [design] the initial design (" +
+                std::to_string(problems.front().initial_angles_deg.size()) + " angle(s)" +
+                (problems.size() > 1 ? ", evaluated at the lowest and the highest speed" : "") +
+                ") cannot be fitted by the [surrogate] settings: " + design_problem +
+                "; add angles to [design], or choose another [surrogate] model (pre-flight "
+                "check: nothing was evaluated)");
 }
 
 void smoke_test(const CampaignSpec& spec, EvaluationLedger& ledger) {

@@ -1,0 +1,60 @@
+#include "pantopt/doe/design_check.hpp"
+
+#include <algorithm>
+
+#include "pantopt/core/error.hpp"
+#include "pantopt/doe/speed_model.hpp"
+
+namespace pantopt::doe {
+namespace {
+
+// A stand-in uplift, N: smooth, different in each direction, crossing inside +-17 deg, and
+// scaled with the dynamic pressure like the real one (the model over speed fits U / q).
+double stand_in_uplift_N(double angle_deg, Direction direction, double speed_kmh) {
+  const double scale = (speed_kmh / 350.0) * (speed_kmh / 350.0);
+  const double curve = 0.01 * angle_deg * angle_deg;
+  return scale * (direction == Direction::downstream ? 13.0 + 3.5 * angle_deg + curve
+                                                     : 84.0 - 3.4 * angle_deg - curve);
+}
+
+}  // namespace
+
+std::string initial_design_problem(const std::vector<CampaignProblem>& problems) {
+  if (problems.empty()) return "no speed to run";
+  const CampaignProblem& shared = problems.front();
+  const auto [lowest, highest] = std::minmax_element(
+      problems.begin(), problems.end(),
+      [](const CampaignProblem& a, const CampaignProblem& b) { return a.speed_kmh < b.speed_kmh; });
+  std::vector<double> speeds_kmh = {lowest->speed_kmh};
+  if (problems.size() > 1) speeds_kmh.push_back(highest->speed_kmh);
+  // Its speed-squared terms are the constant and the linear one again at two speeds, and the
+  // campaign cannot get past its first fit to evaluate a third.
+  if (problems.size() > 1 && shared.surrogate.kind == surrogate::ModelKind::quadratic)
+    return "a quadratic least-squares model over angle and speed needs evaluations at three "
+           "speeds or more, and the initial design is evaluated at two (the lowest and the "
+           "highest requested speed): use model = \"kriging\" or \"linear\" for a campaign "
+           "over several speeds";
+
+  std::vector<Evaluation> design;
+  for (double speed_kmh : speeds_kmh)
+    for (double angle_deg : shared.initial_angles_deg)
+      for (Direction direction : kDirections) {
+        Evaluation e;
+        e.point = {angle_deg, direction, speed_kmh};
+        e.status = EvaluationStatus::ok;
+        e.uplift_N = stand_in_uplift_N(angle_deg, direction, speed_kmh);
+        design.push_back(std::move(e));
+      }
+  SpeedModelSettings settings;
+  settings.surrogate = shared.surrogate;
+  settings.air_density_kg_m3 = shared.air_density_kg_m3;
+  settings.noise = shared.noise_over_speed;
+  try {
+    fit_speed_models(design, settings);
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return {};
+}
+
+}  // namespace pantopt::doe
