@@ -3,6 +3,9 @@
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -100,6 +103,15 @@ int run_cli(int argc, char** argv) {
     return 1;
   } catch (const std::exception& e) {
     std::cerr << "pantopt: internal error: " << e.what() << "\n";
+    return 1;
+  }
+  // A full disk or a closed descriptor must not end as success with half an answer written.
+  errno = 0;
+  std::cout.flush();
+  if (!std::cout || std::fflush(stdout) != 0 || std::ferror(stdout)) {
+    std::cerr << "pantopt: error: writing to the standard output failed"
+              << (errno != 0 ? std::string(": ") + std::strerror(errno) : std::string())
+              << "; the output is incomplete\n";
     return 1;
   }
   return exit_status;

@@ -80,6 +80,9 @@ std::string verdict_text(doe::VerificationVerdict verdict) {
       return "not verified: the root's sd exceeds the accepted sd";
     case doe::VerificationVerdict::violation_above_least:
       return "not verified: the evaluated least violation exceeds the accepted one";
+    case doe::VerificationVerdict::feasibility_uncertain:
+      return "not verified: at some angle the surrogates may still keep both contact forces in "
+             "the window";
   }
   return "?";
 }

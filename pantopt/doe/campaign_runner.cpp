@@ -72,7 +72,9 @@ CampaignResult CampaignRunner::run() {
     }
     auto settings = proposal;
     settings.batch = std::min(refine.batch, angles_left);
-    const auto next = propose_angles(models, estimate.angle_deg, angles_of(evals), settings);
+    // Where the window may yet be met, when that is what keeps an infeasible answer open.
+    const double target_deg = verification.explore_deg.value_or(estimate.angle_deg);
+    const auto next = propose_angles(models, target_deg, angles_of(evals), settings);
     if (next.empty()) {
       result.stop = StopReason::nothing_left_to_evaluate;
       break;

@@ -1,8 +1,10 @@
 #include "pantopt/doe/design_check.hpp"
 
 #include <algorithm>
+#include <map>
 
 #include "pantopt/core/error.hpp"
+#include "pantopt/core/number_text.hpp"
 #include "pantopt/doe/speed_model.hpp"
 
 namespace pantopt::doe {
@@ -30,10 +32,24 @@ std::string initial_design_problem(const std::vector<CampaignProblem>& problems)
   // Its speed-squared terms are the constant and the linear one again at two speeds, and the
   // campaign cannot get past its first fit to evaluate a third.
   if (problems.size() > 1 && shared.surrogate.kind == surrogate::ModelKind::quadratic)
-    return "a quadratic least-squares model over angle and speed needs evaluations at three "
+    return "the [surrogate] settings cannot fit it: a quadratic least-squares model over angle "
+           "and speed needs evaluations at three "
            "speeds or more, and the initial design is evaluated at two (the lowest and the "
            "highest requested speed): use model = \"kriging\" or \"linear\" for a campaign "
            "over several speeds";
+
+  // The store keeps one row per point (DesignPoint::key(), angles to 1e-6 deg): a generated
+  // design over a range narrower than that has fewer points than angles.
+  std::map<std::string, double> by_key;
+  for (double angle_deg : shared.initial_angles_deg) {
+    const auto [at, added] =
+        by_key.emplace(DesignPoint{angle_deg, Direction::downstream, 0.0}.key(), angle_deg);
+    if (!added)
+      return "its angles " + format_round_trip(at->second) + " and " +
+             format_round_trip(angle_deg) +
+             " are one point (the store tells angles apart to 1e-6 deg): widen [problem] "
+             "angle_deg or give fewer design points";
+  }
 
   std::vector<Evaluation> design;
   for (double speed_kmh : speeds_kmh)
@@ -52,7 +68,8 @@ std::string initial_design_problem(const std::vector<CampaignProblem>& problems)
   try {
     fit_speed_models(design, settings);
   } catch (const Error& e) {
-    return e.what();
+    return std::string("the [surrogate] settings cannot fit it: ") + e.what() +
+           "; add angles to [design], or choose another [surrogate] model";
   }
   return {};
 }

@@ -21,7 +21,8 @@
 
 namespace pantopt::doe {
 
-// Empty when the first fit can succeed; else the fit's error, which names what it needs. One
+// Empty when the first fit can succeed; else why not: two design angles the store takes for one
+// point (closer than 1e-6 deg), or the fit's error, which names what it needs. One
 // problem per requested speed (as CampaignRunner or SpeedRangeRunner take them), sharing the
 // design and the surrogate settings of the first.
 std::string initial_design_problem(const std::vector<CampaignProblem>& problems);

@@ -262,8 +262,9 @@ std::vector<CampaignResult> SpeedRangeRunner::run() {
       // the proposal never needs their samples.
       const ProposalSettings settings{problem.angle_min_deg, problem.angle_max_deg, {},
                                       refine.criterion,      refine.tolerance_deg,  1};
-      r.proposal = propose_angles(r.models, r.estimate.angle_deg, detail::angles_of(r.evaluations),
-                                  settings);
+      r.proposal =
+          propose_angles(r.models, r.verification.explore_deg.value_or(r.estimate.angle_deg),
+                         detail::angles_of(r.evaluations), settings);
     }
     for (auto* o : open)
       if (o->proposal.empty())

@@ -68,6 +68,47 @@ double evaluated_slope_N_per_deg(const EvaluatedPairs& pairs, double c,
   return kInfinite;
 }
 
+// The angle where the surrogates leave it most likely that both directions' contact forces are
+// inside the window, when at some angle of the range both could be within kPlausibleSd of their
+// means; none when no angle could. "Most likely": the least of max over the directions of (mean
+// violation / sd), the sds taken with the noise left out.
+std::optional<double> plausibly_feasible_angle(const MismatchModel& mismatch,
+                                               const optimize::EqualisationProblem& equalisation) {
+  constexpr double kPlausibleSd = 2.0;
+  constexpr int kGridAngles = 401;
+  std::vector<double> angles_deg(kGridAngles);
+  std::vector<double> points;
+  for (int i = 0; i < kGridAngles; ++i) {
+    angles_deg[i] =
+        equalisation.angle_min_deg +
+        (equalisation.angle_max_deg - equalisation.angle_min_deg) * i / (kGridAngles - 1);
+    const auto x = mismatch.input(angles_deg[i]);
+    points.insert(points.end(), x.begin(), x.end());
+  }
+  const std::size_t dim = mismatch.input(0.0).size();
+  const auto outputs = surrogate::PredictOutputs::mean_variance;
+  const std::array<surrogate::BatchPrediction, 2> predicted = {
+      mismatch.down().predict_batch(points, dim, outputs),
+      mismatch.up().predict_batch(points, dim, outputs)};
+  std::optional<double> best_angle;
+  double best_z = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < kGridAngles; ++i) {
+    double z = 0.0;  // the larger of the directions' mean violation / sd
+    for (const auto& p : predicted) {
+      const double contact_N = equalisation.static_uplift_N + p.mean[i];
+      const double violation_N = std::max(
+          {0.0, contact_N - equalisation.window.max_N, equalisation.window.min_N - contact_N});
+      const double sd_N = std::sqrt(std::max(0.0, p.variance[i]));
+      z = std::max(z, violation_N == 0.0 ? 0.0 : sd_N > 0.0 ? violation_N / sd_N : best_z);
+    }
+    if (z <= kPlausibleSd && z < best_z) {
+      best_z = z;
+      best_angle = angles_deg[i];
+    }
+  }
+  return best_angle;
+}
+
 // No angle satisfies the window: the evaluated angle of least evaluated violation.
 Verification verify_least_violation(Verification v, const optimize::Optimum& estimate,
                                     const EvaluatedPairs& pairs, const MismatchModel& mismatch,
@@ -87,7 +128,13 @@ Verification verify_least_violation(Verification v, const optimize::Optimum& est
                                              std::abs(mismatch.up().predict(x).mean_gradient[0]));
   const double accepted_N = tol * steepest_N_per_deg + 2.0 * mismatch.noise_sd_N();
   v.error_deg = std::abs(*v.angle_deg - estimate.angle_deg);
-  if (best_violation <= estimate.violation_N + accepted_N) {
+  // A design that does not reach the feasible band leaves the surrogates unsure beyond it: the
+  // estimate's infeasibility is the models' guess there, not yet shown.
+  v.explore_deg = plausibly_feasible_angle(mismatch, equalisation);
+  if (v.explore_deg) {
+    v.verdict = VerificationVerdict::feasibility_uncertain;
+    v.angle_deg.reset();
+  } else if (best_violation <= estimate.violation_N + accepted_N) {
     v.verdict = VerificationVerdict::verified;
   } else {
     v.verdict = VerificationVerdict::violation_above_least;

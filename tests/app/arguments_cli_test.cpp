@@ -1,6 +1,10 @@
 // pantopt's command line itself: --help everywhere, bad arguments exit 2 with a one-line reason,
 // values checked after parsing and missing files exit 1 naming what is wrong.
 #include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <filesystem>
 
 #include "pantopt/core/version.hpp"
 #include "support/pantopt_process.hpp"
@@ -205,6 +209,27 @@ TEST(ArgumentsCli, VersionPrintsTheProjectVersion) {
   EXPECT_EQ(r.exit_status, 0) << r.err;
   EXPECT_EQ(r.out, "pantopt " + expected + "\n");
   EXPECT_TRUE(r.err.empty()) << r.err;
+}
+
+// A full disk under the output: an error and exit 1, not success with a truncated answer.
+TEST(ArgumentsCli, AnOutputThatCannotBeWrittenIsAnError) {
+  if (!std::filesystem::exists("/dev/full")) GTEST_SKIP() << "no /dev/full here";
+  CliWorkspace work;
+  ASSERT_EQ(work.import_paper("study.db").exit_status, 0);
+  for (const std::string args : {"status --store study.db", "optimize --store study.db --json",
+                                 "sweep --store study.db --speeds 300,350 --csv",
+                                 "eval --angle 4.75 --direction downstream --json"}) {
+    const std::string command = "cd '" + work.path().string() + "' && " + PANTOPT_EXE + " " + args +
+                                " > /dev/full 2> err.txt";
+    const int status = std::system(command.c_str());
+    ASSERT_TRUE(WIFEXITED(status)) << args;
+    EXPECT_EQ(WEXITSTATUS(status), 1) << args;
+    EXPECT_NE(read_text(work.file("err.txt"))
+                  .find("pantopt: error: writing to the standard output failed: No space left on "
+                        "device; the output is incomplete"),
+              std::string::npos)
+        << args << ": " << read_text(work.file("err.txt"));
+  }
 }
 
 }  // namespace

@@ -76,8 +76,8 @@ TEST(Preflight, ADesignTheSurrogatesCannotBeFittedToIsRefused) {
   work.write("one.toml", one_angle.text());
   const CliResult r = work.run({"run", "one.toml"});
   EXPECT_EQ(r.exit_status, 1);
-  EXPECT_NE(r.err.find("one.toml: [design] the initial design (1 angle(s)) cannot be fitted by "
-                       "the [surrogate] settings: too few evaluations to fit the downstream model "
+  EXPECT_NE(r.err.find("one.toml: [design] the initial design (1 angle(s)): the [surrogate] "
+                       "settings cannot fit it: too few evaluations to fit the downstream model "
                        "at 350 km/h: 1 distinct baffle angle(s), need at least 2"),
             std::string::npos)
       << r.err;
@@ -91,13 +91,26 @@ TEST(Preflight, ADesignTheSurrogatesCannotBeFittedToIsRefused) {
   const CliResult q = work.run({"run", "quadratic.toml"});
   EXPECT_EQ(q.exit_status, 1);
   EXPECT_NE(q.err.find("quadratic.toml: [design] the initial design (3 angle(s), evaluated at the "
-                       "lowest and the highest speed) cannot be fitted by the [surrogate] "
-                       "settings: a quadratic least-squares model over angle and speed needs "
+                       "lowest and the highest speed): the [surrogate] settings cannot fit it: "
+                       "a quadratic least-squares model over angle and speed needs "
                        "evaluations at three speeds or more"),
             std::string::npos)
       << q.err;
   EXPECT_EQ(starts(work), 0);
   EXPECT_FALSE(std::filesystem::exists(work.file(one_angle.store())));
+
+  // A grid over a range narrower than the store's resolution of angles.
+  CampaignText narrow;
+  work.write("narrow.toml", replaced(replaced(narrow.text(), "angle_deg = [-17.0, 17.0]",
+                                              "angle_deg = [5, 5.0000001]"),
+                                     "angles_deg = [-17, 0, 17]", "kind = \"grid\""));
+  const CliResult n = work.run({"run", "narrow.toml"});
+  EXPECT_EQ(n.exit_status, 1);
+  EXPECT_NE(
+      n.err.find("narrow.toml: [design] the initial design (3 angle(s)): its angles 5 and "
+                 "5.000000050000001 are one point (the store tells angles apart to 1e-6 deg)"),
+      std::string::npos)
+      << n.err;
 
   // Enough angles for a quadratic at one speed: the campaign runs.
   CampaignText three_angles;

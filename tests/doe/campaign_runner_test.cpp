@@ -182,6 +182,31 @@ TEST(CampaignRunner, ARangeThatMissesTheRootIsNotVerifiedAtItsEnd) {
   EXPECT_NE(result.stop, StopReason::verified) << result.stop_reason;
 }
 
+// The design's angles all leave the window (the downstream contact force is below 110 N there),
+// while angles beyond the design keep both inside it: the campaign must look there, not verify the
+// design's least-violating angle as the answer.
+TEST(CampaignRunner, ADesignThatMissesTheFeasibleBandIsNotVerifiedInfeasible) {
+  Fixture f;
+  FormulaEvaluator evaluator(down_uplift, up_uplift);
+  CampaignProblem problem;  // 80 N static, window 110-180 N
+  problem.initial_angles_deg = {-17.0, -10.0, -3.0};
+  for (double a : problem.initial_angles_deg)
+    ASSERT_LT(problem.static_uplift_N + down_uplift(a), problem.window.min_N) << a;
+  const auto result = run_campaign(f, evaluator, problem);
+  ASSERT_TRUE(result.verified) << result.stop_reason;
+  EXPECT_TRUE(result.optimum.feasible) << result.stop_reason;
+  EXPECT_NEAR(result.optimum.angle_deg, true_root(), 0.05);
+
+  // No angle keeps both inside 200-300 N (the upstream force is below 200 N beyond -13 deg, the
+  // downstream one far below it there): that is still verified as infeasible.
+  Fixture g;
+  problem.window = {200.0, 300.0, false};
+  const auto infeasible = run_campaign(g, evaluator, problem);
+  EXPECT_TRUE(infeasible.verified) << infeasible.stop_reason;
+  EXPECT_FALSE(infeasible.optimum.feasible);
+  EXPECT_LE(infeasible.evaluations, 16);
+}
+
 TEST(CampaignRunner, ASpentBudgetIsSaidAsSuch) {
   Fixture f;
   FormulaEvaluator evaluator(down_uplift, up_uplift);

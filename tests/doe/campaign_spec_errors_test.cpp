@@ -100,6 +100,11 @@ TEST(CampaignSpecErrors, ImpossibleValuesAreRefused) {
             "the maximum");
   EXPECT_EQ(error_of(kGood + "[design]\nangles_deg = [-17, 0, 20]\n"),
             "paper-350.toml:18: [design] angles_deg: 20 is outside [problem] angle_deg [-17, 17]");
+  EXPECT_EQ(error_of(kGood + "[design]\nangles_deg = [0, 5, 0]\n"),
+            "paper-350.toml:18: [design] angles_deg: 0 is given twice");
+  EXPECT_EQ(error_of(kGood + "[design]\nangles_deg = [0, 5, 1e-7]\n"),
+            "paper-350.toml:18: [design] angles_deg: 0 and 1e-07 are one point (the store tells "
+            "angles apart to 1e-6 deg)");
   EXPECT_EQ(error_of(kGood + "[executor]\nmax_parallel = 0\n"),
             "paper-350.toml:18: [executor] max_parallel must be at least 1, got 0");
   // Implausible speeds and angles (core/design_point.hpp), before anything is evaluated.

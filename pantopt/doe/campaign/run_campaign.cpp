@@ -68,9 +68,7 @@ void preflight_checks(const CampaignSpec& spec) {
     throw Error(spec.file + ": [design] the initial design (" +
                 std::to_string(problems.front().initial_angles_deg.size()) + " angle(s)" +
                 (problems.size() > 1 ? ", evaluated at the lowest and the highest speed" : "") +
-                ") cannot be fitted by the [surrogate] settings: " + design_problem +
-                "; add angles to [design], or choose another [surrogate] model (pre-flight "
-                "check: nothing was evaluated)");
+                "): " + design_problem + " (pre-flight check: nothing was evaluated)");
 }
 
 void smoke_test(const CampaignSpec& spec, EvaluationLedger& ledger) {
