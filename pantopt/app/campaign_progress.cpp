@@ -105,7 +105,7 @@ void TextProgress::on_speed_reopened(double speed_kmh, const std::string& reason
 
 void TextProgress::on_evaluation_started(const DesignPoint& point, const std::string& job_id) {
   started_at_[point.key()] = Clock::now();
-  write_line("  started: " + point.describe() + (job_id.empty() ? "" : " (job " + job_id + ")"),
+  write_line("  submitted: " + point.describe() + (job_id.empty() ? "" : " (job " + job_id + ")"),
              false);
 }
 

@@ -3,12 +3,13 @@
 // campaign).
 //
 //  - TextProgress: plain lines, each prefixed with the UTC time (ISO 8601, ms) and the time since
-//    the run started: "2026-12-16T23:59:01.123Z +12.3s   started: angle 5 deg, downstream,
+//    the run started: "2026-12-16T23:59:01.123Z +12.3s   submitted: angle 5 deg, downstream,
 //    350 km/h (job 3)", "... +14.5s   [3/8] angle 5 deg, downstream, 350 km/h: uplift 36.6 N
 //    (2.2 s)", "iteration 2 at 350 km/h: estimate ...", "  next at 350 km/h: 4.8 deg" (written
 //    when proposed, before the batch runs), "re-opened 300 km/h: verified at ... by a fit without
-//    a nugget; ..." (a campaign over speeds). "started" is when the job was handed to the executor
-//    (queued behind max_parallel running ones with the local executor). It never changes the
+//    a nugget; ..." (a campaign over speeds). "submitted" is when the job was handed to the
+//    executor (queued behind max_parallel running ones, or in Slurm's queue); the finished line's
+//    seconds count from then. It never changes the
 //    stream's format flags: it formats its own numbers, with 6 significant digits until its first
 //    iteration line and 3 after it.
 //  - LiveProgress: for a terminal. The same lines without the time stamp for the campaign, the

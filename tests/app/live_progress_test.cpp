@@ -94,7 +94,7 @@ TEST(TextProgress, EveryLineStartsWithAUtcTimeStampAndTheElapsedTime) {
   }
   ASSERT_EQ(texts.size(), 5u) << out.str();
   EXPECT_EQ(texts[0], "starting campaign 'paper' (paper.db)");
-  EXPECT_EQ(texts[1], "  started: angle 5 deg, downstream, 350 km/h (job 3)");
+  EXPECT_EQ(texts[1], "  submitted: angle 5 deg, downstream, 350 km/h (job 3)");
   EXPECT_EQ(texts[2].rfind("  [1/1] angle 5 deg, downstream, 350 km/h: uplift 12.5 N (", 0), 0u)
       << texts[2];
   EXPECT_EQ(texts[3], "  next at 350 km/h: 4.8 deg");

@@ -106,8 +106,8 @@ TEST(ProgressLog, PlainLinesOffATerminalAreTimeStampedAndFlushedAsTheyHappen) {
       << "stdout after the first evaluation:\n"
       << read_text(out);
   const std::string early = read_text(out);
-  EXPECT_NE(early.find("started: angle -17 deg, downstream"), std::string::npos) << early;
-  EXPECT_LT(early.find("started: angle -17 deg, downstream"), early.find("] angle")) << early;
+  EXPECT_NE(early.find("submitted: angle -17 deg, downstream"), std::string::npos) << early;
+  EXPECT_LT(early.find("submitted: angle -17 deg, downstream"), early.find("] angle")) << early;
 
   // The 7th pipeline start is the first refinement point: its "next" line was written before.
   ASSERT_TRUE(wait_until([&] { return count_calls(log, "start") >= 7 || !run.running(); },
@@ -136,7 +136,7 @@ TEST(ProgressLog, PlainLinesOffATerminalAreTimeStampedAndFlushedAsTheyHappen) {
     last_time = match[1].str();
     last_elapsed = std::stod(match[2].str());
     const std::string text = match[3];
-    started += text.rfind("  started: ", 0) == 0;
+    started += text.rfind("  submitted: ", 0) == 0;
     finished += std::regex_search(text, std::regex(R"(^  \[\d+/\d+\] angle )"));
   }
   EXPECT_GT(stamped, 10);
