@@ -31,4 +31,5 @@ pantopt_layer(app
               CLI11::CLI11 nlohmann_json::nlohmann_json
 )
 add_executable(pantopt main.cpp)
-target_link_libraries(pantopt PRIVATE pantopt::app pantopt_warnings)
+# Ceres::ceres for glog, whose log level main() sets (Ceres logs through it).
+target_link_libraries(pantopt PRIVATE pantopt::app pantopt_warnings Ceres::ceres)
