@@ -360,5 +360,29 @@ TEST(ImportCli, ABadCellIsQuotedShortAndWithItsControlCharactersEscaped) {
   EXPECT_FALSE(std::filesystem::exists(work.file("s.db")));
 }
 
+// A read of a read-only store in a folder its user may write leaves the WAL companions with the
+// store's mode then (SQLite's rule); once the store is writable again, the error names them.
+TEST(StatusCli, ACompanionLeftReadOnlyByAReadIsNamedWhenWritingFails) {
+  if (::geteuid() != 0 || !std::filesystem::exists("/usr/bin/setpriv"))
+    GTEST_SKIP() << "needs root and setpriv to run pantopt as another user";
+  CliWorkspace work;
+  ASSERT_EQ(work.import_paper("study.db").exit_status, 0);
+  const std::string store = work.file("study.db");
+  ASSERT_EQ(::chown(work.path().c_str(), 65534, 65534), 0);
+  ASSERT_EQ(::chown(store.c_str(), 65534, 65534), 0);
+  std::filesystem::permissions(store, std::filesystem::perms(0444));
+  ASSERT_EQ(run_as_nobody(work, "optimize --store study.db").exit_status, 0);
+  std::filesystem::permissions(store, std::filesystem::perms(0644));
+  if (!std::filesystem::exists(store + "-shm")) GTEST_SKIP() << "this SQLite made no -shm";
+  const CliResult fit = run_as_nobody(work, "fit --store study.db");
+  EXPECT_EQ(fit.exit_status, 1);
+  EXPECT_NE(fit.err.find("attempt to write a readonly database (the store is writable but "
+                         "study.db-shm is not: made by a read of the store while it was "
+                         "read-only; with no pantopt using the store, delete it or make it "
+                         "writable)"),
+            std::string::npos)
+      << fit.err;
+}
+
 }  // namespace
 }  // namespace pantopt::test_support

@@ -1,6 +1,7 @@
 #include "pantopt/core/store/sqlite.hpp"
 
 #include <sqlite3.h>
+#include <unistd.h>
 
 #include <cstdio>
 
@@ -73,6 +74,18 @@ void Database::fail(const std::string& what) const {
     hint = " (does its folder exist, and may this user write there?)";
   else if ((failure_code_ & 0xff) == SQLITE_NOTADB)
     hint = " (so not a pantopt results store)";
+  else if ((failure_code_ & 0xff) == SQLITE_READONLY)
+    // A read of the store while it was read-only leaves its WAL companions with its mode then.
+    for (const char* suffix : {"-shm", "-wal"}) {
+      const std::string companion = path_ + suffix;
+      if (::access(path_.c_str(), W_OK) == 0 && ::access(companion.c_str(), F_OK) == 0 &&
+          ::access(companion.c_str(), W_OK) != 0) {
+        hint = " (the store is writable but " + companion +
+               " is not: made by a read of the store while it was read-only; with no pantopt "
+               "using the store, delete it or make it writable)";
+        break;
+      }
+    }
   throw Error(path_ + ": " + what + ": " + sqlite3_errmsg(db_.get()) + hint);
 }
 
