@@ -30,13 +30,13 @@ std::string DesignPoint::describe() const {
 std::string speed_out_of_range(double speed_kmh) {
   if (speed_kmh >= kMinSpeedKmh && speed_kmh <= kMaxSpeedKmh) return {};
   return "must be from " + format_compact(kMinSpeedKmh) + " to " + format_compact(kMaxSpeedKmh) +
-         " km/h, got " + format_compact(speed_kmh);
+         " km/h, got " + format_round_trip(speed_kmh);
 }
 
 std::string angle_out_of_range(double angle_deg) {
   if (std::abs(angle_deg) <= kMaxAbsAngleDeg) return {};
   return "must be within +/-" + format_compact(kMaxAbsAngleDeg) + " deg, got " +
-         format_compact(angle_deg);
+         format_round_trip(angle_deg);
 }
 
 }  // namespace pantopt

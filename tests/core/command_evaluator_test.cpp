@@ -209,7 +209,7 @@ TEST(CommandEvaluator, MembersNamedLikeATableColumnAreNotOutputs) {
   const std::string script =
       dir.script("eval.sh",
                  "echo '{\"uplift_N\": 2, \"angle_deg\": 5, \"speed_kmh\": 350, \"status\": 1, "
-                 "\"baffle_lift_N\": 0.25, \"drag_N\": 3}'\n");
+                 "\"baffle_lift_N\": 0.25, \"drag_N\": 3, \"\": 4}'\n");
   const Evaluation e = run(settings_for(script, dir), dir);
   ASSERT_TRUE(e.ok()) << e.message;
   EXPECT_EQ(e.outputs, (std::map<std::string, double>{{"drag_N", 3.0}}));
