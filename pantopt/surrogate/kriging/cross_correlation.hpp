@@ -1,8 +1,9 @@
 // Correlations between one point and every sample: the batch prediction's inner loop (internal;
-// plain arrays, no Eigen). On x86-64 with GCC and glibc each function is compiled twice, for the
-// baseline ISA (SSE2) and for x86-64-v3 (AVX2 + FMA), and the loader runs the one the CPU supports
-// (GCC's target_clones): one binary, portable, with the vector exp of glibc's libmvec in both
-// (about 2x the throughput of Eigen's SSE2 exp, 4x with AVX2). Values agree with correlation()
+// plain arrays, no Eigen). On x86-64 with GCC and glibc each function is compiled three times, for
+// the baseline ISA (SSE2), x86-64-v3 (AVX2 + FMA) and x86-64-v4 (AVX-512), and the loader runs the
+// best one the CPU supports (GCC's target_clones): one binary, portable, with the vector exp of
+// glibc's libmvec in each (about 2x the throughput of Eigen's SSE2 exp, 4x with AVX2, more with
+// AVX-512 where the CPU has full-width units). Values agree with correlation()
 // (std::exp) to libmvec's accuracy, a few ulps; the sums in another order than a matrix-vector
 // product's, so to rounding.
 //

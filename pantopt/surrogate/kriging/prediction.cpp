@@ -1,6 +1,7 @@
 #include "pantopt/surrogate/kriging/prediction.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <exception>
 #include <thread>
 
@@ -99,18 +100,31 @@ constexpr Eigen::Index kBatchBlock = 128;
 // thread costs about as much as 50,000 evaluations.
 constexpr double kThreadedWork = 4e5;
 
-// The mean alone: per point, sum_i alpha_i k(u, x_i) without storing the correlations.
+// The mean alone: per point, sum_i alpha_i k(u, x_i) without storing the correlations. Points
+// are handed out kMeanBlock at a time from `next`, so a thread slowed by other work on the machine
+// takes fewer of them instead of holding up the other.
+constexpr Eigen::Index kMeanBlock = 64;
+
 void predict_means(const Problem& problem, const Factorisation& f, const Eigen::MatrixXd& points,
-                   const Eigen::MatrixXd& samples, Eigen::Index begin, Eigen::Index end,
+                   const Eigen::MatrixXd& samples, std::atomic<Eigen::Index>& next,
                    StandardBatch& out) {
   const auto n = static_cast<std::size_t>(problem.size());
   const auto d = static_cast<std::size_t>(problem.dim());
-  Eigen::VectorXd scaled_u(problem.dim());
-  for (Eigen::Index j = begin; j < end; ++j) {
-    scaled_u = f.inv_length_scales.cwiseProduct(points.col(j));
-    out.mean[j] =
-        detail::polynomial_basis(points.col(j), problem.trend_degree).dot(f.beta) +
-        correlation_dot(problem.kernel, samples.data(), n, d, scaled_u.data(), f.alpha.data());
+  const Eigen::Index m = points.cols();
+  Eigen::VectorXd u(problem.dim()), scaled_u(problem.dim());
+  for (Eigen::Index begin = next.fetch_add(kMeanBlock); begin < m;
+       begin = next.fetch_add(kMeanBlock)) {
+    const Eigen::Index end = std::min(begin + kMeanBlock, m);
+    for (Eigen::Index j = begin; j < end; ++j) {
+      u = points.col(j);
+      scaled_u = f.inv_length_scales.cwiseProduct(u);
+      // A constant trend's basis is (1): its dot with beta is beta_0, without building it.
+      const double trend = problem.trend_degree == 0
+                               ? f.beta[0]
+                               : detail::polynomial_basis(u, problem.trend_degree).dot(f.beta);
+      out.mean[j] = trend + correlation_dot(problem.kernel, samples.data(), n, d, scaled_u.data(),
+                                            f.alpha.data());
+    }
   }
 }
 
@@ -189,11 +203,27 @@ StandardBatch predict_batch_standardised(const Problem& problem, const Factorisa
   const Eigen::MatrixXd samples = f.scaled_points.transpose();  // n x d: columns vectorise
   const double work = static_cast<double>(m) * static_cast<double>(problem.size());
   const Eigen::Index blocks = (m + kBatchBlock - 1) / kBatchBlock;
+  if (outputs == PredictOutputs::mean) {
+    std::atomic<Eigen::Index> next{0};
+    if (threads < 2 || work < kThreadedWork || m <= kMeanBlock) {
+      predict_means(problem, f, points, samples, next, out);
+    } else {
+      std::exception_ptr error;
+      std::thread other([&] {
+        try {
+          predict_means(problem, f, points, samples, next, out);
+        } catch (...) {
+          error = std::current_exception();
+        }
+      });
+      predict_means(problem, f, points, samples, next, out);
+      other.join();
+      if (error) std::rethrow_exception(error);
+    }
+    return out;
+  }
   const auto predict_range = [&](Eigen::Index begin, Eigen::Index end) {
-    if (outputs == PredictOutputs::mean)
-      predict_means(problem, f, points, samples, begin, end, out);
-    else
-      predict_columns(problem, f, points, samples, outputs, begin, end, out);
+    predict_columns(problem, f, points, samples, outputs, begin, end, out);
   };
   if (threads < 2 || work < kThreadedWork || blocks < 2) {
     predict_range(0, m);
@@ -212,7 +242,7 @@ StandardBatch predict_batch_standardised(const Problem& problem, const Factorisa
     other.join();
     if (error) std::rethrow_exception(error);
   }
-  if (outputs != PredictOutputs::mean) out.variance = out.variance.cwiseMax(0.0);
+  out.variance = out.variance.cwiseMax(0.0);
   return out;
 }
 
