@@ -3,7 +3,9 @@
 # suite with ctest (arguments go to that ctest and to the sanitizer stage's, e.g. -L layering,
 # -LE install, -R Kriging). Then, unless PANTOPT_SANITIZERS=0:
 # - in build-asan, built with AddressSanitizer + UndefinedBehaviorSanitizer (LeakSanitizer too;
-#   -O1 -g0; no benchmarks or header examples): the pantopt executable and every test program,
+#   -O1 -g0; no benchmarks or header examples; the kernel loops of kriging/cross_correlation.cpp
+#   for the baseline ISA only, PANTOPT_KERNEL_CLONES=OFF, so that the clone a CPU without AVX2
+#   runs is tested too): the pantopt executable and every test program,
 #   and the whole suite again there with ctest, the app's end-to-end and report tests included
 #   (each starting the sanitized pantopt), less PANTOPT_ASAN_EXCLUDE (a ctest -LE regex, default
 #   install|layering|slurm: no memory of pantopt's to check in the first two; the scheduler's
@@ -22,7 +24,8 @@ jobs=$(nproc 2>/dev/null || echo 2)
 start=$SECONDS
 cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Release "-DCMAKE_CXX_FLAGS_RELEASE=-O1 -g0" \
   -DPANTOPT_SANITIZE=address,undefined -DPANTOPT_BUILD_BENCH=OFF -DPANTOPT_WERROR=ON \
-  -DPANTOPT_UNITY_TESTS=ON -DCMAKE_GTEST_DISCOVER_TESTS_DISCOVERY_MODE=PRE_TEST >/dev/null
+  -DPANTOPT_UNITY_TESTS=ON -DCMAKE_GTEST_DISCOVER_TESTS_DISCOVERY_MODE=PRE_TEST \
+  -DPANTOPT_KERNEL_CLONES=OFF >/dev/null
 if [ "${PANTOPT_SANITIZE_ALL:-1}" = 1 ]; then
   # The executable and every test program (the header examples, compiled by the normal build
   # already, and the benchmarks are not built here).

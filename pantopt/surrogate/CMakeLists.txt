@@ -27,6 +27,13 @@ endif()
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   set_property(SOURCE kriging/cross_correlation.cpp APPEND PROPERTY COMPILE_OPTIONS -fopenmp-simd)
 endif()
+# OFF compiles those loops once, for the baseline ISA only: the clone a CPU without AVX2 runs,
+# which the sanitizer build of scripts/test.sh tests this way on any machine.
+option(PANTOPT_KERNEL_CLONES "Compile the kernel loops for the baseline and for x86-64-v3 (AVX2)" ON)
+if(NOT PANTOPT_KERNEL_CLONES)
+  set_property(SOURCE kriging/cross_correlation.cpp APPEND PROPERTY COMPILE_DEFINITIONS
+               PANTOPT_NO_KERNEL_CLONES)
+endif()
 # OpenBLAS's multithreaded LAPACK for the Kriging's Cholesky factor and triangular inverses when
 # the library is found (Debian: libopenblas-dev); Eigen's own kernels otherwise.
 option(PANTOPT_OPENBLAS "Factorise large Kriging correlation matrices with OpenBLAS" ON)

@@ -1,7 +1,8 @@
 // cross_correlation.hpp: the vectorised correlations (libmvec's exp) against correlation()
 // (std::exp) at every element, both kernels, sample counts that are not multiples of the chunk or
 // the vector width, a sample on the point (s = 0) and samples so far that the correlation
-// underflows to 0. This machine's CPU picks one of the two clones; both compile from one source.
+// underflows to 0. This machine's CPU picks one of the clones (baseline, AVX2, AVX-512), all
+// compiled from one source; the sanitizer build (PANTOPT_KERNEL_CLONES=OFF) tests the baseline one.
 #include <gtest/gtest.h>
 
 #include <cmath>

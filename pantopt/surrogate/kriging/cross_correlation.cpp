@@ -16,7 +16,13 @@ extern "C" __attribute__((simd("notinbranch"))) double exp(double) noexcept;
 // x86-64-v4 (AVX-512 F/BW/CD/DQ/VL): 8 doubles a vector; on this project's AMD Zen 5 bench machine
 // libmvec's 8-wide exp and vsqrtpd on zmm take 0.65 and 0.29 ns an element against 0.88 and 0.57
 // for the AVX2 pair; correlation_dot (d = 3, n = 1000, one thread) about 1.1 ns a pair against 1.7.
+// -DPANTOPT_KERNEL_CLONES=OFF (PANTOPT_NO_KERNEL_CLONES) keeps the default one only: the code a
+// CPU without AVX2 runs, which the sanitizer build tests that way on any machine.
+#ifdef PANTOPT_NO_KERNEL_CLONES
+#define PANTOPT_CLONED
+#else
 #define PANTOPT_CLONED __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
+#endif
 #define PANTOPT_SIMD _Pragma("omp simd")
 #define PANTOPT_SIMD_SUM _Pragma("omp simd reduction(+ : sum)")
 #else
