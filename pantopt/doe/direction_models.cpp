@@ -11,14 +11,15 @@
 namespace pantopt::doe {
 namespace {
 
-std::string speeds_present(const std::vector<Evaluation>& evaluations) {
+// Where the store's successful evaluations are, for the "too few evaluations" message.
+std::string successful_speeds(const std::vector<Evaluation>& evaluations) {
   std::set<double> speeds;
   for (const auto& e : evaluations)
     if (e.ok()) speeds.insert(e.point.speed_kmh);
-  if (speeds.empty()) return "none";
+  if (speeds.empty()) return "the store holds no successful evaluation";
   std::ostringstream text;
   for (double v : speeds) text << (text.tellp() > 0 ? ", " : "") << v;
-  return text.str() + " km/h";
+  return "successful evaluations in the store are at " + text.str() + " km/h";
 }
 
 std::size_t minimum_samples(const surrogate::SurrogateOptions& options) {
@@ -57,8 +58,7 @@ DirectionModels fit_direction_models(const std::vector<Evaluation>& evaluations,
       std::ostringstream message;
       message << "too few evaluations to fit the " << to_string(d) << " model at " << speed_kmh
               << " km/h: " << samples.size() << " distinct baffle angle(s), need at least "
-              << minimum_samples(options) << " (successful evaluations in the store are at "
-              << speeds_present(evaluations) << ")";
+              << minimum_samples(options) << " (" << successful_speeds(evaluations) << ")";
       throw Error(message.str());
     }
     if (!result.builder) result.builder = surrogate::make_builder(options);

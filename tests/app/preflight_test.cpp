@@ -99,17 +99,21 @@ TEST(Preflight, ADesignTheSurrogatesCannotBeFittedToIsRefused) {
   EXPECT_EQ(starts(work), 0);
   EXPECT_FALSE(std::filesystem::exists(work.file(one_angle.store())));
 
-  // A grid over a range narrower than the store's resolution of angles.
+  // A grid whose spacing is finer than the store's resolution of angles (5e-6 deg / 19).
   CampaignText narrow;
-  work.write("narrow.toml", replaced(replaced(narrow.text(), "angle_deg = [-17.0, 17.0]",
-                                              "angle_deg = [5, 5.0000001]"),
-                                     "angles_deg = [-17, 0, 17]", "kind = \"grid\""));
+  work.write("narrow.toml",
+             replaced(replaced(replaced(narrow.text(), "angle_deg = [-17.0, 17.0]",
+                                        "angle_deg = [5, 5.000005]"),
+                               "angles_deg = [-17, 0, 17]", "kind = \"grid\"\npoints = 20"),
+                      "tolerance_deg = 0.05", "tolerance_deg = 1e-6"));
   const CliResult n = work.run({"run", "narrow.toml"});
   EXPECT_EQ(n.exit_status, 1);
-  EXPECT_NE(
-      n.err.find("narrow.toml: [design] the initial design (3 angle(s)): its angles 5 and "
-                 "5.000000050000001 are one point (the store tells angles apart to 1e-6 deg)"),
-      std::string::npos)
+  EXPECT_NE(n.err.find("narrow.toml: [design] the initial design (20 angle(s)): its angles 5 and "
+                       "5.00000026"),
+            std::string::npos)
+      << n.err;
+  EXPECT_NE(n.err.find("are one point (the store tells angles apart to 1e-6 deg)"),
+            std::string::npos)
       << n.err;
 
   // Enough angles for a quadratic at one speed: the campaign runs.

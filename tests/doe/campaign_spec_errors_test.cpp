@@ -95,6 +95,9 @@ TEST(CampaignSpecErrors, ImpossibleValuesAreRefused) {
             "paper-350.toml:5: [problem] angle_deg [min, max]: min 3 must be below max 3");
   EXPECT_EQ(error_of(replaced(kGood, "tolerance_deg = 0.05", "tolerance_deg = 0")),
             "paper-350.toml:14: [refine] tolerance_deg must be positive, got 0");
+  EXPECT_EQ(error_of(replaced(kGood, "tolerance_deg = 0.05", "tolerance_deg = 34")),
+            "paper-350.toml:14: [refine] tolerance_deg 34 is not below the width of [problem] "
+            "angle_deg (34 deg): every angle would be within it of the answer");
   EXPECT_EQ(error_of(replaced(kGood, "window_N = [110, 180]", "window_N = [180, 110]")),
             "paper-350.toml:8: [problem] contact window 180:110 N: the minimum must be below "
             "the maximum");

@@ -93,8 +93,7 @@ CampaignSpec parse_campaign_spec(const std::string& text, const std::string& fil
                            spec.problem.speeds_kmh.size(), spec.evaluator);
   cf::read_executor_table(table_of(root, file, "executor"), spec.executor);
   cf::read_design_table(table_of(root, file, "design"), spec.problem, spec.design);
-  cf::read_refine_table(table_of(root, file, "refine"), spec.executor,
-                        spec.problem.speeds_kmh.size(), spec.refine);
+  cf::read_refine_table(table_of(root, file, "refine"), spec.problem, spec.executor, spec.refine);
   cf::read_surrogate_table(table_of(root, file, "surrogate"), spec.surrogate);
   return spec;
 }

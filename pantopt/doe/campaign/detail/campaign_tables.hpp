@@ -4,7 +4,8 @@
 // reader, its field into CampaignSpec (or the type the table reads into) and its row into
 // docs/campaign-file.md.
 //
-//   read_refine_table(TomlTable(file, root["refine"].as_table(), "refine"), executor, 1, refine);
+//   read_refine_table(TomlTable(file, root["refine"].as_table(), "refine"), problem, executor,
+//                     refine);
 #pragma once
 
 #include <filesystem>
@@ -43,8 +44,9 @@ void read_evaluator_table(const TomlTable& t, const std::string& dir, std::size_
                           EvaluatorSpec& evaluator);
 void read_executor_table(const TomlTable& t, ExecutorSpec& executor);
 void read_design_table(const TomlTable& t, const ProblemSpec& problem, DesignSpec& design);
-// batch defaults to executor.max_parallel, max_evaluations to refine's for each of `speeds`
-void read_refine_table(const TomlTable& t, const ExecutorSpec& executor, std::size_t speeds,
+// batch defaults to executor.max_parallel, max_evaluations to refine's for each of the problem's
+// speeds; tolerance_deg must be below the width of its angle range.
+void read_refine_table(const TomlTable& t, const ProblemSpec& problem, const ExecutorSpec& executor,
                        RefinementSettings& refine);
 void read_surrogate_table(const TomlTable& t, surrogate::SurrogateOptions& surrogate);
 
