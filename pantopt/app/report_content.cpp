@@ -9,6 +9,7 @@
 #include "pantopt/app/stored_study.hpp"
 #include "pantopt/core/error.hpp"
 #include "pantopt/core/speed.hpp"
+#include "pantopt/core/terminal_text.hpp"
 #include "pantopt/doe/direction_models.hpp"
 #include "pantopt/doe/mismatch_model.hpp"
 #include "pantopt/surrogate/builder.hpp"
@@ -37,7 +38,7 @@ CampaignRecord chosen_campaign(const ResultsStore& store, const ReportRequest& r
     throw Error(store.path() + " holds no campaign (store one with `pantopt run` or `import`)");
   if (all.size() > 1) {
     std::string names;
-    for (const auto& c : all) names += (names.empty() ? "" : ", ") + c.name;
+    for (const auto& c : all) names += (names.empty() ? "" : ", ") + terminal_text(c.name);
     throw Error(store.path() + " holds several campaigns (" + names +
                 "): name the one to report with --campaign");
   }

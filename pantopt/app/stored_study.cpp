@@ -12,6 +12,7 @@
 #include "pantopt/core/error.hpp"
 #include "pantopt/core/number_text.hpp"
 #include "pantopt/core/results_store.hpp"
+#include "pantopt/core/terminal_text.hpp"
 
 namespace pantopt::app {
 
@@ -37,6 +38,12 @@ void add_study_options(CLI::App& command, StudyOptions& options) {
       .add_option("--nugget", options.nugget,
                   "Kriging nugget: " + sg::names_text(sg::nugget_setting_names()) +
                       ", or a fixed value >= 0 relative to the variance")
+      ->check(parsed_by(
+          [](const std::string& text) {
+            sg::SurrogateOptions checked;
+            sg::set_nugget_setting(checked, text);
+          },
+          "NUGGET"))
       ->capture_default_str();
   command
       .add_option("--speed", options.speed_kmh,
@@ -62,7 +69,7 @@ bool holds_campaign_file(const CampaignRecord& record) {
 
 std::string campaign_names(const std::vector<CampaignRecord>& campaigns) {
   std::string names;
-  for (const auto& c : campaigns) names += (names.empty() ? "" : ", ") + c.name;
+  for (const auto& c : campaigns) names += (names.empty() ? "" : ", ") + terminal_text(c.name);
   return names;
 }
 
@@ -170,13 +177,7 @@ surrogate::SurrogateOptions surrogate_options(const StudyOptions& options,
   if (applies("--model")) result.kind = surrogate::parse_model_kind(options.model);
   if (applies("--kernel")) surrogate::set_kernel_setting(result, options.kernel);
   if (applies("--trend")) result.trend = surrogate::parse_trend_kind(options.trend);
-  if (applies("--nugget")) {
-    try {
-      surrogate::set_nugget_setting(result, options.nugget);
-    } catch (const Error& e) {
-      throw Error("--nugget " + options.nugget + ": " + e.what());
-    }
-  }
+  if (applies("--nugget")) surrogate::set_nugget_setting(result, options.nugget);
   surrogate::validate(result);
   return result;
 }

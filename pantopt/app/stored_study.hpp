@@ -41,7 +41,7 @@ class App;
 namespace pantopt {
 class ResultsStore;
 struct CampaignRecord;
-}
+}  // namespace pantopt
 
 namespace pantopt::app {
 
@@ -104,8 +104,8 @@ std::vector<Evaluation> load_study_evaluations(const ResultsStore& store,
 
 // The problem's surrogate settings with each of --model, --kernel, --trend, --nugget that was
 // given replacing its part; without a campaign, the options as they are (given or defaults).
-// Throws pantopt::Error naming the option for a nugget setting that is not a name nor an allowed
-// number (the rule: surrogate::validate()).
+// A --nugget that is not a name nor an allowed number (the rule: surrogate::validate()) is a
+// usage error when it is parsed (add_study_options' check, exit status 2), never seen here.
 surrogate::SurrogateOptions surrogate_options(const StudyOptions& options,
                                               const StudyProblem& problem);
 

@@ -242,8 +242,7 @@ class RowParser {
 
 }  // namespace
 
-std::vector<StoredEvaluation> read_stored_evaluations_csv(std::istream& in,
-                                                          const std::string& name) {
+std::vector<TableRow> read_table_rows_csv(std::istream& in, const std::string& name) {
   std::ostringstream text;
   text << in.rdbuf();
   if (in.bad()) throw Error(name + ": cannot read evaluations");
@@ -251,8 +250,16 @@ std::vector<StoredEvaluation> read_stored_evaluations_csv(std::istream& in,
   const std::optional<Record> header = reader.next();
   if (!header) throw Error(name + ": no header line (expected direction,angle_deg,speed_kmh,...)");
   const RowParser parser(*header, name, std::filesystem::path(name).filename().string());
+  std::vector<TableRow> rows;
+  while (const std::optional<Record> row = reader.next())
+    rows.push_back({parser.parse(*row), name + ":" + std::to_string(row->line)});
+  return rows;
+}
+
+std::vector<StoredEvaluation> read_stored_evaluations_csv(std::istream& in,
+                                                          const std::string& name) {
   std::vector<StoredEvaluation> rows;
-  while (const std::optional<Record> row = reader.next()) rows.push_back(parser.parse(*row));
+  for (auto& row : read_table_rows_csv(in, name)) rows.push_back(std::move(row.stored));
   return rows;
 }
 

@@ -21,6 +21,10 @@
 //   write_evaluations_csv(std::cout, rows);  // reads back to the same evaluations
 //   std::vector<StoredEvaluation> all = read_stored_evaluations_csv("export.csv");
 //   write_stored_evaluations_csv(std::cout, all);  // the same text as export.csv
+//   #include <sstream>
+//   std::istringstream table("direction,angle_deg,speed_kmh,uplift_N\ndownstream,0,350,10\n");
+//   std::vector<TableRow> located = read_table_rows_csv(table, "day1.csv");
+//   // located[0].where == "day1.csv:2", located[0].stored.evaluation.uplift_N == 10
 #pragma once
 
 #include <iosfwd>
@@ -43,6 +47,14 @@ std::vector<Evaluation> read_evaluations_csv(std::istream& in, const std::string
 std::vector<StoredEvaluation> read_stored_evaluations_csv(const std::string& path);
 std::vector<StoredEvaluation> read_stored_evaluations_csv(std::istream& in,
                                                           const std::string& name);
+
+// A row of a table and where it is, "uplift.csv:7" (the line it starts on), for messages about it.
+struct TableRow {
+  StoredEvaluation stored;
+  std::string where;
+};
+// read_stored_evaluations_csv(), each row with its line.
+std::vector<TableRow> read_table_rows_csv(std::istream& in, const std::string& name);
 
 // Writes direction, angle_deg, speed_kmh, uplift_N, baffle_lift_N, every output name found in the
 // rows (sorted), source. Numbers are written in their shortest exact form, so reading the text

@@ -1,6 +1,7 @@
 // RunLock: the one `pantopt run` working on a results store at a time. Two coordinators on one
 // store would evaluate every point twice, at once, in the same run directories, and stop on each
-// other's results; the second is refused instead.
+// other's results; the second is refused instead. `pantopt import` takes it too: rows imported
+// under a run would change the results it works on.
 //
 // The lock is an exclusive flock(2) on a file beside the store, `<store>.lock` for the store's
 // real path (symlinks resolved: `link.db -> study.db` locks `study.db.lock`, so a second run

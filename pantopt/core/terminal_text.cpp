@@ -3,6 +3,17 @@
 #include <cstdio>
 
 namespace pantopt {
+namespace {
+
+bool is_control_byte(unsigned char byte) { return byte < 0x20 || byte == 0x7f; }
+
+}  // namespace
+
+bool has_control_character(std::string_view text) {
+  for (const char c : text)
+    if (is_control_byte(static_cast<unsigned char>(c))) return true;
+  return false;
+}
 
 std::string escaped_byte(unsigned char byte) {
   char escaped[5];
@@ -15,7 +26,7 @@ std::string terminal_text(std::string_view text, bool keep_newlines) {
   out.reserve(text.size());
   for (const char c : text) {
     const auto byte = static_cast<unsigned char>(c);
-    if ((byte < 0x20 && !(keep_newlines && c == '\n')) || byte == 0x7f) {
+    if (is_control_byte(byte) && !(keep_newlines && c == '\n')) {
       out += escaped_byte(byte);
     } else {
       out += c;

@@ -1,12 +1,12 @@
 #include "pantopt/pantograph/component_loads.hpp"
 
-#include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "pantopt/core/did_you_mean.hpp"
 #include "pantopt/core/error.hpp"
+#include "pantopt/core/json_numbers.hpp"
 
 namespace pantopt::pantograph {
 namespace {
@@ -27,9 +27,14 @@ ComponentLoad parse_load(const nlohmann::json& object, const std::string& where)
                                      : nullptr;
     if (field == nullptr)
       throw Error(where + ": unknown field '" + key + "'" + name_hint(key, field_names()));
+    if (const auto number = value.is_string()
+                                ? non_finite_number(value.get_ref<const std::string&>())
+                                : std::nullopt)
+      throw Error(where + "." + key + " is " + *number +
+                  (beyond_double_range(*number) ? ", beyond the range of a double (1.8e308)"
+                                                : ", not a finite number"));
     if (!value.is_number()) throw Error(where + "." + key + " must be a number");
-    *field = value.get<double>();
-    if (!std::isfinite(*field)) throw Error(where + "." + key + " must be finite");
+    *field = value.get<double>();  // finite: mark_non_finite() left only those numbers
   }
   return load;
 }
@@ -39,7 +44,7 @@ ComponentLoad parse_load(const nlohmann::json& object, const std::string& where)
 ComponentLoads parse_component_loads_json(const std::string& text, const std::string& source_name) {
   nlohmann::json root;
   try {
-    root = nlohmann::json::parse(text);
+    root = nlohmann::json::parse(mark_non_finite(text));  // 1e400 would throw out_of_range
   } catch (const nlohmann::json::parse_error& e) {
     throw Error(source_name + ": not valid JSON component loads: " + e.what());
   }

@@ -22,7 +22,8 @@ struct ComponentLoad {
 using ComponentLoads = std::map<std::string, ComponentLoad>;
 
 // Throws pantopt::Error naming source_name and the component or field at fault (unknown fields,
-// non-numbers). Component names are checked against a geometry by the statics, not here.
+// non-numbers, NaN, infinities and numbers beyond a double's range such as 1e400). Component names
+// are checked against a geometry by the statics, not here.
 ComponentLoads parse_component_loads_json(const std::string& text, const std::string& source_name);
 
 // Reads a file and parses it as above.

@@ -142,6 +142,15 @@ TEST(ArgumentsCli, ImplausibleValuesAreUsageErrorsNamingOptionAndValue) {
       {{"optimize", "--store", "study.db", "--air-density", "1e308"},
        "--air-density: '1e308' must be positive, at most 10"},
       {{"predict", "--store", "study.db", "--air-density", "1e308"}, "--air-density: '1e308'"},
+      // --nugget was checked after parsing (exit status 1) by the commands that fit
+      {{"fit", "--store", "study.db", "--nugget", "foo"},
+       "--nugget: unknown nugget setting 'foo' (expected none, estimated, auto or a number"},
+      {{"optimize", "--store", "study.db", "--nugget", "-1"},
+       "--nugget: the fixed nugget must be a finite number >= 0, got -1"},
+      {{"sweep", "--store", "study.db", "--speeds", "350", "--nugget", "NaN"},
+       "--nugget: unknown nugget setting 'NaN'"},
+      {{"predict", "--store", "study.db", "--nugget", "-1"},
+       "--nugget: the fixed nugget must be a finite number >= 0, got -1"},
   };
   for (const auto& c : cases) {
     std::string joined;
@@ -152,6 +161,19 @@ TEST(ArgumentsCli, ImplausibleValuesAreUsageErrorsNamingOptionAndValue) {
     expect_one_line_reason(r);
     EXPECT_NE(r.err.find(c.named), std::string::npos) << r.err;
   }
+}
+
+// A load of 1e400 (JSON, but beyond a double's range) escaped as nlohmann's out_of_range:
+// "pantopt: internal error: [json.exception.out_of_range.406] number overflow parsing '1e400'".
+TEST(ArgumentsCli, AnMbsLoadBeyondADoublesRangeIsAnErrorNamingFileAndField) {
+  CliWorkspace work;
+  work.write("big.json", R"({"components": {"panhead": {"Fz_N": 1e400}}})");
+  const CliResult r = work.run({"mbs", "--loads", "big.json"});
+  EXPECT_EQ(r.exit_status, 1);
+  EXPECT_EQ(r.err,
+            "pantopt: error: big.json: components.panhead.Fz_N is 1e400, beyond the range of a "
+            "double (1.8e308)\n");
+  EXPECT_TRUE(r.out.empty()) << r.out;
 }
 
 TEST(ArgumentsCli, MissingStoreIsAnErrorNamingItsPath) {

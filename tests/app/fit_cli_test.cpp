@@ -99,9 +99,9 @@ TEST(FitCli, NuggetValuesFollowTheSurrogateRule) {
   for (const std::string value : {"-1", "-1e-9", "inf", "nan", "1e-6x"}) {
     SCOPED_TRACE(value);
     const CliResult r = work.run({"fit", "--store", "study.db", "--nugget=" + value});
-    EXPECT_EQ(r.exit_status, 1) << r.err;
+    EXPECT_EQ(r.exit_status, 2) << r.err;  // a usage error, as every other bad option
     EXPECT_TRUE(r.out.empty()) << r.out;
-    EXPECT_NE(r.err.find("--nugget " + value + ": "), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("--nugget: "), std::string::npos) << r.err;
   }
   const CliResult negative = work.run({"fit", "--store", "study.db", "--nugget=-1"});
   EXPECT_NE(negative.err.find("the fixed nugget must be a finite number >= 0, got -1"),

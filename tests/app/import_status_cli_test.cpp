@@ -5,14 +5,17 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "pantopt/core/results_store.hpp"
+#include "pantopt/core/run_lock.hpp"
 #include "support/campaign_workspace.hpp"
 #include "support/temp_dir.hpp"
 
@@ -87,10 +90,14 @@ TEST(ImportCli, ReplicatesAreStoredAsRowsOfTheirOwnAndFitted) {
   work.write("replicates.csv", table);
   const std::size_t rows = data_rows(table);
   ASSERT_EQ(rows, 12u);
-  for (int pass = 0; pass < 2; ++pass) {  // importing again updates the same rows
+  for (int pass = 0; pass < 2; ++pass) {  // importing again finds the same rows unchanged
     const CliResult imported = work.run({"import", "--store", "study.db", "replicates.csv"});
     ASSERT_EQ(imported.exit_status, 0) << imported.err;
     EXPECT_NE(imported.out.find("imported 12 evaluations"), std::string::npos) << imported.out;
+    EXPECT_NE(imported.out.find(pass == 0 ? ": 12 new, 0 unchanged, 0 replaced"
+                                          : ": 0 new, 12 unchanged, 0 replaced"),
+              std::string::npos)
+        << imported.out;
     EXPECT_NE(imported.out.find("(10 points, 2 replicates of them kept as rows of their own)"),
               std::string::npos)
         << imported.out;
@@ -358,6 +365,159 @@ TEST(ImportCli, ABadCellIsQuotedShortAndWithItsControlCharactersEscaped) {
   EXPECT_EQ(nul.err.find('\0'), std::string::npos) << nul.err;
   EXPECT_EQ(split_lines(nul.err).size(), 1u) << nul.err;
   EXPECT_FALSE(std::filesystem::exists(work.file("s.db")));
+}
+
+const std::string kUpliftHeader = "direction,angle_deg,speed_kmh,uplift_N\n";
+const std::string kDay1 = kUpliftHeader +
+                          "downstream,0,350,10\nupstream,0,350,80\ndownstream,10,350,40\n"
+                          "upstream,10,350,50\n";
+const std::string kDay2 = kUpliftHeader + "downstream,0,350,11\nupstream,0,350,79\n";
+
+// The stored uplifts, in the store's order.
+std::vector<double> stored_uplifts(const std::string& path) {
+  std::vector<double> uplifts;
+  for (const auto& stored : ResultsStore(path).evaluations({}))
+    uplifts.push_back(*stored.evaluation.uplift_N);
+  return uplifts;
+}
+
+// (direction, angle, replicate, uplift) of every stored row, sorted: what a fit sees.
+std::vector<std::tuple<std::string, double, int, double>> stored_replicates(
+    const std::string& path) {
+  std::vector<std::tuple<std::string, double, int, double>> rows;
+  for (const auto& stored : ResultsStore(path).evaluations({})) {
+    const Evaluation& e = stored.evaluation;
+    rows.emplace_back(to_string(e.point.direction), *e.point.angle_deg, e.replicate, *e.uplift_N);
+  }
+  std::sort(rows.begin(), rows.end());
+  return rows;
+}
+
+// A second day's table at the points of the first used to replace its rows without a word
+// ("imported 2 evaluations"), under import:<stem> and under --campaign alike; one command with
+// both tables kept them as replicates. Now a change of a stored row is refused naming the row,
+// before anything is written, unless --replace or --add-replicates says which is meant.
+TEST(ImportCli, ATableChangingStoredRowsIsRefusedUnlessReplacedOrAddedAsReplicates) {
+  CliWorkspace work;
+  work.write("day1/uplift.csv", kDay1);
+  work.write("day2/uplift.csv", kDay2);
+  const CliResult first = work.run({"import", "--store", "dd.db", "day1/uplift.csv"});
+  ASSERT_EQ(first.exit_status, 0) << first.err;
+  EXPECT_EQ(first.out,
+            "imported 4 evaluations from day1/uplift.csv into campaign 'import:uplift' of dd.db: "
+            "4 new, 0 unchanged, 0 replaced\n");
+  const CliResult again = work.run({"import", "--store", "dd.db", "day1/uplift.csv"});
+  ASSERT_EQ(again.exit_status, 0) << again.err;  // the same table again changes nothing
+  EXPECT_NE(again.out.find(": 0 new, 4 unchanged, 0 replaced\n"), std::string::npos) << again.out;
+
+  const std::string refusal =
+      "pantopt: error: day2/uplift.csv:2: angle 0 deg, downstream, 350 km/h of campaign "
+      "'import:uplift': uplift_N 10 stored, 11 in the table; 2 rows of this import would change "
+      "rows stored in dd.db, so nothing was imported: give --replace to replace the stored rows "
+      "by the table's, or --add-replicates to keep both as replicates\n";
+  const CliResult second = work.run({"import", "--store", "dd.db", "day2/uplift.csv"});
+  EXPECT_EQ(second.exit_status, 1);
+  EXPECT_TRUE(second.out.empty()) << second.out;
+  EXPECT_EQ(second.err, refusal);
+  EXPECT_EQ(stored_uplifts(work.file("dd.db")), (std::vector<double>{10, 80, 40, 50}));
+
+  // Under --campaign, from tables of other names: the same.
+  work.write("monday.csv", kDay1);
+  work.write("tuesday.csv", kDay2);
+  ASSERT_EQ(
+      work.run({"import", "--store", "c.db", "--campaign", "tests", "monday.csv"}).exit_status, 0);
+  const CliResult other =
+      work.run({"import", "--store", "c.db", "--campaign", "tests", "tuesday.csv"});
+  EXPECT_EQ(other.exit_status, 1);
+  EXPECT_NE(other.err.find("tuesday.csv:2: angle 0 deg, downstream, 350 km/h of campaign 'tests': "
+                           "uplift_N 10 stored, 11 in the table; 2 rows"),
+            std::string::npos)
+      << other.err;
+  EXPECT_EQ(stored_uplifts(work.file("c.db")), (std::vector<double>{10, 80, 40, 50}));
+
+  const CliResult both =
+      work.run({"import", "--store", "dd.db", "--replace", "--add-replicates", "day2/uplift.csv"});
+  EXPECT_EQ(both.exit_status, 2) << both.err;  // one or the other
+
+  const CliResult replaced =
+      work.run({"import", "--store", "dd.db", "--replace", "day2/uplift.csv"});
+  ASSERT_EQ(replaced.exit_status, 0) << replaced.err;
+  EXPECT_NE(replaced.out.find(": 0 new, 0 unchanged, 2 replaced\n"), std::string::npos)
+      << replaced.out;
+  EXPECT_EQ(stored_uplifts(work.file("dd.db")), (std::vector<double>{11, 79, 40, 50}));
+
+  // --add-replicates keeps both, as one command with both tables does.
+  ASSERT_EQ(work.run({"import", "--store", "add.db", "day1/uplift.csv"}).exit_status, 0);
+  const CliResult added =
+      work.run({"import", "--store", "add.db", "--add-replicates", "day2/uplift.csv"});
+  ASSERT_EQ(added.exit_status, 0) << added.err;
+  EXPECT_NE(added.out.find(": 2 new, 0 unchanged, 0 replaced (2 added as replicates of rows "
+                           "stored before)\n"),
+            std::string::npos)
+      << added.out;
+  const CliResult together =
+      work.run({"import", "--store", "one.db", "day1/uplift.csv", "day2/uplift.csv"});
+  ASSERT_EQ(together.exit_status, 0) << together.err;
+  EXPECT_EQ(stored_replicates(work.file("add.db")).size(), 6u);
+  EXPECT_EQ(stored_replicates(work.file("add.db")), stored_replicates(work.file("one.db")));
+}
+
+// An import changes the results a `pantopt run` works on, so that its next run is refused
+// ("holds results that no longer apply"): it is refused while a run holds the store's lock.
+TEST(ImportCli, AnImportIsRefusedWhileARunHoldsTheStore) {
+  CliWorkspace work;
+  work.write("day1/uplift.csv", kDay1);
+  {
+    const RunLock run = RunLock::acquire(work.file("dd.db"));  // as `pantopt run` takes it
+    const CliResult r = work.run({"import", "--store", "dd.db", "day1/uplift.csv"});
+    EXPECT_EQ(r.exit_status, 1);
+    EXPECT_TRUE(r.out.empty()) << r.out;
+    EXPECT_NE(r.err.find("/dd.db) is in use by another pantopt run (pid " +
+                         std::to_string(::getpid()) + " on "),
+              std::string::npos)
+        << r.err;
+    EXPECT_FALSE(std::filesystem::exists(work.file("dd.db")));
+  }
+  const CliResult after = work.run({"import", "--store", "dd.db", "day1/uplift.csv"});
+  EXPECT_EQ(after.exit_status, 0) << after.err;
+}
+
+// Campaign names follow the rule of campaign files: an export's campaign "a\nb\e[31m" was
+// imported and printed raw, forging a line and recolouring the terminal.
+TEST(ImportCli, ACampaignNameWithControlCharactersIsRefusedAndNamesArePrintedEscaped) {
+  CliWorkspace work;
+  work.write("day1/uplift.csv", kDay1);
+  ASSERT_EQ(work.run({"import", "--store", "dd.db", "day1/uplift.csv"}).exit_status, 0);
+  const CliResult exported = work.run({"export", "--store", "dd.db", "--format", "json"});
+  ASSERT_EQ(exported.exit_status, 0) << exported.err;
+  std::string text = exported.out;
+  const std::string name = "\"import:uplift\"";
+  for (auto at = text.find(name); at != std::string::npos; at = text.find(name))
+    text.replace(at, name.size(), R"("a\nb\u001b[31m")");
+  work.write("bad.json", text);
+  const CliResult r = work.run({"import", "--store", "t.db", "bad.json"});
+  EXPECT_EQ(r.exit_status, 1);
+  EXPECT_EQ(r.err,
+            "pantopt: error: bad.json: evaluation 1: campaign 'a\\x0ab\\x1b[31m' must not hold "
+            "control characters (newlines, tabs, escapes)\n");
+  EXPECT_FALSE(std::filesystem::exists(work.file("t.db")));
+  const CliResult option =
+      work.run({"import", "--store", "t.db", "--campaign", "a\nb", "day1/uplift.csv"});
+  EXPECT_EQ(option.exit_status, 2);
+  EXPECT_NE(option.err.find("--campaign: campaign 'a\\x0ab' must not hold control characters"),
+            std::string::npos)
+      << option.err;
+
+  // A store that holds such a name (written by an earlier pantopt): the warning of a fit over
+  // several campaigns escapes it.
+  ASSERT_EQ(work.import_paper("paper.db").exit_status, 0);
+  ResultsStore(work.file("paper.db")).ensure_campaign("a\nb\x1b[31m", "an earlier pantopt's", "");
+  const CliResult fit = work.run({"fit", "--store", "paper.db"});
+  EXPECT_EQ(fit.exit_status, 0) << fit.err;
+  EXPECT_NE(fit.err.find("holds 2 campaigns (import:uplift_350kmh, a\\x0ab\\x1b[31m)"),
+            std::string::npos)
+      << fit.err;
+  EXPECT_EQ(fit.err.find('\x1b'), std::string::npos) << fit.err;
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 
 #include <filesystem>
 
+#include "pantopt/core/results_store.hpp"
 #include "support/campaign_workspace.hpp"
 
 namespace pantopt::test_support {
@@ -144,11 +145,22 @@ TEST(TerminalText, ControlCharactersFromPipelinesAndStoresAreEscaped) {
   EXPECT_EQ(status.out.find('\x1b'), std::string::npos) << status.out;
   EXPECT_NE(status.out.find("bad \\x1b[31mred\\x07 end"), std::string::npos) << status.out;
 
-  // A campaign name from an import may hold a newline: it cannot forge a line of `status`.
-  ASSERT_EQ(work.run({"import", "--store", "other.db", "--campaign", "evil\ncampaign 'forged'",
+  // A campaign name with a newline is no longer imported (ImportCli); a store an earlier pantopt
+  // wrote may hold one: it cannot forge a line of `status`.
+  EXPECT_EQ(work.run({"import", "--store", "other.db", "--campaign", "evil\ncampaign 'forged'",
                       paper_table()})
                 .exit_status,
-            0);
+            2);
+  {
+    ResultsStore store(work.file("other.db"));
+    Evaluation row;
+    row.point = {0.0, Direction::downstream, 350.0};
+    row.status = EvaluationStatus::ok;
+    row.uplift_N = 10.0;
+    store.record_evaluation(
+        store.ensure_campaign("evil\ncampaign 'forged'", "an earlier pantopt's import", ""),
+        "import", row);
+  }
   const CliResult listed = work.run({"status", "--store", "other.db"});
   EXPECT_NE(listed.out.find("campaign 'evil\\x0acampaign 'forged''"), std::string::npos)
       << listed.out;

@@ -41,6 +41,25 @@ TEST(ComponentLoads, FaultsNameTheSourceAndField) {
   EXPECT_NE(error_of(R"({"panhead": 3})").find("panhead must be an object"), std::string::npos);
 }
 
+// 1e400 is JSON but no double: it used to escape as nlohmann's out_of_range ("internal error");
+// NaN and Infinity (Python's json writes them) were "not valid JSON".
+TEST(ComponentLoads, NumbersADoubleCannotHoldAreNamedWithTheirField) {
+  EXPECT_EQ(error_of(R"({"components": {"panhead": {"Fz_N": 1e400}}})"),
+            "run-7/result.json: components.panhead.Fz_N is 1e400, beyond the range of a double "
+            "(1.8e308)");
+  EXPECT_EQ(error_of(R"({"panhead": {"Fx_N": 1, "My_Nm": -1e999}})"),
+            "run-7/result.json.panhead.My_Nm is -1e999, beyond the range of a double (1.8e308)");
+  EXPECT_EQ(error_of(R"({"panhead": {"Fz_N": NaN}})"),
+            "run-7/result.json.panhead.Fz_N is NaN, not a finite number");
+  EXPECT_EQ(error_of(R"({"panhead": {"Fz_N": -Infinity}})"),
+            "run-7/result.json.panhead.Fz_N is -Infinity, not a finite number");
+  // In a string it is text, as before.
+  EXPECT_EQ(error_of(R"({"panhead": {"Fz_N": "1e400"}})"),
+            "run-7/result.json.panhead.Fz_N must be a number");
+  EXPECT_EQ(parse_component_loads_json(R"({"panhead": {"Fz_N": 1e300}})", "x").at("panhead").Fz_N,
+            1e300);
+}
+
 TEST(ComponentLoads, MissingFileIsAnError) {
   EXPECT_THROW(read_component_loads_json("/nonexistent/loads.json"), Error);
 }

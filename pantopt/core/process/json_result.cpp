@@ -1,96 +1,22 @@
 #include "pantopt/core/process/json_result.hpp"
 
 #include <cctype>
-#include <cerrno>
 #include <cmath>
-#include <cstdlib>
 #include <nlohmann/json.hpp>
 #include <optional>
 
 #include "pantopt/core/evaluation_csv.hpp"
+#include "pantopt/core/json_numbers.hpp"
 
 namespace pantopt {
 namespace {
 
 using nlohmann::json;
 
-// Non-finite numbers become strings starting with this marker (a control character no pipeline
-// writes in a name), so that nlohmann::json, which follows the JSON grammar, accepts them.
-constexpr char kNonFinite[] = "\x01non-finite:";
-
-bool is_word_char(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; }
-
-bool is_number_char(char c) {
-  return std::isdigit(static_cast<unsigned char>(c)) || c == '-' || c == '+' || c == '.' ||
-         c == 'e' || c == 'E';
-}
-
-// The length of the number at text[i] when it is beyond the range of a double (1e400, which the
-// JSON grammar allows and a double cannot hold), else 0.
-std::size_t overflowing_number_length(std::string_view text, std::size_t i) {
-  const char c = text[i];
-  if (!(std::isdigit(static_cast<unsigned char>(c)) || c == '-')) return 0;
-  if (i > 0 && (is_word_char(text[i - 1]) || text[i - 1] == '.')) return 0;
-  std::size_t end = i + 1;
-  while (end < text.size() && is_number_char(text[end])) ++end;
-  const std::string token(text.substr(i, end - i));
-  char* parsed_end = nullptr;
-  errno = 0;
-  const double value = std::strtod(token.c_str(), &parsed_end);
-  const bool whole = parsed_end == token.c_str() + token.size();
-  return whole && errno == ERANGE && std::isinf(value) ? token.size() : 0;
-}
-
-std::string mark_non_finite(std::string_view text) {
-  std::string out;
-  out.reserve(text.size());
-  bool in_string = false;
-  for (std::size_t i = 0; i < text.size(); ++i) {
-    const char c = text[i];
-    if (in_string) {
-      out += c;
-      if (c == '\\' && i + 1 < text.size()) {
-        out += text[++i];
-      } else if (c == '"') {
-        in_string = false;
-      }
-      continue;
-    }
-    if (c == '"') {
-      in_string = true;
-      out += c;
-      continue;
-    }
-    if (const std::size_t length = overflowing_number_length(text, i)) {
-      out += "\"\\u0001non-finite:" + std::string(text.substr(i, length)) + "\"";
-      i += length - 1;
-      continue;
-    }
-    bool replaced = false;
-    for (std::string_view token : {"-Infinity", "Infinity", "NaN"}) {
-      const bool starts = text.compare(i, token.size(), token) == 0;
-      const bool bounded_before = i == 0 || !is_word_char(text[i - 1]);
-      const bool bounded_after =
-          i + token.size() >= text.size() || !is_word_char(text[i + token.size()]);
-      if (starts && bounded_before && bounded_after) {
-        out += "\"\\u0001non-finite:" + std::string(token) + "\"";
-        i += token.size() - 1;
-        replaced = true;
-        break;
-      }
-    }
-    if (!replaced) out += c;
-  }
-  return out;
-}
-
 // The non-finite token a marked value stands for, if it is one.
 std::optional<std::string> non_finite_token(const json& value) {
   if (!value.is_string()) return std::nullopt;
-  const std::string& s = value.get_ref<const std::string&>();
-  const std::string marker = kNonFinite;
-  if (s.compare(0, marker.size(), marker) != 0) return std::nullopt;
-  return s.substr(marker.size());
+  return non_finite_number(value.get_ref<const std::string&>());
 }
 
 std::string type_name(const json& value) {

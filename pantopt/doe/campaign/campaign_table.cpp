@@ -2,6 +2,8 @@
 
 #include <filesystem>
 
+#include "pantopt/core/terminal_text.hpp"
+
 namespace pantopt::doe::campaign_file {
 
 const std::vector<std::string>& campaign_table_keys() {
@@ -16,9 +18,8 @@ void read_campaign_table(const TomlTable& t, const std::string& dir, CampaignSpe
   if (spec.name.empty()) t.fail_at("name", "name must not be empty");
   // Names are printed to terminals and logs: a control character (newline, escape) would
   // forge lines or colours there.
-  for (unsigned char c : spec.name)
-    if (c < 0x20 || c == 0x7f)
-      t.fail_at("name", "name must not hold control characters (newlines, tabs, escapes)");
+  if (has_control_character(spec.name))
+    t.fail_at("name", "name must not hold control characters (newlines, tabs, escapes)");
   // Without `store` the name is the store's file name in the campaign file's folder: it must not
   // lead elsewhere ("../x", "sub/x") or hide the file ("." gives "..db").
   if (!t.string("store") &&
