@@ -3,9 +3,7 @@
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
-#include <cerrno>
 #include <cstdio>
-#include <cstring>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -106,12 +104,11 @@ int run_cli(int argc, char** argv) {
     return 1;
   }
   // A full disk or a closed descriptor must not end as success with half an answer written.
-  errno = 0;
+  // (The write that failed may have been any earlier one: its errno is gone by now.)
   std::cout.flush();
   if (!std::cout || std::fflush(stdout) != 0 || std::ferror(stdout)) {
-    std::cerr << "pantopt: error: writing to the standard output failed"
-              << (errno != 0 ? std::string(": ") + std::strerror(errno) : std::string())
-              << "; the output is incomplete\n";
+    std::cerr << "pantopt: error: writing to the standard output failed (a full disk, or a "
+                 "closed pipe?); the output is incomplete\n";
     return 1;
   }
   return exit_status;

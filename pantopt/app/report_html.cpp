@@ -81,8 +81,8 @@ std::string verdict_text(doe::VerificationVerdict verdict) {
     case doe::VerificationVerdict::violation_above_least:
       return "not verified: the evaluated least violation exceeds the accepted one";
     case doe::VerificationVerdict::feasibility_uncertain:
-      return "not verified: at some angle the surrogates may still keep both contact forces in "
-             "the window";
+      return "not verified: at an unexplored angle the surrogates may still meet the window "
+             "better";
   }
   return "?";
 }

@@ -1,10 +1,12 @@
 #include "pantopt/doe/design_check.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 
 #include "pantopt/core/error.hpp"
 #include "pantopt/core/number_text.hpp"
+#include "pantopt/doe/direction_models.hpp"
 #include "pantopt/doe/speed_model.hpp"
 
 namespace pantopt::doe {
@@ -14,7 +16,8 @@ namespace {
 // scaled with the dynamic pressure like the real one (the model over speed fits U / q).
 double stand_in_uplift_N(double angle_deg, Direction direction, double speed_kmh) {
   const double scale = (speed_kmh / 350.0) * (speed_kmh / 350.0);
-  const double curve = 0.01 * angle_deg * angle_deg;
+  // Not a polynomial: a Kriging trend of the same degree would fit it without residuals.
+  const double curve = 0.01 * angle_deg * angle_deg + 0.3 * std::sin(angle_deg / 3.0);
   return scale * (direction == Direction::downstream ? 13.0 + 3.5 * angle_deg + curve
                                                      : 84.0 - 3.4 * angle_deg - curve);
 }
@@ -51,6 +54,14 @@ std::string initial_design_problem(const std::vector<CampaignProblem>& problems)
              "angle_deg or give fewer design points";
   }
 
+  const std::string cannot_fit = "the [surrogate] settings cannot fit it: ";
+  const std::string remedy = "; add angles to [design], or choose another [surrogate] model";
+  if (problems.size() == 1 && by_key.size() < minimum_angles(shared.surrogate))
+    return cannot_fit + std::to_string(by_key.size()) + " distinct angle(s), and the " +
+           surrogate::to_string(shared.surrogate.kind) +
+           " model of each direction needs at least " +
+           std::to_string(minimum_angles(shared.surrogate)) + remedy;
+
   std::vector<Evaluation> design;
   for (double speed_kmh : speeds_kmh)
     for (double angle_deg : shared.initial_angles_deg)
@@ -68,8 +79,7 @@ std::string initial_design_problem(const std::vector<CampaignProblem>& problems)
   try {
     fit_speed_models(design, settings);
   } catch (const Error& e) {
-    return std::string("the [surrogate] settings cannot fit it: ") + e.what() +
-           "; add angles to [design], or choose another [surrogate] model";
+    return cannot_fit + e.what() + remedy;
   }
   return {};
 }

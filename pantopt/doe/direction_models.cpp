@@ -22,11 +22,11 @@ std::string successful_speeds(const std::vector<Evaluation>& evaluations) {
   return "successful evaluations in the store are at " + text.str() + " km/h";
 }
 
-std::size_t minimum_samples(const surrogate::SurrogateOptions& options) {
+}  // namespace
+
+std::size_t minimum_angles(const surrogate::SurrogateOptions& options) {
   return options.kind == surrogate::ModelKind::quadratic ? 3 : 2;
 }
-
-}  // namespace
 
 std::array<surrogate::SampleSet, 2> angle_samples(const std::vector<Evaluation>& evaluations,
                                                   double speed_kmh) {
@@ -54,11 +54,11 @@ DirectionModels fit_direction_models(const std::vector<Evaluation>& evaluations,
   result.samples = angle_samples(evaluations, speed_kmh);
   for (Direction d : kDirections) {
     const auto& samples = result.samples[index(d)];
-    if (samples.size() < minimum_samples(options)) {
+    if (samples.size() < minimum_angles(options)) {
       std::ostringstream message;
       message << "too few evaluations to fit the " << to_string(d) << " model at " << speed_kmh
               << " km/h: " << samples.size() << " distinct baffle angle(s), need at least "
-              << minimum_samples(options) << " (" << successful_speeds(evaluations) << ")";
+              << minimum_angles(options) << " (" << successful_speeds(evaluations) << ")";
       throw Error(message.str());
     }
     if (!result.builder) result.builder = surrogate::make_builder(options);

@@ -42,9 +42,13 @@ struct DirectionModels {
   const surrogate::Surrogate& model(Direction d) const { return *models[index(d)]; }
 };
 
+// The fewest distinct angles a direction's model over the angle needs (2; 3 for a quadratic);
+// a Kriging trend may need more, which its fit says.
+std::size_t minimum_angles(const surrogate::SurrogateOptions& options);
+
 // Both directions' models from one builder, make_builder(options). Throws pantopt::Error when a
-// direction has too few samples at that speed, naming the speeds that the evaluations do have, or
-// when the options break the surrogate layer's rule.
+// direction has fewer than minimum_angles() samples at that speed, naming the speeds that the
+// evaluations do have, or when the options break the surrogate layer's rule.
 DirectionModels fit_direction_models(const std::vector<Evaluation>& evaluations, double speed_kmh,
                                      const surrogate::SurrogateOptions& options);
 

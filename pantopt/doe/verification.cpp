@@ -68,41 +68,64 @@ double evaluated_slope_N_per_deg(const EvaluatedPairs& pairs, double c,
   return kInfinite;
 }
 
-// The angle where the surrogates leave it most likely that both directions' contact forces are
-// inside the window, when at some angle of the range both could be within kPlausibleSd of their
-// means; none when no angle could. "Most likely": the least of max over the directions of (mean
-// violation / sd), the sds taken with the noise left out.
-std::optional<double> plausibly_feasible_angle(const MismatchModel& mismatch,
-                                               const optimize::EqualisationProblem& equalisation) {
+// An angle farther than max(tol, 5 % of the range) from every evaluated pair whose window
+// violation could,
+// within kPlausibleSd of the surrogates' means (the sds with the noise left out), lie below
+// below_N (the evaluated least violation less what its verification accepts); none when no
+// angle could. Of those, the one of least such optimistic violation, then of least mean
+// violation over sd. Near an evaluated pair its evaluated violation says what the window does
+// (with noisy evaluations the sd there shrinks only as noise / sqrt(pairs)); the unexplored
+// stretches are the question. A marginal violation within the accepted slack is no question.
+std::optional<double> plausibly_better_angle(const EvaluatedPairs& pairs,
+                                             const MismatchModel& mismatch,
+                                             const optimize::EqualisationProblem& equalisation,
+                                             double tol, double below_N) {
   constexpr double kPlausibleSd = 2.0;
   constexpr int kGridAngles = 401;
-  std::vector<double> angles_deg(kGridAngles);
+  // An evaluated pair answers for the stretch of this half-width around it: the window is a
+  // question of the range's coarse shape, and noisy evaluations keep the surrogates unsure at
+  // every scale below it (an unexplored stretch then always remains otherwise).
+  constexpr double kExploredFraction = 0.05;
+  if (!(below_N > 0.0)) return std::nullopt;  // no violation lies below 0
+  const double range_deg = equalisation.angle_max_deg - equalisation.angle_min_deg;
+  const double explored_deg = std::max(tol, kExploredFraction * range_deg);
+  std::vector<double> angles_deg;
   std::vector<double> points;
   for (int i = 0; i < kGridAngles; ++i) {
-    angles_deg[i] =
-        equalisation.angle_min_deg +
-        (equalisation.angle_max_deg - equalisation.angle_min_deg) * i / (kGridAngles - 1);
-    const auto x = mismatch.input(angles_deg[i]);
+    const double angle = equalisation.angle_min_deg + range_deg * i / (kGridAngles - 1);
+    const auto nearest = pairs.lower_bound(angle - explored_deg);
+    if (nearest != pairs.end() && nearest->first <= angle + explored_deg) continue;
+    angles_deg.push_back(angle);
+    const auto x = mismatch.input(angle);
     points.insert(points.end(), x.begin(), x.end());
   }
+  if (angles_deg.empty()) return std::nullopt;
   const std::size_t dim = mismatch.input(0.0).size();
   const auto outputs = surrogate::PredictOutputs::mean_variance;
   const std::array<surrogate::BatchPrediction, 2> predicted = {
       mismatch.down().predict_batch(points, dim, outputs),
       mismatch.up().predict_batch(points, dim, outputs)};
+  constexpr double kNever = std::numeric_limits<double>::infinity();
   std::optional<double> best_angle;
-  double best_z = std::numeric_limits<double>::infinity();
-  for (int i = 0; i < kGridAngles; ++i) {
-    double z = 0.0;  // the larger of the directions' mean violation / sd
+  std::pair<double, double> best{kNever, kNever};  // (optimistic violation, violation / sd)
+  for (std::size_t i = 0; i < angles_deg.size(); ++i) {
+    std::pair<double, double> rank{0.0, 0.0};
     for (const auto& p : predicted) {
       const double contact_N = equalisation.static_uplift_N + p.mean[i];
+      const double sd_N = std::sqrt(std::max(0.0, p.variance[i]));
+      if (!std::isfinite(contact_N) || !std::isfinite(sd_N)) {
+        rank = {kNever, kNever};
+        break;
+      }
       const double violation_N = std::max(
           {0.0, contact_N - equalisation.window.max_N, equalisation.window.min_N - contact_N});
-      const double sd_N = std::sqrt(std::max(0.0, p.variance[i]));
-      z = std::max(z, violation_N == 0.0 ? 0.0 : sd_N > 0.0 ? violation_N / sd_N : best_z);
+      rank.first = std::max(rank.first, std::max(0.0, violation_N - kPlausibleSd * sd_N));
+      rank.second = std::max(rank.second, violation_N == 0.0 ? 0.0
+                                          : sd_N > 0.0       ? violation_N / sd_N
+                                                             : kNever);
     }
-    if (z <= kPlausibleSd && z < best_z) {
-      best_z = z;
+    if (rank.first < below_N && rank < best) {
+      best = rank;
       best_angle = angles_deg[i];
     }
   }
@@ -130,7 +153,8 @@ Verification verify_least_violation(Verification v, const optimize::Optimum& est
   v.error_deg = std::abs(*v.angle_deg - estimate.angle_deg);
   // A design that does not reach the feasible band leaves the surrogates unsure beyond it: the
   // estimate's infeasibility is the models' guess there, not yet shown.
-  v.explore_deg = plausibly_feasible_angle(mismatch, equalisation);
+  v.explore_deg =
+      plausibly_better_angle(pairs, mismatch, equalisation, tol, best_violation - accepted_N);
   if (v.explore_deg) {
     v.verdict = VerificationVerdict::feasibility_uncertain;
     v.angle_deg.reset();

@@ -17,10 +17,11 @@
 //  - no angle satisfies the window: the least violation may sit on a plateau (a saturated
 //    direction) where its angle is ill-defined, so the evaluated angle of least evaluated
 //    violation is verified when that violation is within tol x slope + 2 noise sd of the
-//    surrogates' least violation, and when at no angle of the range both directions' contact
-//    forces could be inside the window within 2 sd of the surrogates' means (else the design has
-//    not shown the infeasibility: a design that misses the feasible band leaves the surrogates
-//    unsure beyond it; explore_deg is then where the window is most likely met).
+//    surrogates' least violation, and when at no angle farther than tol from every evaluated
+//    pair the violation could, within 2 sd of the surrogates' means, lie below the evaluated
+//    least violation less that slack (else the design has not shown it: a design that misses
+//    the feasible band leaves the surrogates unsure beyond it; explore_deg is then the angle of
+//    least such optimistic violation).
 //
 // Example:
 //   #include <iostream>
@@ -62,8 +63,8 @@ enum class VerificationVerdict {
   mismatch_too_large,        // feasible: its mismatch over the slope exceeds tolerance
   root_sd_too_large,         // feasible: the root's sd exceeds the accepted sd
   violation_above_least,     // infeasible: the evaluated least violation exceeds the accepted
-  feasibility_uncertain,     // infeasible: at some angle both contact forces may be inside the
-                             // window by the surrogates' uncertainty (explore_deg)
+  feasibility_uncertain,     // infeasible: at an unexplored angle the violation may be less,
+                             // by the surrogates' uncertainty (explore_deg)
 };
 
 struct Verification {
@@ -77,8 +78,8 @@ struct Verification {
   // max(tolerance, floor / 2): the root sd accepted, the floor this estimate's noise floor or
   // the floor_deg given to verify()
   double accepted_sd_deg = 0.0;
-  // feasibility_uncertain: the angle where the window is most likely met (the next one to
-  // evaluate), else none.
+  // feasibility_uncertain: the unexplored angle where the window is most nearly met within the
+  // surrogates' uncertainty (the next one to evaluate), else none.
   std::optional<double> explore_deg;
 
   bool verified() const { return angle_deg.has_value(); }

@@ -239,6 +239,7 @@ TEST(ArgumentsCli, AnOutputThatCannotBeWrittenIsAnError) {
   CliWorkspace work;
   ASSERT_EQ(work.import_paper("study.db").exit_status, 0);
   for (const std::string args : {"status --store study.db", "optimize --store study.db --json",
+                                 "sweep --store study.db --speeds 200:400:1 --json",
                                  "sweep --store study.db --speeds 300,350 --csv",
                                  "eval --angle 4.75 --direction downstream --json"}) {
     const std::string command = "cd '" + work.path().string() + "' && " + PANTOPT_EXE + " " + args +
@@ -247,8 +248,8 @@ TEST(ArgumentsCli, AnOutputThatCannotBeWrittenIsAnError) {
     ASSERT_TRUE(WIFEXITED(status)) << args;
     EXPECT_EQ(WEXITSTATUS(status), 1) << args;
     EXPECT_NE(read_text(work.file("err.txt"))
-                  .find("pantopt: error: writing to the standard output failed: No space left on "
-                        "device; the output is incomplete"),
+                  .find("pantopt: error: writing to the standard output failed (a full disk, "
+                        "or a closed pipe?); the output is incomplete"),
               std::string::npos)
         << args << ": " << read_text(work.file("err.txt"));
   }

@@ -78,8 +78,9 @@ TEST(Preflight, ADesignTheSurrogatesCannotBeFittedToIsRefused) {
   const CliResult r = work.run({"run", "one.toml"});
   EXPECT_EQ(r.exit_status, 1);
   EXPECT_NE(r.err.find("one.toml: [design] the initial design (1 angle(s)): the [surrogate] "
-                       "settings cannot fit it: too few evaluations to fit the downstream model "
-                       "at 350 km/h: 1 distinct baffle angle(s), need at least 2"),
+                       "settings cannot fit it: 1 distinct angle(s), and the kriging model of "
+                       "each direction needs at least 2; add angles to [design], or choose "
+                       "another [surrogate] model (pre-flight check: nothing was evaluated)"),
             std::string::npos)
       << r.err;
   EXPECT_NE(r.err.find("(pre-flight check: nothing was evaluated)"), std::string::npos) << r.err;
@@ -121,6 +122,22 @@ TEST(Preflight, ADesignTheSurrogatesCannotBeFittedToIsRefused) {
   CampaignText three_angles;
   work.write("three.toml", three_angles.text() + "\n[surrogate]\nmodel = \"quadratic\"\n");
   EXPECT_EQ(work.run({"run", "three.toml"}).exit_status, 0);
+}
+
+// Every point would run one command: both directions the same uplift.
+TEST(Preflight, ACommandNotToldTheDirectionIsRefused) {
+  CliWorkspace work;
+  work.write("truth.py", pipeline_script(""));
+  CampaignText campaign;
+  work.write("truth.toml", replaced(campaign.text(), "\"{direction}\", ", ""));
+  const CliResult r = work.run({"run", "truth.toml"});
+  EXPECT_EQ(r.exit_status, 1);
+  EXPECT_NE(r.err.find("truth.toml: [evaluator] neither argv nor env passes {direction} to the "
+                       "program"),
+            std::string::npos)
+      << r.err;
+  EXPECT_EQ(starts(work), 0);
+  EXPECT_FALSE(std::filesystem::exists(work.file(campaign.store())));
 }
 
 TEST(Preflight, ASmokeTestStopsAfterOneFailedPoint) {

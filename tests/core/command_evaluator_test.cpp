@@ -1,7 +1,9 @@
 #include "pantopt/core/command_evaluator.hpp"
 
 #include <gtest/gtest.h>
+
 #include <signal.h>
+#include <map>
 
 #include <poll.h>
 #include <sys/wait.h>
@@ -139,6 +141,47 @@ TEST(CommandEvaluator, NumbersAreWrittenToReadBackExactly) {
   EXPECT_EQ(evaluator.expand_argv({0.0001, Direction::downstream, 350.0}, {"r", "p"})[1], "0.0001");
   EXPECT_EQ(evaluator.expand_argv({std::nullopt, Direction::downstream, 350.0}, {"r", "p"})[1],
             "none");
+}
+
+// A command that is not told the point would run one computation for every point.
+std::string point_input_problem(std::vector<std::string> argv, bool several_speeds,
+                                std::map<std::string, std::string> env = {}) {
+  CommandSettings s;
+  s.argv = std::move(argv);
+  s.env = std::move(env);
+  return CommandEvaluator(s).point_input_problem(several_speeds);
+}
+
+TEST(CommandEvaluator, ACommandMustBeToldTheAngleTheDirectionAndSeveralSpeeds) {
+  EXPECT_EQ(point_input_problem({"run", "--angle={angle_deg}"}, false),
+            "neither argv nor env passes {direction} to the program, so every point would run "
+            "the same command and return the same uplift; add it to argv (e.g. "
+            "\"--direction={direction}\") or to an env value ({point_id} or {run_dir} name the "
+            "whole point, for a pipeline that reads it from there)");
+  EXPECT_NE(point_input_problem({"run", "{direction}"}, false)
+                .find("neither argv nor env passes {angle_deg} to the program"),
+            std::string::npos);
+  EXPECT_NE(point_input_problem({"run"}, true)
+                .find("passes {angle_deg}, {direction} or {speed_kmh} to the program"),
+            std::string::npos);
+  // One speed: a pipeline set up for it need not be told the speed.
+  EXPECT_EQ(point_input_problem({"run", "{angle_deg}", "{direction}"}, false), "");
+  EXPECT_NE(point_input_problem({"run", "{angle_deg}", "{direction}"}, true)
+                .find("passes {speed_kmh} to the program, so every point"),
+            std::string::npos);
+  EXPECT_NE(point_input_problem({"run", "{angle_deg}", "{direction}"}, true)
+                .find("(e.g. \"--speed={speed_kmh}\")"),
+            std::string::npos);
+  // In env values, or through the names of the whole point.
+  EXPECT_EQ(point_input_problem({"run", "{angle_deg}"}, true,
+                                {{"DIR", "{direction}"}, {"V", "{speed_kmh}"}}),
+            "");
+  EXPECT_EQ(point_input_problem({"run", "--point={point_id}"}, true), "");
+  EXPECT_EQ(point_input_problem({"run"}, false, {{"RUN", "{run_dir}"}}), "");
+  // A literal brace is not a placeholder.
+  EXPECT_NE(point_input_problem({"run", "{angle_deg}", "{{direction}}"}, false)
+                .find("passes {direction}"),
+            std::string::npos);
 }
 
 TEST(CommandEvaluator, NonZeroExitGivesTheCodeAndTheLastStderrLine) {

@@ -207,6 +207,23 @@ TEST(CampaignRunner, ADesignThatMissesTheFeasibleBandIsNotVerifiedInfeasible) {
   EXPECT_LE(infeasible.evaluations, 16);
 }
 
+// Noisy evaluations everywhere about 1 N short of the window, a little more than the slack the
+// least-violation rule accepts (2 noise sd of the mismatch): the campaign verifies it infeasible
+// instead of exploring the noise's unexplored stretches for ever.
+TEST(CampaignRunner, ANoisyMarginalViolationIsVerifiedInfeasibleWithinTheBudget) {
+  Fixture f;
+  const auto noisy = [](double level) {
+    return [level](double a) { return level + 0.3 * std::sin(1234.567 * a + level); };
+  };
+  FormulaEvaluator evaluator(noisy(69.0), noisy(68.9));
+  CampaignProblem problem;  // 80 N static: contact forces about 149.0 and 148.9 N
+  problem.window = {150.0, 180.0, false};
+  const auto result = run_campaign(f, evaluator, problem);
+  EXPECT_TRUE(result.verified) << result.stop_reason;
+  EXPECT_FALSE(result.optimum.feasible);
+  EXPECT_LE(result.evaluations, 16) << result.stop_reason;
+}
+
 TEST(CampaignRunner, ASpentBudgetIsSaidAsSuch) {
   Fixture f;
   FormulaEvaluator evaluator(down_uplift, up_uplift);

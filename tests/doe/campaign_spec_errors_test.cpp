@@ -269,45 +269,6 @@ TEST(CampaignSpecErrors, DirectionNamesMustDiffer) {
             "'same': {direction} would not tell the pipeline which one to run");
 }
 
-// A command that is not told the point would run one computation for every point.
-std::string command_error(const std::string& argv, const std::string& speeds,
-                          const std::string& more = "") {
-  return error_of(replaced(replaced(kGood, "speed_kmh = 350", "speed_kmh = " + speeds),
-                           "kind = \"model\"", "kind = \"command\"\nargv = " + argv + more));
-}
-
-TEST(CampaignSpecErrors, ACommandMustBeToldTheAngleTheDirectionAndSeveralSpeeds) {
-  EXPECT_EQ(command_error(R"(["run", "--angle={angle_deg}"])", "350"),
-            "paper-350.toml:12: [evaluator] neither argv nor env passes {direction} to the "
-            "program, so every point would run the same command and return the same uplift; add "
-            "it to argv (e.g. \"--direction={direction}\") or to an env value ({point_id} or "
-            "{run_dir} name the whole point, for a pipeline that reads it from there)");
-  EXPECT_NE(command_error(R"(["run", "{angle_deg}", "{direction}"])", "[300, 350]")
-                .find("(e.g. \"--speed={speed_kmh}\")"),
-            std::string::npos);
-  EXPECT_NE(command_error(R"(["run", "{direction}"])", "350")
-                .find("neither argv nor env passes {angle_deg} to the program"),
-            std::string::npos);
-  EXPECT_NE(command_error(R"(["run"])", "[300, 350]")
-                .find("passes {angle_deg}, {direction} or {speed_kmh} to the program"),
-            std::string::npos);
-  // One speed: a pipeline set up for it need not be told the speed.
-  EXPECT_EQ(command_error(R"(["run", "{angle_deg}", "{direction}"])", "350"), "(no error)");
-  EXPECT_NE(command_error(R"(["run", "{angle_deg}", "{direction}"])", "[300, 350]")
-                .find("passes {speed_kmh} to the program"),
-            std::string::npos);
-  // In env values, or through the names of the whole point.
-  EXPECT_EQ(command_error(R"(["run", "{angle_deg}"])", "[300, 350]",
-                          "\nenv = { DIR = \"{direction}\", V = \"{speed_kmh}\" }"),
-            "(no error)");
-  EXPECT_EQ(command_error(R"(["run", "--point={point_id}"])", "[300, 350]"), "(no error)");
-  EXPECT_EQ(command_error(R"(["run"])", "350", "\nenv = { RUN = \"{run_dir}\" }"), "(no error)");
-  // A literal brace is not a placeholder.
-  EXPECT_NE(
-      command_error(R"(["run", "{angle_deg}", "{{direction}}"])", "350").find("passes {direction}"),
-      std::string::npos);
-}
-
 // Without `store`, the name gives the store's file beside the campaign file.
 TEST(CampaignSpecErrors, ANameThatCannotNameTheDefaultStoreIsRefused) {
   for (const char* name : {"../../escaped", "sub/x", ".", ".hidden"})

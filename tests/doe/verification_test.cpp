@@ -178,12 +178,17 @@ TEST(Verification, AnActiveWindowLimitSkipsTheMismatchTerm) {
 
 // Contacts 80 + uplift in a 104-106 N window. At 1 deg the evaluated pair {30, 20} N breaks it by
 // 4 N both ways; at 3 deg {35, 21} N by 9 N. Accepted: least evaluated violation (4 N) within
-// the surrogates' least violation + tol x steepest slope (0.05 x 4 N/deg = 0.2 N).
+// the surrogates' least violation + tol x steepest slope (0.05 x 4 N/deg = 0.2 N). The lines are
+// certain (variance 0): nowhere could the violation be less than theirs, 4 N at 5 deg.
 struct Infeasible {
   Lines lines;
   optimize::EqualisationProblem problem;
   EvaluatedPairs pairs{{1.0, {30.0, 20.0}}, {3.0, {35.0, 21.0}}};
-  Infeasible() { problem.window = {104.0, 106.0, false}; }
+  Infeasible() {
+    problem.window = {104.0, 106.0, false};
+    lines.down = AnalyticSurrogate::line(10.0, 4.0, 0.0);
+    lines.up = AnalyticSurrogate::line(40.0, -2.0, 0.0);
+  }
   optimize::Optimum estimate(double violation_N) const {
     optimize::Optimum o;
     o.angle_deg = 1.2;
@@ -213,6 +218,25 @@ TEST(Verification, TheLeastViolatingEvaluatedAngleIsRejectedBeyondTheSlopeAllowa
   const auto v = verify(c.estimate(3.79), c.pairs, mismatch, c.problem, kTol);
   EXPECT_EQ(v.verdict, VerificationVerdict::violation_above_least);
   EXPECT_FALSE(v.verified());
+}
+
+// The same lines with an sd of 1 N: at 5 deg, 2 deg from the nearest evaluated pair (beyond 5 %
+// of the 34 deg range), the violation could be 4 - 2 x 1 = 2 N, below the evaluated 4 N less the
+// 0.2 N allowance: the least violation is not shown yet, and 5 deg is where to look.
+TEST(Verification, AnUnexploredAngleThatCouldViolateLessKeepsTheLeastViolationOpen) {
+  Infeasible c;
+  c.lines.down = AnalyticSurrogate::line(10.0, 4.0, 1.0);
+  c.lines.up = AnalyticSurrogate::line(40.0, -2.0, 1.0);
+  const MismatchModel mismatch(c.lines.down, c.lines.up, {});
+  const auto v = verify(c.estimate(3.81), c.pairs, mismatch, c.problem, kTol);
+  EXPECT_EQ(v.verdict, VerificationVerdict::feasibility_uncertain);
+  EXPECT_FALSE(v.verified());
+  ASSERT_TRUE(v.explore_deg.has_value());
+  EXPECT_NEAR(*v.explore_deg, 5.0, 0.1);
+  // An evaluated pair there answers for it: then nothing unexplored could do better.
+  c.pairs[5.0] = {c.lines.down_at(5.0), c.lines.up_at(5.0)};
+  EXPECT_NE(verify(c.estimate(3.81), c.pairs, mismatch, c.problem, kTol).verdict,
+            VerificationVerdict::feasibility_uncertain);
 }
 
 TEST(Verification, NoiseWidensTheViolationAllowanceByTwoNoiseSd) {

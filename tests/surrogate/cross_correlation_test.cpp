@@ -53,7 +53,13 @@ void expect_close(double actual, double expected, double argument, const char* w
 
 TEST(CrossCorrelation, ColumnsAndDotsAgreeWithTheScalarKernelAtEverySample) {
   for (KernelKind kind : {KernelKind::matern52, KernelKind::gaussian})
-    for (const auto& [n, d] : {std::pair<std::size_t, std::size_t>{517, 3}, {9, 1}, {256, 2}}) {
+    for (const auto& [n, d] : {std::pair<std::size_t, std::size_t>{517, 3},
+                               {9, 1},
+                               {256, 2},
+                               {33, 4},
+                               {300, 5},
+                               {40, 6},
+                               {70, 7}}) {
       const Samples x = random_samples(n, d, static_cast<unsigned>(n + d));
       std::vector<double> values(n), ds(n), values_only(n), alpha(n);
       correlation_column(kind, x.columns.data(), n, d, x.u.data(), values.data(), ds.data());

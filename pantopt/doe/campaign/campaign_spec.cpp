@@ -89,8 +89,7 @@ CampaignSpec parse_campaign_spec(const std::string& text, const std::string& fil
   namespace cf = campaign_file;
   cf::read_campaign_table(table_of(root, file, "campaign"), spec.campaign_dir, spec);
   cf::read_problem_table(table_of(root, file, "problem"), spec.problem);
-  cf::read_evaluator_table(table_of(root, file, "evaluator"), spec.campaign_dir,
-                           spec.problem.speeds_kmh.size(), spec.evaluator);
+  cf::read_evaluator_table(table_of(root, file, "evaluator"), spec.campaign_dir, spec.evaluator);
   cf::read_executor_table(table_of(root, file, "executor"), spec.executor);
   cf::read_design_table(table_of(root, file, "design"), spec.problem, spec.design);
   cf::read_refine_table(table_of(root, file, "refine"), spec.problem, spec.executor, spec.refine);

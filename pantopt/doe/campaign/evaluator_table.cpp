@@ -27,7 +27,7 @@ const std::vector<std::string>& evaluator_table_keys() {
 
 namespace {
 
-CommandSettings read_command(const TomlTable& t, const std::string& dir, std::size_t speeds) {
+CommandSettings read_command(const TomlTable& t, const std::string& dir) {
   CommandSettings command;
   command.campaign_dir = dir;
   t.require("argv",
@@ -93,21 +93,17 @@ CommandSettings read_command(const TomlTable& t, const std::string& dir, std::si
     command.result_file = *file;
   }
 
-  std::string point_input;
   try {
-    const CommandEvaluator check(command);  // placeholders are checked here, with the file's line
-    point_input = check.point_input_problem(speeds > 1);
+    CommandEvaluator check(command);  // placeholders are checked here, with the file's line
   } catch (const Error& e) {
     t.fail_at("argv", e.what());
   }
-  if (!point_input.empty()) t.fail_at("argv", point_input);
   return command;
 }
 
 }  // namespace
 
-void read_evaluator_table(const TomlTable& t, const std::string& dir, std::size_t speeds,
-                          EvaluatorSpec& evaluator) {
+void read_evaluator_table(const TomlTable& t, const std::string& dir, EvaluatorSpec& evaluator) {
   t.check_keys(evaluator_table_keys());
   t.require("kind", "\"model\" or \"command\"");
   const std::string kind = *t.choice("kind", {"model", "command", "slurm"});
@@ -145,7 +141,7 @@ void read_evaluator_table(const TomlTable& t, const std::string& dir, std::size_
   for (const std::string key : {"case", "parameters"})
     if (t.has(key))
       t.fail_at(key, key + " applies to kind = \"model\" only (pass it to your command in argv)");
-  evaluator.command = read_command(t, dir, speeds);
+  evaluator.command = read_command(t, dir);
   if (auto geometry = t.string("geometry")) {
     if (geometry->empty()) t.fail_at("geometry", "geometry must name a pantograph geometry file");
     evaluator.geometry_path = absolute_path(dir, *geometry);

@@ -38,16 +38,33 @@ std::unique_ptr<Executor> make_executor(const ExecutorSpec& spec, const Evaluato
 
 namespace {
 
+// Whether the store already holds the campaign (a run to resume). A store that cannot be read
+// here is not one: the run's own opening of it says what is wrong.
+bool resumes_a_stored_campaign(const CampaignSpec& spec) {
+  std::error_code ignored;
+  if (!std::filesystem::is_regular_file(spec.store_path, ignored)) return false;
+  try {
+    return ResultsStore::open_read_only(spec.store_path).campaign(spec.name).has_value();
+  } catch (const Error&) {
+    return false;
+  }
+}
+
 // Before the design is spent (and before the store is touched).
 void preflight_checks(const CampaignSpec& spec) {
   // 1. The program can be started (else every point of the design fails the same way).
+  // 2. It is told the point (here, not when the file is read: a store's stored campaign text of
+  //    an earlier pantopt must still read).
   if (spec.evaluator.kind == EvaluatorKind::command) {
-    const std::string problem = CommandEvaluator(spec.evaluator.command).program_problem();
-    if (!problem.empty())
-      throw Error(spec.file + ": [evaluator] " + problem +
-                  " (pre-flight check: nothing was evaluated)");
+    const CommandEvaluator command(spec.evaluator.command);
+    for (const std::string& problem :
+         {command.program_problem(),
+          command.point_input_problem(spec.problem.speeds_kmh.size() > 1)})
+      if (!problem.empty())
+        throw Error(spec.file + ": [evaluator] " + problem +
+                    " (pre-flight check: nothing was evaluated)");
   }
-  // 2. The window admits a contact force at every speed: min < max and max > 0 (contact =
+  // 3. The window admits a contact force at every speed: min < max and max > 0 (contact =
   //    static uplift + aerodynamic uplift, and the aerodynamic uplift may have either sign, so
   //    any such window can be met by some uplift; an empty one by none).
   for (double speed_kmh : spec.problem.speeds_kmh) {
@@ -59,7 +76,9 @@ void preflight_checks(const CampaignSpec& spec) {
                   " km/h, which no contact force meets (it needs min < max and max > 0 N); "
                   "change the window or the speeds (pre-flight check: nothing was evaluated)");
   }
-  // 3. The surrogates can be fitted to the initial design, whatever its evaluations return.
+  // 4. The surrogates can be fitted to the initial design, whatever its evaluations return (not
+  //    checked on a resumed campaign's store: a one-speed campaign fits its stored rows too).
+  if (resumes_a_stored_campaign(spec)) return;
   std::vector<CampaignProblem> problems;
   for (double speed_kmh : spec.problem.speeds_kmh)
     problems.push_back(campaign_problem(spec, speed_kmh));

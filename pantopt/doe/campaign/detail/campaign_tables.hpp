@@ -39,9 +39,7 @@ const std::vector<std::string>& surrogate_table_keys();
 // `dir` is the campaign file's folder (absolute); paths in the file resolve against it.
 void read_campaign_table(const TomlTable& t, const std::string& dir, CampaignSpec& spec);
 void read_problem_table(const TomlTable& t, ProblemSpec& problem);
-// speeds: how many speeds the campaign runs (a command must then be told the speed too).
-void read_evaluator_table(const TomlTable& t, const std::string& dir, std::size_t speeds,
-                          EvaluatorSpec& evaluator);
+void read_evaluator_table(const TomlTable& t, const std::string& dir, EvaluatorSpec& evaluator);
 void read_executor_table(const TomlTable& t, ExecutorSpec& executor);
 void read_design_table(const TomlTable& t, const ProblemSpec& problem, DesignSpec& design);
 // batch defaults to executor.max_parallel, max_evaluations to refine's for each of the problem's
