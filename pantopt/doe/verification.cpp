@@ -69,12 +69,11 @@ double evaluated_slope_N_per_deg(const EvaluatedPairs& pairs, double c,
 }
 
 // An angle farther than max(tol, 5 % of the range) from every evaluated pair whose window
-// violation could,
-// within kPlausibleSd of the surrogates' means (the sds with the noise left out), lie below
-// below_N (the evaluated least violation less what its verification accepts); none when no
-// angle could. Of those, the one of least such optimistic violation, then of least mean
-// violation over sd. Near an evaluated pair its evaluated violation says what the window does
-// (with noisy evaluations the sd there shrinks only as noise / sqrt(pairs)); the unexplored
+// violation could, within kPlausibleSd of the surrogates' means (the sds with the noise left
+// out), lie below below_N (the evaluated least violation less what its verification accepts);
+// none when no angle could. Of those, the one of least such optimistic violation, then of least
+// mean violation over sd. Near an evaluated pair its evaluated violation says what the window
+// does (with noisy evaluations the sd there shrinks only as noise / sqrt(pairs)); the unexplored
 // stretches are the question. A marginal violation within the accepted slack is no question.
 std::optional<double> plausibly_better_angle(const EvaluatedPairs& pairs,
                                              const MismatchModel& mismatch,
