@@ -233,13 +233,14 @@ TEST(ArgumentsCli, VersionPrintsTheProjectVersion) {
   EXPECT_TRUE(r.err.empty()) << r.err;
 }
 
-// A full disk under the output: an error and exit 1, not success with a truncated answer.
+// A full disk under the output: an error and exit 1, not success with a truncated answer. The
+// 9-speed sweep's JSON (about 16 kB) outgrows stdio's buffer, so a write fails before the flush.
 TEST(ArgumentsCli, AnOutputThatCannotBeWrittenIsAnError) {
   if (!std::filesystem::exists("/dev/full")) GTEST_SKIP() << "no /dev/full here";
   CliWorkspace work;
   ASSERT_EQ(work.import_paper("study.db").exit_status, 0);
   for (const std::string args : {"status --store study.db", "optimize --store study.db --json",
-                                 "sweep --store study.db --speeds 200:400:1 --json",
+                                 "sweep --store study.db --speeds 200:400:25 --json",
                                  "sweep --store study.db --speeds 300,350 --csv",
                                  "eval --angle 4.75 --direction downstream --json"}) {
     const std::string command = "cd '" + work.path().string() + "' && " + PANTOPT_EXE + " " + args +
