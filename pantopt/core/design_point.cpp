@@ -16,8 +16,10 @@ std::string fixed(double value, int decimals) {
 
 }  // namespace
 
+std::string angle_key(double angle_deg) { return fixed(angle_deg, 6); }
+
 std::string DesignPoint::key() const {
-  const std::string angle = angle_deg ? fixed(*angle_deg, 6) : "none";
+  const std::string angle = angle_deg ? angle_key(*angle_deg) : "none";
   return "angle=" + angle + ";dir=" + to_string(direction) + ";speed=" + fixed(speed_kmh, 6);
 }
 

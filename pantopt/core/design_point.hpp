@@ -7,6 +7,7 @@
 // Example:
 //   DesignPoint p{4.75, Direction::downstream, 350.0};
 //   std::string key = p.key();         // the same for the same point in every run
+//   bool one_point = angle_key(4.75) == angle_key(4.7500001);  // true: to 1e-6 deg
 //   std::string text = p.describe();   // "angle 4.75 deg, downstream, 350 km/h"
 //   DesignPoint reference{std::nullopt, Direction::upstream, 350.0};  // no baffle
 //   std::string why = speed_out_of_range(1e308);  // "must be from 1 to 1000 km/h, got 1e+308"
@@ -35,6 +36,10 @@ struct DesignPoint {
   std::string key() const;
   std::string describe() const;  // "angle 4.75 deg, downstream, 350 km/h"
 };
+
+// The angle as key() writes it (to 1e-6 deg): two angles with one angle_key() are one point of
+// a store.
+std::string angle_key(double angle_deg);
 
 inline constexpr double kMinSpeedKmh = 1.0;
 inline constexpr double kMaxSpeedKmh = 1000.0;

@@ -35,6 +35,11 @@ std::size_t overflowing_number_length(std::string_view text, std::size_t i) {
   return whole && errno == ERANGE && std::isinf(value) ? token.size() : 0;
 }
 
+// `number` as the marked string value (kNonFinite, written as JSON escapes it).
+std::string marked(std::string_view number) {
+  return "\"\\u0001non-finite:" + std::string(number) + "\"";
+}
+
 }  // namespace
 
 std::string mark_non_finite(std::string_view text) {
@@ -58,7 +63,7 @@ std::string mark_non_finite(std::string_view text) {
       continue;
     }
     if (const std::size_t length = overflowing_number_length(text, i)) {
-      out += "\"\\u0001non-finite:" + std::string(text.substr(i, length)) + "\"";
+      out += marked(text.substr(i, length));
       i += length - 1;
       continue;
     }
@@ -69,7 +74,7 @@ std::string mark_non_finite(std::string_view text) {
       const bool bounded_after =
           i + token.size() >= text.size() || !is_word_char(text[i + token.size()]);
       if (starts && bounded_before && bounded_after) {
-        out += "\"\\u0001non-finite:" + std::string(token) + "\"";
+        out += marked(token);
         i += token.size() - 1;
         replaced = true;
         break;

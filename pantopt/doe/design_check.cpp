@@ -4,6 +4,7 @@
 #include <cmath>
 #include <map>
 
+#include "pantopt/core/design_point.hpp"
 #include "pantopt/core/error.hpp"
 #include "pantopt/core/number_text.hpp"
 #include "pantopt/doe/direction_models.hpp"
@@ -36,17 +37,15 @@ std::string initial_design_problem(const std::vector<CampaignProblem>& problems)
   // campaign cannot get past its first fit to evaluate a third.
   if (problems.size() > 1 && shared.surrogate.kind == surrogate::ModelKind::quadratic)
     return "the [surrogate] settings cannot fit it: a quadratic least-squares model over angle "
-           "and speed needs evaluations at three "
-           "speeds or more, and the initial design is evaluated at two (the lowest and the "
-           "highest requested speed): use model = \"kriging\" or \"linear\" for a campaign "
-           "over several speeds";
+           "and speed needs evaluations at three speeds or more, and the initial design is "
+           "evaluated at two (the lowest and the highest requested speed): use model = "
+           "\"kriging\" or \"linear\" for a campaign over several speeds";
 
-  // The store keeps one row per point (DesignPoint::key(), angles to 1e-6 deg): a generated
-  // design over a range narrower than that has fewer points than angles.
+  // The store keeps one row per point (angles to 1e-6 deg, angle_key()): a generated design over
+  // a range narrower than that has fewer points than angles.
   std::map<std::string, double> by_key;
   for (double angle_deg : shared.initial_angles_deg) {
-    const auto [at, added] =
-        by_key.emplace(DesignPoint{angle_deg, Direction::downstream, 0.0}.key(), angle_deg);
+    const auto [at, added] = by_key.emplace(angle_key(angle_deg), angle_deg);
     if (!added)
       return "its angles " + format_round_trip(at->second) + " and " +
              format_round_trip(angle_deg) +
@@ -72,12 +71,8 @@ std::string initial_design_problem(const std::vector<CampaignProblem>& problems)
         e.uplift_N = stand_in_uplift_N(angle_deg, direction, speed_kmh);
         design.push_back(std::move(e));
       }
-  SpeedModelSettings settings;
-  settings.surrogate = shared.surrogate;
-  settings.air_density_kg_m3 = shared.air_density_kg_m3;
-  settings.noise = shared.noise_over_speed;
   try {
-    fit_speed_models(design, settings);
+    fit_speed_models(design, speed_model_settings(shared));
   } catch (const Error& e) {
     return cannot_fit + e.what() + remedy;
   }

@@ -203,6 +203,14 @@ std::vector<double> stored_speeds_kmh(const std::vector<Evaluation>& evaluations
   return result;
 }
 
+SpeedModelSettings speed_model_settings(const CampaignProblem& problem) {
+  SpeedModelSettings settings;
+  settings.surrogate = problem.surrogate;
+  settings.air_density_kg_m3 = problem.air_density_kg_m3;
+  settings.noise = problem.noise_over_speed;
+  return settings;
+}
+
 SpeedModels fit_speed_models(const std::vector<Evaluation>& evaluations,
                              const SpeedModelSettings& settings) {
   if (!std::isfinite(settings.air_density_kg_m3) || settings.air_density_kg_m3 <= 0.0)

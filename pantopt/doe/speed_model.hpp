@@ -48,6 +48,7 @@
 
 #include "pantopt/core/direction.hpp"
 #include "pantopt/core/evaluation.hpp"
+#include "pantopt/doe/campaign_problem.hpp"
 #include "pantopt/doe/speed_noise.hpp"
 #include "pantopt/pantograph/baffle_aero.hpp"
 #include "pantopt/surrogate/builder.hpp"
@@ -67,6 +68,9 @@ struct SpeedModelSettings {
   double air_density_kg_m3 = pantograph::kAirDensity_kg_m3;
   SpeedNoise noise = SpeedNoise::force;  // how the noise varies with speed (speed_noise.hpp)
 };
+
+// A campaign's settings: its surrogate options, air density and noise over speed.
+SpeedModelSettings speed_model_settings(const CampaignProblem& problem);
 
 // U in N over the angle at a fixed speed, from a model of C: mean, variance and the angle
 // gradients of the coefficient model scaled by scale, scale^2 and scale (scale = q(V) in Pa for a

@@ -114,10 +114,7 @@ std::vector<CampaignResult> SpeedRangeRunner::run() {
     return evaluations;
   };
 
-  SpeedModelSettings model_settings;
-  model_settings.surrogate = shared.surrogate;
-  model_settings.air_density_kg_m3 = shared.air_density_kg_m3;
-  model_settings.noise = shared.noise_over_speed;
+  const SpeedModelSettings model_settings = speed_model_settings(shared);
 
   std::vector<std::string> fit_assumptions;  // of this round's fit: a speed finished now keeps them
   const auto finish = [&](SpeedState& state, StopReason stop, std::vector<Evaluation> evals,

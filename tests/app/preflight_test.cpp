@@ -83,7 +83,6 @@ TEST(Preflight, ADesignTheSurrogatesCannotBeFittedToIsRefused) {
                        "another [surrogate] model (pre-flight check: nothing was evaluated)"),
             std::string::npos)
       << r.err;
-  EXPECT_NE(r.err.find("(pre-flight check: nothing was evaluated)"), std::string::npos) << r.err;
 
   // Quadratic in speed from the design's two speeds: never identified.
   CampaignText quadratic;

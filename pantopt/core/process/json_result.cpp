@@ -58,9 +58,8 @@ std::string apply(const json& object, Evaluation& evaluation) {
   }
 
   for (const auto& [name, value] : object.items()) {
-    // The store keeps the point's angle, direction and speed (and its own columns) itself; a
-    // pipeline echoing them must not add a second column of the name.
-    // A member without a name cannot be a column of a table either.
+    // The store keeps the point's angle, direction and speed (and its own columns) itself: a
+    // pipeline echoing them must not add a second column of the name, nor one without a name.
     if (name == "uplift_N" || name.empty() || (name != "baffle_lift_N" && is_table_column(name)))
       continue;
     if (name == "components") {

@@ -27,10 +27,6 @@ void read_design_table(const TomlTable& t, const ProblemSpec& problem, DesignSpe
                            "lists the points");
     design.angles_deg = t.numbers("angles_deg", "an array of numbers (degrees)");
     if (design.angles_deg.empty()) t.fail_at("angles_deg", "angles_deg must not be empty");
-    // The store tells angles apart to 1e-6 deg (DesignPoint::key()): closer ones are one point.
-    const auto key = [](double angle) {
-      return DesignPoint{angle, Direction::downstream, 0.0}.key();
-    };
     for (std::size_t i = 0; i < design.angles_deg.size(); ++i) {
       const double a = design.angles_deg[i];
       if (a < problem.angle_min_deg || a > problem.angle_max_deg)
@@ -40,7 +36,7 @@ void read_design_table(const TomlTable& t, const ProblemSpec& problem, DesignSpe
       for (std::size_t j = 0; j < i; ++j)
         if (design.angles_deg[j] == a)
           t.fail_at("angles_deg", "angles_deg: " + format_compact(a) + " is given twice");
-        else if (key(design.angles_deg[j]) == key(a))
+        else if (angle_key(design.angles_deg[j]) == angle_key(a))  // one point of the store
           t.fail_at("angles_deg", "angles_deg: " + format_round_trip(design.angles_deg[j]) +
                                       " and " + format_round_trip(a) +
                                       " are one point (the store tells angles apart to 1e-6 deg)");

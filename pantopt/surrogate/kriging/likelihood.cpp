@@ -2,14 +2,13 @@
 
 #include <array>
 #include <cmath>
-#include <exception>
 #include <string>
-#include <thread>
 
 #include "pantopt/core/error.hpp"
 #include "pantopt/surrogate/detail/polynomial_basis.hpp"
 #include "pantopt/surrogate/kriging/blas.hpp"
 #include "pantopt/surrogate/kriging/kernel.hpp"
+#include "pantopt/surrogate/kriging/two_threads.hpp"
 
 namespace pantopt::surrogate::kriging {
 
@@ -33,17 +32,7 @@ void for_lower_columns(Eigen::Index n, const Body& body) {
   }
   // Columns [0, split) hold n (n - 1) / 4 of the pairs: split = n (1 - 1/sqrt 2).
   const Eigen::Index split = static_cast<Eigen::Index>(static_cast<double>(n) * 0.29289);
-  std::exception_ptr error;
-  std::thread other([&] {
-    try {
-      body(split, n, 1);
-    } catch (...) {
-      error = std::current_exception();
-    }
-  });
-  body(Eigen::Index{0}, split, 0);
-  other.join();
-  if (error) std::rethrow_exception(error);
+  run_on_two_threads([&] { body(Eigen::Index{0}, split, 0); }, [&] { body(split, n, 1); });
 }
 
 // Squared scaled distances between sample j and samples j+1..n-1 (samples: n x d).

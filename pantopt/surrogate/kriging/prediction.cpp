@@ -2,13 +2,12 @@
 
 #include <algorithm>
 #include <atomic>
-#include <exception>
-#include <thread>
 
 #include "pantopt/surrogate/detail/polynomial_basis.hpp"
 #include "pantopt/surrogate/kriging/blas.hpp"
 #include "pantopt/surrogate/kriging/cross_correlation.hpp"
 #include "pantopt/surrogate/kriging/kernel.hpp"
+#include "pantopt/surrogate/kriging/two_threads.hpp"
 
 namespace pantopt::surrogate::kriging {
 
@@ -208,17 +207,8 @@ StandardBatch predict_batch_standardised(const Problem& problem, const Factorisa
     if (threads < 2 || work < kThreadedWork || m <= kMeanBlock) {
       predict_means(problem, f, points, samples, next, out);
     } else {
-      std::exception_ptr error;
-      std::thread other([&] {
-        try {
-          predict_means(problem, f, points, samples, next, out);
-        } catch (...) {
-          error = std::current_exception();
-        }
-      });
-      predict_means(problem, f, points, samples, next, out);
-      other.join();
-      if (error) std::rethrow_exception(error);
+      const auto take_blocks = [&] { predict_means(problem, f, points, samples, next, out); };
+      run_on_two_threads(take_blocks, take_blocks);
     }
     return out;
   }
@@ -230,17 +220,7 @@ StandardBatch predict_batch_standardised(const Problem& problem, const Factorisa
   } else {
     // Two halves on whole blocks; each thread writes its own columns of `out`.
     const Eigen::Index split = (blocks / 2) * kBatchBlock;
-    std::exception_ptr error;
-    std::thread other([&] {
-      try {
-        predict_range(split, m);
-      } catch (...) {
-        error = std::current_exception();
-      }
-    });
-    predict_range(0, split);
-    other.join();
-    if (error) std::rethrow_exception(error);
+    run_on_two_threads([&] { predict_range(0, split); }, [&] { predict_range(split, m); });
   }
   out.variance = out.variance.cwiseMax(0.0);
   return out;
