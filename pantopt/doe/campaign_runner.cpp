@@ -1,6 +1,7 @@
 #include "pantopt/doe/campaign_runner.hpp"
 
 #include <algorithm>
+#include <optional>
 #include <utility>
 
 #include "pantopt/doe/batch_proposal.hpp"
@@ -39,6 +40,7 @@ CampaignResult CampaignRunner::run() {
   result.speed_kmh = problem_.speed_kmh;
   std::vector<Evaluation> evals;  // finished at this speed; every stop happens after a fresh read
   std::string failing;            // the failure stop's sentence, when it stopped on failures
+  std::optional<double> explore_deg;  // the last check's, when it left the infeasibility unshown
   for (;;) {
     evals = ledger_.finished(problem_.speed_kmh);
     failing = detail::failure_stop(evals, refine);
@@ -65,6 +67,7 @@ CampaignResult CampaignRunner::run() {
       break;
     }
     result.optimum = estimate;
+    explore_deg = verification.explore_deg;
     const int angles_left = (refine.max_evaluations - spent) / static_cast<int>(kDirections.size());
     if (angles_left <= 0) {
       result.stop = StopReason::budget_spent;
@@ -90,6 +93,8 @@ CampaignResult CampaignRunner::run() {
   result.stop_reason =
       failing.empty() ? stop_message(result.stop, result.optimum.angle_deg, refine.max_evaluations)
                       : failing;
+  if (failing.empty() && !result.verified && explore_deg)
+    result.stop_reason += feasibility_uncertain_note(*explore_deg);
   detail::summarise(result, std::move(evals));
   observer_->on_campaign_finished(result);
   return result;

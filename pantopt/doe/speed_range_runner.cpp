@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <set>
 #include <string>
 #include <utility>
@@ -31,6 +32,8 @@ struct SpeedState {
   // Set when that check re-opened the speed: the sentence its stop reason then ends with, unless
   // it is verified again.
   std::string reopened_note;
+  // The latest check's, when it left the infeasibility unshown: an unverified stop names it.
+  std::optional<double> explore_deg;
 };
 
 // A requested speed in one round: the latest fit's estimate and models there. Every speed is
@@ -125,6 +128,8 @@ std::vector<CampaignResult> SpeedRangeRunner::run() {
     result.stop_reason = sentence.empty()
                              ? stop_message(stop, result.optimum.angle_deg, refine.max_evaluations)
                              : sentence;
+    if (!result.verified && sentence.empty() && state.explore_deg)
+      result.stop_reason += feasibility_uncertain_note(*state.explore_deg);
     result.stop_reason += state.reopened_note;
     detail::summarise(result, std::move(evals));
     state.finished = true;
@@ -233,6 +238,7 @@ std::vector<CampaignResult> SpeedRangeRunner::run() {
       const Verification& verification = r.verification;
       result.noise_floor_deg = verification.noise_floor_deg;
       r.accepted_sd_deg = verification.accepted_sd_deg;
+      state.explore_deg = verification.explore_deg;
       if (verification.verified()) {
         const optimize::EqualisationSolver solver(r.equalisation,
                                                   r.models.model(Direction::downstream),

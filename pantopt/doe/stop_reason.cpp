@@ -1,5 +1,7 @@
 #include "pantopt/doe/stop_reason.hpp"
 
+#include "pantopt/core/number_text.hpp"
+
 namespace pantopt::doe {
 
 std::string to_string(StopReason reason) {
@@ -40,6 +42,11 @@ std::string stop_message(StopReason reason, double verified_angle_deg, int max_e
              "--retry-failed";
   }
   return "unknown stop reason";
+}
+
+std::string feasibility_uncertain_note(double explore_deg) {
+  return "; no evaluated angle keeps the contact force in its window, but the unexplored angle " +
+         format_compact(explore_deg) + " deg might (the infeasibility is not shown)";
 }
 
 }  // namespace pantopt::doe

@@ -29,4 +29,9 @@ std::string to_string(StopReason reason);
 // the verified reasons only, max_evaluations by budget_spent only.
 std::string stop_message(StopReason reason, double verified_angle_deg, int max_evaluations);
 
+// What an unverified stop adds when its last check left the infeasibility unshown (verdict
+// feasibility_uncertain): "; no evaluated angle keeps the contact force in its window, but the
+// unexplored angle 12.5 deg might (the infeasibility is not shown)".
+std::string feasibility_uncertain_note(double explore_deg);
+
 }  // namespace pantopt::doe

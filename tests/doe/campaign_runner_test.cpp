@@ -207,6 +207,27 @@ TEST(CampaignRunner, ADesignThatMissesTheFeasibleBandIsNotVerifiedInfeasible) {
   EXPECT_LE(infeasible.evaluations, 16);
 }
 
+// The same design with no budget beyond it: the stop says that the infeasibility is not shown,
+// and names the unexplored angle that might meet the window.
+TEST(CampaignRunner, ABudgetSpentWhileExploringSaysTheInfeasibilityIsNotShown) {
+  Fixture f;
+  FormulaEvaluator evaluator(down_uplift, up_uplift);
+  CampaignProblem problem;  // 80 N static, window 110-180 N
+  problem.initial_angles_deg = {-17.0, -10.0, -3.0};
+  problem.refine.max_evaluations = 6;
+  const auto result = run_campaign(f, evaluator, problem);
+  EXPECT_FALSE(result.verified);
+  EXPECT_EQ(result.stop, StopReason::budget_spent);
+  EXPECT_NE(result.stop_reason.find("spent before the optimum was verified; no evaluated angle "
+                                    "keeps the contact force in its window, but the unexplored "
+                                    "angle "),
+            std::string::npos)
+      << result.stop_reason;
+  EXPECT_NE(result.stop_reason.find(" deg might (the infeasibility is not shown)"),
+            std::string::npos)
+      << result.stop_reason;
+}
+
 // Noisy evaluations everywhere about 1 N short of the window, a little more than the slack the
 // least-violation rule accepts (2 noise sd of the mismatch): the campaign verifies it infeasible
 // instead of exploring the noise's unexplored stretches for ever.

@@ -433,6 +433,30 @@ TEST(SpeedRangeRunner, TheBudgetCountsEveryEvaluationOfTheCampaign) {
   EXPECT_GE(spent, 3);  // one pair verifies at most one speed
 }
 
+// A window that no design angle meets (the downstream contact force is below 200 N at each) and a
+// budget spent on the design: each speed's stop says that the infeasibility is not shown.
+TEST(SpeedRangeRunner, ABudgetSpentWhileExploringSaysTheInfeasibilityIsNotShown) {
+  Fixture f;
+  DriftEvaluator evaluator;
+  auto problems = problems_at({300.0, 400.0});
+  for (auto& p : problems) {
+    p.window = {200.0, 300.0, false};  // 80 N static
+    p.initial_angles_deg = {-17.0, -10.0, -3.0};
+    p.refine.max_evaluations = 12;  // the design at both speeds
+    for (double a : p.initial_angles_deg)
+      ASSERT_LT(p.static_uplift_N + down_uplift_N(a, p.speed_kmh), p.window.min_N) << a;
+  }
+  const auto results = run_over_speeds(f, evaluator, problems);
+  ASSERT_EQ(results.size(), 2u);
+  for (const auto& r : results) {
+    EXPECT_EQ(r.stop, StopReason::budget_spent) << r.speed_kmh;
+    EXPECT_NE(r.stop_reason.find("; no evaluated angle keeps the contact force in its window, but "
+                                 "the unexplored angle "),
+              std::string::npos)
+        << r.speed_kmh << ": " << r.stop_reason;
+  }
+}
+
 TEST(SpeedRangeRunner, AParallelBatchProposesOneAngleAtEachSpeedLeft) {
   Fixture f;
   DriftEvaluator evaluator;
