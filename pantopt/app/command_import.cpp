@@ -17,10 +17,7 @@
 // (the table's row replaces the stored one) or --add-replicates (every row is numbered after the
 // replicates stored at its point, as if the tables had come in the command that stored those).
 #include <CLI/CLI.hpp>
-#include <cerrno>
-#include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <map>
 #include <memory>
@@ -38,6 +35,7 @@
 #include "pantopt/app/number_checks.hpp"
 #include "pantopt/core/error.hpp"
 #include "pantopt/core/evaluation_csv.hpp"
+#include "pantopt/core/input_file.hpp"
 #include "pantopt/core/number_text.hpp"
 #include "pantopt/core/results_store.hpp"
 #include "pantopt/core/run_lock.hpp"
@@ -93,11 +91,7 @@ std::vector<TableRow> read_json_table(const std::string& path, const std::string
 }
 
 std::vector<TableRow> read_table_rows(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error(path + ": cannot open evaluations table: " + std::strerror(errno));
-  std::ostringstream text;
-  text << in.rdbuf();
-  const std::string content = text.str();
+  const std::string content = read_input_file(path, "evaluations table");
   const auto first = content.find_first_not_of(" \t\r\n");
   if (first != std::string::npos && content[first] == '{') return read_json_table(path, content);
   std::istringstream csv(content);

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "pantopt/core/error.hpp"
+#include "pantopt/core/input_file.hpp"
 
 extern char** environ;
 
@@ -55,13 +56,6 @@ void write_file(const fs::path& path, const std::string& text) {
   std::ofstream out(path, std::ios::binary);
   out << text;
   if (!out) throw Error("cannot write " + path.string());
-}
-
-std::string read_file(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
 }
 
 // Runs argv without a shell; returns its wait status, or throws when it cannot start or takes
@@ -155,12 +149,12 @@ std::string Gnuplot::svg(const GnuplotPlot& plot) {
   const int status =
       run_program({program_, (dir / "plot.gp").string()}, dir / "stdout.txt", dir / "stderr.txt");
   if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-    std::string message = read_file(dir / "stderr.txt");
+    std::string message = read_input_file(dir / "stderr.txt", "gnuplot's standard error");
     while (!message.empty() && (message.back() == '\n' || message.back() == ' '))
       message.pop_back();
     throw Error("gnuplot (" + program_ + ") failed on the plot '" + plot.id + "': " + message);
   }
-  std::string svg = read_file(output);
+  std::string svg = read_input_file(output, "gnuplot's SVG file");
   const auto start = svg.find("<svg");
   if (start == std::string::npos)
     throw Error("gnuplot (" + program_ + ") wrote no SVG for the plot '" + plot.id + "'");

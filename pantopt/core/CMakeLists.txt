@@ -9,6 +9,7 @@ pantopt_layer(core
     evaluation.cpp
     evaluation_csv.cpp
     executor.cpp
+    input_file.cpp
     json_numbers.cpp
     local_executor.cpp
     number_text.cpp

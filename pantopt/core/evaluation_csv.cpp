@@ -1,12 +1,9 @@
 #include "pantopt/core/evaluation_csv.hpp"
 
 #include <array>
-#include <cerrno>
 #include <charconv>
 #include <cmath>
-#include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <optional>
 #include <ostream>
@@ -15,6 +12,7 @@
 
 #include "pantopt/core/design_point.hpp"
 #include "pantopt/core/error.hpp"
+#include "pantopt/core/input_file.hpp"
 #include "pantopt/core/number_text.hpp"
 #include "pantopt/core/terminal_text.hpp"
 
@@ -264,8 +262,7 @@ std::vector<StoredEvaluation> read_stored_evaluations_csv(std::istream& in,
 }
 
 std::vector<StoredEvaluation> read_stored_evaluations_csv(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error(path + ": cannot open evaluations table: " + std::strerror(errno));
+  std::istringstream in(read_input_file(path, "evaluations table"));
   return read_stored_evaluations_csv(in, path);
 }
 

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "pantopt/core/error.hpp"
+#include "pantopt/core/input_file.hpp"
 #include "pantopt/core/number_text.hpp"
 
 namespace pantopt::pantograph {
@@ -59,9 +60,10 @@ class Reader {
 }  // namespace
 
 AeroModelParameters load_aero_model_parameters(const std::string& path) {
+  const std::string text = read_input_file(path, "model parameters file");
   toml::table root;
   try {
-    root = toml::parse_file(path);
+    root = toml::parse(text, path);
   } catch (const toml::parse_error& e) {
     std::ostringstream message;
     message << "cannot read model parameters " << path << ": " << e.description();

@@ -1,11 +1,11 @@
 #include "pantopt/pantograph/calibration_targets.hpp"
 
 #include <cmath>
-#include <fstream>
 #include <map>
 #include <sstream>
 
 #include "pantopt/core/error.hpp"
+#include "pantopt/core/input_file.hpp"
 #include "pantopt/pantograph/baffle_aero.hpp"
 
 namespace pantopt::pantograph {
@@ -51,8 +51,7 @@ struct CsvRow {
 };
 
 std::vector<CsvRow> read_csv(const std::string& path, const std::vector<std::string>& required) {
-  std::ifstream file(path);
-  if (!file) throw Error("cannot open calibration table " + path);
+  std::istringstream file(read_input_file(path, "calibration table"));
   std::vector<std::string> header;
   std::vector<CsvRow> rows;
   int line_number = 0;

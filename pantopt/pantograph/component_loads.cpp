@@ -1,11 +1,11 @@
 #include "pantopt/pantograph/component_loads.hpp"
 
-#include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "pantopt/core/did_you_mean.hpp"
 #include "pantopt/core/error.hpp"
+#include "pantopt/core/input_file.hpp"
 #include "pantopt/core/json_numbers.hpp"
 
 namespace pantopt::pantograph {
@@ -61,11 +61,7 @@ ComponentLoads parse_component_loads_json(const std::string& text, const std::st
 }
 
 ComponentLoads read_component_loads_json(const std::string& path) {
-  std::ifstream file(path);
-  if (!file) throw Error("cannot open component loads " + path);
-  std::ostringstream text;
-  text << file.rdbuf();
-  return parse_component_loads_json(text.str(), path);
+  return parse_component_loads_json(read_input_file(path, "component loads file"), path);
 }
 
 }  // namespace pantopt::pantograph

@@ -9,6 +9,7 @@
 
 #include "pantopt/core/did_you_mean.hpp"
 #include "pantopt/core/error.hpp"
+#include "pantopt/core/input_file.hpp"
 #include "pantopt/pantograph/data_paths.hpp"
 
 namespace pantopt::pantograph {
@@ -217,9 +218,10 @@ std::vector<std::string> PantographGeometry::component_names() const {
 }
 
 PantographGeometry load_geometry(const std::string& path) {
+  const std::string text = read_input_file(path, "pantograph geometry");
   toml::table root;
   try {
-    root = toml::parse_file(path);
+    root = toml::parse(text, path);
   } catch (const toml::parse_error& e) {
     std::ostringstream message;
     message << path << ":" << e.source().begin.line

@@ -3,25 +3,18 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
-#include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <utility>
 
 #include "pantopt/core/error.hpp"
+#include "pantopt/core/input_file.hpp"
 #include "pantopt/core/text_hash.hpp"
 #include "pantopt/pantograph/aero_model_file.hpp"
 #include "pantopt/pantograph/data_paths.hpp"
 
 namespace pantopt::pantograph {
 namespace {
-
-std::string file_text(const std::string& path) {
-  std::ifstream file(path);
-  std::ostringstream text;
-  text << file.rdbuf();
-  return text.str();
-}
 
 std::string components_json(const ComponentLoads& loads) {
   nlohmann::json components = nlohmann::json::object();
@@ -35,8 +28,8 @@ std::string components_json(const ComponentLoads& loads) {
 
 ModelEvaluator::ModelEvaluator(AeroModelParameters parameters, std::string source)
     : model_(std::move(parameters)), source_(std::move(source)) {
-  const std::string hashed =
-      model_.parameters().canonical_text() + ";geometry_text=" + file_text(model_.geometry_path());
+  const std::string hashed = model_.parameters().canonical_text() + ";geometry_text=" +
+                             read_input_file(model_.geometry_path(), "pantograph geometry");
   fingerprint_ = "model:" + model_.parameters().name + ":" + fnv1a64_hex(hashed);
 }
 

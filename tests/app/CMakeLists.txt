@@ -2,7 +2,7 @@
 pantopt_test(test_app_cli
   SOURCES arguments_cli_test.cpp fit_cli_test.cpp import_status_cli_test.cpp optimize_cli_test.cpp
           robust_cli_test.cpp speed_cli_test.cpp sweep_cli_test.cpp did_you_mean_cli_test.cpp
-          export_cli_test.cpp
+          export_cli_test.cpp input_files_cli_test.cpp
   LIBS pantopt::core nlohmann_json::nlohmann_json SQLite::SQLite3)
 add_dependencies(test_app_cli pantopt)
 # `pantopt run`: campaigns with the built-in model and with Python pipelines written by the tests,

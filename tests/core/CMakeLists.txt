@@ -3,7 +3,7 @@ pantopt_test(test_core_vocabulary
           utf8_text_test.cpp
   LIBS pantopt::core)
 pantopt_test(test_core_store
-  SOURCES crash_safety_test.cpp evaluation_csv_test.cpp results_store_test.cpp
+  SOURCES crash_safety_test.cpp evaluation_csv_test.cpp input_file_test.cpp results_store_test.cpp
   LIBS pantopt::core SQLite::SQLite3)
 pantopt_test(test_core_evaluation
   SOURCES batch_command_test.cpp command_evaluator_test.cpp command_limits_test.cpp

@@ -139,8 +139,9 @@ TEST(EvaluationCsv, NamesAFileThatCannotBeOpened) {
     read_evaluations_csv("/nonexistent/uplift.csv");
     FAIL() << "no exception";
   } catch (const Error& e) {
-    EXPECT_EQ(std::string(e.what()).rfind("/nonexistent/uplift.csv: cannot open", 0), 0u)
-        << e.what();
+    EXPECT_STREQ(e.what(),
+                 "evaluations table '/nonexistent/uplift.csv' cannot be read: No such file or "
+                 "directory");
   }
 }
 

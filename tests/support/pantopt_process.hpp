@@ -8,9 +8,11 @@
 #pragma once
 
 #include <fcntl.h>
+#include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -18,6 +20,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "support/temp_dir.hpp"
@@ -26,7 +29,8 @@
 namespace pantopt::test_support {
 
 struct CliResult {
-  int exit_status = -1;  // the process's exit code; -1 when it did not exit normally
+  int exit_status = -1;    // the process's exit code; -1 when it did not exit normally
+  bool timed_out = false;  // killed (SIGKILL) after run()'s timeout_s
   std::string out;
   std::string err;
 };
@@ -47,7 +51,9 @@ class CliWorkspace : public TempDir {
   CliWorkspace() : TempDir("pantopt-cli") {}
 
   // Runs PANTOPT_EXE with `args` in this folder; stdout and stderr go to files that are read back.
-  CliResult run(const std::vector<std::string>& args) const {
+  // With timeout_s > 0 a pantopt still running after that long is killed (result.timed_out), so
+  // that a test of something that must not hang fails instead of hanging.
+  CliResult run(const std::vector<std::string>& args, double timeout_s = 0) const {
     const std::string out_file = file(".stdout"), err_file = file(".stderr");
     std::vector<std::string> argv_text{PANTOPT_EXE};
     argv_text.insert(argv_text.end(), args.begin(), args.end());
@@ -65,9 +71,20 @@ class CliWorkspace : public TempDir {
       ::execv(argv[0], argv.data());
       ::_exit(127);
     }
-    int status = 0;
-    if (::waitpid(pid, &status, 0) != pid) throw std::runtime_error("waitpid failed");
     CliResult result;
+    int status = 0;
+    const auto deadline =
+        std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+    for (;;) {
+      const pid_t done = ::waitpid(pid, &status, timeout_s > 0 ? WNOHANG : 0);
+      if (done == pid) break;
+      if (done != 0) throw std::runtime_error("waitpid failed");
+      if (std::chrono::steady_clock::now() > deadline && !result.timed_out) {
+        ::kill(pid, SIGKILL);
+        result.timed_out = true;
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
     result.exit_status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
     result.out = read_text(out_file);
     result.err = read_text(err_file);

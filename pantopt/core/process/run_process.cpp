@@ -21,6 +21,7 @@
 
 #include "pantopt/core/error.hpp"
 #include "pantopt/core/executor.hpp"
+#include "pantopt/core/input_file.hpp"
 
 extern char** environ;
 
@@ -57,13 +58,7 @@ std::string file_kind(const struct stat& info, int folder, const std::string& na
     const ssize_t n = ::readlinkat(folder, name.c_str(), target, sizeof target);
     return "a symbolic link" + (n > 0 ? " (to '" + std::string(target, n) + "')" : std::string());
   }
-  if (S_ISREG(info.st_mode)) return "a regular file";
-  if (S_ISDIR(info.st_mode)) return "a directory";
-  if (S_ISFIFO(info.st_mode)) return "a FIFO";
-  if (S_ISSOCK(info.st_mode)) return "a socket";
-  if (S_ISCHR(info.st_mode)) return "a character device";
-  if (S_ISBLK(info.st_mode)) return "a block device";
-  return "not a file";
+  return file_type_name(info.st_mode);
 }
 
 // The parts of a relative path, without "." and empty ones.

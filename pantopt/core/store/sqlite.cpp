@@ -6,12 +6,14 @@
 #include <cstdio>
 
 #include "pantopt/core/error.hpp"
+#include "pantopt/core/input_file.hpp"
 
 namespace pantopt::store {
 
 void Database::Close::operator()(sqlite3* db) const { sqlite3_close_v2(db); }
 
 Database::Database(const std::string& path, int busy_timeout_ms) : path_(path) {
+  check_regular_if_present(path, "results store");  // a FIFO: "disk I/O error"
   sqlite3* raw = nullptr;
   const int rc =
       sqlite3_open_v2(path.c_str(), &raw, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE, nullptr);
@@ -45,6 +47,7 @@ std::string file_uri(const std::string& path, const std::string& query) {
 
 Database::Database(const std::string& path, int busy_timeout_ms, ReadOnly)
     : path_(path), read_only_(true) {
+  check_regular_if_present(path, "results store");  // SQLite's read-only open blocks on a FIFO
   constexpr int flags = SQLITE_OPEN_READONLY | SQLITE_OPEN_URI;
   for (const char* query : {"mode=ro", "mode=ro&immutable=1"}) {
     sqlite3* raw = nullptr;

@@ -1,14 +1,11 @@
 #include "pantopt/doe/campaign/campaign_spec.hpp"
 
 #include <algorithm>
-#include <cerrno>
-#include <cstring>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
 #include "pantopt/core/did_you_mean.hpp"
 #include "pantopt/core/error.hpp"
+#include "pantopt/core/input_file.hpp"
 #include "pantopt/core/text_hash.hpp"
 #include "pantopt/doe/campaign/detail/campaign_tables.hpp"
 #include "pantopt/pantograph/component_statics_evaluator.hpp"
@@ -98,12 +95,9 @@ CampaignSpec parse_campaign_spec(const std::string& text, const std::string& fil
 }
 
 CampaignSpec load_campaign_spec(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error("campaign file '" + path + "' cannot be read: " + std::strerror(errno));
-  std::stringstream text;
-  text << in.rdbuf();
+  const std::string text = read_input_file(path, "campaign file");
   const fs::path parent = fs::path(path).parent_path();
-  return parse_campaign_spec(text.str(), path, parent.empty() ? "." : parent.string());
+  return parse_campaign_spec(text, path, parent.empty() ? "." : parent.string());
 }
 
 std::unique_ptr<Evaluator> make_evaluator(const EvaluatorSpec& spec) {
