@@ -27,9 +27,15 @@ std::string format_compact(double value) {
 }
 
 std::string format_round_trip(double value) {
-  char buffer[64];
-  const auto [end, error] = std::to_chars(buffer, buffer + sizeof buffer, value);
-  (void)error;  // 64 characters hold any double
+  // to_chars alone takes the shorter of fixed and scientific ("1e+05", "3e-04"); within the range
+  // where nlohmann::json (pantopt's JSON output) writes plain decimals, the fixed one.
+  const double magnitude = std::fabs(value);
+  const bool plain = magnitude == 0.0 || (magnitude >= 1e-4 && magnitude < 1e15);
+  char buffer[64];  // the longest fixed text below 1e15 (0.000xxx, 17 digits) or any shortest one
+  const auto [end, error] =
+      plain ? std::to_chars(buffer, buffer + sizeof buffer, value, std::chars_format::fixed)
+            : std::to_chars(buffer, buffer + sizeof buffer, value);
+  (void)error;
   return std::string(buffer, end);
 }
 

@@ -19,8 +19,9 @@ std::optional<double> parse_finite_number(const std::string& text);
 // `value` with up to 6 significant digits and no trailing zeros ("%g"): for messages.
 std::string format_compact(double value);
 
-// The shortest text that reads back as the same double ("4.75", "0.1", "1e-07"): for tables a
-// program reads back (CSV).
+// The shortest text that reads back as the same double, in plain decimals from 1e-4 to below 1e15
+// as pantopt's JSON output writes them ("4.75", "0.1", "100000", "0.0003"; outside: "1e-07",
+// "1e+15"): for tables a program reads back (CSV).
 std::string format_round_trip(double value);
 
 // "%.15g", or "%.17g" when that does not read back as the same double ("4.75", "0.0001",

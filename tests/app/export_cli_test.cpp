@@ -113,6 +113,37 @@ TEST(ExportCli, CsvRoundTripThroughImportGivesTheSameBytes) {
   EXPECT_EQ(b[1].evaluation.message, "command exited with code 3: \"mesh failed\",\nsee log");
 }
 
+// Numbers whose shortest text is in exponent form were written so ("1e+05", "2e+06", "3e-04"):
+// from 1e-4 to below 1e15 they are plain decimals now, as in the JSON export, and read back.
+TEST(ExportCli, LargeAndSmallOutputsArePlainDecimalsInCsv) {
+  CliWorkspace work;
+  {
+    ResultsStore store(work.file("a.db"));
+    Evaluation e;
+    e.point = {0.0003, Direction::downstream, 100.0};
+    e.status = EvaluationStatus::ok;
+    e.uplift_N = 100000.0;
+    e.outputs = {{"cells", 2e6}, {"residual", 1e-7}};
+    e.source = "table";
+    store.record_evaluation(store.ensure_campaign("big", "", ""), "import", e);
+  }
+  const CliResult first = work.run({"export", "--store", "a.db"});
+  ASSERT_EQ(first.exit_status, 0) << first.err;
+  const auto lines = split_lines(first.out);
+  ASSERT_EQ(lines.size(), 3u) << first.out;  // the comment, the header, the row
+  EXPECT_EQ(lines[2].rfind("big,import,downstream,0.0003,100,ok,100000,,2000000,1e-07,table,", 0),
+            0u)
+      << lines[2];
+  work.write("a.csv", first.out);
+  ASSERT_EQ(work.run({"import", "--store", "b.db", "a.csv"}).exit_status, 0);
+  const auto rows = ResultsStore(work.file("b.db")).evaluations({});
+  ASSERT_EQ(rows.size(), 1u);
+  EXPECT_EQ(*rows[0].evaluation.point.angle_deg, 0.0003);
+  EXPECT_EQ(*rows[0].evaluation.uplift_N, 100000.0);
+  EXPECT_EQ(rows[0].evaluation.outputs.at("cells"), 2e6);
+  EXPECT_EQ(rows[0].evaluation.outputs.at("residual"), 1e-7);
+}
+
 TEST(ExportCli, JsonRoundTripThroughImportGivesTheSameBytes) {
   CliWorkspace work;
   write_store(work.file("a.db"));
