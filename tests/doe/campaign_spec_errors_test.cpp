@@ -98,6 +98,13 @@ TEST(CampaignSpecErrors, ImpossibleValuesAreRefused) {
   EXPECT_EQ(error_of(replaced(kGood, "tolerance_deg = 0.05", "tolerance_deg = 34")),
             "paper-350.toml:14: [refine] tolerance_deg 34 is not below the width of [problem] "
             "angle_deg (34 deg): every angle would be within it of the answer");
+  // Without tolerance_deg, its default 0.05 deg against a range 0.02 deg wide: named at angle_deg.
+  const std::string narrow = replaced(kGood, "angle_deg = [-17, 17]", "angle_deg = [4.7, 4.72]");
+  EXPECT_EQ(error_of(replaced(narrow, "tolerance_deg = 0.05\n", "")),
+            "paper-350.toml:5: [problem] the default [refine] tolerance_deg 0.05 is not below the "
+            "width of angle_deg (0.02 deg): set [refine] tolerance_deg below it");
+  EXPECT_EQ(error_of(replaced(narrow, "tolerance_deg = 0.05", "tolerance_deg = 0.01")),
+            "(no error)");
   EXPECT_EQ(error_of(replaced(kGood, "window_N = [110, 180]", "window_N = [180, 110]")),
             "paper-350.toml:8: [problem] contact window 180:110 N: the minimum must be below "
             "the maximum");

@@ -89,7 +89,8 @@ CampaignSpec parse_campaign_spec(const std::string& text, const std::string& fil
   cf::read_evaluator_table(table_of(root, file, "evaluator"), spec.campaign_dir, spec.evaluator);
   cf::read_executor_table(table_of(root, file, "executor"), spec.executor);
   cf::read_design_table(table_of(root, file, "design"), spec.problem, spec.design);
-  cf::read_refine_table(table_of(root, file, "refine"), spec.problem, spec.executor, spec.refine);
+  cf::read_refine_table(table_of(root, file, "refine"), table_of(root, file, "problem"),
+                        spec.problem, spec.executor, spec.refine);
   cf::read_surrogate_table(table_of(root, file, "surrogate"), spec.surrogate);
   return spec;
 }

@@ -4,7 +4,8 @@
 // reader, its field into CampaignSpec (or the type the table reads into) and its row into
 // docs/campaign-file.md.
 //
-//   read_refine_table(TomlTable(file, root["refine"].as_table(), "refine"), problem, executor,
+//   read_refine_table(TomlTable(file, root["refine"].as_table(), "refine"),
+//                     TomlTable(file, root["problem"].as_table(), "problem"), problem, executor,
 //                     refine);
 #pragma once
 
@@ -43,8 +44,10 @@ void read_evaluator_table(const TomlTable& t, const std::string& dir, EvaluatorS
 void read_executor_table(const TomlTable& t, ExecutorSpec& executor);
 void read_design_table(const TomlTable& t, const ProblemSpec& problem, DesignSpec& design);
 // batch defaults to executor.max_parallel, max_evaluations to refine's for each of the problem's
-// speeds; tolerance_deg must be below the width of its angle range.
-void read_refine_table(const TomlTable& t, const ProblemSpec& problem, const ExecutorSpec& executor,
+// speeds; tolerance_deg, given or the default, must be below the width of the angle range (a range
+// too narrow for the default is refused at `problem_table`'s angle_deg).
+void read_refine_table(const TomlTable& t, const TomlTable& problem_table,
+                       const ProblemSpec& problem, const ExecutorSpec& executor,
                        RefinementSettings& refine);
 void read_surrogate_table(const TomlTable& t, surrogate::SurrogateOptions& surrogate);
 
