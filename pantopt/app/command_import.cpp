@@ -291,7 +291,8 @@ void run_import(const ImportOptions& options) {
   std::vector<ImportTable> tables;
   for (const auto& path : options.csv_paths)
     tables.push_back(read_import_table(path, options.campaign));
-  const RunLock lock = RunLock::acquire(options.store_path);  // no run's results change under it
+  // No run's results change under it.
+  const RunLock lock = RunLock::acquire(options.store_path, LockHolder::import);
   ResultsStore store(options.store_path);
   std::vector<std::string> reports;
   store.in_one_transaction([&] {

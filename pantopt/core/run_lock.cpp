@@ -54,6 +54,21 @@ std::filesystem::path real_store_path(const std::string& store_path) {
   return error ? path.lexically_normal() : real;
 }
 
+std::string command_of(LockHolder holder) {
+  return holder == LockHolder::import ? "pantopt import" : "pantopt run";
+}
+
+// The holder a note names, for a refusal: "pantopt import (pid 4242 on host, started ...)" from
+// "pantopt import, pid 4242 on host, started ..."; a note without the command (an older pantopt
+// wrote it) as "another pantopt process (pid ...)".
+std::string holder_named(const std::string& note) {
+  if (note.empty()) return "another pantopt process (holder unknown)";
+  const auto comma = note.find(", ");
+  if (note.rfind("pantopt ", 0) == 0 && comma != std::string::npos)
+    return note.substr(0, comma) + " (" + note.substr(comma + 2) + ")";
+  return "another pantopt process (" + note + ")";
+}
+
 }  // namespace
 
 std::string network_file_system_kind(long magic) {
@@ -91,7 +106,7 @@ std::string network_file_system_of(const std::string& path) {
   return network_file_system_kind(static_cast<long>(info.f_type));
 }
 
-RunLock RunLock::acquire(const std::string& store_path) {
+RunLock RunLock::acquire(const std::string& store_path, LockHolder holder) {
   const std::string real = real_store_path(store_path).string();
   const std::string named = store_path + (real == store_path ? "" : " (" + real + ")");
   const std::string network = network_file_system_of(real);  // where the link leads
@@ -100,9 +115,9 @@ RunLock RunLock::acquire(const std::string& store_path) {
                 "), where SQLite's WAL journal and file locks are unsafe: put the store on a "
                 "local disk of the host running pantopt (e.g. /var/tmp/$USER/study.db); the run "
                 "directories ([campaign] work_dir) may stay on the shared file system");
-  return lock_file(real + ".lock", [&](const std::string& holder) {
-    return "the store " + named + " is in use by another pantopt run (" + holder +
-           "); wait for it to finish or stop it, then run again";
+  return lock_file(real + ".lock", holder, [&](const std::string& in_use_by) {
+    return "the store " + named + " is in use by " + in_use_by +
+           "; wait for it to finish or stop it, then run again";
   });
 }
 
@@ -113,10 +128,10 @@ std::optional<RunLock> RunLock::acquire_work_dir(const std::string& work_dir,
   std::filesystem::create_directories(work_dir, error);
   if (error) throw Error("cannot create the work_dir " + work_dir + ": " + error.message());
   RunLock lock = lock_file(
-      (std::filesystem::path(work_dir) / ".pantopt-run.lock").string(),
-      [&](const std::string& holder) {
-        return "the work_dir " + work_dir + " is in use by another pantopt run (" + holder +
-               "): run directories are named by the design point alone, so two campaigns "
+      (std::filesystem::path(work_dir) / ".pantopt-run.lock").string(), LockHolder::run,
+      [&](const std::string& in_use_by) {
+        return "the work_dir " + work_dir + " is in use by " + in_use_by +
+               ": run directories are named by the design point alone, so two campaigns "
                "running in one work_dir would run and end each other's evaluations; give each "
                "campaign its own [campaign] work_dir, or wait for the other run to finish";
       },
@@ -125,33 +140,37 @@ std::optional<RunLock> RunLock::acquire_work_dir(const std::string& work_dir,
   return lock;
 }
 
-RunLock RunLock::lock_file(const std::string& path,
+RunLock RunLock::lock_file(const std::string& path, LockHolder holder,
                            const std::function<std::string(const std::string&)>& in_use,
                            const std::string& store_path) {
   const int fd = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC | O_NOFOLLOW, 0644);
   if (fd < 0) throw Error("cannot create the run lock " + path + ": " + std::strerror(errno));
   if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
     const int error = errno;
-    const std::string holder = read_all(fd);
+    const std::string note = read_all(fd);
     ::close(fd);
-    if (error == EWOULDBLOCK) throw Error(in_use(holder.empty() ? "holder unknown" : holder));
+    if (error == EWOULDBLOCK) throw Error(in_use(holder_named(note)));
     throw Error("cannot lock " + path + ": " + std::strerror(error));
   }
   std::string previous = read_all(fd);  // a clean release leaves the file empty
-  const std::string holder = "pid " + std::to_string(::getpid()) + " on " + host_name() +
-                             ", started " + utc_now() +
-                             (store_path.empty() ? "" : ", store " + store_path) + "\n";
+  const std::string note = command_of(holder) + ", pid " + std::to_string(::getpid()) + " on " +
+                           host_name() + ", started " + utc_now() +
+                           (store_path.empty() ? "" : ", store " + store_path) + "\n";
   if (::ftruncate(fd, 0) != 0 ||
-      ::pwrite(fd, holder.data(), holder.size(), 0) != static_cast<ssize_t>(holder.size())) {
+      ::pwrite(fd, note.data(), note.size(), 0) != static_cast<ssize_t>(note.size())) {
     // The lock holds without the note; only the message of a refused run is poorer.
   }
-  return RunLock(path, fd, std::move(previous));
+  // An import does not tell that it took a killed run's lock over: the next run is to.
+  std::string release_note =
+      holder == LockHolder::import && !previous.empty() ? previous + "\n" : "";
+  return RunLock(path, fd, std::move(previous), std::move(release_note));
 }
 
 RunLock::RunLock(RunLock&& other) noexcept
     : path_(std::move(other.path_)),
       fd_(std::exchange(other.fd_, -1)),
-      taken_over_from_(std::move(other.taken_over_from_)) {}
+      taken_over_from_(std::move(other.taken_over_from_)),
+      release_note_(std::move(other.release_note_)) {}
 
 RunLock& RunLock::operator=(RunLock&& other) noexcept {
   if (this != &other) {
@@ -159,6 +178,7 @@ RunLock& RunLock::operator=(RunLock&& other) noexcept {
     path_ = std::move(other.path_);
     fd_ = std::exchange(other.fd_, -1);
     taken_over_from_ = std::move(other.taken_over_from_);
+    release_note_ = std::move(other.release_note_);
   }
   return *this;
 }
@@ -168,8 +188,13 @@ RunLock::~RunLock() { release(); }
 void RunLock::release() {
   if (fd_ < 0) return;
   // An empty file tells the next holder that this run ended cleanly; a failure to empty it only
-  // makes the next run say that it took the lock over.
-  if (::ftruncate(fd_, 0) != 0) {
+  // makes the next run say that it took the lock over. A note passed on replaces this holder's.
+  const std::string& note = release_note_;
+  if (!note.empty() &&
+      ::pwrite(fd_, note.data(), note.size(), 0) != static_cast<ssize_t>(note.size())) {
+    // Not passed on: the next run does not say that it took a killed run's lock over.
+  }
+  if (::ftruncate(fd_, static_cast<off_t>(note.size())) != 0) {
   }
   ::close(fd_);  // closing the descriptor releases the flock
   fd_ = -1;

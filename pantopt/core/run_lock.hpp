@@ -5,11 +5,15 @@
 //
 // The lock is an exclusive flock(2) on a file beside the store, `<store>.lock` for the store's
 // real path (symlinks resolved: `link.db -> study.db` locks `study.db.lock`, so a second run
-// reaching the store through another name is refused too), which holds the holder's pid and start
-// time for the message. The kernel drops it when the process ends however
+// reaching the store through another name is refused too), which holds the holder's note for the
+// message: its command, pid, host and start time ("pantopt import, pid 4242 on host, started
+// 2026-12-17T10:00:00Z"; a note of an older pantopt, without the command, is named "another
+// pantopt process"). The kernel drops it when the process ends however
 // it ends (SIGKILL included), so a killed run never leaves a stale lock; the file itself stays,
 // and a clean release empties it, so a note found by the next holder names a run that ended
-// without releasing the lock (killed, or its machine went down): taken_over_from(). It
+// without releasing the lock (killed, or its machine went down): taken_over_from(). An import,
+// which does not report it, passes such a note on: its clean release writes the note back, so the
+// next run still says whose lock it took over. It
 // is not the store file: closing any descriptor of an SQLite file would drop SQLite's own POSIX
 // locks. Like SQLite's WAL, flock needs a local file system: a store on a network file system
 // (NFS, SMB/CIFS, Lustre, GPFS, Ceph, AFS, 9p) is refused before anything is written to it.
@@ -22,7 +26,7 @@
 // their run directories on one), where the store's lock still holds.
 //
 // Example:
-//   RunLock lock = RunLock::acquire("study.db");  // throws pantopt::Error when held
+//   RunLock lock = RunLock::acquire("study.db", LockHolder::run);  // throws Error when held
 //   std::optional<RunLock> work = RunLock::acquire_work_dir("study.work", "study.db");
 //   // ... run the campaign; the locks are released when they go out of scope
 #pragma once
@@ -34,12 +38,16 @@
 
 namespace pantopt {
 
+// Who takes a store's lock: its note names the command ("pantopt run", "pantopt import").
+enum class LockHolder { run, import };
+
 class RunLock {
  public:
-  // Throws pantopt::Error naming the store and the holder's pid, host and start time when another
-  // process holds the lock, naming the file system when the store's folder is on a network file
-  // system, or naming the lock file when it cannot be created.
-  static RunLock acquire(const std::string& store_path);
+  // Throws pantopt::Error naming the store and the holder (its command, pid, host and start time:
+  // "in use by pantopt import (pid 4242 on host, started ...)") when another process holds the
+  // lock, naming the file system when the store's folder is on a network file system, or naming
+  // the lock file when it cannot be created.
+  static RunLock acquire(const std::string& store_path, LockHolder holder);
   // The lock of a work_dir (created when missing), its note naming `store_path`; std::nullopt on a
   // network file system. Throws pantopt::Error naming the work_dir and its holder when another
   // process holds it, or naming the folder or lock file when it cannot be created.
@@ -53,23 +61,27 @@ class RunLock {
   ~RunLock();
 
   const std::string& path() const { return path_; }  // the lock file
-  // The note of the run whose lock this one took over ("pid 4242 on host, started
-  // 2026-12-17T10:00:00Z"): a run that ended without releasing it. Empty when the last holder
-  // released it, or there was none.
+  // The note of the run whose lock this one took over ("pantopt run, pid 4242 on host, started
+  // 2026-12-17T10:00:00Z"): a run that ended without releasing it (or an import that passed such a
+  // note on). Empty when the last holder released it, or there was none.
   const std::string& taken_over_from() const { return taken_over_from_; }
 
  private:
-  // Takes an exclusive flock on `path`, writing the holder's note (with `store_path` when given);
-  // throws pantopt::Error(in_use(holder)) when another process holds it.
-  static RunLock lock_file(const std::string& path,
+  // Takes an exclusive flock on `path`, writing `holder`'s note (with `store_path` when given);
+  // throws pantopt::Error(in_use("pantopt run (pid ...)")) when another process holds it.
+  static RunLock lock_file(const std::string& path, LockHolder holder,
                            const std::function<std::string(const std::string&)>& in_use,
                            const std::string& store_path = {});
-  RunLock(std::string path, int fd, std::string taken_over_from)
-      : path_(std::move(path)), fd_(fd), taken_over_from_(std::move(taken_over_from)) {}
+  RunLock(std::string path, int fd, std::string taken_over_from, std::string release_note)
+      : path_(std::move(path)),
+        fd_(fd),
+        taken_over_from_(std::move(taken_over_from)),
+        release_note_(std::move(release_note)) {}
   void release();
   std::string path_;
   int fd_ = -1;
   std::string taken_over_from_;
+  std::string release_note_;  // left in the file at release: empty, or a note passed on
 };
 
 // The kind of network file system with statfs(2) magic number `magic` ("nfs", "cifs", "lustre",

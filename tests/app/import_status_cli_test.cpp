@@ -492,18 +492,43 @@ TEST(ImportCli, AnImportIsRefusedWhileARunHoldsTheStore) {
   CliWorkspace work;
   work.write("day1/uplift.csv", kDay1);
   {
-    const RunLock run = RunLock::acquire(work.file("dd.db"));  // as `pantopt run` takes it
+    const RunLock run = RunLock::acquire(work.file("dd.db"), LockHolder::run);  // as `pantopt run`
     const CliResult r = work.run({"import", "--store", "dd.db", "day1/uplift.csv"});
     EXPECT_EQ(r.exit_status, 1);
     EXPECT_TRUE(r.out.empty()) << r.out;
-    EXPECT_NE(r.err.find("/dd.db) is in use by another pantopt run (pid " +
-                         std::to_string(::getpid()) + " on "),
-              std::string::npos)
+    EXPECT_NE(
+        r.err.find("/dd.db) is in use by pantopt run (pid " + std::to_string(::getpid()) + " on "),
+        std::string::npos)
         << r.err;
     EXPECT_FALSE(std::filesystem::exists(work.file("dd.db")));
   }
   const CliResult after = work.run({"import", "--store", "dd.db", "day1/uplift.csv"});
   EXPECT_EQ(after.exit_status, 0) << after.err;
+}
+
+// The lock names the command that holds it: an import refused by another import says so.
+TEST(ImportCli, AnImportIsRefusedWhileAnotherImportHoldsTheStoreNamingIt) {
+  CliWorkspace work;
+  work.write("day1/uplift.csv", kDay1);
+  const RunLock importing = RunLock::acquire(work.file("dd.db"), LockHolder::import);
+  const CliResult r = work.run({"import", "--store", "dd.db", "day1/uplift.csv"});
+  EXPECT_EQ(r.exit_status, 1);
+  EXPECT_NE(
+      r.err.find("/dd.db) is in use by pantopt import (pid " + std::to_string(::getpid()) + " on "),
+      std::string::npos)
+      << r.err;
+}
+
+// A killed `pantopt run` leaves its note in the lock file, for the next run to say that it took
+// the lock over; an import in between emptied it. It leaves the note as it found it now.
+TEST(ImportCli, AnImportLeavesTheNoteOfAKilledRunForTheNextRun) {
+  CliWorkspace work;
+  work.write("day1/uplift.csv", kDay1);
+  const std::string killed = "pantopt run, pid 4242 on node7, started 2026-12-17T10:00:00Z\n";
+  work.write("dd.db.lock", killed);
+  const CliResult r = work.run({"import", "--store", "dd.db", "day1/uplift.csv"});
+  ASSERT_EQ(r.exit_status, 0) << r.err;
+  EXPECT_EQ(read_text(work.file("dd.db.lock")), killed);
 }
 
 // Campaign names follow the rule of campaign files: an export's campaign "a\nb\e[31m" was

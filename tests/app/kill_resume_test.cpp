@@ -57,7 +57,8 @@ TEST(KilledCampaign, ResumesWithoutRepeatingFinishedPoints) {
   const CliResult rerun = work.run({"run", "truth.toml", "--json"});
   ASSERT_EQ(rerun.exit_status, 0) << rerun.err;
   // The killed run held the store's run lock: the rerun says it took it over, and from whom.
-  EXPECT_NE(rerun.err.find("took over the store's run lock from pid "), std::string::npos)
+  EXPECT_NE(rerun.err.find("took over the store's run lock from pantopt run, pid "),
+            std::string::npos)
       << rerun.err;
   const json result = json::parse(rerun.out);
   ASSERT_TRUE(result.is_object());
@@ -99,8 +100,7 @@ TEST(ConcurrentCampaign, ASecondRunOnTheSameStoreIsRefusedWhileTheFirstRuns) {
     ASSERT_TRUE(first.running());
     const CliResult second = work.run({"run", "truth.toml"});
     EXPECT_EQ(second.exit_status, 1);
-    EXPECT_NE(second.err.find("is in use by another pantopt run (pid "), std::string::npos)
-        << second.err;
+    EXPECT_NE(second.err.find("is in use by pantopt run (pid "), std::string::npos) << second.err;
     // The whole campaign (about 10 s here; minutes under the sanitizers), within ctest's
     // 600 s for the test.
     ASSERT_TRUE(wait_until([&] { return !first.running(); }, std::chrono::seconds(450)));
@@ -140,7 +140,7 @@ TEST(ConcurrentCampaign, ASecondCampaignInTheSameWorkDirIsRefusedWhileTheFirstRu
     const CliResult second = work.run({"run", "other.toml"});
     EXPECT_EQ(second.exit_status, 1);
     EXPECT_NE(second.err.find("the work_dir " + work.file("truth.work") +
-                              " is in use by another pantopt run (pid "),
+                              " is in use by pantopt run (pid "),
               std::string::npos)
         << second.err;
     EXPECT_NE(second.err.find("store " + work.file("truth.db")), std::string::npos) << second.err;

@@ -1,7 +1,9 @@
 #include "pantopt/core/run_lock.hpp"
 
+#include <fcntl.h>
 #include <gtest/gtest.h>
 #include <signal.h>
+#include <sys/file.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -12,13 +14,14 @@
 
 #include "pantopt/core/error.hpp"
 #include "support/temp_dir.hpp"
+#include "support/text_files.hpp"
 
 namespace pantopt {
 namespace {
 
 std::string error_of(const std::string& store) {
   try {
-    RunLock::acquire(store);
+    RunLock::acquire(store, LockHolder::run);
   } catch (const Error& e) {
     return e.what();
   }
@@ -28,10 +31,10 @@ std::string error_of(const std::string& store) {
 TEST(RunLock, ASecondLockOnTheStoreIsRefusedNamingTheHolder) {
   test_support::TempDir dir;
   const std::string store = dir.file("study.db");
-  const RunLock held = RunLock::acquire(store);
+  const RunLock held = RunLock::acquire(store, LockHolder::run);
   EXPECT_EQ(held.path(), store + ".lock");
   const std::string message = error_of(store);
-  EXPECT_NE(message.find("the store " + store + " is in use by another pantopt run (pid " +
+  EXPECT_NE(message.find("the store " + store + " is in use by pantopt run (pid " +
                          std::to_string(::getpid()) + " on "),
             std::string::npos)
       << message;
@@ -47,15 +50,15 @@ TEST(RunLock, AStoreReachedThroughASymlinkHasTheSameLock) {
   const std::string link = dir.file("link.db");
   std::filesystem::create_symlink("study.db", link);  // dangling: no store yet
   {
-    const RunLock held = RunLock::acquire(link);
+    const RunLock held = RunLock::acquire(link, LockHolder::run);
     EXPECT_EQ(held.path(), store + ".lock");
-    EXPECT_NE(error_of(store).find("the store " + store + " is in use by another pantopt run"),
+    EXPECT_NE(error_of(store).find("the store " + store + " is in use by pantopt run"),
               std::string::npos);
   }
   std::ofstream(store) << "";  // the store exists now
-  const RunLock held = RunLock::acquire(store);
+  const RunLock held = RunLock::acquire(store, LockHolder::run);
   const std::string message = error_of(link);
-  EXPECT_NE(message.find("the store " + link + " (" + store + ") is in use by another pantopt run"),
+  EXPECT_NE(message.find("the store " + link + " (" + store + ") is in use by pantopt run"),
             std::string::npos)
       << message;
   std::filesystem::create_directories(dir.file("folder"));
@@ -76,7 +79,7 @@ TEST(RunLock, ASecondLockOnAWorkDirIsRefusedNamingTheHolderAndItsStore) {
   } catch (const Error& e) {
     message = e.what();
   }
-  EXPECT_NE(message.find("the work_dir " + work_dir + " is in use by another pantopt run (pid " +
+  EXPECT_NE(message.find("the work_dir " + work_dir + " is in use by pantopt run (pid " +
                          std::to_string(::getpid()) + " on "),
             std::string::npos)
       << message;
@@ -117,7 +120,7 @@ TEST(RunLock, ReleasedWhenTheHolderGoesAndWhenMoved) {
   test_support::TempDir dir;
   const std::string store = dir.file("study.db");
   {
-    RunLock first = RunLock::acquire(store);
+    RunLock first = RunLock::acquire(store, LockHolder::run);
     RunLock moved = std::move(first);  // still held, once
     EXPECT_NE(error_of(store), "");
   }
@@ -128,11 +131,11 @@ TEST(RunLock, ReleasedWhenTheHolderGoesAndWhenMoved) {
 TEST(RunLock, AMovedLockOutlivesTheLockItWasMovedFrom) {
   test_support::TempDir dir;
   const std::string store = dir.file("study.db");
-  std::optional<RunLock> first(RunLock::acquire(store));
+  std::optional<RunLock> first(RunLock::acquire(store, LockHolder::run));
   RunLock moved = std::move(*first);
   first.reset();  // the moved-from lock goes: the lock stays with `moved`
   EXPECT_NE(error_of(store), "");
-  std::optional<RunLock> assigned(RunLock::acquire(dir.file("other.db")));
+  std::optional<RunLock> assigned(RunLock::acquire(dir.file("other.db"), LockHolder::run));
   *assigned = std::move(moved);  // gives up other.db's lock, takes study.db's
   EXPECT_EQ(assigned->path(), store + ".lock");
   EXPECT_EQ(error_of(dir.file("other.db")), "");
@@ -146,15 +149,15 @@ TEST(RunLock, AMovedLockOutlivesTheLockItWasMovedFrom) {
 TEST(RunLock, ALockOfAKilledHolderIsTakenOverNamingIt) {
   test_support::TempDir dir;
   const std::string store = dir.file("study.db");
-  { const RunLock clean = RunLock::acquire(store); }
-  EXPECT_EQ(RunLock::acquire(store).taken_over_from(), "");
+  { const RunLock clean = RunLock::acquire(store, LockHolder::run); }
+  EXPECT_EQ(RunLock::acquire(store, LockHolder::run).taken_over_from(), "");
 
   int ready[2];
   ASSERT_EQ(::pipe(ready), 0);
   const pid_t holder = ::fork();
   ASSERT_GE(holder, 0);
   if (holder == 0) {  // the child holds the lock until it is killed
-    const RunLock held = RunLock::acquire(store);
+    const RunLock held = RunLock::acquire(store, LockHolder::run);
     const char byte = 'x';
     if (::write(ready[1], &byte, 1) != 1) ::_exit(1);
     for (;;) ::pause();
@@ -167,11 +170,65 @@ TEST(RunLock, ALockOfAKilledHolderIsTakenOverNamingIt) {
   ::kill(holder, SIGKILL);
   int status = 0;
   ASSERT_EQ(::waitpid(holder, &status, 0), holder);
-  const RunLock next = RunLock::acquire(store);
-  EXPECT_EQ(next.taken_over_from().rfind("pid " + std::to_string(holder) + " on ", 0), 0u)
+  const RunLock next = RunLock::acquire(store, LockHolder::run);
+  EXPECT_EQ(next.taken_over_from().rfind("pantopt run, pid " + std::to_string(holder) + " on ", 0),
+            0u)
       << next.taken_over_from();
   EXPECT_NE(next.taken_over_from().find(", started 20"), std::string::npos)
       << next.taken_over_from();
+}
+
+// `pantopt import` takes the store's lock too: a refusal names the command that holds it.
+TEST(RunLock, AnImportHoldingTheLockIsNamedAsAnImport) {
+  test_support::TempDir dir;
+  const std::string store = dir.file("study.db");
+  const RunLock held = RunLock::acquire(store, LockHolder::import);
+  const std::string message = error_of(store);
+  EXPECT_EQ(message.rfind("the store " + store + " is in use by pantopt import (pid " +
+                              std::to_string(::getpid()) + " on ",
+                          0),
+            0u)
+      << message;
+  EXPECT_NE(message.find(", started 20"), std::string::npos) << message;
+}
+
+// A note an older pantopt wrote has no command: its holder is "another pantopt process".
+TEST(RunLock, ANoteWithoutACommandIsNamedAsAnotherPantoptProcess) {
+  test_support::TempDir dir;
+  const std::string store = dir.file("study.db");
+  const int fd = ::open((store + ".lock").c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  ASSERT_GE(fd, 0);
+  ASSERT_EQ(::flock(fd, LOCK_EX | LOCK_NB), 0);  // held, as by that older pantopt
+  const std::string old_note = "pid 77 on old-host, started 2025-01-02T03:04:05Z\n";
+  ASSERT_EQ(::write(fd, old_note.data(), old_note.size()), static_cast<ssize_t>(old_note.size()));
+  EXPECT_EQ(error_of(store), "the store " + store +
+                                 " is in use by another pantopt process (pid 77 on old-host, "
+                                 "started 2025-01-02T03:04:05Z); wait for it to finish or stop "
+                                 "it, then run again");
+  ASSERT_EQ(::ftruncate(fd, 0), 0);
+  EXPECT_EQ(error_of(store), "the store " + store +
+                                 " is in use by another pantopt process (holder unknown); wait "
+                                 "for it to finish or stop it, then run again");
+  ::close(fd);
+}
+
+// A killed run leaves its note; an import in between took the lock and released it empty, so the
+// next run no longer said that it took a killed run's lock over. The import passes the note on.
+TEST(RunLock, AnImportPassesOnTheNoteOfAKilledRun) {
+  test_support::TempDir dir;
+  const std::string store = dir.file("study.db");
+  const std::string killed = "pantopt run, pid 4242 on node7, started 2026-12-17T10:00:00Z";
+  std::ofstream(store + ".lock") << killed << "\n";  // what a killed run leaves (no flock)
+  { const RunLock importing = RunLock::acquire(store, LockHolder::import); }
+  EXPECT_EQ(test_support::read_text(store + ".lock"), killed + "\n");
+  {
+    const RunLock run = RunLock::acquire(store, LockHolder::run);
+    EXPECT_EQ(run.taken_over_from(), killed);
+  }
+  // The run released it cleanly: an import then leaves it empty, and the next run took over none.
+  { const RunLock importing = RunLock::acquire(store, LockHolder::import); }
+  EXPECT_EQ(test_support::read_text(store + ".lock"), "");
+  EXPECT_EQ(RunLock::acquire(store, LockHolder::run).taken_over_from(), "");
 }
 
 TEST(RunLock, AStoreInAMissingFolderNamesTheLockFile) {
