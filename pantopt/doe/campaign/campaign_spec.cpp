@@ -1,14 +1,11 @@
 #include "pantopt/doe/campaign/campaign_spec.hpp"
 
 #include <algorithm>
-#include <cerrno>
-#include <cstring>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
 #include "pantopt/core/did_you_mean.hpp"
 #include "pantopt/core/error.hpp"
+#include "pantopt/core/input_file.hpp"
 #include "pantopt/core/text_hash.hpp"
 #include "pantopt/doe/campaign/detail/campaign_tables.hpp"
 #include "pantopt/pantograph/component_statics_evaluator.hpp"
@@ -92,18 +89,16 @@ CampaignSpec parse_campaign_spec(const std::string& text, const std::string& fil
   cf::read_evaluator_table(table_of(root, file, "evaluator"), spec.campaign_dir, spec.evaluator);
   cf::read_executor_table(table_of(root, file, "executor"), spec.executor);
   cf::read_design_table(table_of(root, file, "design"), spec.problem, spec.design);
-  cf::read_refine_table(table_of(root, file, "refine"), spec.problem, spec.executor, spec.refine);
+  cf::read_refine_table(table_of(root, file, "refine"), table_of(root, file, "problem"),
+                        spec.problem, spec.executor, spec.refine);
   cf::read_surrogate_table(table_of(root, file, "surrogate"), spec.surrogate);
   return spec;
 }
 
 CampaignSpec load_campaign_spec(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error("campaign file '" + path + "' cannot be read: " + std::strerror(errno));
-  std::stringstream text;
-  text << in.rdbuf();
+  const std::string text = read_input_file(path, "campaign file");
   const fs::path parent = fs::path(path).parent_path();
-  return parse_campaign_spec(text.str(), path, parent.empty() ? "." : parent.string());
+  return parse_campaign_spec(text, path, parent.empty() ? "." : parent.string());
 }
 
 std::unique_ptr<Evaluator> make_evaluator(const EvaluatorSpec& spec) {
