@@ -149,27 +149,26 @@ int run_sweep(const SweepOptions& options) {
   const bool record = can_record(store, "the optima are", std::cerr);
   std::vector<SweepRow> rows;
   std::vector<std::string> extrapolated_kmh;
-  std::string stored_text;
+  std::string evaluated_speeds;
   for (double speed_kmh : speeds) {
     std::ostringstream warning;  // one warning for all the speeds below
     SweepRow row{answers.at(speed_kmh, warning), std::nullopt, true, nullptr};
     if (row.answer.basis.speed_model && row.answer.basis.speed_model->extrapolated) {
       extrapolated_kmh.push_back(format_compact(speed_kmh));
-      std::string stored;
-      for (double v : row.answer.basis.speed_model->stored_speeds_kmh)
-        stored += (stored.empty() ? "" : ", ") + format_compact(v);
-      stored_text = stored;
+      evaluated_speeds = row.answer.basis.speed_model->evaluated_speeds;
     }
     row.band = row.answer.band(&row.band_contiguous);
     row.document = row.answer.to_json(model_name);
     add_band(row.document, row.band, row.band_contiguous);
-    if (record) store.record_optimum(std::nullopt, model_name, speed_kmh, json_text(row.document));
     rows.push_back(std::move(row));
   }
+  // Only once every speed is answered: a sweep that fails at one speed records nothing.
+  if (record)
+    for (const auto& row : rows)
+      store.record_optimum(std::nullopt, model_name, row.answer.speed_kmh, json_text(row.document));
   if (!extrapolated_kmh.empty())
-    std::cerr << "pantopt: warning: " << joined(extrapolated_kmh, ", ")
-              << " km/h lie outside the stored speeds (" << stored_text
-              << " km/h): the uplift coefficient is extrapolated in speed there\n";
+    std::cerr << "pantopt: warning: " << joined(extrapolated_kmh, ", ") << " km/h lie outside the "
+              << evaluated_speeds << ": the uplift coefficient is extrapolated in speed there\n";
 
   const AnswerBasis& basis = answers.problem().basis;
   const auto assumptions = all_assumptions(rows);

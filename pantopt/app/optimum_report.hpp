@@ -68,6 +68,9 @@ struct SpeedModelBasis {
   std::vector<double> stored_speeds_kmh;
   double air_density_kg_m3 = 0.0;
   bool extrapolated = false;
+  // What `extrapolated` is judged against, for warnings: "stored speeds (250-400 km/h)", or
+  // "speeds evaluated in both directions (250-300 km/h)" when a direction's range is narrower.
+  std::string evaluated_speeds;
   std::vector<std::string> assumptions;
 };
 

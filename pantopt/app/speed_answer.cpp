@@ -30,6 +30,17 @@ std::pair<double, double> parse_angle_range(const std::string& text) {
 }
 
 // The evaluations' baffle speeds are V alone: the per-speed model applies.
+// "stored speeds (250-400 km/h)", or "speeds evaluated in both directions (250-300 km/h)" when a
+// direction's range is narrower than the store's.
+std::string evaluated_speeds_text(const doe::SpeedModels& models) {
+  const auto& stored = models.stored_speeds_kmh();
+  const auto [lowest, highest] = models.evaluated_range_kmh();
+  const bool both = lowest == stored.front() && highest == stored.back();
+  return std::string(both ? "stored speeds (" : "speeds evaluated in both directions (") +
+         format_compact(lowest) + (highest != lowest ? "-" + format_compact(highest) : "") +
+         " km/h)";
+}
+
 bool only_at_speed(const std::vector<double>& stored_speeds_kmh, double speed_kmh) {
   return stored_speeds_kmh.empty() ||
          (stored_speeds_kmh.size() == 1 && same_speed(stored_speeds_kmh.front(), speed_kmh));
@@ -222,16 +233,12 @@ SpeedAnswer SpeedAnswers::models_at(double speed_kmh, std::ostream& warnings) {
     speed_basis.stored_speeds_kmh = speed_models.stored_speeds_kmh();
     speed_basis.air_density_kg_m3 = speed_models.air_density_kg_m3();
     speed_basis.extrapolated = speed_models.extrapolates(speed_kmh);
+    speed_basis.evaluated_speeds = evaluated_speeds_text(speed_models);
     speed_basis.assumptions = speed_models.assumptions();
-    if (speed_basis.extrapolated) {
-      std::ostringstream range;
-      range << format_compact(speed_basis.stored_speeds_kmh.front());
-      if (speed_basis.stored_speeds_kmh.size() > 1)
-        range << "-" << format_compact(speed_basis.stored_speeds_kmh.back());
-      warnings << "pantopt: warning: " << format_compact(speed_kmh)
-               << " km/h is outside the stored speeds (" << range.str()
-               << " km/h): the uplift coefficient is extrapolated in speed\n";
-    }
+    if (speed_basis.extrapolated)
+      warnings << "pantopt: warning: " << format_compact(speed_kmh) << " km/h is outside the "
+               << speed_basis.evaluated_speeds
+               << ": the uplift coefficient is extrapolated in speed\n";
     answer.basis.speed_model = std::move(speed_basis);
   }
 

@@ -1,6 +1,8 @@
 #include "pantopt/core/speed_table.hpp"
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 
 namespace pantopt {
 
@@ -37,7 +39,10 @@ std::vector<double> parse_number_list(const std::string& text, std::size_t max_c
     if (steps + 1.0 > static_cast<double>(max_count)) throw too_many();
     const int n = static_cast<int>(steps) + 1;
     for (int i = 0; i < n; ++i) values.push_back(lo + step * i);
-    if (std::abs(values.back() - hi) <= 1e-9 * step) values.back() = hi;
+    // MAX itself when the last value misses it by rounding only: relative to the numbers' size,
+    // and below half a step, so that a step far beyond the range never moves MIN onto MAX.
+    const double rounding = std::min(0.5 * step, 1e-9 * std::max({std::abs(lo), std::abs(hi)}));
+    if (std::abs(values.back() - hi) <= rounding) values.back() = hi;
     return values;
   }
   const auto parts = split_list(text, ',');

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <sstream>
 
@@ -131,8 +132,8 @@ double UpliftAtSpeed::noise_variance() const {
 
 bool SpeedModels::extrapolates(double speed_kmh) const {
   if (speeds_kmh_.empty()) return true;
-  return speed_kmh < speeds_kmh_.front() - kSpeedToleranceKmh ||
-         speed_kmh > speeds_kmh_.back() + kSpeedToleranceKmh;
+  return speed_kmh < evaluated_range_kmh_[0] - kSpeedToleranceKmh ||
+         speed_kmh > evaluated_range_kmh_[1] + kSpeedToleranceKmh;
 }
 
 std::vector<std::string> SpeedModels::assumptions() const {
@@ -223,6 +224,19 @@ SpeedModels fit_speed_models(const std::vector<Evaluation>& evaluations,
   if (result.speeds_kmh_.empty())
     throw Error(
         "no successful evaluations with a baffle in the store: nothing to fit a speed model to");
+  result.evaluated_range_kmh_ = {result.speeds_kmh_.front(), result.speeds_kmh_.back()};
+  for (Direction d : kDirections) {
+    double lowest = std::numeric_limits<double>::infinity(), highest = -lowest;
+    for (const auto& e : evaluations)
+      if (usable(e) && e.point.direction == d) {
+        lowest = std::min(lowest, e.point.speed_kmh);
+        highest = std::max(highest, e.point.speed_kmh);
+      }
+    // A direction with no evaluation is refused by the fits below.
+    if (lowest > highest) continue;
+    result.evaluated_range_kmh_[0] = std::max(result.evaluated_range_kmh_[0], lowest);
+    result.evaluated_range_kmh_[1] = std::min(result.evaluated_range_kmh_[1], highest);
+  }
 
   if (result.speeds_kmh_.size() == 1) {
     result.kind_ = SpeedModelKind::one_speed;

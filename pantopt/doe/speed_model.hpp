@@ -107,7 +107,13 @@ class SpeedModels {
   SpeedModelKind kind() const { return kind_; }
   const std::vector<double>& stored_speeds_kmh() const { return speeds_kmh_; }  // ascending
   double air_density_kg_m3() const { return air_density_kg_m3_; }
-  // True when speed_kmh lies outside [lowest, highest] stored speed (1e-6 km/h tolerance).
+  // The speeds evaluated in both directions: from the higher of the two directions' lowest speeds
+  // to the lower of their highest ones (a direction that failed at the top speed has its own,
+  // narrower range). Within stored_speeds_kmh()' range, and equal to it when both directions
+  // were evaluated at its ends.
+  const std::array<double, 2>& evaluated_range_kmh() const { return evaluated_range_kmh_; }
+  // True when speed_kmh lies outside evaluated_range_kmh() (1e-6 km/h tolerance): a direction's
+  // uplift is then extrapolated in speed.
   bool extrapolates(double speed_kmh) const;
   // What answers from these models rely on: the v^2 scaling for one stored speed; over angle and
   // speed, the noise's shape when a direction's model has a nugget; none otherwise.
@@ -127,6 +133,7 @@ class SpeedModels {
                                       const SpeedModelSettings& settings);
   SpeedModelKind kind_ = SpeedModelKind::one_speed;
   std::vector<double> speeds_kmh_;
+  std::array<double, 2> evaluated_range_kmh_{0.0, 0.0};
   double air_density_kg_m3_ = pantograph::kAirDensity_kg_m3;
   // one_speed: the uplift model at speeds_kmh_[0] (C = U / q(V0)); angle_and_speed: C itself.
   std::array<std::shared_ptr<const surrogate::Surrogate>, 2> models_;

@@ -118,6 +118,20 @@ TEST(PredictCli, AGridRangeCoversTheBoundsAndBadAnglesAreArgumentErrors) {
   ASSERT_EQ(text.exit_status, 0) << text.err;
   EXPECT_EQ(split_lines(text.out).size(), 4u) << text.out;
 
+  // A step far beyond the range: MIN alone, not MAX (MAX is on the grid when it is reached).
+  for (const std::string wide : {"0:0.001:1e7", "-1:4:1e12"}) {
+    const CliResult one = work.run({"predict", "--store", "s.db", "--angles", wide, "--json"});
+    ASSERT_EQ(one.exit_status, 0) << wide << ": " << one.err;
+    EXPECT_EQ(json::parse(one.out).at("angles_deg"), json::parse(wide[0] == '0' ? "[0]" : "[-1]"))
+        << wide;
+  }
+  const CliResult tenths =
+      work.run({"predict", "--store", "s.db", "--angles", "0:0.3:0.1", "--json"});
+  ASSERT_EQ(tenths.exit_status, 0) << tenths.err;
+  const json tenth_angles = json::parse(tenths.out).at("angles_deg");
+  ASSERT_EQ(tenth_angles.size(), 4u);
+  EXPECT_EQ(tenth_angles.back().get<double>(), 0.3) << "0.30000000000000004: rounding only";
+
   const CliResult bad = work.run({"predict", "--store", "s.db", "--angles", "5:-5:1"});
   EXPECT_EQ(bad.exit_status, 2);  // a usage error
   EXPECT_NE(bad.err.find("--angles: '5:-5:1': MAX must be >= MIN"), std::string::npos) << bad.err;

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "pantopt/core/results_store.hpp"
 #include "support/campaign_workspace.hpp"
 #include "support/model_truth.hpp"
 
@@ -298,6 +299,15 @@ TEST(SweepCli, AnEmptyWindowAtASpeedIsNamed) {
         << r.err;
     EXPECT_TRUE(r.out.empty()) << r.out;
   }
+  // Empty at its last speed only: the speeds before it are answered but not recorded, since the
+  // sweep fails and prints none of them.
+  const auto optima = [&] { return ResultsStore(work.file("paper-350.db")).count_optima(); };
+  const std::size_t before = optima();
+  const CliResult late = work.run({"sweep", "--store", "paper-350.db", "--speeds",
+                                   "300,350,400,200", "--window", "en50367-ac"});
+  EXPECT_EQ(late.exit_status, 1) << late.err;
+  EXPECT_TRUE(late.out.empty()) << late.out;
+  EXPECT_EQ(optima(), before);
   // From 210 km/h the rule's upper limit (110.7 N) is above the lower one: answered.
   EXPECT_TRUE(run_for_json(work, {"sweep", "--store", "paper-350.db", "--speeds", "210:400:50",
                                   "--window", "en50367-ac"})

@@ -359,6 +359,28 @@ TEST(SpeedModel, NoiseFreeModelsMakeNoNoiseAssumption) {
                 models.at_speed(d, 340.0)->noise_variance() == 0.0);
 }
 
+// The upstream evaluations failed at 400 km/h: the stored speeds reach 400, but the upstream
+// uplift there is extrapolated in speed, and so is every answer at 400.
+TEST(SpeedModel, ASpeedOneDirectionWasNotEvaluatedAtIsExtrapolated) {
+  auto evaluations = evaluations_at({250.0, 300.0});
+  for (auto e : evaluations_at({400.0})) {
+    if (e.point.direction == Direction::upstream) {
+      e.status = EvaluationStatus::failed;
+      e.uplift_N.reset();
+    }
+    evaluations.push_back(e);
+  }
+  SpeedModelSettings settings;
+  settings.surrogate = interpolating_kriging();
+  const SpeedModels models = fit_speed_models(evaluations, settings);
+  EXPECT_EQ(models.stored_speeds_kmh(), (std::vector<double>{250.0, 300.0, 400.0}));
+  EXPECT_EQ(models.evaluated_range_kmh(), (std::array<double, 2>{250.0, 300.0}));
+  EXPECT_FALSE(models.extrapolates(250.0));
+  EXPECT_FALSE(models.extrapolates(300.0));
+  EXPECT_TRUE(models.extrapolates(350.0));
+  EXPECT_TRUE(models.extrapolates(400.0));
+}
+
 TEST(SpeedModel, ADirectionAtOneSpeedOnlyIsAnErrorNamingTheSpeeds) {
   auto evaluations = evaluations_at({300.0});
   for (auto e : evaluations_at({380.0}))
