@@ -12,6 +12,7 @@
 #include "pantopt/app/commands.hpp"
 #include "pantopt/app/evaluation_json.hpp"
 #include "pantopt/app/json_format.hpp"
+#include "pantopt/app/number_checks.hpp"
 #include "pantopt/app/output_file.hpp"
 #include "pantopt/app/stored_study.hpp"
 #include "pantopt/core/error.hpp"
@@ -71,7 +72,8 @@ void add_export_command(CLI::App& app, int& exit_status) {
   auto* command = app.add_subcommand(
       "export", "Write every stored evaluation with all its fields, as pantopt import reads them");
   command->add_option("--store", options->store_path, "Results store (SQLite file)")->required();
-  command->add_option("--campaign", options->campaign, "Only this campaign's rows (default: all)");
+  command->add_option("--campaign", options->campaign, "Only this campaign's rows (default: all)")
+      ->check(campaign_name());
   command->add_option("--format", options->format, "csv (default) or json")
       ->check(CLI::IsMember({"csv", "json"}));
   command->add_option("--out", options->out_path, "File to write (default: stdout)");

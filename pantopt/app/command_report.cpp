@@ -8,6 +8,7 @@
 #include <memory>
 
 #include "pantopt/app/commands.hpp"
+#include "pantopt/app/number_checks.hpp"
 #include "pantopt/app/output_file.hpp"
 #include "pantopt/app/report_content.hpp"
 #include "pantopt/app/report_gnuplot.hpp"
@@ -44,8 +45,10 @@ void add_report_command(CLI::App& app, int& exit_status) {
       "report", "Write a self-contained HTML report of a stored campaign, with plots by gnuplot");
   command->add_option("--store", options->request.store_path, "Results store (SQLite file)")
       ->required();
-  command->add_option("--campaign", options->request.campaign,
-                      "The campaign to report (default: the store's only campaign)");
+  command
+      ->add_option("--campaign", options->request.campaign,
+                   "The campaign to report (default: the store's only campaign)")
+      ->check(campaign_name());
   command->add_option("--out", options->out, "The HTML file to write")->required();
   command->callback([options, &exit_status] { exit_status = run_report(*options); });
 }

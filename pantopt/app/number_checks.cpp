@@ -41,6 +41,17 @@ CLI::Validator number_from_to(double lowest, double highest) {
                        "from " + format_compact(lowest) + " to " + format_compact(highest));
 }
 
+CLI::Validator campaign_name() {
+  return CLI::Validator(
+      [](std::string& name) {
+        return name.empty() ? std::string(
+                                  "an empty name selects no campaign: give the "
+                                  "campaign's name, or leave the option out")
+                            : std::string();
+      },
+      "NAME");
+}
+
 CLI::Validator speed_number() {
   return CLI::Validator(
       [](const std::string& text) {

@@ -27,6 +27,8 @@ CLI::Validator positive_number();                              // > 0
 CLI::Validator positive_number_up_to(double highest);          // 0 < value <= highest
 CLI::Validator number_from_to(double lowest, double highest);  // lowest <= value <= highest
 CLI::Validator speed_number();  // a plausible speed in km/h (core's speed_out_of_range)
+// A campaign to select by its name: an empty name selects none (it would read as no option).
+CLI::Validator campaign_name();
 
 // An option checked as it is parsed (a usage error, exit status 2) by its own parser `parse`
 // (any callable taking the text), whose pantopt::Error is the reason:

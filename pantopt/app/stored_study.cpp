@@ -19,8 +19,10 @@ namespace pantopt::app {
 void add_study_options(CLI::App& command, StudyOptions& options) {
   namespace sg = surrogate;
   command.add_option("--store", options.store_path, "Results store (SQLite file)")->required();
-  command.add_option("--campaign", options.campaign,
-                     "Use only this campaign's evaluations, and its problem as the defaults");
+  command
+      .add_option("--campaign", options.campaign,
+                  "Use only this campaign's evaluations, and its problem as the defaults")
+      ->check(campaign_name());
   command.add_option("--model", options.model, "Surrogate: " + sg::names_text(sg::model_names()))
       ->check(CLI::IsMember(sg::model_names()))
       ->capture_default_str();
@@ -130,8 +132,9 @@ double study_speed_kmh(const StudyProblem& problem, const StudyOptions& options)
   if (speeds.empty()) return paper_case::kSpeedKmh;
   std::ostringstream text;
   for (double v : speeds) text << (text.tellp() > 0 ? ", " : "") << format_compact(v);
-  throw Error(problem.source + " has several speeds (" + text.str() +
-              " km/h): give the one to use with --speed");
+  // A usage error (exit status 2), as a missing required option is: this store needs --speed.
+  throw CLI::ValidationError("--speed", problem.source + " has several speeds (" + text.str() +
+                                            " km/h): give the one to use with --speed");
 }
 
 ResultsStore open_existing_store(const std::string& path) {

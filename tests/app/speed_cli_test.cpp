@@ -287,13 +287,24 @@ TEST(SpeedCli, TwoStoredSpeedsGiveOneModelOverAngleAndSpeed) {
             std::string::npos)
       << fixed_text.out;
 
-  // Without --speed, a campaign of two speeds names them.
-  const CliResult no_speed = work.run({"optimize", "--store", "two.db"});
-  EXPECT_EQ(no_speed.exit_status, 1);
-  EXPECT_NE(no_speed.err.find("campaign two has several speeds (300, 380 km/h): give the one to "
-                              "use with --speed"),
-            std::string::npos)
-      << no_speed.err;
+  // Without --speed, a campaign of two speeds names them: a usage error, as a missing required
+  // option is.
+  for (const std::string command : {"optimize", "fit", "predict"}) {
+    const CliResult no_speed = work.run({command, "--store", "two.db"});
+    EXPECT_EQ(no_speed.exit_status, 2) << command;
+    EXPECT_NE(no_speed.err.find("campaign two has several speeds (300, 380 km/h): give the one to "
+                                "use with --speed"),
+              std::string::npos)
+        << no_speed.err;
+  }
+  // An empty campaign name selects none: refused, not taken for "every campaign".
+  for (const std::string command : {"optimize", "export"}) {
+    const CliResult empty = work.run({command, "--store", "two.db", "--campaign", ""});
+    EXPECT_EQ(empty.exit_status, 2) << command;
+    EXPECT_NE(empty.err.find("--campaign: an empty name selects no campaign"), std::string::npos)
+        << empty.err;
+    EXPECT_TRUE(empty.out.empty()) << empty.out;
+  }
 }
 
 TEST(SpeedCli, CampaignWindowAndStaticUpliftAreTheDefaultsAndOptionsOverrideThem) {
