@@ -58,9 +58,10 @@ void add_speed_model_options(CLI::App& command, ProblemOptions& options) {
   command
       .add_option("--air-density", options.air_density_kg_m3,
                   "Air density in kg/m^3 for the uplift-coefficient model over speed (default: the "
-                  "campaign's air_density_kg_m3, else 1.225), at most " +
+                  "campaign's air_density_kg_m3, else 1.225), from " +
+                      format_compact(pantograph::kMinAirDensity_kg_m3) + " to " +
                       format_compact(pantograph::kMaxAirDensity_kg_m3))
-      ->check(positive_number_up_to(pantograph::kMaxAirDensity_kg_m3))
+      ->check(number_from_to(pantograph::kMinAirDensity_kg_m3, pantograph::kMaxAirDensity_kg_m3))
       ->capture_default_str();
   command
       .add_option("--noise-over-speed", options.noise_over_speed,

@@ -25,6 +25,9 @@ inline constexpr double kAirDensity_kg_m3 = 1.225;  // ISA sea level (15 C, 1013
 // The largest air density a campaign file or --air-density may give: 8x sea level's (air at 8 bar)
 // is beyond any open-air line, and a rho near the largest double makes q overflow.
 inline constexpr double kMaxAirDensity_kg_m3 = 10.0;
+// The smallest: 1/100 of sea level's (air 30 km up) is below any line's, and a rho near the
+// smallest double makes the uplift coefficient U / q overflow.
+inline constexpr double kMinAirDensity_kg_m3 = 0.01;
 inline constexpr double kPi = 3.14159265358979323846;
 
 // q = rho v^2 / 2 with v in m/s from km/h: pantopt's one formula of the dynamic pressure.

@@ -144,7 +144,9 @@ TEST(ArgumentsCli, ImplausibleValuesAreUsageErrorsNamingOptionAndValue) {
       {{"sweep", "--store", "study.db", "--speeds", "350", "--window", "300=110:1e308"},
        "--window: contact window '300=110:1e308': row 1"},
       {{"optimize", "--store", "study.db", "--air-density", "1e308"},
-       "--air-density: '1e308' must be positive, at most 10"},
+       "--air-density: '1e308' must be from 0.01 to 10"},
+      {{"optimize", "--store", "study.db", "--air-density", "1e-300"},
+       "--air-density: '1e-300' must be from 0.01 to 10"},
       {{"predict", "--store", "study.db", "--air-density", "1e308"}, "--air-density: '1e308'"},
       // --nugget was checked after parsing (exit status 1) by the commands that fit
       {{"fit", "--store", "study.db", "--nugget", "foo"},

@@ -118,6 +118,9 @@ TEST(CampaignSpecErrors, ImpossibleValuesAreRefused) {
   EXPECT_EQ(error_of(kGood + "[executor]\nmax_parallel = 0\n"),
             "paper-350.toml:18: [executor] max_parallel must be at least 1, got 0");
   // Implausible speeds and angles (core/design_point.hpp), before anything is evaluated.
+  EXPECT_EQ(error_of(replaced(kGood, "speed_kmh = 350", "speed_kmh = [250, 350.0000001, 350]")),
+            "paper-350.toml:6: [problem] speed_kmh: 350.0000001 and 350 are one speed (the store "
+            "tells speeds apart to 1e-6 km/h)");
   EXPECT_EQ(error_of(replaced(kGood, "speed_kmh = 350", "speed_kmh = [250, 1e308]")),
             "paper-350.toml:6: [problem] speed_kmh must be from 1 to 1000 km/h, got 1e+308");
   EXPECT_EQ(error_of(replaced(kGood, "speed_kmh = 350", "speed_kmh = 1e-300")),
@@ -189,9 +192,9 @@ TEST(CampaignSpecErrors, SpeedTablesAndAirDensityNameTheirLine) {
                              "window_N = [110, 180]\nair_density_kg_m3 = " + value + "\n"));
   };
   const std::string rule =
-      "paper-350.toml:9: [problem] air_density_kg_m3 must be positive and at "
-      "most 10 (kg/m^3), got ";
+      "paper-350.toml:9: [problem] air_density_kg_m3 must be from 0.01 to 10 (kg/m^3), got ";
   EXPECT_EQ(with_rho("0"), rule + "0");
+  EXPECT_EQ(with_rho("1e-300"), rule + "1e-300");
   EXPECT_EQ(with_rho("-1.2"), rule + "-1.2");
   EXPECT_EQ(with_rho("1e308"), rule + "1e+308");
   EXPECT_EQ(with_rho("nan"),

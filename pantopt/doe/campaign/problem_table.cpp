@@ -7,6 +7,7 @@
 #include "pantopt/core/design_point.hpp"
 #include "pantopt/core/error.hpp"
 #include "pantopt/core/number_text.hpp"
+#include "pantopt/core/speed.hpp"
 #include "pantopt/doe/speed_noise.hpp"
 #include "pantopt/pantograph/baffle_aero.hpp"
 
@@ -208,6 +209,10 @@ void read_problem_table(const TomlTable& t, ProblemSpec& problem) {
       if (problem.speeds_kmh[j] == problem.speeds_kmh[i])
         t.fail_at("speed_kmh",
                   "speed_kmh: " + format_compact(problem.speeds_kmh[i]) + " is given twice");
+      else if (same_speed(problem.speeds_kmh[j], problem.speeds_kmh[i]))
+        t.fail_at("speed_kmh", "speed_kmh: " + format_round_trip(problem.speeds_kmh[j]) + " and " +
+                                   format_round_trip(problem.speeds_kmh[i]) +
+                                   " are one speed (the store tells speeds apart to 1e-6 km/h)");
   }
 
   read_static_uplift(t, problem);
@@ -215,8 +220,9 @@ void read_problem_table(const TomlTable& t, ProblemSpec& problem) {
 
   if (t.has("air_density_kg_m3")) {
     const double rho = *t.number("air_density_kg_m3");
-    if (!(rho > 0.0 && rho <= pantograph::kMaxAirDensity_kg_m3))
-      t.fail_at("air_density_kg_m3", "air_density_kg_m3 must be positive and at most " +
+    if (!(rho >= pantograph::kMinAirDensity_kg_m3 && rho <= pantograph::kMaxAirDensity_kg_m3))
+      t.fail_at("air_density_kg_m3", "air_density_kg_m3 must be from " +
+                                         format_compact(pantograph::kMinAirDensity_kg_m3) + " to " +
                                          format_compact(pantograph::kMaxAirDensity_kg_m3) +
                                          " (kg/m^3), got " + format_compact(rho));
     problem.air_density_kg_m3 = rho;
