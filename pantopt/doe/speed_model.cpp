@@ -109,8 +109,10 @@ surrogate::Prediction UpliftAtSpeed::predict(const std::vector<double>& x) const
 surrogate::FitSummary UpliftAtSpeed::summary() const {
   surrogate::FitSummary s = coefficient_->summary();
   std::ostringstream model;
-  model << "uplift at " << format_compact(speed_kmh_) << " km/h = " << format_compact(scale_)
-        << " x coefficient " << s.model;
+  model << "uplift at " << format_compact(speed_kmh_) << " km/h = "
+        << format_compact(scale_)
+        // One stored speed: the model is of the uplift there (scaled by v^2), not of U / q.
+        << (speed_is_input_ ? " x coefficient " : " x the uplift at the stored speed, ") << s.model;
   s.model = model.str();
   // In uplift units at this speed: the process variance by scale^2, the noise as
   // noise_variance(); the LOO RMSE is the coefficient model's (over every stored speed) times q.
