@@ -28,14 +28,15 @@ void expect_refused(const CliWorkspace& work, const std::vector<std::string>& ar
 TEST(InputFilesCli, AFifoCampaignFileIsRefusedWithoutBlocking) {
   CliWorkspace work;
   ASSERT_EQ(::mkfifo(work.file("f.toml").c_str(), 0644), 0);
-  expect_refused(work, {"run", "f.toml"}, "campaign file 'f.toml' is a FIFO, not a regular file");
+  expect_refused(work, {"run", "f.toml"},
+                 "campaign file 'f.toml' is a FIFO that nobody writes to (nothing to read)");
 }
 
 TEST(InputFilesCli, AFifoOrDeviceTableIsRefusedByImportAndNoStoreIsMade) {
   CliWorkspace work;
   ASSERT_EQ(::mkfifo(work.file("table.csv").c_str(), 0644), 0);
   expect_refused(work, {"import", "--store", "s.db", "table.csv"},
-                 "evaluations table 'table.csv' is a FIFO, not a regular file");
+                 "evaluations table 'table.csv' is a FIFO that nobody writes to (nothing to read)");
   // /dev/null was read as an empty table, imported as an empty campaign "import:null".
   expect_refused(work, {"import", "--store", "s.db", "/dev/null"},
                  "evaluations table '/dev/null' is a character device, not a regular file");
@@ -58,14 +59,14 @@ TEST(InputFilesCli, AFifoOrFolderAsTheStoreIsNamed) {
 TEST(InputFilesCli, AFifoModelFileIsRefusedByEvalAndMbs) {
   CliWorkspace work;
   ASSERT_EQ(::mkfifo(work.file("p.toml").c_str(), 0644), 0);
-  expect_refused(work,
-                 {"eval", "--angle", "0", "--direction", "downstream", "--parameters", "p.toml"},
-                 "model parameters file 'p.toml' is a FIFO, not a regular file");
+  expect_refused(
+      work, {"eval", "--angle", "0", "--direction", "downstream", "--parameters", "p.toml"},
+      "model parameters file 'p.toml' is a FIFO that nobody writes to (nothing to read)");
   work.write("loads.json", R"({"components": {"panhead": {"Fz_N": 10}}})");
   expect_refused(work, {"mbs", "--geometry", "p.toml", "--loads", "loads.json"},
-                 "pantograph geometry 'p.toml' is a FIFO, not a regular file");
+                 "pantograph geometry 'p.toml' is a FIFO that nobody writes to (nothing to read)");
   expect_refused(work, {"mbs", "--loads", "p.toml"},
-                 "component loads file 'p.toml' is a FIFO, not a regular file");
+                 "component loads file 'p.toml' is a FIFO that nobody writes to (nothing to read)");
 }
 
 TEST(InputFilesCli, AFolderAsAModelFileIsNamedAsAFolder) {
