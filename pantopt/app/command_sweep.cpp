@@ -162,10 +162,14 @@ int run_sweep(const SweepOptions& options) {
     add_band(row.document, row.band, row.band_contiguous);
     rows.push_back(std::move(row));
   }
-  // Only once every speed is answered: a sweep that fails at one speed records nothing.
+  // Only once every speed is answered, and in one transaction: a sweep that fails at one speed,
+  // or whose writes fail, records nothing.
   if (record)
-    for (const auto& row : rows)
-      store.record_optimum(std::nullopt, model_name, row.answer.speed_kmh, json_text(row.document));
+    store.in_one_transaction([&] {
+      for (const auto& row : rows)
+        store.record_optimum(std::nullopt, model_name, row.answer.speed_kmh,
+                             json_text(row.document));
+    });
   if (!extrapolated_kmh.empty())
     std::cerr << "pantopt: warning: " << joined(extrapolated_kmh, ", ") << " km/h lie outside the "
               << evaluated_speeds << ": the uplift coefficient is extrapolated in speed there\n";

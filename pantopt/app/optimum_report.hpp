@@ -14,9 +14,10 @@
 //   problem_source ("campaign NAME") and problem_overrides (the options given that replaced the
 //   campaign's values) when a campaign's file gave the problem;
 //   speed_model ("one-speed" | "angle-and-speed"), stored_speeds_kmh, air_density_kg_m3,
-//   extrapolated (the speed lies outside the stored speeds) and assumptions (sentences; the v^2
-//   scaling for one stored speed, empty otherwise) when the uplift at the speed comes from the
-//   uplift-coefficient model (doe/speed_model.hpp) instead of evaluations at that speed alone.
+//   extrapolated (the speed lies outside the speeds evaluated in both directions) and assumptions
+//   (sentences; the v^2 scaling for one stored speed, empty otherwise) when the uplift at the speed
+//   comes from the uplift-coefficient model (doe/speed_model.hpp) instead of evaluations at that
+//   speed alone.
 //
 // `pantopt sweep` adds, per speed, the band of angles inside the window (add_band()): band_deg
 // [min, max] or null when no angle within the bounds is inside, and band_contiguous (false when

@@ -35,10 +35,15 @@ std::pair<double, double> parse_angle_range(const std::string& text) {
 std::string evaluated_speeds_text(const doe::SpeedModels& models) {
   const auto& stored = models.stored_speeds_kmh();
   const auto [lowest, highest] = models.evaluated_range_kmh();
-  const bool both = lowest == stored.front() && highest == stored.back();
+  const auto range = [](double from, double to) {
+    return format_compact(from) + (same_speed(from, to) ? "" : "-" + format_compact(to)) + " km/h";
+  };
+  if (lowest > highest + kSpeedToleranceKmh)  // the directions' speeds do not overlap
+    return "speeds evaluated in both directions (none: the stored speeds are " +
+           range(stored.front(), stored.back()) + ")";
+  const bool both = same_speed(lowest, stored.front()) && same_speed(highest, stored.back());
   return std::string(both ? "stored speeds (" : "speeds evaluated in both directions (") +
-         format_compact(lowest) + (highest != lowest ? "-" + format_compact(highest) : "") +
-         " km/h)";
+         range(lowest, highest) + ")";
 }
 
 bool only_at_speed(const std::vector<double>& stored_speeds_kmh, double speed_kmh) {

@@ -9,7 +9,7 @@
 //  - otherwise: the uplift-coefficient model of doe/speed_model.hpp through its UpliftAtSpeed
 //    adapter (fitted once per SpeedAnswers and reused for every speed), with its assumptions and
 //    its extrapolated flag in the answer's SpeedModelBasis, and a warning on the given stream when
-//    V lies outside the stored speeds.
+//    V lies outside the speeds evaluated in both directions (SpeedModels::evaluated_range_kmh()).
 // The window at V is ContactWindow::limits_at(V) (the EN 50367 AC rule and a window table change
 // with the speed), the static uplift StaticUplift::at(V) (constant, or a table over speed); the
 // air density (rho in q = rho v^2 / 2) is the campaign's air_density_kg_m3 or --air-density, used

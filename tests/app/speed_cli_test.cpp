@@ -220,6 +220,35 @@ TEST(SpeedCli, TwoStoredSpeedsGiveOneModelOverAngleAndSpeed) {
             std::string::npos)
       << at_420.result.err;
 
+  // Downstream evaluated at 420 km/h too, upstream not: 400 lies inside the stored speeds but
+  // outside those evaluated in both directions, and is extrapolated.
+  const CliResult exported = work.run({"export", "--store", "two.db", "--format", "json"});
+  ASSERT_EQ(exported.exit_status, 0) << exported.err;
+  json table = json::parse(exported.out);
+  json added = json::array();
+  for (const json& row : table.at("evaluations"))
+    if (row.at("direction") == "downstream" && row.at("speed_kmh") == 380.0 &&
+        row.at("status") == "ok") {
+      json faster = row;
+      faster["speed_kmh"] = 420.0;
+      faster["uplift_N"] = row.at("uplift_N").get<double>() * (420.0 / 380.0) * (420.0 / 380.0);
+      added.push_back(faster);
+    }
+  ASSERT_FALSE(added.empty());
+  for (const json& row : added) table["evaluations"].push_back(row);
+  work.write("partial.json", table.dump());
+  ASSERT_EQ(work.run({"import", "--store", "partial.db", "partial.json"}).exit_status, 0);
+  const Answer at_400 = optimize(work, {"--store", "partial.db", "--speed", "400"});
+  ASSERT_TRUE(at_400.document.is_object()) << at_400.result.err;
+  EXPECT_EQ(at_400.document.at("stored_speeds_kmh"), json::parse("[300.0, 380.0, 420.0]"));
+  EXPECT_TRUE(at_400.document.at("extrapolated").get<bool>());
+  EXPECT_NE(at_400.result.err.find("warning: 400 km/h is outside the speeds evaluated in both "
+                                   "directions (300-380 km/h)"),
+            std::string::npos)
+      << at_400.result.err;
+  EXPECT_FALSE(
+      optimize(work, {"--store", "partial.db", "--speed", "340"}).document.at("extrapolated"));
+
   // With a nugget the answer names the noise's shape: the campaign's noise_over_speed
   // (coefficient), or --noise-over-speed.
   const auto noise_assumption = [&](std::vector<std::string> extra) {
