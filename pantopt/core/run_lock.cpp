@@ -136,7 +136,9 @@ std::optional<RunLock> RunLock::acquire_work_dir(const std::string& work_dir,
                "campaign its own [campaign] work_dir, or wait for the other run to finish";
       },
       store_path);
-  lock.taken_over_from_.clear();  // the store's lock says whether a run ended unreleased
+  // The store's lock says whether a run ended unreleased.
+  lock.taken_over_from_.clear();
+  lock.release_note_.clear();
   return lock;
 }
 
@@ -160,9 +162,8 @@ RunLock RunLock::lock_file(const std::string& path, LockHolder holder,
       ::pwrite(fd, note.data(), note.size(), 0) != static_cast<ssize_t>(note.size())) {
     // The lock holds without the note; only the message of a refused run is poorer.
   }
-  // An import does not tell that it took a killed run's lock over: the next run is to.
-  std::string release_note =
-      holder == LockHolder::import && !previous.empty() ? previous + "\n" : "";
+  // Passed on until the takeover is reported (an import never reports it: the next run is to).
+  std::string release_note = previous.empty() ? "" : previous + "\n";
   return RunLock(path, fd, std::move(previous), std::move(release_note));
 }
 

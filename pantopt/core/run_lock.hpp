@@ -11,9 +11,10 @@
 // pantopt process"). The kernel drops it when the process ends however
 // it ends (SIGKILL included), so a killed run never leaves a stale lock; the file itself stays,
 // and a clean release empties it, so a note found by the next holder names a run that ended
-// without releasing the lock (killed, or its machine went down): taken_over_from(). An import,
-// which does not report it, passes such a note on: its clean release writes the note back, so the
-// next run still says whose lock it took over. It
+// without releasing the lock (killed, or its machine went down): taken_over_from(). Until the
+// holder says it reported that (takeover_reported(), which `pantopt run` calls once it printed
+// it), its clean release writes the note back: an import, or a run that fails before it reports,
+// passes it on, so the next run still says whose lock it took over. It
 // is not the store file: closing any descriptor of an SQLite file would drop SQLite's own POSIX
 // locks. Like SQLite's WAL, flock needs a local file system: a store on a network file system
 // (NFS, SMB/CIFS, Lustre, GPFS, Ceph, AFS, 9p) is refused before anything is written to it.
@@ -65,6 +66,10 @@ class RunLock {
   // 2026-12-17T10:00:00Z"): a run that ended without releasing it (or an import that passed such a
   // note on). Empty when the last holder released it, or there was none.
   const std::string& taken_over_from() const { return taken_over_from_; }
+  // Said to the user: the release empties the file. Until then the note taken over is passed on
+  // at release, so that a run that fails before it says so (or an import, which never does)
+  // leaves it for the next run.
+  void takeover_reported() { release_note_.clear(); }
 
  private:
   // Takes an exclusive flock on `path`, writing `holder`'s note (with `store_path` when given);

@@ -221,11 +221,20 @@ TEST(RunLock, AnImportPassesOnTheNoteOfAKilledRun) {
   std::ofstream(store + ".lock") << killed << "\n";  // what a killed run leaves (no flock)
   { const RunLock importing = RunLock::acquire(store, LockHolder::import); }
   EXPECT_EQ(test_support::read_text(store + ".lock"), killed + "\n");
+  // A run that fails before it reports the takeover (a store whose results no longer apply)
+  // passes the note on too.
   {
-    const RunLock run = RunLock::acquire(store, LockHolder::run);
-    EXPECT_EQ(run.taken_over_from(), killed);
+    const RunLock failing = RunLock::acquire(store, LockHolder::run);
+    EXPECT_EQ(failing.taken_over_from(), killed);
   }
-  // The run released it cleanly: an import then leaves it empty, and the next run took over none.
+  EXPECT_EQ(test_support::read_text(store + ".lock"), killed + "\n");
+  {
+    RunLock run = RunLock::acquire(store, LockHolder::run);
+    EXPECT_EQ(run.taken_over_from(), killed);
+    run.takeover_reported();
+  }
+  // The run reported it and released the lock: an import then leaves it empty, and the next run
+  // took over none.
   { const RunLock importing = RunLock::acquire(store, LockHolder::import); }
   EXPECT_EQ(test_support::read_text(store + ".lock"), "");
   EXPECT_EQ(RunLock::acquire(store, LockHolder::run).taken_over_from(), "");

@@ -116,7 +116,7 @@ CampaignRun run_campaign(const CampaignSpec& spec, CampaignObserver* observer,
   preflight_checks(spec);
   std::filesystem::create_directories(std::filesystem::path(spec.store_path).parent_path());
   // Before the store is touched.
-  const RunLock lock = RunLock::acquire(spec.store_path, LockHolder::run);
+  RunLock lock = RunLock::acquire(spec.store_path, LockHolder::run);
   // The built-in model writes no run directories: only commands need their work_dir to themselves.
   std::optional<RunLock> work_dir_lock;
   if (spec.evaluator.kind == EvaluatorKind::command)
@@ -130,6 +130,7 @@ CampaignRun run_campaign(const CampaignSpec& spec, CampaignObserver* observer,
   if (observer) observer->on_campaign_started(spec.name, spec.store_path, run.resumed);
   if (observer && !lock.taken_over_from().empty())
     observer->on_run_lock_taken_over(lock.taken_over_from());
+  lock.takeover_reported();
 
   const auto executor = make_executor(spec.executor, *evaluator);
   EvaluationLedger ledger(store, run.campaign_id, *evaluator, *executor, spec.work_dir, observer,
