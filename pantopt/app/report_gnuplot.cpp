@@ -154,7 +154,10 @@ std::string Gnuplot::svg(const GnuplotPlot& plot) {
       message.pop_back();
     throw Error("gnuplot (" + program_ + ") failed on the plot '" + plot.id + "': " + message);
   }
-  std::string svg = read_input_file(output, "gnuplot's SVG file");
+  // A script that plots nothing leaves no file at all: the same failure as a file without an SVG.
+  std::error_code missing;
+  const std::string svg =
+      fs::exists(output, missing) ? read_input_file(output, "gnuplot's SVG file") : std::string();
   const auto start = svg.find("<svg");
   if (start == std::string::npos)
     throw Error("gnuplot (" + program_ + ") wrote no SVG for the plot '" + plot.id + "'");

@@ -347,6 +347,18 @@ TEST(Report, MissingGnuplotStoreOrCampaignAreClearErrors) {
   EXPECT_NE(missing.err.find("apt-get install gnuplot-nox"), std::string::npos) << missing.err;
   EXPECT_FALSE(std::filesystem::exists(work.file("r.html")));
 
+  // A gnuplot that exits 0 and writes no file: named as such, not by its temporary file's path.
+  const std::string quiet = work.write("quiet-gnuplot", "#!/bin/sh\nexit 0\n");
+  std::filesystem::permissions(quiet, std::filesystem::perms::owner_all);
+  const ProgramResult no_svg =
+      run_program(work, {exe, "report", "--store", "s.db", "--out", "r.html"},
+                  {{"PANTOPT_GNUPLOT", quiet}});
+  EXPECT_EQ(no_svg.exit_status, 1);
+  EXPECT_NE(no_svg.err.find("gnuplot (" + quiet + ") wrote no SVG for the plot '"),
+            std::string::npos)
+      << no_svg.err;
+  EXPECT_FALSE(std::filesystem::exists(work.file("r.html")));
+
   const CliResult no_store = work.run({"report", "--store", "none.db", "--out", "r.html"});
   EXPECT_EQ(no_store.exit_status, 1);
   EXPECT_NE(no_store.err.find("'none.db' does not exist"), std::string::npos) << no_store.err;
