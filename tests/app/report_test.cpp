@@ -350,9 +350,8 @@ TEST(Report, MissingGnuplotStoreOrCampaignAreClearErrors) {
   // A gnuplot that exits 0 and writes no file: named as such, not by its temporary file's path.
   const std::string quiet = work.write("quiet-gnuplot", "#!/bin/sh\nexit 0\n");
   std::filesystem::permissions(quiet, std::filesystem::perms::owner_all);
-  const ProgramResult no_svg =
-      run_program(work, {exe, "report", "--store", "s.db", "--out", "r.html"},
-                  {{"PANTOPT_GNUPLOT", quiet}});
+  const ProgramResult no_svg = run_program(
+      work, {exe, "report", "--store", "s.db", "--out", "r.html"}, {{"PANTOPT_GNUPLOT", quiet}});
   EXPECT_EQ(no_svg.exit_status, 1);
   EXPECT_NE(no_svg.err.find("gnuplot (" + quiet + ") wrote no SVG for the plot '"),
             std::string::npos)
