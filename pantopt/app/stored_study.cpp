@@ -115,8 +115,9 @@ StudyProblem study_problem(const ResultsStore& store, const StudyOptions& option
     spec = doe::parse_campaign_spec(record->spec_text, file, dir);
   } catch (const Error& e) {
     throw Error(std::string(e.what()) +
-                " -- the stored campaign file no longer reads as one; run it again with "
-                "`pantopt run FILE` to store its current text");
+                " -- the stored campaign file no longer reads as one (this pantopt checks more "
+                "than the one that stored it): mend what this names in the campaign file and run "
+                "it again with `pantopt run FILE` to store its current text");
   }
   result.source = "campaign " + record->name;
   result.campaign = record->name;
