@@ -29,7 +29,6 @@ std::pair<double, double> parse_angle_range(const std::string& text) {
   throw Error("'" + text + "': expected MIN:MAX in deg with MIN < MAX, e.g. -17:17");
 }
 
-// The evaluations' baffle speeds are V alone: the per-speed model applies.
 // "stored speeds (250-400 km/h)", or "speeds evaluated in both directions (250-300 km/h)" when a
 // direction's range is narrower than the store's.
 std::string evaluated_speeds_text(const doe::SpeedModels& models) {
@@ -46,6 +45,7 @@ std::string evaluated_speeds_text(const doe::SpeedModels& models) {
          range(lowest, highest) + ")";
 }
 
+// The evaluations' baffle speeds are V alone: the per-speed model applies.
 bool only_at_speed(const std::vector<double>& stored_speeds_kmh, double speed_kmh) {
   return stored_speeds_kmh.empty() ||
          (stored_speeds_kmh.size() == 1 && same_speed(stored_speeds_kmh.front(), speed_kmh));

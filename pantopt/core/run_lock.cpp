@@ -136,9 +136,7 @@ std::optional<RunLock> RunLock::acquire_work_dir(const std::string& work_dir,
                "campaign its own [campaign] work_dir, or wait for the other run to finish";
       },
       store_path);
-  // The store's lock says whether a run ended unreleased.
-  lock.taken_over_from_.clear();
-  lock.release_note_.clear();
+  lock.taken_over_from_.clear();  // the store's lock says whether a run ended unreleased
   return lock;
 }
 
@@ -162,16 +160,14 @@ RunLock RunLock::lock_file(const std::string& path, LockHolder holder,
       ::pwrite(fd, note.data(), note.size(), 0) != static_cast<ssize_t>(note.size())) {
     // The lock holds without the note; only the message of a refused run is poorer.
   }
-  // Passed on until the takeover is reported (an import never reports it: the next run is to).
-  std::string release_note = previous.empty() ? "" : previous + "\n";
-  return RunLock(path, fd, std::move(previous), std::move(release_note));
+  return RunLock(path, fd, std::move(previous));
 }
 
 RunLock::RunLock(RunLock&& other) noexcept
     : path_(std::move(other.path_)),
       fd_(std::exchange(other.fd_, -1)),
       taken_over_from_(std::move(other.taken_over_from_)),
-      release_note_(std::move(other.release_note_)) {}
+      takeover_reported_(other.takeover_reported_) {}
 
 RunLock& RunLock::operator=(RunLock&& other) noexcept {
   if (this != &other) {
@@ -179,7 +175,7 @@ RunLock& RunLock::operator=(RunLock&& other) noexcept {
     path_ = std::move(other.path_);
     fd_ = std::exchange(other.fd_, -1);
     taken_over_from_ = std::move(other.taken_over_from_);
-    release_note_ = std::move(other.release_note_);
+    takeover_reported_ = other.takeover_reported_;
   }
   return *this;
 }
@@ -189,8 +185,10 @@ RunLock::~RunLock() { release(); }
 void RunLock::release() {
   if (fd_ < 0) return;
   // An empty file tells the next holder that this run ended cleanly; a failure to empty it only
-  // makes the next run say that it took the lock over. A note passed on replaces this holder's.
-  const std::string& note = release_note_;
+  // makes the next run say that it took the lock over. A takeover not reported (an import never
+  // reports one: the next run is to) is passed on: its note replaces this holder's.
+  const std::string note =
+      takeover_reported_ || taken_over_from_.empty() ? "" : taken_over_from_ + "\n";
   if (!note.empty() &&
       ::pwrite(fd_, note.data(), note.size(), 0) != static_cast<ssize_t>(note.size())) {
     // Not passed on: the next run does not say that it took a killed run's lock over.

@@ -69,7 +69,7 @@ class RunLock {
   // Said to the user: the release empties the file. Until then the note taken over is passed on
   // at release, so that a run that fails before it says so (or an import, which never does)
   // leaves it for the next run.
-  void takeover_reported() { release_note_.clear(); }
+  void takeover_reported() { takeover_reported_ = true; }
 
  private:
   // Takes an exclusive flock on `path`, writing `holder`'s note (with `store_path` when given);
@@ -77,16 +77,13 @@ class RunLock {
   static RunLock lock_file(const std::string& path, LockHolder holder,
                            const std::function<std::string(const std::string&)>& in_use,
                            const std::string& store_path = {});
-  RunLock(std::string path, int fd, std::string taken_over_from, std::string release_note)
-      : path_(std::move(path)),
-        fd_(fd),
-        taken_over_from_(std::move(taken_over_from)),
-        release_note_(std::move(release_note)) {}
+  RunLock(std::string path, int fd, std::string taken_over_from)
+      : path_(std::move(path)), fd_(fd), taken_over_from_(std::move(taken_over_from)) {}
   void release();
   std::string path_;
   int fd_ = -1;
   std::string taken_over_from_;
-  std::string release_note_;  // left in the file at release: empty, or a note passed on
+  bool takeover_reported_ = false;  // else the release writes taken_over_from_ back
 };
 
 // The kind of network file system with statfs(2) magic number `magic` ("nfs", "cifs", "lustre",

@@ -1,7 +1,7 @@
-// Input files that are not regular files: a FIFO (which blocked pantopt for good), a directory or
-// a device named as a campaign file, a table to import or a model file is refused before it is
-// opened, naming the file and what it is, with exit status 1. Each run is killed after 20 s, so a
-// regression fails instead of hanging.
+// Input files that are not regular files: a FIFO that nobody writes to (which blocked pantopt for
+// good), a directory or a device named as a campaign file, a table to import or a model file is
+// refused at once, naming the file and what it is, with exit status 1. Each run is killed after 20
+// s, so a regression fails instead of hanging.
 #include <gtest/gtest.h>
 #include <sys/stat.h>
 
