@@ -55,7 +55,9 @@ nlohmann::json to_json(const doe::CampaignResult& result, const doe::CampaignSpe
     for (const char* key : {"angle_deg", "root_sd_deg", "uplift_N", "uplift_sd_N", "contact_N",
                             "mismatch_N", "mismatch_sd_N", "feasible"})
       if (document.contains(key)) document[key] = nullptr;
-  document["verification_error_deg"] = result.verification_error_deg;
+  document["verification_error_deg"] = result.verification_error_deg
+                                           ? nlohmann::json(*result.verification_error_deg)
+                                           : nlohmann::json();
   document["noise_floor_deg"] = result.noise_floor_deg;
   if (spec.problem.speeds_kmh.size() > 1) document["assumptions"] = result.assumptions;
   document["campaign"] = spec.name;
@@ -107,8 +109,9 @@ void print_campaign_result(std::ostream& out, const doe::CampaignResult& result,
         << std::defaultfloat;
   }
   out << std::setprecision(3) << std::fixed << "  surrogates' root "
-      << result.iterations.back().angle_deg << " deg; evaluated mismatch over slope "
-      << result.verification_error_deg << " deg";
+      << result.iterations.back().angle_deg << " deg";
+  if (result.verification_error_deg)
+    out << "; evaluated mismatch over slope " << *result.verification_error_deg << " deg";
   if (result.noise_floor_deg > 0.0)
     out << "; noise floor " << result.noise_floor_deg << " deg (tolerance widened by it)";
   out << "\n" << std::defaultfloat;

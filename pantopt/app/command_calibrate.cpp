@@ -10,6 +10,7 @@
 #include <memory>
 
 #include "pantopt/app/commands.hpp"
+#include "pantopt/app/output_file.hpp"
 #include "pantopt/app/stored_study.hpp"
 #include "pantopt/core/error.hpp"
 #include "pantopt/core/results_store.hpp"
@@ -28,6 +29,11 @@ struct CalibrateOptions {
 };
 
 int run_calibrate(const CalibrateOptions& options) {
+  if (!options.out_path.empty()) {  // before the fit: a refused --out costs nothing
+    if (!options.store_path.empty())
+      refuse_store_as_output(options.out_path, options.store_path, "--out");
+    refuse_database_as_output(options.out_path, "--out");
+  }
   std::vector<pantograph::CalibrationTarget> targets;
   std::string described;
   if (options.store_path.empty()) {
@@ -57,11 +63,12 @@ int run_calibrate(const CalibrateOptions& options) {
   }
   if (options.report) std::cout << pantograph::format_residual_table(fit.residuals);
   if (!options.out_path.empty()) {
-    pantograph::save_aero_model_parameters(
-        fit.parameters, options.out_path,
-        "built-in model (pantograph/aero_model.hpp), written by `pantopt calibrate`\n"
-        "calibrated to " +
-            described + "\n" + fit.solver_report);
+    write_replacing(options.out_path,
+                    pantograph::aero_model_parameters_toml(
+                        fit.parameters,
+                        "built-in model (pantograph/aero_model.hpp), written by `pantopt "
+                        "calibrate`\ncalibrated to " +
+                            described + "\n" + fit.solver_report));
     std::cout << "wrote " << options.out_path << "\n";
   }
   return fit.all_pass() ? 0 : 1;

@@ -25,6 +25,7 @@
 #include <optional>
 #include <set>
 #include <sstream>
+#include <string_view>
 #include <tuple>
 #include <utility>
 #include <vector>
@@ -92,8 +93,14 @@ std::vector<TableRow> read_json_table(const std::string& path, const std::string
 
 std::vector<TableRow> read_table_rows(const std::string& path) {
   const std::string content = read_input_file(path, "evaluations table");
-  const auto first = content.find_first_not_of(" \t\r\n");
-  if (first != std::string::npos && content[first] == '{') return read_json_table(path, content);
+  // A UTF-8 byte order mark (Windows editors write one) before a JSON export, as the CSV reader
+  // skips it before a header.
+  const std::string_view kByteOrderMark = "\xEF\xBB\xBF";
+  const std::size_t start =
+      content.compare(0, kByteOrderMark.size(), kByteOrderMark) == 0 ? kByteOrderMark.size() : 0;
+  const auto first = content.find_first_not_of(" \t\r\n", start);
+  if (first != std::string::npos && content[first] == '{')
+    return read_json_table(path, content.substr(first));
   std::istringstream csv(content);
   return read_table_rows_csv(csv, path);
 }
@@ -311,11 +318,11 @@ void run_import(const ImportOptions& options) {
           store.record_evaluation(campaign_id(row.campaign, table.path), row.fingerprint,
                                   row.evaluation);
       }
-      if (names.empty()) {  // an empty table still makes its campaign, as before exports existed
-        campaign_id(table.campaign, table.path);
-        names.insert(table.campaign);
-      }
-      reports.push_back(import_report(table, names, options.store_path));
+      // An empty table makes no campaign: an empty one would count as a campaign of the store,
+      // and fit, optimize and sweep would then no longer default to the one that holds the rows.
+      reports.push_back(names.empty() ? "imported 0 evaluations from " + terminal_text(table.path) +
+                                            ": the table has no rows, nothing stored"
+                                      : import_report(table, names, options.store_path));
     }
   });
   for (const auto& report : reports) std::cout << report << "\n";

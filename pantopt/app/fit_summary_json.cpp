@@ -1,5 +1,6 @@
 #include "pantopt/app/fit_summary_json.hpp"
 
+#include <cmath>
 #include <iomanip>
 
 namespace pantopt::app {
@@ -27,7 +28,13 @@ void print_fit_summary(std::ostream& out, const std::string& title,
   out << "  LOO RMSE " << std::setprecision(4) << summary.loo_rmse << " N, Q2 " << summary.q2
       << ", log-likelihood " << summary.log_likelihood << "\n";
   out << "  standardised LOO residuals:";
-  for (double r : summary.standardized_loo_residuals) out << " " << std::setprecision(3) << r;
+  for (double r : summary.standardized_loo_residuals) {
+    out << " ";
+    if (std::isnan(r))
+      out << "-";  // undefined: see the warning
+    else
+      out << std::setprecision(3) << r;
+  }
   out << "\n";
   for (const auto& warning : summary.warnings) out << "  warning: " << warning << "\n";
 }

@@ -50,6 +50,23 @@ void refuse_store_as_output(const std::string& out, const std::string& store_pat
                   ": writing there would destroy its evaluations; give another file");
 }
 
+void refuse_database_as_output(const std::string& out, const std::string& option) {
+  // The 16-byte header every SQLite 3 database file begins with (sqlite.org/fileformat.html).
+  static constexpr char kSqliteHeader[] = "SQLite format 3";  // and its terminating NUL
+  const int fd = ::open(out.c_str(), O_RDONLY | O_NOCTTY | O_CLOEXEC | O_NONBLOCK);
+  if (fd < 0) return;  // nothing there yet (or unreadable: writing it will say why)
+  struct stat target {};
+  char header[sizeof kSqliteHeader] = {};
+  const bool database = ::fstat(fd, &target) == 0 && S_ISREG(target.st_mode) &&
+                        ::read(fd, header, sizeof header) == static_cast<ssize_t>(sizeof header) &&
+                        std::memcmp(header, kSqliteHeader, sizeof header) == 0;
+  ::close(fd);
+  if (database)
+    throw Error(option + " '" + out +
+                "' is an SQLite database (a results store?): writing there would destroy what it "
+                "holds; give another file");
+}
+
 void write_replacing(const std::string& out, const std::string& text) {
   struct stat existing {};
   const bool exists = ::lstat(out.c_str(), &existing) == 0;

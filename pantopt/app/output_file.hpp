@@ -3,6 +3,7 @@
 //
 // Example:
 //   refuse_store_as_output("report.html", "study.db", "--out");  // throws if it is the store
+//   refuse_database_as_output("model.toml", "--out");  // throws if it is any SQLite database
 //   write_replacing("report.html", "<html></html>");  // a fresh temporary, renamed over it
 #pragma once
 
@@ -15,6 +16,11 @@ namespace pantopt::app {
 // writing there would destroy the evaluations.
 void refuse_store_as_output(const std::string& out, const std::string& store_path,
                             const std::string& option);
+
+// Throws pantopt::Error naming `option` when `out` (or what a link there points to) is an existing
+// SQLite database, such as another results store: a parameter file, table or report written over
+// it would destroy what it holds.
+void refuse_database_as_output(const std::string& out, const std::string& option);
 
 // Writes `text` to `out`. Into a regular file (or a new one): through a new temporary file in the
 // same folder (a fresh name: nothing already there is followed or truncated) renamed over `out`

@@ -29,8 +29,9 @@ struct CampaignResult {
   bool verified = false;
   StopReason stop = StopReason::budget_spent;
   std::string stop_reason;  // stop_message() of `stop`, for people
-  // max(|c - estimate|, |D(c)| / slope) at the reported angle c (Verification::error_deg)
-  double verification_error_deg = 0.0;
+  // max(|c - estimate|, |D(c)| / slope) at the reported angle c (Verification::error_deg); none
+  // when not verified (the reported angle is then the estimate, not an evaluated one)
+  std::optional<double> verification_error_deg;
   // sd of the mismatch's noise over its slope (0 without a nugget): the tolerance was widened by it
   double noise_floor_deg = 0.0;
   std::optional<double> evaluated_down_uplift_N;  // at optimum.angle_deg

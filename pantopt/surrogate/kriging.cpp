@@ -125,7 +125,8 @@ void require_finite_fit(const FitSummary& s, double y_mean, double y_sd, const S
   bool finite = std::isfinite(y_mean) && std::isfinite(y_sd) && std::isfinite(s.log_likelihood) &&
                 std::isfinite(s.loo_rmse) && std::isfinite(s.q2);
   for (const auto& [name, value] : s.hyperparameters) finite = finite && std::isfinite(value);
-  for (double r : s.standardized_loo_residuals) finite = finite && std::isfinite(r);
+  // NaN is an undefined residual (set_loo_statistics), not an overflow.
+  for (double r : s.standardized_loo_residuals) finite = finite && !std::isinf(r);
   if (!finite)
     throw Error("kriging: the fit on " + output_range(data) +
                 " has non-finite statistics (variance or likelihood overflow); check the stored "

@@ -58,6 +58,7 @@ struct FitSummary {
   double log_likelihood = 0.0;  // concentrated log-likelihood (Kriging only)
   double loo_rmse = 0.0;
   double q2 = 0.0;  // 1 - PRESS / total sum of squares
+  // NaN where a sample has no leave-one-out residual (without it, the trend is not identified).
   std::vector<double> standardized_loo_residuals;
   std::size_t samples = 0;
   bool converged = true;

@@ -237,6 +237,43 @@ TEST(ExportCli, AnOutputNamingTheStoreIsRefusedAndTheStoreIsKept) {
   EXPECT_EQ(work.run({"status", "--store", "a.db"}).exit_status, 0);
 }
 
+// calibrate --out wrote its TOML over any file: over the store it had just read (every evaluation
+// lost), over its -wal file, over another store. It now refuses them as export and report do, and
+// every --out refuses an SQLite database that is not the store it reads.
+TEST(ExportCli, NoOutputIsWrittenOverTheStoreOrAnotherSqliteDatabase) {
+  CliWorkspace work;
+  write_store(work.file("a.db"));
+  write_store(work.file("other.db"));
+  const std::string store = read_text(work.file("a.db"));
+  const std::string other = read_text(work.file("other.db"));
+  for (const char* out : {"a.db", "a.db-wal"}) {
+    const CliResult refused = work.run({"calibrate", "--store", "a.db", "--out", out});
+    EXPECT_EQ(refused.exit_status, 1) << out;
+    EXPECT_NE(refused.err.find("--out '" + std::string(out) + "' is the store a.db"),
+              std::string::npos)
+        << refused.err;
+  }
+  const std::string database =
+      "--out 'other.db' is an SQLite database (a results store?): writing there would destroy "
+      "what it holds; give another file";
+  for (const std::vector<std::string>& args :
+       {std::vector<std::string>{"calibrate", "--out", "other.db"},
+        {"calibrate", "--store", "a.db", "--out", "other.db"},
+        {"export", "--store", "a.db", "--out", "other.db"},
+        {"report", "--store", "a.db", "--campaign", "paper-350", "--out", "other.db"}}) {
+    const CliResult refused = work.run(args);
+    EXPECT_EQ(refused.exit_status, 1) << args[0];
+    EXPECT_NE(refused.err.find(database), std::string::npos) << refused.err;
+  }
+  EXPECT_EQ(read_text(work.file("a.db")), store);
+  EXPECT_EQ(read_text(work.file("other.db")), other);
+  // A parameter file may be replaced: calibrate writes it whole.
+  work.write("model.toml", "# an older calibration\n");
+  const CliResult written = work.run({"calibrate", "--out", "model.toml"});
+  EXPECT_EQ(written.exit_status, 0) << written.err;
+  EXPECT_EQ(read_text(work.file("model.toml")).rfind("# built-in model", 0), 0u);
+}
+
 // --out: a regular file is replaced whole, keeping its mode; a link is written through and kept;
 // a FIFO without a reader and a directory are errors (no hang); and a store reached through a
 // link has its companion files beside its target, refused there too.

@@ -17,6 +17,7 @@
 #include "pantopt/core/results_store.hpp"
 #include "pantopt/core/run_lock.hpp"
 #include "support/campaign_workspace.hpp"
+#include "support/paper_campaign.hpp"
 #include "support/temp_dir.hpp"
 
 namespace pantopt::test_support {
@@ -567,6 +568,43 @@ TEST(ImportCli, ACampaignNameWithControlCharactersIsRefusedAndNamesArePrintedEsc
             std::string::npos)
       << fit.err;
   EXPECT_EQ(fit.err.find('\x1b'), std::string::npos) << fit.err;
+}
+
+// An empty table made an empty campaign "import:NAME": the store then held two campaigns, and
+// optimize fell back from the run's problem (its window and static uplift) to the paper's.
+TEST(ImportCli, AnEmptyTableStoresNothingAndTheRunsProblemStaysTheDefault) {
+  CliWorkspace work;
+  work.write("at-300.toml", paper_campaign("at-300", "speed_kmh = 300", "window_N = [110, 180]",
+                                           "static_uplift_N = 70"));
+  ASSERT_FALSE(run_json(work, "at-300.toml").is_null());
+  work.write("empty.csv", "direction,angle_deg,speed_kmh,uplift_N\n");
+  const CliResult imported = work.run({"import", "--store", "at-300.db", "empty.csv"});
+  ASSERT_EQ(imported.exit_status, 0) << imported.err;
+  EXPECT_EQ(imported.out,
+            "imported 0 evaluations from empty.csv: the table has no rows, nothing stored\n");
+
+  const CliResult status = work.run({"status", "--store", "at-300.db", "--json"});
+  ASSERT_EQ(status.exit_status, 0) << status.err;
+  EXPECT_EQ(json::parse(status.out).at("campaigns").size(), 1u);
+  const CliResult answer = work.run({"optimize", "--store", "at-300.db", "--json"});
+  ASSERT_EQ(answer.exit_status, 0) << answer.err;
+  const json document = json::parse(answer.out);
+  EXPECT_EQ(document.at("problem_source"), "campaign at-300");
+  EXPECT_DOUBLE_EQ(document.at("static_uplift_N").get<double>(), 70.0);
+  EXPECT_EQ(answer.err.find("holds 2 campaigns"), std::string::npos) << answer.err;
+}
+
+// A JSON export saved with a UTF-8 byte order mark (Windows editors, PowerShell 5) was read as a
+// CSV table: "header lacks required column 'direction'".
+TEST(ImportCli, AJsonExportWithAByteOrderMarkImports) {
+  CliWorkspace work;
+  ASSERT_EQ(work.import_paper("a.db").exit_status, 0);
+  const CliResult exported = work.run({"export", "--store", "a.db", "--format", "json"});
+  ASSERT_EQ(exported.exit_status, 0) << exported.err;
+  work.write("bom.json", "\xEF\xBB\xBF" + exported.out);
+  const CliResult imported = work.run({"import", "--store", "b.db", "bom.json"});
+  ASSERT_EQ(imported.exit_status, 0) << imported.err;
+  EXPECT_EQ(stored_rows(work.file("b.db")), 10u);
 }
 
 }  // namespace

@@ -220,6 +220,10 @@ TEST(CampaignSpecErrors, MisspeltValuesGetADidYouMean) {
   EXPECT_EQ(error_of(replaced(kGood, "speed_kmh = 350", "speed_kmh = 350\ndirections = [\"dwn\"]")),
             "paper-350.toml:7: [problem] directions: unknown direction 'dwn' (expected downstream "
             "/ knuckle-downstream / down, or upstream / knuckle-upstream / up)");
+  // Said without a line before, once the file had been read.
+  EXPECT_EQ(error_of(replaced(kGood, "speed_kmh = 350", "speed_kmh = 350\ndirections = [\"up\"]")),
+            "paper-350.toml:7: [problem] directions: equalising the uplift needs both running "
+            "directions (\"downstream\", \"upstream\"), got only upstream");
 }
 
 TEST(CampaignSpecErrors, MissingRequiredKeysNameTheTable) {

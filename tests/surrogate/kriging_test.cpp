@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -100,6 +101,33 @@ TEST(Kriging, SummaryReportsHyperparametersInRawUnits) {
   EXPECT_EQ(s.samples, 20u);
   EXPECT_EQ(s.standardized_loo_residuals.size(), 20u);
   EXPECT_GT(s.q2, 0.9);
+}
+
+// A trend linear in speed with one sample at the second speed (a pipeline that failed there
+// for every angle but one): the fit interpolates it, its LOO residual is undefined (NaN) and
+// named in a warning, and the LOO statistics are over the other samples. This used to refuse
+// the whole fit as an "overflow".
+TEST(Kriging, ALoneSampleAtASpeedHasNoLooResidualAndTheFitStands) {
+  SampleSet data(2);
+  data.add({-17.0, 300.0}, -0.008);
+  data.add({0.0, 300.0}, 0.004);
+  data.add({17.0, 300.0}, 0.023);
+  data.add({5.0, 400.0}, 0.012);
+  SurrogateOptions options;
+  options.trend = TrendKind::linear;
+  const Kriging model = KrigingBuilder(options).train_kriging(data);
+  const FitSummary s = model.summary();
+  ASSERT_EQ(s.standardized_loo_residuals.size(), 4u);
+  EXPECT_TRUE(std::isnan(s.standardized_loo_residuals[3]));
+  for (std::size_t i = 0; i < 3; ++i) EXPECT_TRUE(std::isfinite(s.standardized_loo_residuals[i]));
+  EXPECT_TRUE(std::isfinite(s.loo_rmse));
+  EXPECT_GT(s.loo_rmse, 0.0);
+  EXPECT_TRUE(std::isfinite(s.log_likelihood));
+  EXPECT_NEAR(model.predict({5.0, 400.0}).mean, 0.012, 1e-6);
+  EXPECT_TRUE(std::any_of(s.warnings.begin(), s.warnings.end(), [](const std::string& w) {
+    return w.find("1 of the 4 samples has no leave-one-out residual") != std::string::npos &&
+           w.find("LOO RMSE and Q2 are over the other 3") != std::string::npos;
+  })) << s.warnings.size();
 }
 
 // Outputs beyond what double arithmetic can square: model selection used to crash (SIGSEGV: no

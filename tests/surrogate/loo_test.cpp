@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <random>
 
 #include "pantopt/surrogate/kriging/likelihood.hpp"
@@ -43,6 +44,26 @@ TEST(KrigingLoo, ClosedFormEqualsRefitsForEveryTrend) {
 TEST(KrigingLoo, ClosedFormEqualsRefitsWithANugget) {
   for (int degree : {0, 1, 2})
     expect_loo_matches_refits(KernelKind::matern52, degree, NuggetMode::fixed);
+}
+
+// Three samples at one speed and one at another, a trend linear in both inputs: without the
+// lone sample the speed coefficient is not identified, so its LOO residual is undefined (NaN;
+// it used to be an infinite "overflow" that refused the whole fit). The others' refits exist.
+TEST(KrigingLoo, TheOnlySampleIdentifyingATrendTermHasAnUndefinedResidual) {
+  Eigen::MatrixXd points(4, 2);
+  points << 0.0, 0.0, 0.5, 0.0, 1.0, 0.0, 0.6, 1.0;
+  const Eigen::VectorXd z = Eigen::Vector4d(-1.0, 0.2, 1.1, 0.7);
+  const Problem problem = make_problem(points, z, KernelKind::gaussian, 1, NuggetMode::none, 0.0);
+  const Eigen::VectorXd log_params = Eigen::Vector2d(std::log(0.4), std::log(2.0));
+  const LeaveOneOut loo = closed_form_loo(factorise(problem, log_params));
+  EXPECT_TRUE(std::isnan(loo.error[3]));
+  EXPECT_TRUE(std::isnan(loo.variance[3]));
+  for (Eigen::Index i = 0; i < 3; ++i) {
+    const Problem rest = without_sample(problem, i);
+    const StandardPrediction p =
+        predict_standardised(rest, factorise(rest, log_params), points.row(i).transpose());
+    EXPECT_NEAR(loo.error[i], z[i] - p.mean, 1e-8) << i;
+  }
 }
 
 }  // namespace

@@ -190,6 +190,11 @@ void read_problem_table(const TomlTable& t, ProblemSpec& problem) {
       problem.directions.push_back(d);
     }
     if (problem.directions.empty()) t.fail_at("directions", "directions must not be empty");
+    if (problem.directions.size() != kDirections.size())
+      t.fail_at("directions",
+                "directions: equalising the uplift needs both running directions (\"downstream\", "
+                "\"upstream\"), got only " +
+                    to_string(problem.directions.front()));
   }
 
   t.require("speed_kmh", "the train speed in km/h, a number or an array of numbers");

@@ -11,7 +11,9 @@
 namespace pantopt::surrogate::detail {
 
 // q2 = 1 - PRESS / sum (y - mean y)^2; 1 when both are 0 (constant data predicted exactly).
-// Standardised residuals are error / sqrt(variance), 0 where the variance is 0.
+// Standardised residuals are error / sqrt(variance), 0 where the variance is 0. A NaN error is
+// an undefined residual (the other samples do not identify the trend): NaN in the standardised
+// residuals, left out of PRESS (scaled to all samples) and the RMSE, and named in a warning.
 void set_loo_statistics(const Eigen::VectorXd& y, const Eigen::VectorXd& loo_error,
                         const Eigen::VectorXd& loo_variance, FitSummary& summary);
 

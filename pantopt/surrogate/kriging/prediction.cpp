@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <limits>
 
 #include "pantopt/surrogate/detail/polynomial_basis.hpp"
 #include "pantopt/surrogate/kriging/blas.hpp"
@@ -78,13 +79,19 @@ Eigen::MatrixXd posterior_covariance_standardised(const Problem& problem, const 
 }
 
 LeaveOneOut closed_form_loo(const Factorisation& f) {
+  // P_ii = (R^-1)_ii - (its trend part) is a difference: below this fraction of (R^-1)_ii it is
+  // rounding, and sample i alone identifies part of the trend.
+  constexpr double kUnidentifiedFraction = 1e-9;
   const Eigen::MatrixXd projected = f.gram.solve(f.trend_solved.transpose());  // p x n
+  const Eigen::VectorXd inverse_diagonal = f.inverse_lower.colwise().squaredNorm().transpose();
   const Eigen::VectorXd p_diagonal =
-      f.inverse_lower.colwise().squaredNorm().transpose() -
-      f.trend_solved.cwiseProduct(projected.transpose()).rowwise().sum();
+      inverse_diagonal - f.trend_solved.cwiseProduct(projected.transpose()).rowwise().sum();
   LeaveOneOut loo;
   loo.error = f.alpha.cwiseQuotient(p_diagonal);
   loo.variance = f.sigma2 * p_diagonal.cwiseInverse();
+  for (Eigen::Index i = 0; i < p_diagonal.size(); ++i)
+    if (!(p_diagonal[i] > kUnidentifiedFraction * inverse_diagonal[i]))
+      loo.error[i] = loo.variance[i] = std::numeric_limits<double>::quiet_NaN();
   return loo;
 }
 

@@ -55,7 +55,9 @@ struct LeaveOneOut {
 };
 
 // Dubrule (1983), with the trend: P = R^-1 - R^-1 F (F'R^-1 F)^-1 F' R^-1,
-// error_i = (P z)_i / P_ii = alpha_i / P_ii, variance_i = sigma2 / P_ii.
+// error_i = (P z)_i / P_ii = alpha_i / P_ii, variance_i = sigma2 / P_ii. Where P_ii vanishes
+// (to rounding, against (R^-1)_ii) the other points do not identify the trend (the only sample
+// at a speed of a trend linear in speed): error_i and variance_i are NaN, undefined.
 LeaveOneOut closed_form_loo(const Factorisation& f);
 
 }  // namespace pantopt::surrogate::kriging
