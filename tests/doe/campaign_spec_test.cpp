@@ -119,7 +119,7 @@ work_dir = "runs"
 
 [problem]
 angle_deg = [-5.5, 12]
-directions = ["knuckle-upstream"]
+directions = ["knuckle-upstream", "down"]
 speed_kmh = [250, 300.5, 350]
 static_uplift_N = 75.5
 window = "en50367-ac"
@@ -163,7 +163,8 @@ nugget = 1e-6
   EXPECT_EQ(spec.work_dir, "/s/b/runs");
   EXPECT_EQ(spec.problem.angle_min_deg, -5.5);
   EXPECT_EQ(spec.problem.angle_max_deg, 12.0);
-  EXPECT_EQ(spec.problem.directions, std::vector<Direction>{Direction::upstream});
+  EXPECT_EQ(spec.problem.directions,
+            (std::vector<Direction>{Direction::upstream, Direction::downstream}));
   EXPECT_EQ(spec.problem.speeds_kmh, (std::vector<double>{250.0, 300.5, 350.0}));
   EXPECT_EQ(spec.problem.static_uplift.at(350.0), 75.5);
   EXPECT_TRUE(spec.problem.static_uplift.is_constant());
