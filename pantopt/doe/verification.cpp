@@ -197,9 +197,10 @@ Verification verify(const optimize::Optimum& estimate, const EvaluatedPairs& pai
                     std::optional<double> floor_deg) {
   Verification v;
   v.noise_floor_deg = noise_floor_deg(mismatch, estimate.angle_deg);
-  // The root's sd may reach half the noise floor (about four evaluation pairs' worth of averaging)
-  // when that exceeds the tolerance.
-  v.accepted_sd_deg = std::max(tol, 0.5 * floor_deg.value_or(v.noise_floor_deg));
+  // Two root sds within the tolerance: the answer is then within it with about 95 % probability
+  // (one sd let noisy answers verify 2 tolerances off). The root's sd may reach half the noise
+  // floor (about four evaluation pairs' worth of averaging) when that is larger.
+  v.accepted_sd_deg = 0.5 * std::max(tol, floor_deg.value_or(v.noise_floor_deg));
   if (pairs.empty()) return v;
   if (!estimate.feasible)
     return verify_least_violation(v, estimate, pairs, mismatch, equalisation, tol);

@@ -10,9 +10,9 @@
 //    and the evaluated secant slope from c to the nearest other evaluated angle at least the
 //    tolerance away across which the surrogates' slope keeps its sign, the secant's sign the
 //    same and its noise under a quarter of it (the surrogates' slope may be borrowed from other
-//    speeds or a trend); and the root's sd within tolerance, or within
-//    half the noise floor sd(D noise) / |D'| when that is larger, since no evaluation pair pins
-//    the zero more precisely than its own noise (in a campaign over several speeds, whose one
+//    speeds or a trend); and the root's sd within half the tolerance (two sds within it), or
+//    within half the noise floor sd(D noise) / |D'| when that is larger, since no evaluation pair
+//    pins the zero more precisely than its own noise (in a campaign over several speeds, whose one
 //    model averages the pairs of every speed, the smallest floor over its speeds: floor_deg);
 //  - no angle satisfies the window: the least violation may sit on a plateau (a saturated
 //    direction) where its angle is ill-defined, so the evaluated angle of least evaluated
@@ -75,7 +75,7 @@ struct Verification {
   // surrogates' and the evaluated secant slope), whichever is larger (infeasible: |c - estimate|).
   double error_deg = 0.0;
   double noise_floor_deg = 0.0;  // sd(noise of D) / |D'| at the estimate (0 without a nugget)
-  // max(tolerance, floor / 2): the root sd accepted, the floor this estimate's noise floor or
+  // max(tolerance, floor) / 2: the root sd accepted, the floor this estimate's noise floor or
   // the floor_deg given to verify()
   double accepted_sd_deg = 0.0;
   // feasibility_uncertain: the unexplored angle where the window is most nearly met within the

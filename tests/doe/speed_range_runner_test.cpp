@@ -323,26 +323,28 @@ TEST(SpeedRangeRunner, ASpeedVerifiedByAFitWithoutANuggetIsReopenedWhenALaterFit
   }
 }
 
-// Noisy from the first evaluation (0.3 N, draw 0): 400 km/h, verified at 5.694 deg by a fit with
-// a nugget, is no longer verified by a later fit whose root (5.747 deg) knows the other speeds'
+// Noisy from the first evaluation (0.3 N, draw 5): 300 km/h, verified at 5.884 deg by a fit with
+// a nugget, is no longer verified by a later fit whose root (5.837 deg) knows the other speeds'
 // pairs too: re-opened, then verified again at the pair the later fit verifies (the truth is
-// 5.721: 0.026 deg off against 0.027 before; the answer now agrees with the campaign's own
-// later model). Draws 0-5 at 0.3 N re-opened none to two speeds so.
+// 5.859: 0.022 deg off against 0.025 before; the answer now agrees with the campaign's own
+// later model). Draws 0-7 at 0.3 N re-open none to two speeds; draw 0, this test's draw before
+// verification asked for two root sds within the tolerance, now re-opens 300 km/h for a pair
+// nearer the later root instead.
 TEST(SpeedRangeRunner, AVerifiedSpeedIsReopenedWhenALaterFitNoLongerVerifiesIt) {
   Fixture f;
-  LateNoiseEvaluator evaluator(0, 0.3, 0);
+  LateNoiseEvaluator evaluator(0, 0.3, 5);
   const auto problems = campaign_file_problems(90);
   EventLog log;
   const auto results = run_over_speeds(f, evaluator, problems, 1, &log);
   ASSERT_EQ(log.reasons.size(), 1u);
-  EXPECT_NE(log.reasons[0].find("verified at 5.69376 deg; this fit's root is 5.74733 deg"),
+  EXPECT_NE(log.reasons[0].find("verified at 5.88416 deg; this fit's root is 5.83748 deg"),
             std::string::npos)
       << log.reasons[0];
   EXPECT_NE(log.reasons[0].find("and does not verify it"), std::string::npos) << log.reasons[0];
   const auto reopened = std::find_if(log.events.begin(), log.events.end(),
                                      [](const EventLog::Event& e) { return e.kind == "reopened"; });
   ASSERT_NE(reopened, log.events.end());
-  EXPECT_DOUBLE_EQ(reopened->speed_kmh, 400.0);
+  EXPECT_DOUBLE_EQ(reopened->speed_kmh, 300.0);
   // It had been verified by a fit with a nugget (a noise floor), then once more after.
   const auto before = std::find_if(std::make_reverse_iterator(reopened), log.events.rend(),
                                    [](const EventLog::Event& e) { return e.kind == "finished"; });
@@ -350,16 +352,16 @@ TEST(SpeedRangeRunner, AVerifiedSpeedIsReopenedWhenALaterFitNoLongerVerifiesIt) 
   EXPECT_GT(before->noise_floor_deg, 0.0);
   EXPECT_EQ(std::count_if(reopened, log.events.end(),
                           [](const EventLog::Event& e) {
-                            return e.kind == "finished" && e.speed_kmh == 400.0 && e.verified;
+                            return e.kind == "finished" && e.speed_kmh == 300.0 && e.verified;
                           }),
             1);
   for (const auto& r : results) {
     ASSERT_TRUE(r.verified) << r.speed_kmh << ": " << r.stop_reason;
     EXPECT_EQ(r.stop_reason.find("re-opened"), std::string::npos) << r.stop_reason;
   }
-  EXPECT_NEAR(results[2].optimum.angle_deg, true_root_deg(400.0), 0.03);
+  EXPECT_NEAR(results[1].optimum.angle_deg, true_root_deg(300.0), 0.025);
   // A rerun replays it: nothing evaluated, the same answers.
-  LateNoiseEvaluator again(0, 0.3, 0);
+  LateNoiseEvaluator again(0, 0.3, 5);
   const auto rerun = run_over_speeds(f, again, problems);
   EXPECT_EQ(again.calls.load(), 0);
   for (std::size_t i = 0; i < results.size(); ++i)

@@ -58,7 +58,7 @@ TEST(Verification, AFeasibleEstimateIsVerifiedByTheNearestEvaluatedAngle) {
   // |c - estimate| = 0.01 deg and the evaluated mismatch 0.06 N over the slope 6 N/deg = 0.01 deg.
   EXPECT_NEAR(v.error_deg, 0.01, 1e-9);
   EXPECT_EQ(v.noise_floor_deg, 0.0);
-  EXPECT_EQ(v.accepted_sd_deg, kTol);
+  EXPECT_EQ(v.accepted_sd_deg, 0.5 * kTol);  // two sds within the tolerance
 }
 
 TEST(Verification, ACandidateBeyondToleranceIsRejected) {
@@ -130,15 +130,16 @@ TEST(Verification, AnEstimateAtTheRangeEndWithAMismatchThereIsRejected) {
   EXPECT_FALSE(v.angle_deg.has_value());
 }
 
-TEST(Verification, ARootSdAboveToleranceIsRejected) {
+// Two root sds must lie within the tolerance (one sd let noisy answers verify two tolerances off).
+TEST(Verification, ARootSdAboveHalfTheToleranceIsRejected) {
   const Lines lines;
   const MismatchModel mismatch(lines.down, lines.up, {});
-  const auto v = verify(estimate_at(5.0, 0.06), lines.pair_at(5.0), mismatch, open_window(), kTol);
+  const auto v = verify(estimate_at(5.0, 0.026), lines.pair_at(5.0), mismatch, open_window(), kTol);
   EXPECT_EQ(v.verdict, VerificationVerdict::root_sd_too_large);
   EXPECT_FALSE(v.verified());
-  EXPECT_EQ(v.accepted_sd_deg, kTol);
-  EXPECT_TRUE(
-      verify(estimate_at(5.0, 0.05), lines.pair_at(5.0), mismatch, open_window(), kTol).verified());
+  EXPECT_EQ(v.accepted_sd_deg, 0.5 * kTol);
+  EXPECT_TRUE(verify(estimate_at(5.0, 0.025), lines.pair_at(5.0), mismatch, open_window(), kTol)
+                  .verified());
 }
 
 TEST(Verification, NothingEvaluatedInBothDirectionsVerifiesNothing) {
@@ -285,9 +286,9 @@ TEST(Verification, AGivenNoiseFloorSetsTheAcceptedSd) {
   // The floor a campaign over speeds passes: the smallest positive one of its speeds'.
   EXPECT_EQ(smallest_noise_floor_deg({0.0, 0.7, 0.4, 0.9}), 0.4);
   EXPECT_EQ(smallest_noise_floor_deg({0.0, 0.0}), 0.0);
-  // Never below the tolerance.
+  // Never below half the tolerance.
   EXPECT_EQ(verify(estimate_at(5.0, 0.3), pair, mismatch, open_window(), kTol, 0.0).accepted_sd_deg,
-            kTol);
+            0.5 * kTol);
 }
 
 // The surrogates' slope at c (6 N/deg) may be borrowed from elsewhere; the evaluated pairs say
