@@ -195,6 +195,33 @@ TEST(CommandEvaluator, NonZeroExitGivesTheCodeAndTheLastStderrLine) {
   EXPECT_EQ(e.message, "exit code 3: mesh failed: 3 bad cells");
 }
 
+// A pretty-printed result (Python's json.dump(..., indent=2), pantopt eval --json) failed with
+// "no JSON object on stdout (last line: '}')". A one-line object inside it (an array element)
+// is not taken for the result.
+TEST(CommandEvaluator, AResultOverSeveralLinesEndingStdoutIsRead) {
+  ScratchDir dir;
+  const std::string script = dir.script("eval.sh",
+                                        "echo 'solver log {not json}'\n"
+                                        "echo '{\"uplift_N\": 1.0}'\n"
+                                        "echo '{'\n"
+                                        "echo '  \"uplift_N\": 12.5,'\n"
+                                        "echo '  \"residuals\": ['\n"
+                                        "echo '    {\"p\": 1e-6}'\n"
+                                        "echo '  ],'\n"
+                                        "echo '  \"drag_N\": 40'\n"
+                                        "echo '}'\n");
+  const Evaluation e = run(settings_for(script, dir), dir);
+  ASSERT_TRUE(e.ok()) << e.message;
+  EXPECT_EQ(*e.uplift_N, 12.5);
+  EXPECT_EQ(e.outputs, (std::map<std::string, double>{{"drag_N", 40.0}}));
+  // Not an object's end: the last one-line object counts, as before.
+  const Evaluation braces = run(
+      settings_for(dir.script("b.sh", "echo '{\"uplift_N\": 2.5}'\necho 'x {'\necho '}'\n"), dir),
+      dir);
+  ASSERT_TRUE(braces.ok()) << braces.message;
+  EXPECT_EQ(*braces.uplift_N, 2.5);
+}
+
 TEST(CommandEvaluator, GarbageOnStdoutIsAFailure) {
   ScratchDir dir;
   const Evaluation e = run(settings_for(dir.script("eval.sh", "echo 'Segmentation?'\n"), dir), dir);

@@ -95,9 +95,34 @@ std::string shorten(std::string_view s) {
   return s.size() <= kMax ? std::string(s) : std::string(s.substr(0, kMax)) + "...";
 }
 
+// The JSON object that ends `text` over several lines (as Python's json.dump(..., indent=2)
+// prints it): the text from a line that opens with '{' to the end, tried from the last such line
+// up; none when the last line is not a lone '}' or no such tail parses as an object.
+std::optional<json> trailing_multiline_object(std::string_view text) {
+  constexpr int kMaxStarts = 64;  // lines tried: a pretty-printed result opens a few lines up
+  const std::string_view content = trim(text);
+  if (content.size() < 2 || content.back() != '}') return std::nullopt;
+  const std::size_t last_newline = content.rfind('\n');
+  if (last_newline == std::string_view::npos || trim(content.substr(last_newline)) != "}")
+    return std::nullopt;
+  std::size_t end = last_newline;
+  for (int tried = 0; end > 0 && tried < kMaxStarts;) {
+    const std::size_t newline = content.rfind('\n', end - 1);
+    const std::size_t begin = newline == std::string_view::npos ? 0 : newline + 1;
+    end = newline == std::string_view::npos ? 0 : newline;
+    const std::string_view tail = content.substr(begin);
+    if (trim(tail).front() != '{') continue;
+    ++tried;
+    json object = json::parse(mark_non_finite(tail), nullptr, false);
+    if (!object.is_discarded() && object.is_object()) return object;
+  }
+  return std::nullopt;
+}
+
 }  // namespace
 
 std::string read_stdout_result(std::string_view text, Evaluation& evaluation) {
+  if (const auto object = trailing_multiline_object(text)) return apply(*object, evaluation);
   std::string last_line;
   std::string candidate_error;
   std::size_t end = text.size();
