@@ -5,7 +5,8 @@
 // (finished evaluations spent, failed included), failed (list of {angle_deg, direction, speed_kmh,
 // message, run_dir}), failed_count, angles_evaluated, iterations
 // ([{angle_deg, sd_deg, evaluations}]), evaluated_uplift_N / evaluated_contact_N {downstream,
-// upstream} (null when not verified), predicted_root_deg, verification_error_deg, campaign, store.
+// upstream} (null when not verified), predicted_root_deg, verification_error_deg (null when not
+// verified), campaign, store.
 //
 // `pantopt run --json` prints that object for a campaign of one speed; for several speeds one
 // object (campaign_json()) with the keys `pantopt sweep --json` shares where they apply:

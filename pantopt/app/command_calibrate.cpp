@@ -29,11 +29,9 @@ struct CalibrateOptions {
 };
 
 int run_calibrate(const CalibrateOptions& options) {
-  if (!options.out_path.empty()) {  // before the fit: a refused --out costs nothing
-    if (!options.store_path.empty())
-      refuse_store_as_output(options.out_path, options.store_path, "--out");
-    refuse_database_as_output(options.out_path, "--out");
-  }
+  // Before the fit: a refused --out costs nothing.
+  if (!options.out_path.empty())
+    refuse_output_over_data(options.out_path, options.store_path, "--out");
   std::vector<pantograph::CalibrationTarget> targets;
   std::string described;
   if (options.store_path.empty()) {

@@ -50,10 +50,8 @@ void write_export(std::ostream& out, const std::vector<StoredEvaluation>& rows,
 }
 
 void run_export(const ExportOptions& options) {
-  if (!options.out_path.empty()) {
-    refuse_store_as_output(options.out_path, options.store_path, "--out");
-    refuse_database_as_output(options.out_path, "--out");
-  }
+  if (!options.out_path.empty())
+    refuse_output_over_data(options.out_path, options.store_path, "--out");
   const ResultsStore store = open_existing_store(options.store_path);
   const auto rows = rows_to_export(store, options.campaign);
   if (options.out_path.empty()) {

@@ -17,6 +17,7 @@
 // (the table's row replaces the stored one) or --add-replicates (every row is numbered after the
 // replicates stored at its point, as if the tables had come in the command that stored those).
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <filesystem>
 #include <iostream>
 #include <map>
@@ -25,7 +26,6 @@
 #include <optional>
 #include <set>
 #include <sstream>
-#include <string_view>
 #include <tuple>
 #include <utility>
 #include <vector>
@@ -93,12 +93,8 @@ std::vector<TableRow> read_json_table(const std::string& path, const std::string
 
 std::vector<TableRow> read_table_rows(const std::string& path) {
   const std::string content = read_input_file(path, "evaluations table");
-  // A UTF-8 byte order mark (Windows editors write one) before a JSON export, as the CSV reader
-  // skips it before a header.
-  const std::string_view kByteOrderMark = "\xEF\xBB\xBF";
-  const std::size_t start =
-      content.compare(0, kByteOrderMark.size(), kByteOrderMark) == 0 ? kByteOrderMark.size() : 0;
-  const auto first = content.find_first_not_of(" \t\r\n", start);
+  // After a byte order mark, as the CSV reader reads a table.
+  const auto first = content.find_first_not_of(" \t\r\n", utf8_bom_size(content));
   if (first != std::string::npos && content[first] == '{')
     return read_json_table(path, content.substr(first));
   std::istringstream csv(content);
@@ -298,6 +294,12 @@ void run_import(const ImportOptions& options) {
   std::vector<ImportTable> tables;
   for (const auto& path : options.csv_paths)
     tables.push_back(read_import_table(path, options.campaign));
+  const std::string kNothing = ": the table has no rows, nothing stored";
+  if (std::all_of(tables.begin(), tables.end(), [](const auto& t) { return t.rows.empty(); })) {
+    for (const auto& table : tables)  // no store is opened (or made)
+      std::cout << "imported 0 evaluations from " << terminal_text(table.path) << kNothing << "\n";
+    return;
+  }
   // No run's results change under it.
   const RunLock lock = RunLock::acquire(options.store_path, LockHolder::import);
   ResultsStore store(options.store_path);
@@ -320,9 +322,9 @@ void run_import(const ImportOptions& options) {
       }
       // An empty table makes no campaign: an empty one would count as a campaign of the store,
       // and fit, optimize and sweep would then no longer default to the one that holds the rows.
-      reports.push_back(names.empty() ? "imported 0 evaluations from " + terminal_text(table.path) +
-                                            ": the table has no rows, nothing stored"
-                                      : import_report(table, names, options.store_path));
+      reports.push_back(names.empty()
+                            ? "imported 0 evaluations from " + terminal_text(table.path) + kNothing
+                            : import_report(table, names, options.store_path));
     }
   });
   for (const auto& report : reports) std::cout << report << "\n";

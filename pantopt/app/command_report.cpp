@@ -25,8 +25,7 @@ struct ReportOptions {
 
 int run_report(const ReportOptions& options) {
   const auto start = std::chrono::steady_clock::now();
-  refuse_store_as_output(options.out, options.request.store_path, "--out");
-  refuse_database_as_output(options.out, "--out");
+  refuse_output_over_data(options.out, options.request.store_path, "--out");
   Gnuplot gnuplot;  // first: a missing gnuplot is said before any fitting
   const ReportContent content = collect_report_content(options.request);
   const std::string html = render_report_html(content, gnuplot);

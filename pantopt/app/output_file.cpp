@@ -35,8 +35,7 @@ bool write_all(int fd, const std::string& text) {
   return true;
 }
 
-}  // namespace
-
+// `out` is the store or a companion file of it (-wal, -shm, -journal, .lock), by name or link.
 void refuse_store_as_output(const std::string& out, const std::string& store_path,
                             const std::string& option) {
   // SQLite and the run lock name the companion files after the store's real path (links
@@ -50,21 +49,38 @@ void refuse_store_as_output(const std::string& out, const std::string& store_pat
                   ": writing there would destroy its evaluations; give another file");
 }
 
+// `out` is an SQLite database (or an existing regular file that cannot be read to tell).
 void refuse_database_as_output(const std::string& out, const std::string& option) {
   // The 16-byte header every SQLite 3 database file begins with (sqlite.org/fileformat.html).
   static constexpr char kSqliteHeader[] = "SQLite format 3";  // and its terminating NUL
-  const int fd = ::open(out.c_str(), O_RDONLY | O_NOCTTY | O_CLOEXEC | O_NONBLOCK);
-  if (fd < 0) return;  // nothing there yet (or unreadable: writing it will say why)
   struct stat target {};
+  if (::stat(out.c_str(), &target) != 0) {
+    if (errno == ENOENT || errno == ENOTDIR) return;  // nothing there (a dangling link: a new file)
+    throw Error("cannot check " + option + " '" + out + "': " + std::strerror(errno));
+  }
+  if (!S_ISREG(target.st_mode)) return;  // a device or FIFO is written as it is, never replaced
+  const int fd = ::open(out.c_str(), O_RDONLY | O_NOCTTY | O_CLOEXEC | O_NONBLOCK);
+  if (fd < 0)
+    throw Error("cannot check " + option + " '" + out +
+                "' (is it a results store?): " + std::strerror(errno) + "; give another file");
   char header[sizeof kSqliteHeader] = {};
-  const bool database = ::fstat(fd, &target) == 0 && S_ISREG(target.st_mode) &&
-                        ::read(fd, header, sizeof header) == static_cast<ssize_t>(sizeof header) &&
-                        std::memcmp(header, kSqliteHeader, sizeof header) == 0;
+  ssize_t n = 0;
+  do n = ::read(fd, header, sizeof header);
+  while (n < 0 && errno == EINTR);
   ::close(fd);
-  if (database)
+  if (n == static_cast<ssize_t>(sizeof header) &&
+      std::memcmp(header, kSqliteHeader, sizeof header) == 0)
     throw Error(option + " '" + out +
                 "' is an SQLite database (a results store?): writing there would destroy what it "
                 "holds; give another file");
+}
+
+}  // namespace
+
+void refuse_output_over_data(const std::string& out, const std::string& store_path,
+                             const std::string& option) {
+  if (!store_path.empty()) refuse_store_as_output(out, store_path, option);
+  refuse_database_as_output(out, option);
 }
 
 void write_replacing(const std::string& out, const std::string& text) {

@@ -2,8 +2,7 @@
 // report either complete or not there at all.
 //
 // Example:
-//   refuse_store_as_output("report.html", "study.db", "--out");  // throws if it is the store
-//   refuse_database_as_output("model.toml", "--out");  // throws if it is any SQLite database
+//   refuse_output_over_data("report.html", "study.db", "--out");  // the store, or any database
 //   write_replacing("report.html", "<html></html>");  // a fresh temporary, renamed over it
 #pragma once
 
@@ -11,16 +10,14 @@
 
 namespace pantopt::app {
 
-// Throws pantopt::Error naming `option` when `out` is the store itself or one of its companion
-// files (SQLite's -wal, -shm and -journal, pantopt's run lock .lock), by name or through a link:
-// writing there would destroy the evaluations.
-void refuse_store_as_output(const std::string& out, const std::string& store_path,
-                            const std::string& option);
-
-// Throws pantopt::Error naming `option` when `out` (or what a link there points to) is an existing
-// SQLite database, such as another results store: a parameter file, table or report written over
-// it would destroy what it holds.
-void refuse_database_as_output(const std::string& out, const std::string& option);
+// Throws pantopt::Error naming `option` when `out` would destroy stored evaluations: when it is
+// the store at store_path (empty: the command reads none) or one of its companion files (SQLite's
+// -wal, -shm and -journal, pantopt's run lock .lock), by name or through a link; or when it (or
+// what a link there points to) is any other SQLite database, such as another results store; or
+// when an existing regular file there cannot be read to tell. Another store's -wal or .lock file
+// carries no database header and is not recognised.
+void refuse_output_over_data(const std::string& out, const std::string& store_path,
+                             const std::string& option);
 
 // Writes `text` to `out`. Into a regular file (or a new one): through a new temporary file in the
 // same folder (a fresh name: nothing already there is followed or truncated) renamed over `out`

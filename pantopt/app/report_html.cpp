@@ -12,6 +12,7 @@
 #include "pantopt/core/speed.hpp"
 #include "pantopt/core/version.hpp"
 #include "pantopt/doe/contour_criterion.hpp"
+#include "pantopt/doe/verification.hpp"
 
 namespace pantopt::app {
 namespace {
@@ -338,9 +339,11 @@ std::string convergence_plot(const ReportContent& content, Gnuplot& gnuplot) {
       sd_lo = std::min(sd_lo, s.root_sd_deg), sd_hi = std::max(sd_hi, s.root_sd_deg);
   }
   const double tol = content.speeds.empty() ? 0.05 : content.speeds.front().tolerance_deg;
+  // The root sd a verification accepts without noise (a noise floor may raise it).
+  const double accepted_sd = doe::accepted_root_sd_deg(tol, 0.0);
   if (std::isfinite(sd_lo)) {
-    sd_lo = std::min(sd_lo, tol);
-    sd_hi = std::max(sd_hi, tol);
+    sd_lo = std::min(sd_lo, accepted_sd);
+    sd_hi = std::max(sd_hi, accepted_sd);
     plot.set("set y2range [" + dat(sd_lo / 2.0) + ":" + dat(sd_hi * 2.0) + "]");
   }
   const Range xr = x.padded(0.05);
@@ -368,10 +371,12 @@ std::string convergence_plot(const ReportContent& content, Gnuplot& gnuplot) {
                   title("sd of x*, " + speed_text(part.speed_kmh) + " (right axis)")});
   }
   if (std::isfinite(sd_lo))
-    plot.add({"tolerance.dat",
-              dat(xr.lo) + " " + dat(tol) + "\n" + dat(xr.hi) + " " + dat(tol) + "\n",
-              "using 1:2 axes x1y2 with lines dt 3 lc rgb '#555555' title " +
-                  title("tolerance " + format_compact(tol) + " deg (right axis)")});
+    plot.add(
+        {"accepted_sd.dat",
+         dat(xr.lo) + " " + dat(accepted_sd) + "\n" + dat(xr.hi) + " " + dat(accepted_sd) + "\n",
+         "using 1:2 axes x1y2 with lines dt 3 lc rgb '#555555' title " +
+             title("accepted sd, tolerance / 2 = " + format_compact(accepted_sd) +
+                   " deg (right axis; more with a noise floor)")});
   return figure(plot, gnuplot, html_escaped(content.convergence_note));
 }
 

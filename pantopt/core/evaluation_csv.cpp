@@ -39,7 +39,7 @@ struct Record {
 class CsvReader {
  public:
   CsvReader(std::string text, std::string name) : text_(std::move(text)), name_(std::move(name)) {
-    if (text_.compare(0, 3, "\xEF\xBB\xBF") == 0) pos_ = 3;  // UTF-8 byte order mark
+    pos_ = utf8_bom_size(text_);
   }
 
   std::optional<Record> next() {
@@ -278,6 +278,11 @@ std::vector<Evaluation> read_evaluations_csv(const std::string& path) {
   for (auto& row : read_stored_evaluations_csv(path))
     evaluations.push_back(std::move(row.evaluation));
   return evaluations;
+}
+
+std::size_t utf8_bom_size(std::string_view text) {
+  constexpr std::string_view kByteOrderMark = "\xEF\xBB\xBF";
+  return text.substr(0, kByteOrderMark.size()) == kByteOrderMark ? kByteOrderMark.size() : 0;
 }
 
 bool is_table_column(const std::string& name) {

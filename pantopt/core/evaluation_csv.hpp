@@ -27,8 +27,10 @@
 //   // located[0].where == "day1.csv:2", located[0].stored.evaluation.uplift_N == 10
 #pragma once
 
+#include <cstddef>
 #include <iosfwd>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "pantopt/core/evaluation.hpp"
@@ -76,5 +78,9 @@ std::string csv_field(const std::string& text);
 // True when `name` is one of the tables' own columns (direction, angle_deg, speed_kmh, uplift_N,
 // baffle_lift_N, source and the export's columns above): no further output may be named so.
 bool is_table_column(const std::string& name);
+
+// The length of a UTF-8 byte order mark at the start of text (Windows editors write one): 3, or 0
+// without one. Tables and JSON exports are read after it.
+std::size_t utf8_bom_size(std::string_view text);
 
 }  // namespace pantopt

@@ -8,6 +8,7 @@
 
 #include "pantopt/core/error.hpp"
 #include "pantopt/doe/mismatch_model.hpp"
+#include "pantopt/doe/verification.hpp"
 #include "pantopt/surrogate/kriging.hpp"
 
 namespace pantopt::doe {
@@ -128,7 +129,7 @@ std::vector<double> propose_angles(const DirectionModels& models, double estimat
                       estimate_deg + half_width};
   // Pinned (the verification rule would accept its sd): the estimate alone, or when it was
   // evaluated already, the one best angle near it (anywhere, when nothing near it is left).
-  if (root.sd_deg <= std::max(tol, root.noise_floor_deg / 2.0)) {
+  if (root.sd_deg <= accepted_root_sd_deg(tol, root.noise_floor_deg)) {
     if (next.empty()) {
       auto best = best_contour_angle(fitted, settings, near_root);
       if (!best) best = best_contour_angle(fitted, settings, anywhere);

@@ -7,7 +7,7 @@
 // over a 2001-point grid of the angle bounds, at least 0.2 tolerance from every evaluated angle.
 // A batch (batch > 1) stays near the root, within kRootWindowSd root sd (at least kRootWindowSd
 // tolerances) of the estimate, by the root's posterior sd s = sd(D) / |D'| at the estimate:
-//  - pinned (s within what the verification rule accepts, max(tolerance, noise floor / 2)): the
+//  - pinned (s within what the verification rule accepts, accepted_root_sd_deg()): the
 //    estimate alone, or the one best angle near it when it was evaluated already;
 //  - otherwise up to `batch` angles, each the criterion's maximum near the root on models
 //    conditioned on their own mean at the angles proposed so far (kriging believer; a Kriging

@@ -29,6 +29,7 @@ std::vector<double> initial_angles_deg(const DesignSpec& design, double angle_mi
 }
 
 CampaignProblem campaign_problem(const CampaignSpec& spec, double speed_kmh) {
+  // A spec built in code: the campaign-file reader refuses one direction at its line.
   if (spec.problem.directions.size() != 2)
     throw Error(spec.file +
                 ": [problem] directions: equalising the uplift needs both running directions");

@@ -191,16 +191,20 @@ double noise_floor_deg(const MismatchModel& mismatch, double angle_deg) {
   return slope > 0.0 ? mismatch.noise_sd_N() / slope : 0.0;
 }
 
+double accepted_root_sd_deg(double tolerance_deg, double noise_floor_deg) {
+  // Two sds within the tolerance: the answer lies within it with about 95 % probability (one sd
+  // let noisy answers verify two tolerances off). Half the noise floor is about four evaluation
+  // pairs' worth of averaging.
+  return 0.5 * std::max(tolerance_deg, noise_floor_deg);
+}
+
 Verification verify(const optimize::Optimum& estimate, const EvaluatedPairs& pairs,
                     const MismatchModel& mismatch,
                     const optimize::EqualisationProblem& equalisation, double tol,
                     std::optional<double> floor_deg) {
   Verification v;
   v.noise_floor_deg = noise_floor_deg(mismatch, estimate.angle_deg);
-  // Two root sds within the tolerance: the answer is then within it with about 95 % probability
-  // (one sd let noisy answers verify 2 tolerances off). The root's sd may reach half the noise
-  // floor (about four evaluation pairs' worth of averaging) when that is larger.
-  v.accepted_sd_deg = 0.5 * std::max(tol, floor_deg.value_or(v.noise_floor_deg));
+  v.accepted_sd_deg = accepted_root_sd_deg(tol, floor_deg.value_or(v.noise_floor_deg));
   if (pairs.empty()) return v;
   if (!estimate.feasible)
     return verify_least_violation(v, estimate, pairs, mismatch, equalisation, tol);

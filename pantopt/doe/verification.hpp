@@ -85,6 +85,11 @@ struct Verification {
   bool verified() const { return angle_deg.has_value(); }
 };
 
+// The root sd a verification accepts: max(tolerance, noise floor) / 2, two sds within the
+// tolerance, or within the noise floor when that is larger (no evaluation pair pins the zero more
+// precisely than its own noise). The batch proposal calls a root this precise pinned.
+double accepted_root_sd_deg(double tolerance_deg, double noise_floor_deg);
+
 // floor_deg: the noise floor whose half the root sd may reach; none: this estimate's own.
 Verification verify(const optimize::Optimum& estimate, const EvaluatedPairs& pairs,
                     const MismatchModel& mismatch,

@@ -120,13 +120,16 @@ std::string output_range(const SampleSet& data) {
 }
 
 // Throws unless every number of a fit is finite: values beyond what double arithmetic can square
-// (|y| of about 1e154 and more) give an infinite or NaN variance or likelihood.
-void require_finite_fit(const FitSummary& s, double y_mean, double y_sd, const SampleSet& data) {
+// (|y| of about 1e154 and more) give an infinite or NaN variance or likelihood. The residuals the
+// LOO marked undefined are NaN by design and skipped.
+void require_finite_fit(const FitSummary& s, double y_mean, double y_sd, const SampleSet& data,
+                        const std::vector<bool>& undefined_loo) {
   bool finite = std::isfinite(y_mean) && std::isfinite(y_sd) && std::isfinite(s.log_likelihood) &&
                 std::isfinite(s.loo_rmse) && std::isfinite(s.q2);
   for (const auto& [name, value] : s.hyperparameters) finite = finite && std::isfinite(value);
-  // NaN is an undefined residual (set_loo_statistics), not an overflow.
-  for (double r : s.standardized_loo_residuals) finite = finite && !std::isinf(r);
+  for (std::size_t i = 0; i < s.standardized_loo_residuals.size(); ++i)
+    finite = finite && (std::isfinite(s.standardized_loo_residuals[i]) ||
+                        (i < undefined_loo.size() && undefined_loo[i]));
   if (!finite)
     throw Error("kriging: the fit on " + output_range(data) +
                 " has non-finite statistics (variance or likelihood overflow); check the stored "
@@ -316,7 +319,8 @@ std::unique_ptr<Kriging::Impl> Kriging::fit_exact(const SurrogateOptions& o,
     s.warnings.push_back("kriging: the nugget is at its upper bound (output looks like noise)");
 
   const kriging::LeaveOneOut loo = kriging::closed_form_loo(f);
-  detail::set_loo_statistics(y, m.y_sd * loo.error, m.y_sd * m.y_sd * loo.variance, s);
+  detail::set_loo_statistics(y, m.y_sd * loo.error, m.y_sd * m.y_sd * loo.variance, s,
+                             loo.undefined);
   // Prediction, LOO and the posterior covariance use L^-1 only: the factor's n^2 doubles go.
   m.factorisation.lower = Eigen::MatrixXd();
 
@@ -331,7 +335,7 @@ std::unique_ptr<Kriging::Impl> Kriging::fit_exact(const SurrogateOptions& o,
     s.hyperparameters.emplace_back("noise_variance", m.noise_variance);
   }
   s.log_likelihood = f.log_likelihood - static_cast<double>(n) * std::log(m.y_sd);
-  require_finite_fit(s, m.y_mean, m.y_sd, data);
+  require_finite_fit(s, m.y_mean, m.y_sd, data, loo.undefined);
   m.summary = std::move(s);
   return impl;
 }
@@ -466,7 +470,8 @@ Kriging Kriging::conditioned_on(const SampleSet& extra, bool refactorise) const 
   s.samples = static_cast<std::size_t>(r.problem.size());
   const kriging::LeaveOneOut loo = kriging::closed_form_loo(r.factorisation);
   const Eigen::VectorXd y = (m.y_mean + m.y_sd * r.problem.z.array()).matrix();
-  detail::set_loo_statistics(y, m.y_sd * loo.error, m.y_sd * m.y_sd * loo.variance, s);
+  detail::set_loo_statistics(y, m.y_sd * loo.error, m.y_sd * m.y_sd * loo.variance, s,
+                             loo.undefined);
   s.log_likelihood =
       r.factorisation.log_likelihood - static_cast<double>(r.problem.size()) * std::log(m.y_sd);
   s.warnings.push_back("kriging: conditioned on " + std::to_string(count) +

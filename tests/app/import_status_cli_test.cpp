@@ -592,6 +592,11 @@ TEST(ImportCli, AnEmptyTableStoresNothingAndTheRunsProblemStaysTheDefault) {
   EXPECT_EQ(document.at("problem_source"), "campaign at-300");
   EXPECT_DOUBLE_EQ(document.at("static_uplift_N").get<double>(), 70.0);
   EXPECT_EQ(answer.err.find("holds 2 campaigns"), std::string::npos) << answer.err;
+  // Into a store that does not exist: none is made.
+  const CliResult fresh = work.run({"import", "--store", "new.db", "empty.csv"});
+  EXPECT_EQ(fresh.exit_status, 0) << fresh.err;
+  EXPECT_FALSE(std::filesystem::exists(work.file("new.db")));
+  EXPECT_FALSE(std::filesystem::exists(work.file("new.db.lock")));
 }
 
 // A JSON export saved with a UTF-8 byte order mark (Windows editors, PowerShell 5) was read as a

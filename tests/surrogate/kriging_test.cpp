@@ -122,12 +122,34 @@ TEST(Kriging, ALoneSampleAtASpeedHasNoLooResidualAndTheFitStands) {
   for (std::size_t i = 0; i < 3; ++i) EXPECT_TRUE(std::isfinite(s.standardized_loo_residuals[i]));
   EXPECT_TRUE(std::isfinite(s.loo_rmse));
   EXPECT_GT(s.loo_rmse, 0.0);
+  // Q2 over the three samples at 300 km/h: 1 - 3 RMSE^2 / their sum of squares about their mean.
+  const double mean = (-0.008 + 0.004 + 0.023) / 3.0;
+  double total = 0.0;
+  for (double y : {-0.008, 0.004, 0.023}) total += (y - mean) * (y - mean);
+  EXPECT_NEAR(s.q2, 1.0 - 3.0 * s.loo_rmse * s.loo_rmse / total, 1e-12);
   EXPECT_TRUE(std::isfinite(s.log_likelihood));
   EXPECT_NEAR(model.predict({5.0, 400.0}).mean, 0.012, 1e-6);
-  EXPECT_TRUE(std::any_of(s.warnings.begin(), s.warnings.end(), [](const std::string& w) {
-    return w.find("1 of the 4 samples has no leave-one-out residual") != std::string::npos &&
-           w.find("LOO RMSE and Q2 are over the other 3") != std::string::npos;
-  })) << s.warnings.size();
+  const auto loo_warnings = [](const FitSummary& summary) {
+    return std::count_if(
+        summary.warnings.begin(), summary.warnings.end(), [](const std::string& w) {
+          return w.rfind("leave-one-out: 1 of the 4 samples has no residual", 0) == 0 &&
+                 w.find("LOO RMSE and Q2 are over the other 3") != std::string::npos;
+        });
+  };
+  EXPECT_EQ(loo_warnings(s), 1);
+  // Conditioned on one more sample at 300 km/h: the lone one is still undefined, said once, with
+  // the new counts.
+  SampleSet extra(2);
+  extra.add({8.0, 300.0}, 0.01);
+  const FitSummary conditioned = model.conditioned_on(extra).summary();
+  EXPECT_EQ(std::count_if(conditioned.warnings.begin(), conditioned.warnings.end(),
+                          [](const std::string& w) { return w.rfind("leave-one-out: ", 0) == 0; }),
+            1);
+  EXPECT_TRUE(std::any_of(conditioned.warnings.begin(), conditioned.warnings.end(),
+                          [](const std::string& w) {
+                            return w.rfind("leave-one-out: 1 of the 5 samples has", 0) == 0;
+                          }));
+  EXPECT_TRUE(std::isnan(conditioned.standardized_loo_residuals[3]));
 }
 
 // Outputs beyond what double arithmetic can square: model selection used to crash (SIGSEGV: no

@@ -56,6 +56,7 @@ TEST(KrigingLoo, TheOnlySampleIdentifyingATrendTermHasAnUndefinedResidual) {
   const Problem problem = make_problem(points, z, KernelKind::gaussian, 1, NuggetMode::none, 0.0);
   const Eigen::VectorXd log_params = Eigen::Vector2d(std::log(0.4), std::log(2.0));
   const LeaveOneOut loo = closed_form_loo(factorise(problem, log_params));
+  EXPECT_EQ(loo.undefined, (std::vector<bool>{false, false, false, true}));
   EXPECT_TRUE(std::isnan(loo.error[3]));
   EXPECT_TRUE(std::isnan(loo.variance[3]));
   for (Eigen::Index i = 0; i < 3; ++i) {

@@ -5,16 +5,20 @@
 #pragma once
 
 #include <Eigen/Dense>
+#include <vector>
 
 #include "pantopt/surrogate/surrogate.hpp"
 
 namespace pantopt::surrogate::detail {
 
 // q2 = 1 - PRESS / sum (y - mean y)^2; 1 when both are 0 (constant data predicted exactly).
-// Standardised residuals are error / sqrt(variance), 0 where the variance is 0. A NaN error is
-// an undefined residual (the other samples do not identify the trend): NaN in the standardised
-// residuals, left out of PRESS (scaled to all samples) and the RMSE, and named in a warning.
+// Standardised residuals are error / sqrt(variance), 0 where the variance is 0. Samples marked
+// undefined (the other samples do not identify the trend; empty: none) get a NaN residual and are
+// left out of PRESS, the RMSE and Q2 (all three over the other samples), with a warning
+// ("leave-one-out: ..."; one replaces any such warning already in summary). With every sample
+// undefined, loo_rmse and q2 are NaN.
 void set_loo_statistics(const Eigen::VectorXd& y, const Eigen::VectorXd& loo_error,
-                        const Eigen::VectorXd& loo_variance, FitSummary& summary);
+                        const Eigen::VectorXd& loo_variance, FitSummary& summary,
+                        const std::vector<bool>& undefined = {});
 
 }  // namespace pantopt::surrogate::detail

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cmath>
 #include <limits>
 
 #include "pantopt/surrogate/detail/polynomial_basis.hpp"
@@ -89,9 +90,13 @@ LeaveOneOut closed_form_loo(const Factorisation& f) {
   LeaveOneOut loo;
   loo.error = f.alpha.cwiseQuotient(p_diagonal);
   loo.variance = f.sigma2 * p_diagonal.cwiseInverse();
+  loo.undefined.assign(static_cast<std::size_t>(p_diagonal.size()), false);
   for (Eigen::Index i = 0; i < p_diagonal.size(); ++i)
-    if (!(p_diagonal[i] > kUnidentifiedFraction * inverse_diagonal[i]))
+    if (std::isfinite(p_diagonal[i]) && std::isfinite(inverse_diagonal[i]) &&
+        p_diagonal[i] <= kUnidentifiedFraction * inverse_diagonal[i]) {
+      loo.undefined[static_cast<std::size_t>(i)] = true;
       loo.error[i] = loo.variance[i] = std::numeric_limits<double>::quiet_NaN();
+    }
   return loo;
 }
 

@@ -10,6 +10,7 @@
 #pragma once
 
 #include <Eigen/Dense>
+#include <vector>
 
 #include "pantopt/surrogate/kriging/likelihood.hpp"
 
@@ -50,14 +51,16 @@ Eigen::MatrixXd posterior_covariance_standardised(const Problem& problem, const 
                                                   const Eigen::MatrixXd& points);
 
 struct LeaveOneOut {
-  Eigen::VectorXd error;     // z_i - prediction at x_i from the other points (beta refitted)
-  Eigen::VectorXd variance;  // its kriging variance (of z_i, nugget included)
+  Eigen::VectorXd error;        // z_i - prediction at x_i from the other points (beta refitted)
+  Eigen::VectorXd variance;     // its kriging variance (of z_i, nugget included)
+  std::vector<bool> undefined;  // per sample: the other points do not identify the trend
 };
 
 // Dubrule (1983), with the trend: P = R^-1 - R^-1 F (F'R^-1 F)^-1 F' R^-1,
 // error_i = (P z)_i / P_ii = alpha_i / P_ii, variance_i = sigma2 / P_ii. Where P_ii vanishes
-// (to rounding, against (R^-1)_ii) the other points do not identify the trend (the only sample
-// at a speed of a trend linear in speed): error_i and variance_i are NaN, undefined.
+// (a finite P_ii below 1e-9 (R^-1)_ii, rounding) the other points do not identify the trend (the
+// only sample at a speed of a trend linear in speed): undefined_i, with error_i and variance_i
+// NaN. A non-finite P_ii (overflow) is left as it comes out.
 LeaveOneOut closed_form_loo(const Factorisation& f);
 
 }  // namespace pantopt::surrogate::kriging
