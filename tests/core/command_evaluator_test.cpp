@@ -200,16 +200,18 @@ TEST(CommandEvaluator, NonZeroExitGivesTheCodeAndTheLastStderrLine) {
 // is not taken for the result.
 TEST(CommandEvaluator, AResultOverSeveralLinesEndingStdoutIsRead) {
   ScratchDir dir;
-  const std::string script = dir.script("eval.sh",
-                                        "echo 'solver log {not json}'\n"
-                                        "echo '{\"uplift_N\": 1.0}'\n"
-                                        "echo '{'\n"
-                                        "echo '  \"uplift_N\": 12.5,'\n"
-                                        "echo '  \"residuals\": ['\n"
-                                        "echo '    {\"p\": 1e-6}'\n"
-                                        "echo '  ],'\n"
-                                        "echo '  \"drag_N\": 40'\n"
-                                        "echo '}'\n");
+  const std::string script = dir.script("eval.sh", R"(echo 'solver log {not json}'
+echo '{"uplift_N": 1.0}'
+cat <<'JSON'
+{
+  "uplift_N": 12.5,
+  "residuals": [
+    {"p": 1e-6}
+  ],
+  "drag_N": 40
+}
+JSON
+)");
   const Evaluation e = run(settings_for(script, dir), dir);
   ASSERT_TRUE(e.ok()) << e.message;
   EXPECT_EQ(*e.uplift_N, 12.5);
