@@ -53,21 +53,26 @@ void refuse_store_as_output(const std::string& out, const std::string& store_pat
 void refuse_database_as_output(const std::string& out, const std::string& option) {
   // The 16-byte header every SQLite 3 database file begins with (sqlite.org/fileformat.html).
   static constexpr char kSqliteHeader[] = "SQLite format 3";  // and its terminating NUL
+  const auto cannot_check = [&](int error) {
+    return Error("cannot check " + option + " '" + out +
+                 "' (is it a results store?): " + std::strerror(error) + "; give another file");
+  };
   struct stat target {};
   if (::stat(out.c_str(), &target) != 0) {
-    if (errno == ENOENT || errno == ENOTDIR) return;  // nothing there (a dangling link: a new file)
-    throw Error("cannot check " + option + " '" + out + "': " + std::strerror(errno));
+    const int error = errno;
+    if (error == ENOENT || error == ENOTDIR) return;  // nothing there (a dangling link: new file)
+    throw cannot_check(error);
   }
   if (!S_ISREG(target.st_mode)) return;  // a device or FIFO is written as it is, never replaced
   const int fd = ::open(out.c_str(), O_RDONLY | O_NOCTTY | O_CLOEXEC | O_NONBLOCK);
-  if (fd < 0)
-    throw Error("cannot check " + option + " '" + out +
-                "' (is it a results store?): " + std::strerror(errno) + "; give another file");
+  if (fd < 0) throw cannot_check(errno);
   char header[sizeof kSqliteHeader] = {};
   ssize_t n = 0;
   do n = ::read(fd, header, sizeof header);
   while (n < 0 && errno == EINTR);
+  const int error = errno;
   ::close(fd);
+  if (n < 0) throw cannot_check(error);
   if (n == static_cast<ssize_t>(sizeof header) &&
       std::memcmp(header, kSqliteHeader, sizeof header) == 0)
     throw Error(option + " '" + out +

@@ -15,7 +15,8 @@
 // (kProcessFileName), so that a rerun after pantopt was killed ends the old group before starting
 // the point again (run_process.hpp); leftovers of a finished program's group are ended too.
 // request_batch_stop() (executor.hpp) ends a running program's group and fails the attempt as
-// "interrupted" without retrying. Its result is the last line of stdout that is a JSON object, or
+// "interrupted" without retrying. Its result is the JSON object that ends stdout over several
+// lines, else the last line of stdout that is a JSON object (json_result.hpp), or
 // the JSON object in result_file (relative to the run directory) when that is set; both are read
 // without following a symlink or blocking (run_process.hpp: a FIFO, directory or symlink there, a
 // removed stdout.txt or a result file over kMaxResultBytes fails the attempt naming it; of stdout,

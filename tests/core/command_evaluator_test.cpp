@@ -222,6 +222,29 @@ JSON
       dir);
   ASSERT_TRUE(braces.ok()) << braces.message;
   EXPECT_EQ(*braces.uplift_N, 2.5);
+  // An array of 80 objects, each opening on a deeper line, and an OpenFOAM-like dictionary in the
+  // log before it: the outer object is found.
+  std::string many =
+      "printf 'FoamFile\\n{\\n    version 2.0;\\n}\\n'\ncat <<'JSON'\n{\n  \"history\": [\n";
+  for (int i = 0; i < 80; ++i) many += "    {\n      \"p\": 1\n    },\n";
+  many += "    {}\n  ],\n  \"uplift_N\": 7.25\n}\nJSON\n";
+  const Evaluation long_result = run(settings_for(dir.script("many.sh", many), dir), dir);
+  ASSERT_TRUE(long_result.ok()) << long_result.message;
+  EXPECT_EQ(*long_result.uplift_N, 7.25);
+  // A trailing comma: its parse error, not an inner one-line object taken for the result.
+  const Evaluation bad = run(settings_for(dir.script("bad.sh", R"(cat <<'JSON'
+{
+  "start": {"uplift_N": 1},
+  "uplift_N": 3,
+}
+JSON
+)"),
+                                          dir),
+                             dir);
+  EXPECT_EQ(bad.status, EvaluationStatus::failed);
+  const std::string parse_error =
+      "no JSON object on stdout: the object over several lines that ends it does not parse: ";
+  EXPECT_EQ(bad.message.substr(0, parse_error.size()), parse_error);
 }
 
 TEST(CommandEvaluator, GarbageOnStdoutIsAFailure) {

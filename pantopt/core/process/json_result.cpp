@@ -4,6 +4,7 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <vector>
 
 #include "pantopt/core/evaluation_csv.hpp"
 #include "pantopt/core/json_numbers.hpp"
@@ -95,34 +96,68 @@ std::string shorten(std::string_view s) {
   return s.size() <= kMax ? std::string(s) : std::string(s.substr(0, kMax)) + "...";
 }
 
-// The JSON object that ends `text` over several lines (as Python's json.dump(..., indent=2)
-// prints it): the text from a line that opens with '{' to the end, tried from the last such line
-// up; none when the last line is not a lone '}' or no such tail parses as an object.
-std::optional<json> trailing_multiline_object(std::string_view text) {
-  constexpr int kMaxStarts = 64;  // lines tried: a pretty-printed result opens a few lines up
-  const std::string_view content = trim(text);
-  if (content.size() < 2 || content.back() != '}') return std::nullopt;
-  const std::size_t last_newline = content.rfind('\n');
-  if (last_newline == std::string_view::npos || trim(content.substr(last_newline)) != "}")
-    return std::nullopt;
-  std::size_t end = last_newline;
-  for (int tried = 0; end > 0 && tried < kMaxStarts;) {
-    const std::size_t newline = content.rfind('\n', end - 1);
-    const std::size_t begin = newline == std::string_view::npos ? 0 : newline + 1;
-    end = newline == std::string_view::npos ? 0 : newline;
-    const std::string_view tail = content.substr(begin);
-    if (trim(tail).front() != '{') continue;
-    ++tried;
-    json object = json::parse(mark_non_finite(tail), nullptr, false);
-    if (!object.is_discarded() && object.is_object()) return object;
+// Leading blanks (spaces, tabs) of a line.
+std::size_t indentation(std::string_view line) {
+  const std::size_t first = line.find_first_not_of(" \t");
+  return first == std::string_view::npos ? line.size() : first;
+}
+
+// A JSON object that ends stdout over several lines, as Python's json.dump(..., indent=2) and
+// nlohmann's dump(2) print one: the closing '}' alone on the last line and the opening '{' alone
+// on a line of the same indentation, followed by a member ("...) or the '}'. Openings are tried
+// from the end up, at most kMaxOpenings (each parses the text to its end; a log may hold other
+// braces, OpenFOAM's dictionaries among them). `error`: why the nearest opening tried did not
+// parse, when none did.
+struct TrailingObject {
+  std::optional<json> object;
+  std::string error;
+};
+
+TrailingObject trailing_multiline_object(std::string_view text) {
+  constexpr int kMaxOpenings = 16;
+  TrailingObject result;
+  std::vector<std::string_view> lines;
+  for (std::size_t begin = 0;;) {
+    const std::size_t newline = text.find('\n', begin);
+    lines.push_back(text.substr(
+        begin, newline == std::string_view::npos ? text.size() - begin : newline - begin));
+    if (newline == std::string_view::npos) break;
+    begin = newline + 1;
   }
-  return std::nullopt;
+  while (!lines.empty() && trim(lines.back()).empty()) lines.pop_back();
+  if (lines.size() < 2 || trim(lines.back()) != "}") return result;
+  const std::size_t closing_indentation = indentation(lines.back());
+  int tried = 0;
+  for (std::size_t k = lines.size() - 1; k-- > 0 && tried < kMaxOpenings;) {
+    if (trim(lines[k]) != "{" || indentation(lines[k]) != closing_indentation) continue;
+    const std::string_view next = trim(lines[k + 1]);
+    if (next.empty() || (next.front() != '"' && next.front() != '}')) continue;
+    ++tried;
+    const std::string_view tail =
+        text.substr(static_cast<std::size_t>(lines[k].data() - text.data()));
+    try {
+      json object = json::parse(mark_non_finite(tail));
+      if (object.is_object()) {
+        result.object = std::move(object);
+        return result;
+      }
+    } catch (const json::exception& e) {
+      if (result.error.empty()) result.error = e.what();
+    }
+  }
+  return result;
 }
 
 }  // namespace
 
 std::string read_stdout_result(std::string_view text, Evaluation& evaluation) {
-  if (const auto object = trailing_multiline_object(text)) return apply(*object, evaluation);
+  const TrailingObject trailing = trailing_multiline_object(text);
+  if (trailing.object) return apply(*trailing.object, evaluation);
+  // An object over several lines ends stdout but does not parse: its one-line members are not
+  // the result.
+  if (!trailing.error.empty())
+    return "no JSON object on stdout: the object over several lines that ends it does not parse: " +
+           trailing.error;
   std::string last_line;
   std::string candidate_error;
   std::size_t end = text.size();

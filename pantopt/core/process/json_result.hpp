@@ -18,8 +18,9 @@
 
 namespace pantopt {
 
-// The JSON object that ends `text` over several lines (its last line a lone '}'), else the last
-// line of `text` that is a JSON object. Returns the failure reason, empty on success.
+// The JSON object that ends `text` over several lines (a lone '}' on the last line, a lone '{' of
+// the same indentation opening it), else the last line of `text` that is a JSON object. Returns
+// the failure reason, empty on success.
 std::string read_stdout_result(std::string_view text, Evaluation& evaluation);
 
 // `text` as a whole is the JSON object (a result file named `name`).

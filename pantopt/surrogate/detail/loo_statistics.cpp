@@ -42,6 +42,11 @@ void set_loo_statistics(const Eigen::VectorXd& y, const Eigen::VectorXd& loo_err
   double total = 0.0;
   for (Eigen::Index i = 0; i < y.size(); ++i)
     if (!is_undefined(i)) total += (y[i] - mean) * (y[i] - mean);
+  // The defined samples all equal (replicates, the rest undefined): against all samples' spread,
+  // PRESS scaled to all of them.
+  if (!(total > 0.0) && defined < y.size())
+    total = (y.array() - y.mean()).square().sum() * static_cast<double>(defined) /
+            static_cast<double>(y.size());
   summary.loo_rmse = std::sqrt(press / static_cast<double>(defined));
   summary.q2 = total > 0.0 ? 1.0 - press / total
                            : (press == 0.0 ? 1.0 : -std::numeric_limits<double>::infinity());
