@@ -4,7 +4,6 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 #include <optional>
-#include <vector>
 
 #include "pantopt/core/evaluation_csv.hpp"
 #include "pantopt/core/json_numbers.hpp"
@@ -116,25 +115,29 @@ struct TrailingObject {
 TrailingObject trailing_multiline_object(std::string_view text) {
   constexpr int kMaxOpenings = 16;
   TrailingObject result;
-  std::vector<std::string_view> lines;
-  for (std::size_t begin = 0;;) {
-    const std::size_t newline = text.find('\n', begin);
-    lines.push_back(text.substr(
-        begin, newline == std::string_view::npos ? text.size() - begin : newline - begin));
-    if (newline == std::string_view::npos) break;
-    begin = newline + 1;
-  }
-  while (!lines.empty() && trim(lines.back()).empty()) lines.pop_back();
-  if (lines.size() < 2 || trim(lines.back()) != "}") return result;
-  const std::size_t closing_indentation = indentation(lines.back());
+  // Lines from the end up, without the trailing blank ones; `below` is the line under `line`.
+  std::size_t end = text.size();
+  const auto previous_line = [&]() -> std::optional<std::string_view> {
+    if (end == 0) return std::nullopt;
+    const std::size_t newline = text.rfind('\n', end - 1);
+    const std::size_t begin = newline == std::string_view::npos ? 0 : newline + 1;
+    const std::string_view line = text.substr(begin, end - begin);
+    end = newline == std::string_view::npos ? 0 : newline;
+    return line;
+  };
+  std::optional<std::string_view> closing = previous_line();
+  while (closing && trim(*closing).empty()) closing = previous_line();
+  if (!closing || trim(*closing) != "}") return result;
+  const std::size_t closing_indentation = indentation(*closing);
+  std::string_view below = *closing;
   int tried = 0;
-  for (std::size_t k = lines.size() - 1; k-- > 0 && tried < kMaxOpenings;) {
-    if (trim(lines[k]) != "{" || indentation(lines[k]) != closing_indentation) continue;
-    const std::string_view next = trim(lines[k + 1]);
+  for (auto line = previous_line(); line && tried < kMaxOpenings;
+       below = *line, line = previous_line()) {
+    if (trim(*line) != "{" || indentation(*line) != closing_indentation) continue;
+    const std::string_view next = trim(below);
     if (next.empty() || (next.front() != '"' && next.front() != '}')) continue;
     ++tried;
-    const std::string_view tail =
-        text.substr(static_cast<std::size_t>(lines[k].data() - text.data()));
+    const std::string_view tail = text.substr(static_cast<std::size_t>(line->data() - text.data()));
     try {
       json object = json::parse(mark_non_finite(tail));
       if (object.is_object()) {
