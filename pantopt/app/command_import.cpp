@@ -288,17 +288,20 @@ std::string import_report(const ImportTable& table, const std::set<std::string>&
   return report;
 }
 
+std::string empty_table_report(const ImportTable& table) {
+  return "imported 0 evaluations from " + terminal_text(table.path) +
+         ": the table has no rows, nothing stored";
+}
+
 void run_import(const ImportOptions& options) {
   // Every table is read before the store is opened: a bad file leaves the store as it was (and
   // creates none), instead of half an import.
   std::vector<ImportTable> tables;
   for (const auto& path : options.csv_paths)
     tables.push_back(read_import_table(path, options.campaign));
-  const std::string kNothing = ": the table has no rows, nothing stored";
   if (std::all_of(tables.begin(), tables.end(), [](const auto& t) { return t.rows.empty(); })) {
-    for (const auto& table : tables)  // no store is opened (or made)
-      std::cout << "imported 0 evaluations from " << terminal_text(table.path) << kNothing << "\n";
-    return;
+    for (const auto& table : tables) std::cout << empty_table_report(table) << "\n";
+    return;  // no store is opened (or made)
   }
   // No run's results change under it.
   const RunLock lock = RunLock::acquire(options.store_path, LockHolder::import);
@@ -322,9 +325,8 @@ void run_import(const ImportOptions& options) {
       }
       // An empty table makes no campaign: an empty one would count as a campaign of the store,
       // and fit, optimize and sweep would then no longer default to the one that holds the rows.
-      reports.push_back(names.empty()
-                            ? "imported 0 evaluations from " + terminal_text(table.path) + kNothing
-                            : import_report(table, names, options.store_path));
+      reports.push_back(names.empty() ? empty_table_report(table)
+                                      : import_report(table, names, options.store_path));
     }
   });
   for (const auto& report : reports) std::cout << report << "\n";

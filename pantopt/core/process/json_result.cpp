@@ -95,6 +95,24 @@ std::string shorten(std::string_view s) {
   return s.size() <= kMax ? std::string(s) : std::string(s.substr(0, kMax)) + "...";
 }
 
+// The lines of a text from the last one up (without their '\n').
+class LinesFromEnd {
+ public:
+  explicit LinesFromEnd(std::string_view text) : text_(text), end_(text.size()) {}
+  std::optional<std::string_view> previous() {
+    if (end_ == 0) return std::nullopt;
+    const std::size_t newline = text_.rfind('\n', end_ - 1);
+    const std::size_t begin = newline == std::string_view::npos ? 0 : newline + 1;
+    const std::string_view line = text_.substr(begin, end_ - begin);
+    end_ = newline == std::string_view::npos ? 0 : newline;
+    return line;
+  }
+
+ private:
+  std::string_view text_;
+  std::size_t end_;
+};
+
 // Leading blanks (spaces, tabs) of a line.
 std::size_t indentation(std::string_view line) {
   const std::size_t first = line.find_first_not_of(" \t");
@@ -115,24 +133,15 @@ struct TrailingObject {
 TrailingObject trailing_multiline_object(std::string_view text) {
   constexpr int kMaxOpenings = 16;
   TrailingObject result;
-  // Lines from the end up, without the trailing blank ones; `below` is the line under `line`.
-  std::size_t end = text.size();
-  const auto previous_line = [&]() -> std::optional<std::string_view> {
-    if (end == 0) return std::nullopt;
-    const std::size_t newline = text.rfind('\n', end - 1);
-    const std::size_t begin = newline == std::string_view::npos ? 0 : newline + 1;
-    const std::string_view line = text.substr(begin, end - begin);
-    end = newline == std::string_view::npos ? 0 : newline;
-    return line;
-  };
-  std::optional<std::string_view> closing = previous_line();
-  while (closing && trim(*closing).empty()) closing = previous_line();
+  LinesFromEnd lines(text);  // the trailing blank ones skipped; `below` is the line under `line`
+  std::optional<std::string_view> closing = lines.previous();
+  while (closing && trim(*closing).empty()) closing = lines.previous();
   if (!closing || trim(*closing) != "}") return result;
   const std::size_t closing_indentation = indentation(*closing);
   std::string_view below = *closing;
   int tried = 0;
-  for (auto line = previous_line(); line && tried < kMaxOpenings;
-       below = *line, line = previous_line()) {
+  for (auto line = lines.previous(); line && tried < kMaxOpenings;
+       below = *line, line = lines.previous()) {
     if (trim(*line) != "{" || indentation(*line) != closing_indentation) continue;
     const std::string_view next = trim(below);
     if (next.empty() || (next.front() != '"' && next.front() != '}')) continue;
@@ -163,12 +172,9 @@ std::string read_stdout_result(std::string_view text, Evaluation& evaluation) {
            trailing.error;
   std::string last_line;
   std::string candidate_error;
-  std::size_t end = text.size();
-  while (end > 0) {
-    const std::size_t newline = text.rfind('\n', end - 1);
-    const std::size_t begin = newline == std::string_view::npos ? 0 : newline + 1;
-    const std::string_view line = trim(text.substr(begin, end - begin));
-    end = newline == std::string_view::npos ? 0 : newline;
+  LinesFromEnd lines(text);
+  while (const auto untrimmed = lines.previous()) {
+    const std::string_view line = trim(*untrimmed);
     if (line.empty()) continue;
     if (last_line.empty()) last_line = shorten(line);
     if (line.front() != '{' || line.back() != '}') continue;
