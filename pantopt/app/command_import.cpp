@@ -303,7 +303,9 @@ void run_import(const ImportOptions& options) {
     for (const auto& table : tables) std::cout << empty_table_report(table) << "\n";
     return;  // no store is opened (or made)
   }
-  // No run's results change under it.
+  // No run's results change under it (a file that is no store is refused before the lock file
+  // is made beside it).
+  ResultsStore::refuse_foreign_file(options.store_path);
   const RunLock lock = RunLock::acquire(options.store_path, LockHolder::import);
   ResultsStore store(options.store_path);
   std::vector<std::string> reports;

@@ -3,6 +3,9 @@
 #include <sqlite3.h>
 
 #include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
 #include <nlohmann/json.hpp>
 
 #include "pantopt/core/error.hpp"
@@ -147,6 +150,24 @@ ResultsStore ResultsStore::open_existing(const std::string& path) {
 
 ResultsStore ResultsStore::open_read_only(const std::string& path) {
   return ResultsStore(std::make_unique<Impl>(path, store::Database::ReadOnly{}));
+}
+
+void ResultsStore::refuse_foreign_file(const std::string& path) {
+  std::error_code error;
+  const auto size = std::filesystem::file_size(path, error);  // fails on a folder, or none
+  if (error || size == 0) return;  // the constructor names what is wrong with those
+  static constexpr char kSqliteHeader[] = "SQLite format 3";  // and its '\0': 16 bytes
+  char header[sizeof kSqliteHeader] = {};
+  std::ifstream file(path, std::ios::binary);
+  if (!file) return;  // unreadable: the constructor says why
+  file.read(header, sizeof header);
+  if (file.gcount() != static_cast<std::streamsize>(sizeof header) ||
+      std::memcmp(header, kSqliteHeader, sizeof header) != 0)
+    throw Error(path +
+                ": not a pantopt results store: the file is not an SQLite database; give "
+                "the path of a pantopt store or of a new file");
+  store::Database db(path, kBusyTimeout_ms, store::Database::ReadOnly{});
+  store::check_identity(db);
 }
 
 bool ResultsStore::read_only() const { return impl_->db.read_only(); }

@@ -20,6 +20,7 @@
 //   std::vector<StoredEvaluation> rows = store.evaluations({});  // all campaigns
 //   ResultsStore again = ResultsStore::open_existing("study.db");  // never creates one
 //   const ResultsStore shared = ResultsStore::open_read_only("study.db");  // reads only
+//   ResultsStore::refuse_foreign_file("notes.txt");  // throws: not a pantopt results store
 #pragma once
 
 #include <cstdint>
@@ -76,6 +77,12 @@ class ResultsStore {
   // every write method throws pantopt::Error saying the store is read-only. Throws pantopt::Error
   // when the file is not a pantopt store or has another schema version (no migration here).
   static ResultsStore open_read_only(const std::string& path);
+
+  // Throws pantopt::Error, as the constructor would, when `path` names a file that is not a
+  // pantopt store (not SQLite, another program's SQLite file, or a store newer than this build);
+  // a missing or empty file passes. Reads only: `pantopt run` and `import` call it before they
+  // take the store's lock (run_lock.hpp), so that a wrong path leaves no lock file beside it.
+  static void refuse_foreign_file(const std::string& path);
 
   const std::string& path() const;
   int schema_version() const;

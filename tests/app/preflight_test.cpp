@@ -139,6 +139,30 @@ TEST(Preflight, ACommandNotToldTheDirectionIsRefused) {
   EXPECT_FALSE(std::filesystem::exists(work.file(campaign.store())));
 }
 
+// A store path naming a file that is no store (a typo naming the campaign file, say) is refused
+// by run and import before the lock file would be made beside it; the file stays as it was.
+TEST(Preflight, AStorePathNamingAnotherFileIsRefusedWithoutALockFile) {
+  CliWorkspace work;
+  work.write("truth.py", pipeline_script(""));
+  work.write("notes.txt", "not a store\n");
+  CampaignText campaign;
+  work.write("truth.toml", replaced(campaign.text(), "store = \"" + campaign.store() + "\"",
+                                    "store = \"notes.txt\""));
+  work.write("rows.csv", "angle_deg,direction,speed_kmh,uplift_N\n0,downstream,350,10.5\n");
+  const std::string refusal =
+      "notes.txt: not a pantopt results store: the file is not an SQLite database";
+  for (const auto& args : std::vector<std::vector<std::string>>{
+           {"run", "truth.toml"}, {"import", "--store", "notes.txt", "rows.csv"}}) {
+    SCOPED_TRACE(args[0]);
+    const CliResult r = work.run(args);
+    EXPECT_EQ(r.exit_status, 1) << r.err;
+    EXPECT_NE(r.err.find(refusal), std::string::npos) << r.err;
+    EXPECT_FALSE(std::filesystem::exists(work.file("notes.txt.lock")));
+    EXPECT_EQ(read_text(work.file("notes.txt")), "not a store\n");
+  }
+  EXPECT_EQ(starts(work), 0);
+}
+
 TEST(Preflight, ASmokeTestStopsAfterOneFailedPoint) {
   CliWorkspace work;
   work.write("truth.py", pipeline_script("sys.exit('no licence for the solver')"));

@@ -368,6 +368,37 @@ TEST(ResultsStore, RefusesAnotherProgramsSqliteFile) {
   EXPECT_EQ(RawDb(path).integer("SELECT count(*) FROM things"), 1);
 }
 
+// What run and import check before they take the store's lock: it refuses what the constructor
+// would refuse for not being a store, reading only, and passes a store, a new path or an empty
+// file (which the constructor makes a store).
+TEST(ResultsStore, RefuseForeignFileReadsOnlyAndPassesStoresAndNewFiles) {
+  TempDir dir;
+  const std::string other = dir.file("other.db");
+  RawDb(other).exec("CREATE TABLE things (x); INSERT INTO things VALUES (1)");
+  std::string message = error_of([&] { ResultsStore::refuse_foreign_file(other); });
+  EXPECT_NE(message.find(other + ": an SQLite database but not a pantopt results store"),
+            std::string::npos)
+      << message;
+  EXPECT_EQ(RawDb(other).integer("SELECT count(*) FROM things"), 1);
+
+  const std::string text = dir.file("notes.txt");
+  std::ofstream(text) << "SQLite format";  // shorter than the 16-byte header
+  message = error_of([&] { ResultsStore::refuse_foreign_file(text); });
+  EXPECT_NE(message.find(text + ": not a pantopt results store: the file is not an SQLite"),
+            std::string::npos)
+      << message;
+  EXPECT_EQ(test_support::read_text(text), "SQLite format");
+
+  const std::string study = dir.file("study.db");
+  { ResultsStore store(study); }
+  EXPECT_NO_THROW(ResultsStore::refuse_foreign_file(study));
+  EXPECT_NO_THROW(ResultsStore::refuse_foreign_file(dir.file("new.db")));
+  std::ofstream(dir.file("empty.db")).flush();
+  EXPECT_NO_THROW(ResultsStore::refuse_foreign_file(dir.file("empty.db")));
+  EXPECT_FALSE(std::filesystem::exists(dir.file("new.db")));
+  EXPECT_EQ(std::filesystem::file_size(dir.file("empty.db")), 0u);
+}
+
 TEST(ResultsStore, NamesThePathWhenTheFileCannotBeCreated) {
   TempDir dir;
   const std::string path = dir.file("missing-folder/study.db");

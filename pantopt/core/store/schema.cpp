@@ -123,6 +123,8 @@ std::string pragma_text(Database& db, const std::string& pragma, const std::stri
   return statement.text(0);
 }
 
+}  // namespace
+
 // Refuses what this build must not open or change; runs before anything is written.
 void check_identity(Database& db) {
   const std::string what = "opening results store";
@@ -146,6 +148,8 @@ void check_identity(Database& db) {
               id + ", " + std::to_string(objects) +
               " schema objects); give the path of a pantopt store or of a new file");
 }
+
+namespace {
 
 void configure(Database& db) {
   const std::string mode = pragma_text(db, "journal_mode = WAL", "switching to WAL journal mode");

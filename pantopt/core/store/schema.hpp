@@ -27,5 +27,9 @@ int open_existing_store(Database& db);
 // Checks a read-only connection (no configuration, no migration): throws pantopt::Error when the
 // file is not a pantopt store, is new and empty, or has another schema version than this build's.
 int open_store_read_only(Database& db);
+// The check open_store() starts with, alone (it reads only): throws pantopt::Error naming the path
+// when the file is not SQLite, is another program's SQLite file, or is a store newer than this
+// build. A new, empty file passes.
+void check_identity(Database& db);
 
 }  // namespace pantopt::store

@@ -115,7 +115,9 @@ CampaignRun run_campaign(const CampaignSpec& spec, CampaignObserver* observer,
   const auto evaluator = make_evaluator(spec.evaluator);
   preflight_checks(spec);
   std::filesystem::create_directories(std::filesystem::path(spec.store_path).parent_path());
-  // Before the store is touched.
+  // Before the store is touched (a file that is no store is refused before the lock file is made
+  // beside it).
+  ResultsStore::refuse_foreign_file(spec.store_path);
   RunLock lock = RunLock::acquire(spec.store_path, LockHolder::run);
   // The built-in model writes no run directories: only commands need their work_dir to themselves.
   std::optional<RunLock> work_dir_lock;
