@@ -59,6 +59,8 @@ nlohmann::json to_json(const doe::CampaignResult& result, const doe::CampaignSpe
                                            ? nlohmann::json(*result.verification_error_deg)
                                            : nlohmann::json();
   document["noise_floor_deg"] = result.noise_floor_deg;
+  document["accepted_root_sd_deg"] =
+      result.iterations.empty() ? nlohmann::json() : nlohmann::json(result.accepted_sd_deg);
   if (spec.problem.speeds_kmh.size() > 1) document["assumptions"] = result.assumptions;
   document["campaign"] = spec.name;
   document["store"] = spec.store_path;
@@ -108,12 +110,15 @@ void print_campaign_result(std::ostream& out, const doe::CampaignResult& result,
         << s + *result.evaluated_up_uplift_N << " N)\n"
         << std::defaultfloat;
   }
-  out << std::setprecision(3) << std::fixed << "  surrogates' root "
-      << result.iterations.back().angle_deg << " deg";
+  // The surrogates' root sd is what the verification compares with the accepted one (the
+  // answer's sd above also counts the distance from the root to the evaluated angle).
+  const doe::IterationRecord& last = result.iterations.back();
+  out << std::setprecision(3) << std::fixed << "  surrogates' root " << last.angle_deg
+      << " deg (sd " << last.sd_deg << " deg, " << result.accepted_sd_deg << " accepted";
+  if (result.noise_floor_deg > 0.0) out << "; noise floor " << result.noise_floor_deg << " deg";
+  out << ")";
   if (result.verification_error_deg)
     out << "; evaluated mismatch over slope " << *result.verification_error_deg << " deg";
-  if (result.noise_floor_deg > 0.0)
-    out << "; noise floor " << result.noise_floor_deg << " deg (tolerance widened by it)";
   out << "\n" << std::defaultfloat;
   for (const auto& a : result.assumptions) out << "  assumption: " << a << "\n";
   print_evaluation_totals(out, result, spec);

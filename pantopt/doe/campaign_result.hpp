@@ -32,8 +32,12 @@ struct CampaignResult {
   // max(|c - estimate|, |D(c)| / slope) at the reported angle c (Verification::error_deg); none
   // when not verified (the reported angle is then the estimate, not an evaluated one)
   std::optional<double> verification_error_deg;
-  // sd of the mismatch's noise over its slope (0 without a nugget): the tolerance was widened by it
+  // sd of the mismatch's noise over its slope at the estimate (0 without a nugget): how precisely
+  // one evaluation pair there locates the zero
   double noise_floor_deg = 0.0;
+  // The root sd the last verification accepted: max(tolerance, noise floor) / 2
+  // (Verification::accepted_sd_deg; 0 before the first fit)
+  double accepted_sd_deg = 0.0;
   std::optional<double> evaluated_down_uplift_N;  // at optimum.angle_deg
   std::optional<double> evaluated_up_uplift_N;
   int evaluations = 0;  // finished evaluations of the campaign, failed included

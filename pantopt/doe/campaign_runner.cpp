@@ -1,7 +1,6 @@
 #include "pantopt/doe/campaign_runner.hpp"
 
 #include <algorithm>
-#include <optional>
 #include <utility>
 
 #include "pantopt/doe/batch_proposal.hpp"
@@ -40,7 +39,7 @@ CampaignResult CampaignRunner::run() {
   result.speed_kmh = problem_.speed_kmh;
   std::vector<Evaluation> evals;  // finished at this speed; every stop happens after a fresh read
   std::string failing;            // the failure stop's sentence, when it stopped on failures
-  std::optional<double> explore_deg;  // the last check's, when it left the infeasibility unshown
+  std::string unverified;         // why the last check did not verify (unverified_note())
   for (;;) {
     evals = ledger_.finished(problem_.speed_kmh);
     failing = detail::failure_stop(evals, refine);
@@ -62,12 +61,13 @@ CampaignResult CampaignRunner::run() {
     const auto verification =
         verify(estimate, evaluated_pairs(evals), mismatch, equalisation, refine.tolerance_deg);
     result.noise_floor_deg = verification.noise_floor_deg;
+    result.accepted_sd_deg = verification.accepted_sd_deg;
     if (verification.verified()) {
       detail::report_verified(result, estimate, verification, solver);
       break;
     }
     result.optimum = estimate;
-    explore_deg = verification.explore_deg;
+    unverified = unverified_note(verification, estimate, refine.tolerance_deg);
     const int angles_left = (refine.max_evaluations - spent) / static_cast<int>(kDirections.size());
     if (angles_left <= 0) {
       result.stop = StopReason::budget_spent;
@@ -93,8 +93,7 @@ CampaignResult CampaignRunner::run() {
   result.stop_reason =
       failing.empty() ? stop_message(result.stop, result.optimum.angle_deg, refine.max_evaluations)
                       : failing;
-  if (failing.empty() && !result.verified && explore_deg)
-    result.stop_reason += feasibility_uncertain_note(*explore_deg);
+  if (failing.empty() && !result.verified) result.stop_reason += unverified;
   detail::summarise(result, std::move(evals));
   observer_->on_campaign_finished(result);
   return result;

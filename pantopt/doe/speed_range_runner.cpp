@@ -32,8 +32,8 @@ struct SpeedState {
   // Set when that check re-opened the speed: the sentence its stop reason then ends with, unless
   // it is verified again.
   std::string reopened_note;
-  // The latest check's, when it left the infeasibility unshown: an unverified stop names it.
-  std::optional<double> explore_deg;
+  // Why the latest check did not verify (unverified_note()): an unverified stop says it.
+  std::string unverified_note;
 };
 
 // A requested speed in one round: the latest fit's estimate and models there. Every speed is
@@ -128,8 +128,7 @@ std::vector<CampaignResult> SpeedRangeRunner::run() {
     result.stop_reason = sentence.empty()
                              ? stop_message(stop, result.optimum.angle_deg, refine.max_evaluations)
                              : sentence;
-    if (!result.verified && sentence.empty() && state.explore_deg)
-      result.stop_reason += feasibility_uncertain_note(*state.explore_deg);
+    if (!result.verified && sentence.empty()) result.stop_reason += state.unverified_note;
     result.stop_reason += state.reopened_note;
     detail::summarise(result, std::move(evals));
     state.finished = true;
@@ -238,7 +237,8 @@ std::vector<CampaignResult> SpeedRangeRunner::run() {
       const Verification& verification = r.verification;
       result.noise_floor_deg = verification.noise_floor_deg;
       r.accepted_sd_deg = verification.accepted_sd_deg;
-      state.explore_deg = verification.explore_deg;
+      result.accepted_sd_deg = verification.accepted_sd_deg;
+      state.unverified_note = unverified_note(verification, estimate, refine.tolerance_deg);
       if (verification.verified()) {
         const optimize::EqualisationSolver solver(r.equalisation,
                                                   r.models.model(Direction::downstream),

@@ -2,10 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <optional>
 #include <utility>
 #include <vector>
+
+#include "pantopt/core/number_text.hpp"
+#include "pantopt/doe/stop_reason.hpp"
 
 namespace pantopt::doe {
 namespace {
@@ -196,6 +200,48 @@ double accepted_root_sd_deg(double tolerance_deg, double noise_floor_deg) {
   // let noisy answers verify two tolerances off). Half the noise floor is about four evaluation
   // pairs' worth of averaging.
   return 0.5 * std::max(tolerance_deg, noise_floor_deg);
+}
+
+std::string unverified_note(const Verification& v, const optimize::Optimum& estimate, double tol) {
+  const std::string last = "; the last check: ";
+  const auto sd_text = [](double sd_deg) {  // as the progress lines print sds
+    char text[32];
+    std::snprintf(text, sizeof text, "%.3f", sd_deg);
+    return std::string(text);
+  };
+  switch (v.verdict) {
+    case VerificationVerdict::verified:
+    case VerificationVerdict::nothing_evaluated:
+      return "";
+    case VerificationVerdict::candidate_too_far:
+      return last + "no angle within the tolerance " + format_compact(tol) +
+             " deg of the estimate " + format_compact(estimate.angle_deg) +
+             " deg was evaluated in both directions";
+    case VerificationVerdict::candidate_outside_window:
+      return last + "each angle evaluated within the tolerance of the estimate " +
+             format_compact(estimate.angle_deg) + " deg breaks the window";
+    case VerificationVerdict::mismatch_too_large:
+      return last + "the mismatch over the slope at the evaluated angle nearest the estimate " +
+             format_compact(estimate.angle_deg) + " deg exceeds the tolerance " +
+             format_compact(tol) + " deg";
+    case VerificationVerdict::root_sd_too_large:
+      return last + "the root sd " + sd_text(estimate.root_sd_deg) + " deg is above the " +
+             sd_text(v.accepted_sd_deg) + " deg accepted (half " +
+             (!(2.0 * v.accepted_sd_deg > tol) ? std::string("the tolerance)")
+              : 2.0 * v.accepted_sd_deg < v.noise_floor_deg
+                  // a campaign over speeds: floor_deg given to verify()
+                  ? "the smallest noise floor of the campaign's speeds, " +
+                        sd_text(2.0 * v.accepted_sd_deg) + " deg, larger than the tolerance)"
+                  : "the noise floor " + sd_text(2.0 * v.accepted_sd_deg) +
+                        " deg, larger than the tolerance)");
+    case VerificationVerdict::violation_above_least:
+      return last +
+             "the least contact-window violation evaluated exceeds the surrogates' least "
+             "by more than the tolerance allows";
+    case VerificationVerdict::feasibility_uncertain:
+      return v.explore_deg ? feasibility_uncertain_note(*v.explore_deg) : "";
+  }
+  return "";
 }
 
 Verification verify(const optimize::Optimum& estimate, const EvaluatedPairs& pairs,

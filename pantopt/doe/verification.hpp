@@ -41,6 +41,7 @@
 #include <array>
 #include <map>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "pantopt/core/evaluation.hpp"
@@ -89,6 +90,14 @@ struct Verification {
 // tolerance, or within the noise floor when that is larger (no evaluation pair pins the zero more
 // precisely than its own noise). The batch proposal calls a root this precise pinned.
 double accepted_root_sd_deg(double tolerance_deg, double noise_floor_deg);
+
+// What an unverified stop adds to its sentence about its last check (v of estimate): why that
+// check did not verify, with its numbers, e.g. "; the last check: the root sd 0.047 deg is above
+// the 0.038 deg accepted (half the noise floor 0.077 deg, larger than the tolerance)"; the
+// feasibility_uncertain verdict gives feasibility_uncertain_note(); empty when v is verified or
+// nothing was evaluated.
+std::string unverified_note(const Verification& v, const optimize::Optimum& estimate,
+                            double tolerance_deg);
 
 // floor_deg: the noise floor whose half the root sd may reach; none: this estimate's own.
 Verification verify(const optimize::Optimum& estimate, const EvaluatedPairs& pairs,

@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "pantopt/core/local_executor.hpp"
+#include "pantopt/core/number_text.hpp"
 #include "pantopt/core/results_store.hpp"
 #include "support/temp_dir.hpp"
 
@@ -357,7 +358,12 @@ TEST(CampaignRunner, ABudgetStopSaysSoAsCodeAndSentence) {
   problem.refine.max_evaluations = 7;
   const auto first = run_campaign(f, evaluator, problem);
   EXPECT_EQ(first.stop, StopReason::budget_spent);
-  EXPECT_EQ(first.stop_reason, "evaluation budget of 7 spent before the optimum was verified");
+  // The design alone (6 evaluations) was fitted: its estimate has no evaluated pair near it.
+  const std::string estimate = format_compact(first.iterations.back().angle_deg);
+  EXPECT_EQ(first.stop_reason,
+            "evaluation budget of 7 spent before the optimum was verified; the last check: no "
+            "angle within the tolerance 0.05 deg of the estimate " +
+                estimate + " deg was evaluated in both directions");
 }
 
 }  // namespace

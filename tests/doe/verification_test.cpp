@@ -67,6 +67,9 @@ TEST(Verification, ACandidateBeyondToleranceIsRejected) {
   const auto v = verify(estimate_at(5.0, 0.01), lines.pair_at(5.06), mismatch, open_window(), kTol);
   EXPECT_EQ(v.verdict, VerificationVerdict::candidate_too_far);
   EXPECT_FALSE(v.verified());
+  EXPECT_EQ(unverified_note(v, estimate_at(5.0, 0.01), kTol),
+            "; the last check: no angle within the tolerance 0.05 deg of the estimate 5 deg was "
+            "evaluated in both directions");
 }
 
 // Contact = 80 N static + uplift: 110 N in both directions at the root, 5 deg; the window's upper
@@ -138,6 +141,10 @@ TEST(Verification, ARootSdAboveHalfTheToleranceIsRejected) {
   EXPECT_EQ(v.verdict, VerificationVerdict::root_sd_too_large);
   EXPECT_FALSE(v.verified());
   EXPECT_EQ(v.accepted_sd_deg, 0.5 * kTol);
+  // An unverified stop says which test failed, with its numbers.
+  EXPECT_EQ(unverified_note(v, estimate_at(5.0, 0.026), kTol),
+            "; the last check: the root sd 0.026 deg is above the 0.025 deg accepted (half the "
+            "tolerance)");
   EXPECT_TRUE(verify(estimate_at(5.0, 0.025), lines.pair_at(5.0), mismatch, open_window(), kTol)
                   .verified());
 }
@@ -265,9 +272,13 @@ TEST(Verification, WithANuggetTheDenoisedMismatchCountsAndTheSdAcceptanceWidens)
   EXPECT_NEAR(v.error_deg, 0.01, 1e-9);
   EXPECT_DOUBLE_EQ(v.uplifts_N[0], lines.down_at(5.01) + 3.0);  // the evaluated values
   // Beyond half the noise floor the root sd still rejects.
-  EXPECT_EQ(verify(estimate_at(5.0, 0.51), lines.pair_at(5.01, 3.0), mismatch, open_window(), kTol)
-                .verdict,
-            VerificationVerdict::root_sd_too_large);
+  const auto beyond =
+      verify(estimate_at(5.0, 0.51), lines.pair_at(5.01, 3.0), mismatch, open_window(), kTol);
+  EXPECT_EQ(beyond.verdict, VerificationVerdict::root_sd_too_large);
+  EXPECT_EQ(unverified_note(beyond, estimate_at(5.0, 0.51), kTol),
+            "; the last check: the root sd 0.510 deg is above the 0.500 deg accepted (half the "
+            "noise floor 1.000 deg, larger than the tolerance)");
+  EXPECT_EQ(unverified_note(v, estimate_at(5.0, 0.3), kTol), "");  // verified: nothing to add
 }
 
 // A campaign over speeds gives the smallest floor of its speeds: the root sd is held to half of
@@ -282,6 +293,10 @@ TEST(Verification, AGivenNoiseFloorSetsTheAcceptedSd) {
   EXPECT_NEAR(strict.noise_floor_deg, 1.0, 1e-12);
   EXPECT_NEAR(strict.accepted_sd_deg, 0.2, 1e-12);
   EXPECT_EQ(strict.verdict, VerificationVerdict::root_sd_too_large);
+  EXPECT_EQ(unverified_note(strict, estimate_at(5.0, 0.3), kTol),
+            "; the last check: the root sd 0.300 deg is above the 0.200 deg accepted (half the "
+            "smallest noise floor of the campaign's speeds, 0.400 deg, larger than the "
+            "tolerance)");
   EXPECT_TRUE(verify(estimate_at(5.0, 0.15), pair, mismatch, open_window(), kTol, 0.4).verified());
   // The floor a campaign over speeds passes: the smallest positive one of its speeds'.
   EXPECT_EQ(smallest_noise_floor_deg({0.0, 0.7, 0.4, 0.9}), 0.4);
