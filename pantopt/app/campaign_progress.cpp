@@ -7,16 +7,11 @@
 #include <sstream>
 
 #include "pantopt/app/json_format.hpp"
+#include "pantopt/core/number_text.hpp"
 #include "pantopt/core/terminal_text.hpp"
 
 namespace pantopt::app {
 namespace {
-
-std::string fixed3(double value) {
-  std::ostringstream text;
-  text << std::fixed << std::setprecision(3) << value;
-  return text.str();
-}
 
 nlohmann::json finite_or_null(double value) {
   return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(nullptr);
@@ -86,8 +81,8 @@ void TextProgress::on_design(const doe::CampaignProblem& problem) {
 void TextProgress::on_iteration(int iteration, double speed_kmh, const optimize::Optimum& estimate,
                                 int evaluations) {
   write_line("iteration " + std::to_string(iteration) + " at " + number(speed_kmh) +
-                 " km/h: estimate " + fixed3(estimate.angle_deg) + " deg, sd " +
-                 fixed3(estimate.root_sd_deg) + " deg, " + std::to_string(evaluations) +
+                 " km/h: estimate " + format_fixed(estimate.angle_deg, 3) + " deg, sd " +
+                 format_fixed(estimate.root_sd_deg, 3) + " deg, " + std::to_string(evaluations) +
                  " evaluations" + (estimate.feasible ? "" : " (no angle satisfies the window)"),
              true);
   significant_digits_ = 3;
@@ -157,8 +152,8 @@ std::string LiveProgress::status_line_locked() const {
   if (open > running) text += std::to_string(open - running) + " queued, ";
   text += std::to_string(failed_) + " failed";
   if (estimate_deg_)
-    text += " | estimate " + fixed3(*estimate_deg_) + " deg, sd " +
-            (estimate_sd_deg_ ? fixed3(*estimate_sd_deg_) : std::string("inf")) + " deg";
+    text += " | estimate " + format_fixed(*estimate_deg_, 3) + " deg, sd " +
+            (estimate_sd_deg_ ? format_fixed(*estimate_sd_deg_, 3) : std::string("inf")) + " deg";
   const double batch_s = seconds_since(batch_start_);
   text += " | " + clock_text(seconds_since(start_)) + " elapsed, ETA ";
   text += finished_ > 0 ? clock_text(batch_s / finished_ * (submitted_ - finished_)) : "?";

@@ -1,10 +1,12 @@
 #include "pantopt/app/campaign_report.hpp"
 #include "pantopt/core/terminal_text.hpp"
 
+#include <cmath>
 #include <iomanip>
 #include <utility>
 
 #include "pantopt/app/optimum_report.hpp"
+#include "pantopt/core/number_text.hpp"
 
 namespace pantopt::app {
 namespace {
@@ -114,7 +116,9 @@ void print_campaign_result(std::ostream& out, const doe::CampaignResult& result,
   // answer's sd above also counts the distance from the root to the evaluated angle).
   const doe::IterationRecord& last = result.iterations.back();
   out << std::setprecision(3) << std::fixed << "  surrogates' root " << last.angle_deg
-      << " deg (sd " << last.sd_deg << " deg, " << result.accepted_sd_deg << " accepted";
+      << " deg (sd "
+      << (std::isfinite(last.sd_deg) ? format_fixed(last.sd_deg, 3) + " deg" : "unbounded") << ", "
+      << result.accepted_sd_deg << " accepted";
   if (result.noise_floor_deg > 0.0) out << "; noise floor " << result.noise_floor_deg << " deg";
   out << ")";
   if (result.verification_error_deg)

@@ -26,6 +26,12 @@ std::string format_compact(double value) {
   return buffer;
 }
 
+std::string format_fixed(double value, int decimals) {
+  char buffer[400];  // DBL_MAX with 17 decimals fits
+  std::snprintf(buffer, sizeof buffer, "%.*f", decimals, value);
+  return buffer;
+}
+
 std::string format_round_trip(double value) {
   // to_chars alone takes the shorter of fixed and scientific ("1e+05", "3e-04"); within the range
   // where nlohmann::json (pantopt's JSON output) writes plain decimals, the fixed one.

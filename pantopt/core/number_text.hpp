@@ -19,6 +19,10 @@ std::optional<double> parse_finite_number(const std::string& text);
 // `value` with up to 6 significant digits and no trailing zeros ("%g"): for messages.
 std::string format_compact(double value);
 
+// `value` with `decimals` digits after the point ("%.3f" for 3: "0.047"): for sds and angles in
+// progress lines and stop sentences, which read alike.
+std::string format_fixed(double value, int decimals);
+
 // The shortest text that reads back as the same double, in plain decimals from 1e-4 to below 1e15
 // as pantopt's JSON output writes them ("4.75", "0.1", "100000", "0.0003"; outside: "1e-07",
 // "1e+15"): for tables a program reads back (CSV).

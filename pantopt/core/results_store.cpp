@@ -2,6 +2,7 @@
 
 #include <sqlite3.h>
 
+#include <cerrno>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -9,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "pantopt/core/error.hpp"
+#include "pantopt/core/input_file.hpp"
 #include "pantopt/core/number_text.hpp"
 #include "pantopt/core/speed.hpp"
 #include "pantopt/core/store/schema.hpp"
@@ -153,20 +155,26 @@ ResultsStore ResultsStore::open_read_only(const std::string& path) {
 }
 
 void ResultsStore::refuse_foreign_file(const std::string& path) {
+  check_regular_if_present(path, "results store");  // a folder or a FIFO
   std::error_code error;
-  const auto size = std::filesystem::file_size(path, error);  // fails on a folder, or none
-  if (error || size == 0) return;  // the constructor names what is wrong with those
+  const auto size = std::filesystem::file_size(path, error);
+  if (error || size == 0) return;  // missing or empty: the constructor makes it a store
+  std::ifstream file(path, std::ios::binary);
+  if (!file)
+    throw Error(path + ": cannot read the results store: " + std::strerror(errno) +
+                " (may this user read it?)");
   static constexpr char kSqliteHeader[] = "SQLite format 3";  // and its '\0': 16 bytes
   char header[sizeof kSqliteHeader] = {};
-  std::ifstream file(path, std::ios::binary);
-  if (!file) return;  // unreadable: the constructor says why
   file.read(header, sizeof header);
   if (file.gcount() != static_cast<std::streamsize>(sizeof header) ||
       std::memcmp(header, kSqliteHeader, sizeof header) != 0)
     throw Error(path +
                 ": not a pantopt results store: the file is not an SQLite database; give "
                 "the path of a pantopt store or of a new file");
-  store::Database db(path, kBusyTimeout_ms, store::Database::ReadOnly{});
+  // Without a -wal file the main file holds every commit, and an immutable open reads it without
+  // making -wal and -shm files beside it (a read-only WAL open would, and leave them).
+  const bool has_wal = std::filesystem::exists(path + "-wal", error);
+  store::Database db(path, kBusyTimeout_ms, store::Database::ReadOnly{!has_wal});
   store::check_identity(db);
 }
 

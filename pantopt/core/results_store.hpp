@@ -78,10 +78,12 @@ class ResultsStore {
   // when the file is not a pantopt store or has another schema version (no migration here).
   static ResultsStore open_read_only(const std::string& path);
 
-  // Throws pantopt::Error, as the constructor would, when `path` names a file that is not a
-  // pantopt store (not SQLite, another program's SQLite file, or a store newer than this build);
-  // a missing or empty file passes. Reads only: `pantopt run` and `import` call it before they
-  // take the store's lock (run_lock.hpp), so that a wrong path leaves no lock file beside it.
+  // Throws pantopt::Error, as the constructor would, when `path` names what is not a pantopt
+  // store (a folder, a FIFO, a file it cannot read, a file that is not SQLite, another program's
+  // SQLite file, or a store newer than this build); a missing or empty file passes. Reads only,
+  // and makes no -wal or -shm file beside a file without one: `pantopt run` and `import` call it
+  // before they take the store's lock (run_lock.hpp), so that a wrong path leaves nothing beside
+  // it.
   static void refuse_foreign_file(const std::string& path);
 
   const std::string& path() const;

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <limits>
 #include <optional>
 #include <utility>
@@ -202,38 +201,41 @@ double accepted_root_sd_deg(double tolerance_deg, double noise_floor_deg) {
   return 0.5 * std::max(tolerance_deg, noise_floor_deg);
 }
 
-std::string unverified_note(const Verification& v, const optimize::Optimum& estimate, double tol) {
+std::string unverified_note(const Verification& v, const optimize::Optimum& estimate,
+                            double tolerance_deg) {
   const std::string last = "; the last check: ";
-  const auto sd_text = [](double sd_deg) {  // as the progress lines print sds
-    char text[32];
-    std::snprintf(text, sizeof text, "%.3f", sd_deg);
-    return std::string(text);
-  };
+  const std::string estimate_deg = format_compact(estimate.angle_deg) + " deg";
+  const std::string tolerance = "the tolerance " + format_compact(tolerance_deg) + " deg";
   switch (v.verdict) {
     case VerificationVerdict::verified:
-    case VerificationVerdict::nothing_evaluated:
       return "";
+    case VerificationVerdict::nothing_evaluated:
+      return last + "no angle was evaluated in both directions at this speed";
     case VerificationVerdict::candidate_too_far:
-      return last + "no angle within the tolerance " + format_compact(tol) +
-             " deg of the estimate " + format_compact(estimate.angle_deg) +
-             " deg was evaluated in both directions";
+      return last + "no angle within " + tolerance + " of the estimate " + estimate_deg +
+             " was evaluated in both directions";
     case VerificationVerdict::candidate_outside_window:
-      return last + "each angle evaluated within the tolerance of the estimate " +
-             format_compact(estimate.angle_deg) + " deg breaks the window";
+      return last + "each angle evaluated within " + tolerance + " of the estimate " +
+             estimate_deg + " breaks the window or the angle bounds";
     case VerificationVerdict::mismatch_too_large:
-      return last + "the mismatch over the slope at the evaluated angle nearest the estimate " +
-             format_compact(estimate.angle_deg) + " deg exceeds the tolerance " +
-             format_compact(tol) + " deg";
-    case VerificationVerdict::root_sd_too_large:
-      return last + "the root sd " + sd_text(estimate.root_sd_deg) + " deg is above the " +
-             sd_text(v.accepted_sd_deg) + " deg accepted (half " +
-             (!(2.0 * v.accepted_sd_deg > tol) ? std::string("the tolerance)")
-              : 2.0 * v.accepted_sd_deg < v.noise_floor_deg
-                  // a campaign over speeds: floor_deg given to verify()
-                  ? "the smallest noise floor of the campaign's speeds, " +
-                        sd_text(2.0 * v.accepted_sd_deg) + " deg, larger than the tolerance)"
-                  : "the noise floor " + sd_text(2.0 * v.accepted_sd_deg) +
-                        " deg, larger than the tolerance)");
+      return last + "the evaluated angle " + format_compact(v.checked_deg.value_or(0.0)) +
+             " deg nearest the estimate " + estimate_deg + " is " + format_compact(v.error_deg) +
+             " deg off by its mismatch over the slope, beyond " + tolerance;
+    case VerificationVerdict::root_sd_too_large: {
+      if (!std::isfinite(estimate.root_sd_deg))
+        return last + "the root sd is unbounded (the mismatch is flat at the estimate " +
+               estimate_deg + ")";
+      // Three decimals as the progress lines print sds, more when those would read equal.
+      const bool close = std::abs(estimate.root_sd_deg - v.accepted_sd_deg) < 5e-4;
+      const auto sd = [close](double sd_deg) { return format_fixed(sd_deg, close ? 6 : 3); };
+      std::string why = "half the tolerance";
+      if (v.floor_deg > tolerance_deg)
+        why = std::string("half the ") +
+              (v.floor_given ? "smallest noise floor of the campaign's speeds, " : "noise floor ") +
+              sd(v.floor_deg) + " deg, larger than the tolerance";
+      return last + "the root sd " + sd(estimate.root_sd_deg) + " deg is above the " +
+             sd(v.accepted_sd_deg) + " deg accepted (" + why + ")";
+    }
     case VerificationVerdict::violation_above_least:
       return last +
              "the least contact-window violation evaluated exceeds the surrogates' least "
@@ -250,7 +252,9 @@ Verification verify(const optimize::Optimum& estimate, const EvaluatedPairs& pai
                     std::optional<double> floor_deg) {
   Verification v;
   v.noise_floor_deg = noise_floor_deg(mismatch, estimate.angle_deg);
-  v.accepted_sd_deg = accepted_root_sd_deg(tol, floor_deg.value_or(v.noise_floor_deg));
+  v.floor_given = floor_deg.has_value();
+  v.floor_deg = floor_deg.value_or(v.noise_floor_deg);
+  v.accepted_sd_deg = accepted_root_sd_deg(tol, v.floor_deg);
   if (pairs.empty()) return v;
   if (!estimate.feasible)
     return verify_least_violation(v, estimate, pairs, mismatch, equalisation, tol);
@@ -302,6 +306,8 @@ Verification verify(const optimize::Optimum& estimate, const EvaluatedPairs& pai
     if (slope_N_per_deg > 0.0)
       error_deg = std::max(error_deg, std::abs(mismatch_N) / slope_N_per_deg);
   }
+  v.checked_deg = candidate;
+  v.error_deg = error_deg;
   if (!(error_deg <= tol)) {
     v.verdict = VerificationVerdict::mismatch_too_large;
   } else if (!(estimate.root_sd_deg <= v.accepted_sd_deg)) {
@@ -310,7 +316,6 @@ Verification verify(const optimize::Optimum& estimate, const EvaluatedPairs& pai
     v.verdict = VerificationVerdict::verified;
     v.angle_deg = candidate;
     v.uplifts_N = uplifts;
-    v.error_deg = error_deg;
   }
   return v;
 }

@@ -74,11 +74,17 @@ struct Verification {
   std::array<double, 2> uplifts_N{0.0, 0.0};  // evaluated there {downstream, upstream}
   // When verified: |c - estimate| or the mismatch over the slope at c (the smaller of the
   // surrogates' and the evaluated secant slope), whichever is larger (infeasible: |c - estimate|).
+  // Also set, for the angle checked, by mismatch_too_large and root_sd_too_large.
   double error_deg = 0.0;
+  // A feasible estimate's evaluated angle c that the mismatch and root sd tests examined
+  // (verified or not); none when they did not run (and for an infeasible estimate).
+  std::optional<double> checked_deg;
   double noise_floor_deg = 0.0;  // sd(noise of D) / |D'| at the estimate (0 without a nugget)
-  // max(tolerance, floor) / 2: the root sd accepted, the floor this estimate's noise floor or
-  // the floor_deg given to verify()
+  // max(tolerance, floor_deg) / 2: the root sd accepted, with floor_deg this estimate's noise
+  // floor or, floor_given, the floor_deg given to verify() (a campaign over several speeds)
   double accepted_sd_deg = 0.0;
+  double floor_deg = 0.0;
+  bool floor_given = false;
   // feasibility_uncertain: the unexplored angle where the window is most nearly met within the
   // surrogates' uncertainty (the next one to evaluate), else none.
   std::optional<double> explore_deg;
@@ -93,9 +99,8 @@ double accepted_root_sd_deg(double tolerance_deg, double noise_floor_deg);
 
 // What an unverified stop adds to its sentence about its last check (v of estimate): why that
 // check did not verify, with its numbers, e.g. "; the last check: the root sd 0.047 deg is above
-// the 0.038 deg accepted (half the noise floor 0.077 deg, larger than the tolerance)"; the
-// feasibility_uncertain verdict gives feasibility_uncertain_note(); empty when v is verified or
-// nothing was evaluated.
+// the 0.039 deg accepted (half the noise floor 0.077 deg, larger than the tolerance)"; the
+// feasibility_uncertain verdict gives feasibility_uncertain_note(); empty when v is verified.
 std::string unverified_note(const Verification& v, const optimize::Optimum& estimate,
                             double tolerance_deg);
 

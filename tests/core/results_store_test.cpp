@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 #include <sqlite3.h>
+#include <sys/stat.h>
 
 #include <cmath>
 #include <filesystem>
@@ -388,6 +389,24 @@ TEST(ResultsStore, RefuseForeignFileReadsOnlyAndPassesStoresAndNewFiles) {
             std::string::npos)
       << message;
   EXPECT_EQ(test_support::read_text(text), "SQLite format");
+
+  // Another program's file in WAL mode: refused without leaving -wal and -shm files beside it.
+  const std::string wal = dir.file("wal.db");
+  RawDb(wal).exec("PRAGMA journal_mode = WAL; CREATE TABLE things (x)");
+  ASSERT_FALSE(std::filesystem::exists(wal + "-wal"));  // removed when its writer closed it
+  message = error_of([&] { ResultsStore::refuse_foreign_file(wal); });
+  EXPECT_NE(message.find("an SQLite database but not a pantopt results store"), std::string::npos)
+      << message;
+  EXPECT_FALSE(std::filesystem::exists(wal + "-wal"));
+  EXPECT_FALSE(std::filesystem::exists(wal + "-shm"));
+  // A folder and a FIFO are refused as the constructor refuses them (a FIFO would block it).
+  std::filesystem::create_directory(dir.file("folder.db"));
+  EXPECT_NE(
+      error_of([&] { ResultsStore::refuse_foreign_file(dir.file("folder.db")); }).find("folder.db"),
+      std::string::npos);
+  ASSERT_EQ(::mkfifo(dir.file("fifo.db").c_str(), 0600), 0);
+  EXPECT_NE(error_of([&] { ResultsStore::refuse_foreign_file(dir.file("fifo.db")); }).find("FIFO"),
+            std::string::npos);
 
   const std::string study = dir.file("study.db");
   { ResultsStore store(study); }

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 #include "support/analytic_surrogate.hpp"
 
@@ -114,6 +115,12 @@ TEST(Verification, AnEvaluatedMismatchOverTheSlopeAboveToleranceIsRejected) {
       verify(estimate_at(5.0, 0.01), lines.pair_at(5.0, 0.6), mismatch, open_window(), kTol);
   EXPECT_EQ(v.verdict, VerificationVerdict::mismatch_too_large);
   EXPECT_FALSE(v.verified());
+  ASSERT_TRUE(v.checked_deg.has_value());
+  EXPECT_EQ(*v.checked_deg, 5.0);
+  EXPECT_NEAR(v.error_deg, 0.1, 1e-9);
+  EXPECT_EQ(unverified_note(v, estimate_at(5.0, 0.01), kTol),
+            "; the last check: the evaluated angle 5 deg nearest the estimate 5 deg is 0.1 deg off "
+            "by its mismatch over the slope, beyond the tolerance 0.05 deg");
   // 0.29 N / 6 = 0.048 deg is still accepted.
   const auto close =
       verify(estimate_at(5.0, 0.01), lines.pair_at(5.0, 0.29), mismatch, open_window(), kTol);
@@ -145,6 +152,17 @@ TEST(Verification, ARootSdAboveHalfTheToleranceIsRejected) {
   EXPECT_EQ(unverified_note(v, estimate_at(5.0, 0.026), kTol),
             "; the last check: the root sd 0.026 deg is above the 0.025 deg accepted (half the "
             "tolerance)");
+  // Six decimals when three would read alike; an unbounded sd (a flat mismatch) in words.
+  EXPECT_EQ(unverified_note(v, estimate_at(5.0, 0.0251), kTol),
+            "; the last check: the root sd 0.025100 deg is above the 0.025000 deg accepted (half "
+            "the tolerance)");
+  EXPECT_EQ(unverified_note(v, estimate_at(5.0, std::numeric_limits<double>::infinity()), kTol),
+            "; the last check: the root sd is unbounded (the mismatch is flat at the estimate 5 "
+            "deg)");
+  // Nothing evaluated in both directions at this speed.
+  EXPECT_EQ(unverified_note(verify(estimate_at(5.0, 0.01), {}, mismatch, open_window(), kTol),
+                            estimate_at(5.0, 0.01), kTol),
+            "; the last check: no angle was evaluated in both directions at this speed");
   EXPECT_TRUE(verify(estimate_at(5.0, 0.025), lines.pair_at(5.0), mismatch, open_window(), kTol)
                   .verified());
 }

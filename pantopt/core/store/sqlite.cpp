@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <cstdio>
+#include <vector>
 
 #include "pantopt/core/error.hpp"
 #include "pantopt/core/input_file.hpp"
@@ -45,11 +46,14 @@ std::string file_uri(const std::string& path, const std::string& query) {
 
 }  // namespace
 
-Database::Database(const std::string& path, int busy_timeout_ms, ReadOnly)
+Database::Database(const std::string& path, int busy_timeout_ms, ReadOnly mode)
     : path_(path), read_only_(true) {
   check_regular_if_present(path, "results store");  // SQLite's read-only open blocks on a FIFO
   constexpr int flags = SQLITE_OPEN_READONLY | SQLITE_OPEN_URI;
-  for (const char* query : {"mode=ro", "mode=ro&immutable=1"}) {
+  const std::vector<const char*> queries =
+      mode.immutable ? std::vector<const char*>{"mode=ro&immutable=1"}
+                     : std::vector<const char*>{"mode=ro", "mode=ro&immutable=1"};
+  for (const char* query : queries) {
     sqlite3* raw = nullptr;
     const int rc = sqlite3_open_v2(file_uri(path, query).c_str(), &raw, flags, nullptr);
     db_.reset(raw);

@@ -30,7 +30,11 @@ class Database {
   Database(const std::string& path, int busy_timeout_ms);
   // Opens an existing file read-only (SQLITE_OPEN_READONLY, URI mode=ro); when SQLite cannot
   // read it so (a WAL file whose -shm cannot be created in a read-only folder), as immutable.
-  struct ReadOnly {};
+  // With `immutable`, as immutable only: SQLite then makes no -wal or -shm file beside it (for a
+  // file with no -wal, whose main file holds every commit).
+  struct ReadOnly {
+    bool immutable = false;
+  };
   Database(const std::string& path, int busy_timeout_ms, ReadOnly);
   bool read_only() const { return read_only_; }
 
