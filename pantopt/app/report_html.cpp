@@ -118,7 +118,9 @@ struct Range {
   }
 };
 
-// One series of a plot: its data file and the `plot` clause using it.
+// One series of a plot: its data file and the `plot` clause using it. Empty data: the series
+// draws the file an earlier series of the plot wrote (other columns of it), or, when none did,
+// nothing (e.g. no failed evaluation).
 struct Series {
   std::string file;
   std::string data;
@@ -130,7 +132,8 @@ class PlotBuilder {
   explicit PlotBuilder(std::string id) { plot_.id = std::move(id); }
   void set(const std::string& line) { setup_ += line + "\n"; }
   void add(const Series& series) {
-    if (series.data.empty()) return;
+    const auto written = plot_.data.find(series.file);
+    if (series.data.empty() && (written == plot_.data.end() || written->second.empty())) return;
     plot_.data[series.file] += series.data;
     clauses_.push_back(gnuplot_quoted(series.file) + " " + series.clause);
   }

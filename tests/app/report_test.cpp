@@ -126,14 +126,16 @@ void expect_plot_with_data(const std::string& dom, const std::string& id) {
   const int series = std::stoi(m[1]);
   EXPECT_GE(series, 2) << id;
   // A series is drawn as a group: with a title, its key sample plus its data (2 or more
-  // paths or point symbols); without one (labels), its texts.
+  // paths, subpaths or point symbols: a line's key sample and data are one path of two or more
+  // subpaths, "M... L... M... L..."); without one (labels), its texts.
   for (int k = 1; k <= series; ++k) {
     const std::string group = "id=\"" + id + "-gnuplot_plot_" + std::to_string(k) + "\"";
     const auto at = fig.find(group);
     ASSERT_NE(at, std::string::npos) << id << ": series " << k << " not drawn";
     const auto next = fig.find("-gnuplot_plot_", at + group.size());
     const std::string body = fig.substr(at, next == std::string::npos ? next : next - at);
-    const std::size_t drawn = count(body, "<path") + count(body, "<use") + count(body, "<polygon");
+    const std::size_t drawn =
+        count(body, "<path") + count(body, " M") + count(body, "<use") + count(body, "<polygon");
     const bool titled = body.find("<title>gnuplot_plot_") == std::string::npos;  // notitle
     EXPECT_TRUE(titled ? drawn >= 2 : count(body, "<text") >= 1)
         << id << ": series " << k << " is empty:\n"
@@ -231,7 +233,10 @@ TEST(Report, PaperCampaignRendersInHeadlessChromiumWithEveryPlotAndNoConsoleErro
         << d;
     EXPECT_NE(fig.find("verification point"), std::string::npos) << d;
     EXPECT_NE(fig.find("window - static uplift (30 to 100 N)"), std::string::npos) << d;
+    // The mean line reuses the band's data file: drawn too, in the key (and data-series).
+    EXPECT_NE(fig.find("<title>surrogate mean</title>"), std::string::npos) << d;
   }
+  EXPECT_NE(figure(r.dom, "plot-mismatch-350").find("<title>mean of D</title>"), std::string::npos);
   // The answer and the tables.
   EXPECT_NE(r.dom.find("verified</span> at the evaluated angle"), std::string::npos);
   EXPECT_EQ(table_rows(r.dom, "ok").size(), static_cast<std::size_t>(evaluations));
@@ -333,6 +338,12 @@ TEST(Report, ACampaignOverSpeedsShowsTheAngleAndTheWindowOverSpeed) {
     expect_plot_with_data(html, id);
   // Both campaign speeds on the angle plot (pt 7 per campaign speed, plus the key).
   EXPECT_EQ(count(figure(html, "plot-speed-angle"), "#plot-speed-angle-gpPt6'"), 3u);
+  // The series that draw other columns of a file an earlier series wrote are drawn too.
+  EXPECT_NE(figure(html, "plot-speed-angle").find("<title>x*</title>"), std::string::npos);
+  for (const char* key : {"static uplift", "contact at x*, upstream"})
+    EXPECT_NE(figure(html, "plot-speed-window").find("<title>" + std::string(key) + "</title>"),
+              std::string::npos)
+        << key;
 }
 
 TEST(Report, MissingGnuplotStoreOrCampaignAreClearErrors) {
