@@ -49,7 +49,8 @@ void add_study_options(CLI::App& command, StudyOptions& options) {
       ->capture_default_str();
   command
       .add_option("--speed", options.speed_kmh,
-                  "Train speed in km/h (default: the campaign's when it has one, else the paper's)")
+                  "Train speed in km/h (default: the campaign's when it has one, else the one "
+                  "speed of the stored evaluations, else the paper's 350; needed with several)")
       ->check(speed_number())
       ->capture_default_str();
 }
@@ -106,7 +107,21 @@ StudyProblem study_problem(const ResultsStore& store, const StudyOptions& option
                 << "): their evaluations are fitted together, under the paper's default problem; "
                    "give --campaign NAME for one campaign's evaluations and problem\n";
   }
-  if (!record || !holds_campaign_file(*record)) return result;
+  if (!record || !holds_campaign_file(*record)) {
+    // No campaign file says the speeds: those of the evaluations fitted (the paper's when there
+    // are none), so that a store of several speeds needs --speed as such a campaign does, instead
+    // of answering at 350 km/h where nothing may have been evaluated.
+    EvaluationFilter filter;
+    filter.ok_only = true;
+    if (record && !options.campaign.empty()) filter.campaign_id = record->id;
+    const std::vector<double> stored = store.speeds_kmh(filter);
+    if (!stored.empty()) {
+      result.problem.speeds_kmh = stored;
+      result.speeds_evaluated = true;
+      result.store_path = store.path();
+    }
+    return result;
+  }
 
   const std::string file = "campaign '" + record->name + "' (stored in " + store.path() + ")";
   doe::CampaignSpec spec;
@@ -134,7 +149,10 @@ double study_speed_kmh(const StudyProblem& problem, const StudyOptions& options)
   std::ostringstream text;
   for (double v : speeds) text << (text.tellp() > 0 ? ", " : "") << format_compact(v);
   // A usage error (exit status 2), as a missing required option is: this store needs --speed.
-  throw CLI::ValidationError("--speed", problem.source + " has several speeds (" + text.str() +
+  const std::string several = problem.speeds_evaluated
+                                  ? "the evaluations in " + problem.store_path + " are at"
+                                  : problem.source + " has";
+  throw CLI::ValidationError("--speed", several + " several speeds (" + text.str() +
                                             " km/h): give the one to use with --speed");
 }
 

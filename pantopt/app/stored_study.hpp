@@ -6,7 +6,8 @@
 // Which campaign's problem applies (study_problem()): the campaign named by --campaign, or,
 // without --campaign, the store's only campaign; in both cases only when its stored text is a
 // campaign file (written by `pantopt run`). Imported tables have none, and a store holding
-// several campaigns without --campaign mixes them: the paper's defaults apply then.
+// several campaigns without --campaign mixes them: the paper's defaults apply then, but for the
+// speeds, which are those of the evaluations fitted (so a store of several speeds needs --speed).
 //
 // Example:
 //   #include <CLI/CLI.hpp>
@@ -70,6 +71,10 @@ void note_given_options(const CLI::App& command, StudyOptions& options);
 // The problem a fit or an optimisation answers, before command-line overrides.
 struct StudyProblem {
   std::string source = "defaults";  // or "campaign NAME"
+  // problem.speeds_kmh are the distinct speeds of the evaluations fitted (no campaign file), in
+  // the store named; else the campaign's, or the paper's 350 km/h (nothing evaluated).
+  bool speeds_evaluated = false;
+  std::string store_path;
   std::optional<std::string> campaign;
   // Angle bounds, speeds, static uplift, window, air density: the campaign's, or the paper's case
   // (one speed).
@@ -82,7 +87,8 @@ struct StudyProblem {
 // reads as one.
 StudyProblem study_problem(const ResultsStore& store, const StudyOptions& options);
 
-// --speed when given; else the campaign's speed when it has one; else the paper's 350 km/h.
+// --speed when given; else the campaign's speed when it has one, or the evaluations' one speed
+// (no campaign file); else the paper's 350 km/h (nothing evaluated).
 // Throws pantopt::Error when the campaign has several speeds and --speed was not given.
 double study_speed_kmh(const StudyProblem& problem, const StudyOptions& options);
 

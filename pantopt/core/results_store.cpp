@@ -316,21 +316,47 @@ WHERE e.campaign_id = :campaign_id AND e.point_key = :point_key
   return read_evaluation(select, path());
 }
 
-std::vector<StoredEvaluation> ResultsStore::evaluations(const EvaluationFilter& filter) const {
-  std::string sql = std::string(kSelectEvaluation) + "WHERE 1";
+namespace {
+
+// " WHERE ..." of the rows of evaluations `e` that `filter` selects, with bind_filter() to bind
+// its values.
+std::string filter_clause(const EvaluationFilter& filter) {
+  std::string sql = " WHERE 1";
   if (filter.campaign_id) sql += " AND e.campaign_id = :campaign_id";
   if (filter.speed_kmh)
     sql += " AND abs(e.speed_kmh - :speed_kmh) <= " + format_full_precision(kSpeedToleranceKmh);
   if (filter.fingerprint) sql += " AND e.fingerprint = :fingerprint";
   if (filter.ok_only) sql += " AND e.status = 'ok' AND e.uplift_N IS NOT NULL";
-  sql += " ORDER BY e.id";
-  store::Statement select(impl_->db, sql);
-  if (filter.campaign_id) select.bind(":campaign_id", *filter.campaign_id);
-  if (filter.speed_kmh) select.bind(":speed_kmh", *filter.speed_kmh);
-  if (filter.fingerprint) select.bind(":fingerprint", *filter.fingerprint);
+  return sql;
+}
+
+void bind_filter(store::Statement& statement, const EvaluationFilter& filter) {
+  if (filter.campaign_id) statement.bind(":campaign_id", *filter.campaign_id);
+  if (filter.speed_kmh) statement.bind(":speed_kmh", *filter.speed_kmh);
+  if (filter.fingerprint) statement.bind(":fingerprint", *filter.fingerprint);
+}
+
+}  // namespace
+
+std::vector<StoredEvaluation> ResultsStore::evaluations(const EvaluationFilter& filter) const {
+  store::Statement select(
+      impl_->db, std::string(kSelectEvaluation) + filter_clause(filter) + " ORDER BY e.id");
+  bind_filter(select, filter);
   std::vector<StoredEvaluation> result;
   while (select.step("reading evaluations")) result.push_back(read_evaluation(select, path()));
   return result;
+}
+
+std::vector<double> ResultsStore::speeds_kmh(const EvaluationFilter& filter) const {
+  store::Statement select(impl_->db, "SELECT DISTINCT e.speed_kmh FROM evaluations e" +
+                                         filter_clause(filter) + " ORDER BY e.speed_kmh");
+  bind_filter(select, filter);
+  std::vector<double> speeds;
+  while (select.step("reading the stored speeds")) {
+    const double speed = select.real(0);
+    if (speeds.empty() || !same_speed(speeds.back(), speed)) speeds.push_back(speed);
+  }
+  return speeds;
 }
 
 std::int64_t ResultsStore::record_fit(std::optional<std::int64_t> campaign_id,

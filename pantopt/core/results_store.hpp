@@ -112,6 +112,9 @@ class ResultsStore {
                                                   const std::string& fingerprint,
                                                   const DesignPoint& point) const;
   std::vector<StoredEvaluation> evaluations(const EvaluationFilter& filter) const;
+  // The distinct speeds (km/h, ascending; within kSpeedToleranceKmh one) of the rows `filter`
+  // selects, read without the rows themselves.
+  std::vector<double> speeds_kmh(const EvaluationFilter& filter) const;
 
   // Fits and optima as JSON documents, for the record (what was fitted, on which rows, when).
   std::int64_t record_fit(std::optional<std::int64_t> campaign_id, const std::string& direction,

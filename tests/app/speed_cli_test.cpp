@@ -248,6 +248,16 @@ TEST(SpeedCli, TwoStoredSpeedsGiveOneModelOverAngleAndSpeed) {
       << at_400.result.err;
   EXPECT_FALSE(
       optimize(work, {"--store", "partial.db", "--speed", "340"}).document.at("extrapolated"));
+  // An imported table keeps no campaign file, but its evaluations' speeds are the defaults: with
+  // several of them --speed is needed (it answered at the paper's 350 km/h, never evaluated).
+  for (const std::string command : {"optimize", "fit", "predict"}) {
+    const CliResult no_speed = work.run({command, "--store", "partial.db"});
+    EXPECT_EQ(no_speed.exit_status, 2) << command << ": " << no_speed.out;
+    EXPECT_NE(no_speed.err.find("the evaluations in partial.db are at several speeds (300, 380, "
+                                "420 km/h): give the one to use with --speed"),
+              std::string::npos)
+        << no_speed.err;
+  }
 
   // With a nugget the answer names the noise's shape: the campaign's noise_over_speed
   // (coefficient), or --noise-over-speed.
@@ -460,6 +470,17 @@ TEST(SpeedCli, ImportedTablesKeepTheDefaults) {
   const json result = optimize(work, {"--store", "study.db"}).document;
   EXPECT_FALSE(result.contains("problem_source"));
   EXPECT_DOUBLE_EQ(result.at("static_uplift_N").get<double>(), 80.0);
+  EXPECT_DOUBLE_EQ(result.at("speed_kmh").get<double>(), 350.0);  // the paper's rows' one speed
+
+  // Rows at one other speed: that speed is the default, not the paper's 350 km/h.
+  work.write("at300.csv",
+             "angle_deg,direction,speed_kmh,uplift_N\n-17,downstream,300,-33\n0,downstream,300,"
+             "7.8\n17,downstream,300,97\n-17,upstream,300,149\n0,upstream,300,60\n17,upstream,"
+             "300,19\n");
+  ASSERT_EQ(work.run({"import", "--store", "at300.db", "at300.csv"}).exit_status, 0);
+  const json at300 = optimize(work, {"--store", "at300.db"}).document;
+  ASSERT_TRUE(at300.is_object());
+  EXPECT_DOUBLE_EQ(at300.at("speed_kmh").get<double>(), 300.0);
 }
 
 }  // namespace
