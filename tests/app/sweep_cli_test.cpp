@@ -100,6 +100,11 @@ TEST(SweepCli, OneAnswerPerSpeedAsOptimizeGivesIt) {
   EXPECT_EQ(lines[0].find("300 km/h: angle "), 0u) << text.out;
   EXPECT_EQ(lines[1].find("350 km/h: angle "), 0u) << text.out;
   EXPECT_EQ(lines[2].find("400 km/h: angle "), 0u) << text.out;
+  // A speed between whole km/h is printed as given (it read "300 km/h" and "301 km/h").
+  const CliResult between = work.run({"sweep", "--store", "paper-350.db", "--speeds", "300.5"});
+  EXPECT_EQ(between.out.find("300.5 km/h: angle "), 0u) << between.out;
+  const CliResult optimum = work.run({"optimize", "--store", "paper-350.db", "--speed", "300.6"});
+  EXPECT_NE(optimum.out.find(" deg) at 300.6 km/h\n"), std::string::npos) << optimum.out;
   EXPECT_NE(text.out.find("  problem: campaign paper-350"), std::string::npos) << text.out;
   EXPECT_NE(text.out.find("  assumption: uplift coefficient U/q independent of speed"),
             std::string::npos)
