@@ -73,9 +73,12 @@ std::vector<double> parse_plausible_grid(const std::string& text, const Plausibl
   } catch (const Error& e) {
     throw bad(e.what());
   }
-  for (double v : values) {
-    const std::string out_of_range = grid.out_of_range(v);
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    const std::string out_of_range = grid.out_of_range(values[i]);
     if (!out_of_range.empty()) throw bad(grid.value + " " + out_of_range);
+    for (std::size_t j = 0; j < i; ++j)
+      if (values[j] == values[i])  // a list's; a MIN:MAX:STEP grid never repeats one
+        throw bad(format_compact(values[i]) + " is given twice");
   }
   return values;
 }

@@ -58,8 +58,8 @@ struct PlausibleGrid {
 };
 
 // The grid's values; throws pantopt::Error "'TEXT': <reason>; expected <grid.expected>" (the text
-// quoted by core's quoted_value()) for a text that is no grid, has too many values or an
-// implausible one, to be prefixed with the option's name (parsed_by does so).
+// quoted by core's quoted_value()) for a text that is no grid, has too many values, an
+// implausible one or one given twice, to be prefixed with the option's name (parsed_by does so).
 std::vector<double> parse_plausible_grid(const std::string& text, const PlausibleGrid& grid);
 
 }  // namespace pantopt::app

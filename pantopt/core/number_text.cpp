@@ -1,5 +1,6 @@
 #include "pantopt/core/number_text.hpp"
 
+#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -9,6 +10,11 @@
 namespace pantopt {
 
 std::optional<double> parse_finite_number(const std::string& text) {
+  // std::stod also skips leading white space and reads hexadecimal ("0x15E", "0x1p3"): neither
+  // is a decimal number as typed ("350 " was refused while " 350" was not).
+  if (text.empty() || std::isspace(static_cast<unsigned char>(text.front())) ||
+      text.find_first_of("xX") != std::string::npos)
+    return std::nullopt;
   std::size_t used = 0;
   double value = 0.0;
   try {

@@ -42,7 +42,7 @@ std::vector<double> parse_number_list(const std::string& text, std::size_t max_c
     // MAX itself when the last value misses it by rounding only: relative to the numbers' size,
     // and below half a step, so that a step far beyond the range never moves MIN onto MAX.
     const double rounding = std::min(0.5 * step, 1e-9 * std::max({std::abs(lo), std::abs(hi)}));
-    if (std::abs(values.back() - hi) <= rounding) values.back() = hi;
+    if (n > 1 && std::abs(values.back() - hi) <= rounding) values.back() = hi;  // never MIN
     return values;
   }
   const auto parts = split_list(text, ',');

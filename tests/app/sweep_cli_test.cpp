@@ -103,6 +103,13 @@ TEST(SweepCli, OneAnswerPerSpeedAsOptimizeGivesIt) {
   // A speed between whole km/h is printed as given (it read "300 km/h" and "301 km/h").
   const CliResult between = work.run({"sweep", "--store", "paper-350.db", "--speeds", "300.5"});
   EXPECT_EQ(between.out.find("300.5 km/h: angle "), 0u) << between.out;
+  // A grid of one value is MIN, not MAX (the snap of the last value onto MAX moved it).
+  const CliResult one =
+      work.run({"sweep", "--store", "paper-350.db", "--speeds", "349.9999999:350:1", "--csv"});
+  ASSERT_EQ(one.exit_status, 0) << one.err;
+  const auto csv_lines = split_lines(one.out);
+  ASSERT_EQ(csv_lines.size(), 2u) << one.out;
+  EXPECT_EQ(csv_lines[1].rfind("349.9999999,", 0), 0u) << one.out;
   const CliResult optimum = work.run({"optimize", "--store", "paper-350.db", "--speed", "300.6"});
   EXPECT_NE(optimum.out.find(" deg) at 300.6 km/h\n"), std::string::npos) << optimum.out;
   EXPECT_NE(text.out.find("  problem: campaign paper-350"), std::string::npos) << text.out;
