@@ -1,6 +1,5 @@
 #include "pantopt/core/number_text.hpp"
 
-#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -10,19 +9,20 @@
 namespace pantopt {
 
 std::optional<double> parse_finite_number(const std::string& text) {
-  // std::stod also skips leading white space and reads hexadecimal ("0x15E", "0x1p3"): neither
-  // is a decimal number as typed ("350 " was refused while " 350" was not).
-  if (text.empty() || std::isspace(static_cast<unsigned char>(text.front())) ||
-      text.find_first_of("xX") != std::string::npos)
+  // Blanks around the number are allowed on both sides ("300, 350" as a list); std::stod alone
+  // skipped them before it only, and read hexadecimal ("0x15E", "0x1p3"), no decimal as typed.
+  const auto first = text.find_first_not_of(" \t");
+  if (first == std::string::npos || text.find_first_of("xX") != std::string::npos)
     return std::nullopt;
+  const std::string number = text.substr(first, text.find_last_not_of(" \t") + 1 - first);
   std::size_t used = 0;
   double value = 0.0;
   try {
-    value = std::stod(text, &used);
+    value = std::stod(number, &used);
   } catch (const std::exception&) {
     return std::nullopt;
   }
-  if (used != text.size() || !std::isfinite(value)) return std::nullopt;
+  if (used != number.size() || !std::isfinite(value)) return std::nullopt;
   return value;
 }
 

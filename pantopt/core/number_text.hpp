@@ -1,6 +1,6 @@
 // Numbers as short text, both ways.
-// parse_finite_number: the whole of `text` as a finite decimal double, or nothing ("12abc", "",
-// "nan", "1e999", " 350", "0x15E" give nothing). For command-line values and short settings, where std::stod alone would
+// parse_finite_number: the whole of `text`, blanks around it aside, as a finite decimal double,
+// or nothing ("12abc", "", "nan", "1e999", "0x15E" give nothing; " 350 " gives 350). For command-line values and short settings, where std::stod alone would
 // accept a number followed by garbage or throw.
 //
 // Example:

@@ -157,12 +157,11 @@ TEST(ArgumentsCli, ImplausibleValuesAreUsageErrorsNamingOptionAndValue) {
        "--nugget: unknown nugget setting 'NaN'"},
       {{"predict", "--store", "study.db", "--nugget", "-1"},
        "--nugget: the fixed nugget must be a finite number >= 0, got -1"},
-      // A list repeating a value (a sweep printed and recorded that speed twice), and numbers
-      // that are not decimals as typed (std::stod skipped leading blanks and read hexadecimal).
+      // A list repeating a value (a sweep printed and recorded that speed twice), and a number
+      // that is not a decimal as typed (std::stod read hexadecimal).
       {{"sweep", "--store", "study.db", "--speeds", "300,350,300"},
        "--speeds: '300,350,300': 300 is given twice"},
       {{"predict", "--store", "study.db", "--angles", "0,5,0"}, "--angles: '0,5,0': 0 is given"},
-      {{"sweep", "--store", "study.db", "--speeds", " 350"}, "' 350' is not a number"},
       {{"optimize", "--store", "study.db", "--speed", "0x15E"}, "'0x15E' is not a number"},
   };
   for (const auto& c : cases) {

@@ -103,6 +103,11 @@ TEST(SweepCli, OneAnswerPerSpeedAsOptimizeGivesIt) {
   // A speed between whole km/h is printed as given (it read "300 km/h" and "301 km/h").
   const CliResult between = work.run({"sweep", "--store", "paper-350.db", "--speeds", "300.5"});
   EXPECT_EQ(between.out.find("300.5 km/h: angle "), 0u) << between.out;
+  // Blanks around the numbers of a list are allowed on both sides.
+  const CliResult blanks =
+      work.run({"sweep", "--store", "paper-350.db", "--speeds", "300, 350 ,400 ", "--csv"});
+  ASSERT_EQ(blanks.exit_status, 0) << blanks.err;
+  EXPECT_EQ(split_lines(blanks.out).size(), 4u) << blanks.out;
   // A grid of one value is MIN, not MAX (the snap of the last value onto MAX moved it).
   const CliResult one =
       work.run({"sweep", "--store", "paper-350.db", "--speeds", "349.9999999:350:1", "--csv"});
