@@ -89,7 +89,7 @@ void add_eval_command(CLI::App& app, int& exit_status) {
         }
       });
   command->add_option("--speed", options->speed_kmh, "Train speed in km/h")
-      ->check(speed_number())
+      ->transform(speed_number())
       ->capture_default_str();
   command->add_option("--parameters", options->parameters_path,
                       "Model parameter file (default: the committed calibrated set)");

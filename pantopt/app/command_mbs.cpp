@@ -36,7 +36,7 @@ void add_mbs_command(CLI::App& app, int& exit_status) {
   auto* height = command
                      ->add_option("--height", options->height_m,
                                   "Contact height above the base in m (default: working height)")
-                     ->check(positive_number());
+                     ->transform(positive_number());
   command->add_flag("--json", options->json, "Print one JSON object");
   command->callback([options, height, &exit_status] {
     const std::string geometry = options->geometry_path.empty()

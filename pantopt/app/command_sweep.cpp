@@ -95,7 +95,8 @@ void print_text(std::ostream& out, const std::vector<SweepRow>& rows) {
   for (const auto& row : rows) {
     const auto& o = row.answer.optimum;
     std::ostringstream line;
-    line << format_compact(row.answer.speed_kmh) << " km/h: " << std::fixed << std::setprecision(3);
+    line << format_round_trip(row.answer.speed_kmh) << " km/h: " << std::fixed
+         << std::setprecision(3);
     if (o.feasible)
       line << "angle " << o.angle_deg << " deg (sd " << o.root_sd_deg << " deg)";
     else

@@ -1,24 +1,36 @@
 #include "pantopt/app/number_checks.hpp"
 
+#include <cmath>
 #include <limits>
 #include <string>
 
 #include "pantopt/core/design_point.hpp"
 #include "pantopt/core/number_text.hpp"
+#include "pantopt/core/speed.hpp"
 #include "pantopt/core/speed_table.hpp"
 #include "pantopt/core/terminal_text.hpp"
 
 namespace pantopt::app {
 namespace {
 
+// Blanks around a number are allowed (parse_finite_number); CLI11's own conversion of the text to
+// a double that follows the check refuses trailing ones, so the check passes it on without them
+// (options take these checks with transform(), which keeps the change; check() drops it).
+void trim_blanks(std::string& text) {
+  const auto first = text.find_first_not_of(" \t");
+  text = first == std::string::npos ? std::string()
+                                    : text.substr(first, text.find_last_not_of(" \t") + 1 - first);
+}
+
 // A finite number above `lower` (or at it, unless strict) and at most `upper`, which
 // `description` says ("positive", "from 0 to 10").
 CLI::Validator number_within(double lower, bool strict, double upper,
                              const std::string& description) {
   return CLI::Validator(
-      [=](const std::string& text) {
+      [=](std::string& text) {
         const auto value = parse_finite_number(text);
         if (!value) return quoted_value(text) + " is not a number";
+        trim_blanks(text);
         if (!(strict ? *value > lower : *value >= lower) || !(*value <= upper))
           return quoted_value(text) + " must be " + description;
         return std::string();
@@ -54,9 +66,10 @@ CLI::Validator campaign_name() {
 
 CLI::Validator speed_number() {
   return CLI::Validator(
-      [](const std::string& text) {
+      [](std::string& text) {
         const auto value = parse_finite_number(text);
         if (!value) return quoted_value(text) + " is not a number";
+        trim_blanks(text);
         const std::string out_of_range = speed_out_of_range(*value);
         return out_of_range.empty() ? out_of_range : "the speed " + out_of_range;
       },
@@ -76,9 +89,13 @@ std::vector<double> parse_plausible_grid(const std::string& text, const Plausibl
   for (std::size_t i = 0; i < values.size(); ++i) {
     const std::string out_of_range = grid.out_of_range(values[i]);
     if (!out_of_range.empty()) throw bad(grid.value + " " + out_of_range);
+    // A list's (a MIN:MAX:STEP grid never repeats one); within 1e-6 one value, as the store
+    // takes speeds within kSpeedToleranceKmh for one.
     for (std::size_t j = 0; j < i; ++j)
-      if (values[j] == values[i])  // a list's; a MIN:MAX:STEP grid never repeats one
-        throw bad(format_compact(values[i]) + " is given twice");
+      if (std::abs(values[j] - values[i]) <= kSpeedToleranceKmh)
+        throw bad(values[j] == values[i] ? format_round_trip(values[j]) + " is given twice"
+                                         : format_round_trip(values[i]) + " repeats " +
+                                               format_round_trip(values[j]) + " (within 1e-06)");
   }
   return values;
 }

@@ -1,15 +1,17 @@
 // Validators for CLI options with a one-line reason: numbers (CLI11's own PositiveNumber and
 // NonNegativeNumber print the largest double in full), speeds, and text checked by its own
 // parser (parsed_by); and the grids of plausible values that sweep's --speeds and predict's
-// --angles give (parse_plausible_grid).
+// --angles give (parse_plausible_grid). The number validators allow blanks around the number
+// and pass it on without them: give them with transform() (check() drops the change, and CLI11's
+// conversion to double then refuses a trailing blank).
 //
 // Example:
 //   #include "pantopt/core/design_point.hpp"
 //   CLI::App app{"pantopt"};
 //   double tolerance_deg = 0.05;
-//   app.add_option("--tolerance", tolerance_deg)->check(positive_number());
+//   app.add_option("--tolerance", tolerance_deg)->transform(positive_number());
 //   double robust_k = 0.0;
-//   app.add_option("--robust", robust_k)->check(number_from_to(0.0, 10.0));
+//   app.add_option("--robust", robust_k)->transform(number_from_to(0.0, 10.0));
 //   const PlausibleGrid angles{"angles", "an angle", angle_out_of_range, 1000, "e.g. -5,0,5"};
 //   std::vector<double> grid = parse_plausible_grid("-1:1:0.5", angles);  // -1 .. 1, 5 values
 #pragma once

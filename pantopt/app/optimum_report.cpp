@@ -57,11 +57,11 @@ void print_optimum(std::ostream& out, const optimize::Optimum& optimum, double s
   out << std::fixed << std::setprecision(3);
   if (optimum.feasible)
     out << "optimal baffle angle " << optimum.angle_deg << " deg (sd " << optimum.root_sd_deg
-        << " deg) at " << format_compact(speed_kmh) << " km/h\n";
+        << " deg) at " << format_round_trip(speed_kmh) << " km/h\n";
   else
     out << "INFEASIBLE: no baffle angle keeps both directions inside the window; least-violating "
            "angle "
-        << optimum.angle_deg << " deg at " << format_compact(speed_kmh) << " km/h\n";
+        << optimum.angle_deg << " deg at " << format_round_trip(speed_kmh) << " km/h\n";
   out << std::setprecision(2);
   out << "  window " << optimum.window.min_N << " - " << optimum.window.max_N << " N"
       << (optimum.window.extrapolated ? " (extrapolated beyond the speeds it is given for)" : "")

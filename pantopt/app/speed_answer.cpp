@@ -66,7 +66,8 @@ void add_speed_model_options(CLI::App& command, ProblemOptions& options) {
                   "campaign's air_density_kg_m3, else 1.225), from " +
                       format_compact(pantograph::kMinAirDensity_kg_m3) + " to " +
                       format_compact(pantograph::kMaxAirDensity_kg_m3))
-      ->check(number_from_to(pantograph::kMinAirDensity_kg_m3, pantograph::kMaxAirDensity_kg_m3))
+      ->transform(
+          number_from_to(pantograph::kMinAirDensity_kg_m3, pantograph::kMaxAirDensity_kg_m3))
       ->capture_default_str();
   command
       .add_option("--noise-over-speed", options.noise_over_speed,
@@ -105,7 +106,7 @@ void add_problem_options(CLI::App& command, ProblemOptions& options) {
                   "Hold mean contact +/- K predictive sd inside the window in each direction, "
                   "K from 0 to " +
                       format_compact(kMaxRobustK) + " (default 0: the mean)")
-      ->check(number_from_to(0.0, kMaxRobustK))
+      ->transform(number_from_to(0.0, kMaxRobustK))
       ->capture_default_str();
 }
 

@@ -51,7 +51,7 @@ void add_study_options(CLI::App& command, StudyOptions& options) {
       .add_option("--speed", options.speed_kmh,
                   "Train speed in km/h (default: the campaign's when it has one, else the one "
                   "speed of the stored evaluations, else the paper's 350; needed with several)")
-      ->check(speed_number())
+      ->transform(speed_number())
       ->capture_default_str();
 }
 
@@ -104,8 +104,9 @@ StudyProblem study_problem(const ResultsStore& store, const StudyOptions& option
     if (all.size() > 1)
       std::cerr << "pantopt: warning: " << store.path() << " holds " << all.size() << " campaigns ("
                 << campaign_names(all)
-                << "): their evaluations are fitted together, under the paper's default problem; "
-                   "give --campaign NAME for one campaign's evaluations and problem\n";
+                << "): their evaluations are fitted together, under the paper's default problem "
+                   "at the speeds they were evaluated at; give --campaign NAME for one "
+                   "campaign's evaluations and problem\n";
   }
   if (!record || !holds_campaign_file(*record)) {
     // No campaign file says the speeds: those of the evaluations fitted (the paper's when there
@@ -113,6 +114,7 @@ StudyProblem study_problem(const ResultsStore& store, const StudyOptions& option
     // of answering at 350 km/h where nothing may have been evaluated.
     EvaluationFilter filter;
     filter.ok_only = true;
+    filter.baffle_only = true;  // what the fits use: a no-baffle reference row has no angle
     if (record && !options.campaign.empty()) filter.campaign_id = record->id;
     const std::vector<double> stored = store.speeds_kmh(filter);
     if (!stored.empty()) {

@@ -327,6 +327,7 @@ std::string filter_clause(const EvaluationFilter& filter) {
     sql += " AND abs(e.speed_kmh - :speed_kmh) <= " + format_full_precision(kSpeedToleranceKmh);
   if (filter.fingerprint) sql += " AND e.fingerprint = :fingerprint";
   if (filter.ok_only) sql += " AND e.status = 'ok' AND e.uplift_N IS NOT NULL";
+  if (filter.baffle_only) sql += " AND e.angle_deg IS NOT NULL";
   return sql;
 }
 

@@ -55,6 +55,7 @@ struct EvaluationFilter {
   std::optional<double> speed_kmh;  // matched to 1e-6 km/h
   std::optional<std::string> fingerprint;
   bool ok_only = false;
+  bool baffle_only = false;  // rows with a baffle angle (not the no-baffle reference)
 };
 
 class ResultsStore {

@@ -162,6 +162,8 @@ TEST(ArgumentsCli, ImplausibleValuesAreUsageErrorsNamingOptionAndValue) {
       {{"sweep", "--store", "study.db", "--speeds", "300,350,300"},
        "--speeds: '300,350,300': 300 is given twice"},
       {{"predict", "--store", "study.db", "--angles", "0,5,0"}, "--angles: '0,5,0': 0 is given"},
+      {{"sweep", "--store", "study.db", "--speeds", "350,349.9999999"},
+       "349.9999999 repeats 350 (within 1e-06)"},
       {{"optimize", "--store", "study.db", "--speed", "0x15E"}, "'0x15E' is not a number"},
   };
   for (const auto& c : cases) {

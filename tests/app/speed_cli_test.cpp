@@ -481,6 +481,13 @@ TEST(SpeedCli, ImportedTablesKeepTheDefaults) {
   const json at300 = optimize(work, {"--store", "at300.db"}).document;
   ASSERT_TRUE(at300.is_object());
   EXPECT_DOUBLE_EQ(at300.at("speed_kmh").get<double>(), 300.0);
+  // No-baffle reference rows at another speed are no speed of the fits (they have no angle).
+  work.write("reference.csv",
+             "angle_deg,direction,speed_kmh,uplift_N\n,downstream,250,20\n,upstream,250,25\n");
+  ASSERT_EQ(work.run({"import", "--store", "at300.db", "reference.csv"}).exit_status, 0);
+  const json still300 = optimize(work, {"--store", "at300.db"}).document;
+  ASSERT_TRUE(still300.is_object());
+  EXPECT_DOUBLE_EQ(still300.at("speed_kmh").get<double>(), 300.0);
 }
 
 }  // namespace

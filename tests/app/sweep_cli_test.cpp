@@ -115,8 +115,12 @@ TEST(SweepCli, OneAnswerPerSpeedAsOptimizeGivesIt) {
   const auto csv_lines = split_lines(one.out);
   ASSERT_EQ(csv_lines.size(), 2u) << one.out;
   EXPECT_EQ(csv_lines[1].rfind("349.9999999,", 0), 0u) << one.out;
-  const CliResult optimum = work.run({"optimize", "--store", "paper-350.db", "--speed", "300.6"});
-  EXPECT_NE(optimum.out.find(" deg) at 300.6 km/h\n"), std::string::npos) << optimum.out;
+  // Blanks around a number option's value are allowed too (CLI11's conversion refused a trailing
+  // one after the check passed it), and its speed is printed as it reads back.
+  const CliResult optimum =
+      work.run({"optimize", "--store", "paper-350.db", "--speed", " 300.1234567 "});
+  ASSERT_EQ(optimum.exit_status, 0) << optimum.err;
+  EXPECT_NE(optimum.out.find(" deg) at 300.1234567 km/h\n"), std::string::npos) << optimum.out;
   EXPECT_NE(text.out.find("  problem: campaign paper-350"), std::string::npos) << text.out;
   EXPECT_NE(text.out.find("  assumption: uplift coefficient U/q independent of speed"),
             std::string::npos)
