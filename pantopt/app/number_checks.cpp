@@ -13,15 +13,6 @@
 namespace pantopt::app {
 namespace {
 
-// Blanks around a number are allowed (parse_finite_number); CLI11's own conversion of the text to
-// a double that follows the check refuses trailing ones, so the check passes it on without them
-// (options take these checks with transform(), which keeps the change; check() drops it).
-void trim_blanks(std::string& text) {
-  const auto first = text.find_first_not_of(" \t");
-  text = first == std::string::npos ? std::string()
-                                    : text.substr(first, text.find_last_not_of(" \t") + 1 - first);
-}
-
 // A finite number above `lower` (or at it, unless strict) and at most `upper`, which
 // `description` says ("positive", "from 0 to 10").
 CLI::Validator number_within(double lower, bool strict, double upper,
@@ -30,7 +21,9 @@ CLI::Validator number_within(double lower, bool strict, double upper,
       [=](std::string& text) {
         const auto value = parse_finite_number(text);
         if (!value) return quoted_value(text) + " is not a number";
-        trim_blanks(text);
+        // CLI11's conversion to double after this check refuses a trailing blank, which
+        // parse_finite_number allows: the value goes on without them (transform() keeps it).
+        text = without_blanks(text);
         if (!(strict ? *value > lower : *value >= lower) || !(*value <= upper))
           return quoted_value(text) + " must be " + description;
         return std::string();
@@ -69,7 +62,7 @@ CLI::Validator speed_number() {
       [](std::string& text) {
         const auto value = parse_finite_number(text);
         if (!value) return quoted_value(text) + " is not a number";
-        trim_blanks(text);
+        text = without_blanks(text);  // as number_within() does
         const std::string out_of_range = speed_out_of_range(*value);
         return out_of_range.empty() ? out_of_range : "the speed " + out_of_range;
       },

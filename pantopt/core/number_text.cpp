@@ -11,10 +11,8 @@ namespace pantopt {
 std::optional<double> parse_finite_number(const std::string& text) {
   // Blanks around the number are allowed on both sides ("300, 350" as a list); std::stod alone
   // skipped them before it only, and read hexadecimal ("0x15E", "0x1p3"), no decimal as typed.
-  const auto first = text.find_first_not_of(" \t");
-  if (first == std::string::npos || text.find_first_of("xX") != std::string::npos)
-    return std::nullopt;
-  const std::string number = text.substr(first, text.find_last_not_of(" \t") + 1 - first);
+  const std::string number = without_blanks(text);
+  if (number.empty() || number.find_first_of("xX") != std::string::npos) return std::nullopt;
   std::size_t used = 0;
   double value = 0.0;
   try {
@@ -24,6 +22,12 @@ std::optional<double> parse_finite_number(const std::string& text) {
   }
   if (used != number.size() || !std::isfinite(value)) return std::nullopt;
   return value;
+}
+
+std::string without_blanks(const std::string& text) {
+  const auto first = text.find_first_not_of(" \t");
+  return first == std::string::npos ? std::string()
+                                    : text.substr(first, text.find_last_not_of(" \t") + 1 - first);
 }
 
 std::string format_compact(double value) {

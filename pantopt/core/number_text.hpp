@@ -1,7 +1,8 @@
 // Numbers as short text, both ways.
 // parse_finite_number: the whole of `text`, blanks around it aside, as a finite decimal double,
-// or nothing ("12abc", "", "nan", "1e999", "0x15E" give nothing; " 350 " gives 350). For command-line values and short settings, where std::stod alone would
-// accept a number followed by garbage or throw.
+// or nothing ("12abc", "", "nan", "1e999", "0x15E" give nothing; " 350 " gives 350). For
+// command-line values and short settings, where std::stod alone would accept a number followed by
+// garbage or throw.
 //
 // Example:
 //   std::optional<double> v = parse_finite_number("-17");   // -17.0
@@ -15,6 +16,9 @@
 namespace pantopt {
 
 std::optional<double> parse_finite_number(const std::string& text);
+
+// `text` without the blanks (spaces, tabs) around it: what parse_finite_number reads.
+std::string without_blanks(const std::string& text);
 
 // `value` with up to 6 significant digits and no trailing zeros ("%g"): for messages.
 std::string format_compact(double value);

@@ -50,7 +50,6 @@ struct SpeedRound {
   double noise_floor_deg = 0.0;         // of one pair at the estimate (0 without a nugget)
   optimize::EqualisationProblem equalisation;  // of its speed (window, static uplift there)
   Verification verification;     // this fit's check of the pairs at its speed (verify())
-  double accepted_sd_deg = 0.0;  // the root sd its verification accepts, once open
   std::vector<double> proposal;  // its next angle (empty: nothing left to learn there)
 
   bool has_nugget() const { return noise_sd_N > 0.0; }  // its models see noise
@@ -236,7 +235,6 @@ std::vector<CampaignResult> SpeedRangeRunner::run() {
                               estimate, spent);
       const Verification& verification = r.verification;
       result.noise_floor_deg = verification.noise_floor_deg;
-      r.accepted_sd_deg = verification.accepted_sd_deg;
       result.accepted_sd_deg = verification.accepted_sd_deg;
       state.unverified_note = unverified_note(verification, estimate, refine.tolerance_deg);
       if (verification.verified()) {
@@ -284,7 +282,7 @@ std::vector<CampaignResult> SpeedRangeRunner::run() {
       o.estimate_deg = r.estimate.angle_deg;
       o.root_sd_deg = r.estimate.root_sd_deg;
       o.feasible = r.estimate.feasible;
-      o.accepted_sd_deg = r.accepted_sd_deg;
+      o.accepted_sd_deg = r.verification.accepted_sd_deg;
       o.slope_N_per_deg = r.slope_N_per_deg;
       if (!r.proposal.empty()) o.proposal_deg = r.proposal.front();
       o.open = std::find(open.begin(), open.end(), &r) != open.end();
