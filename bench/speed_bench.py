@@ -20,7 +20,9 @@ a verified one off by more than tolerance + 0.1 x noise_sd, campaign_bench.py's 
 and so is a speed left unverified, with its stop reason), not as a limit. Evaluations
 spent are read twice: from the run JSON (its top-level count, else the sum over its per-speed
 answers) and from `pantopt status --json` (the rows the store holds for the campaign); a
-difference is flagged.
+difference is flagged. For a noisy case each asked speed also gets `root_sd_bound_deg`: the
+least root sd that any design of the run's pairs at its speeds could give there, from the noise
+floors the run reports (root_sd_bound_deg() says how); a table sets the reported sd against it.
 
 Part B (model): the built-in model (evaluator kind "model") over speed_kmh = [250, 300, 350, 400]
 (window --model-window, static uplift --static-uplift), then `pantopt optimize --speed 330`;
@@ -38,6 +40,7 @@ an "answers" array: both are accepted. Campaign files, stores and pantopt's outp
 """
 import argparse
 import json
+import math
 import os
 import re
 import shutil
@@ -379,7 +382,9 @@ def part_drift(a, pantopt, out):
                 "angle_deg": ans.get("angle_deg"), "theta_star": t, "truth_source": source,
                 "error_deg": None if t is None else abs(ans["angle_deg"] - t),
                 "evaluations": ans.get("evaluations"), "verified": ans.get("verified"),
-                "feasible": ans.get("feasible"), "stop_reason": ans.get("stop_reason")}
+                "feasible": ans.get("feasible"), "stop_reason": ans.get("stop_reason"),
+                "noise_floor_deg": ans.get("noise_floor_deg")}
+        floors = {v: ans.get("noise_floor_deg") for v, ans in res["answers"].items()}
         ok = True
         row["at"] = {}
         for v in DRIFT_ASKED:
@@ -394,7 +399,9 @@ def part_drift(a, pantopt, out):
                 ok = False
             else:
                 at.update(angle_deg=o["angle_deg"], feasible=o.get("feasible"),
-                          extrapolated=o.get("extrapolated"), root_sd_deg=o.get("root_sd_deg"))
+                          extrapolated=o.get("extrapolated"), root_sd_deg=o.get("root_sd_deg"),
+                          root_sd_bound_deg=root_sd_bound_deg(floors, v,
+                                                              res["run_evaluations"] // 2))
                 if t is None:
                     at["compared"] = False
                 elif o.get("feasible") is False:
@@ -408,6 +415,25 @@ def part_drift(a, pantopt, out):
         rows.append(row)
         print(json.dumps(row), flush=True)
     return rows, failures
+
+
+def root_sd_bound_deg(floors_deg, speed, pairs):
+    """The smallest root sd at `speed` that any `pairs` evaluation pairs at the campaign's speeds
+    could give, when the equalisation angle is linear in speed and the mismatch's slope is known:
+    a pair at speed s locates its root to floors_deg[s] (the noise floor the run reports there).
+    Estimating a line's value at v is a c-optimal design (Elfving): at most two support speeds
+    i, j, with the interpolation (or extrapolation) weights a_i, a_j of v, and each speed's share
+    of the pairs in proportion to |a| x floor; its sd is min over i, j of
+    (|a_i| floor_i + |a_j| floor_j) / sqrt(pairs). None without noise (every floor 0)."""
+    support = [(float(s), f) for s, f in floors_deg.items() if f and f > 0]
+    if not support or pairs < 1:
+        return None
+    best = min((f for s, f in support if s == speed), default=float("inf"))
+    for k, (si, fi) in enumerate(support):
+        for sj, fj in support[k + 1:]:
+            ai, aj = (sj - speed) / (sj - si), (speed - si) / (sj - si)
+            best = min(best, abs(ai) * fi + abs(aj) * fj)
+    return best / math.sqrt(pairs) if math.isfinite(best) else None
 
 
 def fmt(x, spec):
@@ -468,6 +494,20 @@ def drift_table(rows):
             f"{fmt(r['store_evaluations'], '5d')}{'' if same else '!'} "
             f"{sum(1 for x in ver.values() if x)}/{len(ver):<3} " + " ".join(cells)
             + f" {r['limit_deg']:6.2f} {run_err:>9}  " + ("ok" if r["ok"] else "MISSED"))
+    bounded = [r for r in rows if "error" not in r
+               and any(r["at"][v].get("root_sd_bound_deg") for v in map(str, DRIFT_ASKED))]
+    if bounded:
+        log("Root sd at the asked speeds against its bound (root_sd_bound_deg: the least any "
+            "design of the run's pairs at its speeds could give, the root linear in speed)")
+        log(f"{'case':8} {'pairs':>5} " + " ".join(
+            f"{'sd' + v:>7} {'bound' + v:>8} {'ratio':>5}" for v in map(str, DRIFT_ASKED)))
+        for r in bounded:
+            cells = []
+            for v in map(str, DRIFT_ASKED):
+                sd, bound = r["at"][v].get("root_sd_deg"), r["at"][v].get("root_sd_bound_deg")
+                ratio = sd / bound if sd is not None and bound else None
+                cells.append(f"{fmt(sd, '7.3f')} {fmt(bound, '8.3f')} {fmt(ratio, '5.2f')}")
+            log(f"{r['case']:8} {r['run_evaluations'] // 2:5d} " + " ".join(cells))
     for text, names in sources.items():
         log(f"  note: {text} ({', '.join(names)})")
     for n in notes:
