@@ -258,13 +258,6 @@ SpeedAnswer SpeedAnswers::at(double speed_kmh, std::ostream& warnings) {
   answer.problem.angle_max_deg = problem_.angle_max_deg;
   answer.problem.static_uplift_N = problem_.static_uplift.at(speed_kmh);
   answer.problem.window = problem_.window.limits_at(speed_kmh);
-  if (!(answer.problem.window.min_N <= answer.problem.window.max_N))
-    throw Error("the contact window is empty at " + format_compact(speed_kmh) + " km/h (" +
-                problem_.window.describe() + ": " + format_compact(answer.problem.window.min_N) +
-                " to " + format_compact(answer.problem.window.max_N) +
-                " N): no contact force lies in it; give a lower limit below the upper one there "
-                "(--window en50367-ac:LOWER or MIN:MAX, or the campaign's window) or ask at "
-                "speeds where it is not empty");
   answer.window = problem_.window;
   answer.static_uplift = problem_.static_uplift;
   answer.problem.print_ipopt = problem_.print_ipopt;

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "pantopt/core/error.hpp"
+#include "pantopt/core/number_text.hpp"
 #include "pantopt/optimize/detail/equalisation_functions.hpp"
 #include "pantopt/optimize/detail/grid_starts.hpp"
 #include "pantopt/optimize/detail/ipopt_solve.hpp"
@@ -162,10 +163,13 @@ Optimum EqualisationSolver::run() const {
 
   detail::IpoptSession ipopt(f, settings);
   std::vector<Candidate> candidates;
+  // An empty window has no inside for the equalisation solves to start from or reach (and its
+  // bounds, min above max, are no Ipopt problem): the least-violation solve answers it alone.
+  const bool empty_window = problem_.window.min_N > problem_.window.max_N;
   // (m_down - m_up)^2 >= 0: once a start converges inside the window to a root (to
   // kRootToleranceDeg), no other start can do better than that.
   const double root_mismatch_N = kRootToleranceDeg * grid.rms_slope_N_per_deg;
-  for (double start : grid.starts_deg) {
+  for (double start : empty_window ? std::vector<double>{} : grid.starts_deg) {
     candidates.push_back(candidate(f, ipopt.solve_equalisation(start)));
     const Candidate& c = candidates.back();
     if (c.outcome.converged && c.feasible() && std::abs(c.state.mismatch_N()) <= root_mismatch_N)
@@ -173,7 +177,7 @@ Optimum EqualisationSolver::run() const {
   }
   // Safeguard: the grid saw a feasible angle better than every start reached; start from it.
   const Candidate* best = best_feasible(candidates);
-  if (grid.best_feasible &&
+  if (!empty_window && grid.best_feasible &&
       (best == nullptr || grid.best_feasible->objective_N2() < best->state.objective_N2())) {
     candidates.push_back(candidate(f, ipopt.solve_equalisation(grid.best_feasible->angle_deg)));
     best = best_feasible(candidates);
@@ -201,13 +205,20 @@ Optimum EqualisationSolver::run() const {
   const AngleState& least = use_solve ? fallback.state : grid.least_violating;
   // A window narrower than the grid step that every start missed: say so rather than "infeasible".
   const bool reached = f.violation_N(least) <= kFeasibilityToleranceN;
+  const std::string least_status =
+      "least violation: " + fallback.outcome.status + (use_solve ? "" : ", grid angle reported");
+  if (empty_window)
+    return report(f, least, SolveStatus::infeasible,
+                  "infeasible: the contact window is empty (its min " +
+                      format_compact(problem_.window.min_N) + " N is above its max " +
+                      format_compact(problem_.window.max_N) +
+                      " N), so no contact force lies in it (" + least_status + ")");
   const std::string verdict = reached
                                   ? "only the least-violation solve reached the window"
                                   : "infeasible: no angle keeps both contact forces in the window";
-  return report(
-      f, least, reached ? SolveStatus::least_violation_reached_window : SolveStatus::infeasible,
-      verdict + " (equalisation: " + statuses + "; least violation: " + fallback.outcome.status +
-          (use_solve ? "" : ", grid angle reported") + ")");
+  return report(f, least,
+                reached ? SolveStatus::least_violation_reached_window : SolveStatus::infeasible,
+                verdict + " (equalisation: " + statuses + "; " + least_status + ")");
 }
 
 Optimum EqualisationSolver::at(double angle_deg) const {

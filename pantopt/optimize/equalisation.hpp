@@ -24,8 +24,10 @@
 // local slope is about s) ends as Solved_To_Acceptable_Level. When no angle satisfies the window in
 // both directions, the result says so (feasible = false) and gives the least-violating angle (min t
 // subject to min - t <= contact_d - K s_d, contact_d + K s_d <= max + t; limited-memory Hessian),
-// with the limits it breaks; it never reports that angle as optimal. `feasible` is always decided
-// by checking the window at the reported angle (1e-6 N).
+// with the limits it breaks; it never reports that angle as optimal. An empty window (min_N above
+// max_N: the EN 50367 rule's upper limit below a fixed lower one at low speed) is such a problem:
+// the least-violation solve alone answers it, and the status says the window is empty. `feasible`
+// is always decided by checking the window at the reported angle (1e-6 N).
 //
 // Example:
 //   #include "pantopt/surrogate/builder.hpp"

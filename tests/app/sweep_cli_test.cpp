@@ -303,36 +303,45 @@ TEST(SweepCli, WindowAndStaticUpliftTablesGiveTheInterpolatedValuesAtEachSpeed) 
 }
 
 // EN 50367 AC at 200 km/h: upper limit 0.00047 v^2 + 90 = 108.8 N, below the default lower 110 N.
-TEST(SweepCli, AnEmptyWindowAtASpeedIsNamed) {
+// No contact force lies in that window: the speed is answered as infeasible (the least-violating
+// angle, the window named empty) and the other speeds of the sweep as usual.
+TEST(SweepCli, AnEmptyWindowAtASpeedIsAnInfeasibleAnswer) {
   CliWorkspace work;
   run_paper_campaign(work);
-  for (const std::vector<std::string>& args :
-       {std::vector<std::string>{"sweep", "--store", "paper-350.db", "--speeds", "200:400:50",
-                                 "--window", "en50367-ac"},
-        std::vector<std::string>{"optimize", "--store", "paper-350.db", "--speed", "200",
-                                 "--window", "en50367-ac"}}) {
-    SCOPED_TRACE(args[0]);
-    const CliResult r = work.run(args);
-    EXPECT_EQ(r.exit_status, 1);
-    EXPECT_NE(r.err.find("the contact window is empty at 200 km/h (EN 50367 AC rule, lower 110 "
-                         "N: 110 to 108.8 N)"),
-              std::string::npos)
-        << r.err;
-    EXPECT_TRUE(r.out.empty()) << r.out;
-  }
-  // Empty at its last speed only: the speeds before it are answered but not recorded, since the
-  // sweep fails and prints none of them.
-  const auto optima = [&] { return ResultsStore(work.file("paper-350.db")).count_optima(); };
-  const std::size_t before = optima();
-  const CliResult late = work.run({"sweep", "--store", "paper-350.db", "--speeds",
-                                   "300,350,400,200", "--window", "en50367-ac"});
-  EXPECT_EQ(late.exit_status, 1) << late.err;
-  EXPECT_TRUE(late.out.empty()) << late.out;
-  EXPECT_EQ(optima(), before);
-  // From 210 km/h the rule's upper limit (110.7 N) is above the lower one: answered.
-  EXPECT_TRUE(run_for_json(work, {"sweep", "--store", "paper-350.db", "--speeds", "210:400:50",
-                                  "--window", "en50367-ac"})
-                  .is_object());
+  const json sweep = run_for_json(work, {"sweep", "--store", "paper-350.db", "--speeds",
+                                         "200:400:100", "--window", "en50367-ac"});
+  const json& answers = sweep.at("answers");
+  ASSERT_EQ(answers.size(), 3u);
+  const json& empty = answers[0];
+  EXPECT_DOUBLE_EQ(empty.at("speed_kmh").get<double>(), 200.0);
+  EXPECT_FALSE(empty.at("feasible").get<bool>());
+  EXPECT_DOUBLE_EQ(empty.at("window").at("min_N").get<double>(), 110.0);
+  EXPECT_NEAR(empty.at("window").at("max_N").get<double>(), 108.8, 1e-9);
+  EXPECT_NE(empty.at("status").get<std::string>().find(
+                "the contact window is empty (its min 110 N is above its max 108.8 N)"),
+            std::string::npos)
+      << empty.at("status");
+  // Each broken limit is at least half the window's overlap (1.2 N) away: the least violation.
+  ASSERT_FALSE(empty.at("broken_limits").empty());
+  for (const json& broken : empty.at("broken_limits"))
+    EXPECT_GE(broken.at("by_N").get<double>(), 0.6 - 1e-6) << broken;
+  // 300 and 400 km/h: upper limits 157.3 and 225.2 N hold the paper's 129 N at 350 scaled.
+  EXPECT_TRUE(answers[1].at("feasible").get<bool>()) << answers[1];
+  EXPECT_TRUE(answers[2].at("feasible").get<bool>()) << answers[2];
+  EXPECT_NEAR(answers[2].at("window").at("max_N").get<double>(), 0.00097 * 400 * 400 + 70, 1e-9);
+
+  // The text says so on the speed's line; optimize at that speed answers the same way (exit 0).
+  const CliResult text = work.run(
+      {"sweep", "--store", "paper-350.db", "--speeds", "200,300", "--window", "en50367-ac"});
+  ASSERT_EQ(text.exit_status, 0) << text.err;
+  EXPECT_NE(text.out.find("200 km/h: INFEASIBLE"), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("window 110.00-108.80 N (empty)"), std::string::npos) << text.out;
+  const CliResult single =
+      work.run({"optimize", "--store", "paper-350.db", "--speed", "200", "--window", "en50367-ac"});
+  ASSERT_EQ(single.exit_status, 0) << single.err;
+  EXPECT_NE(single.out.find("window 110.00 - 108.80 N (empty: its min is above its max"),
+            std::string::npos)
+      << single.out;
 }
 
 TEST(SweepCli, BadSpeedsAreRefusedNamingTheText) {

@@ -144,9 +144,15 @@ TEST(EqualisationFunctions, RejectsUnusableProblemsAndPredictions) {
   bounds.angle_min_deg = 5.0;
   bounds.angle_max_deg = 5.0;
   EXPECT_THROW(EqualisationFunctions(bounds, ok, ok), Error);
+  // A window that is not finite is refused; an empty one (min above max) is a problem no angle
+  // satisfies, which the solver answers (Equalisation.AnEmptyWindowIsAnsweredByTheLeastViolation).
   EqualisationProblem window;
-  window.window = {180.0, 110.0, false};
+  window.window = {110.0, std::numeric_limits<double>::infinity(), false};
   EXPECT_THROW(EqualisationFunctions(window, ok, ok), Error);
+  window.window = {std::nan(""), 180.0, false};
+  EXPECT_THROW(EqualisationFunctions(window, ok, ok), Error);
+  window.window = {180.0, 110.0, false};
+  EXPECT_NO_THROW(EqualisationFunctions(window, ok, ok));
   EqualisationProblem starts;
   starts.starts = 0;
   EXPECT_THROW(EqualisationFunctions(starts, ok, ok), Error);

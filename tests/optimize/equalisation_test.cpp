@@ -276,6 +276,29 @@ TEST(Equalisation, LeastViolatingAngleBalancesOppositeLimits) {
   EXPECT_EQ(to_string(o.broken_limits[1].limit), "min");
 }
 
+// An empty window (min above max, as the EN 50367 rule below a fixed lower limit at low speed):
+// no contact force lies in it, so the least violation answers, at least half the overlap (1 N).
+TEST(Equalisation, AnEmptyWindowIsAnsweredByTheLeastViolation) {
+  const AnalyticSurrogate down = AnalyticSurrogate::line(20.0, 10.0, 1.0);
+  const AnalyticSurrogate up = AnalyticSurrogate::line(20.0, 1.0, 1.0);
+  EqualisationProblem problem;
+  problem.window = {106.0, 104.0, false};
+  const double expected = convex_argmin(
+      [&](double x) { return largest_violation(down, up, problem.window, x); }, -17.0, 17.0);
+  const Optimum o = EqualisationSolver(problem, down, up).run();
+  EXPECT_FALSE(o.feasible);
+  EXPECT_EQ(o.solve_status, SolveStatus::infeasible);
+  EXPECT_EQ(o.status.rfind("infeasible: the contact window is empty (its min 106 N is above its "
+                           "max 104 N), so no contact force lies in it (least violation: ",
+                           0),
+            0u)
+      << o.status;
+  EXPECT_NEAR(o.angle_deg, expected, 1e-6);
+  EXPECT_NEAR(o.violation_N, largest_violation(down, up, problem.window, expected), 1e-6);
+  EXPECT_GE(o.violation_N, 1.0);
+  EXPECT_FALSE(o.broken_limits.empty());
+}
+
 // A downstream model whose gradient has the wrong sign: Ipopt uses the surrogate's gradient (no
 // finite differences), cannot converge, and the result says so; the reported angle is checked
 // against the window, and the grid keeps it near the true root 25/3 deg (grid step 0.034 deg).

@@ -35,10 +35,11 @@ EqualisationFunctions::EqualisationFunctions(const EqualisationProblem& problem,
               number(problem.angle_max_deg));
   require(std::isfinite(problem.static_uplift_N),
           "static_uplift_N must be finite (got " + number(problem.static_uplift_N) + ")");
-  require(std::isfinite(problem.window.min_N) && std::isfinite(problem.window.max_N) &&
-              problem.window.min_N <= problem.window.max_N,
+  // An empty window (min above max, as the EN 50367 rule's upper limit can fall below a fixed
+  // lower one) is a problem no angle satisfies: run() reports the least-violating angle.
+  require(std::isfinite(problem.window.min_N) && std::isfinite(problem.window.max_N),
           "contact window " + number(problem.window.min_N) + ":" + number(problem.window.max_N) +
-              " N must be finite with min <= max");
+              " N must be finite");
   require(std::isfinite(problem.robust_k) && problem.robust_k >= 0.0,
           "robust_k (the number of sd held inside the window) must be finite and >= 0 (got " +
               number(problem.robust_k) + ")");
