@@ -207,7 +207,8 @@ Optimum EqualisationSolver::run() const {
   const bool reached = f.violation_N(least) <= kFeasibilityToleranceN;
   const std::string least_status =
       "least violation: " + fallback.outcome.status + (use_solve ? "" : ", grid angle reported");
-  if (empty_window)
+  // An empty window within the feasibility tolerance is reached like any narrow window.
+  if (empty_window && !reached)
     return report(f, least, SolveStatus::infeasible,
                   "infeasible: the contact window is empty (its min " +
                       format_compact(problem_.window.min_N) + " N is above its max " +
@@ -218,7 +219,8 @@ Optimum EqualisationSolver::run() const {
                                   : "infeasible: no angle keeps both contact forces in the window";
   return report(f, least,
                 reached ? SolveStatus::least_violation_reached_window : SolveStatus::infeasible,
-                verdict + " (equalisation: " + statuses + "; " + least_status + ")");
+                verdict + " (equalisation: " + (statuses.empty() ? "not run" : statuses) + "; " +
+                    least_status + ")");
 }
 
 Optimum EqualisationSolver::at(double angle_deg) const {

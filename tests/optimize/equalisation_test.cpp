@@ -297,6 +297,15 @@ TEST(Equalisation, AnEmptyWindowIsAnsweredByTheLeastViolation) {
   EXPECT_NEAR(o.violation_N, largest_violation(down, up, problem.window, expected), 1e-6);
   EXPECT_GE(o.violation_N, 1.0);
   EXPECT_FALSE(o.broken_limits.empty());
+
+  // Empty by less than the feasibility tolerance (1e-6 N): reached, as any narrow window is; both
+  // contact forces are 105 N at 0.5 deg.
+  const AnalyticSurrogate falling = AnalyticSurrogate::line(26.0, -2.0, 1.0);
+  problem.window = {105.0 + 1e-7, 105.0, false};
+  const Optimum thin = EqualisationSolver(problem, down, falling).run();
+  EXPECT_TRUE(thin.feasible) << thin.status;
+  EXPECT_EQ(thin.solve_status, SolveStatus::least_violation_reached_window) << thin.status;
+  EXPECT_NEAR(thin.angle_deg, 0.5, 1e-6);
 }
 
 // A downstream model whose gradient has the wrong sign: Ipopt uses the surrogate's gradient (no
