@@ -94,7 +94,9 @@ double study_speed_kmh(const StudyProblem& problem, const StudyOptions& options)
 
 // Opens an existing store (ResultsStore::open_existing); throws pantopt::Error when the file does
 // not exist or is empty, and leaves it as it was. When the file or its folder may not be written
-// by this user, opens it read-only (ResultsStore::open_read_only).
+// by this user, or when it has hard links (another name of the file: writing through one of two
+// names could corrupt the store, see ResultsStore), opens it read-only
+// (ResultsStore::open_read_only): the commands then read and do not record (can_record()).
 ResultsStore open_existing_store(const std::string& path);
 // The store's campaign of that name; throws pantopt::Error naming the store and the campaigns it
 // holds (the nearest name when it looks like a typo) when there is none.

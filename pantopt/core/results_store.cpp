@@ -22,6 +22,20 @@ namespace {
 
 constexpr int kBusyTimeout_ms = 10000;
 
+// SQLite keeps a store's journal (-wal, -shm) beside the name it is opened by, and pantopt its run
+// lock (run_lock.hpp): through two hard links of one file, two writers would each see half of the
+// commits and could corrupt it ("How To Corrupt An SQLite Database File", 2.5). A symbolic link
+// is resolved to the one name and passes.
+void refuse_hard_links(const std::string& path) {
+  std::error_code error;
+  const auto links = std::filesystem::hard_link_count(path, error);
+  if (error || links <= 1) return;  // missing: a new store
+  throw Error(path + ": the results store has " + std::to_string(links) +
+              " hard links (names of one file); SQLite keeps its journal beside each name, so "
+              "writing through one of them could corrupt the store; give it one name (a copy "
+              "with cp, or a symbolic link, which pantopt follows)");
+}
+
 const char* const kSelectEvaluation = R"sql(
 SELECT e.id, e.campaign_id, c.name, e.fingerprint, e.angle_deg, e.direction, e.speed_kmh, e.status,
        e.uplift_N, e.baffle_lift_N, e.outputs_json, e.components_json, e.source, e.message,
@@ -142,12 +156,15 @@ struct ResultsStore::Impl {
   int schema_version = 0;
 };
 
-ResultsStore::ResultsStore(const std::string& path)
-    : impl_(std::make_unique<Impl>(path, store::open_store)) {}
+ResultsStore::ResultsStore(const std::string& path) : ResultsStore(path, false) {}
+ResultsStore::ResultsStore(const std::string& path, bool must_exist) {
+  refuse_hard_links(path);
+  impl_ = std::make_unique<Impl>(path, must_exist ? store::open_existing_store : store::open_store);
+}
 ResultsStore::ResultsStore(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
 
 ResultsStore ResultsStore::open_existing(const std::string& path) {
-  return ResultsStore(std::make_unique<Impl>(path, store::open_existing_store));
+  return ResultsStore(path, true);
 }
 
 ResultsStore ResultsStore::open_read_only(const std::string& path) {
@@ -156,6 +173,7 @@ ResultsStore ResultsStore::open_read_only(const std::string& path) {
 
 void ResultsStore::refuse_foreign_file(const std::string& path) {
   check_regular_if_present(path, "results store");  // a folder or a FIFO
+  refuse_hard_links(path);
   std::error_code error;
   const auto size = std::filesystem::file_size(path, error);
   if (error || size == 0) return;  // missing or empty: the constructor makes it a store

@@ -63,7 +63,9 @@ class ResultsStore {
   static constexpr int kSchemaVersion = 3;  // 2: evaluations.job_id; 3: evaluations.replicate
 
   // Opens (creating if needed) and migrates. Throws pantopt::Error naming the path when the file
-  // is not a pantopt store, is newer than this build, or cannot be opened.
+  // is not a pantopt store, is newer than this build, cannot be opened, or has more than one hard
+  // link (SQLite's journal sits beside each name: two writers through two names could corrupt it;
+  // a symbolic link is fine).
   explicit ResultsStore(const std::string& path);
   ~ResultsStore();
   ResultsStore(ResultsStore&&) noexcept;
@@ -81,7 +83,8 @@ class ResultsStore {
 
   // Throws pantopt::Error, as the constructor would, when `path` names what is not a pantopt
   // store (a folder, a FIFO, a file it cannot read, a file that is not SQLite, another program's
-  // SQLite file, or a store newer than this build); a missing or empty file passes. Reads only,
+  // SQLite file, or a store newer than this build) or a file with hard links; a missing or empty
+  // file passes. Reads only,
   // and makes no -wal or -shm file beside a file without one: `pantopt run` and `import` call it
   // before they take the store's lock (run_lock.hpp), so that a wrong path leaves nothing beside
   // it.
@@ -131,6 +134,8 @@ class ResultsStore {
  private:
   struct Impl;
   explicit ResultsStore(std::unique_ptr<Impl> impl);
+  // Opens for writing, creating the store unless `must_exist`; refuses a file with hard links.
+  ResultsStore(const std::string& path, bool must_exist);
   std::unique_ptr<Impl> impl_;
 };
 

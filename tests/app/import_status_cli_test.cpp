@@ -205,6 +205,30 @@ TEST(StatusCli, AReadOnlyStoreServesEveryReadingCommandWithoutRecording) {
   EXPECT_EQ(ResultsStore(store).count_fits(), 2u);
 }
 
+// A store with a second hard link (`ln study.db copy.db`, meant as a copy): SQLite keeps its
+// journal beside each name, so writers through both names could corrupt it. import (and run)
+// refuse it, before taking the lock; the reading commands read it without recording.
+TEST(StatusCli, AStoreWithHardLinksIsReadButNotWritten) {
+  CliWorkspace work;
+  ASSERT_EQ(work.import_paper("study.db").exit_status, 0);
+  const std::string store = work.file("study.db");
+  std::filesystem::create_hard_link(store, work.file("copy.db"));
+  const std::size_t fits = ResultsStore::open_read_only(store).count_fits();
+  const CliResult imported = work.run({"import", "--store", "copy.db", paper_table()});
+  EXPECT_EQ(imported.exit_status, 1);
+  EXPECT_NE(imported.err.find("copy.db: the results store has 2 hard links"), std::string::npos)
+      << imported.err;
+  EXPECT_FALSE(std::filesystem::exists(work.file("copy.db.lock")));
+  const CliResult fit = work.run({"fit", "--store", "copy.db", "--json"});
+  ASSERT_EQ(fit.exit_status, 0) << fit.err;
+  EXPECT_NE(fit.err.find("copy.db has 2 hard links, so it is opened read-only (writing through "
+                         "one of two names could corrupt it): the fits are not recorded"),
+            std::string::npos)
+      << fit.err;
+  EXPECT_EQ(json::parse(fit.out).at("downstream").at("samples"), 4);
+  EXPECT_EQ(ResultsStore::open_read_only(store).count_fits(), fits);
+}
+
 TEST(StatusCli, ListsEachEvaluationWithPointStatusUpliftAndFingerprint) {
   CliWorkspace work;
   ASSERT_EQ(work.import_paper("study.db").exit_status, 0);

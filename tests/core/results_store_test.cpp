@@ -7,8 +7,10 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iterator>
 #include <limits>
+#include <vector>
 
 #include "pantopt/core/error.hpp"
 #include "pantopt/core/evaluation_csv.hpp"
@@ -416,6 +418,36 @@ TEST(ResultsStore, RefuseForeignFileReadsOnlyAndPassesStoresAndNewFiles) {
   EXPECT_NO_THROW(ResultsStore::refuse_foreign_file(dir.file("empty.db")));
   EXPECT_FALSE(std::filesystem::exists(dir.file("new.db")));
   EXPECT_EQ(std::filesystem::file_size(dir.file("empty.db")), 0u);
+}
+
+// Two hard links of one store: SQLite's journal and pantopt's run lock sit beside each name, so
+// writers through both could corrupt it. Opening for writing through either name is refused, as
+// is run's and import's check before the lock; reading (open_read_only) and a symbolic link pass.
+TEST(ResultsStore, AStoreWithHardLinksIsNotOpenedForWriting) {
+  TempDir dir;
+  const std::string study = dir.file("study.db");
+  {
+    ResultsStore store(study);
+    store.ensure_campaign("c", "spec", "hash");
+  }
+  const std::string linked = dir.file("linked.db");
+  std::filesystem::create_hard_link(study, linked);
+  for (const std::string& path : {study, linked}) {
+    SCOPED_TRACE(path);
+    for (const auto& open : std::vector<std::function<void()>>{
+             [&] { ResultsStore store(path); }, [&] { ResultsStore::open_existing(path); },
+             [&] { ResultsStore::refuse_foreign_file(path); }}) {
+      const std::string message = error_of(open);
+      EXPECT_NE(message.find(path + ": the results store has 2 hard links (names of one file)"),
+                std::string::npos)
+          << message;
+    }
+    EXPECT_TRUE(ResultsStore::open_read_only(path).campaign("c").has_value());
+  }
+  const std::string symbolic = dir.file("symbolic.db");
+  std::filesystem::remove(linked);
+  std::filesystem::create_symlink(study, symbolic);
+  EXPECT_TRUE(ResultsStore(symbolic).campaign("c").has_value());
 }
 
 TEST(ResultsStore, NamesThePathWhenTheFileCannotBeCreated) {
