@@ -251,17 +251,30 @@ TEST(Equalisation, ReportsTheLeastViolatingAngleOfThePaperLinesInA110To120Window
   EXPECT_NEAR(o.broken_limits[0].by_N, o.violation_N, 1e-9);
 }
 
-// Contacts 100 + 10x and 100 + x in a 104-106 N window: downstream fits at 0.4-0.6 deg,
-// upstream at 4-6 deg. Least violation where 10x - 6 = 4 - x; the mismatch root (0 deg) is not it.
-TEST(Equalisation, LeastViolatingAngleBalancesOppositeLimits) {
+// Contacts 100 + 10x and 100 + x (80 N static) in `window`: the solver's answer and the angle of
+// least violation by ternary search.
+struct LinesInWindow {
+  Optimum optimum;
+  double least_violating_deg = 0.0;
+  double least_violation_N = 0.0;
+};
+LinesInWindow solve_lines_in(const WindowLimits& window) {
   const AnalyticSurrogate down = AnalyticSurrogate::line(20.0, 10.0, 1.0);
   const AnalyticSurrogate up = AnalyticSurrogate::line(20.0, 1.0, 1.0);
   EqualisationProblem problem;
-  problem.window = {104.0, 106.0, false};
-  const double expected = convex_argmin(
-      [&](double x) { return largest_violation(down, up, problem.window, x); }, -17.0, 17.0);
+  problem.window = window;
+  const auto violation = [&](double x) { return largest_violation(down, up, window, x); };
+  const double expected = convex_argmin(violation, -17.0, 17.0);
+  return {EqualisationSolver(problem, down, up).run(), expected, violation(expected)};
+}
+
+// In a 104-106 N window downstream fits at 0.4-0.6 deg, upstream at 4-6 deg. Least violation
+// where 10x - 6 = 4 - x; the mismatch root (0 deg) is not it.
+TEST(Equalisation, LeastViolatingAngleBalancesOppositeLimits) {
+  const LinesInWindow lines = solve_lines_in({104.0, 106.0, false});
+  const double expected = lines.least_violating_deg;
   ASSERT_NEAR(expected, 10.0 / 11.0, 1e-9);
-  const Optimum o = EqualisationSolver(problem, down, up).run();
+  const Optimum& o = lines.optimum;
   EXPECT_FALSE(o.feasible);
   EXPECT_NEAR(o.angle_deg, expected, 1e-6);
   EXPECT_NEAR(o.violation_N, 34.0 / 11.0, 1e-6);
@@ -279,13 +292,8 @@ TEST(Equalisation, LeastViolatingAngleBalancesOppositeLimits) {
 // An empty window (min above max, as the EN 50367 rule below a fixed lower limit at low speed):
 // no contact force lies in it, so the least violation answers, at least half the overlap (1 N).
 TEST(Equalisation, AnEmptyWindowIsAnsweredByTheLeastViolation) {
-  const AnalyticSurrogate down = AnalyticSurrogate::line(20.0, 10.0, 1.0);
-  const AnalyticSurrogate up = AnalyticSurrogate::line(20.0, 1.0, 1.0);
-  EqualisationProblem problem;
-  problem.window = {106.0, 104.0, false};
-  const double expected = convex_argmin(
-      [&](double x) { return largest_violation(down, up, problem.window, x); }, -17.0, 17.0);
-  const Optimum o = EqualisationSolver(problem, down, up).run();
+  const LinesInWindow lines = solve_lines_in({106.0, 104.0, false});
+  const Optimum& o = lines.optimum;
   EXPECT_FALSE(o.feasible);
   EXPECT_EQ(o.solve_status, SolveStatus::infeasible);
   EXPECT_EQ(o.status.rfind("infeasible: the contact window is empty (its min 106 N is above its "
@@ -293,14 +301,16 @@ TEST(Equalisation, AnEmptyWindowIsAnsweredByTheLeastViolation) {
                            0),
             0u)
       << o.status;
-  EXPECT_NEAR(o.angle_deg, expected, 1e-6);
-  EXPECT_NEAR(o.violation_N, largest_violation(down, up, problem.window, expected), 1e-6);
+  EXPECT_NEAR(o.angle_deg, lines.least_violating_deg, 1e-6);
+  EXPECT_NEAR(o.violation_N, lines.least_violation_N, 1e-6);
   EXPECT_GE(o.violation_N, 1.0);
   EXPECT_FALSE(o.broken_limits.empty());
 
   // Empty by less than the feasibility tolerance (1e-6 N): reached, as any narrow window is; both
   // contact forces are 105 N at 0.5 deg.
+  const AnalyticSurrogate down = AnalyticSurrogate::line(20.0, 10.0, 1.0);
   const AnalyticSurrogate falling = AnalyticSurrogate::line(26.0, -2.0, 1.0);
+  EqualisationProblem problem;
   problem.window = {105.0 + 1e-7, 105.0, false};
   const Optimum thin = EqualisationSolver(problem, down, falling).run();
   EXPECT_TRUE(thin.feasible) << thin.status;
