@@ -419,14 +419,17 @@ def part_drift(a, pantopt, out):
 
 def root_sd_bound_deg(floors_deg, speed, pairs):
     """The smallest root sd at `speed` that any `pairs` evaluation pairs at the campaign's speeds
-    could give, when the equalisation angle is linear in speed and the mismatch's slope is known:
-    a pair at speed s locates its root to floors_deg[s] (the noise floor the run reports there).
-    Estimating a line's value at v is a c-optimal design (Elfving): at most two support speeds
-    i, j, with the interpolation (or extrapolation) weights a_i, a_j of v, and each speed's share
-    of the pairs in proportion to |a| x floor; its sd is min over i, j of
-    (|a_i| floor_i + |a_j| floor_j) / sqrt(pairs). None without noise (every floor 0)."""
-    support = [(float(s), f) for s, f in floors_deg.items() if f and f > 0]
-    if not support or pairs < 1:
+    could give under a simple model: the equalisation angle linear in speed and the mismatch's
+    slope known, a pair at speed s locating its root to floors_deg[s] (the noise floor the run
+    reports there). Estimating a line's value at v is a c-optimal design (Elfving): at most two
+    support speeds i, j, with the interpolation (or extrapolation) weights a_i, a_j of v, and each
+    speed's share of the pairs in proportion to |a| x floor; its sd is min over i, j of
+    (|a_i| floor_i + |a_j| floor_j) / sqrt(pairs). pantopt's model over speed shares more between
+    the speeds than that line (the shape in angle), so a ratio below 1 is possible; `pairs` counts
+    every evaluation of the run, the design's too, which only makes the bound smaller. None
+    without noise (every floor 0 or missing)."""
+    support = [(float(s), f) for s, f in floors_deg.items() if f is not None and f >= 0]
+    if not any(f > 0 for _, f in support) or pairs < 1:
         return None
     best = min((f for s, f in support if s == speed), default=float("inf"))
     for k, (si, fi) in enumerate(support):
@@ -498,7 +501,8 @@ def drift_table(rows):
                and any(r["at"][v].get("root_sd_bound_deg") for v in map(str, DRIFT_ASKED))]
     if bounded:
         log("Root sd at the asked speeds against its bound (root_sd_bound_deg: the least any "
-            "design of the run's pairs at its speeds could give, the root linear in speed)")
+            "design of the run's pairs at its speeds could give with the root linear in speed "
+            "and its slope known)")
         log(f"{'case':8} {'pairs':>5} " + " ".join(
             f"{'sd' + v:>7} {'bound' + v:>8} {'ratio':>5}" for v in map(str, DRIFT_ASKED)))
         for r in bounded:

@@ -104,7 +104,7 @@ void print_text(std::ostream& out, const std::vector<SweepRow>& rows) {
     line << std::setprecision(2) << ", uplift " << o.down.uplift_N << " / " << o.up.uplift_N
          << " N, contact " << o.down.contact_N << " / " << o.up.contact_N << " N (down / up)"
          << ", static " << row.answer.problem.static_uplift_N << " N, window " << o.window.min_N
-         << "-" << o.window.max_N << " N" << (o.window.min_N > o.window.max_N ? " (empty)" : "")
+         << "-" << o.window.max_N << " N" << (has_empty_window(o) ? " (empty)" : "")
          << std::setprecision(3);
     if (row.band)
       line << ", band " << row.band->min_deg << ".." << row.band->max_deg << " deg"

@@ -53,6 +53,10 @@ nlohmann::json to_json(const optimize::Optimum& optimum, const std::string& mode
           {"violation_N", optimum.violation_N}};
 }
 
+bool has_empty_window(const optimize::Optimum& optimum) {
+  return !optimum.feasible && optimum.window.min_N > optimum.window.max_N;
+}
+
 void print_optimum(std::ostream& out, const optimize::Optimum& optimum, double speed_kmh) {
   out << std::fixed << std::setprecision(3);
   if (optimum.feasible)
@@ -64,9 +68,8 @@ void print_optimum(std::ostream& out, const optimize::Optimum& optimum, double s
         << optimum.angle_deg << " deg at " << format_round_trip(speed_kmh) << " km/h\n";
   out << std::setprecision(2);
   out << "  window " << optimum.window.min_N << " - " << optimum.window.max_N << " N"
-      << (optimum.window.min_N > optimum.window.max_N
-              ? " (empty: its min is above its max, so no angle meets it)"
-              : "")
+      << (has_empty_window(optimum) ? " (empty: its min is above its max, so no angle meets it)"
+                                    : "")
       << (optimum.window.extrapolated ? " (extrapolated beyond the speeds it is given for)" : "")
       << "\n";
   out << "  downstream uplift " << optimum.down.uplift_N << " +/- " << optimum.down.uplift_sd_N

@@ -54,6 +54,9 @@ namespace pantopt::app {
 nlohmann::json to_json(const optimize::Optimum& optimum, const std::string& model, double speed_kmh,
                        double static_uplift_N);
 void print_optimum(std::ostream& out, const optimize::Optimum& optimum, double speed_kmh);
+// The window of the answer holds no contact force (its min above its max, the answer infeasible;
+// a window empty by less than the solver's feasibility tolerance is reached, and is not this).
+bool has_empty_window(const optimize::Optimum& optimum);
 
 // The window and the static uplift in force at speed_kmh: JSON keys "window" and "static_uplift"
 // (see the top of this file); text lines "  static uplift 75.00 N at 300 km/h (table over ...)"

@@ -165,22 +165,20 @@ ResultsStore open_existing_store(const std::string& path) {
   // SQLite writes beside the file (-wal, -shm): both the file and its folder must be writable.
   std::string folder = std::filesystem::path(path).parent_path().string();
   if (folder.empty()) folder = ".";
-  std::error_code error;
-  const bool linked = std::filesystem::hard_link_count(path, error) > 1 && !error;
-  if (linked || ::access(path.c_str(), W_OK) != 0 || ::access(folder.c_str(), W_OK) != 0)
+  if (ResultsStore::hard_link_count(path) > 1 || ::access(path.c_str(), W_OK) != 0 ||
+      ::access(folder.c_str(), W_OK) != 0)
     return ResultsStore::open_read_only(path);
   return ResultsStore::open_existing(path);
 }
 
 bool can_record(const ResultsStore& store, const std::string& what, std::ostream& notes) {
   if (!store.read_only()) return true;
-  std::error_code error;
-  const auto links = std::filesystem::hard_link_count(store.path(), error);
+  const std::uintmax_t links = ResultsStore::hard_link_count(store.path());
   notes << "pantopt: note: " << store.path()
-        << (links > 1 && !error ? " has " + std::to_string(links) +
-                                      " hard links, so it is opened read-only (writing through "
-                                      "one of two names could corrupt it)"
-                                : std::string(" is read-only here"))
+        << (links > 1 ? " has " + std::to_string(links) +
+                            " hard links, so it is opened read-only (writing through more than "
+                            "one name could corrupt it)"
+                      : std::string(" is read-only here"))
         << ": " << what << " not recorded in the store\n";
   return false;
 }

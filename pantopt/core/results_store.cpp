@@ -27,13 +27,16 @@ constexpr int kBusyTimeout_ms = 10000;
 // commits and could corrupt it ("How To Corrupt An SQLite Database File", 2.5). A symbolic link
 // is resolved to the one name and passes.
 void refuse_hard_links(const std::string& path) {
+  const std::uintmax_t links = ResultsStore::hard_link_count(path);
+  if (links <= 1) return;
   std::error_code error;
-  const auto links = std::filesystem::hard_link_count(path, error);
-  if (error || links <= 1) return;  // missing: a new store
-  throw Error(path + ": the results store has " + std::to_string(links) +
+  const std::string real = std::filesystem::is_symlink(path, error)
+                               ? " (" + std::filesystem::canonical(path, error).string() + ")"
+                               : "";
+  throw Error(path + (error ? "" : real) + ": the results store has " + std::to_string(links) +
               " hard links (names of one file); SQLite keeps its journal beside each name, so "
-              "writing through one of them could corrupt the store; give it one name (a copy "
-              "with cp, or a symbolic link, which pantopt follows)");
+              "writing through more than one could corrupt the store; give the file one name "
+              "(copy it with cp, or make the other names symbolic links, which pantopt follows)");
 }
 
 const char* const kSelectEvaluation = R"sql(
@@ -168,7 +171,18 @@ ResultsStore ResultsStore::open_existing(const std::string& path) {
 }
 
 ResultsStore ResultsStore::open_read_only(const std::string& path) {
-  return ResultsStore(std::make_unique<Impl>(path, store::Database::ReadOnly{}));
+  // A file with hard links and no -wal beside this name: an immutable open reads it without
+  // leaving -wal and -shm files beside a second name.
+  std::error_code error;
+  const bool immutable =
+      hard_link_count(path) > 1 && !std::filesystem::exists(path + "-wal", error) && !error;
+  return ResultsStore(std::make_unique<Impl>(path, store::Database::ReadOnly{immutable}));
+}
+
+std::uintmax_t ResultsStore::hard_link_count(const std::string& path) {
+  std::error_code error;
+  const std::uintmax_t links = std::filesystem::hard_link_count(path, error);
+  return error ? 0 : links;
 }
 
 void ResultsStore::refuse_foreign_file(const std::string& path) {

@@ -76,10 +76,15 @@ class ResultsStore {
   static ResultsStore open_existing(const std::string& path);
 
   // Opens an existing store without writing to it (a file or folder without write permission:
-  // SQLite's read-only mode, immutable when its -shm file cannot be made). Reads work as usual;
+  // SQLite's read-only mode, immutable when its -shm file cannot be made or when the file has hard
+  // links and no -wal beside this name). Reads work as usual;
   // every write method throws pantopt::Error saying the store is read-only. Throws pantopt::Error
   // when the file is not a pantopt store or has another schema version (no migration here).
   static ResultsStore open_read_only(const std::string& path);
+
+  // How many names (hard links) the file at `path` has, symbolic links followed: 1 for a plain
+  // file, 0 when there is none. Above 1, the store is only opened read-only.
+  static std::uintmax_t hard_link_count(const std::string& path);
 
   // Throws pantopt::Error, as the constructor would, when `path` names what is not a pantopt
   // store (a folder, a FIFO, a file it cannot read, a file that is not SQLite, another program's

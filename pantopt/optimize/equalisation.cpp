@@ -186,7 +186,7 @@ Optimum EqualisationSolver::run() const {
   if (best != nullptr && best->outcome.converged)
     return report(f, best->state, SolveStatus::solved, best->outcome.status);
   const std::string statuses = distinct_statuses(candidates);
-  if (grid.best_feasible &&
+  if (!empty_window && grid.best_feasible &&
       (best == nullptr || grid.best_feasible->objective_N2() < best->state.objective_N2())) {
     return report(f, *grid.best_feasible, SolveStatus::no_start_converged,
                   "no start converged to a feasible point (" + statuses +

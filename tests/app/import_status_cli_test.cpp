@@ -222,11 +222,23 @@ TEST(StatusCli, AStoreWithHardLinksIsReadButNotWritten) {
   const CliResult fit = work.run({"fit", "--store", "copy.db", "--json"});
   ASSERT_EQ(fit.exit_status, 0) << fit.err;
   EXPECT_NE(fit.err.find("copy.db has 2 hard links, so it is opened read-only (writing through "
-                         "one of two names could corrupt it): the fits are not recorded"),
+                         "more than one name could corrupt it): the fits are not recorded"),
             std::string::npos)
       << fit.err;
   EXPECT_EQ(json::parse(fit.out).at("downstream").at("samples"), 4);
   EXPECT_EQ(ResultsStore::open_read_only(store).count_fits(), fits);
+  // Read immutable: no journal files are left beside the second name.
+  EXPECT_FALSE(std::filesystem::exists(work.file("copy.db-wal")));
+  EXPECT_FALSE(std::filesystem::exists(work.file("copy.db-shm")));
+  // Reached through a symbolic link, the refusal names the file it leads to.
+  std::filesystem::create_symlink("copy.db", work.file("link.db"));
+  const CliResult linked = work.run({"import", "--store", "link.db", paper_table()});
+  EXPECT_EQ(linked.exit_status, 1);
+  EXPECT_NE(
+      linked.err.find("link.db (" + std::filesystem::canonical(work.file("copy.db")).string() +
+                      "): the results store has 2 hard links"),
+      std::string::npos)
+      << linked.err;
 }
 
 TEST(StatusCli, ListsEachEvaluationWithPointStatusUpliftAndFingerprint) {

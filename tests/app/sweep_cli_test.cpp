@@ -321,10 +321,19 @@ TEST(SweepCli, AnEmptyWindowAtASpeedIsAnInfeasibleAnswer) {
                 "the contact window is empty (its min 110 N is above its max 108.8 N)"),
             std::string::npos)
       << empty.at("status");
-  // Each broken limit is at least half the window's overlap (1.2 N) away: the least violation.
-  ASSERT_FALSE(empty.at("broken_limits").empty());
-  for (const json& broken : empty.at("broken_limits"))
-    EXPECT_GE(broken.at("by_N").get<double>(), 0.6 - 1e-6) << broken;
+  // Both contact forces (80 N + the paper's uplift scaled to 200 km/h, about 96 N) are below the
+  // lower limit at every angle: the least violation is where the lower of the two is highest,
+  // where they cross, and breaks the lower limit in both directions by as much.
+  const double down_N = empty.at("contact_N").at("downstream").get<double>();
+  const double up_N = empty.at("contact_N").at("upstream").get<double>();
+  EXPECT_NEAR(down_N, up_N, 1e-3);
+  EXPECT_NEAR(down_N, 80.0 + 48.35 * (200.0 / 350.0) * (200.0 / 350.0), 0.1);
+  const json& broken = empty.at("broken_limits");
+  ASSERT_EQ(broken.size(), 2u) << broken;
+  for (const json& limit : broken) {
+    EXPECT_EQ(limit.at("limit"), "min") << limit;
+    EXPECT_NEAR(limit.at("by_N").get<double>(), 110.0 - down_N, 1e-3) << limit;
+  }
   // 300 and 400 km/h: upper limits 157.3 and 225.2 N hold the paper's 129 N at 350 scaled.
   EXPECT_TRUE(answers[1].at("feasible").get<bool>()) << answers[1];
   EXPECT_TRUE(answers[2].at("feasible").get<bool>()) << answers[2];

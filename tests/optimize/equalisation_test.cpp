@@ -306,16 +306,21 @@ TEST(Equalisation, AnEmptyWindowIsAnsweredByTheLeastViolation) {
   EXPECT_GE(o.violation_N, 1.0);
   EXPECT_FALSE(o.broken_limits.empty());
 
-  // Empty by less than the feasibility tolerance (1e-6 N): reached, as any narrow window is; both
-  // contact forces are 105 N at 0.5 deg.
-  const AnalyticSurrogate down = AnalyticSurrogate::line(20.0, 10.0, 1.0);
-  const AnalyticSurrogate falling = AnalyticSurrogate::line(26.0, -2.0, 1.0);
-  EqualisationProblem problem;
-  problem.window = {105.0 + 1e-7, 105.0, false};
-  const Optimum thin = EqualisationSolver(problem, down, falling).run();
-  EXPECT_TRUE(thin.feasible) << thin.status;
-  EXPECT_EQ(thin.solve_status, SolveStatus::least_violation_reached_window) << thin.status;
-  EXPECT_NEAR(thin.angle_deg, 0.5, 1e-6);
+  // Empty by less than the feasibility tolerance (1e-6 N): reached, as any narrow window is, with
+  // both contact forces 105 N at the crossing, between grid angles (0.5 deg) or on one (0 deg,
+  // which the grid scan finds feasible: still no equalisation solve, no "no start converged").
+  for (const double crossing_deg : {0.5, 0.0}) {
+    SCOPED_TRACE(crossing_deg);
+    const AnalyticSurrogate rising = AnalyticSurrogate::line(25.0 - 10.0 * crossing_deg, 10.0, 1.0);
+    const AnalyticSurrogate falling = AnalyticSurrogate::line(25.0 + 2.0 * crossing_deg, -2.0, 1.0);
+    EqualisationProblem problem;
+    problem.window = {105.0 + 1e-7, 105.0, false};
+    const Optimum thin = EqualisationSolver(problem, rising, falling).run();
+    EXPECT_TRUE(thin.feasible) << thin.status;
+    EXPECT_EQ(thin.solve_status, SolveStatus::least_violation_reached_window) << thin.status;
+    EXPECT_NE(thin.status.find("equalisation: not run"), std::string::npos) << thin.status;
+    EXPECT_NEAR(thin.angle_deg, crossing_deg, 1e-6);
+  }
 }
 
 // A downstream model whose gradient has the wrong sign: Ipopt uses the surrogate's gradient (no
