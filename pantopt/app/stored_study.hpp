@@ -94,8 +94,8 @@ double study_speed_kmh(const StudyProblem& problem, const StudyOptions& options)
 
 // Opens an existing store (ResultsStore::open_existing); throws pantopt::Error when the file does
 // not exist or is empty, and leaves it as it was. When the file or its folder may not be written
-// by this user, or when it has hard links (another name of the file: writing through one of two
-// names could corrupt the store, see ResultsStore), opens it read-only
+// by this user, or when it has hard links (other names of the file: writing through more than one
+// name could corrupt the store, see ResultsStore), opens it read-only
 // (ResultsStore::open_read_only): the commands then read and do not record (can_record()).
 ResultsStore open_existing_store(const std::string& path);
 // The store's campaign of that name; throws pantopt::Error naming the store and the campaigns it
