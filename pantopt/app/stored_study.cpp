@@ -119,8 +119,7 @@ StudyProblem study_problem(const ResultsStore& store, const StudyOptions& option
     const std::vector<double> stored = store.speeds_kmh(filter);
     if (!stored.empty()) {
       result.problem.speeds_kmh = stored;
-      result.speeds_evaluated = true;
-      result.store_path = store.path();
+      result.speeds_evaluated_in = store.path();
     }
     return result;
   }
@@ -151,9 +150,9 @@ double study_speed_kmh(const StudyProblem& problem, const StudyOptions& options)
   std::ostringstream text;
   for (double v : speeds) text << (text.tellp() > 0 ? ", " : "") << format_compact(v);
   // A usage error (exit status 2), as a missing required option is: this store needs --speed.
-  const std::string several = problem.speeds_evaluated
-                                  ? "the evaluations in " + problem.store_path + " are at"
-                                  : problem.source + " has";
+  const std::string several = problem.speeds_evaluated_in.empty()
+                                  ? problem.source + " has"
+                                  : "the evaluations in " + problem.speeds_evaluated_in + " are at";
   throw CLI::ValidationError("--speed", several + " several speeds (" + text.str() +
                                             " km/h): give the one to use with --speed");
 }

@@ -71,10 +71,9 @@ void note_given_options(const CLI::App& command, StudyOptions& options);
 // The problem a fit or an optimisation answers, before command-line overrides.
 struct StudyProblem {
   std::string source = "defaults";  // or "campaign NAME"
-  // problem.speeds_kmh are the distinct speeds of the evaluations fitted (no campaign file), in
-  // the store named; else the campaign's, or the paper's 350 km/h (nothing evaluated).
-  bool speeds_evaluated = false;
-  std::string store_path;
+  // The store whose evaluations' distinct speeds problem.speeds_kmh are (no campaign file); empty
+  // when they are the campaign's, or the paper's 350 km/h (nothing evaluated).
+  std::string speeds_evaluated_in;
   std::optional<std::string> campaign;
   // Angle bounds, speeds, static uplift, window, air density: the campaign's, or the paper's case
   // (one speed).
